@@ -1,0 +1,72 @@
+"""Exception types raised by facekit.
+
+Every error that facekit raises on purpose derives from :class:`FacekitError`, so a caller can
+catch one type. Subclasses name the layer that refused the input; their messages say what was
+wrong and what would be valid.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterable
+
+
+class FacekitError(Exception):
+    """Root of every error facekit raises on purpose."""
+
+
+class InvalidChoiceError(FacekitError, ValueError):
+    """A string argument is not one of the accepted values."""
+
+    def __init__(self, what: str, value: object, valid: Iterable[str]) -> None:
+        self.what = what
+        self.value = value
+        self.valid = tuple(valid)
+        super().__init__(f"unknown {what} {value!r}; valid choices: {', '.join(self.valid)}")
+
+
+class RigError(FacekitError):
+    """A face rig could not be loaded or is malformed (topology, names, units, values)."""
+
+
+class LayoutError(FacekitError):
+    """A control-point layout is malformed or infeasible."""
+
+
+class DesignError(FacekitError):
+    """The design optimisation could not run or could not produce a valid robot."""
+
+
+class SpecError(FacekitError):
+    """A robot spec (robot.yaml + robot.npz) is malformed or inconsistent."""
+
+
+class CoefficientFileError(FacekitError):
+    """A blendshape-coefficient file is malformed, truncated or uses unknown names."""
+
+
+class RuntimeLayerError(FacekitError):
+    """The runtime (decoder, IK, simulator, servo I/O) refused its input."""
+
+
+class SafetyError(RuntimeLayerError):
+    """A command was refused because it would violate a hardware-safety rule."""
+
+
+class ServoIOError(RuntimeLayerError):
+    """A servo backend failed (port lost, device answered garbage, protocol mismatch)."""
+
+
+class SpeechError(FacekitError):
+    """Audio, a speech front-end or a speech model could not be used."""
+
+
+class OutputError(FacekitError):
+    """An output location cannot be written."""
+
+
+def require_choice(what: str, value: str, valid: Iterable[str]) -> str:
+    """Return ``value`` if it is one of ``valid``, else raise :class:`InvalidChoiceError`."""
+    choices = tuple(valid)
+    if value not in choices:
+        raise InvalidChoiceError(what, value, choices)
+    return value

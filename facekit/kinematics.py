@@ -1,0 +1,155 @@
+"""Exact forward kinematics of LBS-skinned B6DOF control points, and its Jacobian.
+
+A control point ``j`` has a pivot ``p_j`` (3,) metres and a local frame ``F_j`` (3, 3) whose
+columns are its local axes in the face's frame. Its pose is a 6-vector in that local frame:
+``(rx, ry, rz)`` a rotation vector in radians, then ``(tx, ty, tz)`` a translation in metres.
+A point ``x`` rigidly attached to it moves to ``p + R (x - p) + F t`` with
+``R = exp(F [r]x F^T)``. Skin vertices follow linear blend skinning: vertex ``i`` moves by
+``sum_j w_ij ((R_j - I)(x_i - p_j) + F_j t_j)``; the weight it lacks to 1 stays on the fixed
+skull. Shared by the design optimiser and the runtime IK, so both use the same FK.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from numpy.typing import NDArray
+
+FloatArray = NDArray[np.float64]
+
+_SMALL_ANGLE = 1e-8
+
+
+def skew(vectors: FloatArray) -> FloatArray:
+    """Cross-product matrices: (..., 3) -> (..., 3, 3) with ``skew(a) @ b == a x b``."""
+    v = np.asarray(vectors, dtype=np.float64)
+    out = np.zeros((*v.shape[:-1], 3, 3))
+    out[..., 0, 1], out[..., 0, 2] = -v[..., 2], v[..., 1]
+    out[..., 1, 0], out[..., 1, 2] = v[..., 2], -v[..., 0]
+    out[..., 2, 0], out[..., 2, 1] = -v[..., 1], v[..., 0]
+    return out
+
+
+def exp_so3(rotation_vectors: FloatArray) -> FloatArray:
+    """Rotation matrices from rotation vectors (Rodrigues): (..., 3) radians -> (..., 3, 3)."""
+    r = np.asarray(rotation_vectors, dtype=np.float64)
+    theta = np.linalg.norm(r, axis=-1)[..., None, None]
+    k = skew(r)
+    k2 = k @ k
+    small = theta < _SMALL_ANGLE
+    safe = np.where(small, 1.0, theta)
+    a = np.where(small, 1.0 - theta**2 / 6.0, np.sin(safe) / safe)
+    b = np.where(small, 0.5 - theta**2 / 24.0, (1.0 - np.cos(safe)) / safe**2)
+    return np.eye(3) + a * k + b * k2
+
+
+def log_so3(rotations: FloatArray) -> FloatArray:
+    """Rotation vectors from rotation matrices: (..., 3, 3) -> (..., 3) radians, angle <= pi."""
+    m = np.asarray(rotations, dtype=np.float64)
+    cos = np.clip((np.trace(m, axis1=-2, axis2=-1) - 1.0) / 2.0, -1.0, 1.0)
+    theta = np.arccos(cos)
+    vee = np.stack(
+        [m[..., 2, 1] - m[..., 1, 2], m[..., 0, 2] - m[..., 2, 0], m[..., 1, 0] - m[..., 0, 1]],
+        axis=-1,
+    )
+    sin = np.sin(theta)
+    small = sin < 1e-6
+    scale = np.where(small, 0.5 + theta**2 / 12.0, theta / (2.0 * np.where(small, 1.0, sin)))
+    out = vee * scale[..., None]
+    # Near pi the antisymmetric part vanishes; recover the axis from the symmetric part.
+    near_pi = small & (cos < 0.0)
+    if np.any(near_pi):
+        sym = (m[near_pi] + np.eye(3)) / 2.0
+        axis_index = np.argmax(np.diagonal(sym, axis1=-2, axis2=-1), axis=-1)
+        axes = sym[np.arange(len(sym)), :, axis_index]
+        axes /= np.linalg.norm(axes, axis=-1, keepdims=True)
+        out[near_pi] = axes * theta[near_pi][..., None]
+    return out
+
+
+def left_jacobian_so3(rotation_vectors: FloatArray) -> FloatArray:
+    """Left Jacobian of SO(3): (..., 3) -> (..., 3, 3), ``exp(r + d) ~ exp(J d) exp(r)``."""
+    r = np.asarray(rotation_vectors, dtype=np.float64)
+    theta = np.linalg.norm(r, axis=-1)[..., None, None]
+    k = skew(r)
+    small = theta < 1e-5
+    safe = np.where(small, 1.0, theta)
+    a = np.where(small, 0.5 - theta**2 / 24.0, (1.0 - np.cos(safe)) / safe**2)
+    b = np.where(small, 1.0 / 6.0 - theta**2 / 120.0, (safe - np.sin(safe)) / safe**3)
+    return np.eye(3) + a * k + b * (k @ k)
+
+
+def world_rotations(frames: FloatArray, poses: FloatArray) -> FloatArray:
+    """World rotation matrices of control points: frames (J, 3, 3), poses (..., J, 6) -> (..., J, 3, 3)."""
+    world_vectors = np.einsum("jab,...jb->...ja", frames, poses[..., :3])
+    return exp_so3(world_vectors)
+
+
+def skin_displacements(
+    neutral: FloatArray,
+    weights: FloatArray,
+    pivots: FloatArray,
+    frames: FloatArray,
+    poses: FloatArray,
+) -> FloatArray:
+    """Exact LBS displacement of every vertex.
+
+    Args:
+        neutral: (U, 3) metres.
+        weights: (U, J) skinning weights, non-negative, rows summing to at most 1.
+        pivots: (J, 3) metres.
+        frames: (J, 3, 3) local axes as columns.
+        poses: (J, 6) or (T, J, 6) local poses [rad, m].
+
+    Returns:
+        (U, 3) or (T, U, 3) metres: skinned position minus neutral.
+    """
+    poses = np.asarray(poses, dtype=np.float64)
+    single = poses.ndim == 2
+    batch = poses[None] if single else poses
+    rotations = world_rotations(frames, batch) - np.eye(3)  # (T, J, 3, 3)
+    translations = np.einsum("jab,tjb->tja", frames, batch[..., 3:])  # (T, J, 3)
+    out = np.zeros((len(batch), len(neutral), 3))
+    active = np.nonzero(np.any(batch != 0.0, axis=(0, 2)))[0]
+    for j in active:
+        rows = np.nonzero(weights[:, j])[0]
+        if rows.size == 0:
+            continue
+        local = neutral[rows] - pivots[j]  # (n, 3)
+        moved = np.einsum("tab,nb->tna", rotations[:, j], local) + translations[:, j, None, :]
+        out[:, rows] += weights[rows, j][None, :, None] * moved
+    return out[0] if single else out
+
+
+def skin_jacobian(
+    neutral: FloatArray,
+    weights: FloatArray,
+    pivots: FloatArray,
+    frames: FloatArray,
+    poses: FloatArray,
+) -> FloatArray:
+    """Jacobian of :func:`skin_displacements` with respect to the local poses.
+
+    Args:
+        neutral: (U, 3) metres.
+        weights: (U, J).
+        pivots: (J, 3) metres.
+        frames: (J, 3, 3).
+        poses: (J, 6) local poses [rad, m] to linearise at.
+
+    Returns:
+        (U, 3, J, 6): d displacement [m] / d pose [rad or m].
+    """
+    num_vertices, num_points = weights.shape
+    rotations = world_rotations(frames, np.asarray(poses, dtype=np.float64))  # (J, 3, 3)
+    world_vectors = np.einsum("jab,jb->ja", frames, poses[:, :3])
+    rotation_jacobians = left_jacobian_so3(world_vectors) @ frames  # (J, 3, 3)
+    out = np.zeros((num_vertices, 3, num_points, 6))
+    for j in range(num_points):
+        rows = np.nonzero(weights[:, j])[0]
+        if rows.size == 0:
+            continue
+        rotated = (neutral[rows] - pivots[j]) @ rotations[j].T  # (n, 3)
+        w = weights[rows, j][:, None, None]
+        out[rows, :, j, :3] = w * (-skew(rotated) @ rotation_jacobians[j])
+        out[rows, :, j, 3:] = w * frames[j][None]
+    return out

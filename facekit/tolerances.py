@@ -1,0 +1,30 @@
+"""Numerical tolerances and physical defaults, in one place.
+
+Lengths are metres unless a name says otherwise.
+"""
+
+from __future__ import annotations
+
+#: A vertex that a blendshape moves by less than this is "not moved" by it [m].
+MOVED_VERTEX_THRESHOLD = 0.5e-3
+
+#: Displacements below this are treated as exactly zero [m].
+ZERO_DISPLACEMENT = 1e-7
+
+#: Faces with an area below this are degenerate [m^2].
+DEGENERATE_FACE_AREA = 1e-14
+
+#: Relative tolerance when checking that spec arrays round-trip [-].
+ROUND_TRIP_RTOL = 0.0
+
+#: Plausible size of a face's bounding-box diagonal when expressed in metres [m].
+FACE_DIAGONAL_RANGE_M = (0.05, 1.0)
+
+#: Default servo speed: seconds per 60 degrees (paper: 0.12 s / 60 deg).
+SERVO_SECONDS_PER_60_DEG = 0.12
+
+#: Default control rate [Hz] (paper: 25 Hz).
+CONTROL_RATE_HZ = 25.0
+
+#: Time within which every control point must cross its range [s] (paper: 40 ms).
+RANGE_CROSSING_TIME_S = 0.040
