@@ -1,0 +1,12 @@
+"""Face rigs: loading (OBJ folder, glTF/GLB, npz), per-vertex regions, the default face."""
+
+from .face_rig import FaceRig
+from .loading import load_rig, save_rig_npz
+from .regions import label_vertex_regions
+
+__all__ = [
+    "FaceRig",
+    "label_vertex_regions",
+    "load_rig",
+    "save_rig_npz",
+]

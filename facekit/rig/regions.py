@@ -1,0 +1,148 @@
+"""Label each vertex of a face rig with the facial region whose blendshapes move it.
+
+A blendshape belongs to the region its name starts with (:func:`facekit.arkit.region_of`). A
+vertex belongs to the region whose shapes it is most *characteristic* of: each blendshape's
+displacement magnitudes are divided by that shape's own peak, so every shape scores 1 where it
+acts most, and a vertex takes the region of its best-scoring shape. Without the normalisation
+``jawOpen`` (48 mm on a human rig) would claim the lips, which it moves a lot but which the
+mouth shapes move *most*. Vertices that no shape moves by more than
+:data:`facekit.tolerances.MOVED_VERTEX_THRESHOLD` are ``"static"``.
+
+The labels can be overridden per vertex by a JSON or YAML file ``{region: [vertex indices]}``
+(see :func:`load_region_overrides`).
+"""
+
+from __future__ import annotations
+
+import json
+import os
+from pathlib import Path
+
+import numpy as np
+from numpy.typing import NDArray
+
+from ..arkit import REGIONS, VERTEX_REGIONS, region_of
+from ..errors import RigError
+from ..tolerances import MOVED_VERTEX_THRESHOLD
+from .face_rig import FaceRig
+
+#: Fraction of a shape's largest displacements used as its peak: a high quantile rather than
+#: the maximum, so one stray vertex cannot shrink the shape's scores everywhere else [-].
+PEAK_QUANTILE = 0.99
+
+
+def region_scores(
+    rig: FaceRig, moved_threshold: float = MOVED_VERTEX_THRESHOLD
+) -> NDArray[np.float64]:
+    """(U, 6) how characteristic each vertex is of each region in :data:`REGIONS` order.
+
+    The score of a vertex for a region is the largest, over that region's blendshapes, of the
+    vertex's displacement divided by the shape's peak displacement (the :data:`PEAK_QUANTILE`
+    quantile of the magnitudes over the vertices it moves by more than ``moved_threshold``).
+
+    Args:
+        rig: the face rig.
+        moved_threshold: displacement below which a vertex counts as unmoved [m].
+    """
+    scores = np.zeros((rig.num_vertices, len(REGIONS)))
+    for b, name in enumerate(rig.blendshape_names):
+        magnitude = np.linalg.norm(rig.displacements[b], axis=1)
+        moved = magnitude > moved_threshold
+        if not moved.any():
+            continue
+        peak = float(np.quantile(magnitude[moved], PEAK_QUANTILE))
+        column = REGIONS.index(region_of(name))
+        normalised = np.where(moved, magnitude / peak, 0.0)
+        np.maximum(scores[:, column], normalised, out=scores[:, column])
+    return scores
+
+
+def label_vertex_regions(
+    rig: FaceRig, moved_threshold: float = MOVED_VERTEX_THRESHOLD
+) -> NDArray[np.str_]:
+    """(U,) region per vertex, one of :data:`facekit.arkit.VERTEX_REGIONS`.
+
+    Args:
+        rig: the face rig (its own ``vertex_regions`` are ignored).
+        moved_threshold: a vertex no blendshape moves by more than this is ``"static"`` [m].
+    """
+    scores = region_scores(rig, moved_threshold)
+    labels = np.asarray(REGIONS, dtype="<U6")[np.argmax(scores, axis=1)]
+    labels[scores.max(axis=1) <= 0.0] = "static"
+    return labels
+
+
+def load_region_overrides(
+    path: str | os.PathLike[str], num_vertices: int
+) -> dict[str, NDArray[np.int64]]:
+    """Read a region override file ``{region: [vertex indices]}`` (JSON or YAML).
+
+    Args:
+        path: the file (``.json``, ``.yaml`` or ``.yml``).
+        num_vertices: U, the rig's vertex count, to check the indices against.
+
+    Returns:
+        Region name -> (K,) vertex indices.
+
+    Raises:
+        RigError: the file is missing or malformed, names an unknown region, lists an index
+            outside 0..U-1, or gives one vertex two regions.
+    """
+    source = Path(path)
+    if not source.is_file():
+        raise RigError(f"region file {str(source)!r} does not exist")
+    text = source.read_text(encoding="utf-8")
+    try:
+        if source.suffix.lower() == ".json":
+            data = json.loads(text)
+        elif source.suffix.lower() in (".yaml", ".yml"):
+            import yaml
+
+            data = yaml.safe_load(text)
+        else:
+            raise RigError(
+                f"region file {source.name}: unsupported type {source.suffix!r}; use .json, "
+                f".yaml or .yml"
+            )
+    except (json.JSONDecodeError, ValueError) as error:
+        raise RigError(f"region file {source.name} is not valid: {error}") from error
+    except Exception as error:  # yaml.YAMLError and its subclasses
+        if isinstance(error, RigError):
+            raise
+        raise RigError(f"region file {source.name} is not valid YAML: {error}") from error
+    if not isinstance(data, dict):
+        raise RigError(
+            f"region file {source.name} must map region names to vertex-index lists, "
+            f"got {type(data).__name__}"
+        )
+    overrides: dict[str, NDArray[np.int64]] = {}
+    owner = np.full(num_vertices, -1)
+    for position, (region, indices) in enumerate(data.items()):
+        if region not in VERTEX_REGIONS:
+            raise RigError(
+                f"region file {source.name}: unknown region {region!r}; valid: "
+                f"{', '.join(VERTEX_REGIONS)}"
+            )
+        if not isinstance(indices, list) or not all(
+            isinstance(i, int) and not isinstance(i, bool) for i in indices
+        ):
+            raise RigError(
+                f"region file {source.name}: {region!r} must list integer vertex indices"
+            )
+        array = np.asarray(indices, dtype=np.int64)
+        outside = array[(array < 0) | (array >= num_vertices)]
+        if outside.size:
+            raise RigError(
+                f"region file {source.name}: {region!r} lists vertex indices "
+                f"{outside[:5].tolist()} outside 0..{num_vertices - 1}"
+            )
+        clash = array[(owner[array] >= 0) & (owner[array] != position)]
+        if clash.size:
+            other = list(data)[int(owner[clash[0]])]
+            raise RigError(
+                f"region file {source.name}: vertex {int(clash[0])} is listed under both "
+                f"{other!r} and {region!r}"
+            )
+        owner[array] = position
+        overrides[str(region)] = array
+    return overrides
