@@ -1,7 +1,7 @@
 """Face rigs: loading (OBJ folder, glTF/GLB, npz), per-vertex regions, the default face."""
 
 from .face_rig import FaceRig
-from .loading import load_rig, save_rig_npz
+from .loading import load_rig, save_rig_npz, save_rig_obj_folder
 from .regions import label_vertex_regions
 
 __all__ = [
@@ -9,4 +9,5 @@ __all__ = [
     "label_vertex_regions",
     "load_rig",
     "save_rig_npz",
+    "save_rig_obj_folder",
 ]

@@ -162,6 +162,47 @@ def save_rig_npz(rig: FaceRig, path: str | os.PathLike[str]) -> Path:
     return target
 
 
+def save_rig_obj_folder(rig: FaceRig, folder: str | os.PathLike[str], decimals: int = 6) -> Path:
+    """Write a rig as an OBJ folder: ``neutral.obj`` plus one ``<arkitName>.obj`` per shape.
+
+    Each file holds absolute vertex positions in metres with ``decimals`` decimals, in the
+    rig's vertex order, and the same triangles. The folder is written beside its final place
+    and then moved there, so a failed write leaves nothing half-written.
+
+    Returns:
+        The folder written.
+
+    Raises:
+        OutputError: the folder exists and is not empty, or cannot be written.
+    """
+    target = Path(folder)
+    if target.exists() and (not target.is_dir() or any(target.iterdir())):
+        raise OutputError(f"cannot write OBJ folder {str(target)!r}: it exists and is not empty")
+    if not target.parent.is_dir():
+        raise OutputError(f"cannot write OBJ folder {str(target)!r}: parent folder does not exist")
+    face_lines = "".join(f"f {a} {b} {c}\n" for a, b, c in (rig.faces + 1).tolist())
+    number = f"{{:.{decimals}f}}"
+    vertex_format = f"v {number} {number} {number}\n"
+
+    def obj_text(vertices: NDArray[np.float64], title: str) -> str:
+        rounded = np.round(vertices, decimals) + 0.0  # +0.0 turns -0.0 into 0.0
+        body = "".join(vertex_format.format(*v) for v in rounded.tolist())
+        return f"# {title}\n# facekit face rig, metres\n{body}{face_lines}"
+
+    try:
+        staging = Path(tempfile.mkdtemp(prefix=f".{target.name}.", dir=target.parent))
+        (staging / "neutral.obj").write_text(obj_text(rig.neutral, f"{rig.name} neutral"))
+        for b, name in enumerate(rig.blendshape_names):
+            shape = rig.neutral + rig.displacements[b]
+            (staging / f"{name}.obj").write_text(obj_text(shape, f"{rig.name} {name}"))
+        if target.exists():
+            target.rmdir()
+        os.replace(staging, target)
+    except OSError as error:
+        raise OutputError(f"cannot write OBJ folder {str(target)!r}: {error}") from error
+    return target
+
+
 # --------------------------------------------------------------------------------------------
 # OBJ folder
 

@@ -1,0 +1,406 @@
+"""Loading face rigs: OBJ folders, glTF/GLB with morph targets, npz; units; bad input."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from facekit.arkit import BLENDSHAPE_NAMES, suffix_name
+from facekit.errors import InvalidChoiceError, OutputError, RigError
+from facekit.rig import FaceRig, load_rig, save_rig_npz, save_rig_obj_folder
+from facekit.rig.loading import detect_units
+
+
+def small_rig(names: tuple[str, ...] = ("eyeBlinkLeft", "jawOpen", "mouthSmileLeft")) -> FaceRig:
+    """A 12 x 10 vertex curved sheet about 0.15 m across with a few smooth blendshapes."""
+    x, y = np.meshgrid(np.linspace(-0.07, 0.07, 12), np.linspace(-0.1, 0.1, 10))
+    z = 0.05 - 4.0 * (x**2 + y**2)
+    neutral = np.stack([x.ravel(), y.ravel(), z.ravel()], axis=1)
+    faces = []
+    for row in range(9):
+        for col in range(11):
+            a = row * 12 + col
+            faces += [[a, a + 1, a + 12], [a + 1, a + 13, a + 12]]
+    rng = np.random.default_rng(0)
+    displacements = 0.004 * rng.standard_normal((len(names), len(neutral), 3))
+    return FaceRig(neutral, np.asarray(faces), names, displacements, name="sheet")
+
+
+def write_obj(path: Path, vertices: np.ndarray, faces: np.ndarray) -> None:
+    lines = [f"v {a:.9f} {b:.9f} {c:.9f}" for a, b, c in vertices]
+    lines += [f"f {a} {b} {c}" for a, b, c in faces + 1]
+    path.write_text("\n".join(lines) + "\n")
+
+
+def write_glb(rig: FaceRig, path: Path, names: list[str] | None = None, scale: float = 1.0) -> None:
+    """A GLB with one mesh whose morph targets are the rig's blendshapes."""
+    import pygltflib
+
+    positions = (rig.neutral * scale).astype(np.float32)
+    indices = rig.faces.astype(np.uint32).ravel()
+    deltas = [(d * scale).astype(np.float32) for d in rig.displacements]
+    blob = positions.tobytes() + indices.tobytes() + b"".join(d.tobytes() for d in deltas)
+    views, accessors = [], []
+    offset = 0
+
+    def add(array: np.ndarray, component: int, kind: str, count: int, bounds: bool) -> int:
+        nonlocal offset
+        views.append(pygltflib.BufferView(buffer=0, byteOffset=offset, byteLength=array.nbytes))
+        extra = {}
+        if bounds:
+            extra = {"min": array.min(axis=0).tolist(), "max": array.max(axis=0).tolist()}
+        accessors.append(
+            pygltflib.Accessor(
+                bufferView=len(views) - 1, componentType=component, count=count, type=kind,
+                **extra,
+            )
+        )  # fmt: skip
+        offset += array.nbytes
+        return len(accessors) - 1
+
+    position_accessor = add(positions, pygltflib.FLOAT, "VEC3", len(positions), True)
+    index_accessor = add(indices, pygltflib.UNSIGNED_INT, "SCALAR", len(indices), False)
+    target_accessors = [add(d, pygltflib.FLOAT, "VEC3", len(d), True) for d in deltas]
+    primitive = pygltflib.Primitive(
+        attributes=pygltflib.Attributes(POSITION=position_accessor),
+        indices=index_accessor,
+        targets=[{"POSITION": a} for a in target_accessors],
+    )
+    mesh = pygltflib.Mesh(
+        primitives=[primitive],
+        weights=[0.0] * len(deltas),
+        extras={"targetNames": names or list(rig.blendshape_names)},
+    )
+    gltf = pygltflib.GLTF2(
+        scene=0,
+        scenes=[pygltflib.Scene(nodes=[0])],
+        nodes=[pygltflib.Node(mesh=0)],
+        meshes=[mesh],
+        accessors=accessors,
+        bufferViews=views,
+        buffers=[pygltflib.Buffer(byteLength=len(blob))],
+    )
+    gltf.set_binary_blob(blob)
+    gltf.save_binary(str(path))
+
+
+def assert_same_rig(a: FaceRig, b: FaceRig, atol: float) -> None:
+    assert a.blendshape_names == b.blendshape_names
+    np.testing.assert_array_equal(a.faces, b.faces)
+    np.testing.assert_allclose(a.neutral, b.neutral, atol=atol, rtol=0)
+    np.testing.assert_allclose(a.displacements, b.displacements, atol=atol, rtol=0)
+
+
+# ---------------------------------------------------------------------------- the FLAME rig
+
+
+@pytest.fixture(scope="module")
+def flame_rig(flame_rig_dir: Path) -> FaceRig:
+    return load_rig(flame_rig_dir)
+
+
+def test_flame_rig_loads_in_file_order(flame_rig: FaceRig, flame_rig_dir: Path) -> None:
+    assert flame_rig.num_vertices == 5023
+    assert flame_rig.faces.shape == (9976, 3)
+    assert flame_rig.blendshape_names == BLENDSHAPE_NAMES
+    assert flame_rig.missing_names == ()
+    first = next(
+        line for line in (flame_rig_dir / "ABase.obj").read_text().splitlines()
+        if line.startswith("v ")
+    )  # fmt: skip
+    np.testing.assert_allclose(flame_rig.neutral[0], [float(v) for v in first.split()[1:]])
+    jaw = np.linalg.norm(flame_rig.displacement("jawOpen"), axis=1).max()
+    assert 0.045 < jaw < 0.05  # the data README: jawOpen 48 mm
+    assert any("assumed m" in note for note in flame_rig.notes)
+    assert flame_rig.vertex_regions.shape == (5023,)
+
+
+# ---------------------------------------------------------------------------- round trips
+
+
+def test_obj_folder_npz_round_trip_is_exact(tmp_path: Path) -> None:
+    rig = small_rig()
+    save_rig_obj_folder(rig, tmp_path / "rig")
+    loaded = load_rig(tmp_path / "rig")
+    assert_same_rig(loaded, rig, atol=1.5e-6)
+    written = save_rig_npz(loaded, tmp_path / "rig.npz")
+    again = load_rig(written)
+    assert_same_rig(again, loaded, atol=0.0)
+    np.testing.assert_array_equal(again.vertex_regions, loaded.vertex_regions)
+    assert again.name == loaded.name and again.notes == loaded.notes
+
+
+def test_glb_morph_targets_load_equal(tmp_path: Path) -> None:
+    rig = small_rig()
+    write_glb(rig, tmp_path / "face.glb")
+    loaded = load_rig(tmp_path / "face.glb")
+    assert_same_rig(loaded, rig, atol=1e-7)  # float32 storage
+    assert loaded.name == "face"
+
+
+def test_glb_in_centimetres_with_live_link_names(tmp_path: Path) -> None:
+    rig = small_rig()
+    write_glb(rig, tmp_path / "face.glb", [suffix_name(n) for n in rig.blendshape_names], 100.0)
+    loaded = load_rig(tmp_path / "face.glb")
+    assert_same_rig(loaded, rig, atol=1e-6)
+    assert any("assumed cm" in note for note in loaded.notes)
+
+
+@pytest.mark.parametrize(("units", "scale"), [("cm", 100.0), ("mm", 1000.0)])
+def test_units_detected_and_explicit(tmp_path: Path, units: str, scale: float) -> None:
+    rig = small_rig()
+    folder = tmp_path / "rig"
+    folder.mkdir()
+    write_obj(folder / "ABase.obj", rig.neutral * scale, rig.faces)
+    for b, name in enumerate(rig.blendshape_names):
+        write_obj(folder / f"{name}.obj", (rig.neutral + rig.displacements[b]) * scale, rig.faces)
+    detected = load_rig(folder)
+    assert any(f"assumed {units}" in note for note in detected.notes)
+    assert_same_rig(detected, rig, atol=1e-9)
+    explicit = load_rig(folder, units=units)
+    assert_same_rig(explicit, rig, atol=1e-9)
+    assert any(f"units given as {units}" in note for note in explicit.notes)
+
+
+def test_detect_units_picks_plausible_size() -> None:
+    unit_box = np.array([[0.0, 0.0, 0.0], [0.15, 0.22, 0.1]])
+    assert detect_units(unit_box) == "m"
+    assert detect_units(unit_box * 100) == "cm"
+    assert detect_units(unit_box * 1000) == "mm"
+
+
+def test_live_link_file_names_missing_and_ignored_shapes(tmp_path: Path) -> None:
+    rig = small_rig()
+    folder = tmp_path / "rig"
+    folder.mkdir()
+    write_obj(folder / "neutral.obj", rig.neutral, rig.faces)
+    spellings = ["EyeBlinkLeft", "jawOpen", "mouthSmile_L"]
+    for b, spelled in enumerate(spellings):
+        write_obj(folder / f"{spelled}.obj", rig.neutral + rig.displacements[b], rig.faces)
+    write_obj(folder / "tongueOut.obj", rig.neutral + 0.01, rig.faces)
+    (folder / "notes.txt").write_text("not a mesh")
+    loaded = load_rig(folder)
+    assert loaded.blendshape_names == rig.blendshape_names
+    assert len(loaded.missing_names) == 48
+    assert any("tongueOut.obj ignored" in note for note in loaded.notes)
+    assert any("48 blendshapes missing" in note and "browInnerUp" in note for note in loaded.notes)
+
+
+def test_region_override_file(tmp_path: Path) -> None:
+    rig = small_rig()
+    save_rig_obj_folder(rig, tmp_path / "rig")
+    (tmp_path / "regions.json").write_text(json.dumps({"nose": [0, 1, 2], "static": [5]}))
+    loaded = load_rig(tmp_path / "rig", regions=tmp_path / "regions.json")
+    assert loaded.vertex_regions[[0, 1, 2]].tolist() == ["nose"] * 3
+    assert loaded.vertex_regions[5] == "static"
+    (tmp_path / "regions.yaml").write_text("brow:\n  - 7\n")
+    assert load_rig(tmp_path / "rig", regions=tmp_path / "regions.yaml").vertex_regions[7] == "brow"
+
+
+# ---------------------------------------------------------------------------- bad input
+
+
+@pytest.fixture
+def rig_folder(tmp_path: Path) -> Path:
+    folder = tmp_path / "rig"
+    save_rig_obj_folder(small_rig(), folder)
+    return folder
+
+
+def test_missing_path(tmp_path: Path) -> None:
+    with pytest.raises(RigError, match="does not exist"):
+        load_rig(tmp_path / "nowhere")
+
+
+def test_unsupported_extension(tmp_path: Path) -> None:
+    (tmp_path / "face.fbx").write_bytes(b"x")
+    with pytest.raises(RigError, match=r"unsupported file type '\.fbx'.*\.npz, \.glb, \.gltf"):
+        load_rig(tmp_path / "face.fbx")
+
+
+def test_bad_units_choice(rig_folder: Path) -> None:
+    with pytest.raises(InvalidChoiceError, match="valid choices: m, cm, mm"):
+        load_rig(rig_folder, units="inch")
+
+
+def test_wrong_explicit_units(rig_folder: Path) -> None:
+    with pytest.raises(RigError, match=r"with units 'mm'.*suggests m"):
+        load_rig(rig_folder, units="mm")
+
+
+def test_implausible_size(tmp_path: Path) -> None:
+    rig = small_rig(())
+    folder = tmp_path / "huge"
+    folder.mkdir()
+    write_obj(folder / "neutral.obj", rig.neutral * 1e5, rig.faces)
+    with pytest.raises(RigError, match="cannot tell the rig's units"):
+        load_rig(folder)
+
+
+def test_empty_folder(tmp_path: Path) -> None:
+    (tmp_path / "empty").mkdir()
+    with pytest.raises(RigError, match="has no OBJ files"):
+        load_rig(tmp_path / "empty")
+
+
+def test_no_neutral(rig_folder: Path) -> None:
+    (rig_folder / "neutral.obj").unlink()
+    with pytest.raises(RigError, match="no neutral face; name it neutral.obj or ABase.obj"):
+        load_rig(rig_folder)
+
+
+def test_two_neutrals(rig_folder: Path) -> None:
+    (rig_folder / "ABase.obj").write_text((rig_folder / "neutral.obj").read_text())
+    with pytest.raises(RigError, match="several neutral faces"):
+        load_rig(rig_folder)
+
+
+def test_unknown_name_lists_valid(rig_folder: Path) -> None:
+    (rig_folder / "smirk.obj").write_text((rig_folder / "neutral.obj").read_text())
+    with pytest.raises(RigError, match=r"smirk\.obj is not a blendshape name.*eyeBlinkLeft, "):
+        load_rig(rig_folder)
+
+
+def test_duplicate_spellings(rig_folder: Path) -> None:
+    (rig_folder / "jawOpen_copy").write_text("")
+    (rig_folder / "JawOpen.obj").write_text((rig_folder / "jawOpen.obj").read_text())
+    if (rig_folder / "JawOpen.obj").samefile(rig_folder / "jawOpen.obj"):
+        pytest.skip("case-insensitive file system")
+    with pytest.raises(RigError, match="both blendshape jawOpen"):
+        load_rig(rig_folder)
+
+
+def test_topology_mismatch_vertex_count(rig_folder: Path) -> None:
+    rig = small_rig()
+    write_obj(rig_folder / "jawOpen.obj", rig.neutral[:-1], rig.faces[:-9])
+    with pytest.raises(
+        RigError, match=r"jawOpen\.obj has 119 vertices and 189 faces, neutral neutral\.obj has "
+        r"120 vertices and 198 faces"
+    ):  # fmt: skip
+        load_rig(rig_folder)
+
+
+def test_topology_mismatch_face_indices(rig_folder: Path) -> None:
+    rig = small_rig()
+    write_obj(rig_folder / "jawOpen.obj", rig.neutral, rig.faces[:, [0, 2, 1]])
+    with pytest.raises(RigError, match=r"jawOpen\.obj .* 198 of its 198 faces index different"):
+        load_rig(rig_folder)
+
+
+def test_nan_coordinates(rig_folder: Path) -> None:
+    text = (rig_folder / "jawOpen.obj").read_text().splitlines()
+    first = next(i for i, line in enumerate(text) if line.startswith("v "))
+    text[first] = "v nan 0.0 0.0"
+    (rig_folder / "jawOpen.obj").write_text("\n".join(text) + "\n")
+    with pytest.raises(RigError, match=r"jawOpen\.obj: 1 vertices have NaN or infinite"):
+        load_rig(rig_folder)
+
+
+def test_all_faces_degenerate(tmp_path: Path) -> None:
+    rig = small_rig(())
+    flat = rig.neutral.copy()
+    flat[:, 1] = 0.0
+    flat[:, 2] = 0.0
+    flat[:, 0] = np.linspace(0, 0.15, len(flat))
+    folder = tmp_path / "flat"
+    folder.mkdir()
+    write_obj(folder / "neutral.obj", flat, rig.faces)
+    with pytest.raises(RigError, match=r"all triangles are degenerate"):
+        load_rig(folder)
+
+
+def test_some_faces_degenerate(tmp_path: Path) -> None:
+    rig = small_rig(())
+    faces = rig.faces.copy()
+    faces[:10, 2] = faces[:10, 1]  # 10 of 198 triangles collapse to edges
+    folder = tmp_path / "rig"
+    folder.mkdir()
+    write_obj(folder / "neutral.obj", rig.neutral, faces)
+    with pytest.raises(RigError, match=r"10 of 198 triangles are degenerate.*at most 1 "):
+        load_rig(folder)
+
+
+@pytest.mark.parametrize(
+    "text",
+    ["v 0 0\nv 1 0\nv 0 1\nv 1 1\nf 1 2 3\n", "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 1 0\nf 1 2 9\n",
+     "garbage\n", "", "v a b c\nf 1 2 3\n", "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 1 0\n"],
+)  # fmt: skip
+def test_malformed_obj(rig_folder: Path, text: str) -> None:
+    (rig_folder / "neutral.obj").write_text(text)
+    with pytest.raises(RigError, match=r"neutral\.obj"):
+        load_rig(rig_folder)
+
+
+def test_malformed_glb(tmp_path: Path) -> None:
+    (tmp_path / "broken.glb").write_bytes(b"glTF\x02\x00\x00\x00garbage")
+    with pytest.raises(RigError, match=r"broken\.glb"):
+        load_rig(tmp_path / "broken.glb")
+    write_glb(small_rig(), tmp_path / "cut.glb")
+    data = (tmp_path / "cut.glb").read_bytes()
+    (tmp_path / "cut.glb").write_bytes(data[: len(data) // 2])
+    with pytest.raises(RigError, match=r"cut\.glb"):
+        load_rig(tmp_path / "cut.glb")
+
+
+def test_glb_unknown_and_miscounted_target_names(tmp_path: Path) -> None:
+    rig = small_rig()
+    write_glb(rig, tmp_path / "a.glb", ["eyeBlinkLeft", "smirk", "jawOpen"])
+    with pytest.raises(RigError, match=r"morph targets \['smirk'\] are not blendshape names"):
+        load_rig(tmp_path / "a.glb")
+    write_glb(rig, tmp_path / "b.glb", ["eyeBlinkLeft"])
+    with pytest.raises(RigError, match="3 morph targets but 1 target names"):
+        load_rig(tmp_path / "b.glb")
+
+
+def test_npz_errors(tmp_path: Path) -> None:
+    (tmp_path / "junk.npz").write_bytes(b"not a zip")
+    with pytest.raises(RigError, match=r"junk\.npz is not a readable npz"):
+        load_rig(tmp_path / "junk.npz")
+    np.savez(tmp_path / "partial.npz", neutral=np.zeros((4, 3)))
+    with pytest.raises(RigError, match=r"partial\.npz lacks faces, blendshape_names"):
+        load_rig(tmp_path / "partial.npz")
+    rig = small_rig()
+    np.savez(
+        tmp_path / "bad.npz", neutral=rig.neutral, faces=rig.faces,
+        blendshape_names=np.asarray(["jawOpen"]), displacements=rig.displacements,
+    )  # fmt: skip
+    with pytest.raises(RigError, match=r"bad\.npz: displacements must be \(B, U, 3\)"):
+        load_rig(tmp_path / "bad.npz")
+
+
+def test_save_npz_to_missing_folder(tmp_path: Path) -> None:
+    with pytest.raises(OutputError, match="folder does not exist"):
+        save_rig_npz(small_rig(), tmp_path / "no" / "rig.npz")
+
+
+def test_save_obj_folder_refuses_non_empty(rig_folder: Path) -> None:
+    with pytest.raises(OutputError, match="exists and is not empty"):
+        save_rig_obj_folder(small_rig(), rig_folder)
+
+
+@pytest.mark.parametrize(
+    ("content", "message"),
+    [({"lips": [0]}, "unknown region 'lips'; valid: eye, brow"),
+     ({"mouth": [0, 500]}, r"\[500\] outside 0\.\.119"),
+     ({"mouth": [0, 1], "jaw": [1]}, "vertex 1 is listed under both 'mouth' and 'jaw'"),
+     ({"mouth": "all"}, "must list integer vertex indices"),
+     ([1, 2], "must map region names")],
+)  # fmt: skip
+def test_bad_region_overrides(rig_folder: Path, content: object, message: str) -> None:
+    (rig_folder.parent / "regions.json").write_text(json.dumps(content))
+    with pytest.raises(RigError, match=message):
+        load_rig(rig_folder, regions=rig_folder.parent / "regions.json")
+
+
+def test_region_override_file_missing_or_broken(rig_folder: Path) -> None:
+    with pytest.raises(RigError, match="does not exist"):
+        load_rig(rig_folder, regions=rig_folder.parent / "none.json")
+    (rig_folder.parent / "r.yaml").write_text("mouth: [1, 2\n")
+    with pytest.raises(RigError, match="not valid YAML"):
+        load_rig(rig_folder, regions=rig_folder.parent / "r.yaml")
+    (rig_folder.parent / "r.txt").write_text("{}")
+    with pytest.raises(RigError, match="unsupported type"):
+        load_rig(rig_folder, regions=rig_folder.parent / "r.txt")
