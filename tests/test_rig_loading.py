@@ -248,7 +248,7 @@ def test_empty_folder(tmp_path: Path) -> None:
 
 def test_no_neutral(rig_folder: Path) -> None:
     (rig_folder / "neutral.obj").unlink()
-    with pytest.raises(RigError, match="no neutral face; name it neutral.obj or ABase.obj"):
+    with pytest.raises(RigError, match=r"no neutral face; name it neutral\.obj or ABase\.obj"):
         load_rig(rig_folder)
 
 
