@@ -1,0 +1,152 @@
+"""Phoneme front-end: pocketsphinx's bundled US-English acoustic model in allphone mode.
+
+The decoder finds the best phone sequence under the bundled phone language model
+(``en-us-phone.lm.bin``) with 10 ms resolution; :meth:`PhonemeFrontend.segments` returns the
+timed phones and :meth:`PhonemeFrontend.features` their per-frame one-hot occupancy: the
+fraction of each 40 ms frame (centred on its time) that each phone covers, which is the
+one-hot track integrated over the frame rather than sampled.
+"""
+
+from __future__ import annotations
+
+import os
+from typing import Any, ClassVar, NamedTuple
+
+import numpy as np
+from numpy.typing import NDArray
+
+from ...errors import SpeechError
+from ..audio import Audio
+from .base import FEATURE_RATE_HZ, Frontend, frame_count
+
+#: The 39 ARPAbet phones of CMUdict, the en-us model's phone set.
+ARPABET_PHONES: tuple[str, ...] = (
+    "AA", "AE", "AH", "AO", "AW", "AY", "B", "CH", "D", "DH", "EH", "ER", "EY", "F", "G", "HH",
+    "IH", "IY", "JH", "K", "L", "M", "N", "NG", "OW", "OY", "P", "R", "S", "SH", "T", "TH",
+    "UH", "UW", "V", "W", "Y", "Z", "ZH",
+)  # fmt: skip
+
+#: Feature columns: silence, the ARPAbet phones, then non-speech noise.
+PHONE_CLASSES: tuple[str, ...] = ("SIL", *ARPABET_PHONES, "NOISE")
+
+#: Pocketsphinx frame period [s].
+SPHINX_FRAME_S = 0.01
+
+
+class PhonemeSegment(NamedTuple):
+    """One timed phone.
+
+    Attributes:
+        phoneme: a :data:`PHONE_CLASSES` label.
+        start: onset [s].
+        end: offset [s], > start.
+    """
+
+    phoneme: str
+    start: float
+    end: float
+
+
+def phone_class(label: str) -> str:
+    """Map a decoder label to a :data:`PHONE_CLASSES` entry (fillers -> NOISE)."""
+    upper = label.strip().upper()
+    if upper in ("SIL", "<SIL>", "<S>", "</S>"):
+        return "SIL"
+    stripped = upper.rstrip("012")
+    if stripped in ARPABET_PHONES:
+        return stripped
+    return "NOISE"
+
+
+def occupancy(segments: list[PhonemeSegment], num_frames: int) -> NDArray[np.float32]:
+    """(T, len(PHONE_CLASSES)) fraction of each frame window covered by each phone.
+
+    Frame ``k`` integrates ``[k/25 - 20 ms, k/25 + 20 ms)``; time no segment covers counts as
+    silence, so every row sums to 1.
+    """
+    half = 0.5 / FEATURE_RATE_HZ
+    out = np.zeros((num_frames, len(PHONE_CLASSES)), np.float32)
+    centres = np.arange(num_frames) / FEATURE_RATE_HZ
+    lo, hi = centres - half, centres + half
+    for seg in segments:
+        col = PHONE_CLASSES.index(seg.phoneme)
+        first = max(0, int(np.floor((seg.start - half) * FEATURE_RATE_HZ)))
+        last = min(num_frames, int(np.ceil((seg.end + half) * FEATURE_RATE_HZ)) + 1)
+        if first >= last:
+            continue
+        overlap = np.minimum(hi[first:last], seg.end) - np.maximum(lo[first:last], seg.start)
+        out[first:last, col] += np.clip(overlap, 0.0, None) * FEATURE_RATE_HZ
+    covered = out.sum(axis=1)
+    out[:, 0] += np.clip(1.0 - covered, 0.0, None)
+    return out / out.sum(axis=1, keepdims=True)
+
+
+class PhonemeFrontend(Frontend):
+    """Allphone decoding with pocketsphinx's bundled English model (offline).
+
+    Args:
+        beam: HMM beam; pruning beyond it speeds decoding but loses phones on hard audio.
+        language_weight: weight of the phone language model against the acoustic score.
+    """
+
+    name: ClassVar[str] = "phonemes"
+    context_s: ClassVar[float] = 1.0
+
+    def __init__(self, beam: float = 1e-20, language_weight: float = 2.0) -> None:
+        if not (0 < beam < 1) or not language_weight > 0:
+            raise SpeechError(
+                f"beam must lie in (0, 1) and language_weight be > 0, got {beam}, {language_weight}"
+            )
+        self.beam = float(beam)
+        self.language_weight = float(language_weight)
+        self._decoder: Any = None
+
+    @property
+    def dim(self) -> int:
+        return len(PHONE_CLASSES)
+
+    def config(self) -> dict[str, Any]:
+        return {"name": self.name, "beam": self.beam, "language_weight": self.language_weight}
+
+    def _get_decoder(self) -> Any:
+        if self._decoder is None:
+            try:
+                import pocketsphinx
+            except ImportError as error:  # pragma: no cover - a declared dependency
+                raise SpeechError(
+                    "the phonemes front-end needs pocketsphinx (pip install pocketsphinx)"
+                ) from error
+            root = pocketsphinx.get_model_path()
+            hmm = os.path.join(root, "en-us", "en-us")
+            phone_lm = os.path.join(root, "en-us", "en-us-phone.lm.bin")
+            if not (os.path.isdir(hmm) and os.path.isfile(phone_lm)):
+                raise SpeechError(f"pocketsphinx's bundled en-us model is missing under {root}")
+            self._decoder = pocketsphinx.Decoder(
+                hmm=hmm, allphone=phone_lm, beam=self.beam, pbeam=self.beam,
+                lw=self.language_weight, loglevel="FATAL",
+            )  # fmt: skip
+        return self._decoder
+
+    def segments(self, audio: Audio) -> list[PhonemeSegment]:
+        """Timed phones of a 16 kHz recording, consecutive, covering the speech."""
+        samples = self._check(audio)
+        pcm = (np.clip(samples, -1.0, 1.0) * 32767.0).astype(np.int16)
+        decoder = self._get_decoder()
+        decoder.start_utt()
+        decoder.process_raw(pcm.tobytes(), full_utt=True)
+        decoder.end_utt()
+        return segments_from_decoder(decoder)
+
+    def features(self, audio: Audio) -> NDArray[np.float32]:
+        return occupancy(self.segments(audio), frame_count(len(audio.samples)))
+
+
+def segments_from_decoder(decoder: Any) -> list[PhonemeSegment]:
+    """The decoder's current best path as :class:`PhonemeSegment` s."""
+    out = []
+    for seg in decoder.seg():
+        start = seg.start_frame * SPHINX_FRAME_S
+        end = (seg.end_frame + 1) * SPHINX_FRAME_S
+        if end > start:
+            out.append(PhonemeSegment(phone_class(seg.word), start, end))
+    return out

@@ -1,0 +1,76 @@
+"""Audio loading: any rate/channels -> 16 kHz mono, chunked, clear errors."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+import pytest
+import soundfile
+
+from facekit.errors import SpeechError
+from facekit.speech.audio import (
+    SPEECH_RATE_HZ,
+    as_audio,
+    audio_info,
+    iter_audio_blocks,
+    load_audio,
+)
+
+
+def _tone(rate: int, seconds: float, freq: float = 440.0, channels: int = 1) -> np.ndarray:
+    t = np.arange(int(rate * seconds)) / rate
+    mono = 0.5 * np.sin(2 * np.pi * freq * t)
+    return np.repeat(mono[:, None], channels, axis=1) if channels > 1 else mono
+
+
+@pytest.mark.parametrize(("rate", "channels"), [(8000, 1), (16000, 1), (44100, 2), (48000, 2)])
+def test_load_resamples_to_16k_mono(tmp_path: Path, rate: int, channels: int) -> None:
+    path = tmp_path / "tone.wav"
+    soundfile.write(path, _tone(rate, 1.5, channels=channels), rate)
+    audio = load_audio(path)
+    assert audio.rate_hz == SPEECH_RATE_HZ
+    assert audio.samples.ndim == 1
+    assert abs(len(audio.samples) - 1.5 * SPEECH_RATE_HZ) <= 2
+    # A 440 Hz tone stays a 440 Hz tone of the same amplitude after resampling.
+    spectrum = np.abs(np.fft.rfft(audio.samples[2000:18000]))
+    peak_hz = np.argmax(spectrum) * SPEECH_RATE_HZ / 16000
+    assert abs(peak_hz - 440.0) < 2.0
+    assert abs(np.abs(audio.samples[2000:-2000]).max() - 0.5) < 0.02
+
+
+def test_blocks_concatenate_to_whole_file(tmp_path: Path) -> None:
+    path = tmp_path / "long.wav"
+    soundfile.write(path, _tone(44100, 3.0, channels=2), 44100)
+    blocks = list(iter_audio_blocks(path, block_s=0.7))
+    assert len(blocks) >= 4
+    whole = load_audio(path).samples
+    assert np.allclose(np.concatenate(blocks), whole, atol=1e-6)
+
+
+def test_empty_and_corrupt_files_raise(tmp_path: Path) -> None:
+    empty = tmp_path / "empty.wav"
+    soundfile.write(empty, np.zeros(0), 16000)
+    with pytest.raises(SpeechError, match="no audio"):
+        load_audio(empty)
+    corrupt = tmp_path / "corrupt.wav"
+    corrupt.write_bytes(b"RIFF\x00\x00\x00\x00WAVEjunkjunkjunk")
+    with pytest.raises(SpeechError, match="not a readable audio file"):
+        load_audio(corrupt)
+    with pytest.raises(SpeechError, match="does not exist"):
+        audio_info(tmp_path / "missing.wav")
+    truncated = tmp_path / "truncated.wav"
+    soundfile.write(truncated, _tone(16000, 1.0), 16000)
+    data = truncated.read_bytes()
+    truncated.write_bytes(data[:60])
+    with pytest.raises(SpeechError):
+        load_audio(truncated)
+
+
+def test_as_audio_from_memory() -> None:
+    audio = as_audio(_tone(48000, 1.0, channels=2), 48000)
+    assert audio.rate_hz == SPEECH_RATE_HZ and abs(len(audio.samples) - 16000) <= 2
+    with pytest.raises(SpeechError):
+        as_audio(np.zeros(0), 16000)
+    with pytest.raises(SpeechError, match="NaN"):
+        as_audio(np.array([0.0, np.nan, 0.0]), 16000)
