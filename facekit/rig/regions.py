@@ -20,11 +20,19 @@ from pathlib import Path
 
 import numpy as np
 from numpy.typing import NDArray
+from scipy import sparse
 
 from ..arkit import REGIONS, VERTEX_REGIONS, region_of
 from ..errors import RigError
 from ..tolerances import MOVED_VERTEX_THRESHOLD
 from .face_rig import FaceRig
+
+#: Rounds of neighbour majority vote that clean speckle from the region borders.
+SMOOTHING_ITERATIONS = 2
+
+#: Below this best :func:`region_scores` a vertex is "peripheral": no shape acts mainly
+#: there, and it takes the region that moves it furthest in absolute terms [-].
+WEAK_SCORE = 0.1
 
 #: Fraction of a shape's largest displacements used as its peak: a high quantile rather than
 #: the maximum, so one stray vertex cannot shrink the shape's scores everywhere else [-].
@@ -57,19 +65,69 @@ def region_scores(
     return scores
 
 
-def label_vertex_regions(
+def region_magnitudes(
     rig: FaceRig, moved_threshold: float = MOVED_VERTEX_THRESHOLD
+) -> NDArray[np.float64]:
+    """(U, 6) metres, the largest displacement of each vertex by each region's blendshapes.
+
+    Displacements of at most ``moved_threshold`` count as zero.
+    """
+    magnitudes = np.zeros((rig.num_vertices, len(REGIONS)))
+    for b, name in enumerate(rig.blendshape_names):
+        magnitude = np.linalg.norm(rig.displacements[b], axis=1)
+        magnitude[magnitude <= moved_threshold] = 0.0
+        column = REGIONS.index(region_of(name))
+        np.maximum(magnitudes[:, column], magnitude, out=magnitudes[:, column])
+    return magnitudes
+
+
+def label_vertex_regions(
+    rig: FaceRig,
+    moved_threshold: float = MOVED_VERTEX_THRESHOLD,
+    smoothing_iterations: int = SMOOTHING_ITERATIONS,
 ) -> NDArray[np.str_]:
     """(U,) region per vertex, one of :data:`facekit.arkit.VERTEX_REGIONS`.
+
+    Each moved vertex takes the region of its best :func:`region_scores` (peripheral vertices,
+    scoring below :data:`WEAK_SCORE` everywhere, that of its largest
+    :func:`region_magnitudes`); then, to remove
+    speckle along region borders, ``smoothing_iterations`` rounds of a majority vote over each
+    moved vertex and its mesh neighbours (unmoved vertices stay ``"static"``).
 
     Args:
         rig: the face rig (its own ``vertex_regions`` are ignored).
         moved_threshold: a vertex no blendshape moves by more than this is ``"static"`` [m].
+        smoothing_iterations: rounds of neighbour majority vote (0: none).
     """
     scores = region_scores(rig, moved_threshold)
-    labels = np.asarray(REGIONS, dtype="<U6")[np.argmax(scores, axis=1)]
-    labels[scores.max(axis=1) <= 0.0] = "static"
-    return labels
+    index = np.argmax(scores, axis=1)
+    # On the periphery no shape is characteristic (scores of a few %), and the peak
+    # normalisation would let a tiny mouth shape outvote the jaw that visibly carries the skin;
+    # there the region that moves the vertex furthest decides.
+    weak = scores.max(axis=1) < WEAK_SCORE
+    if weak.any():
+        index[weak] = np.argmax(region_magnitudes(rig, moved_threshold)[weak], axis=1)
+    static = scores.max(axis=1) <= 0.0
+    static_index = VERTEX_REGIONS.index("static")
+    index[static] = static_index
+    if smoothing_iterations > 0:
+        adjacency = vertex_adjacency(rig.faces, rig.num_vertices)
+        for _ in range(smoothing_iterations):
+            one_hot = np.zeros((rig.num_vertices, len(VERTEX_REGIONS)))
+            one_hot[np.arange(rig.num_vertices), index] = 1.0
+            votes = adjacency @ one_hot + one_hot
+            votes[:, static_index] = -1.0  # moved vertices never become static
+            index = np.where(static, static_index, np.argmax(votes, axis=1))
+    return np.asarray(VERTEX_REGIONS, dtype="<U6")[index]
+
+
+def vertex_adjacency(faces: NDArray[np.int64], num_vertices: int) -> sparse.csr_matrix:
+    """(U, U) symmetric 0/1 matrix of the mesh's edges."""
+    edges = np.concatenate([faces[:, [0, 1]], faces[:, [1, 2]], faces[:, [2, 0]]])
+    matrix = sparse.coo_matrix(
+        (np.ones(len(edges)), (edges[:, 0], edges[:, 1])), shape=(num_vertices, num_vertices)
+    )
+    return ((matrix + matrix.T) > 0).astype(np.float64).tocsr()
 
 
 def load_region_overrides(
