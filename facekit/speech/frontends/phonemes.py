@@ -10,13 +10,14 @@ one-hot track integrated over the frame rather than sampled.
 from __future__ import annotations
 
 import os
+from collections.abc import Iterable, Iterator
 from typing import Any, ClassVar, NamedTuple
 
 import numpy as np
 from numpy.typing import NDArray
 
 from ...errors import SpeechError
-from ..audio import Audio
+from ..audio import SPEECH_RATE_HZ, Audio
 from .base import FEATURE_RATE_HZ, Frontend, frame_count
 
 #: The 39 ARPAbet phones of CMUdict, the en-us model's phone set.
@@ -150,3 +151,56 @@ def segments_from_decoder(decoder: Any) -> list[PhonemeSegment]:
         if end > start:
             out.append(PhonemeSegment(phone_class(seg.word), start, end))
     return out
+
+
+def segments_chunked(
+    frontend: PhonemeFrontend,
+    blocks: Iterable[NDArray[np.float32]],
+    chunk_s: float = 30.0,
+) -> Iterator[PhonemeSegment]:
+    """Timed phones of a long recording, decoded chunk by chunk with bounded memory.
+
+    Each chunk is decoded with ``frontend.context_s`` of audio either side; a segment belongs
+    to the chunk that holds its midpoint, so none is lost or doubled at a border.
+
+    Args:
+        frontend: the phoneme front-end.
+        blocks: consecutive 16 kHz mono sample blocks.
+        chunk_s: chunk length [s].
+
+    Yields:
+        Segments in time order, times from the start of the recording [s].
+    """
+    chunk = max(1, round(chunk_s * SPEECH_RATE_HZ))
+    context = round(frontend.context_s * SPEECH_RATE_HZ)
+    buffer = np.zeros(0, np.float32)
+    buffer_start = 0
+    owned_from = 0  # first sample whose segments have not been yielded
+    total = 0
+
+    def decode(first: int, stop: int, owned_stop: int | None) -> Iterator[PhonemeSegment]:
+        piece = buffer[first - buffer_start : stop - buffer_start]
+        offset = first / SPEECH_RATE_HZ
+        lo = owned_from / SPEECH_RATE_HZ
+        hi = np.inf if owned_stop is None else owned_stop / SPEECH_RATE_HZ
+        for seg in frontend.segments(Audio(piece, SPEECH_RATE_HZ)):
+            start, end = seg.start + offset, seg.end + offset
+            if lo <= (start + end) / 2 < hi:
+                yield PhonemeSegment(seg.phoneme, start, end)
+
+    for block in blocks:
+        block = np.asarray(block, np.float32)
+        total += len(block)
+        buffer = np.concatenate([buffer, block])
+        while buffer_start + len(buffer) >= owned_from + chunk + context:
+            first = max(0, owned_from - context)
+            yield from decode(first, owned_from + chunk + context, owned_from + chunk)
+            owned_from += chunk
+            drop = owned_from - context - buffer_start
+            if drop > 0:
+                buffer = buffer[drop:]
+                buffer_start += drop
+    if total == 0:
+        raise SpeechError("audio holds no samples")
+    if owned_from < total:
+        yield from decode(max(0, owned_from - context), total, None)

@@ -1,0 +1,139 @@
+"""``facekit animate``: speech audio (or TTS phoneme timings) -> ARKit coefficients."""
+
+from __future__ import annotations
+
+import argparse
+import sys
+from pathlib import Path
+
+HELP = "speech audio -> ARKit coefficients"
+
+FORMATS = ("csv", "livelink")
+
+
+def add_arguments(parser: argparse.ArgumentParser) -> None:
+    parser.add_argument(
+        "audio", nargs="?", help="speech file (WAV/FLAC/OGG, any rate and channels)"
+    )
+    parser.add_argument(
+        "-o", "--output", help="coefficient file to write (facekit CSV or Live Link)"
+    )
+    parser.add_argument(
+        "--model",
+        default="default",
+        help="'default' (embedded, offline) or a checkpoint from 'facekit train'",
+    )
+    parser.add_argument("--style", default=None, help="speaking style index or name (checkpoints)")
+    parser.add_argument("--format", default="csv", choices=FORMATS, help="output format")
+    parser.add_argument(
+        "--phonemes", help="JSON phoneme timings [{phoneme, start, end}] instead of audio"
+    )
+    parser.add_argument(
+        "--stream", action="store_true", help="causal streaming, paced in real time"
+    )
+    parser.add_argument("--input", default=None, help="stream source: 'mic' or an audio file")
+    parser.add_argument(
+        "--robot", default=None, help="robot design folder to drive while streaming"
+    )
+    parser.add_argument(
+        "--lookahead-ms",
+        type=float,
+        default=120.0,
+        help="streaming look-ahead budget in ms (default 120)",
+    )
+    parser.add_argument(
+        "--no-pacing", action="store_true", help="stream a file as fast as possible"
+    )
+    parser.add_argument("--wav2vec2-model", default=None,
+                        help="hub id or local folder replacing a wav2vec2 checkpoint's front-end model")  # fmt: skip
+
+
+def _write(args: argparse.Namespace, sequence: object) -> None:
+    from ..io.coefficients import CoefficientSequence, write_coefficients
+
+    assert isinstance(sequence, CoefficientSequence)
+    written = write_coefficients(
+        args.output, sequence, format="facekit" if args.format == "csv" else "livelink"
+    )
+    print(f"wrote {sequence.num_frames} frames ({sequence.duration_s:.1f} s at 25 Hz) to {written}")
+
+
+def _robot_callback(design: str) -> object:
+    """The runtime's playback entry point for a design folder, if the runtime provides one."""
+    from ..errors import SpeechError
+
+    try:
+        from ..runtime import playback  # type: ignore[attr-defined]
+    except ImportError as error:
+        raise SpeechError(
+            "--robot needs facekit.runtime.playback (the runtime layer's live player), which this "
+            "installation lacks; write the stream to a CSV with -o and play it with 'facekit play'"
+        ) from error
+    return playback.frame_sink(Path(design))
+
+
+def run(args: argparse.Namespace) -> int:
+    import numpy as np
+
+    from ..errors import SpeechError
+    from ..io.coefficients import CoefficientSequence
+
+    if args.stream:
+        return _run_stream(args)
+    if args.phonemes:
+        from ..runtime.smoothing import smooth_offline
+        from ..speech.phoneme_timings import load_timings, timings_coefficients
+
+        if not args.output:
+            raise SpeechError("give -o/--output for the coefficient file")
+        raw = timings_coefficients(load_timings(args.phonemes))
+        values = np.clip(smooth_offline(raw, 25.0), 0.0, 1.0)
+        _write(args, CoefficientSequence.from_rate(values, 25.0))
+        return 0
+    if not args.audio:
+        raise SpeechError("give a speech file (or --phonemes timings.json, or --stream)")
+    if not args.output:
+        raise SpeechError("give -o/--output for the coefficient file")
+    from ..speech.inference import animate_file, load_animator
+
+    animator = load_animator(args.model, args.style, wav2vec2_model=args.wav2vec2_model)
+    sequence = animate_file(args.audio, animator=animator)
+    _write(args, sequence)
+    return 0
+
+
+def _run_stream(args: argparse.Namespace) -> int:
+    import numpy as np
+
+    from ..errors import SpeechError
+    from ..io.coefficients import CoefficientSequence
+    from ..speech.audio import load_audio
+    from ..speech.streaming import StreamingDefault, microphone_blocks, paced_blocks, run_stream
+
+    if args.model != "default":
+        raise SpeechError(
+            "streaming runs the embedded default model; trained checkpoints stream in a later release"
+        )
+    source = args.input or args.audio
+    if source is None:
+        raise SpeechError("give --input mic or --input FILE for --stream")
+    animator = StreamingDefault(lookahead_s=args.lookahead_ms / 1000.0)
+    blocks = (
+        microphone_blocks()
+        if source == "mic"
+        else paced_blocks(load_audio(source).samples, realtime=not args.no_pacing)
+    )
+    on_frame = _robot_callback(args.robot) if args.robot else None
+    try:
+        frames, timings = run_stream(animator, blocks, on_frame)  # type: ignore[arg-type]
+    except KeyboardInterrupt:
+        print("stream stopped", file=sys.stderr)
+        return 130
+    latency = np.array([t.latency_s for t in timings]) * 1000
+    if latency.size:
+        print(f"streamed {len(frames)} frames; latency median {np.median(latency):.0f} ms, "
+              f"max {latency.max():.0f} ms (look-ahead {args.lookahead_ms:.0f} ms)")  # fmt: skip
+    if args.output and frames:
+        values = np.stack([c for _, c in frames])
+        _write(args, CoefficientSequence.from_rate(values, 25.0))
+    return 0

@@ -1,0 +1,159 @@
+"""Speech file -> smoothed ARKit coefficients: the embedded default or a trained checkpoint.
+
+Both paths run chunk by chunk (audio blocks -> phones or features -> coefficients), so memory
+stays bounded on long files; only the (T, 51) result is held, then smoothed with the paper's
+zero-phase 5th-order 7 Hz Butterworth.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterable, Iterator
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+from numpy.typing import NDArray
+
+from ..arkit import NUM_BLENDSHAPES
+from ..errors import SpeechError
+from ..io.coefficients import CoefficientSequence
+from ..runtime.smoothing import smooth_offline
+from .audio import iter_audio_blocks
+from .frontends.base import FEATURE_RATE_HZ, Frontend, features_chunked
+
+
+@dataclass
+class NetworkAnimator:
+    """A trained checkpoint with its front-end.
+
+    Attributes:
+        checkpoint: the loaded checkpoint (see :mod:`facekit.speech.checkpoint`).
+        frontend: the front-end it was trained on.
+        style: style index.
+    """
+
+    checkpoint: object
+    frontend: Frontend
+    style: int = 0
+
+    @property
+    def lookahead_s(self) -> float:
+        from .checkpoint import SpeechCheckpoint
+
+        assert isinstance(self.checkpoint, SpeechCheckpoint)
+        return self.checkpoint.network.config.lookahead_frames / FEATURE_RATE_HZ
+
+    def raw_frames(
+        self, feature_chunks: Iterable[NDArray[np.float32]]
+    ) -> Iterator[NDArray[np.float64]]:
+        """(n, 51) unsmoothed coefficient blocks for consecutive feature blocks."""
+        import torch
+
+        from .checkpoint import SpeechCheckpoint
+
+        ckpt = self.checkpoint
+        assert isinstance(ckpt, SpeechCheckpoint)
+        network = ckpt.network.eval()
+        half = network.config.lookahead_frames
+        columns = ckpt.output_columns()
+        buffer = np.zeros((0, network.config.feature_dim), np.float32)
+        buffer_start = emitted = 0
+
+        def run(first: int, stop: int, final: bool) -> NDArray[np.float64]:
+            lo = max(0, first - half)
+            hi = buffer_start + len(buffer) if final else stop + half
+            piece = torch.from_numpy(
+                np.ascontiguousarray(buffer[lo - buffer_start : hi - buffer_start])
+            )
+            with torch.inference_mode():
+                out = network.forward_sequence(ckpt.normalise(piece), self.style).numpy()
+            full = np.zeros((stop - first, NUM_BLENDSHAPES))
+            full[:, columns] = out[first - lo : stop - lo]
+            return full
+
+        for chunk in feature_chunks:
+            if chunk.ndim != 2 or chunk.shape[1] != network.config.feature_dim:
+                raise SpeechError(
+                    f"the {self.frontend.name} front-end gives {chunk.shape[1]}-d features but the "
+                    f"checkpoint's network takes {network.config.feature_dim}-d: it was trained on "
+                    f"another front-end ({ckpt.frontend})"
+                )
+            buffer = np.concatenate([buffer, chunk])
+            ready = buffer_start + len(buffer) - half
+            if ready > emitted:
+                yield run(emitted, ready, final=False)
+                emitted = ready
+            drop = emitted - half - buffer_start
+            if drop > 0:
+                buffer = buffer[drop:]
+                buffer_start += drop
+        total = buffer_start + len(buffer)
+        if total > emitted:
+            yield run(emitted, total, final=True)
+
+    def coefficients(self, blocks: Iterable[NDArray[np.float32]]) -> NDArray[np.float64]:
+        """(T, 51) raw coefficients of a recording given as 16 kHz blocks."""
+        parts = list(self.raw_frames(features_chunked(self.frontend, blocks)))
+        return np.concatenate(parts) if parts else np.zeros((0, NUM_BLENDSHAPES))
+
+
+def load_animator(
+    model: str = "default",
+    style: str | int | None = None,
+    device: str = "auto",
+    wav2vec2_model: str | None = None,
+) -> object:
+    """The embedded default (``"default"``) or a checkpoint file, ready to animate.
+
+    Args:
+        model: ``"default"`` or a checkpoint path written by ``facekit train``.
+        style: style index or name (checkpoints only).
+        device: torch device for a wav2vec2 front-end.
+        wav2vec2_model: override of a wav2vec2 checkpoint's hub id / local folder.
+
+    Raises:
+        SpeechError: unknown model, bad checkpoint, style out of range, front-end unavailable.
+    """
+    from .default_model import DEFAULT_MODEL_NAME, DefaultArticulator
+
+    if model == DEFAULT_MODEL_NAME:
+        if style not in (None, 0, "0"):
+            raise SpeechError(
+                "the default model has one speaking style (0); --style applies to checkpoints"
+            )
+        return DefaultArticulator()
+    from .checkpoint import load_checkpoint
+    from .frontends import frontend_from_config
+
+    if not Path(model).exists():
+        raise SpeechError(f"model {model!r} is neither 'default' nor an existing checkpoint file")
+    checkpoint = load_checkpoint(model)
+    overrides: dict[str, object] = {}
+    if checkpoint.frontend.get("name") == "wav2vec2":
+        overrides["device"] = device
+        if wav2vec2_model:
+            overrides["model"] = wav2vec2_model
+    frontend = frontend_from_config(checkpoint.frontend, **overrides)
+    if frontend.dim != checkpoint.network.config.feature_dim:
+        raise SpeechError(
+            f"checkpoint {model} expects {checkpoint.network.config.feature_dim}-d features, its "
+            f"front-end {checkpoint.frontend} gives {frontend.dim}-d"
+        )
+    return NetworkAnimator(checkpoint, frontend, checkpoint.style_index(style))
+
+
+def animate_file(
+    path: str | Path,
+    model: str = "default",
+    style: str | int | None = None,
+    animator: object | None = None,
+) -> CoefficientSequence:
+    """Speech file -> 25 Hz coefficients, smoothed zero-phase (7 Hz, 5th order)."""
+    from .default_model import DefaultArticulator
+
+    engine = animator if animator is not None else load_animator(model, style)
+    if not isinstance(engine, (DefaultArticulator, NetworkAnimator)):
+        raise SpeechError(f"not a speech animator: {type(engine).__name__}")
+    raw = engine.coefficients(iter_audio_blocks(path))
+    smoothed = np.clip(smooth_offline(raw, FEATURE_RATE_HZ), 0.0, 1.0)
+    return CoefficientSequence.from_rate(smoothed, FEATURE_RATE_HZ)
