@@ -1,0 +1,83 @@
+/*
+ * facekit servo board: ESP32 + two PCA9685 16-channel PWM boards (32 servos).
+ *
+ * Wiring: PCA9685 #0 at I2C address 0x40 (channels 0-15), #1 at 0x41 (A0 bridged,
+ * channels 16-31), SDA = GPIO21, SCL = GPIO22, servo power from a separate 5-6 V supply
+ * (common ground with the ESP32). USB serial at 115200 baud to the host running
+ * `facekit play --backend serial --port ...`.
+ *
+ * Everything protocol-related (framing, CRC, limits, clamping, slew, watchdog, e-stop) is in
+ * protocol_core.c, which the facekit test suite compiles and tests on the host; this sketch
+ * only moves bytes and pulses. Outputs stay off until the host has sent calibrated limits.
+ * See docs/protocol.md.
+ *
+ * Library: "Adafruit PWM Servo Driver Library" (>= 2.4, for writeMicroseconds).
+ */
+#include <Adafruit_PWMServoDriver.h>
+#include <Wire.h>
+
+#include "protocol_core.h"
+
+static const uint32_t BAUD_RATE = 115200;
+static const uint8_t BOARD_ADDRESSES[2] = {0x40, 0x41};
+static const float SERVO_FREQUENCY_HZ = 50.0f;
+/* Measure each board's oscillator once (see the Adafruit examples) for accurate pulses. */
+static const uint32_t OSCILLATOR_HZ = 27000000;
+static const uint32_t OUTPUT_PERIOD_MS = 5; /* refresh the PCA9685 outputs at 200 Hz */
+
+static Adafruit_PWMServoDriver boards[2] = {
+    Adafruit_PWMServoDriver(BOARD_ADDRESSES[0]),
+    Adafruit_PWMServoDriver(BOARD_ADDRESSES[1]),
+};
+
+static fk_core_t core;
+static uint8_t reply[FK_MAX_FRAME];
+static uint16_t emitted[FK_MAX_CHANNELS];
+static uint32_t last_output_ms = 0;
+
+static void emit(unsigned channel, uint16_t pulse_us) {
+    Adafruit_PWMServoDriver &board = boards[channel / 16];
+    uint8_t pin = channel % 16;
+    if (pulse_us == 0) {
+        board.setPWM(pin, 0, 4096); /* fully off: the servo is not driven */
+    } else {
+        board.writeMicroseconds(pin, pulse_us);
+    }
+}
+
+void setup() {
+    Serial.begin(BAUD_RATE);
+    Wire.begin();
+    Wire.setClock(400000);
+    for (auto &board : boards) {
+        board.begin();
+        board.setOscillatorFrequency(OSCILLATOR_HZ);
+        board.setPWMFreq(SERVO_FREQUENCY_HZ);
+    }
+    fk_core_init(&core, millis());
+    for (unsigned channel = 0; channel < FK_MAX_CHANNELS; channel++) {
+        emitted[channel] = 0;
+        emit(channel, 0);
+    }
+}
+
+void loop() {
+    while (Serial.available() > 0) {
+        size_t n = fk_core_feed(&core, (uint8_t)Serial.read(), millis(), reply, sizeof reply);
+        if (n > 0) {
+            Serial.write(reply, n);
+        }
+    }
+    uint32_t now = millis();
+    fk_core_tick(&core, now);
+    if (now - last_output_ms >= OUTPUT_PERIOD_MS) {
+        last_output_ms = now;
+        for (unsigned channel = 0; channel < FK_MAX_CHANNELS; channel++) {
+            uint16_t pulse = fk_core_output_us(&core, channel);
+            if (pulse != emitted[channel]) {
+                emit(channel, pulse);
+                emitted[channel] = pulse;
+            }
+        }
+    }
+}

@@ -1,0 +1,148 @@
+"""Host side of the servo protocol: CRC, framing, parsing through garbage, payloads, limits."""
+
+from __future__ import annotations
+
+import struct
+
+import numpy as np
+import pytest
+
+from facekit.errors import ServoIOError
+from facekit.io.protocol import (
+    MAX_PAYLOAD,
+    SYNC,
+    ChannelLimits,
+    DeviceError,
+    FrameParser,
+    MessageType,
+    StatusFlag,
+    channel_limits,
+    config_payload,
+    contiguous_runs,
+    crc16,
+    decode_hello,
+    decode_status,
+    encode_frame,
+    estop_payload,
+    pulse_limits,
+    set_limits_payload,
+    set_pulses_payload,
+)
+
+
+def test_crc_check_value() -> None:
+    # the catalogued check value of CRC-16/CCITT-FALSE
+    assert crc16(b"123456789") == 0x29B1
+    assert crc16(b"") == 0xFFFF
+
+
+def test_frame_layout() -> None:
+    frame = encode_frame(MessageType.HEARTBEAT, 0x1234, b"\x01\x02")
+    assert frame[:2] == SYNC
+    assert frame[2:8] == bytes([1, 0x03, 0x34, 0x12, 2, 0])
+    assert frame[8:10] == b"\x01\x02"
+    assert struct.unpack("<H", frame[10:])[0] == crc16(frame[2:10])
+
+
+def test_parser_round_trip_through_garbage_and_split_reads() -> None:
+    rng = np.random.default_rng(0)
+    frames = [
+        encode_frame(MessageType.SET_PULSES, k, bytes(rng.integers(0, 256, k % 7)))
+        for k in range(50)
+    ]
+    stream = b""
+    for frame in frames:
+        stream += bytes(rng.integers(0, 256, 5)).replace(b"\xfa", b"\x00") + frame
+    parser = FrameParser()
+    got = []
+    cut = 0
+    while cut < len(stream):
+        step = int(rng.integers(1, 9))
+        got += parser.feed(stream[cut : cut + step])
+        cut += step
+    assert [f.seq for f in got] == list(range(50))
+    assert all(f.type == MessageType.SET_PULSES for f in got)
+    assert parser.crc_errors == 0
+
+
+def test_parser_resyncs_after_corrupt_frame() -> None:
+    good = encode_frame(MessageType.STATUS, 2, bytes(16))
+    bad = bytearray(encode_frame(MessageType.STATUS, 1, bytes(16)))
+    bad[9] ^= 0xFF
+    parser = FrameParser()
+    frames = parser.feed(bytes(bad) + good)
+    assert [f.seq for f in frames] == [2]
+    assert parser.crc_errors == 1
+    # a header claiming an impossible length is skipped, not waited for
+    frames = parser.feed(SYNC + bytes([1, 0x82, 0, 0, 0xFF, 0xFF]) + good)
+    assert [f.seq for f in frames] == [2]
+    assert parser.bad_headers == 1
+
+
+def test_parser_never_mistakes_pure_noise_for_frames() -> None:
+    rng = np.random.default_rng(3)
+    parser = FrameParser()
+    assert parser.feed(bytes(rng.integers(0, 256, 20000))) == []
+    assert parser.skipped_bytes > 19000
+
+
+def test_set_pulses_payload_fills_gaps_with_zero() -> None:
+    payload = set_pulses_payload({2: 1500, 4: 1600})
+    assert payload == struct.pack("<BB3H", 2, 3, 1500, 0, 1600)
+    with pytest.raises(ServoIOError, match=r"outside 400\.\.2600"):
+        set_pulses_payload({0: 3000})
+    with pytest.raises(ServoIOError, match=r"not in 0\.\.31"):
+        set_pulses_payload({32: 1500})
+    with pytest.raises(ServoIOError, match="no channels"):
+        set_pulses_payload({})
+
+
+def test_set_limits_payload_validation() -> None:
+    record = ChannelLimits(1000, 2000, 1500, 600)
+    payload = set_limits_payload({3: record, 4: record})
+    assert payload[:2] == bytes([3, 2]) and len(payload) == 2 + 16
+    with pytest.raises(ServoIOError, match="contiguous"):
+        set_limits_payload({3: record, 5: record})
+    with pytest.raises(ServoIOError, match="channel 1: limits"):
+        set_limits_payload({1: ChannelLimits(1000, 2000, 2100, 0)})
+    assert contiguous_runs([5, 1, 2, 7, 6]) == [[1, 2], [5, 6, 7]]
+
+
+def test_small_payloads() -> None:
+    assert config_payload(250, 1000) == struct.pack("<HH", 250, 1000)
+    with pytest.raises(ServoIOError, match="watchdog"):
+        config_payload(5, 1000)
+    assert estop_payload(True) == b"\x01" and estop_payload(False) == b"\x00"
+    with pytest.raises(ServoIOError, match="exceeds"):
+        encode_frame(MessageType.SET_PULSES, 0, bytes(MAX_PAYLOAD + 1))
+    with pytest.raises(ServoIOError, match="sequence"):
+        encode_frame(MessageType.HEARTBEAT, 70000)
+
+
+def test_decode_status_and_hello() -> None:
+    payload = struct.pack("<HBBHHHHI", 9, 0x03, 7, 1, 2, 3, 4, 5)
+    status = decode_status(payload)
+    assert status.ack_seq == 9 and status.watchdog_tripped and status.estopped
+    assert status.last_error is DeviceError.ESTOP
+    assert status.flags == StatusFlag.WATCHDOG | StatusFlag.ESTOP
+    with pytest.raises(ServoIOError, match="16"):
+        decode_status(payload[:-1])
+    with pytest.raises(ServoIOError, match="unknown error code 99"):
+        decode_status(struct.pack("<HBBHHHHI", 9, 0, 99, 0, 0, 0, 0, 0))
+    hello = decode_hello(bytes([1, 32, 1, 0, 250, 0, 0xE8, 0x03, 200]))
+    assert hello.channels == 32 and hello.watchdog_ms == 250 and hello.ease_ms == 1000
+    with pytest.raises(ServoIOError, match="HELLO_REPLY"):
+        decode_hello(b"\x01")
+
+
+def test_channel_limits_from_spec(tiny_spec) -> None:  # type: ignore[no-untyped-def]
+    limits = channel_limits(tiny_spec)
+    assert sorted(limits) == [a.channel.index for a in tiny_spec.actuators]
+    for actuator in tiny_spec.actuators:
+        record = limits[actuator.channel.index]
+        low, high = sorted(float(actuator.pulse_us(u)) for u in (actuator.lower, actuator.upper))
+        assert low <= record.min_us <= record.neutral_us <= record.max_us <= high
+        assert record.max_us - record.min_us >= high - low - 2
+        assert (record.min_us, record.max_us, record.neutral_us) == pulse_limits(actuator)
+        # 0.12 s / 60 deg at ~11 us/deg: thousands of us/s
+        assert 1000 < record.slew_us_per_s <= 0xFFFF
