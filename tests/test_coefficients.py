@@ -12,6 +12,7 @@ from facekit.errors import CoefficientFileError, InvalidChoiceError, OutputError
 from facekit.io.coefficients import (
     OPENROBOEXP_NAMES,
     CoefficientSequence,
+    livelink_timecode,
     openroboexp_name,
     read_coefficients,
     resample,
@@ -336,3 +337,13 @@ def test_resample_single_frame() -> None:
 def test_resample_rejects_bad_rates(rate: float) -> None:
     with pytest.raises(CoefficientFileError, match="resampling rate"):
         resample(random_sequence(), rate)
+
+
+def test_livelink_timecode_carries_and_short_takes_default_to_60_fps(tmp_path: Path) -> None:
+    assert livelink_timecode(0.0) == "00:00:00:00.000"
+    assert livelink_timecode(1 / 60 * 59.99999) == "00:00:01:00.000"  # rounds into the next second
+    assert livelink_timecode(3661.5, 30.0) == "01:01:01:15.000"
+    # a take shorter than a second cannot show its rate: 60 fps is assumed
+    path = write_text(tmp_path / "short.csv", livelink_text(["10:00:00:00.000", "10:00:00:12.000"]))
+    np.testing.assert_allclose(read_coefficients(path).time, [0.0, 0.2])
+    np.testing.assert_allclose(read_coefficients(path, timecode_fps=24.0).time, [0.0, 0.5])

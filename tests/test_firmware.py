@@ -173,7 +173,7 @@ def test_python_frames_drive_the_c_core(core_library: ctypes.CDLL, tiny_spec) ->
     assert decode_status(ack.payload).estopped
     (ack,) = replies(core.feed(encode_frame(MessageType.SET_PULSES, 9, set_pulses_payload(inside))))
     refused = decode_status(ack.payload)
-    assert refused.last_error is DeviceError.ESTOP and refused.ack_seq == 8
+    assert refused.last_error is DeviceError.ESTOP and refused.ack_seq == 8 and ack.seq == 9
     (ack,) = replies(core.feed(encode_frame(MessageType.ESTOP, 10, estop_payload(False))))
     assert not decode_status(ack.payload).estopped
 

@@ -48,8 +48,8 @@ READ_FORMATS: tuple[str, ...] = ("auto", "facekit", "livelink", "openroboexp")
 #: File formats :func:`write_coefficients` writes.
 WRITE_FORMATS: tuple[str, ...] = ("facekit", "livelink", "openroboexp")
 
-#: Frame rates a Live Link timecode may count in [Hz]; the rate of a file whose rate is not
-#: given is the smallest of these above its highest frame number.
+#: Frame rates a Live Link timecode may count in [Hz]. A file whose rate is not given gets the
+#: smallest of these above its highest frame number if it crosses a second boundary, else 60.
 TIMECODE_RATES_HZ: tuple[float, ...] = (24.0, 25.0, 30.0, 48.0, 50.0, 60.0, 120.0)
 
 #: Accepted frame/control rates [Hz].
@@ -386,7 +386,10 @@ def _read_livelink(table: _Table, timecode_fps: float | None) -> CoefficientSequ
                 f"timecode frame numbers reach {highest:.0f}; no known rate "
                 f"({', '.join(f'{r:g}' for r in TIMECODE_RATES_HZ)}) has that many frames",
             )
-        fps = above[0]
+        # frames count up to the rate only if the take crosses a second; a shorter take
+        # cannot tell, and gets the Live Link Face app's (and facekit's) 60 fps
+        crosses_second = bool(np.any(np.diff(seconds) != 0))
+        fps = above[0] if crosses_second or 60.0 not in above else 60.0
     else:
         fps = _check_rate(timecode_fps, "timecode_fps")
         if np.any(frames >= fps):
@@ -487,12 +490,43 @@ def read_coefficients(
 # --------------------------------------------------------------------------- writing
 
 
-def _timecode(seconds: float, fps: float) -> str:
-    whole = math.floor(seconds)
-    frame = (seconds - whole) * fps
+def livelink_timecode(seconds: float, fps: float = 60.0) -> str:
+    """``HH:MM:SS:FF.mmm`` for a time [s] with a timecode counting ``fps`` frames a second."""
+    thousandths = round(seconds * fps * 1000.0)  # in thousandths of a timecode frame
+    per_second = round(fps * 1000.0)
+    whole, within = divmod(thousandths, per_second)
     hours, rest = divmod(int(whole) % 86400, 3600)
     minutes, secs = divmod(rest, 60)
-    return f"{hours:02d}:{minutes:02d}:{secs:02d}:{frame:06.3f}"
+    return f"{hours:02d}:{minutes:02d}:{secs:02d}:{within // 1000:02d}.{within % 1000:03d}"
+
+
+#: Header of a Live Link Face CSV as facekit writes it.
+LIVELINK_HEADER: tuple[str, ...] = (
+    "Timecode", "BlendShapeCount", *LIVE_LINK_CSV_NAMES, *LIVE_LINK_POSE_NAMES,
+)  # fmt: skip
+
+_LIVELINK_ORDER = [_INDEX.get(canonical_name(n), -1) for n in LIVE_LINK_CSV_NAMES]
+
+
+def livelink_row(
+    seconds: float,
+    values: NDArray[np.float64],
+    head_pose: NDArray[np.float64] | None = None,
+    fps: float = 60.0,
+) -> str:
+    """One Live Link Face CSV row (no newline).
+
+    Args:
+        seconds: the frame's time from the start of the take [s].
+        values: (51,) coefficients in :data:`BLENDSHAPE_NAMES` order.
+        head_pose: optional (3,) head yaw, pitch, roll [rad]; eye angles are written as 0.
+        fps: the timecode's frame rate [Hz].
+    """
+    cells = [livelink_timecode(seconds, fps), str(len(LIVELINK_HEADER) - 2)]
+    cells += [repr(float(values[i])) if i >= 0 else "0.0" for i in _LIVELINK_ORDER]
+    head = np.zeros(3) if head_pose is None else head_pose
+    cells += [repr(float(v)) for v in head] + ["0.0"] * 6
+    return ",".join(cells)
 
 
 def _lines(sequence: CoefficientSequence, format: str, timecode_fps: float) -> list[str]:
@@ -508,17 +542,14 @@ def _lines(sequence: CoefficientSequence, format: str, timecode_fps: float) -> l
             lines.append(",".join(cells))
         return lines
     if format == "livelink":
-        header = ["Timecode", "BlendShapeCount", *LIVE_LINK_CSV_NAMES, *LIVE_LINK_POSE_NAMES]
-        count = str(len(LIVE_LINK_CSV_NAMES) + len(LIVE_LINK_POSE_NAMES))
-        order = [_INDEX.get(canonical_name(n), -1) for n in LIVE_LINK_CSV_NAMES]
-        lines = [",".join(header)]
         start = float(sequence.time[0])
+        lines = [",".join(LIVELINK_HEADER)]
         for k in range(sequence.num_frames):
-            cells = [_timecode(float(sequence.time[k]) - start, timecode_fps), count]
-            cells += [repr(float(sequence.values[k, i])) if i >= 0 else "0.0" for i in order]
-            head = pose[k] if pose is not None else np.zeros(3)
-            cells += [repr(float(v)) for v in head] + ["0.0"] * 6
-            lines.append(",".join(cells))
+            head = None if pose is None else pose[k]
+            row = livelink_row(
+                float(sequence.time[k]) - start, sequence.values[k], head, timecode_fps
+            )
+            lines.append(row)
         return lines
     header = ["bs", *(openroboexp_name(n) for n in OPENROBOEXP_NAMES)]
     order = [_INDEX.get(n, -1) for n in OPENROBOEXP_NAMES]
@@ -615,10 +646,13 @@ def _interpolate(
 
 __all__ = [
     "HEAD_POSE_NAMES",
+    "LIVELINK_HEADER",
     "OPENROBOEXP_NAMES",
     "READ_FORMATS",
     "WRITE_FORMATS",
     "CoefficientSequence",
+    "livelink_row",
+    "livelink_timecode",
     "nominal_rate",
     "openroboexp_name",
     "read_coefficients",

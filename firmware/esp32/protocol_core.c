@@ -72,7 +72,7 @@ static uint16_t clamp_u16(uint16_t v, uint16_t lo, uint16_t hi) {
     return v < lo ? lo : (v > hi ? hi : v);
 }
 
-size_t fk_core_status_frame(const fk_core_t *core, uint8_t *out, size_t cap) {
+size_t fk_core_status_frame(const fk_core_t *core, uint16_t seq, uint8_t *out, size_t cap) {
     uint8_t p[STATUS_LENGTH];
     write_u16(p, core->ack_seq);
     p[2] = core->flags;
@@ -82,13 +82,13 @@ size_t fk_core_status_frame(const fk_core_t *core, uint8_t *out, size_t cap) {
     write_u16(p + 8, core->clamped);
     write_u16(p + 10, core->frames_ok);
     write_u32(p + 12, core->now_ms);
-    return fk_encode_frame(FK_MSG_STATUS, core->ack_seq, p, STATUS_LENGTH, out, cap);
+    return fk_encode_frame(FK_MSG_STATUS, seq, p, STATUS_LENGTH, out, cap);
 }
 
 static size_t reject(fk_core_t *core, uint8_t error, uint8_t *reply, size_t cap) {
     bump(&core->rejected);
     core->last_error = error;
-    return fk_core_status_frame(core, reply, cap);
+    return fk_core_status_frame(core, read_u16(core->frame + 4), reply, cap);
 }
 
 static void target_neutral(fk_core_t *core) {
@@ -264,7 +264,7 @@ static size_t handle_frame(fk_core_t *core, uint8_t *reply, size_t cap) {
     core->ack_seq = seq;
     bump(&core->frames_ok);
     core->last_error = FK_ERR_NONE;
-    return fk_core_status_frame(core, reply, cap);
+    return fk_core_status_frame(core, seq, reply, cap);
 }
 
 size_t fk_core_feed(fk_core_t *core, uint8_t byte, uint32_t now_ms, uint8_t *reply, size_t cap) {

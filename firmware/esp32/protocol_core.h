@@ -134,8 +134,8 @@ void fk_core_tick(fk_core_t *core, uint32_t now_ms);
 /* The pulse channel should emit now [us], or 0 for "no pulse" (not configured yet). */
 uint16_t fk_core_output_us(const fk_core_t *core, unsigned channel);
 
-/* Build a STATUS frame (seq = ack_seq) into out; returns its length. */
-size_t fk_core_status_frame(const fk_core_t *core, uint8_t *out, size_t cap);
+/* Build a STATUS frame answering frame seq into out; returns its length. */
+size_t fk_core_status_frame(const fk_core_t *core, uint16_t seq, uint8_t *out, size_t cap);
 
 #ifdef __cplusplus
 }

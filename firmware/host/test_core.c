@@ -186,6 +186,7 @@ static void test_bad_frames(void) {
     /* unknown type, bad channel, bad limits, bad config, wrong payload length */
     send(&core, 0x42, 5, NULL, 0, 0);
     CHECK(reply_error() == FK_ERR_TYPE);
+    CHECK(reply[4] == 5 && reply[FK_HEADER_SIZE] == 4); /* echoes seq 5, last accepted 4 */
     limits(&core, 31, 1000, 2000, 1500, 0, 0);
     uint8_t p[6] = {31, 2};
     send(&core, FK_MSG_SET_PULSES, 6, p, 6, 0);

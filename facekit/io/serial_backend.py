@@ -1,0 +1,292 @@
+"""The serial backend: host side of the facekit protocol to an ESP32 + 2x PCA9685 board.
+
+On :meth:`SerialBackend.open` it says HELLO, checks the protocol version and channel count,
+configures the device's watchdog and sends every actuator's calibrated limits (so the firmware
+clamps too). Each :meth:`SerialBackend.send` writes one SET_PULSES frame, clamped to the same
+limits, and reads whatever STATUS frames have come back.
+
+A lost port (unplugged cable, device reset, I/O error) never raises out of ``send``: it is
+reported (``on_event`` and :meth:`SerialBackend.status`), frames are counted as dropped and
+the backend reconnects every ``reconnect_interval_s``, repeating the whole handshake (limits
+and a latched e-stop included) before it sends another pulse.
+"""
+
+from __future__ import annotations
+
+import contextlib
+import time
+from collections.abc import Callable
+from typing import Any
+
+from ..errors import ServoIOError
+from ..spec import RobotSpec
+from .backends import BackendStatus, BaseBackend, ServoFrame
+from .protocol import (
+    MAX_CHANNELS,
+    MAX_PAYLOAD,
+    PROTOCOL_VERSION,
+    DeviceError,
+    DeviceStatus,
+    Frame,
+    FrameParser,
+    MessageType,
+    channel_limits,
+    config_payload,
+    contiguous_runs,
+    decode_hello,
+    decode_status,
+    encode_frame,
+    estop_payload,
+    set_limits_payload,
+    set_pulses_payload,
+)
+
+#: Default serial speed [baud] (the sketch's).
+BAUD_RATE = 115200
+
+#: Largest number of limit records in one SET_LIMITS frame.
+_LIMITS_PER_FRAME = (MAX_PAYLOAD - 2) // 8
+
+
+class SerialBackend(BaseBackend):
+    """Drive the facekit firmware over a serial port.
+
+    Args:
+        spec: the robot; its actuators' channels and calibration.
+        port: a device path (``/dev/ttyUSB0``, ``COM3``) or any pyserial URL
+            (``socket://host:port``, ``loop://``).
+        baudrate: serial speed [baud].
+        watchdog_s: the device eases to neutral after this long without a frame [s].
+        ease_s: how long that ease takes [s].
+        timeout_s: how long to wait for each handshake answer [s].
+        reconnect_interval_s: pause between reconnection attempts [s].
+        on_event: called with a one-line message for every problem (lost port, reconnect).
+        clock: monotonic clock [s] (tests inject one).
+    """
+
+    name = "serial"
+
+    def __init__(
+        self,
+        spec: RobotSpec,
+        port: str,
+        *,
+        baudrate: int = BAUD_RATE,
+        watchdog_s: float = 0.25,
+        ease_s: float = 1.0,
+        timeout_s: float = 1.0,
+        reconnect_interval_s: float = 0.5,
+        on_event: Callable[[str], None] | None = None,
+        clock: Callable[[], float] = time.monotonic,
+    ) -> None:
+        super().__init__(spec, on_event=on_event)
+        self.port = str(port)
+        self.baudrate = int(baudrate)
+        self.timeout_s = float(timeout_s)
+        self.reconnect_interval_s = float(reconnect_interval_s)
+        self.clock = clock
+        self._config = config_payload(round(watchdog_s * 1000), round(ease_s * 1000))
+        self._device_limits = channel_limits(spec)
+        self._channels = [a.channel.index for a in spec.actuators]
+        if max(self._channels, default=0) >= MAX_CHANNELS:
+            raise ServoIOError(
+                f"channel {max(self._channels)} is beyond the firmware's {MAX_CHANNELS} channels"
+            )
+        self._serial: Any = None
+        self._parser = FrameParser()
+        self._seq = 0
+        self._device: DeviceStatus | None = None
+        self._next_attempt = 0.0
+        self._ever_connected = False
+        self._failure_reported = False
+        self.firmware: tuple[int, int] | None = None
+
+    # ------------------------------------------------------------------ connection
+
+    @property
+    def connected(self) -> bool:
+        return self._serial is not None
+
+    def open(self) -> None:
+        """Connect and handshake; raises ServoIOError with the reason if that fails."""
+        if self._serial is None:
+            self._connect()
+
+    def _connect(self) -> None:
+        import serial
+
+        try:
+            port = serial.serial_for_url(
+                self.port, baudrate=self.baudrate, timeout=0, write_timeout=self.timeout_s
+            )
+        except (serial.SerialException, OSError, ValueError) as error:
+            raise ServoIOError(f"cannot open serial port {self.port}: {error}") from None
+        self._parser = FrameParser()
+        try:
+            port.reset_input_buffer()
+            self._serial = port
+            self._handshake()
+        except (ServoIOError, serial.SerialException, OSError) as error:
+            self._serial = None
+            with contextlib.suppress(serial.SerialException, OSError):
+                port.close()
+            if isinstance(error, ServoIOError):
+                raise
+            raise ServoIOError(
+                f"serial port {self.port} failed during the handshake: {error}"
+            ) from None
+        if self._ever_connected:
+            self.reconnects += 1
+        self._ever_connected = True
+
+    def _handshake(self) -> None:
+        hello = self._request(MessageType.HELLO, b"", MessageType.HELLO_REPLY)
+        info = decode_hello(hello.payload)
+        if info.protocol_version != PROTOCOL_VERSION:
+            raise ServoIOError(
+                f"device on {self.port} speaks protocol v{info.protocol_version}, this facekit "
+                f"v{PROTOCOL_VERSION}: flash firmware/esp32 from this facekit version"
+            )
+        if max(self._channels) >= info.channels:
+            raise ServoIOError(
+                f"device on {self.port} drives {info.channels} channels; the spec uses channel "
+                f"{max(self._channels)}"
+            )
+        self.firmware = info.firmware
+        self._request(MessageType.CONFIG, self._config, MessageType.STATUS)
+        for run in contiguous_runs(list(self._device_limits)):
+            for start in range(0, len(run), _LIMITS_PER_FRAME):
+                chunk = run[start : start + _LIMITS_PER_FRAME]
+                payload = set_limits_payload({c: self._device_limits[c] for c in chunk})
+                self._request(MessageType.SET_LIMITS, payload, MessageType.STATUS)
+        if self._estopped:
+            self._request(MessageType.ESTOP, estop_payload(True), MessageType.STATUS)
+
+    def _next_seq(self) -> int:
+        self._seq = (self._seq + 1) & 0xFFFF
+        return self._seq
+
+    def _write(self, message: int, payload: bytes) -> int:
+        seq = self._next_seq()
+        self._serial.write(encode_frame(message, seq, payload))
+        return seq
+
+    def _request(self, message: MessageType, payload: bytes, expect: MessageType) -> Frame:
+        """Send a frame and wait for its answer (same seq); raise if refused or silent."""
+        seq = self._write(message, payload)
+        deadline = self.clock() + self.timeout_s
+        skipped_before = self._parser.skipped_bytes
+        while self.clock() < deadline:
+            for frame in self._read():
+                if frame.seq != seq:
+                    continue
+                if frame.type == MessageType.STATUS:
+                    status = decode_status(frame.payload)
+                    if status.last_error is not DeviceError.NONE:
+                        raise ServoIOError(
+                            f"device on {self.port} refused {message.name}: "
+                            f"{status.last_error.name}"
+                        )
+                if frame.type == expect:
+                    return frame
+            time.sleep(0.002)
+        noise = self._parser.skipped_bytes - skipped_before
+        hint = (
+            f"; it sent {noise} bytes that are not facekit frames (wrong baud rate, or not the "
+            "facekit firmware?)"
+            if noise
+            else "; is the facekit firmware flashed and the board powered?"
+        )
+        raise ServoIOError(
+            f"no answer to {message.name} from {self.port} within {self.timeout_s:g} s{hint}"
+        )
+
+    def _read(self) -> list[Frame]:
+        waiting = self._serial.in_waiting
+        data = self._serial.read(waiting) if waiting else b""
+        frames = self._parser.feed(data) if data else []
+        for frame in frames:
+            if frame.type == MessageType.STATUS:
+                try:
+                    self._device = decode_status(frame.payload)
+                except ServoIOError as error:
+                    self.report(f"serial: {error}")
+        return frames
+
+    def _lost(self, error: BaseException) -> None:
+        self.report(f"serial port {self.port} lost ({error}); reconnecting")
+        port, self._serial = self._serial, None
+        with contextlib.suppress(Exception):  # a dead port may fail to close in any way
+            port.close()
+        self._next_attempt = self.clock() + self.reconnect_interval_s
+
+    def _try_reconnect(self) -> bool:
+        now = self.clock()
+        if now < self._next_attempt:
+            return False
+        self._next_attempt = now + self.reconnect_interval_s
+        try:
+            self._connect()
+        except ServoIOError as error:
+            if not self._failure_reported:  # one message per outage, not one per attempt
+                self.report(f"serial: reconnect failed, still trying: {error}")
+                self._failure_reported = True
+            return False
+        self._failure_reported = False
+        self.report(f"serial port {self.port} reconnected")
+        return True
+
+    # ------------------------------------------------------------------ interface
+
+    def send(self, frame: ServoFrame) -> None:
+        import serial
+
+        pulses = self.safe_pulses(frame)
+        if self._serial is None and not self._try_reconnect():
+            self.frames_dropped += 1
+            return
+        payload = set_pulses_payload(
+            dict(zip(self._channels, (int(p) for p in pulses), strict=True))
+        )
+        try:
+            self._write(MessageType.SET_PULSES, payload)
+            self._read()
+        except (serial.SerialException, OSError) as error:
+            self._lost(error)
+            self.frames_dropped += 1
+            return
+        self.frames_sent += 1
+        device = self._device
+        if device is not None and device.last_error is DeviceError.NO_LIMITS:
+            # the board reset behind our back: it forgot its limits
+            self.report(f"device on {self.port} lost its limits (reset?); handshaking again")
+            self._device = None
+            self._lost(ServoIOError("device reset"))
+            self._next_attempt = 0.0
+
+    def estop(self, engaged: bool) -> None:
+        import serial
+
+        super().estop(engaged)
+        if self._serial is None:
+            return  # applied by the handshake on reconnection
+        try:
+            self._write(MessageType.ESTOP, estop_payload(engaged))
+        except (serial.SerialException, OSError) as error:
+            self._lost(error)
+
+    def status(self) -> BackendStatus:
+        if self._serial is not None:
+            import serial
+
+            try:
+                self._read()
+            except (serial.SerialException, OSError) as error:
+                self._lost(error)
+        return super().status()._replace(device=self._device)
+
+    def close(self) -> None:
+        port, self._serial = self._serial, None
+        if port is not None:
+            with contextlib.suppress(Exception):  # closing a dead port must not raise
+                port.close()

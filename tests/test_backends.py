@@ -1,0 +1,151 @@
+"""Servo backends: the shared interface, clamping, sim recording, Live Link CSV + UDP stream."""
+
+from __future__ import annotations
+
+import json
+import socket
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from facekit.arkit import BLENDSHAPE_NAMES
+from facekit.errors import InvalidChoiceError, OutputError, SafetyError, ServoIOError
+from facekit.io.backends import (
+    LiveLinkBackend,
+    PulseLimits,
+    ServoBackend,
+    ServoFrame,
+    SimBackend,
+    create_backend,
+    parse_host_port,
+)
+from facekit.io.coefficients import read_coefficients
+from facekit.io.serial_backend import SerialBackend
+
+
+def frame_at(spec, k: int, command: float = 0.5) -> ServoFrame:  # type: ignore[no-untyped-def]
+    commands = np.array([np.clip(command, a.lower, a.upper) for a in spec.actuators])
+    pulses = np.array([float(a.pulse_us(c)) for a, c in zip(spec.actuators, commands, strict=True)])
+    coefficients = np.zeros(51)
+    coefficients[BLENDSHAPE_NAMES.index("jawOpen")] = k / 10
+    return ServoFrame(k / 25, commands, pulses, coefficients, np.array([0.1, 0.0, -0.1]))
+
+
+def test_every_backend_implements_the_interface(tiny_spec, tmp_path: Path) -> None:  # type: ignore[no-untyped-def]
+    backends = [
+        create_backend("sim", tiny_spec),
+        create_backend("livelink", tiny_spec, path=tmp_path / "t.csv"),
+        create_backend("serial", tiny_spec, port="/dev/null-not-a-port"),
+    ]
+    for backend in backends:
+        assert isinstance(backend, ServoBackend)
+    assert [b.name for b in backends] == ["sim", "livelink", "serial"]
+    assert isinstance(backends[2], SerialBackend)
+
+
+def test_create_backend_errors(tiny_spec) -> None:  # type: ignore[no-untyped-def]
+    with pytest.raises(InvalidChoiceError, match="sim, serial, livelink"):
+        create_backend("can-bus", tiny_spec)
+    with pytest.raises(ServoIOError, match="needs a port"):
+        create_backend("serial", tiny_spec)
+    with pytest.raises(ServoIOError, match="needs path"):
+        create_backend("livelink", tiny_spec)
+    with pytest.raises(ServoIOError, match="sim backend"):
+        create_backend("sim", tiny_spec, colour="red")
+
+
+def test_pulse_limits_clamp(tiny_spec) -> None:  # type: ignore[no-untyped-def]
+    limits = PulseLimits.from_spec(tiny_spec)
+    assert np.all(limits.low <= limits.neutral) and np.all(limits.neutral <= limits.high)
+    pulses, clamped = limits.clamp(np.full(len(tiny_spec.actuators), 2500.0))
+    assert clamped == len(tiny_spec.actuators)
+    np.testing.assert_array_equal(pulses, limits.high)
+    with pytest.raises(SafetyError, match="non-finite"):
+        limits.clamp(np.full(len(tiny_spec.actuators), np.nan))
+    with pytest.raises(SafetyError, match="shape"):
+        limits.clamp(np.zeros(2))
+
+
+def test_sim_records_and_clamps(tiny_spec) -> None:  # type: ignore[no-untyped-def]
+    events: list[str] = []
+    backend = SimBackend(tiny_spec, on_event=events.append)
+    with backend:
+        for k in range(5):
+            backend.send(frame_at(tiny_spec, k))
+        wild = frame_at(tiny_spec, 5)
+        backend.send(wild._replace(pulses_us=wild.pulses_us + 800.0))
+    assert backend.times.shape == (6,)
+    assert backend.commands.shape == (6, len(tiny_spec.actuators))
+    assert np.all(backend.pulses <= PulseLimits.from_spec(tiny_spec).high)
+    status = backend.status()
+    assert status.frames_sent == 6 and status.clamped == len(tiny_spec.actuators)
+    assert events and "clamped" in events[0]
+
+
+def test_sim_steps_a_simulator(tiny_spec) -> None:  # type: ignore[no-untyped-def]
+    class Recorder:
+        def step(self, commands):  # type: ignore[no-untyped-def]
+            return commands.sum()
+
+    backend = SimBackend(tiny_spec, simulator=Recorder())
+    backend.send(frame_at(tiny_spec, 0, command=0.25))
+    assert backend.simulated == [pytest.approx(0.25 * len(tiny_spec.actuators))]
+
+
+def test_livelink_csv_is_readable_and_flushed_per_frame(tiny_spec, tmp_path: Path) -> None:  # type: ignore[no-untyped-def]
+    path = tmp_path / "take.csv"
+    backend = LiveLinkBackend(tiny_spec, path)
+    backend.open()
+    for k in range(8):
+        backend.send(frame_at(tiny_spec, k))
+    # without close(): a crash now keeps all 8 frames
+    partial = read_coefficients(path)
+    assert partial.num_frames == 8
+    backend.close()
+    np.testing.assert_allclose(partial.time, np.arange(8) / 25, atol=1e-5)
+    np.testing.assert_allclose(partial.channel("jawOpen"), np.arange(8) / 10)
+    assert partial.head_pose is not None
+    np.testing.assert_allclose(partial.head_pose[0], [0.1, 0.0, -0.1])
+
+
+def test_livelink_streams_json_over_udp(tiny_spec, tmp_path: Path) -> None:  # type: ignore[no-untyped-def]
+    receiver = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
+    receiver.bind(("127.0.0.1", 0))
+    receiver.settimeout(2.0)
+    port = receiver.getsockname()[1]
+    backend = LiveLinkBackend(tiny_spec, tmp_path / "t.csv", stream=f"127.0.0.1:{port}")
+    with backend:
+        for k in range(3):
+            backend.send(frame_at(tiny_spec, k))
+    messages = [json.loads(receiver.recv(65536)) for _ in range(3)]
+    receiver.close()
+    assert [m["frame"] for m in messages] == [0, 1, 2]
+    assert messages[2]["blendshapes"]["JawOpen"] == pytest.approx(0.2)
+    assert len(messages[0]["blendshapes"]) == 51
+    assert messages[0]["head"] == {"yaw": 0.1, "pitch": 0.0, "roll": -0.1}
+    assert messages[1]["time"] == pytest.approx(0.04)
+
+
+def test_livelink_errors(tiny_spec, tmp_path: Path) -> None:  # type: ignore[no-untyped-def]
+    with pytest.raises(ServoIOError, match="HOST:PORT"):
+        LiveLinkBackend(tiny_spec, tmp_path / "t.csv", stream="localhost")
+    with pytest.raises(OutputError, match="cannot be written"):
+        LiveLinkBackend(tiny_spec, tmp_path / "missing" / "t.csv").open()
+    with pytest.raises(ServoIOError, match="before open"):
+        LiveLinkBackend(tiny_spec, tmp_path / "t.csv").send(frame_at(tiny_spec, 0))
+    assert parse_host_port("127.0.0.1:11111") == ("127.0.0.1", 11111)
+
+
+def test_serial_open_on_missing_port_is_a_clear_error(tiny_spec, tmp_path: Path) -> None:  # type: ignore[no-untyped-def]
+    backend = SerialBackend(tiny_spec, str(tmp_path / "ttyNONE"), timeout_s=0.2)
+    with pytest.raises(ServoIOError, match="cannot open serial port"):
+        backend.open()
+    assert not backend.status().connected
+
+
+def test_serial_over_a_silent_loopback_times_out(tiny_spec) -> None:  # type: ignore[no-untyped-def]
+    # pyserial's loop:// echoes our own frames back: no facekit device answers them
+    backend = SerialBackend(tiny_spec, "loop://", timeout_s=0.2)
+    with pytest.raises(ServoIOError, match="no answer to HELLO"):
+        backend.open()
