@@ -42,6 +42,18 @@ def test_region_goes_to_the_shapes_a_vertex_is_most_characteristic_of() -> None:
     assert scores.max() == pytest.approx(40 / 38, rel=0.05)  # peak = 99th percentile
 
 
+def test_a_vertex_many_shapes_of_a_region_use_belongs_to_it() -> None:
+    # columns 4-7 are at the peak of jawOpen and of two mouth shapes: the mouth (two shapes at
+    # their peak) outweighs the jaw (one), as on a lower lip
+    jaw = np.array([20, 30, 40, 40, 40, 40, 40, 40]) * 1e-3
+    roll = np.array([0, 0, 0, 0, 6, 6, 6, 6]) * 1e-3
+    shrug = np.array([0, 0, 0, 0, 5, 5, 5, 5]) * 1e-3
+    rig = strip_rig({"jawOpen": jaw, "mouthRollLower": roll, "mouthShrugLower": shrug})
+    labels = label_vertex_regions(rig, smoothing_iterations=0)
+    assert labels[::2].tolist() == ["jaw"] * 4 + ["mouth"] * 4
+    np.testing.assert_allclose(region_scores(rig)[8, 4], np.sqrt(2.0))
+
+
 def test_unmoved_vertices_are_static_and_stay_static() -> None:
     brow = np.array([5, 5, 4, 1, 0.4, 0.1, 0, 0]) * 1e-3
     rig = strip_rig({"browInnerUp": brow})

@@ -1,11 +1,13 @@
 """Label each vertex of a face rig with the facial region whose blendshapes move it.
 
 A blendshape belongs to the region its name starts with (:func:`facekit.arkit.region_of`). A
-vertex belongs to the region whose shapes it is most *characteristic* of: each blendshape's
+vertex belongs to the region whose shapes it is most *characteristic* of. Each blendshape's
 displacement magnitudes are divided by that shape's own peak, so every shape scores 1 where it
-acts most, and a vertex takes the region of its best-scoring shape. Without the normalisation
-``jawOpen`` (48 mm on a human rig) would claim the lips, which it moves a lot but which the
-mouth shapes move *most*. Vertices that no shape moves by more than
+acts most; a region's score at a vertex is the root-sum-square of its shapes' scores there, so
+a vertex that many shapes of one region use (the lower lip: rolled, shrugged, pressed,
+funnelled, pulled down...) belongs to it even where one shape of another region moves it as
+much relative to its own peak (``jawOpen`` carries the lower lip 48 mm on a human rig, about
+as far as the chin). Vertices that no shape moves by more than
 :data:`facekit.tolerances.MOVED_VERTEX_THRESHOLD` are ``"static"``.
 
 The labels can be overridden per vertex by a JSON or YAML file ``{region: [vertex indices]}``
@@ -44,9 +46,10 @@ def region_scores(
 ) -> NDArray[np.float64]:
     """(U, 6) how characteristic each vertex is of each region in :data:`REGIONS` order.
 
-    The score of a vertex for a region is the largest, over that region's blendshapes, of the
-    vertex's displacement divided by the shape's peak displacement (the :data:`PEAK_QUANTILE`
-    quantile of the magnitudes over the vertices it moves by more than ``moved_threshold``).
+    The score of a vertex for a region is the root-sum-square, over that region's blendshapes,
+    of the vertex's displacement divided by the shape's peak displacement (the
+    :data:`PEAK_QUANTILE` quantile of the magnitudes over the vertices it moves by more than
+    ``moved_threshold``).
 
     Args:
         rig: the face rig.
@@ -61,8 +64,8 @@ def region_scores(
         peak = float(np.quantile(magnitude[moved], PEAK_QUANTILE))
         column = REGIONS.index(region_of(name))
         normalised = np.where(moved, magnitude / peak, 0.0)
-        np.maximum(scores[:, column], normalised, out=scores[:, column])
-    return scores
+        scores[:, column] += normalised**2
+    return np.sqrt(scores)
 
 
 def region_magnitudes(
