@@ -275,6 +275,23 @@ class SerialBackend(BaseBackend):
         except (serial.SerialException, OSError) as error:
             self._lost(error)
 
+    def poll_status(self) -> DeviceStatus:
+        """Ask the device for a fresh STATUS (does not feed its watchdog) and wait for it.
+
+        Raises:
+            ServoIOError: not connected, or no answer within ``timeout_s``.
+        """
+        import serial
+
+        if self._serial is None:
+            raise ServoIOError(f"serial port {self.port} is not connected")
+        try:
+            frame = self._request(MessageType.STATUS_REQUEST, b"", MessageType.STATUS)
+        except (serial.SerialException, OSError) as error:
+            self._lost(error)
+            raise ServoIOError(f"serial port {self.port} lost while polling: {error}") from None
+        return decode_status(frame.payload)
+
     def status(self) -> BackendStatus:
         if self._serial is not None:
             import serial

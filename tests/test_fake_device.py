@@ -1,0 +1,190 @@
+"""The real serial path, through pyserial, to a pty running the firmware's C core.
+
+Covers a device that vanishes mid-run (reported, reconnected, playback goes on), one that
+answers garbage, one that never answers, the e-stop across a reconnection and the device's
+watchdog; and checks from the device's own log that nothing beyond the limits was ever sent.
+"""
+
+from __future__ import annotations
+
+import shutil
+import time
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from facekit.errors import InvalidChoiceError, ServoIOError
+from facekit.io.backends import ServoFrame
+from facekit.io.fake_device import FakeDevice, build_fake_device, read_device_log
+from facekit.io.protocol import StatusFlag, channel_limits
+from facekit.io.serial_backend import SerialBackend
+
+pytestmark = pytest.mark.skipif(shutil.which("gcc") is None, reason="gcc is not installed")
+
+
+@pytest.fixture(scope="module")
+def executable(tmp_path_factory: pytest.TempPathFactory) -> Path:
+    return build_fake_device(tmp_path_factory.mktemp("fk_device"))
+
+
+def wave(spec, k: int, overshoot: float = 0.0) -> ServoFrame:  # type: ignore[no-untyped-def]
+    """A frame moving every actuator; ``overshoot`` pushes pulses beyond the limits."""
+    commands = np.array([a.upper * np.sin(k / 4) ** 2 for a in spec.actuators])
+    pulses = np.array([float(a.pulse_us(c)) for a, c in zip(spec.actuators, commands, strict=True)])
+    return ServoFrame(k / 25, commands, pulses + overshoot)
+
+
+def channels_of(spec) -> list[int]:  # type: ignore[no-untyped-def]
+    return [a.channel.index for a in spec.actuators]
+
+
+def assert_within_limits(spec, device: FakeDevice) -> None:  # type: ignore[no-untyped-def]
+    limits = channel_limits(spec)
+    log = device.log()
+    assert len(log.received) > 0 and len(log.outputs) > 0
+    for channel, record in limits.items():
+        received = log.received[:, channel]
+        received = received[received > 0]
+        assert np.all((received >= record.min_us) & (received <= record.max_us)), channel
+        emitted = log.outputs[:, channel]
+        emitted = emitted[emitted > 0]
+        assert np.all((emitted >= record.min_us) & (emitted <= record.max_us)), channel
+    unused = [c for c in range(32) if c not in limits]
+    assert np.all(log.outputs[:, unused] == 0)
+
+
+def test_plays_through_the_pty_and_the_device_clamps_nothing(  # type: ignore[no-untyped-def]
+    tiny_spec, tmp_path: Path, executable: Path
+) -> None:
+    with FakeDevice(tmp_path, executable=executable) as device:
+        backend = SerialBackend(tiny_spec, device.port)
+        backend.open()
+        assert backend.firmware == (1, 0)
+        for k in range(20):
+            # beyond the limits on purpose: the host clamps before anything is sent
+            backend.send(wave(tiny_spec, k, overshoot=400.0 if k % 3 == 0 else 0.0))
+            time.sleep(0.005)
+        time.sleep(0.05)
+        status = backend.status()
+        backend.close()
+    assert status.frames_sent == 20 and status.frames_dropped == 0
+    assert status.clamped > 0  # the host did clamp ...
+    assert status.device is not None
+    assert status.device.clamped == 0  # ... so the device never had to
+    assert status.device.flags & StatusFlag.LIMITS
+    assert_within_limits(tiny_spec, device)
+
+
+def test_device_vanishes_mid_run_and_comes_back(  # type: ignore[no-untyped-def]
+    tiny_spec, tmp_path: Path, executable: Path
+) -> None:
+    events: list[str] = []
+    device = FakeDevice(tmp_path, executable=executable)
+    device.start()
+    backend = SerialBackend(
+        tiny_spec, device.port, on_event=events.append, reconnect_interval_s=0.05
+    )
+    backend.open()
+    for k in range(60):
+        if k == 15:
+            device.vanish()  # unplugged
+        if k == 30:
+            device.start()  # plugged in again, same port name
+        backend.send(wave(tiny_spec, k))
+        time.sleep(0.01)
+    status = backend.status()
+    backend.close()
+    device.vanish()
+    assert any("lost" in e for e in events)
+    assert any("reconnected" in e for e in events)
+    assert status.connected and status.reconnects == 1
+    assert 15 <= status.frames_dropped < 30
+    assert status.frames_sent + status.frames_dropped == 60
+    assert status.frames_sent > 30  # playback went on after the reconnection
+    assert_within_limits(tiny_spec, device)
+
+
+def test_device_replaced_by_garbage_is_reported_not_fatal(  # type: ignore[no-untyped-def]
+    tiny_spec, tmp_path: Path, executable: Path
+) -> None:
+    events: list[str] = []
+    good = FakeDevice(tmp_path / "good", executable=executable)
+    good.start()
+    backend = SerialBackend(
+        tiny_spec, good.port, on_event=events.append, reconnect_interval_s=0.05, timeout_s=0.1
+    )
+    backend.open()
+    backend.send(wave(tiny_spec, 0))
+    good.vanish()
+    bad = FakeDevice(tmp_path / "bad", behaviour="garbage")
+    bad.port = good.port  # the garbage device appears where the robot was
+    bad.start()
+    for k in range(1, 12):
+        backend.send(wave(tiny_spec, k))
+        time.sleep(0.01)
+    status = backend.status()
+    backend.close()
+    bad.vanish()
+    assert not status.connected
+    assert status.frames_dropped == 11
+    failures = [e for e in events if "reconnect failed" in e]
+    assert len(failures) == 1  # once per outage, not once per attempt
+    assert "not facekit frames" in failures[0]
+
+
+def test_garbage_and_silent_devices_fail_to_open_with_reasons(tiny_spec, tmp_path: Path) -> None:  # type: ignore[no-untyped-def]
+    garbage = FakeDevice(tmp_path / "g", behaviour="garbage")
+    with garbage, pytest.raises(ServoIOError, match="not facekit frames"):
+        SerialBackend(tiny_spec, garbage.port, timeout_s=0.2).open()
+    silent = FakeDevice(tmp_path / "s", behaviour="silent")
+    with silent, pytest.raises(ServoIOError, match="is the facekit firmware flashed"):
+        SerialBackend(tiny_spec, silent.port, timeout_s=0.2).open()
+    with pytest.raises(InvalidChoiceError, match="firmware, garbage, silent"):
+        FakeDevice(tmp_path, behaviour="flaky")
+
+
+def test_estop_is_latched_across_a_reconnection(  # type: ignore[no-untyped-def]
+    tiny_spec, tmp_path: Path, executable: Path
+) -> None:
+    device = FakeDevice(tmp_path, executable=executable)
+    device.start()
+    backend = SerialBackend(tiny_spec, device.port, reconnect_interval_s=0.01)
+    backend.open()
+    backend.send(wave(tiny_spec, 3))
+    backend.estop(True)
+    assert backend.poll_status().estopped
+    device.vanish()
+    device.start()  # the board was reset: it forgot the e-stop
+    for k in range(30):
+        backend.send(wave(tiny_spec, k))
+        time.sleep(0.01)
+    status = backend.status()
+    assert status.reconnects == 1
+    assert backend.poll_status().estopped
+    backend.estop(False)
+    assert not backend.poll_status().estopped
+    backend.close()
+    device.vanish()
+
+
+def test_device_watchdog_eases_to_neutral_when_the_host_goes_quiet(  # type: ignore[no-untyped-def]
+    tiny_spec, tmp_path: Path, executable: Path
+) -> None:
+    device = FakeDevice(tmp_path, executable=executable)
+    device.start()
+    backend = SerialBackend(tiny_spec, device.port, watchdog_s=0.05, ease_s=0.1)
+    backend.open()
+    for k in range(1, 6):
+        backend.send(wave(tiny_spec, k))
+        time.sleep(0.01)
+    time.sleep(0.4)  # the host stops: no frames, no heartbeat
+    assert backend.poll_status().watchdog_tripped
+    backend.close()
+    device.vanish()
+    log = read_device_log(device.log_path)
+    limits = channel_limits(tiny_spec)
+    final = log.outputs[-1]
+    for channel, record in limits.items():
+        assert final[channel] == record.neutral_us
+    assert StatusFlag.WATCHDOG in [StatusFlag(f) & StatusFlag.WATCHDOG for f in log.flags]
