@@ -1,0 +1,628 @@
+"""Inverse kinematics: ARKit coefficients (or raw skin targets) -> actuator commands.
+
+Per frame, with ``u`` the face actuators' commands (A,), ``y`` the skin target (3U,) and
+``W`` the per-vertex region weights::
+
+    minimise   1/2 || W^1/2 (d(u) - y) ||^2 + lambda/2 || u - u_ref ||^2
+    subject to lower <= u <= upper                 (calibrated command limits)
+               u in reach of the previous frame    (servo speed x one control tick)
+
+``d(u) = L u + Phi h(u)`` is the *exact* skin (:mod:`facekit.runtime.skin_model`): linear in
+translations, with the rotation remainder ``h`` of the few rotating control points. Because
+``y`` is the decoder's blend ``D c`` of reached blendshapes, every large product is formed once
+in :func:`build_ik`: ``H = L'WL + lambda I`` (A, A), ``L'WD`` (A, B), ``L'W Phi`` (A, 9R),
+``Phi'W Phi`` (9R, 9R), ``Phi'WD`` (9R, B). A frame then costs a few small matrix products.
+
+The solver iterates projected Newton steps with the fixed metric ``H`` on the exact objective
+(gradient through the exact rotations, backtracking on the exact objective), each step a small
+box-constrained QP. The QPs of a batch are solved together by a primal-dual active-set method
+whose reduced inverses are cached per active set (speech revisits few sets), with a bounded
+least-squares fallback (scipy BVLS) for the rare frame where active sets cycle. Without
+rotating control points one step is exact. The regulariser pulls towards ``u_ref``, the blend
+``c @ blendshape_commands`` of the commands that reached the blendshapes, so a pure blendshape
+is reached with the very commands the design found, and combinations stay well posed.
+
+Neck actuators follow an optional head pose (yaw, pitch, roll [rad], the Live Link head
+channels; pitch about the face's x axis, yaw about y, roll about z) and stay at 0 without one.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import NamedTuple
+
+import numpy as np
+from numpy.typing import NDArray
+
+from ..arkit import VERTEX_REGIONS
+from ..errors import RuntimeLayerError, require_choice
+from ..spec.model import RobotSpec
+from .decoder import coefficient_columns
+from .safety import COEFFICIENT_TOLERANCE, check_coefficients
+from .skin_model import SkinModel, remainder_gradient, rotation_remainder
+from .transmissions import Transmissions
+
+FloatArray = NDArray[np.float64]
+
+#: QP solvers: ``active-set`` (vectorised, cached; BVLS fallback) or ``bvls`` (scipy, per frame).
+IK_SOLVERS: tuple[str, ...] = ("active-set", "bvls")
+
+#: Regulariser weight relative to the mean diagonal of ``L'WL`` [-].
+DEFAULT_REGULARISATION = 1e-6
+
+#: Newton steps per frame at most.
+MAX_NEWTON_STEPS = 12
+
+#: A frame has converged when a Newton step moves its actuated skin by less than this RMS [m]
+#: (steps shrink ~5x each, so the frame is then within a few micrometres of its optimum).
+STEP_TOLERANCE_M = 1e-5
+
+#: Active-set iterations per QP before the BVLS fallback.
+MAX_ACTIVE_SET_ITERATIONS = 25
+
+#: Cached reduced inverses (one per active set) before the cache is emptied.
+CACHE_SIZE = 4096
+
+#: Frames per rate-limit consistency check in batch mode.
+_WINDOW = 512
+
+
+class IKStatistics(NamedTuple):
+    """What the solver has done since it was built.
+
+    Attributes:
+        frames: frames solved.
+        newton_steps: largest number of Newton steps one frame took.
+        qp_fallbacks: QPs that fell back to BVLS.
+        rate_limited_frames: frames solved again because the servo speed limit bound.
+    """
+
+    frames: int
+    newton_steps: int
+    qp_fallbacks: int
+    rate_limited_frames: int
+
+
+class _Terms(NamedTuple):
+    """Per-frame linear terms of the objective (T frames)."""
+
+    linear: FloatArray  # (T, A): L'W y + lambda u_ref
+    rotation: FloatArray  # (T, 9R): Phi'W y
+    reference: FloatArray  # (T, A): u_ref, inside the limits
+
+
+class BoxQP:
+    """Many box-constrained QPs ``min 1/2 v'Hv - q'v, lo <= v <= hi`` sharing one H.
+
+    Args:
+        hessian: (A, A) symmetric positive definite.
+        max_iterations: active-set iterations before a frame falls back to BVLS.
+    """
+
+    def __init__(
+        self, hessian: FloatArray, max_iterations: int = MAX_ACTIVE_SET_ITERATIONS
+    ) -> None:
+        self.hessian = np.ascontiguousarray(hessian)
+        self.diagonal = np.diag(self.hessian).copy()
+        self.max_iterations = max_iterations
+        self._factor = np.linalg.cholesky(self.hessian)  # H = F F'
+        self._cache: dict[bytes, FloatArray] = {}
+        self._bit_values = np.uint64(1) << np.arange(min(len(self.diagonal), 64), dtype=np.uint64)
+        self.fallbacks = 0
+
+    def _embedded_inverse(self, free: NDArray[np.bool_]) -> FloatArray:
+        """(A, A): the inverse of H restricted to ``free``, zero in the fixed rows and columns."""
+        key = np.packbits(free).tobytes()
+        inverse = self._cache.get(key)
+        if inverse is None:
+            if len(self._cache) >= CACHE_SIZE:
+                self._cache.clear()
+            index = np.nonzero(free)[0]
+            inverse = np.zeros_like(self.hessian)
+            inverse[np.ix_(index, index)] = np.linalg.inv(self.hessian[np.ix_(index, index)])
+            self._cache[key] = inverse
+        return inverse
+
+    def _solve_sets(self, q: FloatArray, bounds: FloatArray, free: NDArray[np.bool_]) -> FloatArray:
+        """Minimisers with the non-free variables fixed at ``bounds`` (0 where free): (n, A)."""
+        rhs = q - bounds @ self.hessian
+        if len(free) > 1 and free.shape[1] <= 64:
+            keys = free @ self._bit_values
+        elif len(free) > 1:
+            packed = np.ascontiguousarray(np.packbits(free, axis=1))
+            keys = packed.view(np.dtype((np.void, packed.shape[1]))).ravel()
+        if len(free) == 1 or np.all(keys == keys[0]):
+            return bounds + rhs @ self._embedded_inverse(free[0])
+        out = bounds.copy()
+        _, first, inverse = np.unique(keys, return_index=True, return_inverse=True)
+        order = np.argsort(inverse, kind="stable")
+        splits = np.flatnonzero(np.diff(inverse[order])) + 1
+        for group, rows in enumerate(np.split(order, splits)):
+            out[rows] += rhs[rows] @ self._embedded_inverse(free[first[group]])
+        return out
+
+    def solve(
+        self, q: FloatArray, lower: FloatArray, upper: FloatArray, warm: FloatArray
+    ) -> FloatArray:
+        """Solve n QPs.
+
+        Args:
+            q: (n, A) linear terms.
+            lower: (n, A) lower bounds.
+            upper: (n, A) upper bounds, ``>= lower``.
+            warm: (n, A) starting points (their active sets seed the iteration).
+
+        Returns:
+            (n, A) minimisers, inside the bounds.
+        """
+        v = np.clip(warm, lower, upper)
+        state = np.zeros(v.shape, dtype=np.int8)
+        pending = np.arange(len(v))
+        for iteration in range(self.max_iterations + 1):
+            vp, lo, hi = v[pending], lower[pending], upper[pending]
+            gradient = vp @ self.hessian - q[pending]
+            trial = vp - gradient / self.diagonal
+            sets = np.where(trial <= lo, -1, np.where(trial >= hi, 1, 0)).astype(np.int8)
+            if iteration > 0:
+                changed = np.any(sets != state[pending], axis=1)
+                pending, sets = pending[changed], sets[changed]
+                lo, hi = lo[changed], hi[changed]
+                if len(pending) == 0:
+                    return v
+            if iteration == self.max_iterations:
+                break
+            state[pending] = sets
+            bounds = np.where(sets < 0, lo, np.where(sets > 0, hi, 0.0))
+            v[pending] = self._solve_sets(q[pending], bounds, sets == 0)
+        v[pending] = self.solve_bvls(q[pending], lower[pending], upper[pending])
+        self.fallbacks += len(pending)
+        return v
+
+    def solve_bvls(self, q: FloatArray, lower: FloatArray, upper: FloatArray) -> FloatArray:
+        """Solve n QPs one by one with scipy's bounded-variable least squares (exact, slow)."""
+        from scipy.linalg import solve_triangular
+        from scipy.optimize import lsq_linear
+
+        out = np.empty_like(q)
+        matrix = self._factor.T  # H = R'R with R = F'
+        for k in range(len(q)):
+            target = solve_triangular(self._factor, q[k], lower=True)
+            lo, hi = lower[k], upper[k]
+            fixed = hi - lo <= 1e-12
+            result = lsq_linear(
+                matrix, target, bounds=(lo, np.where(fixed, lo + 1e-12, hi)), method="bvls"
+            )
+            out[k] = np.clip(result.x, lo, hi)
+        return out
+
+
+@dataclass(frozen=True)
+class IKProblem:
+    """Everything :func:`build_ik` precomputes (face actuators only; A = face actuators).
+
+    Attributes:
+        face: (A,) indices of the face actuators among all actuators.
+        neck: (N,) indices of the neck actuators.
+        hessian: (A, A) ``L'WL + lambda I``.
+        coefficient_map: (A, B) ``L'WD``.
+        rotation_coupling: (A, 9R) ``L'W Phi``.
+        rotation_gram: (9R, 9R) ``Phi'W Phi``.
+        rotation_map: (9R, B) ``Phi'WD``.
+        reference_commands: (B, A) the spec's blendshape commands of the face actuators.
+        regularisation: lambda.
+        weighted_linear: (A, 3U) ``L'W`` (raw skin targets).
+        weighted_rotation: (9R, 3U) ``Phi'W`` (raw skin targets).
+        rotation_maps: (R, 3, A) world rotation vector per face command.
+        neck_from_head: (N, 3) least-squares neck commands per head rotation vector.
+        columns: (B,) the spec's blendshape columns among the 51 coefficients.
+        vertex_weights: (U,) region weight per vertex.
+        actuated_weight: sum of the weights of vertices that some face actuator moves.
+    """
+
+    face: NDArray[np.int64]
+    neck: NDArray[np.int64]
+    hessian: FloatArray
+    coefficient_map: FloatArray
+    rotation_coupling: FloatArray
+    rotation_gram: FloatArray
+    rotation_map: FloatArray
+    reference_commands: FloatArray
+    regularisation: float
+    weighted_linear: FloatArray
+    weighted_rotation: FloatArray
+    rotation_maps: FloatArray
+    neck_from_head: FloatArray
+    columns: NDArray[np.int64]
+    vertex_weights: FloatArray
+    actuated_weight: float
+
+
+def region_vertex_weights(spec: RobotSpec, region_weights: dict[str, float] | None) -> FloatArray:
+    """(U,) per-vertex weights from per-region weights (regions not named weigh 1).
+
+    Raises:
+        InvalidChoiceError: a key is not a vertex region.
+        RuntimeLayerError: a weight is negative or not finite.
+    """
+    weights = np.ones(len(spec.neutral))
+    for region, value in (region_weights or {}).items():
+        require_choice("region in region_weights", region, VERTEX_REGIONS)
+        if not (np.isfinite(value) and value >= 0.0):
+            raise RuntimeLayerError(
+                f"region_weights[{region!r}] must be a finite weight >= 0, got {value!r}"
+            )
+        weights[spec.vertex_regions == region] = float(value)
+    return weights
+
+
+def _build_problem(
+    spec: RobotSpec, region_weights: dict[str, float] | None, regularisation: float
+) -> IKProblem:
+    if not (np.isfinite(regularisation) and regularisation > 0.0):
+        raise RuntimeLayerError(f"regularisation must be > 0, got {regularisation!r}")
+    face, neck = spec.face_actuator_indices, spec.neck_actuator_indices
+    if len(face) == 0:
+        raise RuntimeLayerError(f"robot {spec.name!r} has no face actuators to solve for")
+    skin = SkinModel.from_spec(spec)
+    vertex_weights = region_vertex_weights(spec, region_weights)
+    w = np.repeat(vertex_weights, 3)
+    linear = skin.linear[:, face]
+    weighted_linear = np.ascontiguousarray(linear.T * w)
+    weighted_rotation = np.ascontiguousarray(skin.rotation_basis.T * w)
+    basis = spec.blendshapes.reshape(len(spec.blendshape_names), -1).T  # (3U, B)
+    gram = weighted_linear @ linear
+    scale = float(np.trace(gram)) / len(face)
+    if not scale > 0.0:
+        raise RuntimeLayerError(
+            f"robot {spec.name!r}: no face actuator moves any skin that region_weights "
+            f"{region_weights} weighs; give some moved region a positive weight"
+        )
+    lam = regularisation * scale
+    moved = np.any(linear.reshape(-1, 3, len(face)) != 0.0, axis=(1, 2))
+    neck_rotation = np.array([spec.actuators[i].pose_per_unit[:3] for i in neck]).reshape(-1, 3)
+    return IKProblem(
+        face=face,
+        neck=neck,
+        hessian=gram + lam * np.eye(len(face)),
+        coefficient_map=weighted_linear @ basis,
+        rotation_coupling=weighted_linear @ skin.rotation_basis,
+        rotation_gram=weighted_rotation @ skin.rotation_basis,
+        rotation_map=weighted_rotation @ basis,
+        reference_commands=spec.blendshape_commands[:, face],
+        regularisation=lam,
+        weighted_linear=weighted_linear,
+        weighted_rotation=weighted_rotation,
+        rotation_maps=skin.rotation_maps[:, :, face],
+        neck_from_head=np.linalg.pinv(neck_rotation.T) if len(neck) else np.zeros((0, 3)),
+        columns=coefficient_columns(spec),
+        vertex_weights=vertex_weights,
+        actuated_weight=float(vertex_weights[moved].sum()),
+    )
+
+
+class IKSolver:
+    """Streaming and batch IK for one robot; build it with :func:`build_ik`.
+
+    The solver carries the previous frame's commands (neutral after :meth:`reset`):
+    :meth:`solve` warm-starts from them and limits the change to one tick of servo travel;
+    :meth:`solve_batch` continues from the same state and gives the same result as T calls of
+    :meth:`solve`, vectorised.
+    """
+
+    def __init__(
+        self, spec: RobotSpec, problem: IKProblem, *, rate_limit: bool, solver: str
+    ) -> None:
+        self.spec = spec
+        self.problem = problem
+        self.rate_limit = rate_limit
+        self.solver = solver
+        self.transmissions = Transmissions.from_spec(spec)
+        self._qp = BoxQP(problem.hessian)
+        self._rotation_maps = problem.rotation_maps
+        self._num_rotating = len(problem.rotation_maps)
+        # step' H step ~ sum of squared weighted skin changes, over the actuated vertices
+        self._change_tolerance = STEP_TOLERANCE_M**2 * problem.actuated_weight
+        self._previous = np.zeros(len(spec.actuators))
+        self._frames = 0
+        self._newton_steps = 0
+        self._rate_limited = 0
+
+    @property
+    def num_actuators(self) -> int:
+        """A, all actuators (face and neck)."""
+        return len(self.spec.actuators)
+
+    @property
+    def previous(self) -> FloatArray:
+        """(A,) the commands of the last solved frame."""
+        return self._previous.copy()
+
+    @property
+    def statistics(self) -> IKStatistics:
+        """Counters since the solver was built."""
+        return IKStatistics(
+            self._frames, self._newton_steps, self._qp.fallbacks, self._rate_limited
+        )
+
+    def reset(self, commands: FloatArray | None = None) -> None:
+        """Forget the stream: the next frame starts from ``commands`` (default neutral)."""
+        start = np.zeros(self.num_actuators) if commands is None else np.asarray(commands, float)
+        if start.shape != (self.num_actuators,) or not np.all(np.isfinite(start)):
+            raise RuntimeLayerError(f"reset commands must be ({self.num_actuators},) and finite")
+        self._previous = self.transmissions.clamp(start)
+
+    # ------------------------------------------------------------------ objective terms
+
+    def _coefficient_terms(self, coefficients: FloatArray) -> _Terms:
+        values = check_coefficients(np.atleast_2d(coefficients), tolerance=COEFFICIENT_TOLERANCE)
+        c = values[:, self.problem.columns]
+        face = self.problem.face
+        reference = np.clip(
+            c @ self.problem.reference_commands,
+            self.transmissions.lower[face],
+            self.transmissions.upper[face],
+        )
+        linear = c @ self.problem.coefficient_map.T + self.problem.regularisation * reference
+        return _Terms(linear, c @ self.problem.rotation_map.T, reference)
+
+    def _target_terms(self, targets: FloatArray) -> _Terms:
+        try:
+            y = np.asarray(targets, dtype=np.float64)
+        except (TypeError, ValueError) as error:
+            raise RuntimeLayerError(f"skin targets must be numbers: {error}") from None
+        num_vertices = len(self.spec.neutral)
+        if y.shape[-2:] != (num_vertices, 3) or y.ndim not in (2, 3):
+            raise RuntimeLayerError(
+                f"skin targets must be ({num_vertices}, 3) or (T, {num_vertices}, 3) metres, "
+                f"got shape {y.shape}"
+            )
+        if not np.all(np.isfinite(y)):
+            raise RuntimeLayerError("skin targets have NaN or infinite values")
+        flat = y.reshape(-1, 3 * num_vertices)
+        zeros = np.zeros((len(flat), len(self.problem.face)))
+        return _Terms(
+            flat @ self.problem.weighted_linear.T, flat @ self.problem.weighted_rotation.T, zeros
+        )
+
+    def _evaluate(self, u: FloatArray, terms: _Terms) -> tuple[FloatArray, FloatArray]:
+        """Exact objective (up to a per-frame constant) (n,) and ``q = H u - gradient`` (n, A).
+
+        ``q`` is the linear term of the Newton step's QP with metric ``H``.
+        """
+        p = self.problem
+        hu = u @ p.hessian
+        value = np.einsum("ta,ta->t", 0.5 * hu - terms.linear, u)
+        if not self._num_rotating:
+            return value, terms.linear
+        vectors = np.einsum("rka,ta->trk", self._rotation_maps, u)  # (n, R, 3)
+        h = rotation_remainder(vectors).reshape(len(u), -1)
+        coupling = h @ p.rotation_coupling.T  # (n, A)
+        gram = h @ p.rotation_gram
+        value += np.einsum("ta,ta->t", u, coupling)
+        value += np.einsum("tr,tr->t", 0.5 * gram - terms.rotation, h)
+        z = (u @ p.rotation_coupling + gram - terms.rotation).reshape(len(u), -1, 3, 3)
+        _, along = remainder_gradient(vectors, z)  # (n, R, 3)
+        chain = np.einsum("trk,rka->ta", along, self._rotation_maps)
+        return value, terms.linear - coupling - chain
+
+    def _solve_face(
+        self, terms: _Terms, lower: FloatArray, upper: FloatArray, warm: FloatArray
+    ) -> FloatArray:
+        """Face commands (n, A) minimising the exact objective in the boxes."""
+        u = np.clip(warm, lower, upper)
+        value, q = self._evaluate(u, terms)
+        active = np.arange(len(u))
+        steps = 0
+        for steps in range(1, MAX_NEWTON_STEPS + 1):  # noqa: B007
+            ua, lo, hi = u[active], lower[active], upper[active]
+            if self.solver == "bvls":
+                v = self._qp.solve_bvls(q, lo, hi)
+            else:
+                v = self._qp.solve(q, lo, hi, ua)
+            if not self._num_rotating:
+                u[active] = v
+                break
+            ta = _Terms(*(x[active] for x in terms))
+            v, value, q = self._backtrack(ua, v, value, ta)
+            delta = v - ua
+            change = np.einsum("ta,ta->t", delta @ self.problem.hessian, delta)
+            u[active] = v
+            keep = change > self._change_tolerance
+            active, value, q = active[keep], value[keep], q[keep]
+            if len(active) == 0:
+                break
+        self._newton_steps = max(self._newton_steps, steps)
+        return u
+
+    def _backtrack(
+        self, u: FloatArray, v: FloatArray, value: FloatArray, terms: _Terms
+    ) -> tuple[FloatArray, FloatArray, FloatArray]:
+        """Halve steps that do not decrease the exact objective (4 times at most, else stay).
+
+        Returns the accepted points with their objective values and QP terms.
+        """
+        new_value, new_q = self._evaluate(v, terms)
+        out = v.copy()
+        worse = np.nonzero(new_value > value + 1e-18 * np.abs(value))[0]
+        step = 0.5
+        while len(worse):
+            sub = _Terms(*(x[worse] for x in terms))
+            if step < 0.05:
+                out[worse] = u[worse]
+                new_value[worse], new_q[worse] = self._evaluate(u[worse], sub)
+                break
+            trial = u[worse] + step * (v[worse] - u[worse])
+            trial_value, trial_q = self._evaluate(trial, sub)
+            out[worse], new_value[worse], new_q[worse] = trial, trial_value, trial_q
+            worse = worse[trial_value > value[worse] + 1e-18 * np.abs(value[worse])]
+            step *= 0.5
+        return out, new_value, new_q
+
+    def _neck(self, head_pose: FloatArray | None, frames: int) -> FloatArray:
+        """Neck commands (frames, N), inside the limits (zeros without a head pose)."""
+        neck = self.problem.neck
+        if head_pose is None or len(neck) == 0:
+            return np.zeros((frames, len(neck)))
+        pose = np.asarray(head_pose, dtype=np.float64).reshape(-1, 3)
+        if len(pose) != frames or not np.all(np.isfinite(pose)):
+            raise RuntimeLayerError(
+                f"head_pose must be finite (yaw, pitch, roll) radians for each of {frames} "
+                f"frame(s), got shape {np.shape(head_pose)}"
+            )
+        vectors = pose[:, [1, 0, 2]]  # (pitch about x, yaw about y, roll about z)
+        commands = vectors @ self.problem.neck_from_head.T
+        return np.clip(commands, self.transmissions.lower[neck], self.transmissions.upper[neck])
+
+    def _assemble(self, face: FloatArray, neck: FloatArray) -> FloatArray:
+        out = np.zeros((len(face), self.num_actuators))
+        out[:, self.problem.face] = face
+        out[:, self.problem.neck] = neck
+        return self.transmissions.clamp(out)
+
+    def _stream(self, terms: _Terms, neck: FloatArray) -> FloatArray:
+        """One frame from the carried state, rate-limited: (A,)."""
+        if self.rate_limit:
+            low, high = self.transmissions.rate_bounds(self._previous)
+        else:
+            low, high = self.transmissions.lower, self.transmissions.upper
+        face = self.problem.face
+        u = self._solve_face(terms, low[None, face], high[None, face], self._previous[None, face])
+        out = self._assemble(u, neck)[0]
+        out[self.problem.neck] = np.clip(
+            out[self.problem.neck], low[self.problem.neck], high[self.problem.neck]
+        )
+        self._previous = out
+        self._frames += 1
+        return out.copy()
+
+    def _batch(self, terms: _Terms, neck: FloatArray) -> FloatArray:
+        count = len(terms.linear)
+        face = self.problem.face
+        lower = np.broadcast_to(self.transmissions.lower[face], (count, len(face)))
+        upper = np.broadcast_to(self.transmissions.upper[face], (count, len(face)))
+        out = self._assemble(self._solve_face(terms, lower, upper, terms.reference), neck)
+        if self.rate_limit:
+            self._enforce_rates(out, terms, neck)
+        self._previous = out[-1].copy()
+        self._frames += count
+        return out
+
+    def _enforce_rates(self, out: FloatArray, terms: _Terms, neck: FloatArray) -> None:
+        """Re-solve, as the stream would, the frames where the box-only solution is too fast."""
+        previous = self._previous
+        start = 0
+        count = len(out)
+        while start < count:
+            stop = min(start + _WINDOW, count)
+            chain = np.vstack([previous[None], out[start : stop - 1]])
+            low, high = self.transmissions.rate_bounds(chain)
+            fast = np.any(
+                (out[start:stop] < low - 1e-12) | (out[start:stop] > high + 1e-12), axis=1
+            )
+            if not fast.any():
+                previous, start = out[stop - 1], stop
+                continue
+            k = start + int(np.argmax(fast))
+            self._previous = out[k - 1].copy() if k > start else previous
+            while k < count:
+                box_only = out[k].copy()
+                out[k] = self._stream(_Terms(*(x[k : k + 1] for x in terms)), neck[k : k + 1])
+                self._frames -= 1
+                self._rate_limited += 1
+                k += 1
+                if np.max(np.abs(out[k - 1] - box_only)) < 1e-6:
+                    break
+            previous, start = out[k - 1], k
+
+    # ------------------------------------------------------------------ public
+
+    def solve(self, coefficients: FloatArray, head_pose: FloatArray | None = None) -> FloatArray:
+        """Commands for the next frame of a stream.
+
+        Args:
+            coefficients: (51,) in :data:`facekit.arkit.BLENDSHAPE_NAMES` order.
+            head_pose: optional (3,) head yaw, pitch, roll [rad] for the neck.
+
+        Returns:
+            (A,) commands, inside the limits and (with ``rate_limit``) one tick of servo travel
+            from the previous frame's.
+
+        Raises:
+            SafetyError: NaN, infinite or out-of-range coefficients (nothing is solved).
+            RuntimeLayerError: wrong shapes.
+        """
+        if np.ndim(coefficients) != 1:
+            raise RuntimeLayerError(
+                f"solve takes one frame (51,); use solve_batch for (T, 51), got {np.shape(coefficients)}"
+            )
+        terms = self._coefficient_terms(coefficients)
+        return self._stream(terms, self._neck(head_pose, 1))
+
+    def solve_batch(
+        self, coefficients: FloatArray, head_pose: FloatArray | None = None
+    ) -> FloatArray:
+        """Commands for T consecutive frames, continuing the stream (as T calls of :meth:`solve`).
+
+        Args:
+            coefficients: (T, 51).
+            head_pose: optional (T, 3) yaw, pitch, roll [rad].
+
+        Returns:
+            (T, A) commands.
+        """
+        if np.ndim(coefficients) != 2:
+            raise RuntimeLayerError(
+                f"solve_batch takes (T, 51) coefficients, got shape {np.shape(coefficients)}"
+            )
+        terms = self._coefficient_terms(coefficients)
+        if len(terms.linear) == 0:
+            return np.zeros((0, self.num_actuators))
+        return self._batch(terms, self._neck(head_pose, len(terms.linear)))
+
+    def solve_targets(
+        self, skin_targets: FloatArray, head_pose: FloatArray | None = None
+    ) -> FloatArray:
+        """Commands for raw skin targets (displacements from neutral [m]).
+
+        Args:
+            skin_targets: (U, 3) for the next frame of the stream, or (T, U, 3) for T frames.
+            head_pose: optional (3,) or (T, 3) yaw, pitch, roll [rad].
+
+        Returns:
+            (A,) or (T, A) commands.
+        """
+        terms = self._target_terms(skin_targets)
+        neck = self._neck(head_pose, len(terms.linear))
+        if np.ndim(skin_targets) == 2:
+            return self._stream(terms, neck)
+        return self._batch(terms, neck)
+
+
+def build_ik(
+    spec: RobotSpec,
+    *,
+    region_weights: dict[str, float] | None = None,
+    rate_limit: bool = True,
+    solver: str = "active-set",
+    regularisation: float = DEFAULT_REGULARISATION,
+) -> IKSolver:
+    """Precompute the IK of a robot.
+
+    Args:
+        spec: the robot.
+        region_weights: weight of each vertex region's skin error (regions not named: 1).
+        rate_limit: limit each frame's change to one control tick of servo travel.
+        solver: one of :data:`IK_SOLVERS`.
+        regularisation: weight of the pull towards the blendshape commands, relative to the
+            mean diagonal of ``L'WL``.
+
+    Returns:
+        A solver at the neutral pose.
+
+    Raises:
+        InvalidChoiceError: unknown solver or region.
+        RuntimeLayerError: weights or regularisation invalid, or no actuator moves weighted skin.
+    """
+    require_choice("IK solver", solver, IK_SOLVERS)
+    problem = _build_problem(spec, region_weights, regularisation)
+    return IKSolver(spec, problem, rate_limit=bool(rate_limit), solver=solver)
