@@ -136,10 +136,28 @@ class PhonemeFrontend(Frontend):
         decoder.start_utt()
         decoder.process_raw(pcm.tobytes(), full_utt=True)
         decoder.end_utt()
-        return segments_from_decoder(decoder)
+        return gate_silence(segments_from_decoder(decoder), samples)
 
     def features(self, audio: Audio) -> NDArray[np.float32]:
         return occupancy(self.segments(audio), frame_count(len(audio.samples)))
+
+
+#: Segments quieter than this (RMS, dB re full scale) are silence whatever the decoder says.
+SILENCE_FLOOR_DB = -55.0
+
+
+def gate_silence(
+    segments: list[PhonemeSegment], samples: NDArray[np.float32], floor_db: float = SILENCE_FLOOR_DB
+) -> list[PhonemeSegment]:
+    """Relabel as SIL the segments whose audio is below ``floor_db`` (the decoder hallucinates
+    phones in digital silence and hum)."""
+    out = []
+    for seg in segments:
+        piece = samples[int(seg.start * SPEECH_RATE_HZ) : int(seg.end * SPEECH_RATE_HZ)]
+        rms = float(np.sqrt(np.mean(piece.astype(np.float64) ** 2))) if len(piece) else 0.0
+        quiet = 20 * np.log10(rms + 1e-12) < floor_db
+        out.append(PhonemeSegment("SIL", seg.start, seg.end) if quiet else seg)
+    return out
 
 
 def segments_from_decoder(decoder: Any) -> list[PhonemeSegment]:
