@@ -402,4 +402,4 @@ def _default_simulator(spec: RobotSpec) -> Any:
         from ..runtime.simulator import Simulator
     except ImportError as error:
         raise ServoIOError(f"simulate=True needs facekit.runtime.simulator: {error}") from None
-    return Simulator(spec)
+    return Simulator(spec, dynamics=True)

@@ -1,0 +1,374 @@
+"""Real-time playback: coefficients -> safety -> IK -> safety -> pulses -> servo backend.
+
+One control tick every ``1 / spec.control_rate_hz`` seconds of wall-clock time:
+
+1. :meth:`SafetyGuard.check_coefficients` refuses NaN or out-of-range coefficients (for a
+   file: every frame, before anything moves);
+2. :meth:`IKSolver.solve` turns them into actuator commands;
+3. :meth:`SafetyGuard.filter` clamps and slew-limits them (:meth:`SafetyGuard.idle` when a
+   stream has no new frame: the watchdog holds, then eases to neutral);
+4. each actuator's calibration turns commands into pulses, and the backend sends them.
+
+The robot is brought to neutral before the first frame and eased back to neutral after the
+last one, also when playback is interrupted (Ctrl-C) or fails. An e-stop (:meth:`Player.estop`)
+holds neutral until :meth:`Player.release`. A late tick is never "caught up" by rushing: frames
+whose time has passed are skipped, so the face stays in sync with the audio.
+"""
+
+from __future__ import annotations
+
+import math
+import threading
+import time
+from collections.abc import Callable
+from pathlib import Path
+from typing import Any, NamedTuple, Protocol
+
+import numpy as np
+from numpy.typing import NDArray
+
+from ..errors import RuntimeLayerError, SpeechError
+from ..io.backends import BackendStatus, ServoBackend, ServoFrame
+from ..io.coefficients import CoefficientSequence, resample
+from ..spec.model import RobotSpec
+from .ik import IKSolver, build_ik
+from .safety import SafetyGuard
+from .transmissions import Transmissions
+
+FloatArray = NDArray[np.float64]
+
+#: Time at neutral before the first frame, so servos reach it at their own speed [s].
+SETTLE_S = 0.4
+
+
+class PlaybackReport(NamedTuple):
+    """What a playback did.
+
+    Attributes:
+        frames: coefficient frames sent (file) or ticks run (stream).
+        skipped: frames skipped because their time had passed (the loop was late).
+        late_ticks: ticks that started more than half a tick late.
+        max_lateness_s: worst start delay of a tick [s].
+        idle_ticks: stream ticks without a new frame (watchdog ticks).
+        duration_s: wall-clock time from the first frame to the last [s].
+        interrupted: True if Ctrl-C (KeyboardInterrupt) ended the playback.
+        backend: the backend's status at the end.
+    """
+
+    frames: int
+    skipped: int
+    late_ticks: int
+    max_lateness_s: float
+    idle_ticks: int
+    duration_s: float
+    interrupted: bool
+    backend: BackendStatus
+
+
+class AudioOutput(Protocol):
+    """Something that plays a clip: started at the first frame, stopped at the end."""
+
+    def start(self) -> None: ...
+
+    def stop(self) -> None: ...
+
+
+class SoundDeviceAudio:
+    """Plays an audio file through :mod:`sounddevice` (optional dependency, PortAudio).
+
+    Raises:
+        SpeechError: sounddevice or PortAudio is missing, or the file cannot be read.
+    """
+
+    def __init__(self, path: str | Path) -> None:
+        try:
+            import sounddevice
+        except (ImportError, OSError) as error:
+            raise SpeechError(
+                f"audio playback needs the sounddevice package and the PortAudio library "
+                f"(pip install 'facekit[audio]'; {error}); use --no-audio to play without sound"
+            ) from None
+        import soundfile
+
+        try:
+            samples, rate = soundfile.read(str(path), dtype="float32", always_2d=True)
+        except (RuntimeError, OSError) as error:  # soundfile raises LibsndfileError(RuntimeError)
+            raise SpeechError(f"{path}: cannot read audio ({error})") from None
+        self._sounddevice = sounddevice
+        self.samples = samples
+        self.rate_hz = int(rate)
+
+    def start(self) -> None:
+        self._sounddevice.play(self.samples, self.rate_hz)
+
+    def stop(self) -> None:
+        self._sounddevice.stop()
+
+
+class CommandPulses:
+    """Vectorised commands (A,) -> pulses (A,) [us], the same as each ``Actuator.pulse_us``."""
+
+    def __init__(self, spec: RobotSpec) -> None:
+        self.transmissions = Transmissions.from_spec(spec)
+        calibrations = [a.calibration for a in spec.actuators]
+        self.neutral = np.array([c.neutral_pulse_us for c in calibrations])
+        self.gain = np.array([c.direction * c.microseconds_per_degree for c in calibrations])
+        self.low = np.array([c.min_pulse_us for c in calibrations])
+        self.high = np.array([c.max_pulse_us for c in calibrations])
+
+    def __call__(self, commands: FloatArray) -> FloatArray:
+        angles = self.transmissions.angle_deg(self.transmissions.clamp(commands))
+        return np.clip(self.neutral + self.gain * angles, self.low, self.high)
+
+
+class Player:
+    """Plays coefficients on a robot through a backend, in real time.
+
+    Args:
+        spec: the robot.
+        backend: where the pulses go (opened and closed by each playback).
+        ik: the IK (default :func:`build_ik` of the spec).
+        guard: the safety guard (default ``SafetyGuard(spec)``).
+        settle_s: time at neutral before the first frame [s].
+        clock: monotonic wall clock [s].
+        sleep: sleeps for a number of seconds (tests pass a fake clock's).
+        on_event: called with one-line messages (late ticks, backend problems).
+    """
+
+    def __init__(
+        self,
+        spec: RobotSpec,
+        backend: ServoBackend,
+        *,
+        ik: IKSolver | None = None,
+        guard: SafetyGuard | None = None,
+        settle_s: float = SETTLE_S,
+        clock: Callable[[], float] = time.perf_counter,
+        sleep: Callable[[float], None] = time.sleep,
+        on_event: Callable[[str], None] | None = None,
+    ) -> None:
+        if not (math.isfinite(settle_s) and 0.0 <= settle_s <= 10.0):
+            raise RuntimeLayerError(f"settle_s must be in [0, 10] s, got {settle_s!r}")
+        self.spec = spec
+        self.backend = backend
+        self.ik = ik if ik is not None else build_ik(spec)
+        self.guard = guard if guard is not None else SafetyGuard(spec)
+        self.tick_s = 1.0 / spec.control_rate_hz
+        self.settle_s = float(settle_s)
+        self.clock = clock
+        self.sleep = sleep
+        self.on_event = on_event
+        self.pulses = CommandPulses(spec)
+        self._estop_request: bool | None = None
+        self._lock = threading.Lock()
+
+    # ------------------------------------------------------------------ e-stop
+
+    def estop(self) -> None:
+        """Request an e-stop (thread-safe): neutral from the next tick until :meth:`release`."""
+        with self._lock:
+            self._estop_request = True
+
+    def release(self) -> None:
+        """Request leaving the e-stop (thread-safe)."""
+        with self._lock:
+            self._estop_request = False
+
+    def _apply_estop_request(self) -> None:
+        with self._lock:
+            request, self._estop_request = self._estop_request, None
+        if request is True and not self.guard.estopped:
+            self.guard.estop()
+            self.backend.estop(True)
+            self._event("e-stop: holding neutral until released")
+        elif request is False and self.guard.estopped:
+            self.guard.release()
+            self.backend.estop(False)
+            self._event("e-stop released")
+
+    # ------------------------------------------------------------------ ticks
+
+    def _event(self, message: str) -> None:
+        if self.on_event is not None:
+            self.on_event(message)
+
+    def _send(
+        self,
+        play_s: float,
+        commands: FloatArray,
+        coefficients: FloatArray | None = None,
+        head_pose: FloatArray | None = None,
+    ) -> None:
+        frame = ServoFrame(play_s, commands, self.pulses(commands), coefficients, head_pose)
+        self.backend.send(frame)
+
+    def _wait_until(self, target: float) -> float:
+        now = self.clock()
+        if now < target:
+            self.sleep(target - now)
+            now = self.clock()
+        return now
+
+    def _to_neutral(self, start: float, play_s: float) -> None:
+        """Ease to neutral through the guard (slew-limited), then send exact neutral."""
+        neutral = self.guard.neutral()
+        ticks = math.ceil((self.guard.ease_s + 1.0) / self.tick_s)
+        target = self.clock()
+        for k in range(ticks):
+            now = self._wait_until(target + k * self.tick_s)
+            commands = self.guard.filter(neutral, now)
+            self._send(play_s + (now - start), commands)
+            if np.allclose(commands, neutral, atol=1e-12):
+                return
+        self._send(play_s, neutral)
+
+    def _settle(self) -> float:
+        """Neutral for ``settle_s``; returns the clock at the end."""
+        neutral = self.guard.neutral()
+        start = self.clock()
+        ticks = max(1, round(self.settle_s / self.tick_s))
+        for k in range(ticks):
+            now = self._wait_until(start + k * self.tick_s)
+            self._send(-self.settle_s + k * self.tick_s, self.guard.filter(neutral, now))
+        return self._wait_until(start + ticks * self.tick_s)
+
+    # ------------------------------------------------------------------ playback
+
+    def play(
+        self, sequence: CoefficientSequence, *, audio: AudioOutput | None = None
+    ) -> PlaybackReport:
+        """Play a whole sequence (any frame rate; resampled to the control rate by time).
+
+        The audio, if given, starts with playback time 0 of the sequence (its first frame is
+        shown at ``sequence.time[0]`` seconds after the audio starts).
+
+        Raises:
+            SafetyError: a coefficient is NaN or out of range (checked before anything moves).
+        """
+        frames = resample(sequence, self.spec.control_rate_hz)
+        values = self.guard.check_coefficients(frames.values)
+        head = frames.head_pose
+        times = frames.time
+        self.ik.reset()
+        counters = {"frames": 0, "skipped": 0, "late": 0}
+        worst = 0.0
+        interrupted = False
+        self.backend.open()
+        start = end = self.clock()
+        try:
+            start = self._settle()
+            if audio is not None:
+                audio.start()
+            k = 0
+            while k < len(values):
+                self._apply_estop_request()
+                target = start + float(times[k])
+                now = self._wait_until(target)
+                lateness = now - target
+                worst = max(worst, lateness)
+                if lateness > 0.5 * self.tick_s:
+                    counters["late"] += 1
+                due = math.floor((now - start - float(times[0])) / self.tick_s + 1e-9)
+                if due > k:  # frames whose time has passed are skipped, not rushed
+                    counters["skipped"] += min(due, len(values) - 1) - k
+                    k = min(due, len(values) - 1)
+                pose = None if head is None else head[k]
+                commands = self.guard.filter(self.ik.solve(values[k], pose), now)
+                self._send(float(times[k]), commands, values[k], pose)
+                counters["frames"] += 1
+                k += 1
+            end = self.clock()
+        except KeyboardInterrupt:
+            interrupted = True
+            end = self.clock()
+            self._event("interrupted: easing to neutral")
+        finally:
+            if audio is not None:
+                audio.stop()
+            self._finish(start, float(times[-1]))
+        if counters["skipped"]:
+            self._event(f"{counters['skipped']} frame(s) skipped to stay in time")
+        return PlaybackReport(
+            counters["frames"], counters["skipped"], counters["late"], worst, 0,
+            end - start, interrupted, self.backend.status(),
+        )  # fmt: skip
+
+    def play_stream(
+        self,
+        next_frame: Callable[[], FloatArray | None],
+        *,
+        stop: Callable[[], bool] | None = None,
+        max_ticks: int | None = None,
+    ) -> PlaybackReport:
+        """Play frames as they come (speech in real time, a network source).
+
+        Args:
+            next_frame: called once per tick without blocking; returns the newest (51,)
+                coefficients, or None if no new frame has come (the watchdog then holds the
+                last pose and, after ``guard.watchdog_s``, eases to neutral). Raising
+                StopIteration ends the stream.
+            stop: called once per tick; True ends the stream.
+            max_ticks: end after this many ticks.
+
+        Raises:
+            SafetyError: a frame is NaN or out of range (after easing back to neutral).
+        """
+        self.ik.reset()
+        ticks = idle = late = 0
+        worst = 0.0
+        interrupted = False
+        self.backend.open()
+        start = end = self.clock()
+        try:
+            start = self._settle()
+            while (max_ticks is None or ticks < max_ticks) and not (stop is not None and stop()):
+                self._apply_estop_request()
+                target = start + ticks * self.tick_s
+                now = self._wait_until(target)
+                worst = max(worst, now - target)
+                late += int(now - target > 0.5 * self.tick_s)
+                try:
+                    incoming = next_frame()
+                except StopIteration:
+                    break
+                if incoming is None:
+                    commands = self.guard.idle(now)
+                    self._send(ticks * self.tick_s, commands)
+                    idle += 1
+                else:
+                    values = self.guard.check_coefficients(np.asarray(incoming, dtype=np.float64))
+                    commands = self.guard.filter(self.ik.solve(values), now)
+                    self._send(ticks * self.tick_s, commands, values)
+                ticks += 1
+            end = self.clock()
+        except KeyboardInterrupt:
+            interrupted = True
+            end = self.clock()
+            self._event("interrupted: easing to neutral")
+        finally:
+            self._finish(start, ticks * self.tick_s)
+        return PlaybackReport(
+            ticks, 0, late, worst, idle, end - start, interrupted, self.backend.status()
+        )
+
+    def _finish(self, start: float, play_s: float) -> None:
+        """Neutral on every exit; a second Ctrl-C skips the ease but still sends neutral."""
+        try:
+            try:
+                self._to_neutral(start, play_s)
+            except KeyboardInterrupt:
+                self._send(play_s, self.guard.neutral())
+        finally:
+            self.backend.close()
+
+
+def play_file(
+    spec: RobotSpec,
+    sequence: CoefficientSequence,
+    backend: ServoBackend,
+    *,
+    audio: AudioOutput | None = None,
+    **options: Any,
+) -> PlaybackReport:
+    """Play a sequence on a backend in real time (a :class:`Player` for one playback)."""
+    return Player(spec, backend, **options).play(sequence, audio=audio)
