@@ -1,0 +1,88 @@
+"""``facekit play``: play a coefficient file on a robot in real time (with audio, if given)."""
+
+from __future__ import annotations
+
+import argparse
+import sys
+
+HELP = "play a coefficient file on a robot in real time"
+
+
+def add_arguments(parser: argparse.ArgumentParser) -> None:
+    parser.add_argument(
+        "coefficients", help="coefficient file (facekit CSV, Live Link Face CSV or OpenRoboExp)"
+    )
+    parser.add_argument("--robot", required=True, help="robot spec folder (designs/NAME)")
+    parser.add_argument(
+        "--backend", default="sim", choices=("sim", "serial", "livelink"), help="default: sim"
+    )
+    parser.add_argument("--port", help="serial: device or pyserial URL, e.g. /dev/ttyUSB0")
+    parser.add_argument("--baud", type=int, default=115200, help="serial: baud rate")
+    parser.add_argument(
+        "--out", help="livelink: Live Link Face CSV to write (default: COEFFICIENTS.livelink.csv)"
+    )
+    parser.add_argument(
+        "--stream", help="livelink: also send JSON frames over UDP to HOST:PORT (a virtual twin)"
+    )
+    parser.add_argument("--audio", help="audio file played in sync (needs sounddevice)")
+    parser.add_argument("--no-audio", action="store_true", help="ignore --audio")
+    parser.add_argument(
+        "--clip",
+        action="store_true",
+        help="clip coefficients outside [0, 1] instead of refusing the file",
+    )
+    parser.add_argument(
+        "--format",
+        default="auto",
+        choices=("auto", "facekit", "livelink", "openroboexp"),
+        help="coefficient file format (default: from the header)",
+    )
+    parser.add_argument("--quiet", action="store_true", help="print only errors")
+
+
+def run(args: argparse.Namespace) -> int:
+    from pathlib import Path
+
+    from ..errors import ServoIOError
+    from ..io.backends import create_backend
+    from ..io.coefficients import read_coefficients
+    from ..runtime.playback import Player, SoundDeviceAudio
+    from ..runtime.safety import SafetyGuard
+    from ..spec import load_spec
+
+    def say(message: str) -> None:
+        if not args.quiet:
+            print(message, file=sys.stderr)
+
+    spec = load_spec(args.robot)
+    sequence = read_coefficients(args.coefficients, format=args.format)
+    options: dict[str, object] = {"on_event": say}
+    if args.backend == "serial":
+        if not args.port:
+            raise ServoIOError("--backend serial needs --port (e.g. /dev/ttyUSB0)")
+        options.update(port=args.port, baudrate=args.baud)
+    elif args.backend == "livelink":
+        out = Path(args.out) if args.out else Path(args.coefficients).with_suffix(".livelink.csv")
+        options.update(path=out, stream=args.stream)
+    backend = create_backend(args.backend, spec, **options)
+    audio = SoundDeviceAudio(args.audio) if args.audio and not args.no_audio else None
+    guard = SafetyGuard(spec, coefficient_tolerance=float("inf")) if args.clip else None
+    player = Player(spec, backend, guard=guard, on_event=say)
+    say(
+        f"playing {sequence.num_frames} frames ({sequence.duration_s:.1f} s at "
+        f"{sequence.rate_hz:g} Hz) on {spec.name} via {args.backend} at {spec.control_rate_hz:g} Hz"
+    )
+    report = player.play(sequence, audio=audio)
+    status = report.backend
+    say(
+        f"played {report.frames} frames in {report.duration_s:.2f} s; skipped {report.skipped}, "
+        f"late {report.late_ticks} (worst {1e3 * report.max_lateness_s:.1f} ms); backend: "
+        f"{status.frames_sent} sent, {status.frames_dropped} dropped, {status.clamped} clamped, "
+        f"{status.reconnects} reconnects"
+    )
+    if args.backend == "livelink":
+        say(f"wrote {options['path']}")
+    if report.interrupted:
+        say("interrupted: the robot is at neutral")
+        return 130
+    return 0

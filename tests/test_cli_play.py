@@ -1,0 +1,103 @@
+"""``facekit play`` end to end: sim, livelink, serial (fake device) and the error paths."""
+
+from __future__ import annotations
+
+import shutil
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from facekit.arkit import BLENDSHAPE_NAMES
+from facekit.cli import main
+from facekit.io.coefficients import CoefficientSequence, read_coefficients, write_coefficients
+from facekit.spec import save_spec
+
+
+@pytest.fixture()
+def robot(tiny_spec, tmp_path: Path) -> Path:  # type: ignore[no-untyped-def]
+    return save_spec(tiny_spec, tmp_path / "robot")
+
+
+def clip_file(tmp_path: Path, jaw_peak: float = 0.8, frames: int = 8) -> Path:
+    values = np.zeros((frames, 51))
+    values[:, BLENDSHAPE_NAMES.index("jawOpen")] = np.linspace(0, jaw_peak, frames)
+    return write_coefficients(tmp_path / "clip.csv", CoefficientSequence.from_rate(values, 25.0))
+
+
+def test_play_on_sim(robot: Path, tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    assert main(["play", str(clip_file(tmp_path)), "--robot", str(robot)]) == 0
+    err = capsys.readouterr().err
+    assert "playing 8 frames" in err and "played 8 frames" in err
+    assert "0 dropped, 0 clamped" in err
+
+
+def test_play_to_livelink_csv(robot: Path, tmp_path: Path) -> None:
+    out = tmp_path / "twin.csv"
+    args = ["play", str(clip_file(tmp_path)), "--robot", str(robot), "--backend", "livelink"]
+    assert main([*args, "--out", str(out), "--quiet"]) == 0
+    take = read_coefficients(out)
+    jaw = take.channel("jawOpen")
+    # neutral frames, the 8 played frames, then the ease back (neutral again)
+    np.testing.assert_allclose(jaw[jaw > 0], np.linspace(0, 0.8, 8)[1:])
+    assert jaw[0] == 0.0 and jaw[-1] == 0.0
+
+
+@pytest.mark.skipif(shutil.which("gcc") is None, reason="gcc is not installed")
+def test_play_over_serial_to_fake_device(robot: Path, tmp_path: Path, tiny_spec) -> None:  # type: ignore[no-untyped-def]
+    from facekit.io.fake_device import FakeDevice
+    from facekit.io.protocol import channel_limits
+
+    with FakeDevice(tmp_path / "dev") as device:
+        args = ["play", str(clip_file(tmp_path)), "--robot", str(robot), "--backend", "serial"]
+        assert main([*args, "--port", device.port, "--quiet"]) == 0
+    log = device.log()
+    assert len(log.received) >= 8
+    limits = channel_limits(tiny_spec)
+    jaw = tiny_spec.actuators[2].channel.index
+    assert log.received[:, jaw].max() > limits[jaw].neutral_us  # the jaw opened
+    for channel, record in limits.items():
+        assert log.received[0, channel] == record.neutral_us  # neutral first
+        assert log.received[-1, channel] == record.neutral_us  # and last
+
+
+def test_play_errors(robot: Path, tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    clip = str(clip_file(tmp_path))
+    assert main(["play", clip, "--robot", str(robot), "--backend", "serial"]) == 1
+    assert "needs --port" in capsys.readouterr().err
+    missing = str(tmp_path / "ttyNONE")
+    assert (
+        main(["play", clip, "--robot", str(robot), "--backend", "serial", "--port", missing]) == 1
+    )
+    assert "cannot open serial port" in capsys.readouterr().err
+    broken = tmp_path / "broken.csv"
+    broken.write_text("time,jawOpen\n0,0.1\n0.04\n")
+    assert main(["play", str(broken), "--robot", str(robot)]) == 1
+    assert "broken.csv, line 3" in capsys.readouterr().err
+    assert main(["play", clip, "--robot", str(tmp_path / "no-robot")]) == 1
+    assert "error" in capsys.readouterr().err
+
+
+def test_out_of_range_needs_clip(
+    robot: Path, tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    clip = str(clip_file(tmp_path, jaw_peak=1.3))
+    assert main(["play", clip, "--robot", str(robot)]) == 1
+    assert "jawOpen" in capsys.readouterr().err
+    assert main(["play", clip, "--robot", str(robot), "--clip", "--quiet"]) == 0
+
+
+def test_audio_without_sound_library(
+    robot: Path, tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    try:
+        import sounddevice  # noqa: F401
+    except (ImportError, OSError):
+        pass
+    else:
+        pytest.skip("sounddevice works here; the missing-library path cannot be shown")
+    clip = str(clip_file(tmp_path))
+    assert main(["play", clip, "--robot", str(robot), "--audio", "speech.wav"]) == 1
+    assert "--no-audio" in capsys.readouterr().err
+    args = ["play", clip, "--robot", str(robot), "--audio", "speech.wav", "--no-audio", "--quiet"]
+    assert main(args) == 0
