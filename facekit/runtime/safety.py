@@ -181,7 +181,7 @@ class SafetyGuard:
 
         Holds the last output until ``watchdog_s`` has passed since the last frame (or since
         the first idle tick, when no frame ever came), then eases linearly to neutral over
-        ``ease_s``, slew-limited like every output.
+        the following ``ease_s``, slew-limited like every output.
         """
         now = _check_time(now_s)
         if self._estopped:
@@ -192,7 +192,7 @@ class SafetyGuard:
             if now - self._last_frame_s < self.watchdog_s:
                 return self._emit(self._last)
             self._ease_from = self._last.copy()
-            self._ease_start_s = now
+            self._ease_start_s = self._last_frame_s + self.watchdog_s
         fraction = min(max((now - self._ease_start_s) / self.ease_s, 0.0), 1.0)
         return self._emit(self._ease_from * (1.0 - fraction))
 

@@ -1,0 +1,107 @@
+"""``facekit simulate``: resampling, streamed npz, flags, errors without partial output."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from facekit.arkit import BLENDSHAPE_NAMES
+from facekit.cli import main
+from facekit.cli.simulate import NpzStreamWriter
+from facekit.errors import OutputError
+from facekit.io.coefficients import CoefficientSequence, write_coefficients
+from facekit.runtime import SkinModel
+from facekit.spec import save_spec
+
+
+@pytest.fixture()
+def robot(tiny_spec, tmp_path: Path) -> Path:
+    return save_spec(tiny_spec, tmp_path / "robot") or tmp_path / "robot"
+
+
+def _coefficients(path: Path, frames: int, rate: float, peak: float = 0.9) -> Path:
+    t = np.arange(frames) / rate
+    values = np.zeros((frames, len(BLENDSHAPE_NAMES)))
+    values[:, BLENDSHAPE_NAMES.index("jawOpen")] = peak * (0.5 + 0.5 * np.sin(2 * np.pi * t))
+    values[:, BLENDSHAPE_NAMES.index("mouthSmileLeft")] = 0.3
+    write_coefficients(path, CoefficientSequence.from_rate(values, rate))
+    return path
+
+
+def test_simulate_writes_resampled_streamed_npz(tiny_spec, robot: Path, tmp_path: Path) -> None:
+    source = _coefficients(tmp_path / "in.csv", 100, 50.0)  # 50 Hz in, 25 Hz out
+    out = tmp_path / "out.npz"
+    assert main(["simulate", str(robot), str(source), "-o", str(out), "--dynamics"]) == 0
+    with np.load(out) as data:
+        assert set(data.files) == {"time", "commands", "servo_commands", "vertices"}
+        assert data["time"].shape == (50,)
+        np.testing.assert_allclose(np.diff(data["time"]), 0.04)
+        commands, vertices = data["commands"], data["vertices"]
+        assert commands.shape == (50, 4) and vertices.shape == (50, 100, 3)
+        assert vertices.dtype == np.float32
+        limits = tiny_spec.command_limits
+        assert np.all(commands >= limits[:, 0]) and np.all(commands <= limits[:, 1])
+        skin = SkinModel.from_spec(tiny_spec).displacements(data["servo_commands"])
+        np.testing.assert_allclose(vertices, tiny_spec.neutral + skin, atol=1e-7)
+        assert np.abs(vertices - tiny_spec.neutral).max() > 1e-3  # the jaw moved
+    assert not list(tmp_path.glob(".out.npz.*"))
+
+
+def test_no_skin_and_smooth(robot: Path, tmp_path: Path) -> None:
+    source = _coefficients(tmp_path / "in.csv", 30, 25.0)
+    out = tmp_path / "out.npz"
+    assert main(["simulate", str(robot), str(source), "-o", str(out), "--no-skin", "--smooth"]) == 0
+    with np.load(out) as data:
+        assert "vertices" not in data.files and data["commands"].shape == (30, 4)
+
+
+def test_out_of_range_coefficients_need_clip(robot: Path, tmp_path: Path, capsys) -> None:
+    source = _coefficients(tmp_path / "in.csv", 30, 25.0, peak=1.4)
+    out = tmp_path / "out.npz"
+    assert main(["simulate", str(robot), str(source), "-o", str(out)]) == 1
+    assert "--clip" in capsys.readouterr().err and not out.exists()
+    assert main(["simulate", str(robot), str(source), "-o", str(out), "--clip"]) == 0
+
+
+def test_errors_are_reported_without_output(robot: Path, tmp_path: Path, capsys) -> None:
+    source = _coefficients(tmp_path / "in.csv", 10, 25.0)
+    assert main(["simulate", str(robot), str(source), "-o", str(tmp_path / "no" / "o.npz")]) == 1
+    assert "does not exist" in capsys.readouterr().err
+    assert main(["simulate", str(tmp_path / "nowhere"), str(source), "-o", "x.npz"]) == 1
+    (tmp_path / "bad.csv").write_text("time,notAShape\n0,1\n")
+    out = tmp_path / "o.npz"
+    assert main(["simulate", str(robot), str(tmp_path / "bad.csv"), "-o", str(out)]) == 1
+    assert not out.exists()
+
+
+def test_stream_writer_round_trips_and_aborts(tmp_path: Path) -> None:
+    path = tmp_path / "x.npz"
+    data = np.arange(24, dtype=np.float32).reshape(4, 2, 3)
+    with NpzStreamWriter(path) as archive:
+        archive.write("small", np.arange(3))
+        with archive.stream("big", data.shape, data.dtype) as member:
+            member.write(data[:1])
+            member.write(data[1:])
+    with np.load(path) as loaded:
+        np.testing.assert_array_equal(loaded["big"], data)
+        np.testing.assert_array_equal(loaded["small"], np.arange(3))
+    with (
+        pytest.raises(OutputError, match="2 of 4 rows"),
+        NpzStreamWriter(tmp_path / "y.npz") as archive,
+        archive.stream("big", data.shape, data.dtype) as member,
+    ):
+        member.write(data[:2])
+    assert not (tmp_path / "y.npz").exists() and not list(tmp_path.glob(".y.npz.*"))
+
+
+def test_import_is_light() -> None:
+    import subprocess
+    import sys
+
+    code = "import sys, facekit.cli.simulate; print(sorted(m for m in ('torch', 'matplotlib', 'scipy') if m in sys.modules))"
+    result = subprocess.run(
+        [sys.executable, "-c", code], capture_output=True, text=True, check=True
+    )
+    assert result.stdout.strip() == "[]"
