@@ -46,10 +46,10 @@ _EXPORTS: dict[str, str] = {
 
 __all__ = [
     "COEFFICIENT_TOLERANCE",
+    "IK_SOLVERS",
     "CausalSmoother",
     "IKSolver",
     "IKStatistics",
-    "IK_SOLVERS",
     "RobotDecoder",
     "SafetyGuard",
     "SimState",
