@@ -92,7 +92,7 @@ class TrackingReport:
         figure, axes = plt.subplots(figsize=(1.2 * len(names) + 2.0, 3.6), dpi=150)
         parts = axes.violinplot(data, showmedians=True, showextrema=False, widths=0.8)
         colours = plt.get_cmap("tab10")
-        bodies: list[Any] = list(parts["bodies"])
+        bodies: list[Any] = parts["bodies"]  # type: ignore[assignment]
         for k, body in enumerate(bodies):
             body.set_facecolor(colours(k % 10))
             body.set_edgecolor("black")
