@@ -15,7 +15,7 @@ from __future__ import annotations
 
 import contextlib
 import time
-from collections.abc import Callable
+from collections.abc import Callable, Mapping
 from typing import Any
 
 from ..errors import ServoIOError
@@ -25,6 +25,7 @@ from .protocol import (
     MAX_CHANNELS,
     MAX_PAYLOAD,
     PROTOCOL_VERSION,
+    ChannelLimits,
     DeviceError,
     DeviceStatus,
     Frame,
@@ -239,17 +240,58 @@ class SerialBackend(BaseBackend):
     # ------------------------------------------------------------------ interface
 
     def send(self, frame: ServoFrame) -> None:
+        pulses = self.safe_pulses(frame)
+        self._send_pulses(dict(zip(self._channels, (int(p) for p in pulses), strict=True)))
+
+    def send_pulses(self, pulses: Mapping[int, int]) -> None:
+        """Send raw pulses by channel [us] (calibration), clamped to the device limits.
+
+        Raises:
+            ServoIOError: a channel has no limits (it is not one of the spec's).
+        """
+        safe = {}
+        for channel, pulse in pulses.items():
+            if channel not in self._device_limits:
+                raise ServoIOError(
+                    f"channel {channel} has no limits; the spec's channels: "
+                    f"{', '.join(str(c) for c in sorted(self._device_limits))}"
+                )
+            record = self._device_limits[channel]
+            value = min(max(round(pulse), record.min_us), record.max_us)
+            if value != round(pulse):
+                self.clamped += 1
+            safe[channel] = value
+        self._send_pulses(safe)
+
+    def set_device_limits(self, limits: Mapping[int, ChannelLimits]) -> None:
+        """Replace some channels' firmware limits (calibration widens them) and send them.
+
+        They stay in force across reconnections until replaced again.
+
+        Raises:
+            ServoIOError: a record is invalid, or the device refused it.
+        """
+        for channel, record in limits.items():
+            if channel not in self._device_limits:
+                raise ServoIOError(f"channel {channel} is not one of the spec's channels")
+            record.check(channel)
+        self._device_limits.update(limits)
+        if self._serial is None:
+            return
+        for run in contiguous_runs(list(limits)):
+            for start in range(0, len(run), _LIMITS_PER_FRAME):
+                chunk = run[start : start + _LIMITS_PER_FRAME]
+                payload = set_limits_payload({c: self._device_limits[c] for c in chunk})
+                self._request(MessageType.SET_LIMITS, payload, MessageType.STATUS)
+
+    def _send_pulses(self, pulses: dict[int, int]) -> None:
         import serial
 
-        pulses = self.safe_pulses(frame)
         if self._serial is None and not self._try_reconnect():
             self.frames_dropped += 1
             return
-        payload = set_pulses_payload(
-            dict(zip(self._channels, (int(p) for p in pulses), strict=True))
-        )
         try:
-            self._write(MessageType.SET_PULSES, payload)
+            self._write(MessageType.SET_PULSES, set_pulses_payload(pulses))
             self._read()
         except (serial.SerialException, OSError) as error:
             self._lost(error)
