@@ -33,8 +33,11 @@ from .frontends.phonemes import PhonemeFrontend, PhonemeSegment, segments_from_d
 #: Default look-ahead of the streaming default model [s].
 DEFAULT_LOOKAHEAD_S = 0.12
 
-#: A streaming utterance is closed and a new one begun after this long [s], bounding memory.
-MAX_UTTERANCE_S = 30.0
+#: A streaming utterance is closed at the first pause after this long [s] (closing costs a
+#: backtrace over the utterance, so utterances are kept short) ...
+MIN_UTTERANCE_S = 5.0
+#: ... and in any case after this long [s], bounding memory and that cost.
+MAX_UTTERANCE_S = 15.0
 
 #: Signature of the robot coupling: ``on_frame(time_s, coefficients (51,))``.
 FrameCallback = Callable[[float, NDArray[np.float64]], None]
@@ -95,11 +98,16 @@ class StreamingDefault:
         pcm = (np.clip(data, -1.0, 1.0) * 32767.0).astype(np.int16)
         self._decoder.process_raw(pcm.tobytes(), False, False)
         self._samples += len(data)
-        if (self._samples - self._utt_start) / SPEECH_RATE_HZ > MAX_UTTERANCE_S:
+        length = (self._samples - self._utt_start) / SPEECH_RATE_HZ
+        if length > MIN_UTTERANCE_S and (length > MAX_UTTERANCE_S or self._in_pause(data)):
             self._decoder.end_utt()
             self._final.extend(self._partial())
             self._start()
         return self._emit(final=False)
+
+    def _in_pause(self, chunk: NDArray[np.float32]) -> bool:
+        rms = float(np.sqrt(np.mean(chunk.astype(np.float64) ** 2))) if len(chunk) else 0.0
+        return 20 * np.log10(rms + 1e-12) < -45.0
 
     def finish(self) -> list[tuple[float, NDArray[np.float64]]]:
         """End of stream: emit the remaining frames."""

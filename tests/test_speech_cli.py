@@ -1,0 +1,99 @@
+"""facekit animate / facekit train end to end on small inputs."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import numpy as np
+import soundfile
+
+from facekit.cli import main
+from facekit.io.coefficients import read_coefficients
+
+
+def _wav(path: Path, seconds: float = 2.0, rate: int = 8000, channels: int = 1) -> Path:
+    t = np.arange(int(seconds * rate)) / rate
+    buzz = 0.3 * np.sin(2 * np.pi * 150 * t) * (np.mod(t, 0.4) < 0.2)
+    data = np.repeat(buzz[:, None], channels, axis=1) if channels > 1 else buzz
+    soundfile.write(path, data, rate)
+    return path
+
+
+def test_animate_default_csv_and_livelink(tmp_path: Path) -> None:
+    wav = _wav(tmp_path / "phone.wav")  # 8 kHz telephone audio
+    assert main(["animate", str(wav), "-o", str(tmp_path / "out.csv")]) == 0
+    seq = read_coefficients(tmp_path / "out.csv")
+    assert seq.values.shape == (50, 51)
+    stereo = _wav(tmp_path / "stereo.wav", rate=48000, channels=2)
+    assert (
+        main(["animate", str(stereo), "-o", str(tmp_path / "ll.csv"), "--format", "livelink"]) == 0
+    )
+    assert read_coefficients(tmp_path / "ll.csv").values.shape[1] == 51
+
+
+def test_animate_clipping_and_silence(tmp_path: Path) -> None:
+    t = np.arange(16000) / 16000
+    soundfile.write(tmp_path / "clip.wav", np.clip(5 * np.sin(2 * np.pi * 200 * t), -1, 1), 16000)
+    soundfile.write(tmp_path / "silence.wav", np.zeros(16000), 16000)
+    for name in ("clip", "silence"):
+        assert (
+            main(["animate", str(tmp_path / f"{name}.wav"), "-o", str(tmp_path / f"{name}.csv")])
+            == 0
+        )
+        values = read_coefficients(tmp_path / f"{name}.csv").values
+        assert np.all(np.isfinite(values)) and np.all((values >= 0) & (values <= 1))
+
+
+def test_animate_errors_are_clean(tmp_path: Path, capsys) -> None:  # type: ignore[no-untyped-def]
+    (tmp_path / "empty.wav").write_bytes(b"")
+    assert main(["animate", str(tmp_path / "empty.wav"), "-o", str(tmp_path / "o.csv")]) == 1
+    assert "error" in capsys.readouterr().err
+    wav = _wav(tmp_path / "a.wav")
+    assert main(["animate", str(wav), "-o", str(tmp_path / "o.csv"), "--model", "missing.pt"]) == 1
+    assert main(["animate", str(wav)]) == 1
+    assert main(["animate", str(wav), "-o", str(tmp_path / "nodir" / "o.csv")]) == 1
+
+
+def test_animate_phoneme_timings(tmp_path: Path) -> None:
+    timings = tmp_path / "t.json"
+    timings.write_text(json.dumps([{"phoneme": "AA", "start": 0.0, "end": 0.3},
+                                   {"phoneme": "M", "start": 0.3, "end": 0.4}]))  # fmt: skip
+    assert main(["animate", "--phonemes", str(timings), "-o", str(tmp_path / "t.csv")]) == 0
+    assert read_coefficients(tmp_path / "t.csv").num_frames >= 10
+
+
+def test_stream_file_unpaced(tmp_path: Path) -> None:
+    wav = _wav(tmp_path / "s.wav", rate=16000)
+    out = tmp_path / "s.csv"
+    assert main(["animate", "--stream", "--input", str(wav), "--no-pacing", "-o", str(out)]) == 0
+    assert read_coefficients(out).num_frames == 50
+
+
+def test_train_cli_pairs(tmp_path: Path) -> None:
+    from facekit.arkit import BLENDSHAPE_NAMES
+    from facekit.io.coefficients import CoefficientSequence, write_coefficients
+
+    data = tmp_path / "data"
+    data.mkdir()
+    for i in range(2):
+        _wav(data / f"c{i}.wav", rate=16000)
+        values = np.zeros((50, 51))
+        values[:, BLENDSHAPE_NAMES.index("jawOpen")] = np.linspace(0, 1, 50)
+        write_coefficients(data / f"c{i}.take.csv", CoefficientSequence.from_rate(values, 25.0))
+    run = tmp_path / "runs" / "x"
+    assert main(["train", str(data), "-o", str(run), "--frontend", "mel", "--epochs", "1"]) == 0
+    assert (run / "best.pt").exists() and (run / "config.json").exists()
+    assert (
+        main(
+            [
+                "animate",
+                str(data / "c0.wav"),
+                "-o",
+                str(tmp_path / "c.csv"),
+                "--model",
+                str(run / "best.pt"),
+            ]
+        )
+        == 0
+    )

@@ -1,0 +1,46 @@
+"""TTS phoneme timings -> coefficients."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import pytest
+
+from facekit.arkit import BLENDSHAPE_NAMES
+from facekit.errors import SpeechError
+from facekit.speech.phoneme_timings import load_timings, parse_timings, timings_coefficients
+
+JAW = BLENDSHAPE_NAMES.index("jawOpen")
+
+
+def test_arpabet_and_ipa_timings(tmp_path: Path) -> None:
+    path = tmp_path / "t.json"
+    path.write_text(json.dumps([
+        {"phoneme": "HH", "start": 0.1, "end": 0.15}, {"phoneme": "ə", "start": 0.15, "end": 0.25},
+        {"phoneme": "L", "start": 0.25, "end": 0.3}, {"phoneme": "OW1", "start": 0.3, "end": 0.5},
+    ]))  # fmt: skip
+    segments = load_timings(path)
+    assert [s.phoneme for s in segments] == ["HH", "AH", "L", "OW"]
+    out = timings_coefficients(segments)
+    assert out.shape[1] == 51 and len(out) >= 20
+    assert out[round(0.4 * 25), JAW] > out[0, JAW]
+
+
+def test_milliseconds_and_wrapped_list() -> None:
+    segs = parse_timings({"phonemes": [{"phoneme": "m", "start_ms": 0, "end_ms": 80}]})
+    assert segs[0].phoneme == "M" and segs[0].end == pytest.approx(0.08)
+
+
+def test_bad_timings(tmp_path: Path) -> None:
+    with pytest.raises(SpeechError, match="does not exist"):
+        load_timings(tmp_path / "none.json")
+    (tmp_path / "bad.json").write_text("{not json")
+    with pytest.raises(SpeechError, match="JSON"):
+        load_timings(tmp_path / "bad.json")
+    with pytest.raises(SpeechError, match="start < end"):
+        parse_timings([{"phoneme": "AA", "start": 0.5, "end": 0.2}])
+    with pytest.raises(SpeechError, match="unknown phoneme"):
+        parse_timings([{"phoneme": "??", "start": 0, "end": 0.2}])
+    with pytest.raises(SpeechError, match="no phonemes"):
+        parse_timings([])
