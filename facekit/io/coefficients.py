@@ -231,54 +231,62 @@ class _Table:
         except OSError as error:
             raise CoefficientFileError(f"{path}: cannot be read ({error.strerror})") from None
         self.lines: list[int] = []
-        self.rows: list[list[str]] = []
+        self.texts: list[str] = []
         for number, line in enumerate(text.splitlines(), start=1):
             if line.strip():
                 self.lines.append(number)
-                self.rows.append([field.strip() for field in line.split(",")])
-        if not self.rows:
+                self.texts.append(line)
+        if not self.texts:
             raise CoefficientFileError(f"{path}: empty file; expected a header and frames")
+        self.header = [field.strip() for field in self.texts[0].split(",")]
 
     def error(self, row: int, message: str) -> CoefficientFileError:
         return CoefficientFileError(f"{self.path}, line {self.lines[row]}: {message}")
 
-    def body(self, width: int, what: str) -> list[list[str]]:
-        """The data rows (after the header), each checked to have ``width`` fields."""
-        rows = self.rows[1:]
+    def body(self, width: int, what: str) -> list[str]:
+        """The data rows' text (after the header), each checked to have ``width`` fields."""
+        rows = self.texts[1:]
         if not rows:
             raise CoefficientFileError(f"{self.path}: header only, no frames")
         for index, row in enumerate(rows, start=1):
-            if len(row) != width:
+            fields = row.count(",") + 1
+            if fields != width:
                 raise self.error(
-                    index,
-                    f"{len(row)} fields, expected {width} ({what}); truncated or corrupt row",
+                    index, f"{fields} fields, expected {width} ({what}); truncated or corrupt row"
                 )
         return rows
 
-    def numbers(self, rows: list[list[str]], columns: slice, what: str) -> NDArray[np.float64]:
-        """Parse ``rows[:, columns]`` as finite floats, naming the first bad cell."""
-        cells = [row[columns] for row in rows]
+    @staticmethod
+    def first_fields(rows: list[str]) -> list[str]:
+        """The first field of every row."""
+        return [row.split(",", 1)[0].strip() for row in rows]
+
+    def numbers(self, rows: list[str], columns: slice, what: str) -> NDArray[np.float64]:
+        """Parse ``columns`` of every row as finite floats, naming the first bad cell."""
+        start, stop = columns.start or 0, columns.stop
         try:
-            array = np.array(cells, dtype=np.float64)
+            # numpy's C parser; the slow path below only runs to explain a failure
+            array = np.loadtxt(
+                rows, delimiter=",", usecols=range(start, stop), ndmin=2, dtype=np.float64
+            )
         except ValueError:
             array = None
-        if array is not None and np.all(np.isfinite(array)):
-            return array.reshape(len(rows), -1)
-        start = columns.start or 0
-        for index, row in enumerate(cells, start=1):
-            for offset, cell in enumerate(row):
+        if array is not None and array.shape[0] == len(rows) and np.all(np.isfinite(array)):
+            return array
+        for index, row in enumerate(rows, start=1):
+            for offset, cell in enumerate(row.split(",")[start:stop]):
+                cell = cell.strip()
                 try:
                     number = float(cell)
                 except ValueError:
                     number = None
                 if number is None or not math.isfinite(number):
-                    header = self.rows[0]
-                    name = header[start + offset] if start + offset < len(header) else ""
+                    position = start + offset
+                    name = self.header[position] if position < len(self.header) else ""
                     label = f" ({name})" if name else ""
                     raise self.error(
                         index,
-                        f"field {start + offset + 1}{label} is {cell!r}; {what} must be finite "
-                        "numbers",
+                        f"field {position + 1}{label} is {cell!r}; {what} must be finite numbers",
                     )
         raise AssertionError("unreachable: a bad cell was detected but not found")
 
@@ -301,7 +309,7 @@ def _sequence(
 
 
 def _read_facekit(table: _Table) -> CoefficientSequence:
-    header = table.rows[0]
+    header = table.header
     columns: list[int] = []
     pose_columns: dict[int, int] = {}
     seen: dict[str, int] = {}
@@ -351,7 +359,7 @@ def _parse_timecode(text: str) -> tuple[int, float] | None:
 
 
 def _read_livelink(table: _Table, timecode_fps: float | None) -> CoefficientSequence:
-    header = table.rows[0]
+    header = table.header
     expected = ["Timecode", "BlendShapeCount", *LIVE_LINK_CSV_NAMES]
     if header[: len(expected)] != expected:
         for index, (got, want) in enumerate(zip(header, expected, strict=False)):
@@ -369,10 +377,10 @@ def _read_livelink(table: _Table, timecode_fps: float | None) -> CoefficientSequ
         )
     rows = table.body(len(header), "Timecode, BlendShapeCount, blendshapes and pose")
     stamps: list[tuple[int, float]] = []
-    for index, row in enumerate(rows, start=1):
-        stamp = _parse_timecode(row[0])
+    for index, first in enumerate(table.first_fields(rows), start=1):
+        stamp = _parse_timecode(first)
         if stamp is None:
-            raise table.error(index, f"timecode {row[0]!r}; expected HH:MM:SS:FF.mmm")
+            raise table.error(index, f"timecode {first!r}; expected HH:MM:SS:FF.mmm")
         stamps.append(stamp)
     data = table.numbers(rows, slice(1, len(header)), "BlendShapeCount, blendshapes and pose")
     seconds = np.array([s for s, _ in stamps], dtype=np.float64)
@@ -411,7 +419,7 @@ def _read_livelink(table: _Table, timecode_fps: float | None) -> CoefficientSequ
 
 
 def _read_openroboexp(table: _Table) -> CoefficientSequence:
-    header = table.rows[0]
+    header = table.header
     names: list[str] = []
     for position, name in enumerate(header[1:], start=2):
         if not is_blendshape_name(name):
@@ -428,9 +436,9 @@ def _read_openroboexp(table: _Table) -> CoefficientSequence:
         width,
         f"'k', milliseconds, {OPENROBOEXP_POSE_VALUES} pose values, {len(names)} coefficients",
     )
-    for index, row in enumerate(rows, start=1):
-        if row[0] != "k":
-            raise table.error(index, f"row starts with {row[0]!r}; OpenRoboExp rows start with 'k'")
+    for index, lead in enumerate(table.first_fields(rows), start=1):
+        if lead != "k":
+            raise table.error(index, f"row starts with {lead!r}; OpenRoboExp rows start with 'k'")
     data = table.numbers(rows, slice(1, width), "milliseconds, pose and coefficients")
     values = np.zeros((len(rows), NUM_BLENDSHAPES))
     first = 1 + OPENROBOEXP_POSE_VALUES
@@ -442,7 +450,7 @@ def _read_openroboexp(table: _Table) -> CoefficientSequence:
 
 
 def _detect(table: _Table) -> str:
-    first = table.rows[0][0]
+    first = table.header[0]
     if first == "time":
         return "facekit"
     if first == "Timecode":
@@ -477,13 +485,13 @@ def read_coefficients(
     table = _Table(Path(path))
     kind = _detect(table) if format == "auto" else format
     if kind == "facekit":
-        if table.rows[0][0] != "time":
-            raise table.error(0, f"first column is {table.rows[0][0]!r}; facekit CSV starts 'time'")
+        if table.header[0] != "time":
+            raise table.error(0, f"first column is {table.header[0]!r}; facekit CSV starts 'time'")
         return _read_facekit(table)
     if kind == "livelink":
         return _read_livelink(table, timecode_fps)
-    if table.rows[0][0] != "bs":
-        raise table.error(0, f"first field is {table.rows[0][0]!r}; OpenRoboExp files start 'bs'")
+    if table.header[0] != "bs":
+        raise table.error(0, f"first field is {table.header[0]!r}; OpenRoboExp files start 'bs'")
     return _read_openroboexp(table)
 
 
