@@ -39,7 +39,7 @@ from ..errors import RuntimeLayerError, require_choice
 from ..spec.model import RobotSpec
 from .decoder import coefficient_columns
 from .safety import COEFFICIENT_TOLERANCE, check_coefficients
-from .skin_model import SkinModel, remainder_gradient, rotation_remainder
+from .skin_model import SkinModel, remainder_gradient, rotation_terms
 from .transmissions import Transmissions
 
 FloatArray = NDArray[np.float64]
@@ -123,22 +123,24 @@ class BoxQP:
             self._cache[key] = inverse
         return inverse
 
-    def _solve_sets(self, q: FloatArray, bounds: FloatArray, free: NDArray[np.bool_]) -> FloatArray:
+    def _solve_sets(
+        self, q: FloatArray, bounds: FloatArray, free: NDArray[np.bool_]
+    ) -> FloatArray:
         """Minimisers with the non-free variables fixed at ``bounds`` (0 where free): (n, A)."""
         rhs = q - bounds @ self.hessian
-        if len(free) > 1 and free.shape[1] <= 64:
+        if free.shape[1] <= 64:
             keys = free @ self._bit_values
-        elif len(free) > 1:
+        else:
             packed = np.ascontiguousarray(np.packbits(free, axis=1))
             keys = packed.view(np.dtype((np.void, packed.shape[1]))).ravel()
-        if len(free) == 1 or np.all(keys == keys[0]):
+        if np.all(keys == keys[0]):
             return bounds + rhs @ self._embedded_inverse(free[0])
+        order = np.argsort(keys, kind="stable")
+        ordered = keys[order]
+        starts = np.flatnonzero(ordered[1:] != ordered[:-1]) + 1
         out = bounds.copy()
-        _, first, inverse = np.unique(keys, return_index=True, return_inverse=True)
-        order = np.argsort(inverse, kind="stable")
-        splits = np.flatnonzero(np.diff(inverse[order])) + 1
-        for group, rows in enumerate(np.split(order, splits)):
-            out[rows] += rhs[rows] @ self._embedded_inverse(free[first[group]])
+        for rows in np.split(order, starts):
+            out[rows] += rhs[rows] @ self._embedded_inverse(free[rows[0]])
         return out
 
     def solve(
@@ -155,28 +157,45 @@ class BoxQP:
         Returns:
             (n, A) minimisers, inside the bounds.
         """
-        v = np.clip(warm, lower, upper)
-        state = np.zeros(v.shape, dtype=np.int8)
-        pending = np.arange(len(v))
-        for iteration in range(self.max_iterations + 1):
-            vp, lo, hi = v[pending], lower[pending], upper[pending]
-            gradient = vp @ self.hessian - q[pending]
-            trial = vp - gradient / self.diagonal
-            sets = np.where(trial <= lo, -1, np.where(trial >= hi, 1, 0)).astype(np.int8)
-            if iteration > 0:
-                changed = np.any(sets != state[pending], axis=1)
-                pending, sets = pending[changed], sets[changed]
-                lo, hi = lo[changed], hi[changed]
-                if len(pending) == 0:
-                    return v
-            if iteration == self.max_iterations:
-                break
-            state[pending] = sets
+        if len(q) == 1:
+            return self._solve_one(q[0], lower[0], upper[0], warm[0])[None]
+        out = np.clip(warm, lower, upper)
+        rows = np.arange(len(q))
+        v, lo, hi = out, np.asarray(lower), np.asarray(upper)
+        state: NDArray[np.int8] | None = None
+        for _ in range(self.max_iterations + 1):
+            trial = v - (v @ self.hessian - q) / self.diagonal
+            sets = (trial >= hi).view(np.int8) - (trial <= lo).view(np.int8)
+            if state is not None:
+                changed = np.any(sets != state, axis=1)
+                if not changed.all():
+                    out[rows] = v
+                    rows, v, q, lo, hi, sets = (x[changed] for x in (rows, v, q, lo, hi, sets))
+                    if len(rows) == 0:
+                        return out
+            state = sets
             bounds = np.where(sets < 0, lo, np.where(sets > 0, hi, 0.0))
-            v[pending] = self._solve_sets(q[pending], bounds, sets == 0)
-        v[pending] = self.solve_bvls(q[pending], lower[pending], upper[pending])
-        self.fallbacks += len(pending)
-        return v
+            v = self._solve_sets(q, bounds, sets == 0)
+        self.fallbacks += len(rows)
+        out[rows] = self.solve_bvls(q, lo, hi)
+        return out
+
+    def _solve_one(
+        self, q: FloatArray, lower: FloatArray, upper: FloatArray, warm: FloatArray
+    ) -> FloatArray:
+        """:meth:`solve` for one QP (A,), with less per-call overhead (streaming)."""
+        v = np.clip(warm, lower, upper)
+        state: NDArray[np.int8] | None = None
+        for _ in range(self.max_iterations + 1):
+            trial = v - (self.hessian @ v - q) / self.diagonal
+            sets = (trial >= upper).view(np.int8) - (trial <= lower).view(np.int8)
+            if state is not None and np.array_equal(sets, state):
+                return v
+            state = sets
+            bounds = np.where(sets < 0, lower, np.where(sets > 0, upper, 0.0))
+            v = bounds + self._embedded_inverse(sets == 0) @ (q - self.hessian @ bounds)
+        self.fallbacks += 1
+        return self.solve_bvls(q[None], lower[None], upper[None])[0]
 
     def solve_bvls(self, q: FloatArray, lower: FloatArray, upper: FloatArray) -> FloatArray:
         """Solve n QPs one by one with scipy's bounded-variable least squares (exact, slow)."""
@@ -395,13 +414,14 @@ class IKSolver:
         if not self._num_rotating:
             return value, terms.linear
         vectors = np.einsum("rka,ta->trk", self._rotation_maps, u)  # (n, R, 3)
-        h = rotation_remainder(vectors).reshape(len(u), -1)
+        rotation, remainder, left = rotation_terms(vectors)
+        h = remainder.reshape(len(u), -1)
         coupling = h @ p.rotation_coupling.T  # (n, A)
         gram = h @ p.rotation_gram
         value += np.einsum("ta,ta->t", u, coupling)
         value += np.einsum("tr,tr->t", 0.5 * gram - terms.rotation, h)
         z = (u @ p.rotation_coupling + gram - terms.rotation).reshape(len(u), -1, 3, 3)
-        _, along = remainder_gradient(vectors, z)  # (n, R, 3)
+        along = remainder_gradient(rotation, left, z)  # (n, R, 3)
         chain = np.einsum("trk,rka->ta", along, self._rotation_maps)
         return value, terms.linear - coupling - chain
 
@@ -496,6 +516,14 @@ class IKSolver:
         return out.copy()
 
     def _batch(self, terms: _Terms, neck: FloatArray) -> FloatArray:
+        from threadpoolctl import threadpool_limits
+
+        # the batch is many thin products ((T, A) x (A, A)): one BLAS thread runs them several
+        # times faster than a thread pool (and does not fight other processes for cores)
+        with threadpool_limits(limits=1, user_api="blas"):
+            return self._batch_single_threaded(terms, neck)
+
+    def _batch_single_threaded(self, terms: _Terms, neck: FloatArray) -> FloatArray:
         count = len(terms.linear)
         face = self.problem.face
         lower = np.broadcast_to(self.transmissions.lower[face], (count, len(face)))

@@ -65,21 +65,33 @@ def rotation_remainder(vectors: FloatArray) -> FloatArray:
     return rotation_terms(vectors)[1]
 
 
-def remainder_gradient(vectors: FloatArray, weights: FloatArray) -> tuple[FloatArray, FloatArray]:
-    """The remainder and the gradient of ``<h(w), Z>`` with respect to ``w``.
+def remainder_gradient(
+    rotation: FloatArray, left_jacobian: FloatArray, weights: FloatArray
+) -> FloatArray:
+    """Gradient of ``<h(w), Z>`` with respect to the rotation vector ``w``: (..., 3).
 
     Args:
-        vectors: (..., 3) rotation vectors [rad].
+        rotation: (..., 3, 3) ``R = exp([w]x)`` (from :func:`rotation_terms`).
+        left_jacobian: (..., 3, 3) ``J_l(w)``.
         weights: (..., 3, 3) the matrices ``Z``.
 
-    Returns:
-        ``h`` (..., 3, 3) and ``d <h, Z> / dw`` (..., 3). Uses ``dR/dw_k = [J_l e_k]x R``, so
-        the gradient is ``J_l' m(Z R') - m(Z)`` (:func:`vee_of_antisymmetric`).
+    Uses ``dR/dw_k = [J_l e_k]x R``, so the gradient is ``J_l' m(Z R') - m(Z)``
+    (:func:`vee_of_antisymmetric`).
     """
-    rotation, remainder, left = rotation_terms(vectors)
-    through = vee_of_antisymmetric(weights @ np.swapaxes(rotation, -1, -2))
-    gradient = np.einsum("...ik,...i->...k", left, through) - vee_of_antisymmetric(weights)
-    return remainder, gradient
+    # m(Z R'), entry by entry: (Z R')_ab = sum_j Z_aj R_bj
+    z, r = weights, rotation
+    through = np.stack(
+        [
+            np.einsum("...j,...j->...", z[..., 2, :], r[..., 1, :])
+            - np.einsum("...j,...j->...", z[..., 1, :], r[..., 2, :]),
+            np.einsum("...j,...j->...", z[..., 0, :], r[..., 2, :])
+            - np.einsum("...j,...j->...", z[..., 2, :], r[..., 0, :]),
+            np.einsum("...j,...j->...", z[..., 1, :], r[..., 0, :])
+            - np.einsum("...j,...j->...", z[..., 0, :], r[..., 1, :]),
+        ],
+        axis=-1,
+    )
+    return np.einsum("...ik,...i->...k", left_jacobian, through) - vee_of_antisymmetric(weights)
 
 
 @dataclass(frozen=True)
