@@ -50,7 +50,7 @@ def assert_within_limits(spec, device: FakeDevice) -> None:  # type: ignore[no-u
         emitted = log.outputs[:, channel]
         emitted = emitted[emitted > 0]
         assert np.all((emitted >= record.min_us) & (emitted <= record.max_us)), channel
-    unused = [c for c in range(32) if c not in limits]
+    unused = [c for c in range(64) if c not in limits]
     assert np.all(log.outputs[:, unused] == 0)
 
 
@@ -188,3 +188,26 @@ def test_device_watchdog_eases_to_neutral_when_the_host_goes_quiet(  # type: ign
     for channel, record in limits.items():
         assert final[channel] == record.neutral_us
     assert StatusFlag.WATCHDOG in [StatusFlag(f) & StatusFlag.WATCHDOG for f in log.flags]
+
+
+def test_more_than_two_boards(tiny_spec, tmp_path: Path, executable: Path) -> None:  # type: ignore[no-untyped-def]
+    import dataclasses
+
+    from facekit.design.actuators import ServoChannel
+
+    neck = dataclasses.replace(tiny_spec.actuators[3], channel=ServoChannel(3, 2))  # channel 50
+    spec = dataclasses.replace(tiny_spec, actuators=(*tiny_spec.actuators[:3], neck))
+    two_boards = FakeDevice(tmp_path / "two", executable=executable)
+    with (
+        two_boards,
+        pytest.raises(ServoIOError, match="drives 32 channels; the spec uses channel 50"),
+    ):
+        SerialBackend(spec, two_boards.port).open()
+    with FakeDevice(tmp_path / "four", executable=executable, channels=64) as device:
+        backend = SerialBackend(spec, device.port)
+        backend.open()
+        for k in range(5):
+            backend.send(wave(spec, k))
+        backend.close()
+    received = device.log().received
+    assert np.all(received[:, 50] >= channel_limits(spec)[50].min_us)

@@ -48,7 +48,7 @@ class CCore:
         self.lib = library
         self.state = ctypes.create_string_buffer(library.fk_test_core_size())
         self.reply = ctypes.create_string_buffer(256)
-        library.fk_core_init(self.state, ctypes.c_uint32(now_ms))
+        library.fk_core_init(self.state, ctypes.c_uint32(now_ms), 32)
         self.now = now_ms
 
     def feed(self, data: bytes) -> bytes:
@@ -88,7 +88,7 @@ def core_library(tmp_path_factory: pytest.TempPathFactory) -> ctypes.CDLL:
     library.fk_core_output_us.restype = ctypes.c_uint16
     library.fk_core_output_us.argtypes = [ctypes.c_void_p, ctypes.c_uint]
     library.fk_core_tick.argtypes = [ctypes.c_void_p, ctypes.c_uint32]
-    library.fk_core_init.argtypes = [ctypes.c_void_p, ctypes.c_uint32]
+    library.fk_core_init.argtypes = [ctypes.c_void_p, ctypes.c_uint32, ctypes.c_uint8]
     return library
 
 

@@ -91,8 +91,8 @@ def test_set_pulses_payload_fills_gaps_with_zero() -> None:
     assert payload == struct.pack("<BB3H", 2, 3, 1500, 0, 1600)
     with pytest.raises(ServoIOError, match=r"outside 400\.\.2600"):
         set_pulses_payload({0: 3000})
-    with pytest.raises(ServoIOError, match=r"not in 0\.\.31"):
-        set_pulses_payload({32: 1500})
+    with pytest.raises(ServoIOError, match=r"not in 0\.\.63"):
+        set_pulses_payload({64: 1500})
     with pytest.raises(ServoIOError, match="no channels"):
         set_pulses_payload({})
 

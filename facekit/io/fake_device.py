@@ -31,6 +31,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from ..errors import ServoIOError, require_choice
+from .protocol import MAX_CHANNELS
 
 #: The repository's firmware folder (sources are not installed with the package).
 FIRMWARE_DIR = Path(__file__).resolve().parents[2] / "firmware"
@@ -96,9 +97,9 @@ class DeviceLog(NamedTuple):
     """What a fake device recorded.
 
     Attributes:
-        received: (N, 32) pulse values received per SET_PULSES frame [us]; -1 where a frame
+        received: (N, 64) pulse values received per SET_PULSES frame [us]; -1 where a frame
             did not address a channel, 0 where it said "unchanged".
-        outputs: (M, 32) the pulses it emitted after each change [us, 0 = off].
+        outputs: (M, 64) the pulses it emitted after each change [us, 0 = off].
         output_times_ms: (M,) device clock at those changes [ms].
         flags: status flags after each change.
     """
@@ -119,19 +120,19 @@ def read_device_log(path: Path) -> DeviceLog:
     for line in text.split("\n")[:-1]:  # the last piece may be a line still being written
         parts = line.split()
         if parts[0] == "R" and len(parts) >= 3:
-            row = [-1] * 32
+            row = [-1] * MAX_CHANNELS
             first = int(parts[2])
             for offset, value in enumerate(parts[3:]):
                 row[first + offset] = int(value)
             received.append(row)
-        elif parts[0] == "O" and len(parts) == 34:
+        elif parts[0] == "O" and len(parts) == 2 + MAX_CHANNELS:
             times.append(int(parts[1]))
             outputs.append([int(v) for v in parts[2:]])
         elif parts[0] == "S" and len(parts) == 3:
             flags.append(int(parts[2]))
     return DeviceLog(
-        np.array(received, dtype=np.int64).reshape(-1, 32),
-        np.array(outputs, dtype=np.int64).reshape(-1, 32),
+        np.array(received, dtype=np.int64).reshape(-1, MAX_CHANNELS),
+        np.array(outputs, dtype=np.int64).reshape(-1, MAX_CHANNELS),
         np.array(times, dtype=np.int64),
         tuple(flags),
     )
@@ -145,6 +146,7 @@ class FakeDevice:
         behaviour: one of :data:`BEHAVIOURS`.
         executable: a prebuilt fake-device executable (default: built into ``folder``).
         seed: random seed of the garbage behaviour.
+        channels: how many channels the firmware drives (16 per board; the sketch: 32).
     """
 
     def __init__(
@@ -154,7 +156,11 @@ class FakeDevice:
         behaviour: str = "firmware",
         executable: Path | None = None,
         seed: int = 0,
+        channels: int = 32,
     ) -> None:
+        if not 1 <= channels <= MAX_CHANNELS:
+            raise ServoIOError(f"channels must be in 1..{MAX_CHANNELS}, got {channels}")
+        self.channels = int(channels)
         self.behaviour = require_choice("fake device behaviour", behaviour, BEHAVIOURS)
         self.folder = Path(folder)
         self.folder.mkdir(parents=True, exist_ok=True)
@@ -188,7 +194,7 @@ class FakeDevice:
         if self.behaviour == "firmware":
             executable = self._executable or build_fake_device(self.folder)
             self._process = subprocess.Popen(
-                [str(executable), "--log", str(self.log_path)],
+                [str(executable), "--log", str(self.log_path), "--channels", str(self.channels)],
                 stdin=master,
                 stdout=master,
                 close_fds=True,

@@ -25,8 +25,9 @@ from ..spec import RobotSpec
 
 SYNC = b"\xfa\xce"
 PROTOCOL_VERSION = 1
-#: Channels the firmware drives: two PCA9685 boards of 16.
-MAX_CHANNELS = 32
+#: Most channels the protocol addresses: four PCA9685 boards of 16. A device says in its
+#: HELLO_REPLY how many it drives (the sketch's default: two boards, 32).
+MAX_CHANNELS = 64
 MAX_PAYLOAD = 200
 HEADER_SIZE = 8
 CRC_SIZE = 2

@@ -1,8 +1,9 @@
 /*
- * facekit servo board: ESP32 + two PCA9685 16-channel PWM boards (32 servos).
+ * facekit servo board: ESP32 + two (up to four) PCA9685 16-channel PWM boards.
  *
  * Wiring: PCA9685 #0 at I2C address 0x40 (channels 0-15), #1 at 0x41 (A0 bridged,
- * channels 16-31), SDA = GPIO21, SCL = GPIO22, servo power from a separate 5-6 V supply
+ * channels 16-31), and for a bigger robot #2 at 0x42 (32-47) and #3 at 0x43 (48-63): set
+ * BOARD_COUNT to match (the spec's `servo.board` numbers the boards the same way). SDA = GPIO21, SCL = GPIO22, servo power from a separate 5-6 V supply
  * (common ground with the ESP32). USB serial at 115200 baud to the host running
  * `facekit play --backend serial --port ...`.
  *
@@ -19,15 +20,18 @@
 #include "protocol_core.h"
 
 static const uint32_t BAUD_RATE = 115200;
-static const uint8_t BOARD_ADDRESSES[2] = {0x40, 0x41};
+static const unsigned BOARD_COUNT = 2;
+static const uint8_t BOARD_ADDRESSES[4] = {0x40, 0x41, 0x42, 0x43};
 static const float SERVO_FREQUENCY_HZ = 50.0f;
 /* Measure each board's oscillator once (see the Adafruit examples) for accurate pulses. */
 static const uint32_t OSCILLATOR_HZ = 27000000;
 static const uint32_t OUTPUT_PERIOD_MS = 5; /* refresh the PCA9685 outputs at 200 Hz */
 
-static Adafruit_PWMServoDriver boards[2] = {
+static Adafruit_PWMServoDriver boards[4] = {
     Adafruit_PWMServoDriver(BOARD_ADDRESSES[0]),
     Adafruit_PWMServoDriver(BOARD_ADDRESSES[1]),
+    Adafruit_PWMServoDriver(BOARD_ADDRESSES[2]),
+    Adafruit_PWMServoDriver(BOARD_ADDRESSES[3]),
 };
 
 static fk_core_t core;
@@ -49,13 +53,13 @@ void setup() {
     Serial.begin(BAUD_RATE);
     Wire.begin();
     Wire.setClock(400000);
-    for (auto &board : boards) {
-        board.begin();
-        board.setOscillatorFrequency(OSCILLATOR_HZ);
-        board.setPWMFreq(SERVO_FREQUENCY_HZ);
+    for (unsigned b = 0; b < BOARD_COUNT; b++) {
+        boards[b].begin();
+        boards[b].setOscillatorFrequency(OSCILLATOR_HZ);
+        boards[b].setPWMFreq(SERVO_FREQUENCY_HZ);
     }
-    fk_core_init(&core, millis());
-    for (unsigned channel = 0; channel < FK_MAX_CHANNELS; channel++) {
+    fk_core_init(&core, millis(), (uint8_t)(16 * BOARD_COUNT));
+    for (unsigned channel = 0; channel < 16 * BOARD_COUNT; channel++) {
         emitted[channel] = 0;
         emit(channel, 0);
     }
@@ -72,7 +76,7 @@ void loop() {
     fk_core_tick(&core, now);
     if (now - last_output_ms >= OUTPUT_PERIOD_MS) {
         last_output_ms = now;
-        for (unsigned channel = 0; channel < FK_MAX_CHANNELS; channel++) {
+        for (unsigned channel = 0; channel < 16 * BOARD_COUNT; channel++) {
             uint16_t pulse = fk_core_output_us(&core, channel);
             if (pulse != emitted[channel]) {
                 emit(channel, pulse);

@@ -58,8 +58,9 @@ size_t fk_encode_frame(uint8_t type, uint16_t seq, const uint8_t *payload, uint1
     return total;
 }
 
-void fk_core_init(fk_core_t *core, uint32_t now_ms) {
+void fk_core_init(fk_core_t *core, uint32_t now_ms, uint8_t channels) {
     memset(core, 0, sizeof(*core));
+    core->channels = channels == 0 ? 1u : (channels > FK_MAX_CHANNELS ? FK_MAX_CHANNELS : channels);
     core->state = STATE_SYNC0;
     core->now_ms = now_ms;
     core->last_tick_ms = now_ms;
@@ -108,7 +109,7 @@ static uint8_t handle_set_pulses(fk_core_t *core, const uint8_t *p, uint16_t n) 
     if (n != 2u + 2u * count) {
         return FK_ERR_LENGTH;
     }
-    if (first + count > FK_MAX_CHANNELS) {
+    if (first + count > core->channels) {
         return FK_ERR_CHANNEL;
     }
     if (core->flags & FK_FLAG_ESTOP) {
@@ -152,7 +153,7 @@ static uint8_t handle_set_limits(fk_core_t *core, const uint8_t *p, uint16_t n) 
     if (n != 2u + LIMIT_RECORD * count) {
         return FK_ERR_LENGTH;
     }
-    if (first + count > FK_MAX_CHANNELS) {
+    if (first + count > core->channels) {
         return FK_ERR_CHANNEL;
     }
     for (unsigned i = 0; i < count; i++) {
@@ -202,7 +203,7 @@ static size_t handle_frame(fk_core_t *core, uint8_t *reply, size_t cap) {
         }
         uint8_t h[HELLO_REPLY_LENGTH];
         h[0] = FK_PROTOCOL_VERSION;
-        h[1] = FK_MAX_CHANNELS;
+        h[1] = core->channels;
         h[2] = FK_FIRMWARE_MAJOR;
         h[3] = FK_FIRMWARE_MINOR;
         write_u16(h + 4, core->watchdog_ms);
@@ -359,7 +360,7 @@ void fk_core_tick(fk_core_t *core, uint32_t now_ms) {
 }
 
 uint16_t fk_core_output_us(const fk_core_t *core, unsigned channel) {
-    if (channel >= FK_MAX_CHANNELS || !core->active[channel]) {
+    if (channel >= core->channels || !core->active[channel]) {
         return 0;
     }
     const fk_limits_t *lim = &core->limits[channel];

@@ -27,7 +27,8 @@ extern "C" {
 #define FK_FIRMWARE_MAJOR 1u
 #define FK_FIRMWARE_MINOR 0u
 
-#define FK_MAX_CHANNELS 32u /* two PCA9685 boards of 16 */
+#define FK_MAX_CHANNELS 64u /* up to four PCA9685 boards of 16 */
+#define FK_DEFAULT_CHANNELS 32u /* two boards */
 #define FK_MAX_PAYLOAD 200u
 #define FK_HEADER_SIZE 8u /* sync0 sync1 version type seq(2) length(2) */
 #define FK_CRC_SIZE 2u
@@ -96,6 +97,8 @@ typedef struct {
     uint16_t target_us[FK_MAX_CHANNELS];
     int32_t position_ns[FK_MAX_CHANNELS]; /* current output [1e-3 us] */
 
+    uint8_t channels; /* channels this device drives (16 per board) */
+
     /* timing */
     uint32_t now_ms;
     uint32_t last_tick_ms;
@@ -120,7 +123,8 @@ uint16_t fk_crc16(const uint8_t *data, size_t length);
 size_t fk_encode_frame(uint8_t type, uint16_t seq, const uint8_t *payload, uint16_t length,
                        uint8_t *out, size_t cap);
 
-void fk_core_init(fk_core_t *core, uint32_t now_ms);
+/* channels: how many this device drives, 1..FK_MAX_CHANNELS (16 per PCA9685 board). */
+void fk_core_init(fk_core_t *core, uint32_t now_ms, uint8_t channels);
 
 /*
  * Feed one received byte. When it completes a frame that needs an answer, the reply frame is

@@ -5,7 +5,7 @@
  * talks to it through pyserial exactly as it would to the ESP32. Every SET_PULSES value it
  * receives and every change of its outputs is appended to the log file (if given):
  *     R <seq> <first> <v0> <v1> ...      raw pulse values received [us]
- *     O <ms> <out0> ... <out31>          outputs after a change [us, 0 = off]
+ *     O <ms> <out0> ... <out63>          outputs after a change [us, 0 = off]
  *     S <ms> <flags>                     status flags after a change
  */
 #define _POSIX_C_SOURCE 200809L
@@ -14,6 +14,7 @@
 #include <poll.h>
 #include <signal.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 #include <time.h>
 #include <unistd.h>
@@ -48,6 +49,7 @@ static int write_all(int fd, const uint8_t *data, size_t length) {
 
 int main(int argc, char **argv) {
     FILE *log = NULL;
+    int channels = FK_DEFAULT_CHANNELS;
     for (int i = 1; i < argc; i++) {
         if (strcmp(argv[i], "--log") == 0 && i + 1 < argc) {
             log = fopen(argv[++i], "a");
@@ -55,8 +57,10 @@ int main(int argc, char **argv) {
                 perror("fk_device: cannot open log");
                 return 2;
             }
+        } else if (strcmp(argv[i], "--channels") == 0 && i + 1 < argc) {
+            channels = atoi(argv[++i]);
         } else {
-            fprintf(stderr, "usage: fk_device [--log FILE]\n");
+            fprintf(stderr, "usage: fk_device [--log FILE] [--channels N]\n");
             return 2;
         }
     }
@@ -65,7 +69,11 @@ int main(int argc, char **argv) {
     signal(SIGPIPE, SIG_IGN);
 
     static fk_core_t core;
-    fk_core_init(&core, now_ms());
+    if (channels < 1 || channels > (int)FK_MAX_CHANNELS) {
+        fprintf(stderr, "fk_device: --channels must be 1..%u\n", FK_MAX_CHANNELS);
+        return 2;
+    }
+    fk_core_init(&core, now_ms(), (uint8_t)channels);
     uint16_t last_out[FK_MAX_CHANNELS] = {0};
     uint8_t last_flags = 0;
     uint8_t input[256];

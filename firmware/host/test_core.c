@@ -62,19 +62,19 @@ static void test_crc(void) {
 
 static void test_hello(void) {
     fk_core_t core;
-    fk_core_init(&core, 0);
+    fk_core_init(&core, 0, FK_DEFAULT_CHANNELS);
     send(&core, FK_MSG_HELLO, 7, NULL, 0, 0);
     CHECK(reply_type() == FK_MSG_HELLO_REPLY);
     CHECK(reply[4] == 7 && reply[5] == 0);
     CHECK(reply[FK_HEADER_SIZE] == FK_PROTOCOL_VERSION);
-    CHECK(reply[FK_HEADER_SIZE + 1] == FK_MAX_CHANNELS);
+    CHECK(reply[FK_HEADER_SIZE + 1] == FK_DEFAULT_CHANNELS);
     CHECK(fk_crc16(reply + 2, reply_length - 4) ==
           (uint16_t)(reply[reply_length - 2] | (reply[reply_length - 1] << 8)));
 }
 
 static void test_needs_limits_then_clamps_and_slews(void) {
     fk_core_t core;
-    fk_core_init(&core, 0);
+    fk_core_init(&core, 0, FK_DEFAULT_CHANNELS);
     pulse(&core, 3, 1500, 1, 0);
     CHECK(reply_type() == FK_MSG_STATUS && reply_error() == FK_ERR_NO_LIMITS);
     CHECK(fk_core_output_us(&core, 3) == 0);
@@ -100,7 +100,7 @@ static void test_needs_limits_then_clamps_and_slews(void) {
 
 static void test_watchdog_eases_to_neutral(void) {
     fk_core_t core;
-    fk_core_init(&core, 0);
+    fk_core_init(&core, 0, FK_DEFAULT_CHANNELS);
     uint8_t cfg[4];
     put16(cfg, 100); put16(cfg + 2, 500);
     send(&core, FK_MSG_CONFIG, 1, cfg, 4, 0);
@@ -131,7 +131,7 @@ static void test_watchdog_eases_to_neutral(void) {
 
 static void test_estop_latches_and_holds(void) {
     fk_core_t core;
-    fk_core_init(&core, 0);
+    fk_core_init(&core, 0, FK_DEFAULT_CHANNELS);
     limits(&core, 5, 1000, 2000, 1500, 500, 0);
     pulse(&core, 5, 2000, 1, 0);
     run(&core, 0, 200); /* 1500 -> 1600 */
@@ -155,7 +155,7 @@ static void test_estop_latches_and_holds(void) {
 
 static void test_bad_frames(void) {
     fk_core_t core;
-    fk_core_init(&core, 0);
+    fk_core_init(&core, 0, FK_DEFAULT_CHANNELS);
     uint8_t frame[FK_MAX_FRAME];
     /* corrupt CRC: counted, not answered */
     size_t n = fk_encode_frame(FK_MSG_HELLO, 1, NULL, 0, frame, sizeof frame);
@@ -187,7 +187,7 @@ static void test_bad_frames(void) {
     send(&core, 0x42, 5, NULL, 0, 0);
     CHECK(reply_error() == FK_ERR_TYPE);
     CHECK(reply[4] == 5 && reply[FK_HEADER_SIZE] == 4); /* echoes seq 5, last accepted 4 */
-    limits(&core, 31, 1000, 2000, 1500, 0, 0);
+    limits(&core, 31, 1000, 2000, 1500, 0, 0); /* the last of 32 channels */
     uint8_t p[6] = {31, 2};
     send(&core, FK_MSG_SET_PULSES, 6, p, 6, 0);
     CHECK(reply_error() == FK_ERR_CHANNEL);
@@ -207,7 +207,7 @@ static void test_bad_frames(void) {
 static void test_time_wraps(void) {
     fk_core_t core;
     uint32_t start = 0xFFFFFF00u;
-    fk_core_init(&core, start);
+    fk_core_init(&core, start, FK_DEFAULT_CHANNELS);
     limits(&core, 1, 1000, 2000, 1500, 1000, start);
     pulse(&core, 1, 2000, 1, start);
     for (uint32_t t = start; t != start + 200u; t++) fk_core_tick(&core, t + 1);
@@ -217,7 +217,7 @@ static void test_time_wraps(void) {
 
 static void test_zero_means_unchanged(void) {
     fk_core_t core;
-    fk_core_init(&core, 0);
+    fk_core_init(&core, 0, FK_DEFAULT_CHANNELS);
     limits(&core, 0, 1000, 2000, 1500, 0, 0);
     limits(&core, 2, 1000, 2000, 1500, 0, 0);
     uint8_t p[8] = {0, 3};
@@ -229,6 +229,23 @@ static void test_zero_means_unchanged(void) {
           fk_core_output_us(&core, 2) == 1100);
 }
 
+static void test_channel_count(void) {
+    fk_core_t core;
+    fk_core_init(&core, 0, 48); /* three boards */
+    send(&core, FK_MSG_HELLO, 1, NULL, 0, 0);
+    CHECK(reply[FK_HEADER_SIZE + 1] == 48);
+    limits(&core, 40, 1000, 2000, 1500, 0, 0);
+    CHECK(reply_error() == FK_ERR_NONE);
+    limits(&core, 48, 1000, 2000, 1500, 0, 0);
+    CHECK(reply_error() == FK_ERR_CHANNEL);
+    fk_core_init(&core, 0, 32);
+    limits(&core, 40, 1000, 2000, 1500, 0, 0);
+    CHECK(reply_error() == FK_ERR_CHANNEL);
+    CHECK(fk_core_output_us(&core, 40) == 0);
+    fk_core_init(&core, 0, 200); /* clamped to the maximum */
+    CHECK(core.channels == FK_MAX_CHANNELS);
+}
+
 int main(void) {
     test_crc();
     test_hello();
@@ -238,6 +255,7 @@ int main(void) {
     test_bad_frames();
     test_time_wraps();
     test_zero_means_unchanged();
+    test_channel_count();
     if (failures) {
         fprintf(stderr, "%d of %d checks failed\n", failures, checks);
         return 1;
