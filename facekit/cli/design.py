@@ -1,0 +1,86 @@
+"""``facekit design RIG --out designs/NAME``: design a robot face and export its spec."""
+
+from __future__ import annotations
+
+import argparse
+import sys
+from pathlib import Path
+
+HELP = "design a robot face from a face rig and export its spec"
+
+#: The paper's physical motion-space medians per region [mm], drawn for comparison.
+PAPER_MEDIANS_MM = {"nose": 1.76, "jaw": 8.63}
+
+
+def add_arguments(parser: argparse.ArgumentParser) -> None:
+    parser.add_argument(
+        "rig", help="face rig: OBJ folder, .glb/.gltf with morph targets, or facekit .npz"
+    )
+    parser.add_argument(
+        "--out", required=True, help="output folder for robot.yaml, robot.npz and the report"
+    )
+    parser.add_argument("--layout", help="YAML layout fixing some or all control points")
+    parser.add_argument(
+        "--control-points",
+        type=int,
+        default=21,
+        help="total control points (default: the paper's 21)",
+    )
+    parser.add_argument(
+        "--max-actuators", type=int, default=31, help="servo budget including the neck (default 31)"
+    )
+    parser.add_argument("--no-neck", action="store_true", help="leave out the 3-servo neck")
+    parser.add_argument(
+        "--units", choices=("m", "cm", "mm"), help="the rig's length unit (default: detect)"
+    )
+    parser.add_argument(
+        "--regions", help="JSON/YAML {region: [vertex indices]} overriding region labels"
+    )
+    parser.add_argument("--name", help="the design's name (default: the output folder's name)")
+    parser.add_argument("--quiet", action="store_true", help="no progress output")
+
+
+def run(args: argparse.Namespace) -> int:
+    from ..design.layout import load_layout
+    from ..design.optimise import DesignOptions, design_robot
+    from ..design.placement import scale_budget
+    from ..errors import OutputError
+    from ..rig.loading import load_rig
+    from ..spec.io import save_spec
+    from ..viz.plots import region_violin_plot
+
+    out = Path(args.out)
+    if out.exists() and not out.is_dir():
+        raise OutputError(f"--out {out} exists and is not a folder")
+    rig = load_rig(args.rig, units=args.units, regions=args.regions)
+    if not args.quiet:
+        for note in rig.notes:
+            print(f"note: {note}", file=sys.stderr)
+    layout = load_layout(args.layout, rig) if args.layout else None
+    budget = None if args.control_points == 21 else scale_budget(args.control_points)
+    options = DesignOptions(budget=budget, max_actuators=args.max_actuators, neck=not args.no_neck)
+    progress = (
+        None if args.quiet else (lambda message: print(f"  {message}", file=sys.stderr, flush=True))
+    )
+    result = design_robot(rig, options, layout, name=args.name or out.name, progress=progress)
+    report = result.report
+    save_spec(
+        result.spec,
+        out,
+        extra_files={
+            "report.json": report.write_json,
+            "motion_space_mm.png": lambda path: region_violin_plot(
+                report.errors_by_region(), path, "RMS error per blendshape [mm]",
+                f"{result.spec.name}: motion-space error (simulation)", PAPER_MEDIANS_MM,
+            ),
+            "motion_space_relative.png": lambda path: region_violin_plot(
+                report.errors_by_region(relative=True), path, "relative error per blendshape [-]",
+                f"{result.spec.name}: motion-space relative error",
+            ),
+        },
+    )  # fmt: skip
+    print(report.table())
+    print(
+        f"wrote {out}/robot.yaml, robot.npz, report.json, motion_space_mm.png, motion_space_relative.png"
+    )
+    return 0

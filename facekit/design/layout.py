@@ -1,0 +1,209 @@
+"""Designer layouts: control points fixed by hand in a YAML file, the optimiser doing the rest.
+
+A layout file::
+
+    budget: {brow: 4, eyelid: 4, eyeball: 2, nose: 2, cheek: 2, mouth: 6, jaw: 1}   # optional
+    control_points:
+      - name: mouth_corner_left
+        group: mouth                 # brow, eyelid, eyeball, nose, cheek, mouth, jaw
+        vertex: 1579                 # skin handles: a vertex index, or
+        # position: [0.024, -0.044, 0.047]   # metres, snapped to the nearest vertex
+        translation_bounds_mm: 12    # one number (+-), or {x: [lo, hi], y: [..], z: [..]}
+        rotation_bounds_deg: {x: [-20, 20], y: [-20, 20], z: [-10, 10]}
+      - name: jaw
+        group: jaw
+        pivot: [0.0, -0.025, -0.038] # joints: the pivot in metres
+        frame: {x_axis: [1, 0, 0], y_axis: [0, 1, 0], z_axis: [0, 0, 1]}   # optional
+
+Omitted frames are normal-aligned for skin handles and the face's axes for joints; omitted
+bounds take the optimiser's defaults.
+"""
+
+from __future__ import annotations
+
+import os
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import yaml
+
+from ..errors import LayoutError
+from ..rig.face_rig import FaceRig
+from .control_points import CONTROL_POINT_GROUPS, JOINT_GROUPS, ControlPoint, normal_aligned_frame
+from .mesh_graph import vertex_normals
+from .placement import (
+    EYEBALL_ROTATION_DEG,
+    HANDLE_ROTATION_DEG,
+    HANDLE_TRANSLATION_MM,
+    JAW_ROTATION_DEG,
+    JAW_TRANSLATION_MM,
+    validate_budget,
+)
+
+POINT_KEYS: tuple[str, ...] = (
+    "name", "group", "kind", "vertex", "position", "pivot", "frame",
+    "translation_bounds_mm", "rotation_bounds_deg",
+)  # fmt: skip
+TOP_KEYS: tuple[str, ...] = ("budget", "control_points")
+
+
+@dataclass(frozen=True)
+class Layout:
+    """Control points a designer fixed, and optionally the per-group budget."""
+
+    control_points: tuple[ControlPoint, ...]
+    budget: dict[str, int] | None = None
+
+
+def _bounds(value: Any, default: np.ndarray, where: str) -> np.ndarray:
+    if value is None:
+        return default
+    if isinstance(value, int | float) and not isinstance(value, bool):
+        return np.array([[-abs(value), abs(value)]] * 3, dtype=np.float64)
+    if isinstance(value, dict):
+        unknown = sorted(set(value) - {"x", "y", "z"})
+        if unknown:
+            raise LayoutError(f"{where}: unknown axes {unknown}; valid: x, y, z")
+        rows = []
+        for i, axis in enumerate("xyz"):
+            pair = value.get(axis, default[i].tolist())
+            if not (
+                isinstance(pair, list)
+                and len(pair) == 2
+                and all(isinstance(v, int | float) for v in pair)
+            ):
+                raise LayoutError(f"{where}.{axis}: must be [lower, upper], got {pair!r}")
+            rows.append(pair)
+        return np.array(rows, dtype=np.float64)
+    raise LayoutError(f"{where}: must be a number or {{x: [lo, hi], y: .., z: ..}}, got {value!r}")
+
+
+def _vector(value: Any, where: str) -> np.ndarray:
+    if not (
+        isinstance(value, list)
+        and len(value) == 3
+        and all(isinstance(v, int | float) and not isinstance(v, bool) for v in value)
+    ):
+        raise LayoutError(f"{where}: must be a list of 3 numbers, got {value!r}")
+    return np.array(value, dtype=np.float64)
+
+
+def parse_layout(document: Any, rig: FaceRig, source: str = "layout") -> Layout:
+    """Build a :class:`Layout` from parsed YAML data, against the rig it will be used on."""
+    if not isinstance(document, dict):
+        raise LayoutError(f"{source}: a layout must be a mapping with keys {', '.join(TOP_KEYS)}")
+    unknown = sorted(set(document) - set(TOP_KEYS))
+    if unknown:
+        raise LayoutError(f"{source}: unknown keys {unknown}; valid keys: {', '.join(TOP_KEYS)}")
+    budget = None
+    if "budget" in document:
+        raw = document["budget"]
+        if not isinstance(raw, dict) or not all(
+            isinstance(v, int) and not isinstance(v, bool) for v in raw.values()
+        ):
+            raise LayoutError(f"{source}: budget must map groups to integers, got {raw!r}")
+        budget = validate_budget(raw)
+    entries = document.get("control_points", [])
+    if not isinstance(entries, list):
+        raise LayoutError(f"{source}: control_points must be a list")
+    normals = vertex_normals(rig.neutral, rig.faces)
+    points = []
+    for i, entry in enumerate(entries):
+        where = f"{source}: control_points[{i}]"
+        if not isinstance(entry, dict):
+            raise LayoutError(f"{where}: must be a mapping")
+        unknown = sorted(set(entry) - set(POINT_KEYS))
+        if unknown:
+            raise LayoutError(
+                f"{where}: unknown keys {unknown}; valid keys: {', '.join(POINT_KEYS)}"
+            )
+        for key in ("name", "group"):
+            if not isinstance(entry.get(key), str):
+                raise LayoutError(f"{where}: needs a string {key!r}")
+        group = entry["group"]
+        if group not in CONTROL_POINT_GROUPS:
+            raise LayoutError(
+                f"{where}: unknown group {group!r}; valid: {', '.join(CONTROL_POINT_GROUPS)}"
+            )
+        kind = entry.get("kind", "joint" if group in JOINT_GROUPS else "skin")
+        if kind == "skin":
+            if "vertex" in entry:
+                vertex = entry["vertex"]
+                if not isinstance(vertex, int) or not (0 <= vertex < rig.num_vertices):
+                    raise LayoutError(
+                        f"{where}.vertex: must be a vertex index in 0..{rig.num_vertices - 1}, got {vertex!r}"
+                    )
+            elif "position" in entry:
+                position = _vector(entry["position"], f"{where}.position")
+                vertex = int(np.argmin(np.linalg.norm(rig.neutral - position, axis=1)))
+            else:
+                raise LayoutError(f"{where}: a skin handle needs 'vertex' or 'position'")
+            pivot = rig.neutral[vertex]
+            frame = normal_aligned_frame(normals[vertex])
+            translation_default = np.array(
+                [[-HANDLE_TRANSLATION_MM[1] / 2, HANDLE_TRANSLATION_MM[1] / 2]] * 3
+            )
+            rotation_default = np.array([[-HANDLE_ROTATION_DEG, HANDLE_ROTATION_DEG]] * 3)
+        else:
+            if "pivot" not in entry:
+                raise LayoutError(f"{where}: a joint needs a 'pivot' [m]")
+            vertex = -1
+            pivot = _vector(entry["pivot"], f"{where}.pivot")
+            frame = np.eye(3)
+            if group == "jaw":
+                translation_default = np.array([[-JAW_TRANSLATION_MM, JAW_TRANSLATION_MM]] * 3)
+                rotation_default = np.array(JAW_ROTATION_DEG)
+            else:
+                translation_default = np.zeros((3, 2))
+                rotation_default = np.array(
+                    [[-EYEBALL_ROTATION_DEG, EYEBALL_ROTATION_DEG]] * 2 + [[-5.0, 5.0]]
+                )
+        if "frame" in entry:
+            raw = entry["frame"]
+            if not isinstance(raw, dict) or sorted(raw) != ["x_axis", "y_axis", "z_axis"]:
+                raise LayoutError(f"{where}.frame: must have exactly x_axis, y_axis, z_axis")
+            frame = np.column_stack(
+                [_vector(raw[f"{a}_axis"], f"{where}.frame.{a}_axis") for a in "xyz"]
+            )
+        try:
+            points.append(
+                ControlPoint(
+                    name=entry["name"],
+                    group=group,
+                    kind=kind,
+                    pivot=pivot,
+                    frame=frame,
+                    translation_bounds_mm=_bounds(
+                        entry.get("translation_bounds_mm"),
+                        translation_default,
+                        f"{where}.translation_bounds_mm",
+                    ),
+                    rotation_bounds_deg=_bounds(
+                        entry.get("rotation_bounds_deg"),
+                        rotation_default,
+                        f"{where}.rotation_bounds_deg",
+                    ),
+                    vertex=vertex,
+                )  # fmt: skip
+            )
+        except LayoutError as error:
+            raise LayoutError(f"{where}: {error}") from error
+    names = [p.name for p in points]
+    repeated = sorted({n for n in names if names.count(n) > 1})
+    if repeated:
+        raise LayoutError(f"{source}: control point names must be unique; repeated: {repeated}")
+    return Layout(tuple(points), budget)
+
+
+def load_layout(path: str | os.PathLike[str], rig: FaceRig) -> Layout:
+    """Read a layout YAML file (safe loader) for a rig."""
+    file = Path(path)
+    try:
+        document = yaml.safe_load(file.read_text(encoding="utf-8"))
+    except OSError as error:
+        raise LayoutError(f"cannot read layout {file}: {error.strerror}") from error
+    except yaml.YAMLError as error:
+        raise LayoutError(f"{file}: not valid YAML: {error}") from error
+    return parse_layout(document, rig, str(file))

@@ -1,0 +1,394 @@
+"""The design optimiser: control points, skinning weights and actuators for a face rig.
+
+Alternating convex blocks, as skinning-decomposition methods (SSDR, Dem Bones) do:
+
+1. place control points under the per-group budget (designer-fixed ones kept),
+2. fit every blendshape's control-point poses inside their B6DOF bounds (bounded
+   Gauss-Newton on exact FK), then solve the skinning weights (one convex QP); repeat,
+3. derive the actuation topology from those poses (:mod:`facekit.design.actuation`),
+4. fit every blendshape's actuator commands inside their limits, then the weights; repeat,
+5. the reached blendshapes are the exact FK of the final commands.
+
+The loss is the paper's: squared vertex error plus ``mouth_weight`` times the mouth vertices'
+squared error, each blendshape scaled by its own size (floored) so small shapes count too.
+Deterministic for a given rig, options and layout.
+"""
+
+from __future__ import annotations
+
+import time
+from collections.abc import Callable, Mapping
+from dataclasses import dataclass, field
+
+import numpy as np
+from numpy.typing import NDArray
+
+from ..errors import DesignError, require_choice
+from ..kinematics import skin_displacements
+from ..rig.face_rig import FaceRig
+from ..spec.model import RobotSpec
+from ..tolerances import MOVED_VERTEX_THRESHOLD
+from .actuation import (
+    NECK_AXES,
+    ActuatorDirections,
+    actuation_matrix,
+    build_actuators,
+    derive_directions,
+    directions_matrix,
+    normalise_directions,
+    skin_metrics,
+)
+from .actuators import Actuator
+from .control_points import ControlPoint, stack_control_points
+from .influences import Influences
+from .layout import Layout
+from .placement import place_control_points, validate_budget
+from .pose_fit import build_shape_fitter, refine_directions
+from .skinning import WEIGHT_SOLVERS, build_influences, solve_weights
+from .validation import MotionSpaceReport, motion_space_report
+
+FloatArray = NDArray[np.float64]
+Progress = Callable[[str], None]
+
+
+@dataclass(frozen=True)
+class DesignOptions:
+    """Settings of the design optimiser.
+
+    Attributes:
+        budget: control points per group (default: the paper's 21).
+        max_actuators: servo budget including the 3-servo neck (paper: 31).
+        neck: include the 3-servo neck.
+        max_influences: K, control points per vertex.
+        smoothness: weight smoothness relative to the data term.
+        mouth_weight: w_m, extra weight of mouth vertices (paper: 1).
+        shape_floor_mm: blendshapes are weighted by 1 / max(their RMS, this) [mm].
+        pose_rounds: alternations of pose fit and weights before actuation.
+        command_rounds: alternations of command fit and weights after actuation.
+        gauss_newton_steps: Gauss-Newton steps per blendshape fit.
+        weight_solver: QP solver for the weights, one of :data:`WEIGHT_SOLVERS`.
+        seed: placement seed.
+    """
+
+    budget: Mapping[str, int] | None = None
+    max_actuators: int = 31
+    neck: bool = True
+    max_influences: int = 6
+    smoothness: float = 0.02
+    mouth_weight: float = 1.0
+    shape_floor_mm: float = 2.0
+    pose_rounds: int = 3
+    command_rounds: int = 3
+    gauss_newton_steps: int = 3
+    weight_solver: str = "CLARABEL"
+    seed: int = 0
+
+    def __post_init__(self) -> None:
+        if self.budget is not None:
+            validate_budget(self.budget)
+        require_choice("weight solver", self.weight_solver, WEIGHT_SOLVERS)
+        checks = {
+            "max_actuators": self.max_actuators >= 1,
+            "max_influences": self.max_influences >= 1,
+            "smoothness": self.smoothness >= 0,
+            "mouth_weight": self.mouth_weight >= 0,
+            "shape_floor_mm": self.shape_floor_mm > 0,
+            "pose_rounds": self.pose_rounds >= 1,
+            "command_rounds": self.command_rounds >= 1,
+            "gauss_newton_steps": self.gauss_newton_steps >= 1,
+        }
+        bad = [name for name, ok in checks.items() if not ok]
+        if bad:
+            raise DesignError(
+                f"invalid design options {bad}: actuators/influences/rounds/steps must be >= 1, "
+                "smoothness and mouth_weight >= 0, shape_floor_mm > 0"
+            )
+
+
+@dataclass(frozen=True)
+class DesignProblem:
+    """Everything the optimiser needs, prepared by :func:`build_design_problem`.
+
+    Attributes:
+        rig: the face rig (regions labelled).
+        options: the settings.
+        control_points: placed control points (J,).
+        fixed_names: names of control points the designer fixed.
+        rigid_vertices: joint name -> vertices it carries rigidly.
+        influences: initial skinning influences.
+        vertex_weights: (U,) loss weight per vertex (mouth: 1 + w_m).
+        shape_weights: (B,) loss weight per blendshape.
+    """
+
+    rig: FaceRig
+    options: DesignOptions
+    control_points: tuple[ControlPoint, ...]
+    fixed_names: frozenset[str]
+    rigid_vertices: dict[str, NDArray[np.int64]]
+    influences: Influences
+    vertex_weights: FloatArray
+    shape_weights: FloatArray
+
+
+@dataclass(frozen=True)
+class DesignResult:
+    """A finished design: the spec, its validation and the optimiser's intermediate state."""
+
+    spec: RobotSpec
+    report: MotionSpaceReport
+    influences: Influences
+    free_poses: FloatArray  # (B, J, 6) poses before actuation
+    history: tuple[str, ...] = field(default=())
+
+
+def _shape_weights(rig: FaceRig, floor_mm: float) -> FloatArray:
+    weights = []
+    for displacement in rig.displacements:
+        magnitude = np.linalg.norm(displacement, axis=1)
+        moved = magnitude > MOVED_VERTEX_THRESHOLD
+        rms = float(np.sqrt(np.mean(magnitude[moved] ** 2))) if moved.any() else 0.0
+        weights.append(1.0 / max(rms, floor_mm * 1e-3))
+    array = np.array(weights)
+    return array / array.max()
+
+
+def build_design_problem(
+    rig: FaceRig, options: DesignOptions | None = None, layout: Layout | None = None
+) -> DesignProblem:
+    """Place the control points and prepare the optimisation.
+
+    Args:
+        rig: a face rig with vertex regions labelled (as :func:`facekit.rig.load_rig` returns).
+        options: settings (defaults: the paper's budget and loss).
+        layout: control points the designer fixed, and optionally a budget.
+    """
+    options = options or DesignOptions()
+    if len(rig.blendshape_names) == 0:
+        raise DesignError(f"rig {rig.name!r} has no blendshapes to design for")
+    budget = options.budget
+    if layout is not None and layout.budget is not None:
+        budget = layout.budget
+    fixed = layout.control_points if layout is not None else ()
+    points, rigid = place_control_points(rig, budget, fixed, seed=options.seed)
+    influences = build_influences(rig, points, rigid, options.max_influences)
+    vertex_weights = np.where(rig.vertex_regions == "mouth", 1.0 + options.mouth_weight, 1.0)
+    return DesignProblem(
+        rig, options, points, frozenset(p.name for p in fixed), rigid, influences,
+        vertex_weights, _shape_weights(rig, options.shape_floor_mm),
+    )  # fmt: skip
+
+
+def _fit_all(
+    problem: DesignProblem, influences: Influences, pivots: FloatArray, frames: FloatArray,
+    mapping: FloatArray, lower: FloatArray, upper: FloatArray, initial: FloatArray,
+) -> tuple[FloatArray, FloatArray]:  # fmt: skip
+    """Fit every blendshape; returns parameters (B, n) and reached displacements (B, U, 3)."""
+    rig = problem.rig
+    fitter = build_shape_fitter(rig.neutral, influences, pivots, frames, problem.vertex_weights)
+    parameters = np.zeros((len(rig.blendshape_names), mapping.shape[1]))
+    reached = np.zeros_like(rig.displacements)
+    for b in range(len(rig.blendshape_names)):
+        fit = fitter.fit(
+            rig.displacements[b],
+            mapping,
+            lower,
+            upper,
+            initial[b],
+            problem.options.gauss_newton_steps,
+        )
+        parameters[b], reached[b] = fit.parameters, fit.reached
+    return parameters, reached
+
+
+def _tighten_bounds(
+    points: tuple[ControlPoint, ...], actuators: tuple[Actuator, ...], fixed: frozenset[str]
+) -> tuple[tuple[ControlPoint, ...], tuple[Actuator, ...]]:
+    """Make each control point's bounds the hull its servos reach (designer-fixed bounds kept,
+    the servos' limits shrunk to fit inside them)."""
+    from dataclasses import replace
+
+    new_points = []
+    new_actuators = list(actuators)
+    for point in points:
+        mine = [i for i, a in enumerate(actuators) if a.control_point == point.name]
+
+        def hull(indices: list[int]) -> FloatArray:
+            low = np.zeros(6)
+            high = np.zeros(6)
+            for i in indices:
+                a = new_actuators[i]
+                ends = np.outer([a.lower, a.upper], a.pose_per_unit)
+                low += ends.min(axis=0)
+                high += ends.max(axis=0)
+            return np.column_stack([low, high])
+
+        reach = hull(mine)
+        if point.name in fixed:
+            bounds = point.pose_bounds
+            with np.errstate(divide="ignore", invalid="ignore"):
+                ratio = np.where(reach != 0, bounds / reach, np.inf)
+            factor = float(min(1.0, np.min(ratio)))
+            if factor < 1.0:
+                for i in mine:
+                    a = new_actuators[i]
+                    new_actuators[i] = replace(a, lower=a.lower * factor, upper=a.upper * factor)
+            new_points.append(point)
+            continue
+        rotation = np.degrees(reach[:3])
+        translation = reach[3:] * 1e3
+        # Round outward so the bounds stay readable and still contain the hull.
+        new_points.append(
+            replace(
+                point,
+                rotation_bounds_deg=np.column_stack(
+                    [np.floor(rotation[:, 0] * 100) / 100, np.ceil(rotation[:, 1] * 100) / 100]
+                ),
+                translation_bounds_mm=np.column_stack(
+                    [
+                        np.floor(translation[:, 0] * 100) / 100,
+                        np.ceil(translation[:, 1] * 100) / 100,
+                    ]
+                ),
+            )
+        )
+    return tuple(new_points), tuple(new_actuators)
+
+
+def solve_design(
+    problem: DesignProblem, name: str | None = None, progress: Progress | None = None
+) -> DesignResult:
+    """Run the optimiser on a prepared problem and build the robot spec.
+
+    Args:
+        problem: from :func:`build_design_problem`.
+        name: the spec's name (default: the rig's).
+        progress: called with a short message at each stage (e.g. a progress bar's update).
+    """
+    started = time.perf_counter()
+    say = progress or (lambda message: None)
+    rig, options = problem.rig, problem.options
+    points = problem.control_points
+    pivots, frames, bounds = stack_control_points(points)
+    num_points, num_shapes = len(points), len(rig.blendshape_names)
+    influences = problem.influences
+    history: list[str] = []
+
+    def weights_step(poses: FloatArray) -> Influences:
+        return solve_weights(
+            rig.neutral, rig.faces, influences, pivots, frames, poses, rig.displacements,
+            problem.vertex_weights, problem.shape_weights, options.smoothness, options.weight_solver,
+        )  # fmt: skip
+
+    def note(stage: str, reached: FloatArray) -> None:
+        error = float(
+            np.linalg.norm(reached - rig.displacements)
+            / max(np.linalg.norm(rig.displacements), 1e-30)
+        )
+        message = f"{stage}: relative error {error:.3f} ({time.perf_counter() - started:.1f} s)"
+        history.append(message)
+        say(message)
+
+    identity = np.eye(6 * num_points)
+    pose_lower, pose_upper = bounds[:, :, 0].ravel(), bounds[:, :, 1].ravel()
+    pose_parameters = np.zeros((num_shapes, 6 * num_points))
+    for round_index in range(options.pose_rounds):
+        pose_parameters, reached = _fit_all(
+            problem, influences, pivots, frames, identity, pose_lower, pose_upper, pose_parameters
+        )
+        note(f"poses {round_index + 1}/{options.pose_rounds}", reached)
+        influences = weights_step(pose_parameters.reshape(num_shapes, num_points, 6))
+    free_poses = pose_parameters.reshape(num_shapes, num_points, 6)
+    metrics = skin_metrics(rig.neutral, influences, pivots, frames, problem.vertex_weights)
+    face_budget = options.max_actuators - (len(NECK_AXES) if options.neck else 0)
+    if face_budget < num_points:
+        raise DesignError(
+            f"{options.max_actuators} actuators cannot drive {num_points} control points"
+            f"{' and the 3-servo neck' if options.neck else ''}; allow at least "
+            f"{num_points + (len(NECK_AXES) if options.neck else 0)}"
+        )
+    directions, lower, upper = normalise_directions(
+        derive_directions(points, free_poses, metrics, problem.shape_weights, face_budget)
+    )
+    movable = bounds[directions.point_index, :, 1] > bounds[directions.point_index, :, 0]
+    say(f"actuation: {len(directions.point_index)} face/jaw actuators")
+    commands = np.clip(directions.commands, lower, upper)
+    for round_index in range(options.command_rounds):
+        mapping = directions_matrix(num_points, directions)
+        commands, reached = _fit_all(
+            problem, influences, pivots, frames, mapping, lower, upper, commands
+        )
+        note(f"commands {round_index + 1}/{options.command_rounds}", reached)
+        if round_index == options.command_rounds - 1:
+            break
+        fitter = build_shape_fitter(rig.neutral, influences, pivots, frames, problem.vertex_weights)
+        refined = refine_directions(
+            fitter, rig.displacements, problem.shape_weights, directions.point_index,
+            directions.pose_per_unit, commands, movable,
+        )  # fmt: skip
+        directions, lower, upper = normalise_directions(
+            ActuatorDirections(directions.point_index, refined, commands)
+        )
+        commands = directions.commands
+        influences = weights_step(
+            (commands @ directions_matrix(num_points, directions).T).reshape(
+                num_shapes, num_points, 6
+            )
+        )
+    topology = build_actuators(
+        points,
+        ActuatorDirections(directions.point_index, directions.pose_per_unit, commands),
+        lower,
+        upper,
+        options.neck,
+    )
+    points, actuators = _tighten_bounds(points, topology.actuators, problem.fixed_names)
+    face = [i for i, a in enumerate(actuators) if a.module != "neck"]
+    mapping = actuation_matrix(points, actuators)
+    commands = np.clip(
+        commands, [actuators[i].lower for i in face], [actuators[i].upper for i in face]
+    )
+    all_commands = np.zeros((num_shapes, len(actuators)))
+    all_commands[:, face] = commands
+    weights = influences.dense(num_points)
+    spec_points = points
+    reached = skin_displacements(
+        rig.neutral,
+        weights,
+        pivots,
+        frames,
+        (all_commands[:, face] @ mapping.T).reshape(num_shapes, num_points, 6),
+    )
+    spec = RobotSpec(
+        name=name or rig.name,
+        control_points=spec_points,
+        actuators=actuators,
+        neutral=rig.neutral,
+        faces=rig.faces,
+        blendshape_names=rig.blendshape_names,
+        blendshapes=reached,
+        target_blendshapes=rig.displacements,
+        blendshape_commands=all_commands,
+        weights=weights,
+        vertex_regions=rig.vertex_regions,
+        head_pivot=_head_pivot(rig),
+    )
+    seconds = time.perf_counter() - started
+    report = motion_space_report(
+        rig.blendshape_names, reached, rig.displacements, num_points, len(actuators), seconds
+    )
+    return DesignResult(spec, report, influences, free_poses, tuple(history))
+
+
+def _head_pivot(rig: FaceRig) -> FloatArray:
+    """The neck's rotation centre: below the face's centre, at the bottom of the mesh."""
+    low, high = rig.neutral.min(axis=0), rig.neutral.max(axis=0)
+    centre = 0.5 * (low + high)
+    return np.array([centre[0], low[1], centre[2] - 0.25 * (high[2] - low[2])])
+
+
+def design_robot(
+    rig: FaceRig, options: DesignOptions | None = None, layout: Layout | None = None,
+    name: str | None = None, progress: Progress | None = None,
+) -> DesignResult:  # fmt: skip
+    """Build and solve the design of a robot face for a rig in one call."""
+    return solve_design(build_design_problem(rig, options, layout), name=name, progress=progress)

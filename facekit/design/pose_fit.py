@@ -1,0 +1,304 @@
+"""Fitting control-point poses (or actuator commands) to each blendshape, inside their bounds.
+
+For one blendshape, the parameters ``x`` map linearly to control-point poses ``q = M x``
+(``M`` the identity for free poses, the actuation matrix for actuator commands) and the skin
+follows exact LBS forward kinematics. The fit minimises the vertex-weighted squared distance to
+the target displacement by bounded Gauss-Newton: each step linearises the exact FK, solves the
+box-constrained least-squares subproblem and backtracks if the exact cost went up.
+
+:func:`build_shape_fitter` precomputes what depends only on the skinning (the vertices that
+move at all, the scatter from per-vertex Jacobian blocks to the pose Hessian); its
+:meth:`ShapeFitter.fit` then fits one blendshape.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import NamedTuple
+
+import numpy as np
+import scipy.sparse as sp
+from numpy.typing import NDArray
+from scipy.linalg import cho_factor, solve_triangular
+from scipy.optimize import lsq_linear
+
+from .influences import Influences, skin_from_influences, skin_jacobian_from_influences
+
+FloatArray = NDArray[np.float64]
+
+#: Relative Levenberg damping added to the Gauss-Newton Hessian's diagonal [-].
+DAMPING = 1e-6
+
+
+class ShapeFit(NamedTuple):
+    """Result of fitting one blendshape."""
+
+    parameters: FloatArray  # (n,)
+    reached: FloatArray  # (U, 3) metres, full mesh
+    cost: float  # weighted sum of squared errors over all vertices [m^2]
+
+
+def solve_box_least_squares(
+    hessian: FloatArray, gradient: FloatArray, lower: FloatArray, upper: FloatArray
+) -> FloatArray:
+    """argmin ``0.5 d^T H d + g^T d`` subject to ``lower <= d <= upper`` (H symmetric PSD)."""
+    pinned = upper <= lower
+    if np.any(pinned):
+        # Parameters with no room (e.g. an eyeball's translation) are held at their bound.
+        step = np.where(pinned, np.minimum(lower, upper), 0.0)
+        movable = ~pinned
+        if np.any(movable):
+            sub_gradient = gradient[movable] + hessian[np.ix_(movable, pinned)] @ step[pinned]
+            step[movable] = solve_box_least_squares(
+                hessian[np.ix_(movable, movable)], sub_gradient, lower[movable], upper[movable]
+            )
+        return step
+    n = len(gradient)
+    scale = max(float(np.max(np.diag(hessian))), 1e-30)
+    regularised = hessian + DAMPING * scale * np.eye(n)
+    factor, _ = cho_factor(regularised, lower=True)
+    lower_factor = np.tril(factor)
+    rhs = -solve_triangular(lower_factor, gradient, lower=True)
+    unconstrained = solve_triangular(lower_factor.T, rhs, lower=False)
+    if np.all(unconstrained >= lower) and np.all(unconstrained <= upper):
+        return unconstrained
+    result = lsq_linear(lower_factor.T, rhs, bounds=(lower, upper), method="bvls", tol=1e-12)
+    return np.asarray(result.x)
+
+
+@dataclass(frozen=True)
+class ShapeFitter:
+    """Fits blendshapes for one fixed skinning. Build with :func:`build_shape_fitter`."""
+
+    neutral: FloatArray  # (n, 3) active vertices only
+    influences: Influences  # active rows only
+    pivots: FloatArray
+    frames: FloatArray
+    vertex_weights: FloatArray  # (n,)
+    active: NDArray[np.int64]  # (n,) indices into the full mesh
+    num_vertices: int
+    hessian_scatter: sp.csr_matrix  # (J*J, n*K*K)
+    gradient_scatter: sp.csr_matrix  # (J, n*K)
+
+    def _normal_equations(
+        self, jacobian: FloatArray, residual: FloatArray, mapping: FloatArray, identity: bool
+    ) -> tuple[FloatArray, FloatArray]:
+        """Gauss-Newton Hessian and gradient in parameter space."""
+        num_points = len(self.pivots)
+        n, _, k, _ = jacobian.shape
+        by_slot = jacobian.transpose(0, 2, 1, 3)  # (n, K, 3, 6)
+        weighted = by_slot * self.vertex_weights[:, None, None, None]
+        if identity:
+            # Each vertex touches only its K control points: assemble (K x K) blocks of 6 x 6.
+            blocks = np.matmul(
+                weighted.transpose(0, 1, 3, 2)[:, :, None], by_slot[:, None]
+            )  # (n, K, K, 6, 6)
+            hessian = (self.hessian_scatter @ blocks.reshape(n * k * k, 36)).reshape(
+                num_points, num_points, 6, 6
+            )
+            hessian = hessian.transpose(0, 2, 1, 3).reshape(6 * num_points, 6 * num_points)
+            slot_gradient = np.einsum("nkap,na->nkp", weighted, residual).reshape(n * k, 6)
+            return hessian, (self.gradient_scatter @ slot_gradient).ravel()
+        blocks_per_point = mapping.reshape(num_points, 6, -1)  # (J, 6, P)
+        parameter_jacobian = np.zeros((n, 3, mapping.shape[1]))
+        for slot in range(k):
+            parameter_jacobian += np.matmul(
+                by_slot[:, slot], blocks_per_point[self.influences.index[:, slot]]
+            )
+        weighted_jacobian = parameter_jacobian * self.vertex_weights[:, None, None]
+        flat = parameter_jacobian.reshape(n * 3, -1)
+        hessian = weighted_jacobian.reshape(n * 3, -1).T @ flat
+        return hessian, weighted_jacobian.reshape(n * 3, -1).T @ residual.ravel()
+
+    def linearise(
+        self, target: FloatArray, poses: FloatArray
+    ) -> tuple[FloatArray, FloatArray, float]:
+        """Pose-space Gauss-Newton Hessian (6J, 6J), gradient (6J,) and cost at poses (J, 6)."""
+        active_target = target[self.active]
+        reached = skin_from_influences(
+            self.neutral, self.influences, self.pivots, self.frames, poses
+        )
+        residual = reached - active_target
+        jacobian = skin_jacobian_from_influences(
+            self.neutral, self.influences, self.pivots, self.frames, poses
+        )
+        hessian, gradient = self._normal_equations(
+            jacobian, residual, np.zeros((0, 0)), identity=True
+        )
+        return hessian, gradient, float(self.vertex_weights @ np.sum(residual**2, axis=1))
+
+    def cost(self, target: FloatArray, poses: FloatArray) -> float:
+        """Weighted squared error over the moving vertices at poses (J, 6)."""
+        reached = skin_from_influences(
+            self.neutral, self.influences, self.pivots, self.frames, poses
+        )
+        return float(self.vertex_weights @ np.sum((reached - target[self.active]) ** 2, axis=1))
+
+    def reach(self, poses: FloatArray) -> FloatArray:
+        """(U, 3) metres on the full mesh for local poses (J, 6)."""
+        out = np.zeros((self.num_vertices, 3))
+        out[self.active] = skin_from_influences(
+            self.neutral, self.influences, self.pivots, self.frames, poses
+        )
+        return out
+
+    def fit(
+        self,
+        target: FloatArray,
+        mapping: FloatArray,
+        lower: FloatArray,
+        upper: FloatArray,
+        initial: FloatArray,
+        iterations: int = 4,
+    ) -> ShapeFit:
+        """Fit one blendshape by bounded Gauss-Newton on exact FK.
+
+        Args:
+            target: (U, 3) metres, the displacement to reach.
+            mapping: (6J, n) parameters -> flattened local poses.
+            lower: (n,) parameter lower bounds.
+            upper: (n,) parameter upper bounds.
+            initial: (n,) starting parameters (clipped into the bounds).
+            iterations: at most this many Gauss-Newton steps.
+        """
+        num_points = len(self.pivots)
+        active_target = target[self.active]
+        # Vertices no control point moves keep their full error whatever the parameters.
+        static_cost = float(np.sum(target**2)) - float(np.sum(active_target**2))
+        x = np.clip(np.asarray(initial, dtype=np.float64), lower, upper)
+        identity = mapping.shape[0] == mapping.shape[1] and np.array_equal(
+            mapping, np.eye(len(mapping))
+        )
+
+        def evaluate(parameters: FloatArray) -> tuple[FloatArray, FloatArray, float]:
+            poses = (mapping @ parameters).reshape(num_points, 6)
+            reached = skin_from_influences(
+                self.neutral, self.influences, self.pivots, self.frames, poses
+            )
+            residual = reached - active_target
+            return poses, reached, float(self.vertex_weights @ np.sum(residual**2, axis=1))
+
+        poses, reached, cost = evaluate(x)
+        for _ in range(iterations):
+            jacobian = skin_jacobian_from_influences(
+                self.neutral, self.influences, self.pivots, self.frames, poses
+            )
+            hessian, gradient = self._normal_equations(
+                jacobian, reached - active_target, mapping, identity
+            )
+            step = solve_box_least_squares(hessian, gradient, lower - x, upper - x)
+            for _ in range(6):
+                candidate = np.clip(x + step, lower, upper)
+                new_poses, new_reached, new_cost = evaluate(candidate)
+                if new_cost <= cost:
+                    break
+                step *= 0.5
+            else:
+                break
+            improvement = cost - new_cost
+            x, poses, reached, cost = candidate, new_poses, new_reached, new_cost
+            if improvement <= 1e-6 * max(cost, 1e-30):
+                break
+        full = np.zeros((self.num_vertices, 3))
+        full[self.active] = reached
+        return ShapeFit(x, full, cost + static_cost)
+
+
+def build_shape_fitter(
+    neutral: FloatArray,
+    influences: Influences,
+    pivots: FloatArray,
+    frames: FloatArray,
+    vertex_weights: FloatArray,
+) -> ShapeFitter:
+    """Precompute the fitting of blendshapes for one skinning.
+
+    Args:
+        neutral: (U, 3) metres.
+        influences: skinning influence lists (U, K).
+        pivots: (J, 3) metres.
+        frames: (J, 3, 3).
+        vertex_weights: (U,) importance of each vertex's error.
+    """
+    active = np.nonzero(influences.weight.sum(axis=1) > 0)[0]
+    sub = Influences(influences.index[active], influences.weight[active], influences.free[active])
+    n, k = sub.index.shape
+    num_points = len(pivots)
+    pair = (sub.index[:, :, None] * num_points + sub.index[:, None, :]).ravel()
+    hessian_scatter = sp.csr_matrix(
+        (np.ones(n * k * k), (pair, np.arange(n * k * k))),
+        shape=(num_points * num_points, n * k * k),
+    )
+    gradient_scatter = sp.csr_matrix(
+        (np.ones(n * k), (sub.index.ravel(), np.arange(n * k))), shape=(num_points, n * k)
+    )
+    return ShapeFitter(
+        neutral[active], sub, pivots, frames, np.asarray(vertex_weights, dtype=np.float64)[active], active,
+        len(neutral), hessian_scatter, gradient_scatter,
+    )  # fmt: skip
+
+
+def refine_directions(
+    fitter: ShapeFitter,
+    targets: FloatArray,
+    shape_weights: FloatArray,
+    point_index: NDArray[np.int64],
+    pose_per_unit: FloatArray,
+    commands: FloatArray,
+    movable: NDArray[np.bool_],
+) -> FloatArray:
+    """One bounded-free Gauss-Newton step on the actuators' directions, commands held fixed.
+
+    Poses are ``q_bj = sum_{a drives j} s_ba d_a``, linear in the directions ``d_a``; the step
+    minimises the shape-weighted exact-FK error over all blendshapes together and backtracks
+    if that went up.
+
+    Args:
+        fitter: for the current skinning.
+        targets: (B, U, 3) metres.
+        shape_weights: (B,) importance of each blendshape (squared in the cost).
+        point_index: (A,) control point of each actuator.
+        pose_per_unit: (A, 6) current directions.
+        commands: (B, A) commands of each blendshape.
+        movable: (A, 6) False for pose components the control point's bounds pin at 0.
+
+    Returns:
+        (A, 6) the new directions.
+    """
+    num_points = len(fitter.pivots)
+    num_actuators = len(point_index)
+
+    def poses_of(directions: FloatArray, b: int) -> FloatArray:
+        poses = np.zeros((num_points, 6))
+        np.add.at(poses, point_index, commands[b][:, None] * directions)
+        return poses
+
+    hessian = np.zeros((num_actuators, 6, num_actuators, 6))
+    gradient = np.zeros((num_actuators, 6))
+    cost = 0.0
+    for b in range(len(targets)):
+        weight = shape_weights[b] ** 2
+        h, g, c = fitter.linearise(targets[b], poses_of(pose_per_unit, b))
+        blocks = h.reshape(num_points, 6, num_points, 6)[point_index][
+            :, :, point_index
+        ]  # (A, 6, A, 6)
+        s = commands[b]
+        hessian += weight * blocks * (s[:, None, None, None] * s[None, None, :, None])
+        gradient += weight * g.reshape(num_points, 6)[point_index] * s[:, None]
+        cost += weight * c
+    flat = hessian.reshape(6 * num_actuators, 6 * num_actuators)
+    flat = flat + DAMPING * max(float(np.max(np.diag(flat))), 1e-30) * np.eye(6 * num_actuators)
+    keep = movable.ravel()
+    step = np.zeros(6 * num_actuators)
+    step[keep] = -np.linalg.solve(flat[np.ix_(keep, keep)], gradient.ravel()[keep])
+    step = step.reshape(num_actuators, 6)
+    for _ in range(6):
+        candidate = pose_per_unit + step
+        new_cost = sum(
+            shape_weights[b] ** 2 * fitter.cost(targets[b], poses_of(candidate, b))
+            for b in range(len(targets))
+        )
+        if new_cost <= cost:
+            return candidate
+        step *= 0.5
+    return pose_per_unit
