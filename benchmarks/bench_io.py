@@ -122,11 +122,8 @@ def bench_serial(spec: RobotSpec, folder: Path, count: int = 200) -> None:
     from facekit.io.fake_device import FakeDevice
     from facekit.io.serial_backend import SerialBackend
 
-    channels = sorted({a.channel.index for a in spec.actuators})
-    if max(channels) >= 32:
-        print("serial round trip: skipped (spec uses channels beyond 32)")
-        return
-    with FakeDevice(folder / "device") as device:
+    boards = max(a.channel.index for a in spec.actuators) // 16 + 1
+    with FakeDevice(folder / "device", channels=16 * boards) as device:
         backend = SerialBackend(spec, device.port)
         start = time.perf_counter()
         backend.open()

@@ -149,3 +149,36 @@ def test_serial_over_a_silent_loopback_times_out(tiny_spec) -> None:  # type: ig
     backend = SerialBackend(tiny_spec, "loop://", timeout_s=0.2)
     with pytest.raises(ServoIOError, match="no answer to HELLO"):
         backend.open()
+
+
+def test_sim_can_step_the_runtime_simulator(tiny_spec) -> None:  # type: ignore[no-untyped-def]
+    backend = create_backend("sim", tiny_spec, simulate=True)
+    assert isinstance(backend, SimBackend)
+    for k in range(3):
+        backend.send(frame_at(tiny_spec, k, command=0.8))
+    states = backend.simulated
+    assert len(states) == 3
+    # servo dynamics: the jaw servo has not yet reached 0.8 after one tick, then gets closer
+    jaw = [float(state.servo_commands[2]) for state in states]
+    assert 0.0 < jaw[0] <= jaw[1] <= jaw[2] <= 0.8 + 1e-12
+
+
+def test_livelink_write_failure_is_reported_not_raised(tiny_spec, tmp_path: Path) -> None:  # type: ignore[no-untyped-def]
+    events: list[str] = []
+    backend = LiveLinkBackend(tiny_spec, tmp_path / "t.csv", on_event=events.append)
+    backend.open()
+
+    class Full:
+        def write(self, text: str) -> None:
+            raise OSError(28, "No space left on device")
+
+        def close(self) -> None:
+            pass
+
+    real = backend._file
+    real.close()
+    backend._file = Full()
+    backend.send(frame_at(tiny_spec, 0))
+    backend.send(frame_at(tiny_spec, 1))
+    assert backend.status().frames_dropped == 2
+    assert events == [f"livelink: cannot write {tmp_path / 't.csv'}: No space left on device"]

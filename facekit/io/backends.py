@@ -325,8 +325,16 @@ class LiveLinkBackend(BaseBackend):
         if self._start is None:
             self._start = float(frame.time_s)
         elapsed = float(frame.time_s) - self._start
-        self._file.write(livelink_row(elapsed, values, frame.head_pose, self.timecode_fps) + "\n")
-        self._file.flush()
+        try:
+            self._file.write(
+                livelink_row(elapsed, values, frame.head_pose, self.timecode_fps) + "\n"
+            )
+            self._file.flush()
+        except OSError as error:  # a full disk must not stop the robot
+            self.frames_dropped += 1
+            if self.frames_dropped == 1:
+                self.report(f"livelink: cannot write {self.path}: {error.strerror}")
+            return
         if self._socket is not None and self.address is not None:
             self._datagram(elapsed, values, frame.head_pose)
         self.frames_sent += 1

@@ -530,10 +530,13 @@ def livelink_row(
         head_pose: optional (3,) head yaw, pitch, roll [rad]; eye angles are written as 0.
         fps: the timecode's frame rate [Hz].
     """
+    numbers = np.asarray(values, dtype=np.float64).tolist()
     cells = [livelink_timecode(seconds, fps), str(len(LIVELINK_HEADER) - 2)]
-    cells += [repr(float(values[i])) if i >= 0 else "0.0" for i in _LIVELINK_ORDER]
-    head = np.zeros(3) if head_pose is None else head_pose
-    cells += [repr(float(v)) for v in head] + ["0.0"] * 6
+    cells += [repr(numbers[i]) if i >= 0 else "0.0" for i in _LIVELINK_ORDER]
+    head = (
+        [0.0, 0.0, 0.0] if head_pose is None else np.asarray(head_pose, dtype=np.float64).tolist()
+    )
+    cells += [*map(repr, head), *["0.0"] * 6]
     return ",".join(cells)
 
 
@@ -541,14 +544,12 @@ def _lines(sequence: CoefficientSequence, format: str, timecode_fps: float) -> l
     pose = sequence.head_pose
     if format == "facekit":
         header = ["time", *BLENDSHAPE_NAMES, *(HEAD_POSE_NAMES if pose is not None else ())]
-        lines = [",".join(header)]
-        for k in range(sequence.num_frames):
-            cells = [repr(float(sequence.time[k]))]
-            cells += [repr(float(v)) for v in sequence.values[k]]
-            if pose is not None:
-                cells += [repr(float(v)) for v in pose[k]]
-            lines.append(",".join(cells))
-        return lines
+        columns = [sequence.time[:, None], sequence.values]
+        if pose is not None:
+            columns.append(pose)
+        # repr of Python floats is the shortest text that reads back to the same double
+        rows = np.hstack(columns).tolist()
+        return [",".join(header), *(",".join(map(repr, row)) for row in rows)]
     if format == "livelink":
         start = float(sequence.time[0])
         lines = [",".join(LIVELINK_HEADER)]
