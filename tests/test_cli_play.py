@@ -101,3 +101,31 @@ def test_audio_without_sound_library(
     assert "--no-audio" in capsys.readouterr().err
     args = ["play", clip, "--robot", str(robot), "--audio", "speech.wav", "--no-audio", "--quiet"]
     assert main(args) == 0
+
+
+def test_ctrl_c_in_a_real_process_ends_at_neutral(robot: Path, tmp_path: Path) -> None:
+    import signal
+    import subprocess
+    import sys
+    import time
+
+    values = np.full((250, 51), 0.0)
+    values[:, BLENDSHAPE_NAMES.index("jawOpen")] = 0.7  # ten seconds, mouth open
+    clip = write_coefficients(tmp_path / "long.csv", CoefficientSequence.from_rate(values, 25.0))
+    out = tmp_path / "twin.csv"
+    code = "import sys; from facekit.cli import main; sys.exit(main(sys.argv[1:]))"
+    args = ["play", str(clip), "--robot", str(robot), "--backend", "livelink", "--out", str(out)]
+    process = subprocess.Popen([sys.executable, "-c", code, *args], stderr=subprocess.PIPE)
+    deadline = time.monotonic() + 60
+    while time.monotonic() < deadline:  # wait until the mouth is open on the twin
+        if out.exists() and ",0.7," in out.read_text():
+            break
+        time.sleep(0.05)
+    process.send_signal(signal.SIGINT)
+    _, err = process.communicate(timeout=30)
+    assert process.returncode == 130, err.decode()
+    assert b"interrupted: the robot is at neutral" in err
+    take = read_coefficients(out)
+    jaw = take.channel("jawOpen")
+    assert jaw.max() == pytest.approx(0.7) and len(jaw) < 250
+    assert jaw[-1] == 0.0  # the last frames are neutral
