@@ -232,6 +232,8 @@ def test_livelink_wrong_column(tmp_path: Path) -> None:
         ("time,jawOpen\n0,0\n0.04,0\n0.04,0\n", r"line 4: time 0.04 s does not increase"),
         ("time,jawOpen\n0.1,0\n0.0,0\n", "line 3: time 0.0 s does not increase"),
         ("frame,jawOpen\n0,0\n", "unrecognised header starting 'frame'"),
+        ("time,jawOpen\n0,0\n40,0\n80,0\n", r"frames are 40 s apart.*in seconds\?"),
+        ("time,jawOpen\n0,0\n1e-5,0\n", r"\(100000 Hz\)"),
         (
             "bs,jawOpen\nk,0" + ",0" * 10 + ",0.5\nx,40" + ",0" * 10 + ",0.5\n",
             "line 3: .*start with 'k'",

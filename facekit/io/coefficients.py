@@ -305,7 +305,14 @@ def _sequence(
             f"time {float(time[frame])!r} s does not increase after {float(time[frame - 1])!r} s; "
             "times must strictly increase",
         )
-    return CoefficientSequence(time, values, nominal_rate(time), head_pose)
+    rate = nominal_rate(time)
+    if not RATE_RANGE_HZ[0] <= rate <= RATE_RANGE_HZ[1]:
+        step = float(np.median(np.diff(time)))
+        raise CoefficientFileError(
+            f"{table.path}: frames are {step:g} s apart ({rate:g} Hz); frame rates must be in "
+            f"[{RATE_RANGE_HZ[0]:g}, {RATE_RANGE_HZ[1]:g}] Hz: is the time column in seconds?"
+        )
+    return CoefficientSequence(time, values, rate, head_pose)
 
 
 def _read_facekit(table: _Table) -> CoefficientSequence:
