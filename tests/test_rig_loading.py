@@ -35,14 +35,24 @@ def write_obj(path: Path, vertices: np.ndarray, faces: np.ndarray) -> None:
     path.write_text("\n".join(lines) + "\n")
 
 
-def write_glb(rig: FaceRig, path: Path, names: list[str] | None = None, scale: float = 1.0) -> None:
-    """A GLB with one mesh whose morph targets are the rig's blendshapes."""
+def write_glb(
+    rig: FaceRig, path: Path, names: list[str] | None = None, scale: float = 1.0,
+    node: dict[str, list[float]] | None = None, sparse: bool = False,
+) -> None:  # fmt: skip
+    """A GLB with one mesh whose morph targets are the rig's blendshapes.
+
+    Args:
+        node: glTF node transform (``translation``, ``rotation``, ``scale``) of the mesh.
+        sparse: store the morph targets as sparse accessors (only the moved vertices).
+    """
     import pygltflib
 
     positions = (rig.neutral * scale).astype(np.float32)
     indices = rig.faces.astype(np.uint32).ravel()
     deltas = [(d * scale).astype(np.float32) for d in rig.displacements]
-    blob = positions.tobytes() + indices.tobytes() + b"".join(d.tobytes() for d in deltas)
+    blob = positions.tobytes() + indices.tobytes()
+    if not sparse:
+        blob += b"".join(d.tobytes() for d in deltas)
     views, accessors = [], []
     offset = 0
 
@@ -63,7 +73,34 @@ def write_glb(rig: FaceRig, path: Path, names: list[str] | None = None, scale: f
 
     position_accessor = add(positions, pygltflib.FLOAT, "VEC3", len(positions), True)
     index_accessor = add(indices, pygltflib.UNSIGNED_INT, "SCALAR", len(indices), False)
-    target_accessors = [add(d, pygltflib.FLOAT, "VEC3", len(d), True) for d in deltas]
+    if sparse:
+        target_accessors = []
+        for d in deltas:
+            where = np.nonzero(np.abs(d).max(axis=1) > 0.002 * scale)[0].astype(np.uint32)
+            values = np.ascontiguousarray(d[where])
+            views.append(pygltflib.BufferView(buffer=0, byteOffset=offset, byteLength=where.nbytes))
+            offset += where.nbytes
+            views.append(
+                pygltflib.BufferView(buffer=0, byteOffset=offset, byteLength=values.nbytes)
+            )
+            offset += values.nbytes
+            blob += where.tobytes() + values.tobytes()
+            accessors.append(
+                pygltflib.Accessor(
+                    componentType=pygltflib.FLOAT, count=len(d), type="VEC3",
+                    sparse=pygltflib.Sparse(
+                        count=len(where),
+                        indices=pygltflib.AccessorSparseIndices(
+                            bufferView=len(views) - 2, componentType=pygltflib.UNSIGNED_INT
+                        ),
+                        values=pygltflib.AccessorSparseValues(bufferView=len(views) - 1),
+                    ),
+                )
+            )  # fmt: skip
+            target_accessors.append(len(accessors) - 1)
+            d[np.setdiff1d(np.arange(len(d)), where)] = 0.0  # what the file holds
+    else:
+        target_accessors = [add(d, pygltflib.FLOAT, "VEC3", len(d), True) for d in deltas]
     primitive = pygltflib.Primitive(
         attributes=pygltflib.Attributes(POSITION=position_accessor),
         indices=index_accessor,
@@ -77,7 +114,7 @@ def write_glb(rig: FaceRig, path: Path, names: list[str] | None = None, scale: f
     gltf = pygltflib.GLTF2(
         scene=0,
         scenes=[pygltflib.Scene(nodes=[0])],
-        nodes=[pygltflib.Node(mesh=0)],
+        nodes=[pygltflib.Node(mesh=0, **(node or {}))],
         meshes=[mesh],
         accessors=accessors,
         bufferViews=views,
@@ -139,6 +176,27 @@ def test_glb_morph_targets_load_equal(tmp_path: Path) -> None:
     loaded = load_rig(tmp_path / "face.glb")
     assert_same_rig(loaded, rig, atol=1e-7)  # float32 storage
     assert loaded.name == "face"
+
+
+def test_glb_node_transform_is_applied(tmp_path: Path) -> None:
+    rig = small_rig()
+    half_turn_about_y = [0.0, 1.0, 0.0, 0.0]  # quaternion (x, y, z, w)
+    node = {"translation": [1.0, 2.0, 3.0], "rotation": half_turn_about_y, "scale": [2.0] * 3}
+    write_glb(rig, tmp_path / "moved.glb", scale=0.5, node=node)
+    loaded = load_rig(tmp_path / "moved.glb")
+    flip = np.array([-1.0, 1.0, -1.0])
+    np.testing.assert_allclose(loaded.neutral, rig.neutral * flip + [1.0, 2.0, 3.0], atol=1e-6)
+    np.testing.assert_allclose(loaded.displacements, rig.displacements * flip, atol=1e-7)
+
+
+def test_glb_sparse_morph_targets(tmp_path: Path) -> None:
+    rig = small_rig()
+    expected = rig.displacements.astype(np.float32).astype(np.float64)
+    expected[np.abs(expected).max(axis=2) <= 0.002] = 0.0
+    write_glb(rig, tmp_path / "sparse.glb", sparse=True)
+    loaded = load_rig(tmp_path / "sparse.glb")
+    assert 0 < np.count_nonzero(loaded.displacements[..., 0]) < rig.displacements[..., 0].size
+    np.testing.assert_allclose(loaded.displacements, expected, atol=1e-7)
 
 
 def test_glb_in_centimetres_with_live_link_names(tmp_path: Path) -> None:
