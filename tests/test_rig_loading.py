@@ -11,7 +11,7 @@ import pytest
 from facekit.arkit import BLENDSHAPE_NAMES, suffix_name
 from facekit.errors import InvalidChoiceError, OutputError, RigError
 from facekit.rig import FaceRig, load_rig, save_rig_npz, save_rig_obj_folder
-from facekit.rig.loading import detect_units
+from facekit.rig.loading import detect_units, read_obj
 
 
 def small_rig(names: tuple[str, ...] = ("eyeBlinkLeft", "jawOpen", "mouthSmileLeft")) -> FaceRig:
@@ -153,6 +153,48 @@ def test_flame_rig_loads_in_file_order(flame_rig: FaceRig, flame_rig_dir: Path) 
     assert 0.045 < jaw < 0.05  # the data README: jawOpen 48 mm
     assert any("assumed m" in note for note in flame_rig.notes)
     assert flame_rig.vertex_regions.shape == (5023,)
+
+
+# ---------------------------------------------------------------------------- OBJ reader
+
+PLAIN = "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 1 0\nv 9 9 9\n"
+
+
+@pytest.mark.parametrize(
+    "faces",
+    ["usemtl a\nf 1 2 3\nusemtl b\ng lower\nf 2 4 3\n",  # materials and groups: no split
+     "f 1/1/1 2/2/1 3/3/1\nf 2//1 4//1 3//1\n",  # texture and normal indices
+     "f -5 -4 -3\nf -4 -2 -3\n"],  # negative (relative) indices
+)  # fmt: skip
+def test_obj_reader_keeps_file_order(tmp_path: Path, faces: str) -> None:
+    (tmp_path / "m.obj").write_text("# comment\nvt 0 0\nvn 0 0 1\n" + PLAIN + faces)
+    vertices, triangles = read_obj(tmp_path / "m.obj")
+    np.testing.assert_array_equal(vertices[4], [9, 9, 9])  # unreferenced vertex kept in place
+    np.testing.assert_array_equal(triangles, [[0, 1, 2], [1, 3, 2]])
+
+
+def test_obj_reader_polygons_colours_and_tabs(tmp_path: Path) -> None:
+    text = "v\t0 0 0\nv 1 0 0 0.5 0.5 0.5\nv 1 1 0\nv 0 1 0\nf 1 2 3 4\n"
+    (tmp_path / "q.obj").write_text(text)
+    vertices, triangles = read_obj(tmp_path / "q.obj")
+    assert vertices.shape == (4, 3)
+    np.testing.assert_array_equal(triangles, [[0, 1, 2], [0, 2, 3]])  # fan-triangulated quad
+
+
+@pytest.mark.parametrize(
+    ("text", "message"),
+    [("v 0 0\n", r"line 1: a vertex needs 3 numbers"),
+     (PLAIN + "f 1 2 x\n", r"line 6: bad face"),
+     (PLAIN + "f 1 2\n", r"line 6: a face needs 3 or more"),
+     (PLAIN, "no faces"),
+     ("v 0 0 0\nf 1 1 1\n", "1 vertices, at least 4 needed"),
+     (PLAIN + "f 1 2 7\n", r"faces index vertices 1\.\.7 but the file has 5 vertices"),
+     (PLAIN + "v inf 0 0\nf 1 2 3\n", "1 vertices have NaN or infinite")],
+)  # fmt: skip
+def test_obj_reader_errors(tmp_path: Path, text: str, message: str) -> None:
+    (tmp_path / "bad.obj").write_text(text)
+    with pytest.raises(RigError, match=message):
+        read_obj(tmp_path / "bad.obj")
 
 
 # ---------------------------------------------------------------------------- round trips

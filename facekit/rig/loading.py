@@ -24,6 +24,7 @@ import contextlib
 import dataclasses
 import math
 import os
+import re
 import tempfile
 from collections.abc import Sequence
 from pathlib import Path
@@ -46,6 +47,9 @@ NEUTRAL_STEMS: tuple[str, ...] = ("neutral", "abase")
 
 #: File extensions :func:`load_rig` reads (besides an OBJ folder).
 SUPPORTED_EXTENSIONS: tuple[str, ...] = (".npz", ".glb", ".gltf")
+
+#: The "/texture/normal" part of an OBJ face corner.
+_OBJ_INDEX_SUFFIX = re.compile(r"/\S*")
 
 #: Keys of facekit's rig npz that must be present.
 NPZ_REQUIRED_KEYS: tuple[str, ...] = ("neutral", "faces", "blendshape_names", "displacements")
@@ -252,14 +256,14 @@ def _load_obj_folder(folder: Path, units: str | None) -> FaceRig:
             f"; valid names (ARKit camelCase, or Live Link EyeBlinkLeft / eyeBlink_L "
             f"spellings): {', '.join(BLENDSHAPE_NAMES)}"
         )
-    neutral, faces = _read_obj(neutral_path)
+    neutral, faces = read_obj(neutral_path)
     names: list[str] = []
     shapes: list[NDArray[np.float64]] = []
     for name in BLENDSHAPE_NAMES:
         if name not in shape_paths:
             continue
         p = shape_paths[name]
-        vertices, shape_faces = _read_obj(p)
+        vertices, shape_faces = read_obj(p)
         if len(vertices) != len(neutral) or shape_faces.shape != faces.shape:
             raise RigError(
                 f"topology mismatch: {p.name} has {len(vertices)} vertices and "
@@ -286,36 +290,100 @@ def _load_obj_folder(folder: Path, units: str | None) -> FaceRig:
     return _make_rig(neutral_m, faces, names, displacements, folder.name, notes)
 
 
-def _read_obj(path: Path) -> tuple[NDArray[np.float64], NDArray[np.int64]]:
-    """(U, 3) vertices in the file's order and (F, 3) triangles of one OBJ file."""
-    import trimesh
+def read_obj(path: str | os.PathLike[str]) -> tuple[NDArray[np.float64], NDArray[np.int64]]:
+    """Vertex positions and triangles of an OBJ file, exactly in the file's vertex order.
 
+    Reads ``v`` lines (extra per-vertex colour values are ignored) and ``f`` lines (``i``,
+    ``i/j``, ``i//k``, ``i/j/k`` and negative indices; polygons are fan-triangulated); texture
+    coordinates, normals, groups and materials are ignored. Unlike a general mesh loader it
+    never splits the mesh by material or group, merges or drops vertices, so vertex ``i`` of
+    every blendshape file is vertex ``i`` of the neutral.
+
+    Returns:
+        (U, 3) vertices as written (file units) and (F, 3) vertex indices (0-based).
+
+    Raises:
+        RigError: the file cannot be read, or has a malformed line, fewer than 4 vertices, no
+            faces, face indices outside the vertex list, or NaN/inf coordinates.
+    """
+    source = Path(path)
     try:
-        loaded = trimesh.load(path, file_type="obj", process=False, maintain_order=True)
-    except Exception as error:  # trimesh raises many types on malformed text
-        raise RigError(f"malformed OBJ {path.name}: {error}") from error
-    if isinstance(loaded, trimesh.Scene):
-        geometries = list(loaded.geometry.values())
-        if not geometries:
-            raise RigError(f"malformed OBJ {path.name}: no vertices or faces could be read")
-        loaded = trimesh.util.concatenate(geometries) if len(geometries) > 1 else geometries[0]
-    vertices = np.asarray(getattr(loaded, "vertices", np.empty((0, 3))), dtype=np.float64)
-    faces = np.asarray(getattr(loaded, "faces", np.empty((0, 3))), dtype=np.int64)
-    if vertices.ndim != 2 or vertices.shape[1] != 3 or len(vertices) < 4:
-        raise RigError(
-            f"malformed OBJ {path.name}: vertices must have 3 coordinates and there must be at "
-            f"least 4, got array of shape {vertices.shape}"
-        )
-    if faces.ndim != 2 or faces.shape[1] != 3 or len(faces) == 0:
-        raise RigError(f"malformed OBJ {path.name}: no triangles (faces of shape {faces.shape})")
+        lines = source.read_text(encoding="utf-8", errors="replace").splitlines()
+    except OSError as error:
+        raise RigError(f"cannot read OBJ {source.name}: {error}") from error
+    fast = _parse_plain_obj(lines)
+    if fast is not None:
+        return _checked_obj(source, *fast)
+    vertex_rows: list[list[float]] = []
+    triangles: list[tuple[int, int, int]] = []
+    for number, line in enumerate(lines, start=1):
+        if line.startswith(("v ", "v\t")):
+            fields = line.split()
+            try:
+                vertex_rows.append([float(fields[1]), float(fields[2]), float(fields[3])])
+            except (IndexError, ValueError):
+                raise RigError(
+                    f"malformed OBJ {source.name}, line {number}: a vertex needs 3 numbers, got "
+                    f"{line.strip()!r}"
+                ) from None
+        elif line.startswith(("f ", "f\t")):
+            fields = line.split()[1:]
+            try:
+                corners = [int(field.split("/", 1)[0]) for field in fields]
+            except ValueError:
+                raise RigError(
+                    f"malformed OBJ {source.name}, line {number}: bad face {line.strip()!r}"
+                ) from None
+            if len(corners) < 3 or 0 in corners:
+                raise RigError(
+                    f"malformed OBJ {source.name}, line {number}: a face needs 3 or more "
+                    f"1-based vertex indices, got {line.strip()!r}"
+                )
+            count = len(vertex_rows)  # negative indices count back from the last vertex so far
+            index = [c - 1 if c > 0 else count + c for c in corners]
+            triangles.extend((index[0], index[k], index[k + 1]) for k in range(1, len(index) - 1))
+    vertices = np.asarray(vertex_rows, dtype=np.float64).reshape(-1, 3)
+    faces = np.asarray(triangles, dtype=np.int64).reshape(-1, 3)
+    return _checked_obj(source, vertices, faces)
+
+
+def _parse_plain_obj(lines: list[str]) -> tuple[NDArray[np.float64], NDArray[np.int64]] | None:
+    """Vectorised reading of the common case (3 numbers per vertex, triangles, positive
+    indices); None where the file needs the line-by-line reader."""
+    vertex_text = [line[2:] for line in lines if line.startswith("v ")]
+    face_text = [line[2:] for line in lines if line.startswith("f ")]
+    if any(line.startswith(("v\t", "f\t")) for line in lines):
+        return None
+    try:
+        numbers = np.array(" ".join(vertex_text).split(), dtype=np.float64)
+        joined = " ".join(face_text)
+        if "/" in joined:
+            joined = _OBJ_INDEX_SUFFIX.sub("", joined)
+        indices = np.array(joined.split(), dtype=np.int64)
+    except ValueError:
+        return None
+    if numbers.size != 3 * len(vertex_text) or indices.size != 3 * len(face_text):
+        return None
+    if indices.size and indices.min() < 1:
+        return None
+    return numbers.reshape(-1, 3), indices.reshape(-1, 3) - 1
+
+
+def _checked_obj(
+    source: Path, vertices: NDArray[np.float64], faces: NDArray[np.int64]
+) -> tuple[NDArray[np.float64], NDArray[np.int64]]:
+    if len(vertices) < 4:
+        raise RigError(f"malformed OBJ {source.name}: {len(vertices)} vertices, at least 4 needed")
+    if len(faces) == 0:
+        raise RigError(f"malformed OBJ {source.name}: no faces (f lines)")
     if faces.min() < 0 or faces.max() >= len(vertices):
         raise RigError(
-            f"malformed OBJ {path.name}: faces index vertices {faces.min() + 1}..{faces.max() + 1}"
-            f" but the file has {len(vertices)} vertices"
+            f"malformed OBJ {source.name}: faces index vertices {faces.min() + 1}.."
+            f"{faces.max() + 1} but the file has {len(vertices)} vertices"
         )
     if not np.all(np.isfinite(vertices)):
         bad = int(np.count_nonzero(~np.all(np.isfinite(vertices), axis=1)))
-        raise RigError(f"{path.name}: {bad} vertices have NaN or infinite coordinates")
+        raise RigError(f"{source.name}: {bad} vertices have NaN or infinite coordinates")
     return vertices, faces
 
 
