@@ -265,6 +265,24 @@ def test_units_detected_and_explicit(tmp_path: Path, units: str, scale: float) -
     assert any(f"units given as {units}" in note for note in explicit.notes)
 
 
+def test_ambiguous_units_are_reported(tmp_path: Path) -> None:
+    rig = small_rig(())
+    folder = tmp_path / "rig"
+    folder.mkdir()
+    diagonal = np.linalg.norm(np.ptp(rig.neutral, axis=0))
+    write_obj(folder / "neutral.obj", rig.neutral * (70.0 / diagonal), rig.faces)
+    loaded = load_rig(folder)  # 70 units: 0.7 m in cm or 0.07 m in mm
+    assert any("assumed cm" in n and "mm would also be plausible" in n for n in loaded.notes)
+    assert load_rig(folder, units="mm").neutral.max() < 0.1
+
+
+def test_displacement_files_are_refused(rig_folder: Path) -> None:
+    rig = small_rig()
+    write_obj(rig_folder / "jawOpen.obj", rig.displacements[1], rig.faces)
+    with pytest.raises(RigError, match=r"jawOpen\.obj .* looks like displacements"):
+        load_rig(rig_folder)
+
+
 def test_detect_units_picks_plausible_size() -> None:
     unit_box = np.array([[0.0, 0.0, 0.0], [0.15, 0.22, 0.1]])
     assert detect_units(unit_box) == "m"

@@ -58,6 +58,10 @@ NPZ_REQUIRED_KEYS: tuple[str, ...] = ("neutral", "faces", "blendshape_names", "d
 #: triangles; a handful is common in scanned and sculpted meshes and harmless to skinning.
 MAX_DEGENERATE_FACE_FRACTION = 0.01
 
+#: A blendshape OBJ smaller than this fraction of the neutral holds displacements, not the
+#: absolute positions the format requires [-].
+RELATIVE_DISPLACEMENT_FILE_SIZE = 0.3
+
 #: A typical face's bounding-box diagonal [m]; unit detection picks the scale closest to it.
 TYPICAL_FACE_DIAGONAL_M = 0.25
 
@@ -275,6 +279,12 @@ def _load_obj_folder(folder: Path, units: str | None) -> FaceRig:
             raise RigError(
                 f"topology mismatch: {p.name} has the same counts as {neutral_path.name} but "
                 f"{differing} of its {len(faces)} faces index different vertices"
+            )
+        if _diagonal(vertices) < RELATIVE_DISPLACEMENT_FILE_SIZE * _diagonal(neutral):
+            raise RigError(
+                f"{p.name} is {_diagonal(vertices):.3g} units across, the neutral "
+                f"{_diagonal(neutral):.3g}: it looks like displacements from the neutral; "
+                f"blendshape OBJs must hold absolute vertex positions (neutral + displacement)"
             )
         names.append(name)
         shapes.append(vertices)
@@ -716,9 +726,12 @@ def _resolve_units(
     if units is None:
         unit = detect_units(neutral)
         scale = UNIT_SCALES[unit]
+        low, high = FACE_DIAGONAL_RANGE_M
+        others = [u for u, s in UNIT_SCALES.items() if u != unit and low <= diagonal * s <= high]
+        ambiguity = f"; {' or '.join(others)} would also be plausible" if others else ""
         return scale, (
             f"units not given; assumed {unit} from the face's bounding-box diagonal of "
-            f"{diagonal:.4g} units ({diagonal * scale:.3f} m)"
+            f"{diagonal:.4g} units ({diagonal * scale:.3f} m){ambiguity}; pass units to override"
         )
     scale = UNIT_SCALES[units]
     low, high = FACE_DIAGONAL_RANGE_M
