@@ -194,6 +194,7 @@ def train(
     resume: bool = False,
     device: str = "auto",
     progress: bool = True,
+    cpu_threads: int | None = 1,
 ) -> TrainResult:
     """Train an articulation network and write checkpoints under ``output``.
 
@@ -208,6 +209,9 @@ def train(
         resume: continue from ``output/last.pt``.
         device: ``"auto"`` (CUDA when available), ``"cpu"`` or ``"cuda[:n]"``.
         progress: show a tqdm bar.
+        cpu_threads: torch intra-op threads when training on the CPU. The network is small, so
+            one thread per process is fastest (several threads on a busy machine were 40x
+            slower per step here); None leaves torch's setting.
     """
     from tqdm import tqdm
 
@@ -227,6 +231,8 @@ def train(
     if device == "auto":
         device = f"cuda:{local_rank}" if torch.cuda.is_available() else "cpu"
     dev = torch.device(device)
+    if dev.type == "cpu" and cpu_threads is not None:
+        torch.set_num_threads(cpu_threads)
     _seed(cfg.seed + rank)
     out_dir = Path(output)
     train_groups, val_groups, test_groups = split_groups(
