@@ -318,15 +318,15 @@ def read_obj(path: str | os.PathLike[str]) -> tuple[NDArray[np.float64], NDArray
     """
     source = Path(path)
     try:
-        lines = source.read_text(encoding="utf-8", errors="replace").splitlines()
+        text = source.read_text(encoding="utf-8", errors="replace")
     except OSError as error:
         raise RigError(f"cannot read OBJ {source.name}: {error}") from error
-    fast = _parse_plain_obj(lines)
+    fast = _parse_plain_obj(text)
     if fast is not None:
         return _checked_obj(source, *fast)
     vertex_rows: list[list[float]] = []
     triangles: list[tuple[int, int, int]] = []
-    for number, line in enumerate(lines, start=1):
+    for number, line in enumerate(text.splitlines(), start=1):
         if line.startswith(("v ", "v\t")):
             fields = line.split()
             try:
@@ -357,26 +357,28 @@ def read_obj(path: str | os.PathLike[str]) -> tuple[NDArray[np.float64], NDArray
     return _checked_obj(source, vertices, faces)
 
 
-def _parse_plain_obj(lines: list[str]) -> tuple[NDArray[np.float64], NDArray[np.int64]] | None:
+def _parse_plain_obj(text: str) -> tuple[NDArray[np.float64], NDArray[np.int64]] | None:
     """Vectorised reading of the common case (3 numbers per vertex, triangles, positive
-    indices); None where the file needs the line-by-line reader."""
-    vertex_text = [line[2:] for line in lines if line.startswith("v ")]
-    face_text = [line[2:] for line in lines if line.startswith("f ")]
-    if any(line.startswith(("v\t", "f\t")) for line in lines):
+    indices, space-separated); None where the file needs the line-by-line reader."""
+    if "\t" in text:
         return None
+    lines = text.splitlines()
+    vertex_text = " ".join([line[2:] for line in lines if line.startswith("v ")])
+    face_lines = [line[2:] for line in lines if line.startswith("f ")]
+    face_text = " ".join(face_lines)
+    if "/" in face_text:
+        face_text = _OBJ_INDEX_SUFFIX.sub("", face_text)
     try:
-        numbers = np.array(" ".join(vertex_text).split(), dtype=np.float64)
-        joined = " ".join(face_text)
-        if "/" in joined:
-            joined = _OBJ_INDEX_SUFFIX.sub("", joined)
-        indices = np.array(joined.split(), dtype=np.int64)
+        vertex_count = sum(1 for line in lines if line.startswith("v "))
+        vertices = np.array(vertex_text.split(), dtype=np.float64)
+        faces = np.array(face_text.split(), dtype=np.int64)
     except ValueError:
         return None
-    if numbers.size != 3 * len(vertex_text) or indices.size != 3 * len(face_text):
+    if vertices.size != 3 * vertex_count or faces.size != 3 * len(face_lines):
         return None
-    if indices.size and indices.min() < 1:
+    if faces.size and faces.min() < 1:
         return None
-    return numbers.reshape(-1, 3), indices.reshape(-1, 3) - 1
+    return vertices.reshape(-1, 3), faces.reshape(-1, 3) - 1
 
 
 def _checked_obj(
