@@ -81,49 +81,15 @@ class TrackingReport:
 
     def plot_violin(self, path: str | os.PathLike[str], title: str | None = None) -> Path:
         """Violin plot of the per-frame errors per region (Fig. 7 style) as PNG."""
-        import matplotlib
+        from ..viz.plots import region_violin_plot
 
-        matplotlib.use("Agg")
-        import matplotlib.pyplot as plt
-
-        destination = Path(path)
         names = [n for n in self.regions if n != "static"] or list(self.regions)
-        data = [self.errors_mm[n] for n in names]
-        figure, axes = plt.subplots(figsize=(1.2 * len(names) + 2.0, 3.6), dpi=150)
-        parts = axes.violinplot(data, showmedians=True, showextrema=False, widths=0.8)
-        colours = plt.get_cmap("tab10")
-        bodies: list[Any] = parts["bodies"]  # type: ignore[assignment]
-        for k, body in enumerate(bodies):
-            body.set_facecolor(colours(k % 10))
-            body.set_edgecolor("black")
-            body.set_alpha(0.6)
-        parts["cmedians"].set_color("black")
-        for k, values in enumerate(data, start=1):
-            axes.text(k, float(np.max(values)), f"{np.median(values):.2f}", ha="center",
-                      va="bottom", fontsize=7)  # fmt: skip
-        axes.set_xticks(range(1, len(names) + 1), names)
-        axes.set_ylabel("tracking error [mm]")
-        axes.set_ylim(bottom=0.0)
-        axes.set_title(
+        return region_violin_plot(
+            {n: self.errors_mm[n] for n in names},
+            path,
+            "tracking error [mm]",
             title or f"{self.robot}: {'servo dynamics' if self.dynamics else 'ideal servos'}",
-            fontsize=9,
         )
-        axes.grid(axis="y", alpha=0.3)
-        figure.tight_layout()
-        folder = destination.parent if str(destination.parent) else Path(".")
-        if not folder.is_dir():
-            plt.close(figure)
-            raise OutputError(f"{destination}: folder {folder} does not exist")
-        temporary = folder / f".{destination.name}.part.png"
-        try:
-            figure.savefig(temporary, format="png")
-            os.replace(temporary, destination)
-        except OSError as error:
-            temporary.unlink(missing_ok=True)
-            raise OutputError(f"{destination}: cannot be written ({error.strerror})") from None
-        finally:
-            plt.close(figure)
-        return destination
 
 
 def _write_atomically(destination: Path, data: bytes) -> Path:

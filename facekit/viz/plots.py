@@ -98,3 +98,147 @@ def region_violin_plot(
     axes.grid(axis="y", alpha=0.3)
     figure.tight_layout()
     return save_figure(figure, path)
+
+
+#: Channels drawn by :func:`coefficient_timeline_plot` when none are named: the most active.
+TIMELINE_CHANNELS = 8
+
+
+def _agg_pyplot() -> Any:
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    return plt
+
+
+def coefficient_timeline_plot(
+    sequence: Any,
+    path: str | os.PathLike[str],
+    waveform: tuple[np.ndarray, float] | None = None,
+    names: Sequence[str] | None = None,
+    title: str = "ARKit coefficients",
+) -> Path:
+    """Coefficient curves over time under the speech waveform (the paper's Fig. 1).
+
+    Args:
+        sequence: a :class:`facekit.io.coefficients.CoefficientSequence`.
+        path: PNG to write.
+        waveform: optional (samples (N,), rate [Hz]) drawn above the curves on the same time
+            axis (starting at the sequence's first frame).
+        names: blendshapes to draw (any accepted spelling); default: the
+            :data:`TIMELINE_CHANNELS` with the largest peak.
+        title: figure title.
+
+    Raises:
+        CoefficientFileError: a name is not a driven ARKit blendshape.
+    """
+    from ..arkit import BLENDSHAPE_NAMES, canonical_name
+
+    plt = _agg_pyplot()
+    values = np.asarray(sequence.values)
+    time = np.asarray(sequence.time) - float(sequence.time[0])
+    if names is None:
+        peaks = values.max(axis=0)
+        order = [int(i) for i in np.argsort(-peaks, kind="stable")[:TIMELINE_CHANNELS]]
+        chosen = [BLENDSHAPE_NAMES[i] for i in sorted(order) if peaks[i] > 0] or [
+            BLENDSHAPE_NAMES[order[0]]
+        ]
+    else:
+        chosen = [canonical_name(n) for n in names]
+    curves = [np.asarray(sequence.channel(n)) for n in chosen]
+    rows = 2 if waveform is not None else 1
+    figure, axes = plt.subplots(
+        rows, 1, figsize=(9.0, 2.2 + 2.6 * rows), dpi=150, sharex=True,
+        gridspec_kw={"height_ratios": [1, 2.2]} if rows == 2 else None,
+    )  # fmt: skip
+    axes = np.atleast_1d(axes)
+    if waveform is not None:
+        samples, rate = np.asarray(waveform[0], dtype=np.float64), float(waveform[1])
+        axes[0].plot(np.arange(len(samples)) / rate, samples, color="0.3", linewidth=0.4)
+        axes[0].set_ylabel("audio")
+        axes[0].set_yticks([])
+        axes[0].set_title(title, fontsize=9)
+    colours = plt.get_cmap("tab10")
+    curve_axes = axes[-1]
+    for k, (name, curve) in enumerate(zip(chosen, curves, strict=True)):
+        curve_axes.plot(time, curve, color=colours(k % 10), linewidth=1.2, label=name)
+    curve_axes.set_ylim(-0.02, 1.02)
+    curve_axes.set_xlim(0.0, max(float(time[-1]), 1e-3))
+    curve_axes.set_xlabel("time [s]")
+    curve_axes.set_ylabel("coefficient [-]")
+    curve_axes.grid(alpha=0.3)
+    curve_axes.legend(fontsize=7, ncol=4, loc="upper right", framealpha=0.8)
+    if waveform is None:
+        curve_axes.set_title(title, fontsize=9)
+    figure.tight_layout()
+    return save_figure(figure, path)
+
+
+def actuator_trace_plot(
+    time: np.ndarray,
+    commands: np.ndarray,
+    spec: Any,
+    path: str | os.PathLike[str],
+    servo_commands: np.ndarray | None = None,
+    title: str | None = None,
+    columns: int = 4,
+) -> Path:
+    """One small panel per actuator: the commanded trace, where the servo was, and the limits.
+
+    Args:
+        time: (T,) seconds.
+        commands: (T, A) the IK's actuator commands [-].
+        spec: the :class:`facekit.spec.RobotSpec` (names and ``[lower, upper]`` limits).
+        path: PNG to write.
+        servo_commands: optional (T, A) where the simulated servos actually were.
+        title: figure title (default: the spec's name).
+        columns: panels per row.
+
+    Raises:
+        OutputError: shapes that do not match the spec.
+    """
+    plt = _agg_pyplot()
+    time = np.asarray(time, dtype=np.float64)
+    commands = np.asarray(commands, dtype=np.float64)
+    count = len(spec.actuators)
+    if commands.shape != (len(time), count):
+        raise OutputError(
+            f"{path}: commands must be (T, A) = ({len(time)}, {count}), got {commands.shape}"
+        )
+    if servo_commands is not None and np.shape(servo_commands) != commands.shape:
+        raise OutputError(
+            f"{path}: servo_commands must be {commands.shape} like commands, got "
+            f"{np.shape(servo_commands)}"
+        )
+    rows = -(-count // columns)
+    figure, grid = plt.subplots(
+        rows, columns, figsize=(3.0 * columns, 1.35 * rows + 0.8), dpi=110, sharex=True,
+        squeeze=False,
+    )  # fmt: skip
+    limits = spec.command_limits
+    for a in range(rows * columns):
+        axes = grid[a // columns][a % columns]
+        if a >= count:
+            axes.axis("off")
+            continue
+        lower, upper = limits[a]
+        axes.axhspan(lower, upper, color="tab:green", alpha=0.07, linewidth=0)
+        axes.axhline(lower, color="tab:red", linestyle="--", linewidth=0.8)
+        axes.axhline(upper, color="tab:red", linestyle="--", linewidth=0.8)
+        axes.plot(time, commands[:, a], color="tab:blue", linewidth=0.9, label="command")
+        if servo_commands is not None:
+            axes.plot(time, np.asarray(servo_commands)[:, a], color="tab:orange",
+                      linewidth=0.9, linestyle=":", label="servo")  # fmt: skip
+        margin = 0.08 * max(upper - lower, 1e-6)
+        axes.set_ylim(lower - margin, upper + margin)
+        axes.set_title(spec.actuators[a].name, fontsize=6, pad=2)
+        axes.tick_params(labelsize=5, pad=1)
+    handles, labels = grid[0][0].get_legend_handles_labels()
+    figure.legend([*handles, plt.Line2D([], [], color="tab:red", linestyle="--")],
+                  [*labels, "limits"], loc="upper right", fontsize=7, ncol=3)  # fmt: skip
+    figure.suptitle(title or f"{spec.name}: actuator commands [-]", fontsize=9, x=0.02, ha="left")
+    figure.supxlabel("time [s]", fontsize=8)
+    figure.tight_layout(rect=(0, 0, 1, 0.97))
+    return save_figure(figure, path)
