@@ -17,8 +17,11 @@ from facekit.runtime.transmissions import Transmissions
 
 
 def _rotating_spec(spec):  # type: ignore[no-untyped-def]
-    """tiny_spec with a handle actuator that also rotates (two rotating control points)."""
+    """tiny_spec whose handle also rotates, about two axes (the jaw rotates about one)."""
     actuators = list(spec.actuators)
+    actuators[0] = dataclasses.replace(
+        actuators[0], pose_per_unit=np.array([0.0, 0.2, 0.0, 0.004, 0.003, 0.0])
+    )
     actuators[1] = dataclasses.replace(
         actuators[1], pose_per_unit=np.array([0.25, 0.0, 0.15, 0.0, 0.0, 0.002])
     )
@@ -68,6 +71,7 @@ def test_skin_model_is_exact_forward_kinematics(tiny_spec) -> None:
 def test_newton_gradient_matches_exact_fk_finite_differences(tiny_spec) -> None:
     spec = _rotating_spec(tiny_spec)
     ik = build_ik(spec, region_weights={"jaw": 2.0})
+    assert ik.problem.axis_rates.shape == (1, 3) and ik.problem.rotation_maps.shape == (1, 3, 3)
     rng = np.random.default_rng(1)
     coefficients = _coefficients(spec, rng, 1)
     terms = ik._coefficient_terms(coefficients)
@@ -165,7 +169,10 @@ def test_streaming_equals_batch_and_respects_rate_limits(tiny_spec) -> None:
     streamed = np.array([stream.solve(c) for c in coefficients])
     batch = build_ik(spec)
     batched = batch.solve_batch(coefficients)
-    np.testing.assert_allclose(batched, streamed, atol=1e-5)
+    # the same frames to within the solver's tolerance (a step moving the skin < 10 um RMS)
+    np.testing.assert_allclose(batched, streamed, atol=1e-3)
+    model = SkinModel.from_spec(spec)
+    assert np.abs(model.displacements(batched) - model.displacements(streamed)).max() < 20e-6
     assert batch.statistics.rate_limited_frames > 0
     transmissions = Transmissions.from_spec(spec)
     previous = np.vstack([np.zeros(len(spec.actuators)), streamed[:-1]])

@@ -36,6 +36,7 @@ from numpy.typing import NDArray
 
 from ..arkit import VERTEX_REGIONS
 from ..errors import RuntimeLayerError, require_choice
+from ..kinematics import skew
 from ..spec.model import RobotSpec
 from .decoder import coefficient_columns
 from .safety import COEFFICIENT_TOLERANCE, check_coefficients
@@ -123,9 +124,7 @@ class BoxQP:
             self._cache[key] = inverse
         return inverse
 
-    def _solve_sets(
-        self, q: FloatArray, bounds: FloatArray, free: NDArray[np.bool_]
-    ) -> FloatArray:
+    def _solve_sets(self, q: FloatArray, bounds: FloatArray, free: NDArray[np.bool_]) -> FloatArray:
         """Minimisers with the non-free variables fixed at ``bounds`` (0 where free): (n, A)."""
         rhs = q - bounds @ self.hessian
         if free.shape[1] <= 64:
@@ -170,7 +169,8 @@ class BoxQP:
                 changed = np.any(sets != state, axis=1)
                 if not changed.all():
                     out[rows] = v
-                    rows, v, q, lo, hi, sets = (x[changed] for x in (rows, v, q, lo, hi, sets))
+                    rows, sets = rows[changed], sets[changed]
+                    v, q, lo, hi = v[changed], q[changed], lo[changed], hi[changed]
                     if len(rows) == 0:
                         return out
             state = sets
@@ -224,14 +224,18 @@ class IKProblem:
         neck: (N,) indices of the neck actuators.
         hessian: (A, A) ``L'WL + lambda I``.
         coefficient_map: (A, B) ``L'WD``.
-        rotation_coupling: (A, 9R) ``L'W Phi``.
-        rotation_gram: (9R, 9R) ``Phi'W Phi``.
-        rotation_map: (9R, B) ``Phi'WD``.
+        rotation_coupling: (A, F) ``L'W Psi`` (``Psi`` the remainder basis, see below).
+        rotation_gram: (F, F) ``Psi'W Psi``.
+        rotation_map: (F, B) ``Psi'WD``.
         reference_commands: (B, A) the spec's blendshape commands of the face actuators.
         regularisation: lambda.
         weighted_linear: (A, 3U) ``L'W`` (raw skin targets).
-        weighted_rotation: (9R, 3U) ``Phi'W`` (raw skin targets).
-        rotation_maps: (R, 3, A) world rotation vector per face command.
+        weighted_rotation: (F, 3U) ``Psi'W`` (raw skin targets).
+        axis_rates: (S, A) rotation angle [rad] per face command of each control point that
+            rotates about one fixed axis; its remainder is ``(sin t - t) K + (1 - cos t) K^2``
+            (``K`` the axis' cross matrix), two features.
+        rotation_maps: (G, 3, A) world rotation vector per face command of each control point
+            that rotates about several axes; nine remainder features each. ``F = 2S + 9G``.
         neck_from_head: (N, 3) least-squares neck commands per head rotation vector.
         columns: (B,) the spec's blendshape columns among the 51 coefficients.
         vertex_weights: (U,) region weight per vertex.
@@ -249,6 +253,7 @@ class IKProblem:
     regularisation: float
     weighted_linear: FloatArray
     weighted_rotation: FloatArray
+    axis_rates: FloatArray
     rotation_maps: FloatArray
     neck_from_head: FloatArray
     columns: NDArray[np.int64]
@@ -274,6 +279,39 @@ def region_vertex_weights(spec: RobotSpec, region_weights: dict[str, float] | No
     return weights
 
 
+def _remainder_basis(
+    skin: SkinModel, face: NDArray[np.int64]
+) -> tuple[FloatArray, FloatArray, NDArray[np.int64]]:
+    """Axis rates (S, A), the remainder basis ``Psi`` (3U, 2S + 9G) and the general points (G,).
+
+    A control point whose actuators all turn it about one axis ``a`` (world rotation vector
+    ``a t``, ``t`` linear in the commands) has the remainder ``(sin t - t) K + (1 - cos t) K^2``:
+    two features instead of nine, and a sine and cosine per frame instead of a Rodrigues
+    formula. Most skin handles are of this kind; the jaw and the eyeballs usually are not.
+    """
+    maps = skin.rotation_maps[:, :, face]  # (R, 3, A)
+    blocks = skin.rotation_basis.reshape(len(skin.rotation_basis), skin.num_rotating, 9)
+    rates, columns, general = [], [], []
+    for r in range(skin.num_rotating):
+        left, singular, right = np.linalg.svd(maps[r])
+        if singular[0] == 0.0:
+            continue
+        if singular[1] <= 1e-9 * singular[0]:
+            cross = skew(left[:, 0])
+            rates.append(singular[0] * right[0])
+            columns += [blocks[:, r] @ cross.ravel(), blocks[:, r] @ (cross @ cross).ravel()]
+        else:
+            general.append(r)
+    basis = np.column_stack(
+        [*columns, *(blocks[:, r] for r in general)] or [np.zeros((len(blocks), 0))]
+    )
+    return (
+        np.array(rates).reshape(-1, len(face)),
+        np.ascontiguousarray(basis),
+        np.array(general, dtype=np.int64),
+    )
+
+
 def _build_problem(
     spec: RobotSpec, region_weights: dict[str, float] | None, regularisation: float
 ) -> IKProblem:
@@ -287,7 +325,8 @@ def _build_problem(
     w = np.repeat(vertex_weights, 3)
     linear = skin.linear[:, face]
     weighted_linear = np.ascontiguousarray(linear.T * w)
-    weighted_rotation = np.ascontiguousarray(skin.rotation_basis.T * w)
+    axis_rates, remainder_basis, general = _remainder_basis(skin, face)
+    weighted_rotation = np.ascontiguousarray(remainder_basis.T * w)
     basis = spec.blendshapes.reshape(len(spec.blendshape_names), -1).T  # (3U, B)
     gram = weighted_linear @ linear
     scale = float(np.trace(gram)) / len(face)
@@ -304,14 +343,15 @@ def _build_problem(
         neck=neck,
         hessian=gram + lam * np.eye(len(face)),
         coefficient_map=weighted_linear @ basis,
-        rotation_coupling=weighted_linear @ skin.rotation_basis,
-        rotation_gram=weighted_rotation @ skin.rotation_basis,
+        rotation_coupling=weighted_linear @ remainder_basis,
+        rotation_gram=weighted_rotation @ remainder_basis,
         rotation_map=weighted_rotation @ basis,
         reference_commands=spec.blendshape_commands[:, face],
         regularisation=lam,
         weighted_linear=weighted_linear,
         weighted_rotation=weighted_rotation,
-        rotation_maps=skin.rotation_maps[:, :, face],
+        axis_rates=axis_rates,
+        rotation_maps=skin.rotation_maps[general][:, :, face],
         neck_from_head=np.linalg.pinv(neck_rotation.T) if len(neck) else np.zeros((0, 3)),
         columns=coefficient_columns(spec),
         vertex_weights=vertex_weights,
@@ -338,7 +378,9 @@ class IKSolver:
         self.transmissions = Transmissions.from_spec(spec)
         self._qp = BoxQP(problem.hessian)
         self._rotation_maps = problem.rotation_maps
-        self._num_rotating = len(problem.rotation_maps)
+        self._axis_rates = problem.axis_rates
+        self._num_single = len(problem.axis_rates)
+        self._num_rotating = len(problem.rotation_coupling.T)  # remainder features F
         # step' H step ~ sum of squared weighted skin changes, over the actuated vertices
         self._change_tolerance = STEP_TOLERANCE_M**2 * problem.actuated_weight
         self._previous = np.zeros(len(spec.actuators))
@@ -413,16 +455,31 @@ class IKSolver:
         value = np.einsum("ta,ta->t", 0.5 * hu - terms.linear, u)
         if not self._num_rotating:
             return value, terms.linear
-        vectors = np.einsum("rka,ta->trk", self._rotation_maps, u)  # (n, R, 3)
-        rotation, remainder, left = rotation_terms(vectors)
-        h = remainder.reshape(len(u), -1)
+        n, single = len(u), self._num_single
+        features = []
+        if single:
+            angle = u @ self._axis_rates.T  # (n, S)
+            sine, cosine = np.sin(angle), np.cos(angle)
+            features.append(np.stack([sine - angle, 1.0 - cosine], axis=-1).reshape(n, -1))
+        if len(self._rotation_maps):
+            vectors = np.einsum("rka,ta->trk", self._rotation_maps, u)  # (n, G, 3)
+            rotation, remainder, left = rotation_terms(vectors)
+            features.append(remainder.reshape(n, -1))
+        h = features[0] if len(features) == 1 else np.concatenate(features, axis=1)
         coupling = h @ p.rotation_coupling.T  # (n, A)
         gram = h @ p.rotation_gram
         value += np.einsum("ta,ta->t", u, coupling)
         value += np.einsum("tr,tr->t", 0.5 * gram - terms.rotation, h)
-        z = (u @ p.rotation_coupling + gram - terms.rotation).reshape(len(u), -1, 3, 3)
-        along = remainder_gradient(rotation, left, z)  # (n, R, 3)
-        chain = np.einsum("trk,rka->ta", along, self._rotation_maps)
+        z = u @ p.rotation_coupling + gram - terms.rotation  # d objective / d h
+        chain = np.zeros_like(u)
+        if single:
+            pairs = z[:, : 2 * single].reshape(n, single, 2)
+            slope = pairs[..., 0] * (cosine - 1.0) + pairs[..., 1] * sine
+            chain += slope @ self._axis_rates
+        if len(self._rotation_maps):
+            weights = z[:, 2 * single :].reshape(n, -1, 3, 3)
+            along = remainder_gradient(rotation, left, weights)  # (n, G, 3)
+            chain += np.einsum("trk,rka->ta", along, self._rotation_maps)
         return value, terms.linear - coupling - chain
 
     def _solve_face(
@@ -558,9 +615,16 @@ class IKSolver:
                 self._frames -= 1
                 self._rate_limited += 1
                 k += 1
-                if np.max(np.abs(out[k - 1] - box_only)) < 1e-6:
+                if self._same_skin(out[k - 1], box_only):
                     break
             previous, start = out[k - 1], k
+
+    def _same_skin(self, a: FloatArray, b: FloatArray) -> bool:
+        """Whether two commands (A,) give the same skin to within the solver's tolerance."""
+        if np.max(np.abs(a[self.problem.neck] - b[self.problem.neck]), initial=0.0) > 1e-9:
+            return False
+        delta = a[self.problem.face] - b[self.problem.face]
+        return float(delta @ self.problem.hessian @ delta) <= 4.0 * self._change_tolerance
 
     # ------------------------------------------------------------------ public
 
