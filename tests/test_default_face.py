@@ -123,6 +123,21 @@ def test_lips_and_lids_meet_only_at_the_corners(face: FaceRig, uv: np.ndarray) -
         assert not opening.contains(centres).any()
 
 
+def test_triangles_face_outward(face: FaceRig) -> None:
+    corners = face.neutral[face.faces]
+    normals = np.cross(corners[:, 1] - corners[:, 0], corners[:, 2] - corners[:, 0])
+    front = corners.mean(axis=1)[:, 2] > 0.09
+    assert np.all(normals[front, 2] > 0)  # the face looks along +Z
+    geometry = df._build_geometry()
+    for side in (1.0, -1.0):  # eyeball triangles point away from the eyeball centre
+        ball = np.isin(face.faces, geometry.eyeballs[side]).all(axis=1)
+        outward = corners[ball].mean(axis=1) - geometry.eye_centres[side]
+        assert np.all(np.einsum("ij,ij->i", normals[ball], outward) > 0)
+    # every interior edge is used once in each direction: consistent winding
+    directed = np.concatenate([face.faces[:, [0, 1]], face.faces[:, [1, 2]], face.faces[:, [2, 0]]])
+    assert len(np.unique(directed, axis=0)) == len(directed)
+
+
 def test_no_degenerate_triangles(face: FaceRig) -> None:
     corners = face.neutral[face.faces]
     areas = 0.5 * np.linalg.norm(
