@@ -20,9 +20,14 @@ def face() -> FaceRig:
 
 
 @pytest.fixture(scope="module")
-def uv() -> np.ndarray:
+def geometry() -> df._Geometry:
+    return df._build_geometry()
+
+
+@pytest.fixture(scope="module")
+def uv(geometry: df._Geometry) -> np.ndarray:
     """(S, 2) parameter-plane coordinates of the skin vertices (the first S vertices)."""
-    return df._build_geometry().uv
+    return geometry.uv
 
 
 def at(uv: np.ndarray, u: float, v: float) -> int:
@@ -48,11 +53,11 @@ CHIN = (0.0, -0.098)
 # ---------------------------------------------------------------------------- the mesh
 
 
-def test_all_shapes_finite_and_sized(face: FaceRig) -> None:
+def test_all_shapes_finite_and_sized(face: FaceRig, uv: np.ndarray) -> None:
     assert face.blendshape_names == BLENDSHAPE_NAMES
     assert 3000 <= face.num_vertices <= 6000
     assert np.all(np.isfinite(face.neutral)) and np.all(np.isfinite(face.displacements))
-    skin = face.neutral[: len(df._build_geometry().uv)]
+    skin = face.neutral[: len(uv)]
     front = skin[skin[:, 2] > 0.0]
     assert 0.15 <= np.ptp(front[:, 0]) <= 0.18  # about 0.16 m wide
     assert 0.21 <= np.ptp(front[:, 1]) <= 0.25  # about 0.22 m tall
@@ -90,8 +95,9 @@ def test_generator_command_writes_a_loadable_folder(tmp_path: Path, face: FaceRi
     assert "exists and is not empty" in lines[-1]
 
 
-def test_eyeballs_are_separate_spheres_in_the_sockets(face: FaceRig) -> None:
-    geometry = df._build_geometry()
+def test_eyeballs_are_separate_spheres_in_the_sockets(
+    face: FaceRig, geometry: df._Geometry
+) -> None:
     for side in (1.0, -1.0):
         ball = geometry.eyeballs[side]
         assert len(ball) == 162
@@ -123,12 +129,11 @@ def test_lips_and_lids_meet_only_at_the_corners(face: FaceRig, uv: np.ndarray) -
         assert not opening.contains(centres).any()
 
 
-def test_triangles_face_outward(face: FaceRig) -> None:
+def test_triangles_face_outward(face: FaceRig, geometry: df._Geometry) -> None:
     corners = face.neutral[face.faces]
     normals = np.cross(corners[:, 1] - corners[:, 0], corners[:, 2] - corners[:, 0])
     front = corners.mean(axis=1)[:, 2] > 0.09
     assert np.all(normals[front, 2] > 0)  # the face looks along +Z
-    geometry = df._build_geometry()
     for side in (1.0, -1.0):  # eyeball triangles point away from the eyeball centre
         ball = np.isin(face.faces, geometry.eyeballs[side]).all(axis=1)
         outward = corners[ball].mean(axis=1) - geometry.eye_centres[side]
@@ -228,8 +233,9 @@ def test_wide_and_squint_move_the_lids(face: FaceRig, uv: np.ndarray) -> None:
     [("eyeLookUpLeft", 1, 1), ("eyeLookDownLeft", 1, -1), ("eyeLookOutLeft", 0, 1),
      ("eyeLookInLeft", 0, -1), ("eyeLookOutRight", 0, -1), ("eyeLookInRight", 0, 1)],
 )  # fmt: skip
-def test_eye_look_turns_the_eyeball_rigidly(face: FaceRig, name: str, axis: int, sign: int) -> None:
-    geometry = df._build_geometry()
+def test_eye_look_turns_the_eyeball_rigidly(
+    face: FaceRig, geometry: df._Geometry, name: str, axis: int, sign: int
+) -> None:
     side = 1.0 if name.endswith("Left") else -1.0
     ball = geometry.eyeballs[side]
     before = face.neutral[ball] - geometry.eye_centres[side]
@@ -337,7 +343,6 @@ def test_regions_from_the_blendshapes(
     assert face.vertex_regions[at(uv, *point)] == region
 
 
-def test_eyeballs_are_eye_region(face: FaceRig) -> None:
-    geometry = df._build_geometry()
+def test_eyeballs_are_eye_region(face: FaceRig, geometry: df._Geometry) -> None:
     for side in (1.0, -1.0):
         assert set(face.vertex_regions[geometry.eyeballs[side]].tolist()) == {"eye"}
