@@ -231,6 +231,19 @@ def test_glb_node_transform_is_applied(tmp_path: Path) -> None:
     np.testing.assert_allclose(loaded.displacements, rig.displacements * flip, atol=1e-7)
 
 
+def test_glb_skinned_mesh_ignores_its_node_transform(tmp_path: Path) -> None:
+    import pygltflib
+
+    rig = small_rig()
+    write_glb(rig, tmp_path / "skinned.glb", node={"translation": [5.0, 0.0, 0.0]})
+    gltf = pygltflib.GLTF2().load(str(tmp_path / "skinned.glb"))
+    gltf.nodes[0].skin = 0
+    gltf.nodes.append(pygltflib.Node(name="root_joint"))
+    gltf.skins = [pygltflib.Skin(joints=[1])]
+    gltf.save_binary(str(tmp_path / "skinned.glb"))
+    np.testing.assert_allclose(load_rig(tmp_path / "skinned.glb").neutral, rig.neutral, atol=1e-7)
+
+
 def test_glb_sparse_morph_targets(tmp_path: Path) -> None:
     rig = small_rig()
     expected = rig.displacements.astype(np.float32).astype(np.float64)
@@ -337,6 +350,11 @@ def test_unsupported_extension(tmp_path: Path) -> None:
     (tmp_path / "face.fbx").write_bytes(b"x")
     with pytest.raises(RigError, match=r"unsupported file type '\.fbx'.*\.npz, \.glb, \.gltf"):
         load_rig(tmp_path / "face.fbx")
+
+
+def test_single_obj_file_asks_for_the_folder(rig_folder: Path) -> None:
+    with pytest.raises(RigError, match="pass the folder that holds it"):
+        load_rig(rig_folder / "neutral.obj")
 
 
 def test_bad_units_choice(rig_folder: Path) -> None:

@@ -110,6 +110,11 @@ def load_rig(
         rig = _load_npz(source, units)
     elif source.suffix.lower() in (".glb", ".gltf"):
         rig = _load_gltf(source, units)
+    elif source.suffix.lower() == ".obj":
+        raise RigError(
+            f"face rig {str(source)!r} is one OBJ file; pass the folder that holds it, the "
+            f"neutral (neutral.obj or ABase.obj) and one OBJ per blendshape"
+        )
     else:
         raise RigError(
             f"face rig {str(source)!r}: unsupported file type {source.suffix or '(none)'!r}; "
@@ -601,7 +606,9 @@ def _mesh_world_matrices(gltf: Any) -> dict[int, list[NDArray[np.float64]]]:
         node = nodes[index]
         matrix = parent @ _node_matrix(node)
         if node.mesh is not None:
-            found.setdefault(node.mesh, []).append(matrix)
+            # a skinned mesh ignores its node's transform (glTF 2.0, 3.7.3): its vertices sit
+            # in the skeleton's space, which at the bind pose is the scene's
+            found.setdefault(node.mesh, []).append(np.eye(4) if node.skin is not None else matrix)
         for child in node.children or []:
             visit(child, matrix, depth + 1)
 
