@@ -1,0 +1,84 @@
+"""The exception hierarchy and the invalid-choice helper."""
+
+from __future__ import annotations
+
+import pytest
+
+from facekit import errors
+from facekit.errors import (
+    CoefficientFileError,
+    DesignError,
+    FacekitError,
+    InvalidChoiceError,
+    LayoutError,
+    OutputError,
+    RigError,
+    RuntimeLayerError,
+    SafetyError,
+    ServoIOError,
+    SpecError,
+    SpeechError,
+    require_choice,
+)
+
+LAYER_ERRORS = (
+    RigError, LayoutError, DesignError, SpecError, CoefficientFileError, RuntimeLayerError,
+    SpeechError, OutputError,
+)  # fmt: skip
+
+
+@pytest.mark.parametrize("error_type", LAYER_ERRORS)
+def test_layer_errors_derive_from_the_root_only(error_type: type[FacekitError]) -> None:
+    assert issubclass(error_type, FacekitError)
+    assert error_type.__bases__ == (FacekitError,)
+    with pytest.raises(FacekitError, match="what went wrong"):
+        raise error_type("what went wrong")
+
+
+def test_runtime_subclasses() -> None:
+    assert issubclass(SafetyError, RuntimeLayerError)
+    assert issubclass(ServoIOError, RuntimeLayerError)
+    assert not issubclass(SafetyError, ServoIOError)
+    with pytest.raises(RuntimeLayerError):
+        raise SafetyError("too fast")
+
+
+def test_every_public_exception_is_a_facekit_error() -> None:
+    exception_types = [
+        value for value in vars(errors).values()
+        if isinstance(value, type) and issubclass(value, BaseException)
+    ]  # fmt: skip
+    assert len(exception_types) >= 12
+    assert all(issubclass(t, FacekitError) for t in exception_types)
+    assert issubclass(FacekitError, Exception)
+
+
+def test_invalid_choice_error_message_and_fields() -> None:
+    error = InvalidChoiceError("solver", "gurobi", ["CLARABEL", "OSQP"])
+    assert str(error) == "unknown solver 'gurobi'; valid choices: CLARABEL, OSQP"
+    assert error.what == "solver"
+    assert error.value == "gurobi"
+    assert error.valid == ("CLARABEL", "OSQP")
+    assert isinstance(error, FacekitError) and isinstance(error, ValueError)
+
+
+def test_invalid_choice_error_accepts_any_iterable_once() -> None:
+    error = InvalidChoiceError("axis", 3, (name for name in "xyz"))
+    assert error.valid == ("x", "y", "z")
+    assert str(error).endswith("valid choices: x, y, z")
+    assert "3" in str(error)
+
+
+def test_require_choice_returns_a_valid_value() -> None:
+    assert require_choice("backend", "sim", ("sim", "serial")) == "sim"
+    assert require_choice("backend", "serial", iter(["sim", "serial"])) == "serial"
+
+
+def test_require_choice_rejects_and_lists_valid() -> None:
+    with pytest.raises(InvalidChoiceError) as info:
+        require_choice("backend", "Sim", ("sim", "serial", "livelink"))
+    assert info.value.valid == ("sim", "serial", "livelink")
+    assert "unknown backend 'Sim'" in str(info.value)
+    assert "sim, serial, livelink" in str(info.value)
+    with pytest.raises(InvalidChoiceError, match=r"valid choices: $"):
+        require_choice("backend", "sim", ())
