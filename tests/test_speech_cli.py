@@ -97,3 +97,9 @@ def test_train_cli_pairs(tmp_path: Path) -> None:
         )
         == 0
     )
+
+
+def test_stream_to_missing_robot_is_a_clean_error(tmp_path: Path) -> None:
+    wav = _wav(tmp_path / "s.wav", rate=16000)
+    code = main(["animate", "--stream", "--input", str(wav), "--robot", str(tmp_path / "nope")])
+    assert code == 1

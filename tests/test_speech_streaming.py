@@ -47,3 +47,18 @@ def test_lookahead_is_validated() -> None:
         StreamingDefault(lookahead_s=2.0)
     with pytest.raises(SpeechError):
         StreamingDefault().feed(np.zeros((10, 2), np.float32))
+
+
+def test_frame_slot_hands_newest_frame_then_stops() -> None:
+    from facekit.speech.streaming import FrameSlot
+
+    slot = FrameSlot()
+    assert slot.next_frame() is None
+    slot.on_frame(0.0, np.zeros(51))
+    slot.on_frame(0.04, np.ones(51))
+    frame = slot.next_frame()
+    assert frame is not None and frame[0] == 1.0 and slot.dropped == 1
+    assert slot.next_frame() is None
+    slot.end()
+    with pytest.raises(StopIteration):
+        slot.next_frame()

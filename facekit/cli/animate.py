@@ -4,7 +4,6 @@ from __future__ import annotations
 
 import argparse
 import sys
-from pathlib import Path
 
 HELP = "speech audio -> ARKit coefficients"
 
@@ -58,18 +57,20 @@ def _write(args: argparse.Namespace, sequence: object) -> None:
     print(f"wrote {sequence.num_frames} frames ({sequence.duration_s:.1f} s at 25 Hz) to {written}")
 
 
-def _robot_callback(design: str) -> object:
-    """The runtime's playback entry point for a design folder, if the runtime provides one."""
-    from ..errors import SpeechError
+def _robot_player(args: argparse.Namespace) -> object:
+    """A runtime Player for ``--robot`` (spec folder) on the chosen backend."""
+    from ..errors import ServoIOError
+    from ..io.backends import create_backend
+    from ..runtime.playback import Player
+    from ..spec import load_spec
 
-    try:
-        from ..runtime import playback  # type: ignore[attr-defined]
-    except ImportError as error:
-        raise SpeechError(
-            "--robot needs facekit.runtime.playback (the runtime layer's live player), which this "
-            "installation lacks; write the stream to a CSV with -o and play it with 'facekit play'"
-        ) from error
-    return playback.frame_sink(Path(design))
+    spec = load_spec(args.robot)
+    options: dict[str, object] = {}
+    if args.backend == "serial":
+        if not args.port:
+            raise ServoIOError("--backend serial needs --port (e.g. /dev/ttyUSB0)")
+        options.update(port=args.port)
+    return Player(spec, create_backend(args.backend, spec, **options))
 
 
 def run(args: argparse.Namespace) -> int:
@@ -123,12 +124,40 @@ def _run_stream(args: argparse.Namespace) -> int:
         if source == "mic"
         else paced_blocks(load_audio(source).samples, realtime=not args.no_pacing)
     )
-    on_frame = _robot_callback(args.robot) if args.robot else None
-    try:
-        frames, timings = run_stream(animator, blocks, on_frame)  # type: ignore[arg-type]
-    except KeyboardInterrupt:
-        print("stream stopped", file=sys.stderr)
-        return 130
+    if args.robot:
+        import threading
+
+        from ..runtime.playback import Player
+        from ..speech.streaming import FrameSlot
+
+        player = _robot_player(args)
+        assert isinstance(player, Player)
+        slot = FrameSlot()
+        result: dict[str, object] = {}
+
+        def produce() -> None:
+            try:
+                result["stream"] = run_stream(animator, blocks, slot.on_frame)
+            except BaseException as error:  # handed to the main thread below
+                result["error"] = error
+            finally:
+                slot.end()
+
+        worker = threading.Thread(target=produce, name="speech-stream", daemon=True)
+        worker.start()
+        report = player.play_stream(slot.next_frame)
+        worker.join(timeout=1.0)
+        if "error" in result:
+            raise result["error"]  # type: ignore[misc]
+        frames, timings = result.get("stream", ([], []))  # type: ignore[misc]
+        print(f"robot: {report.frames} ticks, {report.late_ticks} late; "
+              f"{slot.delivered} speech frames delivered, {slot.dropped} superseded")  # fmt: skip
+    else:
+        try:
+            frames, timings = run_stream(animator, blocks)
+        except KeyboardInterrupt:
+            print("stream stopped", file=sys.stderr)
+            return 130
     latency = np.array([t.latency_s for t in timings]) * 1000
     if latency.size:
         print(f"streamed {len(frames)} frames; latency median {np.median(latency):.0f} ms, "

@@ -240,3 +240,43 @@ def stream_file_frames(
     return run_stream(
         StreamingDefault(lookahead_s=lookahead_s), paced_blocks(audio.samples, realtime=realtime)
     )
+
+
+class FrameSlot:
+    """Hands streamed frames from the speech thread to a real-time consumer.
+
+    ``on_frame(time_s, coefficients)`` is the producer side (a :data:`FrameCallback`);
+    :meth:`next_frame` is the consumer side in the shape
+    :meth:`facekit.runtime.playback.Player.play_stream` polls: never blocks, returns the
+    newest frame not yet taken or None, and raises StopIteration once the stream has ended
+    and its last frame was taken.
+    """
+
+    def __init__(self) -> None:
+        import threading
+
+        self._lock = threading.Lock()
+        self._latest: NDArray[np.float64] | None = None
+        self._ended = False
+        self.delivered = 0
+        self.dropped = 0
+
+    def on_frame(self, time_s: float, coefficients: NDArray[np.float64]) -> None:
+        with self._lock:
+            if self._latest is not None:
+                self.dropped += 1  # the consumer missed it; only the newest pose matters
+            self._latest = np.array(coefficients, dtype=np.float64)
+
+    def end(self) -> None:
+        """The producer has no more frames."""
+        with self._lock:
+            self._ended = True
+
+    def next_frame(self) -> NDArray[np.float64] | None:
+        with self._lock:
+            frame, self._latest = self._latest, None
+            if frame is None and self._ended:
+                raise StopIteration
+            if frame is not None:
+                self.delivered += 1
+            return frame
