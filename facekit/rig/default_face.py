@@ -17,11 +17,14 @@ the front: u to the subject's left, v up) where the openings are cut exactly, th
 on a tapered ellipsoid with the features raised along its normal. The vertex set is exactly
 mirror-symmetric about x = 0.
 
-The 51 ARKit blendshapes are smooth, localised displacement fields made for an LBS robot
-with rigid jaw and eyeball joints: the jaw rotates about a hinge below and in front of the ear
-line, the eyeballs rotate rigidly about their centres, the lids rotate about the eyeball
-centres, and the skin shapes are compactly supported bumps around the brows, nose, cheeks,
-lip corners and lips. ``...Right`` shapes are the exact mirror images of ``...Left``.
+The 51 ARKit blendshapes are smooth, localised displacement fields, each a sum over a few
+weight fields of ``weight(x) * (T x - x)`` with one rigid motion ``T`` per field: the form of
+linear blend skinning, so that an LBS robot with a control point per field (19 in all: jaw,
+two eyeballs, four lids, four brows, two nostrils, two cheeks, two lip corners, upper and
+lower lip) can reproduce them. The jaw turns about a hinge just below the ear line and slides
+forward; the eyeballs turn rigidly about their centres; the lids turn about the eyeball
+centres; the other fields are compactly supported bumps. ``...Right`` shapes are the exact
+mirror images of ``...Left``.
 
 ``build_default_face()`` makes it in memory; ``python -m facekit.rig.default_face --out
 meshes/default_face`` writes the committed OBJ folder that :func:`load_default_face` reads.
@@ -293,12 +296,40 @@ def _skin_positions(uv: Array) -> Array:
     return positions
 
 
-def _eyeball_mesh() -> tuple[Array, NDArray[np.int64]]:
-    """Unit icosphere (162 vertices, 320 triangles), symmetric under x -> -x."""
-    import trimesh
+def _eyeball_mesh(subdivisions: int = 2) -> tuple[Array, NDArray[np.int64]]:
+    """Unit icosphere (162 vertices and 320 outward triangles at 2 subdivisions).
 
-    sphere = trimesh.creation.icosphere(subdivisions=2)
-    return np.asarray(sphere.vertices, dtype=np.float64), np.asarray(sphere.faces, np.int64)
+    Built here rather than taken from a mesh library so that the committed face does not
+    change with a library's version; symmetric under x -> -x.
+    """
+    golden = (1.0 + math.sqrt(5.0)) / 2.0
+    points = [
+        [-1, golden, 0], [1, golden, 0], [-1, -golden, 0], [1, -golden, 0],
+        [0, -1, golden], [0, 1, golden], [0, -1, -golden], [0, 1, -golden],
+        [golden, 0, -1], [golden, 0, 1], [-golden, 0, -1], [-golden, 0, 1],
+    ]  # fmt: skip
+    vertices = [np.asarray(p, dtype=np.float64) / np.linalg.norm(p) for p in points]
+    faces = [
+        (0, 11, 5), (0, 5, 1), (0, 1, 7), (0, 7, 10), (0, 10, 11), (1, 5, 9), (5, 11, 4),
+        (11, 10, 2), (10, 7, 6), (7, 1, 8), (3, 9, 4), (3, 4, 2), (3, 2, 6), (3, 6, 8),
+        (3, 8, 9), (4, 9, 5), (2, 4, 11), (6, 2, 10), (8, 6, 7), (9, 8, 1),
+    ]  # fmt: skip
+    for _ in range(subdivisions):
+        midpoints: dict[tuple[int, int], int] = {}
+        refined = []
+        for a, b, c in faces:
+            corner_midpoints = []
+            for start, end in ((a, b), (b, c), (c, a)):
+                key = (min(start, end), max(start, end))
+                if key not in midpoints:
+                    middle = vertices[start] + vertices[end]
+                    vertices.append(middle / np.linalg.norm(middle))
+                    midpoints[key] = len(vertices) - 1
+                corner_midpoints.append(midpoints[key])
+            ab, bc, ca = corner_midpoints
+            refined += [(a, ab, ca), (b, bc, ab), (c, ca, bc), (ab, bc, ca)]
+        faces = refined
+    return np.asarray(vertices), np.asarray(faces, dtype=np.int64)
 
 
 # -------------------------------------------------------------------------------- the geometry
