@@ -38,7 +38,8 @@ def exp_so3(rotation_vectors: FloatArray) -> FloatArray:
     small = theta < _SMALL_ANGLE
     safe = np.where(small, 1.0, theta)
     a = np.where(small, 1.0 - theta**2 / 6.0, np.sin(safe) / safe)
-    b = np.where(small, 0.5 - theta**2 / 24.0, (1.0 - np.cos(safe)) / safe**2)
+    # 2 sin^2(t/2) rather than 1 - cos(t), which cancels to few digits at small angles
+    b = np.where(small, 0.5 - theta**2 / 24.0, 2.0 * np.sin(safe / 2.0) ** 2 / safe**2)
     return np.eye(3) + a * k + b * k2
 
 
@@ -46,22 +47,27 @@ def log_so3(rotations: FloatArray) -> FloatArray:
     """Rotation vectors from rotation matrices: (..., 3, 3) -> (..., 3) radians, angle <= pi."""
     m = np.asarray(rotations, dtype=np.float64)
     cos = np.clip((np.trace(m, axis1=-2, axis2=-1) - 1.0) / 2.0, -1.0, 1.0)
-    theta = np.arccos(cos)
     vee = np.stack(
         [m[..., 2, 1] - m[..., 1, 2], m[..., 0, 2] - m[..., 2, 0], m[..., 1, 0] - m[..., 0, 1]],
         axis=-1,
     )
-    sin = np.sin(theta)
+    # sin from the antisymmetric part and atan2: arccos(cos) alone loses the angle's accuracy
+    # near pi, where theta / sin(theta) then amplifies the error (1e-4 rad at pi - 1e-6).
+    sin = np.linalg.norm(vee, axis=-1) / 2.0
+    theta = np.arctan2(sin, cos)
     small = sin < 1e-6
     scale = np.where(small, 0.5 + theta**2 / 12.0, theta / (2.0 * np.where(small, 1.0, sin)))
     out = vee * scale[..., None]
-    # Near pi the antisymmetric part vanishes; recover the axis from the symmetric part.
+    # Near pi the antisymmetric part vanishes; recover the axis from the symmetric part and
+    # its sign from what is left of the antisymmetric part.
     near_pi = small & (cos < 0.0)
     if np.any(near_pi):
-        sym = (m[near_pi] + np.eye(3)) / 2.0
+        part = m[near_pi]
+        sym = (part + np.swapaxes(part, -1, -2)) / 4.0 + np.eye(3) / 2.0
         axis_index = np.argmax(np.diagonal(sym, axis1=-2, axis2=-1), axis=-1)
         axes = sym[np.arange(len(sym)), :, axis_index]
         axes /= np.linalg.norm(axes, axis=-1, keepdims=True)
+        axes *= np.where(np.sum(axes * vee[near_pi], axis=-1) < 0.0, -1.0, 1.0)[..., None]
         out[near_pi] = axes * theta[near_pi][..., None]
     return out
 
@@ -73,7 +79,7 @@ def left_jacobian_so3(rotation_vectors: FloatArray) -> FloatArray:
     k = skew(r)
     small = theta < 1e-5
     safe = np.where(small, 1.0, theta)
-    a = np.where(small, 0.5 - theta**2 / 24.0, (1.0 - np.cos(safe)) / safe**2)
+    a = np.where(small, 0.5 - theta**2 / 24.0, 2.0 * np.sin(safe / 2.0) ** 2 / safe**2)
     b = np.where(small, 1.0 / 6.0 - theta**2 / 120.0, (safe - np.sin(safe)) / safe**3)
     return np.eye(3) + a * k + b * (k @ k)
 
