@@ -5,9 +5,13 @@ Formats:
 * **OBJ folder**: the neutral face as ``neutral.obj`` or ``ABase.obj`` and one OBJ per
   blendshape, named by its ARKit or Live Link spelling (``eyeBlinkLeft.obj``,
   ``EyeBlinkLeft.obj``, ``eyeBlink_L.obj``), holding absolute vertex positions in the same
-  topology as the neutral. ``tongueOut.obj`` is ignored (the robot has no tongue).
+  topology as the neutral. ``tongueOut.obj`` is ignored (the robot has no tongue). Files are
+  read by :func:`read_obj`, which keeps the file's vertex order exactly (general mesh loaders
+  split a multi-material OBJ into parts, which reorders its vertices).
 * **glTF / GLB**: one or more meshes with morph targets, named in ``mesh.extras.targetNames``
-  (Blender, three.js) or ``primitive.extras.targetNames``. Node transforms are applied.
+  (Blender, three.js) or ``primitive.extras.targetNames``; dense or sparse accessors. Node
+  transforms are applied (not to skinned meshes, which the glTF spec places by their joints).
+  Several meshes are concatenated in mesh order.
 * **npz**: facekit's own format, written by :func:`save_rig_npz` (keys ``neutral``,
   ``faces``, ``blendshape_names``, ``displacements``, optional ``vertex_regions``), in metres.
 
