@@ -95,6 +95,25 @@ def test_run_equals_repeated_steps_and_reset(tiny_spec) -> None:
     assert np.all(run.servo_commands >= limits[:, 0]) and np.all(run.servo_commands <= limits[:, 1])
 
 
+@pytest.mark.parametrize("delay", [0.0, 0.08])
+def test_speed_limited_fast_path_equals_tick_by_tick(tiny_spec, delay) -> None:
+    spec = _with_servo(tiny_spec, seconds_per_60deg=0.6, delay_s=delay)  # 4 deg per tick
+    rng = np.random.default_rng(2)
+    smooth = np.cumsum(rng.normal(0, 0.05, (400, 4)), axis=0)
+    commands = np.clip(np.vstack([smooth, rng.uniform(-1, 1, (40, 4)), smooth[:100]]), -1, 1)
+    fast = Simulator(spec, dynamics=True)
+    first = fast.run(commands[:250]).servo_commands
+    second = fast.run(commands[250:]).servo_commands
+    slow = Simulator(spec, dynamics=True)
+    ticks = []
+    for c in commands:
+        slow._tick(slow.transmissions.angle_deg(c))
+        ticks.append(slow.servo_angles_deg)
+    expected = slow.transmissions.clamp(slow.transmissions.command(np.array(ticks)))
+    np.testing.assert_allclose(np.vstack([first, second]), expected, atol=1e-12)
+    np.testing.assert_allclose(fast.servo_angles_deg, slow.servo_angles_deg, atol=1e-12)
+
+
 def test_bad_commands_are_refused(tiny_spec) -> None:
     simulator = Simulator(tiny_spec, dynamics=True)
     with pytest.raises(RuntimeLayerError, match="A = 4"):

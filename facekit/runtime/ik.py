@@ -29,7 +29,7 @@ channels; pitch about the face's x axis, yaw about y, roll about z) and stay at 
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import NamedTuple
+from typing import Any, NamedTuple
 
 import numpy as np
 from numpy.typing import NDArray
@@ -359,6 +359,14 @@ def _build_problem(
     )
 
 
+def _one_blas_thread() -> Any:
+    """Context with one BLAS thread: a batch is many thin products ((T, A) x (A, A)), which one
+    thread runs several times faster than a pool (and without fighting other processes)."""
+    from threadpoolctl import threadpool_limits
+
+    return threadpool_limits(limits=1, user_api="blas")
+
+
 class IKSolver:
     """Streaming and batch IK for one robot; build it with :func:`build_ik`.
 
@@ -573,14 +581,6 @@ class IKSolver:
         return out.copy()
 
     def _batch(self, terms: _Terms, neck: FloatArray) -> FloatArray:
-        from threadpoolctl import threadpool_limits
-
-        # the batch is many thin products ((T, A) x (A, A)): one BLAS thread runs them several
-        # times faster than a thread pool (and does not fight other processes for cores)
-        with threadpool_limits(limits=1, user_api="blas"):
-            return self._batch_single_threaded(terms, neck)
-
-    def _batch_single_threaded(self, terms: _Terms, neck: FloatArray) -> FloatArray:
         count = len(terms.linear)
         face = self.problem.face
         lower = np.broadcast_to(self.transmissions.lower[face], (count, len(face)))
@@ -666,10 +666,11 @@ class IKSolver:
             raise RuntimeLayerError(
                 f"solve_batch takes (T, 51) coefficients, got shape {np.shape(coefficients)}"
             )
-        terms = self._coefficient_terms(coefficients)
-        if len(terms.linear) == 0:
-            return np.zeros((0, self.num_actuators))
-        return self._batch(terms, self._neck(head_pose, len(terms.linear)))
+        with _one_blas_thread():
+            terms = self._coefficient_terms(coefficients)
+            if len(terms.linear) == 0:
+                return np.zeros((0, self.num_actuators))
+            return self._batch(terms, self._neck(head_pose, len(terms.linear)))
 
     def solve_targets(
         self, skin_targets: FloatArray, head_pose: FloatArray | None = None
@@ -687,7 +688,8 @@ class IKSolver:
         neck = self._neck(head_pose, len(terms.linear))
         if np.ndim(skin_targets) == 2:
             return self._stream(terms, neck)
-        return self._batch(terms, neck)
+        with _one_blas_thread():
+            return self._batch(terms, neck)
 
 
 def build_ik(

@@ -149,11 +149,48 @@ class Simulator:
                 self._angle = self.transmissions.angle_deg(commands[-1])
             return commands
         targets = self.transmissions.angle_deg(commands)
-        angles = np.empty_like(targets)
-        for k, target in enumerate(targets):
-            self._tick(target)
-            angles[k] = self._angle
+        if self.servo_model.time_constant_s == 0.0 and self._switch_s == 0.0:
+            angles = self._follow_speed_limited(targets)
+        else:
+            angles = np.empty_like(targets)
+            for k, target in enumerate(targets):
+                self._tick(target)
+                angles[k] = self._angle
         return self.transmissions.clamp(self.transmissions.command(angles))
+
+    def _follow_speed_limited(self, targets: FloatArray) -> FloatArray:
+        """Pure speed limit, whole-tick delay: servos land on their (delayed) targets whenever
+        these move less than one tick of travel, so only the other ticks are stepped one by one.
+        Same result as :meth:`_tick` per tick."""
+        count, delay = len(targets), self._delay_ticks
+        history = np.array(self._history)  # (delay + 2, A), oldest first
+        delayed = np.concatenate([history[len(history) - delay :], targets])[:count]
+        step = self.servo_model.degrees_per_second * self.tick_s
+        angles = np.empty_like(targets)
+        angle = self._angle
+        start = 0
+        while start < count:
+            stop = min(start + 512, count)
+            chain = np.vstack([angle[None], delayed[start : stop - 1]])
+            fast = np.any(np.abs(delayed[start:stop] - chain) > step, axis=1)
+            reach = int(np.argmax(fast)) if fast.any() else stop - start
+            angles[start : start + reach] = delayed[start : start + reach]
+            if reach:
+                angle = delayed[start + reach - 1]
+            k = start + reach
+            while k < stop:  # behind: move at full speed until on target again
+                angle = advance_servos(angle, delayed[k], self.tick_s, step / self.tick_s, 0.0)
+                if np.all(np.abs(angle - delayed[k]) <= 1e-9):  # on target (up to rounding)
+                    angle = delayed[k]
+                angles[k] = angle
+                k += 1
+                if angle is delayed[k - 1]:
+                    break
+            start = k
+        self._angle = angle.copy()
+        for target in targets[-len(history) :]:
+            self._history.append(target)
+        return angles
 
     def step(self, commands: FloatArray, with_skin: bool = True) -> SimState:
         """Send commands (A,) for one tick; the state at the tick's end."""
