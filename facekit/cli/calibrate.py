@@ -4,6 +4,10 @@ from __future__ import annotations
 
 import argparse
 import sys
+from typing import TYPE_CHECKING
+
+if TYPE_CHECKING:
+    from ..io.calibration import Calibrator
 
 HELP = "move one servo channel at a time to calibrate it"
 
@@ -43,33 +47,67 @@ def run(args: argparse.Namespace) -> int:
     calibrator = Calibrator(
         spec, link, args.robot, channel=args.channel, step_us=args.step, widen_us=args.widen
     )
-    interactive = args.script is None and sys.stdin.isatty()
-    if args.script and args.script != "-":
-        with open(args.script, encoding="utf-8") as handle:
-            lines = handle.read().splitlines()
-    else:
-        lines = None
     print(calibrator.handle("show"))
-    if interactive:
-        print("type 'help' for commands")
     try:
-        index = 0
-        while not calibrator.finished:
-            if lines is not None:
-                if index == len(lines):
-                    break
-                line = lines[index]
-                index += 1
-            else:
-                try:
-                    line = input("calibrate> " if interactive else "")
-                except EOFError:
-                    break
-            answer = calibrator.handle(line)
-            if answer:
-                print(answer)
+        if args.script is None and sys.stdin.isatty():
+            _keys(calibrator)
+        else:
+            _lines(calibrator, args.script)
     finally:
         if calibrator.unsaved and not calibrator.finished:
             print("unsaved changes dropped", file=sys.stderr)
         calibrator.finish()
     return 0
+
+
+def _lines(calibrator: Calibrator, script: str | None) -> None:
+    """Scripted session: one command per line from a file or stdin."""
+    if script and script != "-":
+        with open(script, encoding="utf-8") as handle:
+            lines = handle.read().splitlines()
+    else:
+        lines = sys.stdin.read().splitlines()
+    for line in lines:
+        if calibrator.finished:
+            break
+        answer = calibrator.handle(line)
+        if answer:
+            print(answer, flush=True)
+
+
+def _keys(calibrator: Calibrator) -> None:
+    """Interactive session: one key per action (terminal in cbreak mode), ':' for a command."""
+    import termios
+    import tty
+
+    from ..io.calibration import KEY_HELP, KEYS
+
+    fd = sys.stdin.fileno()
+    saved = termios.tcgetattr(fd)
+    try:
+        tty.setcbreak(fd)
+        print(KEY_HELP, flush=True)  # only now: a key pressed earlier would wait for Enter
+        while not calibrator.finished:
+            key = sys.stdin.read(1)
+            if key == "":
+                break
+            if key == ":":
+                termios.tcsetattr(fd, termios.TCSADRAIN, saved)
+                print(":", end="", flush=True)
+                try:
+                    # sys.stdin, not input(): input() would bypass what stdin has buffered
+                    command = sys.stdin.readline().strip()
+                finally:
+                    tty.setcbreak(fd)
+            elif key in KEYS:
+                command = KEYS[key]
+            elif key.strip():
+                print(f"no key {key!r}; {KEY_HELP}", flush=True)
+                continue
+            else:
+                continue
+            answer = calibrator.handle(command)
+            if answer:
+                print(answer, flush=True)
+    finally:
+        termios.tcsetattr(fd, termios.TCSADRAIN, saved)

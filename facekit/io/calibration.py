@@ -46,6 +46,19 @@ HELP_TEXT = """commands (one per line):
   quit              leave (every servo returns to neutral; unsaved changes are dropped)"""
 
 
+#: Single keys of the interactive mode and the command each one runs (':' types a command).
+KEYS: dict[str, str] = {
+    "+": "+", "=": "+", "-": "-", "_": "-", "]": "+ 50", "[": "- 50",
+    "m": "min", "M": "max", "0": "neutral", "r": "reverse",
+    "n": "next", "p": "prev", "i": "show", "l": "list", "s": "save", "q": "quit", "?": "help",
+}  # fmt: skip
+
+KEY_HELP = (
+    "keys: + / - step, ] / [ 50 us, m min, M max, 0 neutral, r reverse, n / p channel, "
+    "i show, l list, s save, q quit, : type a command (e.g. ':goto 1500', ':range 90')"
+)
+
+
 class CalibrationLink(Protocol):
     """How the calibrator moves servos."""
 
