@@ -507,13 +507,18 @@ class IKSolver:
             if not self._num_rotating:
                 u[active] = v
                 break
-            ta = _Terms(*(x[active] for x in terms))
-            v, value, q = self._backtrack(ua, v, value, ta)
             delta = v - ua
             change = np.einsum("ta,ta->t", delta @ self.problem.hessian, delta)
+            going = change > self._change_tolerance
+            # a step below the tolerance ends the frame: taken without re-evaluating
+            u[active[~going]] = v[~going]
+            if not going.any():
+                break
+            active, ua, v, value = active[going], ua[going], v[going], value[going]
+            v, value, q = self._backtrack(ua, v, value, _Terms(*(x[active] for x in terms)))
             u[active] = v
-            keep = change > self._change_tolerance
-            active, value, q = active[keep], value[keep], q[keep]
+            moved = np.any(v != ua, axis=1)  # no descent even on a short step: done
+            active, value, q = active[moved], value[moved], q[moved]
             if len(active) == 0:
                 break
         self._newton_steps = max(self._newton_steps, steps)
@@ -528,7 +533,7 @@ class IKSolver:
         """
         new_value, new_q = self._evaluate(v, terms)
         out = v.copy()
-        worse = np.nonzero(new_value > value + 1e-18 * np.abs(value))[0]
+        worse = np.nonzero(new_value > value + 1e-12 * np.abs(value))[0]
         step = 0.5
         while len(worse):
             sub = _Terms(*(x[worse] for x in terms))
@@ -539,7 +544,7 @@ class IKSolver:
             trial = u[worse] + step * (v[worse] - u[worse])
             trial_value, trial_q = self._evaluate(trial, sub)
             out[worse], new_value[worse], new_q[worse] = trial, trial_value, trial_q
-            worse = worse[trial_value > value[worse] + 1e-18 * np.abs(value[worse])]
+            worse = worse[trial_value > value[worse] + 1e-12 * np.abs(value[worse])]
             step *= 0.5
         return out, new_value, new_q
 
