@@ -37,6 +37,10 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
         "--regions", help="JSON/YAML {region: [vertex indices]} overriding region labels"
     )
     parser.add_argument("--name", help="the design's name (default: the output folder's name)")
+    parser.add_argument(
+        "--quality", choices=("standard", "draft"), default="standard",
+        help="draft: one round of each optimiser block, for quick layout iterations",
+    )  # fmt: skip
     parser.add_argument("--quiet", action="store_true", help="no progress output")
 
 
@@ -58,7 +62,10 @@ def run(args: argparse.Namespace) -> int:
             print(f"note: {note}", file=sys.stderr)
     layout = load_layout(args.layout, rig) if args.layout else None
     budget = None if args.control_points == 21 else scale_budget(args.control_points)
-    options = DesignOptions(budget=budget, max_actuators=args.max_actuators, neck=not args.no_neck)
+    settings = {"budget": budget, "max_actuators": args.max_actuators, "neck": not args.no_neck}
+    options = (
+        DesignOptions.draft(**settings) if args.quality == "draft" else DesignOptions(**settings)
+    )  # type: ignore[arg-type]
     progress = (
         None if args.quiet else (lambda message: print(f"  {message}", file=sys.stderr, flush=True))
     )

@@ -23,6 +23,7 @@ from dataclasses import dataclass, field
 import numpy as np
 from numpy.typing import NDArray
 
+from ..arkit import region_of
 from ..errors import DesignError, require_choice
 from ..kinematics import skin_displacements
 from ..rig.face_rig import FaceRig
@@ -63,6 +64,9 @@ class DesignOptions:
         smoothness: weight smoothness relative to the data term.
         mouth_weight: w_m, extra weight of mouth vertices (paper: 1).
         shape_floor_mm: blendshapes are weighted by 1 / max(their RMS, this) [mm].
+        unmoved_weight: weight of the vertices a blendshape moves by less than
+            :data:`MOVED_VERTEX_THRESHOLD` in that blendshape's loss (validation ignores them;
+            a robot should still leave them nearly still) [-].
         pose_rounds: alternations of pose fit and weights before actuation.
         command_rounds: alternations of command fit and weights after actuation.
         gauss_newton_steps: Gauss-Newton steps per blendshape fit.
@@ -77,11 +81,23 @@ class DesignOptions:
     smoothness: float = 0.02
     mouth_weight: float = 1.0
     shape_floor_mm: float = 2.0
+    unmoved_weight: float = 0.3
     pose_rounds: int = 3
     command_rounds: int = 3
     gauss_newton_steps: int = 3
-    weight_solver: str = "CLARABEL"
+    weight_solver: str = "clarabel"
     seed: int = 0
+
+    @classmethod
+    def draft(cls, **changes: object) -> DesignOptions:
+        """Quick settings for iterating on a layout: one round of each block, fewer steps."""
+        settings: dict[str, object] = {
+            "pose_rounds": 1,
+            "command_rounds": 1,
+            "gauss_newton_steps": 2,
+        }
+        settings.update(changes)
+        return cls(**settings)  # type: ignore[arg-type]
 
     def __post_init__(self) -> None:
         if self.budget is not None:
@@ -93,6 +109,7 @@ class DesignOptions:
             "smoothness": self.smoothness >= 0,
             "mouth_weight": self.mouth_weight >= 0,
             "shape_floor_mm": self.shape_floor_mm > 0,
+            "unmoved_weight": 0 <= self.unmoved_weight <= 1,
             "pose_rounds": self.pose_rounds >= 1,
             "command_rounds": self.command_rounds >= 1,
             "gauss_newton_steps": self.gauss_newton_steps >= 1,
@@ -116,7 +133,8 @@ class DesignProblem:
         fixed_names: names of control points the designer fixed.
         rigid_vertices: joint name -> vertices it carries rigidly.
         influences: initial skinning influences.
-        vertex_weights: (U,) loss weight per vertex (mouth: 1 + w_m).
+        vertex_weights: (B, U) loss weight per vertex and blendshape (mouth: 1 + w_m;
+            vertices a shape leaves still: ``unmoved_weight`` of that).
         shape_weights: (B,) loss weight per blendshape.
     """
 
@@ -142,12 +160,19 @@ class DesignResult:
 
 
 def _shape_weights(rig: FaceRig, floor_mm: float) -> FloatArray:
+    """Per-blendshape loss weights: 1 / size (floored), balanced across regions.
+
+    Validation takes the median per region, so a region with few shapes (nose: 2) must not be
+    drowned by one with many (mouth: 23): each shape is also weighted by 1/sqrt(its region's
+    shape count).
+    """
+    regions = [region_of(n) for n in rig.blendshape_names]
     weights = []
-    for displacement in rig.displacements:
+    for displacement, region in zip(rig.displacements, regions, strict=True):
         magnitude = np.linalg.norm(displacement, axis=1)
         moved = magnitude > MOVED_VERTEX_THRESHOLD
         rms = float(np.sqrt(np.mean(magnitude[moved] ** 2))) if moved.any() else 0.0
-        weights.append(1.0 / max(rms, floor_mm * 1e-3))
+        weights.append(1.0 / max(rms, floor_mm * 1e-3) / np.sqrt(regions.count(region)))
     array = np.array(weights)
     return array / array.max()
 
@@ -171,7 +196,9 @@ def build_design_problem(
     fixed = layout.control_points if layout is not None else ()
     points, rigid = place_control_points(rig, budget, fixed, seed=options.seed)
     influences = build_influences(rig, points, rigid, options.max_influences)
-    vertex_weights = np.where(rig.vertex_regions == "mouth", 1.0 + options.mouth_weight, 1.0)
+    mouth = np.where(rig.vertex_regions == "mouth", 1.0 + options.mouth_weight, 1.0)
+    moved = np.linalg.norm(rig.displacements, axis=2) > MOVED_VERTEX_THRESHOLD
+    vertex_weights = mouth[None, :] * np.where(moved, 1.0, options.unmoved_weight)
     return DesignProblem(
         rig, options, points, frozenset(p.name for p in fixed), rigid, influences,
         vertex_weights, _shape_weights(rig, options.shape_floor_mm),
@@ -189,6 +216,7 @@ def _fit_all(
     reached = np.zeros_like(rig.displacements)
     for b in range(len(rig.blendshape_names)):
         fit = fitter.fit(
+            b,
             rig.displacements[b],
             mapping,
             lower,
@@ -298,7 +326,9 @@ def solve_design(
         note(f"poses {round_index + 1}/{options.pose_rounds}", reached)
         influences = weights_step(pose_parameters.reshape(num_shapes, num_points, 6))
     free_poses = pose_parameters.reshape(num_shapes, num_points, 6)
-    metrics = skin_metrics(rig.neutral, influences, pivots, frames, problem.vertex_weights)
+    metrics = skin_metrics(
+        rig.neutral, influences, pivots, frames, problem.vertex_weights.mean(axis=0)
+    )
     face_budget = options.max_actuators - (len(NECK_AXES) if options.neck else 0)
     if face_budget < num_points:
         raise DesignError(

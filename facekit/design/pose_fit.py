@@ -74,20 +74,26 @@ class ShapeFitter:
     influences: Influences  # active rows only
     pivots: FloatArray
     frames: FloatArray
-    vertex_weights: FloatArray  # (n,)
+    vertex_weights: FloatArray  # (B, n) per blendshape, active vertices
     active: NDArray[np.int64]  # (n,) indices into the full mesh
     num_vertices: int
     hessian_scatter: sp.csr_matrix  # (J*J, n*K*K)
     gradient_scatter: sp.csr_matrix  # (J, n*K)
 
     def _normal_equations(
-        self, jacobian: FloatArray, residual: FloatArray, mapping: FloatArray, identity: bool
+        self,
+        jacobian: FloatArray,
+        residual: FloatArray,
+        mapping: FloatArray,
+        identity: bool,
+        shape: int,
     ) -> tuple[FloatArray, FloatArray]:
         """Gauss-Newton Hessian and gradient in parameter space."""
         num_points = len(self.pivots)
         n, _, k, _ = jacobian.shape
         by_slot = jacobian.transpose(0, 2, 1, 3)  # (n, K, 3, 6)
-        weighted = by_slot * self.vertex_weights[:, None, None, None]
+        weights = self.vertex_weights[shape]
+        weighted = by_slot * weights[:, None, None, None]
         if identity:
             # Each vertex touches only its K control points: assemble (K x K) blocks of 6 x 6.
             blocks = np.matmul(
@@ -105,13 +111,13 @@ class ShapeFitter:
             parameter_jacobian += np.matmul(
                 by_slot[:, slot], blocks_per_point[self.influences.index[:, slot]]
             )
-        weighted_jacobian = parameter_jacobian * self.vertex_weights[:, None, None]
+        weighted_jacobian = parameter_jacobian * weights[:, None, None]
         flat = parameter_jacobian.reshape(n * 3, -1)
         hessian = weighted_jacobian.reshape(n * 3, -1).T @ flat
         return hessian, weighted_jacobian.reshape(n * 3, -1).T @ residual.ravel()
 
     def linearise(
-        self, target: FloatArray, poses: FloatArray
+        self, shape: int, target: FloatArray, poses: FloatArray
     ) -> tuple[FloatArray, FloatArray, float]:
         """Pose-space Gauss-Newton Hessian (6J, 6J), gradient (6J,) and cost at poses (J, 6)."""
         active_target = target[self.active]
@@ -123,16 +129,18 @@ class ShapeFitter:
             self.neutral, self.influences, self.pivots, self.frames, poses
         )
         hessian, gradient = self._normal_equations(
-            jacobian, residual, np.zeros((0, 0)), identity=True
+            jacobian, residual, np.zeros((0, 0)), True, shape
         )
-        return hessian, gradient, float(self.vertex_weights @ np.sum(residual**2, axis=1))
+        return hessian, gradient, float(self.vertex_weights[shape] @ np.sum(residual**2, axis=1))
 
-    def cost(self, target: FloatArray, poses: FloatArray) -> float:
-        """Weighted squared error over the moving vertices at poses (J, 6)."""
+    def cost(self, shape: int, target: FloatArray, poses: FloatArray) -> float:
+        """Weighted squared error of blendshape ``shape`` at poses (J, 6)."""
         reached = skin_from_influences(
             self.neutral, self.influences, self.pivots, self.frames, poses
         )
-        return float(self.vertex_weights @ np.sum((reached - target[self.active]) ** 2, axis=1))
+        return float(
+            self.vertex_weights[shape] @ np.sum((reached - target[self.active]) ** 2, axis=1)
+        )
 
     def reach(self, poses: FloatArray) -> FloatArray:
         """(U, 3) metres on the full mesh for local poses (J, 6)."""
@@ -144,6 +152,7 @@ class ShapeFitter:
 
     def fit(
         self,
+        shape: int,
         target: FloatArray,
         mapping: FloatArray,
         lower: FloatArray,
@@ -154,6 +163,7 @@ class ShapeFitter:
         """Fit one blendshape by bounded Gauss-Newton on exact FK.
 
         Args:
+            shape: index of the blendshape (selects its vertex weights).
             target: (U, 3) metres, the displacement to reach.
             mapping: (6J, n) parameters -> flattened local poses.
             lower: (n,) parameter lower bounds.
@@ -176,7 +186,7 @@ class ShapeFitter:
                 self.neutral, self.influences, self.pivots, self.frames, poses
             )
             residual = reached - active_target
-            return poses, reached, float(self.vertex_weights @ np.sum(residual**2, axis=1))
+            return poses, reached, float(self.vertex_weights[shape] @ np.sum(residual**2, axis=1))
 
         poses, reached, cost = evaluate(x)
         for _ in range(iterations):
@@ -184,7 +194,7 @@ class ShapeFitter:
                 self.neutral, self.influences, self.pivots, self.frames, poses
             )
             hessian, gradient = self._normal_equations(
-                jacobian, reached - active_target, mapping, identity
+                jacobian, reached - active_target, mapping, identity, shape
             )
             step = solve_box_least_squares(hessian, gradient, lower - x, upper - x)
             for _ in range(6):
@@ -218,7 +228,7 @@ def build_shape_fitter(
         influences: skinning influence lists (U, K).
         pivots: (J, 3) metres.
         frames: (J, 3, 3).
-        vertex_weights: (U,) importance of each vertex's error.
+        vertex_weights: (B, U) importance of each vertex's error in each blendshape.
     """
     active = np.nonzero(influences.weight.sum(axis=1) > 0)[0]
     sub = Influences(influences.index[active], influences.weight[active], influences.free[active])
@@ -233,7 +243,7 @@ def build_shape_fitter(
         (np.ones(n * k), (sub.index.ravel(), np.arange(n * k))), shape=(num_points, n * k)
     )
     return ShapeFitter(
-        neutral[active], sub, pivots, frames, np.asarray(vertex_weights, dtype=np.float64)[active], active,
+        neutral[active], sub, pivots, frames, np.asarray(vertex_weights, dtype=np.float64)[:, active], active,
         len(neutral), hessian_scatter, gradient_scatter,
     )  # fmt: skip
 
@@ -278,7 +288,7 @@ def refine_directions(
     cost = 0.0
     for b in range(len(targets)):
         weight = shape_weights[b] ** 2
-        h, g, c = fitter.linearise(targets[b], poses_of(pose_per_unit, b))
+        h, g, c = fitter.linearise(b, targets[b], poses_of(pose_per_unit, b))
         blocks = h.reshape(num_points, 6, num_points, 6)[point_index][
             :, :, point_index
         ]  # (A, 6, A, 6)
@@ -295,7 +305,7 @@ def refine_directions(
     for _ in range(6):
         candidate = pose_per_unit + step
         new_cost = sum(
-            shape_weights[b] ** 2 * fitter.cost(targets[b], poses_of(candidate, b))
+            shape_weights[b] ** 2 * fitter.cost(b, targets[b], poses_of(candidate, b))
             for b in range(len(targets))
         )
         if new_cost <= cost:

@@ -25,8 +25,9 @@ from .mesh_graph import edge_length_graph, geodesic_distances, mesh_edges
 
 FloatArray = NDArray[np.float64]
 
-#: Solvers the weight QP accepts (cvxpy names).
-WEIGHT_SOLVERS: tuple[str, ...] = ("CLARABEL", "OSQP", "SCS")
+#: Solvers the weight QP accepts: Clarabel called directly on the assembled QP (fastest
+#: measured), or through cvxpy with its Clarabel or SCS back-end.
+WEIGHT_SOLVERS: tuple[str, ...] = ("clarabel", "cvxpy-clarabel", "cvxpy-scs")
 
 #: Influence radius of a skin handle, as a multiple of the geodesic distance to its nearest
 #: fellow handle, clamped to a fraction of the face's size [-].
@@ -69,9 +70,18 @@ def build_influences(
             score[j] = np.clip(1.0 - distance[row] / radius, 0.0, 1.0) ** 2
     rigid_mask = np.zeros(num_vertices, dtype=bool)
     for j, point in enumerate(points):
-        if point.kind != "joint" or point.name in rigid_vertices:
+        if point.kind != "joint":
             continue
-        names = [n for n in rig.blendshape_names if n.startswith(point.group)]
+        # A joint may also drag the skin its own shapes move: the jaw the chin and cheeks, an
+        # eyeball the lids that follow the gaze.
+        carried = rigid_vertices.get(point.name, np.zeros(0, dtype=np.int64))
+        if carried.size:
+            names = [
+                n for n in rig.blendshape_names
+                if np.linalg.norm(rig.displacement(n)[carried], axis=1).max() > MOVED_VERTEX_THRESHOLD
+            ]  # fmt: skip
+        else:
+            names = [n for n in rig.blendshape_names if n.startswith(point.group)]
         moved = np.zeros(num_vertices)
         for name in names:
             moved = np.maximum(moved, np.linalg.norm(rig.displacement(name), axis=1))
@@ -109,7 +119,7 @@ def solve_weights(
     vertex_weights: FloatArray,
     shape_weights: FloatArray,
     smoothness: float = 0.05,
-    solver: str = "CLARABEL",
+    solver: str = "clarabel",
 ) -> Influences:
     """Best weights for fixed per-blendshape poses: one convex QP.
 
@@ -125,20 +135,18 @@ def solve_weights(
         frames: (J, 3, 3).
         poses: (B, J, 6) local poses per blendshape.
         targets: (B, U, 3) metres, target displacements.
-        vertex_weights: (U,) importance per vertex (e.g. mouth vertices double).
+        vertex_weights: (B, U) importance of each vertex in each blendshape.
         shape_weights: (B,) importance per blendshape.
         smoothness: weight of the smoothness term relative to the data term [-].
         solver: one of :data:`WEIGHT_SOLVERS`.
     """
-    import cvxpy as cp
-
     require_choice("weight solver", solver, WEIGHT_SOLVERS)
     num_vertices, num_slots = influences.index.shape
     motion = np.stack(
         [slot_motion(neutral, influences, pivots, frames, poses[b]) for b in range(len(poses))],
         axis=2,
     )  # (U, K, B, 3)
-    scale = np.sqrt(vertex_weights)[:, None, None] * shape_weights[None, :, None]  # (U, B, 1)
+    scale = np.sqrt(vertex_weights).T[:, :, None] * shape_weights[None, :, None]  # (U, B, 1)
     motion *= scale[:, None]
     fixed_weight = np.where(influences.free, 0.0, influences.weight)
     residual_target = targets.transpose(1, 0, 2) * scale - np.einsum(
@@ -157,81 +165,109 @@ def solve_weights(
     data_scale = float(np.median(np.trace(gram, axis1=1, axis2=2)[mask.any(axis=1)])) or 1.0
     ridge = 1e-6 * data_scale
     gram = gram + ridge * np.eye(num_slots)[None]
-    cholesky = np.linalg.cholesky(gram)  # gram = L L^T
-    rhs = np.linalg.solve(cholesky, linear[:, :, None])[:, :, 0]  # L^{-1} c
     # Variables: one per free slot.
     variable_index = -np.ones((num_vertices, num_slots), dtype=np.int64)
     free_positions = np.nonzero(free)
     variable_index[free_positions] = np.arange(len(free_positions[0]))
     num_variables = len(free_positions[0])
-    # Data term rows: for each row vertex n and slot k, sum_l L[n, l, k] * w[n, l] (L^T w).
-    data_rows, data_cols, data_vals = [], [], []
-    for k in range(num_slots):
-        for slot in range(num_slots):
-            vars_ = variable_index[rows, slot]
-            valid = vars_ >= 0
-            data_rows.append(np.nonzero(valid)[0] * num_slots + k)
-            data_cols.append(vars_[valid])
-            data_vals.append(cholesky[valid, slot, k])
-    data_matrix = sp.csr_matrix(
-        (np.concatenate(data_vals), (np.concatenate(data_rows), np.concatenate(data_cols))),
-        shape=(len(rows) * num_slots, num_variables),
+    # Data term x^T G x - 2 c^T x, block diagonal over vertices.
+    row_vars = variable_index[rows]  # (n, K)
+    pair = (row_vars[:, :, None] >= 0) & (row_vars[:, None, :] >= 0)
+    first = np.broadcast_to(row_vars[:, :, None], pair.shape)[pair]
+    second = np.broadcast_to(row_vars[:, None, :], pair.shape)[pair]
+    data_quadratic = sp.csc_matrix(
+        (gram[pair], (first, second)), shape=(num_variables, num_variables)
     )
-    # Smoothness: per edge and control point, the difference of the two vertices' weights.
+    data_linear = np.zeros(num_variables)
+    data_linear[row_vars[row_vars >= 0]] = linear[row_vars >= 0]
+    # Smoothness: per mesh edge and control point, the difference of the two vertices' weights.
+    num_points = int(influences.index.max()) + 1
+    dense_variable = -np.ones((num_vertices, num_points), dtype=np.int64)
+    dense_variable[free_positions[0], influences.index[free_positions]] = np.arange(num_variables)
+    dense_fixed = np.zeros((num_vertices, num_points))
+    fixed_positions = np.nonzero(~free & (influences.weight > 0))
+    dense_fixed[fixed_positions[0], influences.index[fixed_positions]] = influences.weight[
+        fixed_positions
+    ]
     edges = mesh_edges(faces)
-    dense_variable = {}
-    for vertex, slot in zip(*free_positions, strict=True):
-        dense_variable[(int(vertex), int(influences.index[vertex, slot]))] = int(
-            variable_index[vertex, slot]
-        )
-    smooth_rows, smooth_cols, smooth_vals = [], [], []
-    row = 0
-    fixed_dense = {(int(v), int(influences.index[v, k])): float(influences.weight[v, k])
-                   for v, k in zip(*np.nonzero(~free & (influences.weight > 0)), strict=True)}  # fmt: skip
-    smooth_offsets = []
-    by_vertex: dict[int, set[int]] = {}
-    for vertex, point in dense_variable:
-        by_vertex.setdefault(vertex, set()).add(point)
-    for a, b in edges:
-        points_here = by_vertex.get(int(a), set()) | by_vertex.get(int(b), set())
-        for point in points_here:
-            offset = 0.0
-            for vertex, sign in ((int(a), 1.0), (int(b), -1.0)):
-                key = (vertex, point)
-                if key in dense_variable:
-                    smooth_rows.append(row)
-                    smooth_cols.append(dense_variable[key])
-                    smooth_vals.append(sign)
-                else:
-                    offset += sign * fixed_dense.get(key, 0.0)
-            smooth_offsets.append(-offset)
-            row += 1
+    var_a, var_b = dense_variable[edges[:, 0]], dense_variable[edges[:, 1]]  # (E, J)
+    edge_rows = np.nonzero((var_a >= 0) | (var_b >= 0))
+    var_a, var_b = var_a[edge_rows], var_b[edge_rows]
+    fixed_a = np.where(var_a < 0, dense_fixed[edges[edge_rows[0], 0], edge_rows[1]], 0.0)
+    fixed_b = np.where(var_b < 0, dense_fixed[edges[edge_rows[0], 1], edge_rows[1]], 0.0)
+    smooth_row = np.arange(len(var_a))
+    has_a, has_b = var_a >= 0, var_b >= 0
     smooth_matrix = sp.csr_matrix(
-        (smooth_vals, (smooth_rows, smooth_cols)), shape=(row, num_variables)
+        (
+            np.concatenate([np.ones(has_a.sum()), -np.ones(has_b.sum())]),
+            (
+                np.concatenate([smooth_row[has_a], smooth_row[has_b]]),
+                np.concatenate([var_a[has_a], var_b[has_b]]),
+            ),
+        ),
+        shape=(len(var_a), num_variables),
     )
+    smooth_offset = fixed_b - fixed_a  # residual = D x - offset
+    lam = smoothness * data_scale
+    quadratic = (2.0 * (data_quadratic + lam * (smooth_matrix.T @ smooth_matrix))).tocsc()
+    linear_term = -2.0 * (data_linear + lam * (smooth_matrix.T @ smooth_offset))
     sum_matrix = sp.csr_matrix(
         (np.ones(num_variables), (free_positions[0], np.arange(num_variables))),
         shape=(num_vertices, num_variables),
     )
     capacity = 1.0 - fixed_weight.sum(axis=1)
     has_free = free.any(axis=1)
-    x = cp.Variable(num_variables)
-    objective = cp.sum_squares(
-        data_matrix @ x - rhs.ravel()
-    ) + smoothness * data_scale * cp.sum_squares(smooth_matrix @ x - np.array(smooth_offsets))
-    problem = cp.Problem(
-        cp.Minimize(objective), [x >= 0, sum_matrix[has_free] @ x <= capacity[has_free]]
+    solution = _solve_weight_qp(
+        quadratic, linear_term, sum_matrix[has_free], capacity[has_free], solver
     )
-    try:
-        problem.solve(solver=solver)
-    except cp.error.SolverError as error:
-        raise DesignError(f"the weight QP failed in solver {solver}: {error}") from error
-    if x.value is None or problem.status not in ("optimal", "optimal_inaccurate"):
-        raise DesignError(f"the weight QP ended {problem.status!r} in solver {solver}")
-    solution = np.clip(np.asarray(x.value), 0.0, None)
+    solution = np.clip(solution, 0.0, None)
     solution[solution < WEIGHT_EPSILON] = 0.0
     weight = influences.weight.copy()
     weight[free_positions] = solution
     totals = weight.sum(axis=1, keepdims=True)
     weight = np.where(totals > 1.0, weight / np.maximum(totals, 1e-12), weight)
     return influences.with_weight(weight)
+
+
+def _solve_weight_qp(
+    quadratic: sp.csc_matrix,
+    linear: FloatArray,
+    sums: sp.csr_matrix,
+    capacity: FloatArray,
+    solver: str,
+) -> FloatArray:
+    """argmin ``0.5 x^T P x + q^T x`` subject to ``x >= 0`` and ``sums @ x <= capacity``."""
+    num_variables = len(linear)
+    if solver == "clarabel":
+        import clarabel
+
+        constraints = sp.vstack([-sp.eye(num_variables, format="csr"), sums]).tocsc()
+        bounds = np.concatenate([np.zeros(num_variables), capacity])
+        settings = clarabel.DefaultSettings()
+        settings.verbose = False
+        # Weights to 1e-7 are far finer than any servo can tell apart; fewer iterations.
+        settings.tol_gap_abs = settings.tol_gap_rel = settings.tol_feas = 1e-7
+        result = clarabel.DefaultSolver(
+            sp.triu(quadratic).tocsc(), linear, constraints, bounds,
+            [clarabel.NonnegativeConeT(num_variables), clarabel.NonnegativeConeT(len(capacity))], settings,
+        )  # fmt: skip
+        solution = result.solve()
+        status = str(solution.status)
+        if "Solved" not in status:
+            raise DesignError(f"the weight QP ended {status!r} in solver clarabel")
+        return np.asarray(solution.x)
+    import cvxpy as cp
+
+    x = cp.Variable(num_variables)
+    problem = cp.Problem(
+        cp.Minimize(0.5 * cp.quad_form(x, cp.psd_wrap(quadratic)) + linear @ x),
+        [x >= 0, sums @ x <= capacity],
+    )
+    backend = {"cvxpy-clarabel": "CLARABEL", "cvxpy-scs": "SCS"}[solver]
+    try:
+        problem.solve(solver=backend)
+    except cp.error.SolverError as error:
+        raise DesignError(f"the weight QP failed in solver {solver}: {error}") from error
+    if x.value is None or problem.status not in ("optimal", "optimal_inaccurate"):
+        raise DesignError(f"the weight QP ended {problem.status!r} in solver {solver}")
+    return np.asarray(x.value)

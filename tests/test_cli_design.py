@@ -1,0 +1,78 @@
+"""``facekit design`` on the command line: outputs, report, and bad input."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import pytest
+
+from facekit.cli import main
+from facekit.spec import load_spec
+
+FACE = Path(__file__).resolve().parents[1] / "meshes" / "default_face"
+
+
+@pytest.mark.slow
+def test_design_writes_spec_report_and_plots(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    out = tmp_path / "designs" / "robot"
+    assert main(["design", str(FACE), "--out", str(out), "--quality", "draft", "--quiet"]) == 0
+    printed = capsys.readouterr().out
+    assert "median mm" in printed and "overall relative error" in printed
+    for name in (
+        "robot.yaml",
+        "robot.npz",
+        "report.json",
+        "motion_space_mm.png",
+        "motion_space_relative.png",
+    ):
+        assert (out / name).is_file(), name
+    report = json.loads((out / "report.json").read_text())
+    assert set(report) >= {
+        "blendshapes",
+        "regions",
+        "relative_error",
+        "control_points",
+        "actuators",
+        "seconds",
+    }
+    assert set(report["regions"]) == {"eye", "brow", "nose", "cheek", "mouth", "jaw"}
+    assert report["control_points"] == 21 and report["actuators"] <= 31
+    spec = load_spec(out)
+    assert spec.name == "robot" and len(spec.blendshape_names) == 51
+    assert sorted(p.name for p in out.parent.iterdir()) == ["robot"], (
+        "no staging folder left behind"
+    )
+
+
+def test_out_that_is_a_file(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    target = tmp_path / "file"
+    target.write_text("x")
+    assert main(["design", str(FACE), "--out", str(target), "--quiet"]) == 1
+    assert "exists and is not a folder" in capsys.readouterr().err
+
+
+def test_bad_layout_writes_nothing(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    layout = tmp_path / "layout.yaml"
+    layout.write_text("control_points:\n  - name: x\n    group: ear\n    vertex: 1\n")
+    out = tmp_path / "out"
+    assert main(["design", str(FACE), "--out", str(out), "--layout", str(layout), "--quiet"]) == 1
+    assert "unknown group 'ear'" in capsys.readouterr().err
+    assert not out.exists()
+
+
+def test_missing_rig(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    assert main(["design", str(tmp_path / "nothing"), "--out", str(tmp_path / "o"), "--quiet"]) == 1
+    assert "facekit design: error:" in capsys.readouterr().err
+
+
+def test_too_few_control_points(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    assert (
+        main(
+            ["design", str(FACE), "--out", str(tmp_path / "o"), "--control-points", "2", "--quiet"]
+        )
+        == 1
+    )
+    assert "at least 3" in capsys.readouterr().err
