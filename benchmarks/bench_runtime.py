@@ -14,6 +14,7 @@ present (tiled to ``--frames``), else from a smooth random stream.
 from __future__ import annotations
 
 import argparse
+import os
 import sys
 import time
 from pathlib import Path
@@ -158,6 +159,7 @@ def main() -> int:
     args = parser.parse_args()
     start = time.perf_counter()
     spec = load_spec(args.spec) if args.spec else synthetic_face_spec()
+    print(f"load average {os.getloadavg()[0]:.1f} on {os.cpu_count()} cores")
     print(f"spec: {args.spec or 'synthetic face'} ({len(spec.neutral)} vertices, "
           f"{len(spec.control_points)} control points, {len(spec.actuators)} actuators, "
           f"{len(spec.blendshape_names)} blendshapes); loaded in {time.perf_counter() - start:.2f} s")  # fmt: skip
@@ -167,6 +169,20 @@ def main() -> int:
     start = time.perf_counter()
     ik = build_ik(spec)
     print(f"build_ik: {(time.perf_counter() - start) * 1e3:.0f} ms")
+
+    stream = build_ik(spec)
+    times = []
+    for frame in coefficients[:3000]:
+        tick = time.process_time()
+        stream.solve(frame)
+        times.append(time.process_time() - tick)
+    times_ms = np.array(times) * 1e3
+    print(
+        f"IK streaming (CPU time per frame): median {np.median(times_ms):.3f} ms, "
+        f"p99 {np.percentile(times_ms, 99):.3f} ms, p99.9 {np.percentile(times_ms, 99.9):.3f} ms, "
+        f"worst {times_ms.max():.3f} ms over {len(times)} frames (target worst < 2 ms); "
+        f"{stream.statistics}"
+    )
 
     ik.solve_batch(coefficients[:2000])  # warm the active-set cache as a long file would
     ik.reset()
@@ -184,15 +200,6 @@ def main() -> int:
     elapsed = time.perf_counter() - start
     print(f"decoder: {len(chunk) / elapsed:,.0f} frames/s of (U, 3) skin")
 
-    stream = build_ik(spec)
-    times = []
-    for frame in coefficients[:3000]:
-        tick = time.process_time()
-        stream.solve(frame)
-        times.append(time.process_time() - tick)
-    times_ms = np.array(times) * 1e3
-    print(f"IK streaming (CPU time per frame): median {np.median(times_ms):.3f} ms, p99 {np.percentile(times_ms, 99):.3f} ms, "
-          f"worst {times_ms.max():.3f} ms over {len(times)} frames (target worst < 2 ms)")  # fmt: skip
     agreement = np.abs(stream.previous - commands[2999]) if args.frames >= 3000 else np.zeros(1)
     print(f"streaming vs batch at frame 2999: max |du| {agreement.max():.2e}")
 

@@ -359,12 +359,17 @@ def _build_problem(
     )
 
 
+_THREADPOOLS: list[Any] = []
+
+
 def _one_blas_thread() -> Any:
     """Context with one BLAS thread: a batch is many thin products ((T, A) x (A, A)), which one
     thread runs several times faster than a pool (and without fighting other processes)."""
-    from threadpoolctl import threadpool_limits
+    if not _THREADPOOLS:
+        from threadpoolctl import ThreadpoolController
 
-    return threadpool_limits(limits=1, user_api="blas")
+        _THREADPOOLS.append(ThreadpoolController())
+    return _THREADPOOLS[0].limit(limits=1, user_api="blas")
 
 
 class IKSolver:

@@ -78,8 +78,11 @@ def remainder_gradient(
     Uses ``dR/dw_k = [J_l e_k]x R``, so the gradient is ``J_l' m(Z R') - m(Z)``
     (:func:`vee_of_antisymmetric`).
     """
-    # m(Z R'), entry by entry: (Z R')_ab = sum_j Z_aj R_bj
     z, r = weights, rotation
+    if z[..., 0, 0].size <= 64:  # few matrices: one small batched product has less overhead
+        through = vee_of_antisymmetric(z @ np.swapaxes(r, -1, -2))
+        return np.einsum("...ik,...i->...k", left_jacobian, through) - vee_of_antisymmetric(z)
+    # many: m(Z R') entry by entry, (Z R')_ab = sum_j Z_aj R_bj
     through = np.stack(
         [
             np.einsum("...j,...j->...", z[..., 2, :], r[..., 1, :])
