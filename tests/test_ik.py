@@ -251,3 +251,22 @@ def test_build_errors(tiny_spec) -> None:
         build_ik(tiny_spec, region_weights={"mouth": 0.0, "jaw": 0.0})
     with pytest.raises(RuntimeLayerError, match="regularisation"):
         build_ik(tiny_spec, regularisation=0.0)
+
+
+def test_without_rotations_one_step_is_exact(tiny_spec) -> None:
+    actuators = list(tiny_spec.actuators)
+    actuators[2] = dataclasses.replace(
+        actuators[2], pose_per_unit=np.array([0.0, 0.0, 0.0, 0.0, -0.002, 0.001])
+    )
+    probe = dataclasses.replace(tiny_spec, actuators=tuple(actuators))
+    pivots, frames, _ = probe.control_point_arrays()
+    poses = probe.poses_from_commands(probe.blendshape_commands)
+    reached = skin_displacements(probe.neutral, probe.weights, pivots, frames, poses)
+    spec = dataclasses.replace(probe, blendshapes=reached, target_blendshapes=reached)
+    ik = build_ik(spec, rate_limit=False)
+    assert ik.problem.rotation_gram.shape == (0, 0)
+    coefficients = _coefficients(spec, np.random.default_rng(8), 20)
+    commands = ik.solve_batch(coefficients)
+    assert ik.statistics.newton_steps == 1
+    exact = build_ik(spec, rate_limit=False, solver="bvls").solve_batch(coefficients)
+    np.testing.assert_allclose(commands, exact, atol=1e-8)

@@ -36,6 +36,7 @@ def test_report_statistics_and_outputs(tiny_spec, tmp_path: Path) -> None:
     summary = json.loads(report.to_json(tmp_path / "tracking.json").read_text())
     assert summary["regions"]["jaw"]["median_mm"] == pytest.approx(report.regions["jaw"].median_mm)
     assert summary["sequences"] == {"a": 50, "b": 45} and summary["dynamics"] is True
+    assert summary["servo_model"]["seconds_per_60deg"] == tiny_spec.servo_model.seconds_per_60deg
     png = report.plot_violin(tmp_path / "tracking.png")
     assert png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
 

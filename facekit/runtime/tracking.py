@@ -12,7 +12,7 @@ import json
 import math
 import os
 from collections.abc import Iterable, Mapping
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
@@ -55,6 +55,7 @@ class TrackingReport:
         frames: frames per sequence.
         regions: region -> statistics, regions in :data:`facekit.arkit.VERTEX_REGIONS` order.
         errors_mm: region -> (frames,) per-frame mean vertex error over all sequences [mm].
+        servo_model: the simulated servo model's parameters (empty for ideal servos).
     """
 
     robot: str
@@ -63,12 +64,14 @@ class TrackingReport:
     frames: tuple[int, ...]
     regions: dict[str, RegionTracking]
     errors_mm: dict[str, FloatArray]
+    servo_model: dict[str, float] = field(default_factory=dict)
 
     def summary(self) -> dict[str, Any]:
         """A JSON-ready dict (statistics only, no per-frame arrays)."""
         return {
             "robot": self.robot,
             "dynamics": self.dynamics,
+            "servo_model": self.servo_model,
             "sequences": dict(zip(self.sequences, self.frames, strict=True)),
             "regions": {name: vars(stats) for name, stats in self.regions.items()},
         }
@@ -200,4 +203,5 @@ def validate_tracking(
         frames=tuple(len(v) for _, v, _ in named),
         regions=regions,
         errors_mm=per_frame,
+        servo_model=dict(vars(spec.servo_model)) if dynamics else {},
     )
