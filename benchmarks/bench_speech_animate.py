@@ -30,6 +30,8 @@ def main() -> int:
         "--data", type=Path, default=Path(__file__).resolve().parents[1].parent / "shared" / "data"
     )
     parser.add_argument("--minutes", type=float, default=5.0)
+    parser.add_argument("--rate", type=int, default=44100, help="sample rate of the test file [Hz]")
+    parser.add_argument("--channels", type=int, default=2)
     args = parser.parse_args()
     clips = sorted((args.data / "speech").glob("*.wav"))
     seconds = args.minutes * 60
@@ -40,19 +42,20 @@ def main() -> int:
         speech = (0.3 * np.sin(2 * np.pi * 150 * t) * (np.mod(t, 0.25) < 0.15)).astype(np.float32)
     with tempfile.TemporaryDirectory() as tmp:
         wav = Path(tmp) / "long.wav"
-        rate = 44100
+        rate = args.rate
         from facekit.speech.audio import resample
 
         looped = np.tile(speech, int(seconds * 16000) // len(speech) + 1)[: int(seconds * 16000)]
-        stereo = np.repeat(resample(looped, 16000, rate)[:, None], 2, axis=1)
-        soundfile.write(wav, stereo, rate)
+        wave = np.repeat(resample(looped, 16000, rate)[:, None], args.channels, axis=1)
+        soundfile.write(wav, wave, rate, subtype="PCM_16")
+        del wave, looped
         out = Path(tmp) / "long.csv"
         start = time.perf_counter()
         subprocess.run([str(Path(sys.executable).parent / "facekit"), "animate", str(wav), "-o", str(out)],
                        check=True, stdout=subprocess.DEVNULL)  # fmt: skip
         wall = time.perf_counter() - start
         peak_mb = resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss / 1024
-    print(f"facekit animate, default model, {args.minutes:.0f} min 44.1 kHz stereo file: {wall:.1f} s wall "
+    print(f"facekit animate, default model, {args.minutes:.0f} min {rate / 1000:g} kHz {args.channels}-channel file: {wall:.1f} s wall "
           f"= {seconds / wall:.1f}x real time (target 20x); peak RSS {peak_mb:.0f} MB")  # fmt: skip
     return 0
 

@@ -1,0 +1,14 @@
+"""Speech -> ARKit coefficients at 25 Hz (the paper's learning add-on, plus an offline default).
+
+* :mod:`~facekit.speech.audio`: any audio file -> 16 kHz mono, in blocks.
+* :mod:`~facekit.speech.frontends`: ``wav2vec2`` / ``phonemes`` / ``mel`` features at 25 Hz.
+* :mod:`~facekit.speech.network`: the paper's articulation network and LBS decoder.
+* :mod:`~facekit.speech.default_model`: the embedded phones + coarticulation model.
+* :mod:`~facekit.speech.inference`: files -> smoothed coefficients (default or checkpoint).
+* :mod:`~facekit.speech.streaming`: causal real-time streaming with a stated look-ahead.
+* :mod:`~facekit.speech.phoneme_timings`: TTS phoneme timings -> coefficients.
+* :mod:`~facekit.speech.datasets`, :mod:`~facekit.speech.training`,
+  :mod:`~facekit.speech.checkpoint`: ``facekit train``.
+
+Nothing here imports torch at package import; see docs/speech.md.
+"""

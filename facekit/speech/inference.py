@@ -10,6 +10,7 @@ from __future__ import annotations
 from collections.abc import Iterable, Iterator
 from dataclasses import dataclass
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import numpy as np
 from numpy.typing import NDArray
@@ -20,6 +21,10 @@ from ..io.coefficients import CoefficientSequence
 from ..runtime.smoothing import smooth_offline
 from .audio import iter_audio_blocks
 from .frontends.base import FEATURE_RATE_HZ, Frontend, features_chunked
+
+if TYPE_CHECKING:  # torch is imported only when a checkpoint is used
+    from .checkpoint import SpeechCheckpoint
+    from .default_model import DefaultArticulator
 
 
 @dataclass
@@ -32,15 +37,13 @@ class NetworkAnimator:
         style: style index.
     """
 
-    checkpoint: object
+    checkpoint: SpeechCheckpoint
     frontend: Frontend
     style: int = 0
 
     @property
     def lookahead_s(self) -> float:
-        from .checkpoint import SpeechCheckpoint
-
-        assert isinstance(self.checkpoint, SpeechCheckpoint)
+        """Future audio each frame needs: K / 2 frames [s]."""
         return self.checkpoint.network.config.lookahead_frames / FEATURE_RATE_HZ
 
     def raw_frames(
@@ -49,10 +52,7 @@ class NetworkAnimator:
         """(n, 51) unsmoothed coefficient blocks for consecutive feature blocks."""
         import torch
 
-        from .checkpoint import SpeechCheckpoint
-
         ckpt = self.checkpoint
-        assert isinstance(ckpt, SpeechCheckpoint)
         network = ckpt.network.eval()
         half = network.config.lookahead_frames
         columns = ckpt.output_columns()
@@ -102,7 +102,7 @@ def load_animator(
     style: str | int | None = None,
     device: str = "auto",
     wav2vec2_model: str | None = None,
-) -> object:
+) -> DefaultArticulator | NetworkAnimator:
     """The embedded default (``"default"``) or a checkpoint file, ready to animate.
 
     Args:
@@ -146,14 +146,10 @@ def animate_file(
     path: str | Path,
     model: str = "default",
     style: str | int | None = None,
-    animator: object | None = None,
+    animator: DefaultArticulator | NetworkAnimator | None = None,
 ) -> CoefficientSequence:
     """Speech file -> 25 Hz coefficients, smoothed zero-phase (7 Hz, 5th order)."""
-    from .default_model import DefaultArticulator
-
     engine = animator if animator is not None else load_animator(model, style)
-    if not isinstance(engine, (DefaultArticulator, NetworkAnimator)):
-        raise SpeechError(f"not a speech animator: {type(engine).__name__}")
     raw = engine.coefficients(iter_audio_blocks(path))
     smoothed = np.clip(smooth_offline(raw, FEATURE_RATE_HZ), 0.0, 1.0)
     return CoefficientSequence.from_rate(smoothed, FEATURE_RATE_HZ)
