@@ -72,7 +72,7 @@ def _bounds(value: Any, default: np.ndarray, where: str) -> np.ndarray:
             if not (
                 isinstance(pair, list)
                 and len(pair) == 2
-                and all(isinstance(v, int | float) for v in pair)
+                and all(isinstance(v, int | float) and not isinstance(v, bool) for v in pair)
             ):
                 raise LayoutError(f"{where}.{axis}: must be [lower, upper], got {pair!r}")
             rows.append(pair)
@@ -131,7 +131,11 @@ def parse_layout(document: Any, rig: FaceRig, source: str = "layout") -> Layout:
         if kind == "skin":
             if "vertex" in entry:
                 vertex = entry["vertex"]
-                if not isinstance(vertex, int) or not (0 <= vertex < rig.num_vertices):
+                if (
+                    not isinstance(vertex, int)
+                    or isinstance(vertex, bool)
+                    or not (0 <= vertex < rig.num_vertices)
+                ):
                     raise LayoutError(
                         f"{where}.vertex: must be a vertex index in 0..{rig.num_vertices - 1}, got {vertex!r}"
                     )
@@ -204,6 +208,10 @@ def load_layout(path: str | os.PathLike[str], rig: FaceRig) -> Layout:
         document = yaml.safe_load(file.read_text(encoding="utf-8"))
     except OSError as error:
         raise LayoutError(f"cannot read layout {file}: {error.strerror}") from error
+    except UnicodeDecodeError as error:
+        raise LayoutError(
+            f"{file}: not UTF-8 text ({error.reason} at byte {error.start})"
+        ) from error
     except yaml.YAMLError as error:
         raise LayoutError(f"{file}: not valid YAML: {error}") from error
     return parse_layout(document, rig, str(file))
