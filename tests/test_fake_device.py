@@ -211,3 +211,50 @@ def test_more_than_two_boards(tiny_spec, tmp_path: Path, executable: Path) -> No
         backend.close()
     received = device.log().received
     assert np.all(received[:, 50] >= channel_limits(spec)[50].min_us)
+
+
+def test_board_that_crashes_behind_an_open_port_is_detected(  # type: ignore[no-untyped-def]
+    tiny_spec, tmp_path: Path, executable: Path
+) -> None:
+    events: list[str] = []
+    device = FakeDevice(tmp_path, executable=executable)
+    device.start()
+    backend = SerialBackend(
+        tiny_spec, device.port, on_event=events.append, timeout_s=0.15, reconnect_interval_s=0.3
+    )
+    backend.open()
+    for k in range(60):
+        if k == 5:
+            device.become("garbage")  # the port stays open, the firmware is gone
+        if k == 30:
+            device.become("firmware")  # the board reboots
+        backend.send(wave(tiny_spec, k))
+        time.sleep(0.02)
+    status = backend.status()
+    backend.close()
+    device.vanish()
+    assert any("no valid answer" in e for e in events)
+    assert any("not facekit frames" in e for e in events)  # the reconnection saw the garbage
+    assert status.connected and status.reconnects == 1
+    assert status.frames_dropped > 0
+    assert_within_limits(tiny_spec, device)
+
+
+def test_open_waits_for_a_board_that_is_still_booting(  # type: ignore[no-untyped-def]
+    tiny_spec, tmp_path: Path, executable: Path
+) -> None:
+    import threading
+
+    device = FakeDevice(tmp_path, behaviour="silent", executable=executable)
+    device.start()  # the port is there, the firmware is not answering yet
+    boot = threading.Timer(0.3, device.become, args=("firmware",))
+    boot.start()
+    backend = SerialBackend(tiny_spec, device.port, timeout_s=2.0)
+    start = time.monotonic()
+    backend.open()  # HELLO is repeated until the booted firmware answers
+    waited = time.monotonic() - start
+    boot.join()
+    backend.close()
+    device.vanish()
+    assert 0.25 < waited < 1.5
+    assert backend.firmware == (1, 0)

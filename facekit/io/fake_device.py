@@ -191,24 +191,53 @@ class FakeDevice:
         temporary.unlink(missing_ok=True)
         temporary.symlink_to(os.ttyname(slave))
         os.replace(temporary, link)
-        if self.behaviour == "firmware":
-            executable = self._executable or build_fake_device(self.folder)
-            self._process = subprocess.Popen(
-                [str(executable), "--log", str(self.log_path), "--channels", str(self.channels)],
-                stdin=master,
-                stdout=master,
-                close_fds=True,
-            )
-            os.close(master)
-        else:
-            self._master = master
-            self._stop.clear()
-            self._thread = threading.Thread(target=self._misbehave, daemon=True)
-            self._thread.start()
+        self._master = master
+        self._run_behaviour()
         # holding the slave open keeps the master readable until the host opens the port
         self._slave = slave
         self.starts += 1
         return self.port
+
+    def _run_behaviour(self) -> None:
+        """Start the current behaviour on the open master side."""
+        assert self._master is not None
+        if self.behaviour == "firmware":
+            executable = self._executable or build_fake_device(self.folder)
+            self._process = subprocess.Popen(
+                [str(executable), "--log", str(self.log_path), "--channels", str(self.channels)],
+                stdin=self._master,
+                stdout=self._master,
+                close_fds=True,
+            )
+        else:
+            self._stop.clear()
+            self._thread = threading.Thread(target=self._misbehave, daemon=True)
+            self._thread.start()
+
+    def _end_behaviour(self) -> None:
+        if self._process is not None:
+            self._process.send_signal(signal.SIGTERM)
+            try:
+                self._process.wait(timeout=2.0)
+            except subprocess.TimeoutExpired:
+                self._process.kill()
+                self._process.wait()
+            self._process = None
+        if self._thread is not None:
+            self._stop.set()
+            self._thread.join(timeout=2.0)
+            self._thread = None
+
+    def become(self, behaviour: str) -> None:
+        """Change behaviour without unplugging: the port stays open (a crashed or confused
+        board behind a USB adapter that is still connected)."""
+        require_choice("fake device behaviour", behaviour, BEHAVIOURS)
+        if not self.running:
+            self.behaviour = behaviour
+            return
+        self._end_behaviour()
+        self.behaviour = behaviour
+        self._run_behaviour()
 
     def _misbehave(self) -> None:
         master = self._master
@@ -234,18 +263,7 @@ class FakeDevice:
     def vanish(self) -> None:
         """Unplug: the device process ends, the pty closes and the port name disappears."""
         Path(self.port).unlink(missing_ok=True)
-        if self._process is not None:
-            self._process.send_signal(signal.SIGTERM)
-            try:
-                self._process.wait(timeout=2.0)
-            except subprocess.TimeoutExpired:
-                self._process.kill()
-                self._process.wait()
-            self._process = None
-        if self._thread is not None:
-            self._stop.set()
-            self._thread.join(timeout=2.0)
-            self._thread = None
+        self._end_behaviour()
         for attribute in ("_master", "_slave"):
             fd = getattr(self, attribute)
             if fd is not None:

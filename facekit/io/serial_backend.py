@@ -8,7 +8,8 @@ limits, and reads whatever STATUS frames have come back.
 A lost port (unplugged cable, device reset, I/O error) never raises out of ``send``: it is
 reported (``on_event`` and :meth:`SerialBackend.status`), frames are counted as dropped and
 the backend reconnects every ``reconnect_interval_s``, repeating the whole handshake (limits
-and a latched e-stop included) before it sends another pulse.
+and a latched e-stop included) before it sends another pulse. A port that stays open while
+nothing valid comes back for ``timeout_s`` (a crashed board, garbage) is treated the same way.
 """
 
 from __future__ import annotations
@@ -59,7 +60,9 @@ class SerialBackend(BaseBackend):
         baudrate: serial speed [baud].
         watchdog_s: the device eases to neutral after this long without a frame [s].
         ease_s: how long that ease takes [s].
-        timeout_s: how long to wait for each handshake answer [s].
+        timeout_s: how long to wait for each handshake answer [s] (HELLO is repeated every
+            0.1 s meanwhile, for a board that is still booting), and how long the device may
+            stay silent while playing before it counts as lost.
         reconnect_interval_s: pause between reconnection attempts [s].
         on_event: called with a one-line message for every problem (lost port, reconnect).
         clock: monotonic clock [s] (tests inject one).
@@ -75,7 +78,7 @@ class SerialBackend(BaseBackend):
         baudrate: int = BAUD_RATE,
         watchdog_s: float = 0.25,
         ease_s: float = 1.0,
-        timeout_s: float = 1.0,
+        timeout_s: float = 2.0,
         reconnect_interval_s: float = 0.5,
         on_event: Callable[[str], None] | None = None,
         clock: Callable[[], float] = time.monotonic,
@@ -100,6 +103,7 @@ class SerialBackend(BaseBackend):
         self._next_attempt = 0.0
         self._ever_connected = False
         self._failure_reported = False
+        self._last_answer = 0.0
         self.firmware: tuple[int, int] | None = None
 
     # ------------------------------------------------------------------ connection
@@ -118,8 +122,16 @@ class SerialBackend(BaseBackend):
 
         try:
             port = serial.serial_for_url(
-                self.port, baudrate=self.baudrate, timeout=0, write_timeout=self.timeout_s
+                self.port,
+                baudrate=self.baudrate,
+                timeout=0,
+                write_timeout=self.timeout_s,
+                do_not_open=True,
             )
+            # many ESP32 boards reset when DTR/RTS toggle on open; keep them released
+            port.dtr = False
+            port.rts = False
+            port.open()
         except (serial.SerialException, OSError, ValueError) as error:
             raise ServoIOError(f"cannot open serial port {self.port}: {error}") from None
         self._parser = FrameParser()
@@ -136,12 +148,13 @@ class SerialBackend(BaseBackend):
             raise ServoIOError(
                 f"serial port {self.port} failed during the handshake: {error}"
             ) from None
+        self._last_answer = self.clock()
         if self._ever_connected:
             self.reconnects += 1
         self._ever_connected = True
 
     def _handshake(self) -> None:
-        hello = self._request(MessageType.HELLO, b"", MessageType.HELLO_REPLY)
+        hello = self._request(MessageType.HELLO, b"", MessageType.HELLO_REPLY, retry_s=0.1)
         info = decode_hello(hello.payload)
         if info.protocol_version != PROTOCOL_VERSION:
             raise ServoIOError(
@@ -172,14 +185,25 @@ class SerialBackend(BaseBackend):
         self._serial.write(encode_frame(message, seq, payload))
         return seq
 
-    def _request(self, message: MessageType, payload: bytes, expect: MessageType) -> Frame:
-        """Send a frame and wait for its answer (same seq); raise if refused or silent."""
-        seq = self._write(message, payload)
-        deadline = self.clock() + self.timeout_s
+    def _request(
+        self, message: MessageType, payload: bytes, expect: MessageType, *, retry_s: float = 0.0
+    ) -> Frame:
+        """Send a frame and wait for its answer (same seq); raise if refused or silent.
+
+        With ``retry_s`` > 0 the frame is sent again (new seq) that often until answered: a
+        board that is still booting drops what it receives.
+        """
+        seqs = {self._write(message, payload)}
+        start = self.clock()
+        deadline = start + self.timeout_s
+        next_retry = start + retry_s
         skipped_before = self._parser.skipped_bytes
         while self.clock() < deadline:
+            if retry_s > 0 and self.clock() >= next_retry:
+                seqs.add(self._write(message, payload))
+                next_retry += retry_s
             for frame in self._read():
-                if frame.seq != seq:
+                if frame.seq not in seqs:
                     continue
                 if frame.type == MessageType.STATUS:
                     status = decode_status(frame.payload)
@@ -207,6 +231,7 @@ class SerialBackend(BaseBackend):
         data = self._serial.read(waiting) if waiting else b""
         frames = self._parser.feed(data) if data else []
         for frame in frames:
+            self._last_answer = self.clock()
             if frame.type == MessageType.STATUS:
                 try:
                     self._device = decode_status(frame.payload)
@@ -298,6 +323,11 @@ class SerialBackend(BaseBackend):
             self.frames_dropped += 1
             return
         self.frames_sent += 1
+        silent = self.clock() - self._last_answer
+        if silent > self.timeout_s:
+            # the port is open but nothing valid comes back: a crashed or confused board
+            self._lost(ServoIOError(f"no valid answer for {silent:.1f} s"))
+            return
         device = self._device
         if device is not None and device.last_error is DeviceError.NO_LIMITS:
             # the board reset behind our back: it forgot its limits
