@@ -393,10 +393,10 @@ def place_control_points(
     fixed_by_group: dict[str, list[ControlPoint]] = {g: [] for g in CONTROL_POINT_GROUPS}
     for point in fixed:
         fixed_by_group[point.group].append(point)
-    for group, points in fixed_by_group.items():
-        if len(points) > full[group]:
+    for group, group_points in fixed_by_group.items():
+        if len(group_points) > full[group]:
             raise LayoutError(
-                f"the layout fixes {len(points)} {group} control points but the budget allows "
+                f"the layout fixes {len(group_points)} {group} control points but the budget allows "
                 f"{full[group]}; raise the budget or remove some"
             )
     points: list[ControlPoint] = list(fixed)
