@@ -391,6 +391,12 @@ class IKSolver:
         self.transmissions = Transmissions.from_spec(spec)
         self._qp = BoxQP(problem.hessian)
         self._rotation_maps = problem.rotation_maps
+        # fused products for the objective: u [H | L'W Psi] and h [Psi'W L | Psi'W Psi]
+        self._command_products = np.hstack([problem.hessian, problem.rotation_coupling])
+        self._remainder_products = np.hstack([problem.rotation_coupling.T, problem.rotation_gram])
+        self._general_rates = np.ascontiguousarray(
+            problem.rotation_maps.transpose(2, 0, 1).reshape(len(problem.face), -1)
+        )  # (A, 3G)
         self._axis_rates = problem.axis_rates
         self._num_single = len(problem.axis_rates)
         self._num_rotating = len(problem.rotation_coupling.T)  # remainder features F
@@ -463,37 +469,36 @@ class IKSolver:
 
         ``q`` is the linear term of the Newton step's QP with metric ``H``.
         """
-        p = self.problem
-        hu = u @ p.hessian
-        value = np.einsum("ta,ta->t", 0.5 * hu - terms.linear, u)
         if not self._num_rotating:
-            return value, terms.linear
-        n, single = len(u), self._num_single
+            hu = u @ self.problem.hessian
+            return np.einsum("ta,ta->t", 0.5 * hu - terms.linear, u), terms.linear
+        n, single, size = len(u), self._num_single, len(self.problem.face)
+        products = u @ self._command_products  # (n, A + F): u H | u L'W Psi
         features = []
         if single:
             angle = u @ self._axis_rates.T  # (n, S)
             sine, cosine = np.sin(angle), np.cos(angle)
             features.append(np.stack([sine - angle, 1.0 - cosine], axis=-1).reshape(n, -1))
         if len(self._rotation_maps):
-            vectors = np.einsum("rka,ta->trk", self._rotation_maps, u)  # (n, G, 3)
+            vectors = (u @ self._general_rates).reshape(n, -1, 3)  # (n, G, 3) world rotations
             rotation, remainder, left = rotation_terms(vectors)
             features.append(remainder.reshape(n, -1))
         h = features[0] if len(features) == 1 else np.concatenate(features, axis=1)
-        coupling = h @ p.rotation_coupling.T  # (n, A)
-        gram = h @ p.rotation_gram
-        value += np.einsum("ta,ta->t", u, coupling)
-        value += np.einsum("tr,tr->t", 0.5 * gram - terms.rotation, h)
-        z = u @ p.rotation_coupling + gram - terms.rotation  # d objective / d h
-        chain = np.zeros_like(u)
+        remainder_products = h @ self._remainder_products  # (n, A + F): h Psi'WL | h Psi'W Psi
+        coupling, gram = remainder_products[:, :size], remainder_products[:, size:]
+        value = np.einsum(
+            "ta,ta->t", 0.5 * products[:, :size] - terms.linear + coupling, u
+        ) + np.einsum("tr,tr->t", 0.5 * gram - terms.rotation, h)
+        z = products[:, size:] + gram - terms.rotation  # d objective / d h
+        chain = terms.linear - coupling
         if single:
             pairs = z[:, : 2 * single].reshape(n, single, 2)
-            slope = pairs[..., 0] * (cosine - 1.0) + pairs[..., 1] * sine
-            chain += slope @ self._axis_rates
+            chain -= (pairs[..., 0] * (cosine - 1.0) + pairs[..., 1] * sine) @ self._axis_rates
         if len(self._rotation_maps):
             weights = z[:, 2 * single :].reshape(n, -1, 3, 3)
             along = remainder_gradient(rotation, left, weights)  # (n, G, 3)
-            chain += np.einsum("trk,rka->ta", along, self._rotation_maps)
-        return value, terms.linear - coupling - chain
+            chain -= along.reshape(n, -1) @ self._general_rates.T
+        return value, chain
 
     def _solve_face(
         self, terms: _Terms, lower: FloatArray, upper: FloatArray, warm: FloatArray
