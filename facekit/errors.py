@@ -64,6 +64,10 @@ class OutputError(FacekitError):
     """An output location cannot be written."""
 
 
+class ViewerError(FacekitError):
+    """The 3-D viewer cannot be shown (no web browser, no notebook display)."""
+
+
 def require_choice(what: str, value: str, valid: Iterable[str]) -> str:
     """Return ``value`` if it is one of ``valid``, else raise :class:`InvalidChoiceError`."""
     choices = tuple(valid)

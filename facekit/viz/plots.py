@@ -132,7 +132,8 @@ def coefficient_timeline_plot(
         title: figure title.
 
     Raises:
-        CoefficientFileError: a name is not a driven ARKit blendshape.
+        InvalidChoiceError: a name is no spelling of an ARKit blendshape.
+        CoefficientFileError: a name is ARKit's but not driven by facekit (``tongueOut``).
     """
     from ..arkit import BLENDSHAPE_NAMES, canonical_name
 
@@ -146,8 +147,22 @@ def coefficient_timeline_plot(
             BLENDSHAPE_NAMES[order[0]]
         ]
     else:
-        chosen = [canonical_name(n) for n in names]
+        chosen = list(dict.fromkeys(canonical_name(n) for n in names))
     curves = [np.asarray(sequence.channel(n)) for n in chosen]
+    labels = list(chosen)
+    if names is None:  # one curve for channels that move identically (left/right pairs)
+        kept: list[int] = []
+        for k, curve in enumerate(curves):
+            twin = next((i for i in kept if np.allclose(curves[i], curve, atol=1e-6)), None)
+            if twin is None:
+                kept.append(k)
+            else:
+                labels[twin] += f" = {chosen[k]}"
+        chosen, curves, labels = (
+            [chosen[k] for k in kept],
+            [curves[k] for k in kept],
+            [labels[k] for k in kept],
+        )
     rows = 2 if waveform is not None else 1
     figure, axes = plt.subplots(
         rows, 1, figsize=(9.0, 2.2 + 2.6 * rows), dpi=150, sharex=True,
@@ -162,14 +177,14 @@ def coefficient_timeline_plot(
         axes[0].set_title(title, fontsize=9)
     colours = plt.get_cmap("tab10")
     curve_axes = axes[-1]
-    for k, (name, curve) in enumerate(zip(chosen, curves, strict=True)):
-        curve_axes.plot(time, curve, color=colours(k % 10), linewidth=1.2, label=name)
+    for k, (label, curve) in enumerate(zip(labels, curves, strict=True)):
+        curve_axes.plot(time, curve, color=colours(k % 10), linewidth=1.2, label=label)
     curve_axes.set_ylim(-0.02, 1.02)
     curve_axes.set_xlim(0.0, max(float(time[-1]), 1e-3))
     curve_axes.set_xlabel("time [s]")
     curve_axes.set_ylabel("coefficient [-]")
     curve_axes.grid(alpha=0.3)
-    curve_axes.legend(fontsize=7, ncol=4, loc="upper right", framealpha=0.8)
+    curve_axes.legend(fontsize=7, ncol=2, loc="upper right", framealpha=0.8)
     if waveform is None:
         curve_axes.set_title(title, fontsize=9)
     figure.tight_layout()

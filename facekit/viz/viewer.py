@@ -35,7 +35,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from ..arkit import VERTEX_REGIONS
-from ..errors import OutputError, RuntimeLayerError
+from ..errors import OutputError, RuntimeLayerError, ViewerError
 from ..spec.model import RobotSpec
 
 FloatArray = NDArray[np.float64]
@@ -83,6 +83,7 @@ _PAGE = """<!DOCTYPE html>
 </style></head>
 <body>
 <div id="meshcat-pane"></div>
+{audio}
 <script>
 {viewer_js}
 </script>
@@ -101,6 +102,16 @@ var viewer = new MeshCat.Viewer(document.getElementById("meshcat-pane"));
   if (match && viewer.animator.actions.length) {{
     viewer.animator.pause();
     viewer.animator.seek(parseFloat(match[1]));
+  }}
+  // The speech audio, if embedded, drives the playback: play, pause and seek follow it.
+  var audio = document.getElementById("facekit-audio");
+  if (audio && viewer.animator.actions.length) {{
+    viewer.animator.pause();
+    viewer.animator.seek(0);
+    audio.addEventListener("play", function () {{
+      viewer.animator.seek(audio.currentTime); viewer.animator.play(); }});
+    audio.addEventListener("pause", function () {{ viewer.animator.pause(); }});
+    audio.addEventListener("seeked", function () {{ viewer.animator.seek(audio.currentTime); }});
   }}
   window.facekitReady = true;
 }})();
@@ -121,6 +132,7 @@ class SceneRecorder:
 
     def __init__(self, title: str = "facekit viewer") -> None:
         self.title = title
+        self.audio: tuple[bytes, str] | None = None  # (file bytes, MIME type)
         self._commands: dict[tuple[str, ...], Any] = {}
 
     def send(self, command: Any) -> None:
@@ -163,9 +175,16 @@ class SceneRecorder:
             for c in self.commands
         )
         viewer_js = (Path(VIEWER_ROOT) / "main.min.js").read_text(encoding="utf-8")
+        audio = ""
+        if self.audio is not None:
+            data = base64.b64encode(self.audio[0]).decode("ascii")
+            audio = (
+                '<audio id="facekit-audio" controls style="position: absolute; left: 8px; '
+                f'bottom: 8px; z-index: 10" src="data:{self.audio[1]};base64,{data}"></audio>'
+            )
         return _PAGE.format(
             title=html.escape(self.title), viewer_js=viewer_js.replace("</script", "<\\/script"),
-            commands=encoded,
+            commands=encoded, audio=audio,
         )  # fmt: skip
 
     def replay(self, window: Any) -> None:
@@ -479,6 +498,24 @@ class FaceViewer:
         self.frame_camera(2.0 + SIDE_GAP if side_by_side else 1.0)
         return len(rows)
 
+    def attach_audio(self, path: str | os.PathLike[str]) -> Path:
+        """Embed a speech file in the static page; its play, pause and seek drive the playback.
+
+        Raises:
+            SpeechError: the file is missing or not audio.
+            ViewerError: the viewer draws into a live meshcat server (no page to embed into).
+        """
+        import mimetypes
+
+        from ..speech.audio import audio_info
+
+        file = audio_info(Path(path)).path
+        if self.recorder is None:
+            raise ViewerError("audio can only be embedded in the static page of an offline viewer")
+        mime = mimetypes.guess_type(file.name)[0] or "audio/wav"
+        self.recorder.audio = (file.read_bytes(), mime)
+        return file
+
     # -- output -------------------------------------------------------------------------------
     def static_html(self) -> str:
         """The scene as a self-contained HTML page (meshcat's ``static_html``): no server."""
@@ -517,9 +554,22 @@ class FaceViewer:
 
         Returns:
             The live ``meshcat.Visualizer`` (keep it alive while you look).
+
+        Raises:
+            ViewerError: no web browser can be started.
         """
+        import webbrowser
+
         import meshcat
 
+        try:
+            webbrowser.get()
+        except webbrowser.Error:
+            raise ViewerError(
+                "no web browser found to open the viewer (set $BROWSER, or write a "
+                "self-contained page instead: facekit view DESIGN --html FILE, or "
+                "FaceViewer.save_html(FILE))"
+            ) from None
         live = meshcat.Visualizer()
         if self.recorder is not None:
             self.recorder.replay(live.window)

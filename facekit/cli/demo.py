@@ -1,0 +1,160 @@
+"""``facekit demo [--out DIR]``: the whole story on the embedded defaults, offline.
+
+Designs a robot for facekit's own default face, animates the shipped example utterance with the
+default speech model, drives the simulated robot (IK and servo dynamics) and writes a report
+folder: the spec, the motion-space validation (table, JSON, violin plots), tracking in
+simulation (JSON, violin plot), the coefficient timeline over the waveform, the actuator
+traces, a rendered MP4 with the audio and static viewer pages. Nothing is downloaded.
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+import time
+from pathlib import Path
+
+HELP = "run the whole story offline on the embedded defaults"
+
+#: The example utterance shipped as package data (a copy of ``examples/speech_hello.wav``).
+EXAMPLE_AUDIO = Path(__file__).resolve().parents[1] / "data" / "speech_hello.wav"
+
+#: Optimiser rounds the demo uses: the standard optimiser (3, 3, 3) takes about two minutes
+#: for the default face on a loaded 2-core machine, which alone would spend the demo's budget.
+DEMO_ROUNDS = {"pose_rounds": 1, "command_rounds": 1, "gauss_newton_steps": 2}
+
+
+def add_arguments(parser: argparse.ArgumentParser) -> None:
+    """The ``demo`` arguments."""
+    parser.add_argument(
+        "--out",
+        type=Path,
+        default=Path("facekit-demo"),
+        help="report folder (default: ./facekit-demo)",
+    )
+    parser.add_argument(
+        "--full-design",
+        action="store_true",
+        help="the standard optimiser rounds (slower, a little more accurate)",
+    )
+    parser.add_argument("--audio", type=Path, help="another speech file instead of the example")
+    parser.add_argument("--quiet", action="store_true", help="no progress bars")
+
+
+class _Steps:
+    """Prints each step with its wall time."""
+
+    def __init__(self) -> None:
+        self.started = time.perf_counter()
+        self._last = self.started
+
+    def done(self, message: str) -> None:
+        now = time.perf_counter()
+        print(f"[{now - self.started:6.1f} s] {message} ({now - self._last:.1f} s)", flush=True)
+        self._last = now
+
+
+def run(args: argparse.Namespace) -> int:
+    """Run every step and print where the report is."""
+    from ..design.optimise import DesignOptions, design_robot
+    from ..errors import OutputError
+    from ..io.coefficients import write_coefficients
+    from ..rig import load_default_face
+    from ..runtime.tracking import validate_tracking
+    from ..spec import save_spec
+    from ..speech.audio import audio_info, load_audio
+    from ..speech.inference import animate_file
+    from ..viz.playback import simulate_playback
+    from ..viz.plots import actuator_trace_plot, coefficient_timeline_plot, region_violin_plot
+    from ..viz.render import render_video
+    from ..viz.viewer import FaceViewer
+    from .design import PAPER_MEDIANS_MM
+
+    out: Path = args.out
+    audio = audio_info(args.audio or EXAMPLE_AUDIO).path
+    if out.exists() and not out.is_dir():
+        raise OutputError(f"--out {out} exists and is not a folder")
+    try:
+        out.mkdir(parents=True, exist_ok=True)
+    except OSError as error:
+        raise OutputError(f"--out {out}: cannot create the folder ({error.strerror})") from None
+    steps = _Steps()
+
+    rig = load_default_face()
+    if args.full_design:
+        options = DesignOptions()
+    else:
+        options = DesignOptions(**DEMO_ROUNDS)  # type: ignore[arg-type]
+        print(
+            "design: fewer optimiser rounds than the standard optimiser "
+            f"({', '.join(f'{k} {v}' for k, v in DEMO_ROUNDS.items())}) to stay within two "
+            "minutes; --full-design or 'facekit design meshes/default_face' for the standard one",
+            flush=True,
+        )
+    result = design_robot(rig, options, name="default_face")
+    spec, report = result.spec, result.report
+    robot = out / "robot"
+    save_spec(spec, robot, extra_files={"report.json": report.write_json})
+    (out / "motion_space.txt").write_text(report.table() + "\n", encoding="utf-8")
+    region_violin_plot(
+        report.errors_by_region(), out / "motion_space_mm.png", "RMS error per blendshape [mm]",
+        f"{spec.name}: motion-space error (simulation)", PAPER_MEDIANS_MM,
+    )  # fmt: skip
+    region_violin_plot(
+        report.errors_by_region(relative=True), out / "motion_space_relative.png",
+        "relative error per blendshape [-]", f"{spec.name}: motion-space relative error",
+    )  # fmt: skip
+    steps.done(
+        f"designed {len(spec.control_points)} control points, {len(spec.actuators)} actuators"
+    )
+    print(report.table(), flush=True)
+
+    sequence = animate_file(audio)
+    write_coefficients(out / "speech.csv", sequence)
+    waveform = load_audio(audio)
+    coefficient_timeline_plot(
+        sequence, out / "coefficients.png", waveform=(waveform.samples, waveform.rate_hz),
+        title=f"{audio.name}: default speech model",
+    )  # fmt: skip
+    steps.done(f"animated {audio.name}: {sequence.num_frames} frames at {sequence.rate_hz:g} Hz")
+
+    playback = simulate_playback(spec, sequence, dynamics=True, source=audio.name)
+    tracking = validate_tracking(spec, {audio.stem: sequence}, dynamics=True, clip=True)
+    tracking.to_json(out / "tracking.json")
+    tracking.plot_violin(out / "tracking_violin.png")
+    actuator_trace_plot(
+        playback.time, playback.commands, spec, out / "actuators.png",
+        servo_commands=playback.servo_commands,
+    )  # fmt: skip
+    median = {r: s.median_mm for r, s in tracking.regions.items() if r != "static"}
+    steps.done(
+        "simulated the robot (IK + servo dynamics); tracking median [mm]: "
+        + ", ".join(f"{r} {m:.2f}" for r, m in median.items())
+    )
+
+    render = render_video(
+        spec, sequence, out / "speech.mp4", audio=audio, side_by_side=True,
+        progress=not args.quiet, playback=playback,
+    )  # fmt: skip
+    steps.done(f"rendered {render.frames} frames {render.width}x{render.height} with audio")
+
+    viewer = FaceViewer(spec)
+    viewer.show_control_points()
+    viewer.save_html(out / "design.html")
+    viewer.attach_audio(audio)
+    viewer.animate(sequence, playback=playback)
+    viewer.save_html(out / "viewer.html")
+    steps.done("wrote the static viewer pages")
+
+    files = sorted(p.relative_to(out).as_posix() for p in out.rglob("*") if p.is_file())
+    print(f"demo report in {out.resolve()}:")
+    for name in files:
+        print(f"  {name}")
+    print(f"open {out / 'viewer.html'} (playback, press play on the audio) or {out / 'speech.mp4'}")
+    return 0
+
+
+if __name__ == "__main__":  # pragma: no cover
+    from . import main
+
+    sys.exit(main(["demo", *sys.argv[1:]]))
