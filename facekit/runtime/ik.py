@@ -7,11 +7,13 @@ Per frame, with ``u`` the face actuators' commands (A,), ``y`` the skin target (
     subject to lower <= u <= upper                 (calibrated command limits)
                u in reach of the previous frame    (servo speed x one control tick)
 
-``d(u) = L u + Phi h(u)`` is the *exact* skin (:mod:`facekit.runtime.skin_model`): linear in
-translations, with the rotation remainder ``h`` of the few rotating control points. Because
-``y`` is the decoder's blend ``D c`` of reached blendshapes, every large product is formed once
-in :func:`build_ik`: ``H = L'WL + lambda I`` (A, A), ``L'WD`` (A, B), ``L'W Phi`` (A, 9R),
-``Phi'W Phi`` (9R, 9R), ``Phi'WD`` (9R, B). A frame then costs a few small matrix products.
+``d(u) = L u + Psi h(u)`` is the *exact* skin (:mod:`facekit.runtime.skin_model`): linear in
+translations, plus the rotation remainders ``h`` of the rotating control points: two features
+(``sin t - t``, ``1 - cos t``) for a point that turns about one fixed axis, nine (the full
+``exp([w]x) - I - [w]x``) for one that turns about several. Because ``y`` is the decoder's blend
+``D c`` of reached blendshapes, every large product is formed once in :func:`build_ik`:
+``H = L'WL + lambda I`` (A, A), ``L'WD`` (A, B), ``L'W Psi`` (A, F), ``Psi'W Psi`` (F, F),
+``Psi'WD`` (F, B). A frame then costs a few small matrix products, whatever the vertex count.
 
 The solver iterates projected Newton steps with the fixed metric ``H`` on the exact objective
 (gradient through the exact rotations, backtracking on the exact objective), each step a small
