@@ -1,0 +1,366 @@
+"""Skinning weights (public behaviour): influence lists on the default face, the weight QP."""
+
+from __future__ import annotations
+
+from typing import NamedTuple
+
+import numpy as np
+import pytest
+
+from facekit.design.control_points import ControlPoint, normal_aligned_frame
+from facekit.design.influences import Influences
+from facekit.design.mesh_graph import mesh_edges, vertex_normals
+from facekit.design.placement import place_control_points
+from facekit.design.skinning import WEIGHT_SOLVERS, build_influences, solve_weights
+from facekit.errors import DesignError, InvalidChoiceError
+from facekit.kinematics import exp_so3, skin_displacements
+from facekit.rig import FaceRig, default_face, load_default_face
+
+
+class Placed(NamedTuple):
+    face: FaceRig
+    points: tuple[ControlPoint, ...]
+    rigid: dict[str, np.ndarray]
+    influences: Influences
+
+
+@pytest.fixture(scope="module")
+def placed() -> Placed:
+    face = load_default_face()
+    points, rigid = place_control_points(face)
+    return Placed(face, points, rigid, build_influences(face, points, rigid))
+
+
+# --- influence lists on the default face -----------------------------------------------------
+
+
+def test_influences_are_valid_weights(placed: Placed) -> None:
+    influences = placed.influences
+    num_vertices = placed.face.num_vertices
+    assert influences.index.shape == influences.weight.shape == influences.free.shape
+    assert influences.index.shape == (num_vertices, 4)
+    assert influences.index.min() >= 0 and influences.index.max() < len(placed.points)
+    assert np.all(influences.weight >= 0.0)
+    assert np.all(influences.weight.sum(axis=1) <= 1.0 + 1e-12)
+    # away from the rigid eyeballs, slots the optimiser may not change carry nothing
+    rigid = np.zeros(num_vertices, dtype=bool)
+    for vertices in placed.rigid.values():
+        rigid[vertices] = True
+    assert np.all(influences.weight[~rigid][~influences.free[~rigid]] == 0.0)
+    assert np.all(influences.weight[influences.free] > 0.0)
+    dense = influences.dense(len(placed.points))
+    assert np.all(np.count_nonzero(dense, axis=1) <= 4)
+    # slots of one vertex name different control points
+    for row_index, row_weight in zip(influences.index, influences.weight, strict=True):
+        used = row_index[row_weight > 0]
+        assert len(set(used.tolist())) == len(used)
+    # every skin handle moves its own vertex, as much as nearly any other
+    for j, point in enumerate(placed.points):
+        if point.kind == "skin":
+            assert dense[point.vertex, j] > 0.5 * dense[:, j].max(), point.name
+
+
+@pytest.mark.parametrize("max_influences", [1, 2, 6])
+def test_at_most_k_influences(placed: Placed, max_influences: int) -> None:
+    influences = build_influences(placed.face, placed.points, placed.rigid, max_influences)
+    assert influences.num_slots == max_influences
+    assert np.all(influences.weight.sum(axis=1) <= 1.0 + 1e-12)
+    assert np.all(np.count_nonzero(influences.dense(len(placed.points)), axis=1) <= max_influences)
+
+
+def test_max_influences_must_be_positive(placed: Placed) -> None:
+    with pytest.raises(DesignError, match="max_influences must be >= 1, got 0"):
+        build_influences(placed.face, placed.points, placed.rigid, 0)
+
+
+def test_eyeballs_carry_their_vertices_rigidly(placed: Placed) -> None:
+    influences = placed.influences
+    names = [p.name for p in placed.points]
+    assert set(placed.rigid) == {"eyeball_left", "eyeball_right"}
+    for name, vertices in placed.rigid.items():
+        j = names.index(name)
+        assert len(vertices) == 162
+        np.testing.assert_array_equal(influences.index[vertices, 0], j)
+        np.testing.assert_array_equal(influences.weight[vertices, 0], 1.0)
+        np.testing.assert_array_equal(influences.weight[vertices, 1:], 0.0)
+        assert not influences.free[vertices].any()
+        dense = influences.dense(len(names))[vertices]
+        np.testing.assert_array_equal(dense[:, j], 1.0)
+        assert np.count_nonzero(dense) == len(vertices)  # nothing else moves an eyeball
+
+
+def test_static_skin_far_from_every_handle_is_not_free(placed: Placed) -> None:
+    face, influences = placed.face, placed.influences
+    back = face.neutral[:, 2] < -0.03  # the shell behind the ears
+    assert back.any()
+    assert not influences.free[back].any()
+    np.testing.assert_array_equal(influences.weight[back], 0.0)
+
+
+class Lips(NamedTuple):
+    upper: np.ndarray  # vertex indices above the mouth opening
+    lower: np.ndarray  # below it
+    centre: np.ndarray  # upper and lower lip outside the corners' shared skin
+
+
+def lips(face: FaceRig) -> Lips:
+    """Upper and lower lip vertices, found from the mouth opening's boundary loop."""
+    x = face.neutral
+    edges = np.sort(
+        np.concatenate([face.faces[:, [0, 1]], face.faces[:, [1, 2]], face.faces[:, [2, 0]]]),
+        axis=1,
+    )
+    unique, counts = np.unique(edges, axis=0, return_counts=True)
+    boundary = unique[counts == 1]
+    mouth_zone = (np.abs(x[:, 0]) < 0.035) & (np.abs(x[:, 1] + 0.047) < 0.012) & (x[:, 2] > 0.07)
+    loop_edges = boundary[mouth_zone[boundary].all(axis=1)]
+    loop = np.unique(loop_edges)
+    assert len(loop) > 20  # the opening is a hole in the mesh, not a seam
+    # split the loop at its corners into an upper and a lower margin
+    left_corner, right_corner = loop[np.argmax(x[loop, 0])], loop[np.argmin(x[loop, 0])]
+    neighbours: dict[int, list[int]] = {int(v): [] for v in loop}
+    for a, b in loop_edges:
+        neighbours[int(a)].append(int(b))
+        neighbours[int(b)].append(int(a))
+    assert all(len(n) == 2 for n in neighbours.values())  # one closed loop
+    margins = []
+    for start in neighbours[int(left_corner)]:
+        path, previous = [int(left_corner), start], int(left_corner)
+        while path[-1] != right_corner:
+            following = next(n for n in neighbours[path[-1]] if n != previous)
+            previous = path[-1]
+            path.append(following)
+        margins.append(np.array(path))
+    upper_margin, lower_margin = sorted(margins, key=lambda m: -x[m, 1].mean())
+
+    def margin_y(margin: np.ndarray) -> np.ndarray:
+        order = np.argsort(x[margin, 0])
+        return np.interp(x[:, 0], x[margin, 0][order], x[margin, 1][order])
+
+    between_corners = np.abs(x[:, 0]) < default_face.MOUTH_HALF_WIDTH * 0.9
+    near = between_corners & (np.abs(x[:, 1] + 0.047) < 0.012) & (x[:, 2] > 0.07)
+    upper = np.nonzero(near & (x[:, 1] >= margin_y(upper_margin) - 1e-9))[0]
+    lower = np.nonzero(near & (x[:, 1] <= margin_y(lower_margin) + 1e-9))[0]
+    # the corners' last 8 mm are skin both lips share (the default face blends them there)
+    centre = np.nonzero(np.abs(x[:, 0]) < default_face.MOUTH_HALF_WIDTH - 0.008)[0]
+    return Lips(upper, lower, centre)
+
+
+def influenced(influences: Influences, j: int) -> np.ndarray:
+    return np.nonzero(((influences.index == j) & (influences.weight > 0)).any(axis=1))[0]
+
+
+def test_the_lip_helper_finds_both_lips(placed: Placed) -> None:
+    found = lips(placed.face)
+    assert len(found.upper) > 30 and len(found.lower) > 30
+    assert not np.intersect1d(found.upper, found.lower).size
+    x = placed.face.neutral
+    assert x[found.upper, 1].min() > x[found.lower, 1].max() - 0.004  # corners overlap a little
+    # across the opening the lips are millimetres apart in space
+    gap = np.linalg.norm(x[found.upper][:, None] - x[found.lower][None], axis=2).min()
+    assert gap < 0.003
+
+
+def test_upper_lip_handles_do_not_reach_across_the_mouth(placed: Placed) -> None:
+    found = lips(placed.face)
+    upper_handles = [
+        j for j, p in enumerate(placed.points)
+        if p.kind == "skin" and p.vertex in found.upper and p.vertex in found.centre
+    ]  # fmt: skip
+    assert upper_handles, "the paper budget puts a handle on the upper lip"
+    across = np.intersect1d(found.lower, found.centre)
+    for j in upper_handles:
+        reached = np.intersect1d(influenced(placed.influences, j), across)
+        assert reached.size == 0, f"{placed.points[j].name} moves lower-lip vertices {reached}"
+
+
+@pytest.mark.xfail(
+    strict=True,
+    reason="BUG (skinning.build_influences): a lower-lip handle's radius (2x its nearest "
+    "fellow handle, up to 15% of the face) reaches round the corner to the upper lip's "
+    "middle, 4 mm across the opening",
+)
+def test_lower_lip_handles_do_not_reach_across_the_mouth(placed: Placed) -> None:
+    found = lips(placed.face)
+    lower_handles = [
+        j for j, p in enumerate(placed.points)
+        if p.kind == "skin" and p.vertex in found.lower and p.vertex in found.centre
+    ]  # fmt: skip
+    assert lower_handles
+    across = np.intersect1d(found.upper, found.centre)
+    for j in lower_handles:
+        reached = np.intersect1d(influenced(placed.influences, j), across)
+        assert reached.size == 0, f"{placed.points[j].name} moves upper-lip vertices {reached}"
+
+
+@pytest.mark.xfail(
+    strict=True,
+    reason="BUG (skinning.build_influences): with no fellow handle nearby the radius is 15% of "
+    "the face (61 mm), longer than the 50 mm path round the mouth corner to the lower lip",
+)
+def test_a_lone_upper_lip_handle_does_not_reach_the_lower_lip(placed: Placed) -> None:
+    # a designer's single mouth handle in the middle of the upper lip, with nothing nearby to
+    # shrink its radius: the lower lip 2 mm below it is 50 mm away along the skin
+    face = placed.face
+    found = lips(face)
+    x = face.neutral
+    middle = found.upper[np.argmin(np.abs(x[found.upper, 0]) + np.abs(x[found.upper, 1] + 0.046))]
+    normals = vertex_normals(x, face.faces)
+    handle = ControlPoint("upper_lip", "mouth", "skin", x[middle], normal_aligned_frame(normals[middle]),
+                          np.full((3, 2), [-5.0, 5.0]), np.full((3, 2), [-10.0, 10.0]), int(middle))  # fmt: skip
+    jaw = next(p for p in placed.points if p.name == "jaw")
+    influences = build_influences(face, (handle, jaw), {})
+    reached = np.intersect1d(influenced(influences, 0), np.intersect1d(found.lower, found.centre))
+    assert influenced(influences, 0).size > 20
+    assert reached.size == 0, f"the upper-lip handle moves {reached.size} lower-lip vertices"
+
+
+# --- the weight QP on a synthetic problem -----------------------------------------------------
+
+
+class Problem(NamedTuple):
+    neutral: np.ndarray
+    faces: np.ndarray
+    pivots: np.ndarray
+    frames: np.ndarray
+    poses: np.ndarray
+    truth: np.ndarray  # (U, 3) dense weights
+    targets: np.ndarray
+
+
+def synthetic_problem(seed: int = 50, shapes: int = 6) -> Problem:
+    """An 8 x 7 grid 5 x 4 cm, three control points, targets made from known weights."""
+    rng = np.random.default_rng(seed)
+    xs, ys = np.meshgrid(np.linspace(0.0, 0.05, 8), np.linspace(0.0, 0.04, 7))
+    neutral = np.column_stack([xs.ravel(), ys.ravel(), 0.003 * np.sin(60 * xs.ravel())])
+    faces = []
+    for r in range(6):
+        for c in range(7):
+            i = r * 8 + c
+            faces += [[i, i + 1, i + 8], [i + 1, i + 9, i + 8]]
+    pivots = np.array([[0.01, 0.01, 0.0], [0.04, 0.01, -0.01], [0.025, 0.035, 0.005]])
+    frames = exp_so3(rng.normal(size=(3, 3)))
+    distance = np.linalg.norm(neutral[:, None] - pivots[None], axis=2)
+    truth = np.clip(1.0 - distance / 0.035, 0.0, None)
+    truth /= np.maximum(1.0, truth.sum(axis=1, keepdims=True) / 0.95)
+    poses = rng.normal(scale=[0.2] * 3 + [0.004] * 3, size=(shapes, 3, 6))
+    targets = skin_displacements(neutral, truth, pivots, frames, poses)
+    return Problem(neutral, np.array(faces), pivots, frames, poses, truth, targets)
+
+
+def all_slots(problem: Problem, weight: np.ndarray, free: np.ndarray | None = None) -> Influences:
+    count = len(problem.neutral)
+    index = np.tile(np.arange(3), (count, 1))
+    return Influences(index, weight, np.ones((count, 3), bool) if free is None else free)
+
+
+def solve(problem: Problem, influences: Influences, **options: object) -> Influences:
+    shapes, count = len(problem.poses), len(problem.neutral)
+    return solve_weights(
+        problem.neutral, problem.faces, influences, problem.pivots, problem.frames,
+        problem.poses, problem.targets, np.ones((shapes, count)), np.ones(shapes),
+        **options,  # type: ignore[arg-type]
+    )  # fmt: skip
+
+
+def perturbed(problem: Problem, seed: int = 51) -> np.ndarray:
+    rng = np.random.default_rng(seed)
+    start = np.clip(problem.truth + rng.normal(scale=0.2, size=problem.truth.shape), 0.0, None)
+    return start / np.maximum(1.0, start.sum(axis=1, keepdims=True))
+
+
+def reach(problem: Problem, weight: np.ndarray) -> np.ndarray:
+    return skin_displacements(
+        problem.neutral, weight, problem.pivots, problem.frames, problem.poses
+    )
+
+
+#: How closely the QP recovers exact weights today. The QP is solved in metre units, where
+#: Clarabel's absolute gap tolerance (1e-7) is coarse against an objective of ~1e-3 m^2; the
+#: same problem in millimetres recovers to 3e-5 (see the xfail test below).
+QP_ATOL = 2e-3
+
+
+def test_solve_weights_recovers_known_weights() -> None:
+    problem = synthetic_problem()
+    solved = solve(problem, all_slots(problem, perturbed(problem)), smoothness=0.0)
+    np.testing.assert_allclose(solved.weight, problem.truth, atol=QP_ATOL)
+    assert np.abs(reach(problem, solved.dense(3)) - problem.targets).max() < 2e-5
+    assert np.all(solved.weight >= 0.0) and np.all(solved.weight.sum(axis=1) <= 1.0 + 1e-9)
+    np.testing.assert_array_equal(solved.index, np.tile(np.arange(3), (56, 1)))
+
+
+@pytest.mark.xfail(
+    strict=True,
+    reason="BUG (skinning.solve_weights): the weight QP is not scaled before Clarabel, whose "
+    "absolute tolerances then allow ~1e-3 weight errors on metre-sized data",
+)
+def test_solve_weights_recovers_known_weights_to_the_drop_threshold() -> None:
+    problem = synthetic_problem()
+    solved = solve(problem, all_slots(problem, perturbed(problem)), smoothness=0.0)
+    np.testing.assert_allclose(solved.weight, problem.truth, atol=2e-4)
+
+
+def test_smoothness_trades_fit_for_smoother_weights() -> None:
+    problem = synthetic_problem()
+    edges = mesh_edges(problem.faces)
+
+    def roughness(weight: np.ndarray) -> float:
+        return float(np.sum((weight[edges[:, 0]] - weight[edges[:, 1]]) ** 2))
+
+    def misfit(weight: np.ndarray) -> float:
+        return float(np.sum((reach(problem, weight) - problem.targets) ** 2))
+
+    start = all_slots(problem, np.full_like(problem.truth, 0.1))
+    loose = solve(problem, start, smoothness=0.0).weight
+    smooth = solve(problem, start, smoothness=0.05).weight
+    smoother = solve(problem, start, smoothness=1.0).weight
+    assert roughness(smoother) < roughness(smooth) < roughness(loose)
+    assert misfit(loose) < misfit(smooth) < misfit(smoother)
+    np.testing.assert_allclose(smooth, problem.truth, atol=0.2)
+
+
+def test_fixed_slots_keep_their_weights() -> None:
+    problem = synthetic_problem()
+    free = np.ones_like(problem.truth, dtype=bool)
+    free[::2, 1] = False  # every other vertex has its slot 1 held at the true weight
+    start = perturbed(problem)
+    start[~free] = problem.truth[~free]
+    start /= np.maximum(1.0, start.sum(axis=1, keepdims=True))
+    start[~free] = problem.truth[~free]
+    solved = solve(problem, all_slots(problem, start, free), smoothness=0.0)
+    np.testing.assert_array_equal(solved.weight[~free], problem.truth[~free])
+    np.testing.assert_allclose(solved.weight, problem.truth, atol=QP_ATOL)
+    assert solved.free is free
+
+
+def test_weights_never_exceed_one_even_when_the_target_wants_more() -> None:
+    problem = synthetic_problem(shapes=3)
+    problem = problem._replace(targets=3.0 * problem.targets)
+    solved = solve(problem, all_slots(problem, problem.truth), smoothness=0.0)
+    totals = solved.weight.sum(axis=1)
+    assert np.all(totals <= 1.0 + 1e-9)
+    assert totals.max() > 0.99  # the constraint is active where the target pulls hardest
+    assert np.all(solved.weight >= 0.0)
+
+
+def test_the_cvxpy_solver_agrees() -> None:
+    pytest.importorskip("cvxpy")
+    problem = synthetic_problem(shapes=4)
+    start = all_slots(problem, problem.truth)
+    direct = solve(problem, start, smoothness=0.02)
+    via_cvxpy = solve(problem, start, smoothness=0.02, solver="cvxpy-clarabel")
+    np.testing.assert_allclose(via_cvxpy.weight, direct.weight, atol=QP_ATOL)
+
+
+def test_nothing_free_returns_the_influences() -> None:
+    problem = synthetic_problem(shapes=2)
+    fixed = all_slots(problem, problem.truth, np.zeros_like(problem.truth, dtype=bool))
+    assert solve(problem, fixed) is fixed
+
+
+def test_unknown_solver_lists_the_valid_ones() -> None:
+    problem = synthetic_problem(shapes=2)
+    with pytest.raises(InvalidChoiceError, match="unknown weight solver 'gurobi'") as info:
+        solve(problem, all_slots(problem, problem.truth), solver="gurobi")
+    assert info.value.valid == WEIGHT_SOLVERS
