@@ -1,0 +1,279 @@
+"""Fitting poses and actuator commands to blendshapes (public behaviour), and the box QP."""
+
+from __future__ import annotations
+
+import itertools
+from typing import NamedTuple
+
+import numpy as np
+import pytest
+
+from facekit.design.influences import Influences
+from facekit.design.pose_fit import ShapeFit, build_shape_fitter, solve_box_least_squares
+from facekit.kinematics import exp_so3, skin_displacements
+
+
+class Rig(NamedTuple):
+    neutral: np.ndarray
+    influences: Influences
+    pivots: np.ndarray
+    frames: np.ndarray
+
+
+def small_rig(seed: int = 60) -> Rig:
+    """A curved 8 x 7 grid, three control points with smooth weights; 4 vertices unweighted."""
+    rng = np.random.default_rng(seed)
+    xs, ys = np.meshgrid(np.linspace(0.0, 0.05, 8), np.linspace(0.0, 0.04, 7))
+    neutral = np.column_stack([xs.ravel(), ys.ravel(), 0.004 * np.sin(60 * xs.ravel())])
+    pivots = np.array([[0.01, 0.01, 0.0], [0.04, 0.01, -0.01], [0.025, 0.035, 0.005]])
+    distance = np.linalg.norm(neutral[:, None] - pivots[None], axis=2)
+    weight = np.clip(1.0 - distance / 0.045, 0.0, None)
+    weight /= np.maximum(1.0, weight.sum(axis=1, keepdims=True) / 0.95)
+    weight[[0, 7, 48, 55]] = 0.0  # the grid's corners stay on the skull
+    index = np.tile(np.arange(3), (len(neutral), 1))
+    frames = exp_so3(rng.normal(size=(3, 3)))
+    return Rig(neutral, Influences(index, weight, weight > 0), pivots, frames)
+
+
+def target_of(rig: Rig, poses: np.ndarray) -> np.ndarray:
+    return skin_displacements(rig.neutral, rig.influences.dense(3), rig.pivots, rig.frames, poses)
+
+
+def fitter_for(rig: Rig, shapes: int = 1, vertex_weights: np.ndarray | None = None):  # type: ignore[no-untyped-def]
+    weights = np.ones((shapes, len(rig.neutral))) if vertex_weights is None else vertex_weights
+    return build_shape_fitter(rig.neutral, rig.influences, rig.pivots, rig.frames, weights)
+
+
+TRUE_POSES = np.array(
+    [[0.15, -0.1, 0.05, 0.002, -0.001, 0.003],
+     [-0.05, 0.2, 0.1, -0.002, 0.002, 0.0],
+     [0.1, 0.0, -0.15, 0.001, 0.003, -0.002]]
+)  # fmt: skip
+WIDE = np.tile([np.radians(60.0)] * 3 + [0.02] * 3, 3)
+
+
+def test_fit_recovers_known_poses() -> None:
+    rig = small_rig()
+    target = target_of(rig, TRUE_POSES)
+    fitter = fitter_for(rig)
+    fit = fitter.fit(0, target, np.eye(18), -WIDE, WIDE, np.zeros(18), iterations=20)
+    assert isinstance(fit, ShapeFit)
+    np.testing.assert_allclose(fit.parameters.reshape(3, 6), TRUE_POSES, atol=1e-6)
+    assert fit.cost < 1e-14
+    np.testing.assert_allclose(fit.reached, target, atol=1e-8)
+    assert fit.reached.shape == target.shape
+    np.testing.assert_allclose(fitter.reach(fit.parameters.reshape(3, 6)), fit.reached, atol=1e-15)
+
+
+def test_fit_lowers_the_cost_from_any_start() -> None:
+    rig = small_rig()
+    target = target_of(rig, TRUE_POSES)
+    fitter = fitter_for(rig)
+    start = np.random.default_rng(61).uniform(-0.5, 0.5, 18) * WIDE
+    initial_cost = fitter.cost(0, target, start.reshape(3, 6))
+    one_step = fitter.fit(0, target, np.eye(18), -WIDE, WIDE, start, iterations=1)
+    many = fitter.fit(0, target, np.eye(18), -WIDE, WIDE, start, iterations=30)
+    assert one_step.cost < initial_cost
+    assert many.cost <= one_step.cost
+    assert many.cost < 1e-3 * initial_cost
+
+
+def test_fit_respects_bounds_when_the_target_is_out_of_reach() -> None:
+    rig = small_rig()
+    poses = TRUE_POSES.copy()
+    poses[0, 3] = 0.012  # 12 mm along point 0's local x ...
+    target = target_of(rig, poses)
+    upper = WIDE.copy()
+    upper[3] = 0.005  # ... but it may only move 5 mm
+    lower = -WIDE
+    lower[9:12] = 0.0  # and point 1 may not rotate back
+    fitter = fitter_for(rig)
+    fit = fitter.fit(0, target, np.eye(18), lower, upper, np.full(18, 0.5) * WIDE, iterations=20)
+    assert np.all(fit.parameters >= lower - 1e-12) and np.all(fit.parameters <= upper + 1e-12)
+    assert fit.parameters[3] == pytest.approx(0.005)  # pressed against its bound
+    unconstrained = fitter.fit(0, target, np.eye(18), -WIDE, WIDE, np.zeros(18), iterations=20)
+    assert unconstrained.cost < 1e-14 < fit.cost
+    # a bounded fit is at least as good as any other point inside the bounds
+    rng = np.random.default_rng(62)
+    for _ in range(20):
+        other = np.clip(fit.parameters + rng.normal(scale=1e-3, size=18), lower, upper)
+        assert fitter.cost(0, target, other.reshape(3, 6)) >= fit.cost - 1e-15
+
+
+def test_fit_commands_through_an_actuation_mapping() -> None:
+    rig = small_rig()
+    # four actuators: two on point 0, one each on points 1 and 2; command -> pose is linear
+    directions = np.array(
+        [[0.0, 0.0, 0.0, 0.004, 0.002, 0.0],
+         [0.3, 0.0, 0.0, 0.0, 0.0, 0.003],
+         [0.0, 0.25, 0.1, 0.002, 0.0, 0.0],
+         [0.0, 0.0, 0.0, 0.0, -0.003, 0.003]]
+    )  # fmt: skip
+    point_of = [0, 0, 1, 2]
+    mapping = np.zeros((18, 4))
+    for a, (j, d) in enumerate(zip(point_of, directions, strict=True)):
+        mapping[6 * j : 6 * j + 6, a] = d
+    commands = np.array([0.6, -0.4, 0.9, 0.3])
+    target = target_of(rig, (mapping @ commands).reshape(3, 6))
+    fitter = fitter_for(rig)
+    lower, upper = -np.ones(4), np.ones(4)
+    fit = fitter.fit(0, target, mapping, lower, upper, np.zeros(4), iterations=20)
+    assert fit.parameters.shape == (4,)
+    np.testing.assert_allclose(fit.parameters, commands, atol=1e-6)
+    assert fit.cost < 1e-14
+    # limits on the commands hold
+    upper[2] = 0.5
+    limited = fitter.fit(0, target, mapping, lower, upper, np.zeros(4), iterations=20)
+    assert limited.parameters[2] == pytest.approx(0.5)
+    assert np.all(limited.parameters <= upper + 1e-12) and np.all(
+        limited.parameters >= lower - 1e-12
+    )
+    # the initial guess is clipped into the limits
+    clipped = fitter.fit(0, target, mapping, lower, upper, np.full(4, 5.0), iterations=0)
+    np.testing.assert_allclose(clipped.parameters, np.minimum(5.0, upper))
+
+
+def test_fit_selects_each_shapes_vertex_weights() -> None:
+    rig = small_rig()
+    target = target_of(rig, TRUE_POSES)
+    weights = np.ones((2, len(rig.neutral)))
+    weights[1] = 4.0
+    fitter = fitter_for(rig, shapes=2, vertex_weights=weights)
+    start = np.zeros(18)
+    cost_0 = fitter.cost(0, target, start.reshape(3, 6))
+    assert fitter.cost(1, target, start.reshape(3, 6)) == pytest.approx(4.0 * cost_0)
+    np.testing.assert_allclose(
+        fitter.fit(1, target, np.eye(18), -WIDE, WIDE, start, iterations=20).parameters.reshape(3, 6),
+        TRUE_POSES, atol=1e-6,
+    )  # fmt: skip
+
+
+def test_cost_counts_the_vertices_no_control_point_moves() -> None:
+    rig = small_rig()
+    target = target_of(rig, TRUE_POSES)
+    target[0] = [0.0, 0.0, 0.002]  # an unweighted corner the target still moves
+    fit = fitter_for(rig).fit(0, target, np.eye(18), -WIDE, WIDE, np.zeros(18), iterations=20)
+    assert fit.cost == pytest.approx(np.sum((fit.reached - target) ** 2), rel=1e-9)
+    assert fit.cost >= 0.002**2 * (1.0 - 1e-9)
+    np.testing.assert_array_equal(fit.reached[0], 0.0)
+
+
+@pytest.mark.xfail(
+    strict=True,
+    reason="BUG (pose_fit.ShapeFitter.fit): the error of vertices no control point moves is "
+    "added unweighted (sum of target^2) to a vertex-weighted cost",
+)
+def test_cost_weights_the_vertices_no_control_point_moves() -> None:
+    rig = small_rig()
+    target = target_of(rig, TRUE_POSES)
+    target[0] = [0.0, 0.0, 0.002]
+    weights = np.full((1, len(rig.neutral)), 0.5)
+    fit = fitter_for(rig, vertex_weights=weights).fit(0, target, np.eye(18), -WIDE, WIDE,
+                                                      np.zeros(18), iterations=20)  # fmt: skip
+    expected = float(weights[0] @ np.sum((fit.reached - target) ** 2, axis=1))
+    assert fit.cost == pytest.approx(expected, rel=1e-6)
+
+
+# --- the box-constrained QP -------------------------------------------------------------------
+
+
+def objective(hessian: np.ndarray, gradient: np.ndarray, step: np.ndarray) -> float:
+    return float(0.5 * step @ hessian @ step + gradient @ step)
+
+
+def brute_force(
+    hessian: np.ndarray, gradient: np.ndarray, lower: np.ndarray, upper: np.ndarray
+) -> np.ndarray:
+    """Exact minimiser by enumerating which variables sit at which bound (3^n faces)."""
+    n = len(gradient)
+    best, best_value = None, np.inf
+    for status in itertools.product((0, 1, 2), repeat=n):  # free, at lower, at upper
+        x = np.zeros(n)
+        at = np.array(status)
+        x[at == 1], x[at == 2] = lower[at == 1], upper[at == 2]
+        free = at == 0
+        if free.any():
+            rhs = -(gradient[free] + hessian[np.ix_(free, ~free)] @ x[~free])
+            x[free] = np.linalg.lstsq(hessian[np.ix_(free, free)], rhs, rcond=None)[0]
+        if np.all(x >= lower - 1e-12) and np.all(x <= upper + 1e-12):
+            value = objective(hessian, gradient, x)
+            if value < best_value:
+                best, best_value = x, value
+    assert best is not None
+    return best
+
+
+def random_problem(rng: np.random.Generator, n: int, rank: int | None = None):  # type: ignore[no-untyped-def]
+    factor = rng.normal(size=(rank or n + 2, n))
+    hessian = factor.T @ factor
+    gradient = rng.normal(size=n) * 3.0
+    lower = -rng.uniform(0.0, 1.0, n)
+    upper = rng.uniform(0.0, 1.0, n)
+    return hessian, gradient, lower, upper
+
+
+@pytest.mark.parametrize("seed", range(12))
+def test_box_least_squares_matches_brute_force(seed: int) -> None:
+    rng = np.random.default_rng(100 + seed)
+    n = 1 + seed % 5
+    hessian, gradient, lower, upper = random_problem(rng, n)
+    step = solve_box_least_squares(hessian, gradient, lower, upper)
+    exact = brute_force(hessian, gradient, lower, upper)
+    assert np.all(step >= lower - 1e-12) and np.all(step <= upper + 1e-12)
+    scale = 1.0 + abs(objective(hessian, gradient, exact))
+    assert objective(hessian, gradient, step) <= objective(hessian, gradient, exact) + 1e-8 * scale
+    np.testing.assert_allclose(step, exact, atol=1e-5)
+
+
+@pytest.mark.parametrize("seed", range(6))
+def test_box_least_squares_with_pinned_variables(seed: int) -> None:
+    rng = np.random.default_rng(200 + seed)
+    n = 5
+    hessian, gradient, lower, upper = random_problem(rng, n)
+    pinned = rng.choice(n, size=1 + seed % 3, replace=False)
+    value = rng.uniform(-0.5, 0.5, size=len(pinned))
+    lower[pinned] = upper[pinned] = value
+    step = solve_box_least_squares(hessian, gradient, lower, upper)
+    np.testing.assert_array_equal(step[pinned], value)
+    np.testing.assert_allclose(step, brute_force(hessian, gradient, lower, upper), atol=1e-5)
+
+
+def test_box_least_squares_everything_pinned_and_interior() -> None:
+    rng = np.random.default_rng(300)
+    hessian, gradient, _, _ = random_problem(rng, 4)
+    pins = np.array([0.1, -0.2, 0.0, 0.3])
+    np.testing.assert_array_equal(solve_box_least_squares(hessian, gradient, pins, pins), pins)
+    # wide bounds: the Newton step itself (to the damping's precision)
+    wide = np.full(4, 1e6)
+    newton = -np.linalg.solve(hessian, gradient)
+    np.testing.assert_allclose(
+        solve_box_least_squares(hessian, gradient, -wide, wide), newton, rtol=1e-4
+    )
+
+
+@pytest.mark.parametrize("seed", range(4))
+def test_box_least_squares_on_a_singular_hessian(seed: int) -> None:
+    # fewer residuals than variables, like a control point that no vertex constrains fully
+    rng = np.random.default_rng(400 + seed)
+    hessian, gradient, lower, upper = random_problem(rng, 4, rank=2)
+    gradient = hessian @ rng.normal(size=4)  # a consistent (bounded-below) problem
+    step = solve_box_least_squares(hessian, gradient, lower, upper)
+    assert np.all(step >= lower - 1e-12) and np.all(step <= upper + 1e-12)
+    best = objective(hessian, gradient, brute_force(hessian, gradient, lower, upper))
+    assert objective(hessian, gradient, step) <= best + 1e-6 * (1.0 + abs(best))
+
+
+def test_box_least_squares_matches_cvxpy() -> None:
+    cp = pytest.importorskip("cvxpy")
+    rng = np.random.default_rng(500)
+    for _ in range(3):
+        hessian, gradient, lower, upper = random_problem(rng, 8)
+        lower[2] = upper[2] = 0.25
+        x = cp.Variable(8)
+        problem = cp.Problem(
+            cp.Minimize(0.5 * cp.quad_form(x, cp.psd_wrap(hessian)) + gradient @ x),
+            [x >= lower, x <= upper],
+        )
+        problem.solve(solver="CLARABEL")
+        step = solve_box_least_squares(hessian, gradient, lower, upper)
+        np.testing.assert_allclose(step, x.value, atol=1e-5)
