@@ -167,14 +167,16 @@ class SceneRecorder:
 
     def get_scene(self) -> str:
         """The scene as one HTML page that opens from disk, without a server."""
+        import meshcat
         import umsgpack
-        from meshcat.servers.zmqserver import VIEWER_ROOT
 
         encoded = ",\n".join(
             '"' + base64.b64encode(umsgpack.packb(c.lower())).decode("ascii") + '"'
             for c in self.commands
         )
-        viewer_js = (Path(VIEWER_ROOT) / "main.min.js").read_text(encoding="utf-8")
+        viewer_js = (Path(meshcat.__file__).parent / "viewer" / "dist" / "main.min.js").read_text(
+            encoding="utf-8"
+        )
         audio = ""
         if self.audio is not None:
             data = base64.b64encode(self.audio[0]).decode("ascii")

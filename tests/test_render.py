@@ -1,0 +1,181 @@
+"""Offscreen rendering and MP4 playback: frames show the face, the video holds its audio, and
+bad input or a failed render never leaves a half-written MP4 under the final name."""
+
+from __future__ import annotations
+
+import subprocess
+
+import numpy as np
+import pytest
+
+from facekit.arkit import BLENDSHAPE_NAMES
+from facekit.errors import OutputError, RuntimeLayerError, SpeechError
+from facekit.io.coefficients import CoefficientSequence, write_coefficients
+from facekit.viz import render as render_module
+from facekit.viz.playback import check_blendshape_sets, frame_times, simulate_playback
+from facekit.viz.render import (
+    BACKGROUND_RGB,
+    Rasteriser,
+    build_camera,
+    render_video,
+    vertex_normals,
+)
+
+JAW = BLENDSHAPE_NAMES.index("jawOpen")
+
+
+def _jaw_sequence(frames: int = 20) -> CoefficientSequence:
+    values = np.zeros((frames, 51))
+    values[:, JAW] = np.linspace(0.0, 1.0, frames)
+    return CoefficientSequence.from_rate(values, 25.0)
+
+
+def _background_mask(image: np.ndarray) -> np.ndarray:
+    background = np.round(np.asarray(BACKGROUND_RGB) * 255)
+    return np.abs(image.astype(np.int64) - background).sum(axis=2) <= 3
+
+
+def _wav(path, seconds: float = 1.0):  # type: ignore[no-untyped-def]
+    import soundfile
+
+    rate = 16000
+    time = np.arange(int(seconds * rate)) / rate
+    soundfile.write(str(path), (0.3 * np.sin(2 * np.pi * 220 * time)).astype(np.float32), rate)
+    return path
+
+
+def test_vertex_normals_of_a_plane_point_along_its_normal(tiny_spec):
+    normals = vertex_normals(tiny_spec.neutral, tiny_spec.faces)
+    assert np.allclose(np.abs(normals[:, 2]), 1.0)
+
+
+def test_rasteriser_fills_the_frame_and_the_jaw_moves_lower_pixels(tiny_spec):
+    camera = build_camera(tiny_spec.neutral, 128, 128)
+    rasteriser = Rasteriser(tiny_spec.faces, camera)
+    neutral = rasteriser.draw(tiny_spec.neutral)
+    assert neutral.shape == (128, 128, 3) and neutral.dtype == np.uint8
+    covered = ~_background_mask(neutral)
+    assert covered.mean() > 0.7  # the 10 cm grid fills the frame but for the margin
+    jaw = tiny_spec.blendshape_names.index("jawOpen")
+    opened = rasteriser.draw(tiny_spec.neutral + tiny_spec.blendshapes[jaw])
+    changed = np.abs(opened.astype(int) - neutral.astype(int)).sum(axis=2) > 6
+    rows = np.nonzero(changed)[0]
+    assert changed.sum() > 50
+    assert rows.mean() > 64  # the jaw hangs below the middle of the image (y down)
+
+
+def test_check_blendshape_sets_names_foreign_channels(tiny_spec):
+    values = np.zeros((5, 51))
+    values[:, BLENDSHAPE_NAMES.index("eyeBlinkLeft")] = 0.5
+    with pytest.raises(RuntimeLayerError, match=r"eyeBlinkLeft.*'tiny'.*jawOpen"):
+        check_blendshape_sets(tiny_spec, values, "speech.csv")
+    values[:] = 0.0
+    values[:, JAW] = 1.0
+    check_blendshape_sets(tiny_spec, values, "speech.csv")
+
+
+def test_simulate_playback_shapes_and_target(tiny_spec):
+    playback = simulate_playback(tiny_spec, _jaw_sequence())
+    assert playback.skin.shape == (20, 100, 3) and playback.target.shape == (20, 100, 3)
+    assert playback.commands.shape == (20, 4)
+    jaw = tiny_spec.blendshape_names.index("jawOpen")
+    assert np.allclose(playback.target[-1], tiny_spec.target_blendshapes[jaw], atol=1e-6)
+    assert playback.rate_hz == pytest.approx(25.0)
+    assert np.abs(playback.skin[-1]).max() > 1e-3
+
+
+def test_frame_times_cover_the_duration():
+    assert frame_times(1.0, 25.0)[-1] == pytest.approx(1.0)
+    assert len(frame_times(0.99, 25.0)) == 25
+    with pytest.raises(RuntimeLayerError, match="fps"):
+        frame_times(1.0, 0.0)
+
+
+def _probe(path) -> str:  # type: ignore[no-untyped-def]
+    import imageio_ffmpeg
+
+    result = subprocess.run(
+        [imageio_ffmpeg.get_ffmpeg_exe(), "-hide_banner", "-i", str(path)],
+        capture_output=True, text=True, check=False,
+    )  # fmt: skip
+    return result.stderr
+
+
+def test_render_video_writes_mp4_with_audio_and_frames_that_change(tmp_path, tiny_spec):
+    import imageio_ffmpeg
+
+    audio = _wav(tmp_path / "speech.wav", 0.8)
+    report = render_video(
+        tiny_spec, _jaw_sequence(), tmp_path / "out.mp4", audio=audio, size=64,
+        side_by_side=True, progress=False,
+    )  # fmt: skip
+    assert report.path == tmp_path / "out.mp4" and report.frames == 20
+    assert (report.width, report.height) == (128, 64)
+    info = _probe(report.path)
+    assert "Video: h264" in info and "Audio: aac" in info and "25 fps" in info
+    reader = imageio_ffmpeg.read_frames(str(report.path))
+    meta = next(reader)
+    frames = [np.frombuffer(f, np.uint8).reshape(64, 128, 3) for f in reader]
+    assert meta["size"] == (128, 64) and len(frames) == 20
+    first, last = frames[0].astype(int), frames[-1].astype(int)
+    assert np.abs(first - last).sum(axis=2).max() > 30  # the jaw moved
+    assert not [p for p in tmp_path.iterdir() if p.name.startswith(".")]
+
+
+def test_render_rejects_foreign_blendshapes_without_writing(tmp_path, tiny_spec):
+    values = np.zeros((10, 51))
+    values[:, BLENDSHAPE_NAMES.index("eyeBlinkLeft")] = 1.0
+    with pytest.raises(RuntimeLayerError, match="eyeBlinkLeft"):
+        render_video(tiny_spec, CoefficientSequence.from_rate(values, 25.0),
+                     tmp_path / "out.mp4", progress=False)  # fmt: skip
+    assert list(tmp_path.iterdir()) == []
+
+
+def test_render_missing_audio_is_a_speech_error(tmp_path, tiny_spec):
+    with pytest.raises(SpeechError, match="does not exist"):
+        render_video(tiny_spec, _jaw_sequence(), tmp_path / "out.mp4",
+                     audio=tmp_path / "nope.wav", progress=False)  # fmt: skip
+    assert list(tmp_path.iterdir()) == []
+
+
+def test_failed_render_leaves_no_partial_mp4(tmp_path, tiny_spec, monkeypatch):
+    (tmp_path / "out.mp4").write_bytes(b"previous video")
+    calls = {"n": 0}
+    original = Rasteriser.draw_rgba
+
+    def failing(self, vertices, colours=None):  # type: ignore[no-untyped-def]
+        calls["n"] += 1
+        if calls["n"] > 5:
+            raise RuntimeLayerError("simulated failure mid-render")
+        return original(self, vertices, colours)
+
+    monkeypatch.setattr(Rasteriser, "draw_rgba", failing)
+    with pytest.raises(RuntimeLayerError, match="mid-render"):
+        render_video(tiny_spec, _jaw_sequence(), tmp_path / "out.mp4", size=64, progress=False)
+    assert (tmp_path / "out.mp4").read_bytes() == b"previous video"  # untouched
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["out.mp4"]
+
+
+def test_bad_output_folder_or_size_is_an_output_error(tmp_path, tiny_spec):
+    frames = iter([np.zeros((64, 64, 4), np.uint8)] * 3)
+    with pytest.raises(OutputError, match="does not exist"):
+        render_module.encode_mp4(frames, tmp_path / "missing" / "x.mp4", (64, 64))
+    with pytest.raises(OutputError, match="multiple of 16"):
+        render_video(tiny_spec, _jaw_sequence(), tmp_path / "x.mp4", size=70, progress=False)
+
+
+def test_cli_render(tmp_path, tiny_spec, capsys):
+    from facekit.cli import main
+    from facekit.spec import save_spec
+
+    save_spec(tiny_spec, tmp_path / "robot")
+    write_coefficients(tmp_path / "speech.csv", _jaw_sequence())
+    audio = _wav(tmp_path / "speech.wav", 0.8)
+    code = main(["render", str(tmp_path / "robot"), str(tmp_path / "speech.csv"), "--audio",
+                 str(audio), "-o", str(tmp_path / "speech.mp4"), "--size", "64", "--quiet"])  # fmt: skip
+    assert code == 0
+    assert "wrote" in capsys.readouterr().out and (tmp_path / "speech.mp4").stat().st_size > 1000
+    code = main(["render", str(tmp_path / "robot"), str(tmp_path / "speech.csv"), "--audio",
+                 str(tmp_path / "gone.wav"), "-o", str(tmp_path / "b.mp4"), "--quiet"])  # fmt: skip
+    assert code == 1 and "gone.wav does not exist" in capsys.readouterr().err
+    assert not (tmp_path / "b.mp4").exists()
