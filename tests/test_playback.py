@@ -249,6 +249,26 @@ def test_audio_starts_with_the_first_frame(tiny_spec) -> None:  # type: ignore[n
     assert Audio.stopped >= backend.wall[54]
 
 
+def test_audio_latency_delays_the_frames(tiny_spec) -> None:  # type: ignore[no-untyped-def]
+    clock = FakeClock()
+    backend = TimedBackend(tiny_spec, clock)
+
+    class SlowSpeaker:
+        latency_s = 0.0
+        started = -1.0
+
+        def start(self) -> None:
+            SlowSpeaker.started = clock()
+            self.latency_s = 0.12
+
+        def stop(self) -> None:
+            pass
+
+    make_player(tiny_spec, clock, backend, settle_s=0.2).play(speech_like(), audio=SlowSpeaker())
+    assert backend.wall[5] == pytest.approx(SlowSpeaker.started + 0.12)
+    np.testing.assert_allclose(np.diff(backend.wall[5:55]), 0.04, atol=1e-9)
+
+
 def test_command_pulses_match_each_actuator(tiny_spec) -> None:  # type: ignore[no-untyped-def]
     pulses = CommandPulses(tiny_spec)
     rng = np.random.default_rng(0)

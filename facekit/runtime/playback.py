@@ -66,7 +66,11 @@ class PlaybackReport(NamedTuple):
 
 
 class AudioOutput(Protocol):
-    """Something that plays a clip: started at the first frame, stopped at the end."""
+    """Something that plays a clip: started at the first frame, stopped at the end.
+
+    After :meth:`start`, an attribute ``latency_s`` (if present) says how long its sound
+    takes to come out; the robot's frames are delayed by as much, so lips and voice agree.
+    """
 
     def start(self) -> None: ...
 
@@ -97,9 +101,12 @@ class SoundDeviceAudio:
         self._sounddevice = sounddevice
         self.samples = samples
         self.rate_hz = int(rate)
+        self.latency_s = 0.0
 
     def start(self) -> None:
         self._sounddevice.play(self.samples, self.rate_hz)
+        # the output stream's own estimate of the time from a buffer to the speaker
+        self.latency_s = float(self._sounddevice.get_stream().latency)
 
     def stop(self) -> None:
         self._sounddevice.stop()
@@ -259,6 +266,9 @@ class Player:
             start = self._settle()
             if audio is not None:
                 audio.start()
+                latency = float(getattr(audio, "latency_s", 0.0))
+                if math.isfinite(latency) and 0.0 < latency < 1.0:
+                    start += latency
             k = 0
             while k < len(values):
                 self._apply_estop_request()
