@@ -284,3 +284,18 @@ def test_scale_budget() -> None:
 def test_scale_budget_needs_the_three_joints(total: int) -> None:
     with pytest.raises(LayoutError, match="ask for at least 3"):
         scale_budget(total)
+
+
+@pytest.mark.parametrize("name", ["eyeball_left", "my_left_eye"])
+def test_a_fixed_eyeball_replaces_the_one_on_its_side(face: FaceRig, name: str) -> None:
+    found = {e.control_point.name: e for e in find_eyeballs(face)}
+    left = found["eyeball_left"].control_point
+    mine = ControlPoint(name, "eyeball", "joint", left.pivot + np.array([0.0, 0.0005, 0.0]), np.eye(3),
+                        np.zeros((3, 2)), left.rotation_bounds_deg)  # fmt: skip
+    points, rigid = place_control_points(face, fixed=(mine,))
+    assert points[0] is mine
+    eyeballs = [p.name for p in points if p.group == "eyeball"]
+    assert sorted(eyeballs) == sorted([name, "eyeball_right"])
+    assert len(points) == 21
+    np.testing.assert_array_equal(rigid[name], found["eyeball_left"].rigid_vertices)
+    np.testing.assert_array_equal(rigid["eyeball_right"], found["eyeball_right"].rigid_vertices)

@@ -20,7 +20,7 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import NDArray
 
-from ..arkit import region_of, side_of
+from ..arkit import region_of
 from ..errors import DesignError, LayoutError
 from ..rig.face_rig import FaceRig
 from ..tolerances import MOVED_VERTEX_THRESHOLD
@@ -412,10 +412,9 @@ def place_control_points(
     for part in eyeballs:
         rigid[part.control_point.name] = part.rigid_vertices
     wanted = full["eyeball"] - len(fixed_by_group["eyeball"])
-    fixed_sides = {
-        side_of(p.name.replace("_left", "Left").replace("_right", "Right"))
-        for p in fixed_by_group["eyeball"]
-    }
+    # A fixed eyeball takes the side its pivot is on, whatever the designer named it.
+    mid_plane = float(np.median(rig.neutral[:, 0]))
+    fixed_sides = {"left" if p.pivot[0] > mid_plane else "right" for p in fixed_by_group["eyeball"]}
     for part in eyeballs:
         if wanted <= 0:
             break
