@@ -109,6 +109,26 @@ def test_firmware_sources_compile_strictly(tmp_path: Path) -> None:
         assert call in sketch
 
 
+@pytest.mark.skipif(shutil.which("g++") is None, reason="g++ is not installed")
+def test_the_arduino_sketch_runs_on_the_host(tmp_path: Path) -> None:
+    # facekit_servo.ino against stand-in Arduino, Wire and Adafruit PCA9685 headers
+    core = tmp_path / "protocol_core.o"
+    flags = ["-Wall", "-Wextra", "-Werror", f"-I{FIRMWARE_DIR / 'esp32'}"]
+    subprocess.run(
+        ["gcc", "-std=c99", *flags, "-c", str(CORE_SOURCES[0]), "-o", str(core)], check=True
+    )
+    binary = tmp_path / "sketch"
+    build = subprocess.run(
+        ["g++", "-std=c++17", *flags, f"-I{FIRMWARE_DIR / 'host' / 'arduino'}", "-x", "c++",
+         str(FIRMWARE_DIR / "host" / "test_sketch.cpp"), "-x", "none", str(core), "-o", str(binary)],
+        capture_output=True, text=True, check=False,
+    )  # fmt: skip
+    assert build.returncode == 0, build.stderr
+    result = subprocess.run([str(binary)], capture_output=True, text=True, timeout=30, check=False)
+    assert result.returncode == 0, result.stderr
+    assert result.stdout.strip() == "sketch ok"
+
+
 def test_crc_and_encoding_agree(core_library: ctypes.CDLL) -> None:
     rng = np.random.default_rng(0)
     out = ctypes.create_string_buffer(256)
