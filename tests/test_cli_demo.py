@@ -1,0 +1,72 @@
+"""``facekit demo``: the whole story offline into a report folder, and its bad-input errors."""
+
+from __future__ import annotations
+
+import json
+
+import numpy as np
+import pytest
+
+from facekit.cli import demo as demo_module
+from facekit.cli import main
+
+EXPECTED = {
+    "robot/robot.yaml", "robot/robot.npz", "robot/report.json", "motion_space.txt",
+    "motion_space_mm.png", "motion_space_relative.png", "speech.csv", "coefficients.png",
+    "tracking.json", "tracking_violin.png", "actuators.png", "speech.mp4", "design.html",
+    "viewer.html",
+}  # fmt: skip
+
+
+def test_example_audio_ships_inside_the_package():
+    from facekit.speech.audio import audio_info
+
+    info = audio_info(demo_module.EXAMPLE_AUDIO)
+    assert demo_module.EXAMPLE_AUDIO.parent.name == "data" and info.duration_s > 2.0
+
+
+@pytest.mark.slow
+def test_demo_writes_the_report_folder(tmp_path, monkeypatch, capsys):
+    import imageio_ffmpeg
+    from PIL import Image
+
+    from facekit.io.coefficients import read_coefficients
+    from facekit.spec import load_spec
+
+    # The fewest rounds keep the test short; the rounds' effect is the optimiser's business.
+    monkeypatch.setattr(
+        demo_module, "DEMO_ROUNDS",
+        {"pose_rounds": 1, "command_rounds": 1, "gauss_newton_steps": 1},
+    )  # fmt: skip
+    monkeypatch.chdir(tmp_path)
+    assert main(["demo", "--quiet"]) == 0
+    out = tmp_path / "facekit-demo"  # the default folder, in the current folder
+    printed = capsys.readouterr().out
+    assert "fewer optimiser rounds" in printed and str(out.resolve()) in printed
+    files = {p.relative_to(out).as_posix() for p in out.rglob("*") if p.is_file()}
+    assert files == EXPECTED
+    spec = load_spec(out / "robot")
+    assert len(spec.control_points) == 21
+    sequence = read_coefficients(out / "speech.csv")
+    assert sequence.num_frames > 50 and sequence.channel("jawOpen").max() > 0.1
+    tracking = json.loads((out / "tracking.json").read_text())
+    assert "mouth" in tracking["regions"] and tracking["dynamics"] is True
+    for name in sorted(f for f in EXPECTED if f.endswith(".png")):
+        with Image.open(out / name) as image:
+            assert image.format == "PNG" and np.asarray(image.convert("L")).std() > 5, name
+    reader = imageio_ffmpeg.read_frames(str(out / "speech.mp4"))
+    meta = next(reader)
+    frames = sum(1 for _ in reader)
+    assert meta["audio_codec"] == "aac" and meta["fps"] == 25.0
+    assert abs(frames - sequence.num_frames) <= 1
+    page = (out / "viewer.html").read_text(encoding="utf-8")
+    assert 'id="facekit-audio"' in page and "new MeshCat.Viewer" in page
+
+
+def test_demo_bad_input_creates_nothing(tmp_path, capsys):
+    assert main(["demo", "--out", str(tmp_path / "out"), "--audio", str(tmp_path / "no.wav")]) == 1
+    assert "no.wav does not exist" in capsys.readouterr().err
+    assert not (tmp_path / "out").exists()
+    (tmp_path / "file").write_text("x")
+    assert main(["demo", "--out", str(tmp_path / "file")]) == 1
+    assert "is not a folder" in capsys.readouterr().err
