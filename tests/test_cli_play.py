@@ -129,3 +129,14 @@ def test_ctrl_c_in_a_real_process_ends_at_neutral(robot: Path, tmp_path: Path) -
     jaw = take.channel("jawOpen")
     assert jaw.max() == pytest.approx(0.7) and len(jaw) < 250
     assert jaw[-1] == 0.0  # the last frames are neutral
+
+
+def test_livelink_default_output_goes_to_the_current_folder(  # type: ignore[no-untyped-def]
+    robot: Path, tmp_path: Path, monkeypatch
+) -> None:
+    clip = clip_file(tmp_path)
+    work = tmp_path / "work"
+    work.mkdir()
+    monkeypatch.chdir(work)
+    assert main(["play", str(clip), "--robot", str(robot), "--backend", "livelink", "--quiet"]) == 0
+    assert (work / "clip.livelink.csv").exists()

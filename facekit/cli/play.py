@@ -19,7 +19,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--port", help="serial: device or pyserial URL, e.g. /dev/ttyUSB0")
     parser.add_argument("--baud", type=int, default=115200, help="serial: baud rate")
     parser.add_argument(
-        "--out", help="livelink: Live Link Face CSV to write (default: COEFFICIENTS.livelink.csv)"
+        "--out", help="livelink: Live Link Face CSV to write (default: ./STEM.livelink.csv)"
     )
     parser.add_argument(
         "--stream", help="livelink: also send JSON frames over UDP to HOST:PORT (a virtual twin)"
@@ -62,7 +62,9 @@ def run(args: argparse.Namespace) -> int:
             raise ServoIOError("--backend serial needs --port (e.g. /dev/ttyUSB0)")
         options.update(port=args.port, baudrate=args.baud)
     elif args.backend == "livelink":
-        out = Path(args.out) if args.out else Path(args.coefficients).with_suffix(".livelink.csv")
+        # default: beside the current folder, never beside the input (it may be read-only)
+        default = Path(Path(args.coefficients).stem).with_suffix(".livelink.csv")
+        out = Path(args.out) if args.out else default
         options.update(path=out, stream=args.stream)
     backend = create_backend(args.backend, spec, **options)
     audio = SoundDeviceAudio(args.audio) if args.audio and not args.no_audio else None
