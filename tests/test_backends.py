@@ -81,6 +81,9 @@ def test_sim_records_and_clamps(tiny_spec) -> None:  # type: ignore[no-untyped-d
     status = backend.status()
     assert status.frames_sent == 6 and status.clamped == len(tiny_spec.actuators)
     assert events and "clamped" in events[0]
+    backend.estop(True)
+    backend.estop(False)
+    assert backend.estops == ((0.2, True), (0.2, False))
 
 
 def test_sim_steps_a_simulator(tiny_spec) -> None:  # type: ignore[no-untyped-def]

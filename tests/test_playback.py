@@ -47,7 +47,7 @@ class TimedBackend(SimBackend):
         self.wall: list[float] = []
         self.hooks = hooks or {}
         self.opened = self.closed = 0
-        self.estops: list[bool] = []
+        self.engaged: list[bool] = []
 
     def open(self) -> None:
         self.opened += 1
@@ -56,7 +56,7 @@ class TimedBackend(SimBackend):
         self.closed += 1
 
     def estop(self, engaged: bool) -> None:
-        self.estops.append(engaged)
+        self.engaged.append(engaged)
 
     def send(self, frame: ServoFrame) -> None:
         super().send(frame)
@@ -187,7 +187,7 @@ def test_estop_holds_neutral_until_released(tiny_spec) -> None:  # type: ignore[
     assert np.abs(commands[5:10]).max() > 0.05
     np.testing.assert_array_equal(commands[10:30], 0.0)  # e-stop: neutral, whatever IK says
     assert np.abs(commands[31:50]).max() > 0.05  # released: motion resumes
-    assert backend.estops == [True, False]
+    assert backend.engaged == [True, False]
     assert any("e-stop" in e for e in events)
 
 

@@ -237,6 +237,11 @@ class SimBackend(BaseBackend):
         self._estops.append((self._times[-1] if self._times else 0.0, bool(engaged)))
 
     @property
+    def estops(self) -> tuple[tuple[float, bool], ...]:
+        """(time of the last frame before it [s], engaged) for every e-stop change."""
+        return tuple(self._estops)
+
+    @property
     def times(self) -> FloatArray:
         """(T,) times of the frames received [s]."""
         return np.array(self._times)
