@@ -61,6 +61,14 @@ def test_pulse_limits_clamp(tiny_spec) -> None:  # type: ignore[no-untyped-def]
     pulses, clamped = limits.clamp(np.full(len(tiny_spec.actuators), 2500.0))
     assert clamped == len(tiny_spec.actuators)
     np.testing.assert_array_equal(pulses, limits.high)
+    # commands exactly at their limits are not clamps, whatever the rounding
+    ends = np.array(
+        [[float(a.pulse_us(a.lower)), float(a.pulse_us(a.upper))] for a in tiny_spec.actuators]
+    )
+    for column in (0, 1):
+        pulses, clamped = limits.clamp(ends[:, column])
+        assert clamped == 0
+        assert np.all((pulses >= limits.low) & (pulses <= limits.high))
     with pytest.raises(SafetyError, match="non-finite"):
         limits.clamp(np.full(len(tiny_spec.actuators), np.nan))
     with pytest.raises(SafetyError, match="shape"):

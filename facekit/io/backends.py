@@ -128,9 +128,11 @@ class PulseLimits(NamedTuple):
             raise SafetyError(f"pulses must have shape {self.low.shape}, got {pulses.shape}")
         if not np.all(np.isfinite(pulses)):
             raise SafetyError("refusing to send non-finite servo pulses")
-        rounded = np.rint(pulses).astype(np.int64)
-        safe = np.clip(rounded, self.low, self.high)
-        return safe, int(np.count_nonzero(safe != rounded))
+        safe = np.clip(np.rint(pulses).astype(np.int64), self.low, self.high)
+        # the limits are rounded inwards: a pulse within half a microsecond of one is not an
+        # excursion, just rounding (IK often sits exactly on a command limit)
+        beyond = (pulses < self.low - 0.5) | (pulses > self.high + 0.5)
+        return safe, int(np.count_nonzero(beyond))
 
 
 class BaseBackend:
