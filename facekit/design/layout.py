@@ -85,8 +85,9 @@ def _vector(value: Any, where: str) -> np.ndarray:
         isinstance(value, list)
         and len(value) == 3
         and all(isinstance(v, int | float) and not isinstance(v, bool) for v in value)
+        and all(np.isfinite(value))
     ):
-        raise LayoutError(f"{where}: must be a list of 3 numbers, got {value!r}")
+        raise LayoutError(f"{where}: must be a list of 3 finite numbers, got {value!r}")
     return np.array(value, dtype=np.float64)
 
 
