@@ -40,6 +40,7 @@ def test_52_arkit_names_51_driven_in_apples_order() -> None:
 
 def test_live_link_csv_columns_are_a_permutation_of_the_arkit_names() -> None:
     assert len(LIVE_LINK_CSV_NAMES) == 52
+    assert set(LIVE_LINK_CSV_NAMES) == {live_link_csv_name(n) for n in ARKIT_NAMES}
     canonical = [canonical_name(n) for n in LIVE_LINK_CSV_NAMES]
     assert sorted(canonical) == sorted(ARKIT_NAMES)
     # the app swaps Left/Right of jaw and mouth relative to Apple's documentation order
