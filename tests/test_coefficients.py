@@ -211,8 +211,19 @@ def test_livelink_frame_beyond_given_rate(tmp_path: Path) -> None:
 
 def test_livelink_wrong_column(tmp_path: Path) -> None:
     text = livelink_text(["00:00:00:00.000"]).replace("JawOpen", "JawOpened", 1)
-    with pytest.raises(CoefficientFileError, match=r"'JawOpened'.*'JawOpen'"):
+    with pytest.raises(CoefficientFileError, match=r"unknown column 'JawOpened'; valid: .*JawOpen"):
         read_coefficients(write_text(tmp_path / "t.csv", text))
+    text = livelink_text(["00:00:00:00.000"]).replace("BlendShapeCount", "Count", 1)
+    with pytest.raises(CoefficientFileError, match="column 2 is 'Count'"):
+        read_coefficients(write_text(tmp_path / "t.csv", text), format="livelink")
+
+
+def test_livelink_columns_are_read_by_name(tmp_path: Path) -> None:
+    # another tool's export: a few columns, another order, no pose
+    text = "Timecode,BlendShapeCount,MouthSmileLeft,JawOpen\n00:00:00:00.000,2,0.25,0.5\n"
+    sequence = read_coefficients(write_text(tmp_path / "t.csv", text))
+    assert sequence.channel("jawOpen")[0] == 0.5 and sequence.channel("mouthSmileLeft")[0] == 0.25
+    assert sequence.head_pose is None
 
 
 # --------------------------------------------------------------------------- malformed files

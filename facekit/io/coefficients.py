@@ -9,7 +9,8 @@ A :class:`CoefficientSequence` holds T frames of the 51 driven ARKit coefficient
 * ``livelink``: the Live Link Face app's CSV export, header
   ``Timecode,BlendShapeCount,EyeBlinkLeft,...,TongueOut,HeadYaw,...,RightEyeRoll``, one row per
   frame, timecode ``HH:MM:SS:FF.mmm`` (FF the frame within the second at the timecode rate,
-  ``.mmm`` the sub-frame fraction). Head angles in radians.
+  ``.mmm`` the sub-frame fraction). Head angles in radians. Columns after the first two are
+  read by name, so other tools' orders and subsets work too.
 * ``openroboexp``: the CSV written by OpenRoboExp (``utils/livelink_utils.py``): header
   ``bs,<52 names with _L/_R suffixes>``, rows
   ``k,<milliseconds>,<head position x3 [m]>,<head rotation x3 [deg]>,<left eye x2 [deg]>,
@@ -367,21 +368,33 @@ def _parse_timecode(text: str) -> tuple[int, float] | None:
 
 def _read_livelink(table: _Table, timecode_fps: float | None) -> CoefficientSequence:
     header = table.header
-    expected = ["Timecode", "BlendShapeCount", *LIVE_LINK_CSV_NAMES]
-    if header[: len(expected)] != expected:
-        for index, (got, want) in enumerate(zip(header, expected, strict=False)):
-            if got != want:
-                raise table.error(
-                    0, f"column {index + 1} is {got!r}, a Live Link Face CSV has {want!r} there"
-                )
-        raise table.error(
-            0, f"{len(header)} columns; a Live Link Face CSV has at least {len(expected)}"
-        )
-    pose = header[len(expected) :]
-    if pose and pose != list(LIVE_LINK_POSE_NAMES[: len(pose)]):
-        raise table.error(
-            0, f"pose columns {pose}; expected (a prefix of) {', '.join(LIVE_LINK_POSE_NAMES)}"
-        )
+    for index, want in enumerate(("Timecode", "BlendShapeCount")):
+        if len(header) <= index or header[index] != want:
+            got = header[index] if len(header) > index else "nothing"
+            raise table.error(
+                0, f"column {index + 1} is {got!r}, a Live Link Face CSV has {want!r} there"
+            )
+    # the app writes LIVE_LINK_CSV_NAMES then LIVE_LINK_POSE_NAMES; read columns by name so
+    # that other tools' column orders (or subsets) work too
+    channels: dict[int, int] = {}
+    poses: dict[str, int] = {}
+    seen: set[str] = set()
+    for position, name in enumerate(header[2:], start=1):  # position in the numeric block
+        if name in LIVE_LINK_POSE_NAMES:
+            poses[name] = position
+            continue
+        if not is_blendshape_name(name):
+            raise table.error(
+                0,
+                f"unknown column {name!r}; valid: {', '.join(LIVE_LINK_CSV_NAMES)}, "
+                f"{', '.join(LIVE_LINK_POSE_NAMES)}",
+            )
+        canonical = canonical_name(name)
+        if canonical in seen:
+            raise table.error(0, f"column {name!r} appears twice")
+        seen.add(canonical)
+        if canonical in _INDEX:
+            channels[_INDEX[canonical]] = position
     rows = table.body(len(header), "Timecode, BlendShapeCount, blendshapes and pose")
     stamps: list[tuple[int, float]] = []
     for index, first in enumerate(table.first_fields(rows), start=1):
@@ -416,12 +429,11 @@ def _read_livelink(table: _Table, timecode_fps: float | None) -> CoefficientSequ
     time = time + wraps
     time = time - time[0]
     values = np.zeros((len(rows), NUM_BLENDSHAPES))
-    for position, name in enumerate(LIVE_LINK_CSV_NAMES, start=1):
-        target = _INDEX.get(canonical_name(name), -1)
-        if target >= 0:
-            values[:, target] = data[:, position]
-    first_pose = 1 + len(LIVE_LINK_CSV_NAMES)
-    head_pose = data[:, first_pose : first_pose + 3] if len(pose) >= 3 else None
+    for target, position in channels.items():
+        values[:, target] = data[:, position]
+    head_pose = None
+    if all(name in poses for name in HEAD_POSE_NAMES):
+        head_pose = data[:, [poses[name] for name in HEAD_POSE_NAMES]]
     return _sequence(table, time, values, head_pose)
 
 
