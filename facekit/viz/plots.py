@@ -255,5 +255,8 @@ def actuator_trace_plot(
                   [*labels, "limits"], loc="upper right", fontsize=7, ncol=3)  # fmt: skip
     figure.suptitle(title or f"{spec.name}: actuator commands [-]", fontsize=9, x=0.02, ha="left")
     figure.supxlabel("time [s]", fontsize=8)
-    figure.tight_layout(rect=(0, 0, 1, 0.97))
+    # Fixed margins: tight_layout takes seconds on a figure of 30-odd panels.
+    top = 1.0 - 0.55 / figure.get_figheight()
+    figure.subplots_adjust(left=0.05, right=0.99, bottom=0.35 / figure.get_figheight() + 0.02,
+                           top=top, hspace=0.55, wspace=0.22)  # fmt: skip
     return save_figure(figure, path)
