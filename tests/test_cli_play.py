@@ -140,3 +140,66 @@ def test_livelink_default_output_goes_to_the_current_folder(  # type: ignore[no-
     monkeypatch.chdir(work)
     assert main(["play", str(clip), "--robot", str(robot), "--backend", "livelink", "--quiet"]) == 0
     assert (work / "clip.livelink.csv").exists()
+
+
+def test_estop_keys_on_a_terminal(robot: Path, tmp_path: Path) -> None:
+    import os
+    import select
+    import signal
+    import subprocess
+    import sys
+    import time
+
+    values = np.full((500, 51), 0.0)
+    values[:, BLENDSHAPE_NAMES.index("jawOpen")] = 0.7
+    clip = write_coefficients(tmp_path / "long.csv", CoefficientSequence.from_rate(values, 25.0))
+    out = tmp_path / "twin.csv"
+    master, slave = os.openpty()
+    code = "import sys; from facekit.cli import main; sys.exit(main(sys.argv[1:]))"
+    args = ["play", str(clip), "--robot", str(robot), "--backend", "livelink", "--out", str(out)]
+    process = subprocess.Popen(
+        [sys.executable, "-c", code, *args], stdin=slave, stdout=slave, stderr=slave
+    )
+    os.close(slave)
+    output = b""
+
+    def wait_for(marker: bytes, timeout: float = 60.0) -> None:
+        nonlocal output
+        deadline = time.monotonic() + timeout
+        while marker not in output and time.monotonic() < deadline:
+            if select.select([master], [], [], 0.05)[0]:
+                try:
+                    output += os.read(master, 4096)
+                except OSError:
+                    return
+
+    def rows() -> int:
+        return len(out.read_text().splitlines()) if out.exists() else 0
+
+    def wait_rows(count: int) -> None:
+        deadline = time.monotonic() + 30
+        while rows() < count and time.monotonic() < deadline:
+            wait_for(b"\0", timeout=0.05)
+
+    try:
+        wait_for(b"keys: space")
+        wait_rows(rows() + 15)  # ~0.6 s into the mouth-open part
+        os.write(master, b"e")
+        wait_for(b"e-stop: holding neutral")
+        wait_rows(rows() + 10)
+        os.write(master, b"r")
+        wait_for(b"e-stop released")
+        wait_rows(rows() + 20)
+        process.send_signal(signal.SIGINT)
+        assert process.wait(timeout=30) == 130
+    finally:
+        if process.poll() is None:
+            process.kill()
+        os.close(master)
+    jaw = read_coefficients(out).channel("jawOpen")
+    opened = np.flatnonzero(jaw > 0.5)
+    gap = np.flatnonzero(
+        (jaw == 0.0) & (np.arange(len(jaw)) > opened[0]) & (np.arange(len(jaw)) < opened[-1])
+    )
+    assert len(gap) >= 5  # held neutral while e-stopped, between two stretches of motion
+    assert jaw[-1] == 0.0

@@ -4,6 +4,12 @@ from __future__ import annotations
 
 import argparse
 import sys
+import threading
+from collections.abc import Callable
+from typing import TYPE_CHECKING, Any
+
+if TYPE_CHECKING:
+    from ..runtime.playback import Player
 
 HELP = "play a coefficient file on a robot in real time"
 
@@ -74,7 +80,8 @@ def run(args: argparse.Namespace) -> int:
         f"playing {sequence.num_frames} frames ({sequence.duration_s:.1f} s at "
         f"{sequence.rate_hz:g} Hz) on {spec.name} via {args.backend} at {spec.control_rate_hz:g} Hz"
     )
-    report = player.play(sequence, audio=audio)
+    with _EstopKeys(player, say):
+        report = player.play(sequence, audio=audio)
     status = report.backend
     say(
         f"played {report.frames} frames in {report.duration_s:.2f} s; skipped {report.skipped}, "
@@ -88,3 +95,51 @@ def run(args: argparse.Namespace) -> int:
         say("interrupted: the robot is at neutral")
         return 130
     return 0
+
+
+class _EstopKeys:
+    """On a terminal: space or 'e' latches the e-stop, 'r' releases it (a background thread)."""
+
+    def __init__(self, player: Player, say: Callable[[str], None]) -> None:
+        self.player = player
+        self.say = say
+        self._thread: threading.Thread | None = None
+        self._stop = threading.Event()
+        self._saved: list[Any] | None = None
+
+    def __enter__(self) -> _EstopKeys:
+        if not sys.stdin.isatty():
+            return self
+        import termios
+        import tty
+
+        fd = sys.stdin.fileno()
+        self._saved = termios.tcgetattr(fd)
+        tty.setcbreak(fd)
+        self.say("keys: space or e = e-stop (holds neutral), r = release, Ctrl-C = stop")
+        self._thread = threading.Thread(target=self._listen, args=(fd,), daemon=True)
+        self._thread.start()
+        return self
+
+    def _listen(self, fd: int) -> None:
+        import os
+        import select
+
+        while not self._stop.is_set():
+            ready, _, _ = select.select([fd], [], [], 0.05)
+            if not ready:
+                continue
+            key = os.read(fd, 1)
+            if key in (b" ", b"e", b"E"):
+                self.player.estop()
+            elif key in (b"r", b"R"):
+                self.player.release()
+
+    def __exit__(self, *exc: object) -> None:
+        self._stop.set()
+        if self._thread is not None:
+            self._thread.join(timeout=1.0)
+        if self._saved is not None:
+            import termios
+
+            termios.tcsetattr(sys.stdin.fileno(), termios.TCSADRAIN, self._saved)

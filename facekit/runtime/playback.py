@@ -284,7 +284,10 @@ class Player:
                     k = min(due, len(values) - 1)
                 pose = None if head is None else head[k]
                 commands = self.guard.filter(self.ik.solve(values[k], pose), now)
-                self._send(float(times[k]), commands, values[k], pose)
+                if self.guard.estopped:  # what is shown (a twin, a log) is what the robot does
+                    self._send(float(times[k]), commands)
+                else:
+                    self._send(float(times[k]), commands, values[k], pose)
                 counters["frames"] += 1
                 k += 1
             end = self.clock()
@@ -348,7 +351,8 @@ class Player:
                 else:
                     values = self.guard.check_coefficients(np.asarray(incoming, dtype=np.float64))
                     commands = self.guard.filter(self.ik.solve(values), now)
-                    self._send(ticks * self.tick_s, commands, values)
+                    shown = None if self.guard.estopped else values
+                    self._send(ticks * self.tick_s, commands, shown)
                 ticks += 1
             end = self.clock()
         except KeyboardInterrupt:
