@@ -110,8 +110,10 @@ def test_firmware_sources_compile_strictly(tmp_path: Path) -> None:
 
 
 @pytest.mark.skipif(shutil.which("g++") is None, reason="g++ is not installed")
-def test_the_arduino_sketch_runs_on_the_host(tmp_path: Path) -> None:
-    # facekit_servo.ino against stand-in Arduino, Wire and Adafruit PCA9685 headers
+@pytest.mark.parametrize("estop_pin", [-1, 27])
+def test_the_arduino_sketch_runs_on_the_host(tmp_path: Path, estop_pin: int) -> None:
+    # facekit_servo.ino against stand-in Arduino, Wire and Adafruit PCA9685 headers, without
+    # and with the hardware e-stop button
     core = tmp_path / "protocol_core.o"
     flags = ["-Wall", "-Wextra", "-Werror", f"-I{FIRMWARE_DIR / 'esp32'}"]
     subprocess.run(
@@ -119,7 +121,8 @@ def test_the_arduino_sketch_runs_on_the_host(tmp_path: Path) -> None:
     )
     binary = tmp_path / "sketch"
     build = subprocess.run(
-        ["g++", "-std=c++17", *flags, f"-I{FIRMWARE_DIR / 'host' / 'arduino'}", "-x", "c++",
+        ["g++", "-std=c++17", *flags, f"-DFACEKIT_ESTOP_PIN={estop_pin}",
+         f"-I{FIRMWARE_DIR / 'host' / 'arduino'}", "-x", "c++",
          str(FIRMWARE_DIR / "host" / "test_sketch.cpp"), "-x", "none", str(core), "-o", str(binary)],
         capture_output=True, text=True, check=False,
     )  # fmt: skip

@@ -27,6 +27,16 @@ static const float SERVO_FREQUENCY_HZ = 50.0f;
 static const uint32_t OSCILLATOR_HZ = 27000000;
 static const uint32_t OUTPUT_PERIOD_MS = 5; /* refresh the PCA9685 outputs at 200 Hz */
 
+/*
+ * Optional hardware e-stop: a normally-closed button between this GPIO and ground (so a
+ * broken wire stops the robot too). Open = e-stop latched; the host's release (ESTOP 0) only
+ * takes once the button is closed again. -1 disables it.
+ */
+#ifndef FACEKIT_ESTOP_PIN
+#define FACEKIT_ESTOP_PIN -1
+#endif
+static const int ESTOP_PIN = FACEKIT_ESTOP_PIN;
+
 static Adafruit_PWMServoDriver boards[4] = {
     Adafruit_PWMServoDriver(BOARD_ADDRESSES[0]),
     Adafruit_PWMServoDriver(BOARD_ADDRESSES[1]),
@@ -58,6 +68,9 @@ void setup() {
         boards[b].setOscillatorFrequency(OSCILLATOR_HZ);
         boards[b].setPWMFreq(SERVO_FREQUENCY_HZ);
     }
+    if (ESTOP_PIN >= 0) {
+        pinMode(ESTOP_PIN, INPUT_PULLUP);
+    }
     fk_core_init(&core, millis(), (uint8_t)(16 * BOARD_COUNT));
     for (unsigned channel = 0; channel < 16 * BOARD_COUNT; channel++) {
         emitted[channel] = 0;
@@ -71,6 +84,9 @@ void loop() {
         if (n > 0) {
             Serial.write(reply, n);
         }
+    }
+    if (ESTOP_PIN >= 0 && digitalRead(ESTOP_PIN) == HIGH) {
+        fk_core_estop(&core); /* re-latched on every loop while the button is open */
     }
     uint32_t now = millis();
     fk_core_tick(&core, now);

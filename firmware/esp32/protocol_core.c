@@ -187,6 +187,12 @@ static uint8_t handle_set_limits(fk_core_t *core, const uint8_t *p, uint16_t n) 
     return FK_ERR_NONE;
 }
 
+void fk_core_estop(fk_core_t *core) {
+    core->flags |= FK_FLAG_ESTOP;
+    core->flags &= (uint8_t)~FK_FLAG_WATCHDOG;
+    target_neutral(core);
+}
+
 /* Act on one complete, CRC-checked frame. */
 static size_t handle_frame(fk_core_t *core, uint8_t *reply, size_t cap) {
     const uint8_t *f = core->frame;
@@ -231,9 +237,7 @@ static size_t handle_frame(fk_core_t *core, uint8_t *reply, size_t cap) {
             return reject(core, FK_ERR_LENGTH, reply, cap);
         }
         if (p[0]) {
-            core->flags |= FK_FLAG_ESTOP;
-            core->flags &= (uint8_t)~FK_FLAG_WATCHDOG;
-            target_neutral(core);
+            fk_core_estop(core);
         } else {
             core->flags &= (uint8_t)~FK_FLAG_ESTOP;
             core->last_command_ms = core->now_ms;

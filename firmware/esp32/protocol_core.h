@@ -132,6 +132,10 @@ void fk_core_init(fk_core_t *core, uint32_t now_ms, uint8_t channels);
  */
 size_t fk_core_feed(fk_core_t *core, uint8_t byte, uint32_t now_ms, uint8_t *reply, size_t cap);
 
+/* Latch the e-stop from the device side (a physical button); only the host's ESTOP 0 frame
+ * releases it. Idempotent: call it on every loop while the button is pressed. */
+void fk_core_estop(fk_core_t *core);
+
 /* Advance time: slew every active channel toward its target; watchdog and e-stop ease. */
 void fk_core_tick(fk_core_t *core, uint32_t now_ms);
 

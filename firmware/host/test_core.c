@@ -246,6 +246,23 @@ static void test_channel_count(void) {
     CHECK(core.channels == FK_MAX_CHANNELS);
 }
 
+static void test_device_estop(void) {
+    fk_core_t core;
+    fk_core_init(&core, 0, FK_DEFAULT_CHANNELS);
+    limits(&core, 4, 1000, 2000, 1500, 0, 0);
+    pulse(&core, 4, 1900, 1, 0);
+    run(&core, 0, 10);
+    CHECK(fk_core_output_us(&core, 4) == 1900);
+    fk_core_estop(&core); /* the button */
+    run(&core, 10, 2000);
+    CHECK(fk_core_output_us(&core, 4) == 1500 && (core.flags & FK_FLAG_ESTOP));
+    pulse(&core, 4, 1900, 2, 2000);
+    CHECK(reply_error() == FK_ERR_ESTOP);
+    uint8_t off = 0;
+    send(&core, FK_MSG_ESTOP, 3, &off, 1, 2000);
+    CHECK(!(core.flags & FK_FLAG_ESTOP));
+}
+
 int main(void) {
     test_crc();
     test_hello();
@@ -256,6 +273,7 @@ int main(void) {
     test_time_wraps();
     test_zero_means_unchanged();
     test_channel_count();
+    test_device_estop();
     if (failures) {
         fprintf(stderr, "%d of %d checks failed\n", failures, checks);
         return 1;

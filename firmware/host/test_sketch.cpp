@@ -9,6 +9,8 @@
 #include "Wire.h"
 
 uint32_t host_millis = 0;
+int host_pin_level[64] = {0};
+int host_pin_mode[64] = {0};
 HostSerial Serial;
 HostWire Wire;
 
@@ -80,6 +82,34 @@ int main() {
     run_ms(3000);
     CHECK(boards[0].pins[0].microseconds == 1500);
     CHECK(boards[1].pins[1].microseconds == 1500);
+
+#if FACEKIT_ESTOP_PIN >= 0
+    /* the normally-closed e-stop button opens: latched, pulses refused, neutral held */
+    CHECK(host_pin_mode[FACEKIT_ESTOP_PIN] == INPUT_PULLUP);
+    put16(pulses + 2, 1700);
+    send(FK_MSG_SET_PULSES, 5, pulses, sizeof pulses);
+    run_ms(100);
+    CHECK(boards[0].pins[0].microseconds == 1700);
+    host_pin_level[FACEKIT_ESTOP_PIN] = HIGH;
+    run_ms(1000);
+    CHECK(boards[0].pins[0].microseconds == 1500);
+    Serial.output.clear();
+    send(FK_MSG_SET_PULSES, 6, pulses, sizeof pulses);
+    run_ms(1);
+    CHECK(Serial.output.size() > FK_HEADER_SIZE + 3 && Serial.output[FK_HEADER_SIZE + 3] == FK_ERR_ESTOP);
+    /* the host's release does not take while the button is still open */
+    uint8_t release = 0;
+    send(FK_MSG_ESTOP, 7, &release, 1);
+    send(FK_MSG_SET_PULSES, 8, pulses, sizeof pulses);
+    run_ms(100);
+    CHECK(boards[0].pins[0].microseconds == 1500);
+    /* button closed again, then released by the host: motion resumes */
+    host_pin_level[FACEKIT_ESTOP_PIN] = LOW;
+    send(FK_MSG_ESTOP, 9, &release, 1);
+    send(FK_MSG_SET_PULSES, 10, pulses, sizeof pulses);
+    run_ms(100);
+    CHECK(boards[0].pins[0].microseconds == 1700);
+#endif
 
     if (failures) {
         fprintf(stderr, "%d checks failed\n", failures);

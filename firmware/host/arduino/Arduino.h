@@ -11,6 +11,14 @@
 extern uint32_t host_millis;
 inline uint32_t millis() { return host_millis; }
 
+#define LOW 0
+#define HIGH 1
+#define INPUT_PULLUP 2
+extern int host_pin_level[64];
+extern int host_pin_mode[64];
+inline void pinMode(int pin, int mode) { host_pin_mode[pin] = mode; }
+inline int digitalRead(int pin) { return host_pin_level[pin]; }
+
 class HostSerial {
   public:
     std::deque<uint8_t> input;
