@@ -735,5 +735,6 @@ def build_ik(
         RuntimeLayerError: weights or regularisation invalid, or no actuator moves weighted skin.
     """
     require_choice("IK solver", solver, IK_SOLVERS)
-    problem = _build_problem(spec, region_weights, regularisation)
+    with _one_blas_thread():
+        problem = _build_problem(spec, region_weights, regularisation)
     return IKSolver(spec, problem, rate_limit=bool(rate_limit), solver=solver)
