@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import dataclasses
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -14,6 +15,7 @@ from facekit.kinematics import skin_displacements
 from facekit.runtime import RobotDecoder, Simulator, SkinModel, build_ik
 from facekit.runtime.ik import BoxQP
 from facekit.runtime.transmissions import Transmissions
+from facekit.spec import load_spec
 
 
 def _rotating_spec(spec):  # type: ignore[no-untyped-def]
@@ -270,3 +272,22 @@ def test_without_rotations_one_step_is_exact(tiny_spec) -> None:
     assert ik.statistics.newton_steps == 1
     exact = build_ik(spec, rate_limit=False, solver="bvls").solve_batch(coefficients)
     np.testing.assert_allclose(commands, exact, atol=1e-8)
+
+
+DESIGNS = sorted((Path(__file__).resolve().parents[1] / "designs").glob("*/robot.yaml"))
+
+
+@pytest.mark.parametrize(
+    "design", [p.parent for p in DESIGNS], ids=[p.parent.name for p in DESIGNS]
+)
+def test_committed_designs_reach_every_blendshape(design: Path) -> None:
+    spec = load_spec(design)
+    ik = build_ik(spec)
+    hold = round(0.5 * spec.control_rate_hz)
+    for b, name in enumerate(spec.blendshape_names):
+        values = np.zeros((hold, len(BLENDSHAPE_NAMES)))
+        values[:, BLENDSHAPE_NAMES.index(name)] = 1.0
+        ik.reset()
+        skin = Simulator(spec, dynamics=True).run(ik.solve_batch(values)).skin
+        rms = np.sqrt(np.mean(np.sum((skin[-1] - spec.blendshapes[b]) ** 2, axis=1)))
+        assert rms < 0.1e-3, f"{design.name}: {name} reached to {rms * 1e3:.3f} mm RMS"
