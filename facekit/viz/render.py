@@ -186,6 +186,33 @@ class Rasteriser:
         return np.asarray(renderer.buffer_rgba())
 
 
+def text_bitmap(text: str, height_px: int) -> NDArray[np.float32]:
+    """White text on transparent: (h, w, 4) float32 RGBA 0..1, about ``height_px`` tall."""
+    from matplotlib.backends.backend_agg import FigureCanvasAgg
+    from matplotlib.figure import Figure
+
+    dpi = 100.0
+    figure = Figure(figsize=(height_px * 0.62 * len(text) / dpi, height_px * 1.5 / dpi), dpi=dpi)
+    figure.patch.set_alpha(0.0)
+    figure.text(0.0, 0.22, text, fontsize=height_px * 72.0 / dpi, color="white")
+    canvas = FigureCanvasAgg(figure)
+    canvas.draw()
+    return np.asarray(canvas.buffer_rgba(), dtype=np.float32) / 255.0
+
+
+def _overlay(image: NDArray[np.uint8], bitmap: NDArray[np.float32], left: int, top: int) -> None:
+    """Alpha-blend ``bitmap`` (h, w, 4) onto RGBA ``image`` in place at (left, top), clipped."""
+    height = min(bitmap.shape[0], image.shape[0] - top)
+    width = min(bitmap.shape[1], image.shape[1] - left)
+    if height <= 0 or width <= 0:
+        return
+    region = image[top : top + height, left : left + width, :3]
+    alpha = bitmap[:height, :width, 3:4]
+    region[:] = (region * (1.0 - alpha) + bitmap[:height, :width, :3] * 255.0 * alpha + 0.5).astype(
+        np.uint8
+    )
+
+
 class RenderReport(NamedTuple):
     """What :func:`render_video` wrote.
 
@@ -304,13 +331,15 @@ def playback_frames(
         (frames, frame count, (width, height)).
     """
     neutral = spec.neutral
-    camera = build_camera(
-        np.concatenate([neutral, neutral + playback.target.max(axis=0)]), size, size
-    )
+    reach = [neutral + frames.min(axis=0) for frames in (playback.target, playback.skin)]
+    reach += [neutral + frames.max(axis=0) for frames in (playback.target, playback.skin)]
+    camera = build_camera(np.concatenate([neutral, *reach]), size, size)
     rasteriser = Rasteriser(spec.faces, camera)
     times = frame_times(float(playback.time[-1]), fps)
     position = np.interp(times, playback.time, np.arange(len(playback.time), dtype=np.float64))
     width = size * (2 if side_by_side else 1)
+    target_label = text_bitmap("rig target", max(size // 28, 8))
+    robot_label = text_bitmap("robot (simulated)", max(size // 28, 8))
 
     def generate() -> Iterator[NDArray[np.uint8]]:
         for where in position:
@@ -327,6 +356,8 @@ def playback_frames(
                 robot = np.concatenate(
                     [target, rasteriser.draw_rgba(neutral + blend(playback.skin))], axis=1
                 )
+                for label, left in ((target_label, 0), (robot_label, size)):
+                    _overlay(robot, label, left + size // 32, size // 32)
             else:
                 robot = rasteriser.draw_rgba(neutral + blend(playback.skin))
             if progress is not None:
