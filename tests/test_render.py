@@ -179,3 +179,18 @@ def test_cli_render(tmp_path, tiny_spec, capsys):
                  str(tmp_path / "gone.wav"), "-o", str(tmp_path / "b.mp4"), "--quiet"])  # fmt: skip
     assert code == 1 and "gone.wav does not exist" in capsys.readouterr().err
     assert not (tmp_path / "b.mp4").exists()
+
+
+def test_side_by_side_labels_are_drawn(tiny_spec):
+    from facekit.viz.render import playback_frames, text_bitmap
+
+    label = text_bitmap("robot", 12)
+    assert label.shape[2] == 4 and label[..., 3].max() > 0.9
+    playback = simulate_playback(tiny_spec, _jaw_sequence(4))
+    frames, count, (width, height) = playback_frames(tiny_spec, playback, size=128,
+                                                      side_by_side=True)  # fmt: skip
+    first = next(frames)
+    assert (width, height) == (256, 128) and count == 4
+    for left in (0, 128):  # "rig target" over the left face, "robot (simulated)" over the right
+        corner = first[2:16, left + 2 : left + 60, :3]
+        assert (corner.min(axis=2) > 200).sum() > 10
