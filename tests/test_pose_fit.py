@@ -158,11 +158,6 @@ def test_cost_counts_the_vertices_no_control_point_moves() -> None:
     np.testing.assert_array_equal(fit.reached[0], 0.0)
 
 
-@pytest.mark.xfail(
-    strict=True,
-    reason="BUG (pose_fit.ShapeFitter.fit): the error of vertices no control point moves is "
-    "added unweighted (sum of target^2) to a vertex-weighted cost",
-)
 def test_cost_weights_the_vertices_no_control_point_moves() -> None:
     rig = small_rig()
     target = target_of(rig, TRUE_POSES)

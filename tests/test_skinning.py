@@ -174,12 +174,6 @@ def test_upper_lip_handles_do_not_reach_across_the_mouth(placed: Placed) -> None
         assert reached.size == 0, f"{placed.points[j].name} moves lower-lip vertices {reached}"
 
 
-@pytest.mark.xfail(
-    strict=True,
-    reason="BUG (skinning.build_influences): a lower-lip handle's radius (2x its nearest "
-    "fellow handle, up to 15% of the face) reaches round the corner to the upper lip's "
-    "middle, 4 mm across the opening",
-)
 def test_lower_lip_handles_do_not_reach_across_the_mouth(placed: Placed) -> None:
     found = lips(placed.face)
     lower_handles = [
@@ -193,11 +187,6 @@ def test_lower_lip_handles_do_not_reach_across_the_mouth(placed: Placed) -> None
         assert reached.size == 0, f"{placed.points[j].name} moves upper-lip vertices {reached}"
 
 
-@pytest.mark.xfail(
-    strict=True,
-    reason="BUG (skinning.build_influences): with no fellow handle nearby the radius is 15% of "
-    "the face (61 mm), longer than the 50 mm path round the mouth corner to the lower lip",
-)
 def test_a_lone_upper_lip_handle_does_not_reach_the_lower_lip(placed: Placed) -> None:
     # a designer's single mouth handle in the middle of the upper lip, with nothing nearby to
     # shrink its radius: the lower lip 2 mm below it is 50 mm away along the skin
@@ -275,10 +264,9 @@ def reach(problem: Problem, weight: np.ndarray) -> np.ndarray:
     )
 
 
-#: How closely the QP recovers exact weights today. The QP is solved in metre units, where
-#: Clarabel's absolute gap tolerance (1e-7) is coarse against an objective of ~1e-3 m^2; the
-#: same problem in millimetres recovers to 3e-5 (see the xfail test below).
-QP_ATOL = 2e-3
+#: How closely the QP recovers exact weights (it is scaled before the solver, so metres and
+#: millimetres recover alike).
+QP_ATOL = 1e-4
 
 
 def test_solve_weights_recovers_known_weights() -> None:
@@ -290,11 +278,6 @@ def test_solve_weights_recovers_known_weights() -> None:
     np.testing.assert_array_equal(solved.index, np.tile(np.arange(3), (56, 1)))
 
 
-@pytest.mark.xfail(
-    strict=True,
-    reason="BUG (skinning.solve_weights): the weight QP is not scaled before Clarabel, whose "
-    "absolute tolerances then allow ~1e-3 weight errors on metre-sized data",
-)
 def test_solve_weights_recovers_known_weights_to_the_drop_threshold() -> None:
     problem = synthetic_problem()
     solved = solve(problem, all_slots(problem, perturbed(problem)), smoothness=0.0)

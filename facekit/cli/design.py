@@ -62,10 +62,11 @@ def run(args: argparse.Namespace) -> int:
             print(f"note: {note}", file=sys.stderr)
     layout = load_layout(args.layout, rig) if args.layout else None
     budget = None if args.control_points == 21 else scale_budget(args.control_points)
-    settings = {"budget": budget, "max_actuators": args.max_actuators, "neck": not args.no_neck}
-    options = (
-        DesignOptions.draft(**settings) if args.quality == "draft" else DesignOptions(**settings)
-    )  # type: ignore[arg-type]
+    options = DesignOptions(budget=budget, max_actuators=args.max_actuators, neck=not args.no_neck)
+    if args.quality == "draft":
+        options = DesignOptions.draft(
+            budget=budget, max_actuators=args.max_actuators, neck=not args.no_neck
+        )
     progress = (
         None if args.quiet else (lambda message: print(f"  {message}", file=sys.stderr, flush=True))
     )

@@ -167,17 +167,45 @@ def derive_directions(
         components.append((directions, singular**2))
     allocation = np.ones(num_points, dtype=int)
     total_energy = np.array([max(float(e.sum()), 1e-30) for _, e in components])
-    for _ in range(face_budget - num_points):
-        gains = np.array(
-            [
-                e[allocation[j]] if allocation[j] < len(e) else -1.0
-                for j, (_, e) in enumerate(components)
-            ]
-        )
-        j = int(np.argmax(gains))
-        if gains[j] <= MIN_ENERGY_FRACTION * total_energy[j]:
+    # Mirror twins (``*_left*`` / ``*_right*``) get their servos together, so a symmetric face
+    # gets a symmetric robot.
+    names = [p.name for p in points]
+    groups: list[list[int]] = []
+    seen: set[int] = set()
+    for j, name in enumerate(names):
+        if j in seen:
+            continue
+        if "_left" in name:
+            twin_name = name.replace("_left", "_right")
+        else:
+            twin_name = name.replace("_right", "_left")
+        twin = names.index(twin_name) if twin_name != name and twin_name in names else -1
+        members = [j] if twin < 0 or twin in seen else [j, twin]
+        seen.update(members)
+        groups.append(members)
+    remaining = face_budget - num_points
+
+    def next_energy(j: int) -> float:
+        energies = components[j][1]
+        return float(energies[allocation[j]]) if allocation[j] < len(energies) else -1.0
+
+    while remaining > 0:
+        best, best_gain, chosen = -1, 0.0, []
+        for g, members in enumerate(groups):
+            if len(members) > remaining:
+                # One servo left for a pair: it goes to the pair's stronger side.
+                members = [max(members, key=next_energy)]
+            if any(allocation[j] >= len(components[j][1]) for j in members):
+                continue
+            gain = sum(float(components[j][1][allocation[j]]) for j in members) / len(members)
+            threshold = MIN_ENERGY_FRACTION * max(total_energy[j] for j in members)
+            if gain > threshold and gain > best_gain:
+                best, best_gain, chosen = g, gain, members
+        if best < 0:
             break
-        allocation[j] += 1
+        for j in chosen:
+            allocation[j] += 1
+        remaining -= len(chosen)
     point_index, pose_per_unit, columns = [], [], []
     for j in range(num_points):
         basis = components[j][0][:, : allocation[j]]
@@ -259,7 +287,7 @@ def build_actuators(
                     half_range_deg=range_deg,
                     channel=ServoChannel(index // CHANNELS_PER_BOARD, index % CHANNELS_PER_BOARD),
                     calibration=_calibration(range_deg, -1.0, 1.0, 1),
-                )  # fmt: skip
+                )
             )
             columns.append(np.zeros(len(directions.commands)))
     return ActuationTopology(tuple(actuators), np.column_stack(columns))

@@ -38,6 +38,11 @@ PAPER_BUDGET: dict[str, int] = {
 }  # fmt: skip
 
 
+#: Largest B6DOF bounds a control point may have, per local axis [deg] and [mm].
+MAX_ROTATION_DEG = 90.0
+MAX_TRANSLATION_MM = 100.0
+
+
 def _as_bounds(name: str, what: str, value: object) -> NDArray[np.float64]:
     try:
         bounds = np.array(value, dtype=np.float64)
@@ -100,13 +105,13 @@ class ControlPoint:
         if np.linalg.det(frame) < 0:
             raise LayoutError(f"control point {self.name!r}: frame must be right-handed (det +1)")
         rotation = _as_bounds(self.name, "rotation bounds", self.rotation_bounds_deg)
-        if np.any(np.abs(rotation) > 90.0):
+        if np.any(np.abs(rotation) > MAX_ROTATION_DEG):
             raise LayoutError(
                 f"control point {self.name!r}: rotation bounds must lie within +-90 deg, "
                 f"got {rotation.tolist()} deg"
             )
         translation = _as_bounds(self.name, "translation bounds", self.translation_bounds_mm)
-        if np.any(np.abs(translation) > 100.0):
+        if np.any(np.abs(translation) > MAX_TRANSLATION_MM):
             raise LayoutError(
                 f"control point {self.name!r}: translation bounds must lie within +-100 mm, "
                 f"got {translation.tolist()} mm"

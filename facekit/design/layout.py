@@ -191,7 +191,7 @@ def parse_layout(document: Any, rig: FaceRig, source: str = "layout") -> Layout:
                         f"{where}.rotation_bounds_deg",
                     ),
                     vertex=vertex,
-                )  # fmt: skip
+                )
             )
         except LayoutError as error:
             raise LayoutError(f"{where}: {error}") from error

@@ -16,6 +16,9 @@ Deterministic for a given rig, options and layout.
 
 from __future__ import annotations
 
+import multiprocessing
+import os
+import sys
 import time
 from collections.abc import Callable, Mapping
 from dataclasses import dataclass, field
@@ -39,8 +42,7 @@ from .actuation import (
     normalise_directions,
     skin_metrics,
 )
-from .actuators import Actuator
-from .control_points import ControlPoint, stack_control_points
+from .control_points import MAX_ROTATION_DEG, MAX_TRANSLATION_MM, ControlPoint, stack_control_points
 from .influences import Influences
 from .layout import Layout
 from .placement import place_control_points, validate_budget
@@ -72,6 +74,7 @@ class DesignOptions:
         gauss_newton_steps: Gauss-Newton steps per blendshape fit.
         weight_solver: QP solver for the weights, one of :data:`WEIGHT_SOLVERS`.
         seed: placement seed.
+        workers: processes fitting blendshapes in parallel (default: up to 2 on Linux).
     """
 
     budget: Mapping[str, int] | None = None
@@ -87,6 +90,15 @@ class DesignOptions:
     gauss_newton_steps: int = 3
     weight_solver: str = "clarabel"
     seed: int = 0
+    workers: int | None = None
+
+    def resolved_workers(self) -> int:
+        """Processes for the blendshape fits: ``workers``, or up to 2 where the OS forks."""
+        if self.workers is not None:
+            return self.workers
+        if sys.platform != "linux" or "fork" not in multiprocessing.get_all_start_methods():
+            return 1
+        return max(1, min(2, os.cpu_count() or 1))
 
     @classmethod
     def draft(cls, **changes: object) -> DesignOptions:
@@ -113,6 +125,7 @@ class DesignOptions:
             "pose_rounds": self.pose_rounds >= 1,
             "command_rounds": self.command_rounds >= 1,
             "gauss_newton_steps": self.gauss_newton_steps >= 1,
+            "workers": self.workers is None or self.workers >= 1,
         }
         bad = [name for name, ok in checks.items() if not ok]
         if bad:
@@ -205,81 +218,107 @@ def build_design_problem(
     )  # fmt: skip
 
 
+#: State a forked worker fits blendshapes with (set by :func:`_fit_all` before forking).
+_WORKER_STATE: dict[str, object] = {}
+
+
+def _fit_one(b: int) -> tuple[FloatArray, FloatArray]:
+    state = _WORKER_STATE
+    fit = state["fitter"].fit(  # type: ignore[attr-defined]
+        b, state["targets"][b], state["mapping"], state["lower"], state["upper"],  # type: ignore[index]
+        state["initial"][b], state["steps"],  # type: ignore[index]
+    )  # fmt: skip
+    return fit.parameters, fit.reached
+
+
 def _fit_all(
     problem: DesignProblem, influences: Influences, pivots: FloatArray, frames: FloatArray,
     mapping: FloatArray, lower: FloatArray, upper: FloatArray, initial: FloatArray,
 ) -> tuple[FloatArray, FloatArray]:  # fmt: skip
-    """Fit every blendshape; returns parameters (B, n) and reached displacements (B, U, 3)."""
+    """Fit every blendshape; returns parameters (B, n) and reached displacements (B, U, 3).
+
+    Blendshapes are independent given the skinning, so they are fitted by ``options.workers``
+    forked processes where the platform forks (the results are identical to a serial run).
+    """
     rig = problem.rig
     fitter = build_shape_fitter(rig.neutral, influences, pivots, frames, problem.vertex_weights)
-    parameters = np.zeros((len(rig.blendshape_names), mapping.shape[1]))
-    reached = np.zeros_like(rig.displacements)
-    for b in range(len(rig.blendshape_names)):
-        fit = fitter.fit(
-            b,
-            rig.displacements[b],
-            mapping,
-            lower,
-            upper,
-            initial[b],
-            problem.options.gauss_newton_steps,
-        )
-        parameters[b], reached[b] = fit.parameters, fit.reached
+    _WORKER_STATE.update(
+        fitter=fitter, targets=rig.displacements, mapping=mapping, lower=lower, upper=upper,
+        initial=initial, steps=problem.options.gauss_newton_steps,
+    )  # fmt: skip
+    shapes = range(len(rig.blendshape_names))
+    workers = problem.options.resolved_workers()
+    try:
+        if workers > 1:
+            context = multiprocessing.get_context("fork")
+            with context.Pool(workers) as pool:
+                results = pool.map(_fit_one, shapes, chunksize=max(1, len(shapes) // (4 * workers)))
+        else:
+            results = [_fit_one(b) for b in shapes]
+    finally:
+        _WORKER_STATE.clear()
+    parameters = np.stack([r[0] for r in results])
+    reached = np.stack([r[1] for r in results])
     return parameters, reached
 
 
-def _tighten_bounds(
-    points: tuple[ControlPoint, ...], actuators: tuple[Actuator, ...], fixed: frozenset[str]
-) -> tuple[tuple[ControlPoint, ...], tuple[Actuator, ...]]:
-    """Make each control point's bounds the hull its servos reach (designer-fixed bounds kept,
-    the servos' limits shrunk to fit inside them)."""
+def reach_hull(
+    num_points: int,
+    point_index: NDArray[np.int64],
+    pose_per_unit: FloatArray,
+    lower: FloatArray,
+    upper: FloatArray,
+) -> FloatArray:
+    """(J, 6, 2) the box of local poses each control point's servos can reach."""
+    ends = np.stack([lower[:, None] * pose_per_unit, upper[:, None] * pose_per_unit])  # (2, A, 6)
+    hull = np.zeros((num_points, 6, 2))
+    np.add.at(hull[:, :, 0], point_index, ends.min(axis=0))
+    np.add.at(hull[:, :, 1], point_index, ends.max(axis=0))
+    return hull
+
+
+def fit_limits_into_bounds(
+    bounds: FloatArray,
+    point_index: NDArray[np.int64],
+    pose_per_unit: FloatArray,
+    lower: FloatArray,
+    upper: FloatArray,
+) -> tuple[FloatArray, FloatArray]:
+    """Shrink command limits so every control point's reachable box lies inside its bounds.
+
+    Args:
+        bounds: (J, 6, 2) B6DOF bounds [rad, m].
+        point_index, pose_per_unit, lower, upper: the actuators as arrays (A,), (A, 6), (A,), (A,).
+
+    Returns:
+        New (lower, upper), scaled toward 0 per control point where needed.
+    """
+    hull = reach_hull(len(bounds), point_index, pose_per_unit, lower, upper)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        ratio = np.where(np.abs(hull) > 1e-15, bounds / hull, np.inf)
+    factor = np.minimum(1.0, ratio.reshape(len(bounds), -1).min(axis=1))
+    return lower * factor[point_index], upper * factor[point_index]
+
+
+def _rounded_outward(values: FloatArray) -> FloatArray:
+    return np.column_stack([np.floor(values[:, 0] * 100) / 100, np.ceil(values[:, 1] * 100) / 100])
+
+
+def _bounds_from_hull(
+    points: tuple[ControlPoint, ...], hull: FloatArray, fixed: frozenset[str]
+) -> tuple[ControlPoint, ...]:
+    """Optimiser-placed control points take the box their servos reach as their bounds
+    (rounded outward to 0.01 mm / deg); designer-fixed ones keep theirs."""
     from dataclasses import replace
 
-    new_points = []
-    new_actuators = list(actuators)
-    for point in points:
-        mine = [i for i, a in enumerate(actuators) if a.control_point == point.name]
-
-        def hull(indices: list[int]) -> FloatArray:
-            low = np.zeros(6)
-            high = np.zeros(6)
-            for i in indices:
-                a = new_actuators[i]
-                ends = np.outer([a.lower, a.upper], a.pose_per_unit)
-                low += ends.min(axis=0)
-                high += ends.max(axis=0)
-            return np.column_stack([low, high])
-
-        reach = hull(mine)
-        if point.name in fixed:
-            bounds = point.pose_bounds
-            with np.errstate(divide="ignore", invalid="ignore"):
-                ratio = np.where(reach != 0, bounds / reach, np.inf)
-            factor = float(min(1.0, np.min(ratio)))
-            if factor < 1.0:
-                for i in mine:
-                    a = new_actuators[i]
-                    new_actuators[i] = replace(a, lower=a.lower * factor, upper=a.upper * factor)
-            new_points.append(point)
-            continue
-        rotation = np.degrees(reach[:3])
-        translation = reach[3:] * 1e3
-        # Round outward so the bounds stay readable and still contain the hull.
-        new_points.append(
-            replace(
-                point,
-                rotation_bounds_deg=np.column_stack(
-                    [np.floor(rotation[:, 0] * 100) / 100, np.ceil(rotation[:, 1] * 100) / 100]
-                ),
-                translation_bounds_mm=np.column_stack(
-                    [
-                        np.floor(translation[:, 0] * 100) / 100,
-                        np.ceil(translation[:, 1] * 100) / 100,
-                    ]
-                ),
-            )
+    return tuple(
+        point if point.name in fixed else replace(
+            point,
+            rotation_bounds_deg=np.clip(_rounded_outward(np.degrees(hull[j, :3])), -MAX_ROTATION_DEG, MAX_ROTATION_DEG),
+            translation_bounds_mm=np.clip(_rounded_outward(hull[j, 3:] * 1e3), -MAX_TRANSLATION_MM, MAX_TRANSLATION_MM),
         )
-    return tuple(new_points), tuple(new_actuators)
+        for j, point in enumerate(points)
+    )  # fmt: skip
 
 
 def solve_design(
@@ -297,6 +336,14 @@ def solve_design(
     rig, options = problem.rig, problem.options
     points = problem.control_points
     pivots, frames, bounds = stack_control_points(points)
+    # The servos of a designer-fixed control point must stay inside its bounds; an optimiser-placed
+    # one takes the box its servos reach as its bounds, up to what a control point may have.
+    servo_bounds = np.where(
+        np.array([p.name in problem.fixed_names for p in points])[:, None, None],
+        bounds,
+        np.array([[-1.0, 1.0]] * 3 + [[-1.0, 1.0]] * 3)
+        * np.array([[np.radians(MAX_ROTATION_DEG)]] * 3 + [[MAX_TRANSLATION_MM * 1e-3]] * 3),
+    )
     num_points, num_shapes = len(points), len(rig.blendshape_names)
     influences = problem.influences
     history: list[str] = []
@@ -308,10 +355,8 @@ def solve_design(
         )  # fmt: skip
 
     def note(stage: str, reached: FloatArray) -> None:
-        error = float(
-            np.linalg.norm(reached - rig.displacements)
-            / max(np.linalg.norm(rig.displacements), 1e-30)
-        )
+        total = max(float(np.linalg.norm(rig.displacements)), 1e-30)
+        error = float(np.linalg.norm(reached - rig.displacements)) / total
         message = f"{stage}: relative error {error:.3f} ({time.perf_counter() - started:.1f} s)"
         history.append(message)
         say(message)
@@ -340,6 +385,9 @@ def solve_design(
         derive_directions(points, free_poses, metrics, problem.shape_weights, face_budget)
     )
     movable = bounds[directions.point_index, :, 1] > bounds[directions.point_index, :, 0]
+    lower, upper = fit_limits_into_bounds(
+        servo_bounds, directions.point_index, directions.pose_per_unit, lower, upper
+    )
     say(f"actuation: {len(directions.point_index)} face/jaw actuators")
     commands = np.clip(directions.commands, lower, upper)
     for round_index in range(options.command_rounds):
@@ -358,7 +406,10 @@ def solve_design(
         directions, lower, upper = normalise_directions(
             ActuatorDirections(directions.point_index, refined, commands)
         )
-        commands = directions.commands
+        lower, upper = fit_limits_into_bounds(
+            servo_bounds, directions.point_index, directions.pose_per_unit, lower, upper
+        )
+        commands = np.clip(directions.commands, lower, upper)
         influences = weights_step(
             (commands @ directions_matrix(num_points, directions).T).reshape(
                 num_shapes, num_points, 6
@@ -371,12 +422,14 @@ def solve_design(
         upper,
         options.neck,
     )
-    points, actuators = _tighten_bounds(points, topology.actuators, problem.fixed_names)
+    actuators = topology.actuators
+    points = _bounds_from_hull(
+        points,
+        reach_hull(num_points, directions.point_index, directions.pose_per_unit, lower, upper),
+        problem.fixed_names,
+    )
     face = [i for i, a in enumerate(actuators) if a.module != "neck"]
     mapping = actuation_matrix(points, actuators)
-    commands = np.clip(
-        commands, [actuators[i].lower for i in face], [actuators[i].upper for i in face]
-    )
     all_commands = np.zeros((num_shapes, len(actuators)))
     all_commands[:, face] = commands
     weights = influences.dense(num_points)

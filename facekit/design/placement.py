@@ -233,7 +233,7 @@ def find_eyeballs(rig: FaceRig) -> list[JointPart]:
                     rotation_bounds_deg=np.array(
                         [[-EYEBALL_ROTATION_DEG, EYEBALL_ROTATION_DEG]] * 2 + [[-5.0, 5.0]]
                     ),
-                ),  # fmt: skip
+                ),
                 np.asarray(vertices, dtype=np.int64),
             )
         )

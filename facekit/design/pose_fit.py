@@ -76,6 +76,8 @@ class ShapeFitter:
     frames: FloatArray
     vertex_weights: FloatArray  # (B, n) per blendshape, active vertices
     active: NDArray[np.int64]  # (n,) indices into the full mesh
+    static: NDArray[np.int64]  # vertices no control point moves
+    static_weights: FloatArray  # (B, U - n) their vertex weights
     num_vertices: int
     hessian_scatter: sp.csr_matrix  # (J*J, n*K*K)
     gradient_scatter: sp.csr_matrix  # (J, n*K)
@@ -174,7 +176,7 @@ class ShapeFitter:
         num_points = len(self.pivots)
         active_target = target[self.active]
         # Vertices no control point moves keep their full error whatever the parameters.
-        static_cost = float(np.sum(target**2)) - float(np.sum(active_target**2))
+        static_cost = float(self.static_weights[shape] @ np.sum(target[self.static] ** 2, axis=1))
         x = np.clip(np.asarray(initial, dtype=np.float64), lower, upper)
         identity = mapping.shape[0] == mapping.shape[1] and np.array_equal(
             mapping, np.eye(len(mapping))
@@ -242,8 +244,10 @@ def build_shape_fitter(
     gradient_scatter = sp.csr_matrix(
         (np.ones(n * k), (sub.index.ravel(), np.arange(n * k))), shape=(num_points, n * k)
     )
+    weights = np.asarray(vertex_weights, dtype=np.float64)
+    static = np.setdiff1d(np.arange(len(neutral)), active)
     return ShapeFitter(
-        neutral[active], sub, pivots, frames, np.asarray(vertex_weights, dtype=np.float64)[:, active], active,
+        neutral[active], sub, pivots, frames, weights[:, active], active, static, weights[:, static],
         len(neutral), hessian_scatter, gradient_scatter,
     )  # fmt: skip
 
@@ -299,9 +303,9 @@ def refine_directions(
     flat = hessian.reshape(6 * num_actuators, 6 * num_actuators)
     flat = flat + DAMPING * max(float(np.max(np.diag(flat))), 1e-30) * np.eye(6 * num_actuators)
     keep = movable.ravel()
-    step = np.zeros(6 * num_actuators)
-    step[keep] = -np.linalg.solve(flat[np.ix_(keep, keep)], gradient.ravel()[keep])
-    step = step.reshape(num_actuators, 6)
+    flat_step = np.zeros(6 * num_actuators)
+    flat_step[keep] = -np.linalg.solve(flat[np.ix_(keep, keep)], gradient.ravel()[keep])
+    step = flat_step.reshape(num_actuators, 6)
     for _ in range(6):
         candidate = pose_per_unit + step
         new_cost = sum(

@@ -33,6 +33,10 @@ WEIGHT_SOLVERS: tuple[str, ...] = ("clarabel", "cvxpy-clarabel", "cvxpy-scs")
 #: fellow handle, clamped to a fraction of the face's size [-].
 RADIUS_FACTOR = 2.0
 RADIUS_RANGE = (0.05, 0.15)
+#: A vertex whose geodesic distance from a handle exceeds this multiple of the straight-line
+#: distance (plus a slack, as a fraction of the face's size) is across an opening from it [-].
+DETOUR_RATIO = 1.5
+DETOUR_SLACK = 0.003
 #: Weights below this are dropped after each solve [-].
 WEIGHT_EPSILON = 1e-4
 
@@ -68,6 +72,10 @@ def build_influences(
             nearest = float(np.min(others)) if others.size and np.isfinite(others).any() else limit
             radius = float(np.clip(RADIUS_FACTOR * nearest, RADIUS_RANGE[0] * size, limit))
             score[j] = np.clip(1.0 - distance[row] / radius, 0.0, 1.0) ** 2
+            # Skin whose path along the surface is a long detour round its straight-line
+            # distance lies across an opening (the other lip, the other lid): never shared.
+            straight = np.linalg.norm(rig.neutral - rig.neutral[anchors[row]], axis=1)
+            score[j, distance[row] > DETOUR_RATIO * straight + DETOUR_SLACK * size] = 0.0
     rigid_mask = np.zeros(num_vertices, dtype=bool)
     for j, point in enumerate(points):
         if point.kind != "joint":
@@ -208,9 +216,12 @@ def solve_weights(
         shape=(len(var_a), num_variables),
     )
     smooth_offset = fixed_b - fixed_a  # residual = D x - offset
-    lam = smoothness * data_scale
-    quadratic = (2.0 * (data_quadratic + lam * (smooth_matrix.T @ smooth_matrix))).tocsc()
-    linear_term = -2.0 * (data_linear + lam * (smooth_matrix.T @ smooth_offset))
+    # Scaled by the data term's size, so the solver's absolute tolerances mean the same thing
+    # for a face in metres as for one in millimetres.
+    quadratic = (
+        2.0 * (data_quadratic / data_scale + smoothness * (smooth_matrix.T @ smooth_matrix))
+    ).tocsc()
+    linear_term = -2.0 * (data_linear / data_scale + smoothness * (smooth_matrix.T @ smooth_offset))
     sum_matrix = sp.csr_matrix(
         (np.ones(num_variables), (free_positions[0], np.arange(num_variables))),
         shape=(num_vertices, num_variables),

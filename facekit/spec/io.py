@@ -136,7 +136,7 @@ def spec_to_yaml(spec: RobotSpec) -> dict[str, Any]:
 def save_spec(
     spec: RobotSpec,
     directory: str | os.PathLike[str],
-    extra_files: Mapping[str, Callable[[Path], None]] | None = None,
+    extra_files: Mapping[str, Callable[[Path], object]] | None = None,
 ) -> Path:
     """Write ``robot.yaml`` and ``robot.npz`` into ``directory``, atomically.
 

@@ -1,0 +1,116 @@
+"""Design targets: `facekit design` end to end on the FLAME rig and on the default face.
+
+Targets (issue: design layer): with <= 21 control points and <= 31 actuators, every region's
+median error <= 1.0 mm and median relative error <= 0.2, overall relative error <= 0.15, and
+`facekit design` end to end (start-up included) <= 60 s on a 2-core machine. For reference it
+also prints a robot that does not move at all (every blendshape's error = its own size) and the
+paper's physical medians.
+
+Usage: python benchmarks/bench_design.py [--rig PATH ...] [--out DIR] [-- extra facekit design args]
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import subprocess
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[1]
+FLAME = ROOT.parent / "shared" / "data" / "flame-arkit"
+DEFAULT_FACE = ROOT / "meshes" / "default_face"
+PAPER_PHYSICAL_MEDIAN_MM = "nose 1.76 ... jaw 8.63"
+
+
+def run_design(rig: Path, out: Path, extra: list[str]) -> tuple[float, dict]:  # type: ignore[type-arg]
+    started = time.perf_counter()
+    command = [
+        sys.executable,
+        "-m",
+        "facekit.cli",
+        "design",
+        str(rig),
+        "--out",
+        str(out),
+        "--quiet",
+        *extra,
+    ]
+    completed = subprocess.run(
+        command, capture_output=True, text=True, env={**os.environ, "PYTHONUNBUFFERED": "1"}
+    )
+    seconds = time.perf_counter() - started
+    if completed.returncode != 0:
+        raise SystemExit(f"facekit design failed on {rig}:\n{completed.stderr}")
+    print(completed.stdout)
+    return seconds, json.loads((out / "report.json").read_text())
+
+
+def standing_still(report: dict) -> dict[str, float]:  # type: ignore[type-arg]
+    by_region: dict[str, list[float]] = {}
+    for row in report["blendshapes"].values():
+        by_region.setdefault(row["region"], []).append(row["target_rms_mm"])
+    import numpy as np
+
+    return {region: float(np.median(values)) for region, values in by_region.items()}
+
+
+def main() -> int:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument(
+        "--rig",
+        action="append",
+        type=Path,
+        help="rig(s) to design (default: FLAME if present, default face)",
+    )
+    parser.add_argument(
+        "--out", type=Path, help="keep the designs here (default: a temporary folder)"
+    )
+    parser.add_argument("extra", nargs="*", help="extra arguments for facekit design (after --)")
+    args = parser.parse_args()
+    rigs = args.rig or ([FLAME] if (FLAME / "ABase.obj").exists() else []) + [DEFAULT_FACE]
+    if not (FLAME / "ABase.obj").exists() and not args.rig:
+        print(f"note: {FLAME} not found; FLAME figures skipped")
+    failures = 0
+    with tempfile.TemporaryDirectory() as scratch:
+        base = args.out or Path(scratch)
+        for rig in rigs:
+            out = base / rig.name
+            seconds, report = run_design(rig, out, args.extra)
+            still = standing_still(report)
+            print(
+                f"== {rig.name}: {report['control_points']} control points, {report['actuators']} actuators"
+            )
+            print(
+                f"{'region':<8}{'median mm':>10}{'rel':>7}{'still mm':>10}  target <= 1.0 mm and <= 0.2"
+            )
+            for region, row in report["regions"].items():
+                ok = row["median_mm"] <= 1.0 and row["median_relative"] <= 0.2
+                failures += not ok
+                print(
+                    f"{region:<8}{row['median_mm']:>10.3f}{row['median_relative']:>7.3f}{still[region]:>10.3f}  {'PASS' if ok else 'FAIL'}"
+                )
+            ok = report["relative_error"] <= 0.15
+            failures += not ok
+            print(
+                f"overall relative error {report['relative_error']:.3f} (target <= 0.15): {'PASS' if ok else 'FAIL'}"
+            )
+            ok = seconds <= 60.0
+            failures += not ok
+            print(
+                f"end to end {seconds:.1f} s incl. start-up (optimiser {report['seconds']:.1f} s; target <= 60 s): {'PASS' if ok else 'FAIL'}"
+            )
+            print(
+                f"load average now: {os.getloadavg()[0]:.2f} on {os.cpu_count()} cores (timings inflate under load)"
+            )
+            print()
+    print(f"paper, physical robot: motion-space medians {PAPER_PHYSICAL_MEDIAN_MM} mm")
+    print(f"{failures} target(s) missed")
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())

@@ -1,0 +1,5 @@
+"""``python -m facekit.cli``: the same as the ``facekit`` command."""
+
+from . import main
+
+raise SystemExit(main())
