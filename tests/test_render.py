@@ -120,6 +120,7 @@ def test_render_video_writes_mp4_with_audio_and_frames_that_change(tmp_path, tin
     first, last = frames[0].astype(int), frames[-1].astype(int)
     assert np.abs(first - last).sum(axis=2).max() > 30  # the jaw moved
     assert not [p for p in tmp_path.iterdir() if p.name.startswith(".")]
+    assert report.path.stat().st_mode & 0o044  # readable by others like any written file
 
 
 def test_render_rejects_foreign_blendshapes_without_writing(tmp_path, tiny_spec):

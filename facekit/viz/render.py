@@ -245,6 +245,12 @@ def _check_audio(audio: str | os.PathLike[str] | None) -> Path | None:
     return audio_info(Path(audio)).path  # raises SpeechError naming a missing or unreadable file
 
 
+def _umask() -> int:
+    mask = os.umask(0o022)
+    os.umask(mask)
+    return mask
+
+
 def _temporary_beside(destination: Path) -> Path:
     folder = destination.parent if str(destination.parent) else Path(".")
     if not folder.is_dir():
@@ -294,6 +300,7 @@ def encode_mp4(
         for frame in frames:
             writer.send(np.ascontiguousarray(frame))
         writer.close()
+        os.chmod(temporary, 0o666 & ~_umask())  # mkstemp made it private; a video is not
         os.replace(temporary, destination)
     except (OSError, RuntimeError) as error:
         writer.close()
