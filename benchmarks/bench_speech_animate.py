@@ -11,6 +11,7 @@ process is printed as well.
 from __future__ import annotations
 
 import argparse
+import os
 import resource
 import subprocess
 import sys
@@ -50,13 +51,17 @@ def main() -> int:
         soundfile.write(wav, wave, rate, subtype="PCM_16")
         del wave, looped
         out = Path(tmp) / "long.csv"
+        load = os.getloadavg()[0]
         start = time.perf_counter()
         subprocess.run([str(Path(sys.executable).parent / "facekit"), "animate", str(wav), "-o", str(out)],
                        check=True, stdout=subprocess.DEVNULL)  # fmt: skip
         wall = time.perf_counter() - start
-        peak_mb = resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss / 1024
+        usage = resource.getrusage(resource.RUSAGE_CHILDREN)
+        peak_mb = usage.ru_maxrss / 1024
+        cpu_s = usage.ru_utime + usage.ru_stime
     print(f"facekit animate, default model, {args.minutes:.0f} min {rate / 1000:g} kHz {args.channels}-channel file: {wall:.1f} s wall "
-          f"= {seconds / wall:.1f}x real time (target 20x); peak RSS {peak_mb:.0f} MB")  # fmt: skip
+          f"= {seconds / wall:.1f}x real time (target 20x); CPU time {cpu_s:.1f} s over all processes; "
+          f"peak RSS {peak_mb:.0f} MB; load average before {load:.1f}")  # fmt: skip
     return 0
 
 

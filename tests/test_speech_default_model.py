@@ -40,3 +40,13 @@ def test_chunking_does_not_change_the_result(speech_dir: Path) -> None:
     r = best_lag_correlation(chunked[:, JAW], whole[:, JAW], max_lag=1)
     # Chunk borders change the decoding a little (30 s chunks in use; 3 s here).
     assert r.correlation > 0.7 and r.lag_frames == 0
+
+
+def test_parallel_decoding_matches_sequential(speech_dir: Path) -> None:
+    from facekit.speech.default_model import segments_chunked
+
+    model = DefaultArticulator()
+    blocks = list(iter_audio_blocks(speech_dir / "song_1.wav"))
+    one = list(segments_chunked(model.frontend, blocks, chunk_s=2.0, workers=1))
+    two = list(segments_chunked(model.frontend, blocks, chunk_s=2.0, workers=2))
+    assert one == two and len(one) > 10

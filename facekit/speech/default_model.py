@@ -23,6 +23,17 @@ from .frontends.phonemes import PhonemeFrontend, PhonemeSegment, segments_chunke
 DEFAULT_MODEL_NAME = "default"
 
 
+def default_workers() -> int:
+    """Decoder processes: one per available CPU core, at most 4."""
+    import os
+
+    try:
+        cores = len(os.sched_getaffinity(0))
+    except AttributeError:  # not on Linux
+        cores = os.cpu_count() or 1
+    return max(1, min(4, cores))
+
+
 @dataclass
 class DefaultArticulator:
     """Audio -> raw (unsmoothed) 25 Hz coefficients through phones and visemes.
@@ -30,10 +41,13 @@ class DefaultArticulator:
     Attributes:
         params: the coarticulation timing.
         frontend: the phone recogniser.
+        workers: decoder processes for long recordings (phone decoding is the bottleneck
+            and 30 s chunks are independent); 1 decodes in this process.
     """
 
     params: CoarticulationParams = field(default_factory=CoarticulationParams)
     frontend: PhonemeFrontend = field(default_factory=PhonemeFrontend)
+    workers: int = field(default_factory=lambda: default_workers())
 
     @property
     def lookahead_s(self) -> float:
@@ -42,7 +56,7 @@ class DefaultArticulator:
 
     def segments(self, blocks: Iterable[NDArray[np.float32]]) -> Iterator[PhonemeSegment]:
         """Timed phones of 16 kHz blocks, chunked."""
-        return segments_chunked(self.frontend, blocks)
+        return segments_chunked(self.frontend, blocks, workers=self.workers)
 
     def coefficients_from_segments(
         self, segments: list[PhonemeSegment], num_frames: int

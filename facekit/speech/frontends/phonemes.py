@@ -110,29 +110,41 @@ class PhonemeFrontend(Frontend):
         return {"name": self.name, "beam": self.beam, "language_weight": self.language_weight}
 
     def _get_decoder(self) -> Any:
+        """The incremental (streaming) decoder, kept across calls: live normalisation."""
         if self._decoder is None:
-            try:
-                import pocketsphinx
-            except ImportError as error:  # pragma: no cover - a declared dependency
-                raise SpeechError(
-                    "the phonemes front-end needs pocketsphinx (pip install pocketsphinx)"
-                ) from error
-            root = pocketsphinx.get_model_path()
-            hmm = os.path.join(root, "en-us", "en-us")
-            phone_lm = os.path.join(root, "en-us", "en-us-phone.lm.bin")
-            if not (os.path.isdir(hmm) and os.path.isfile(phone_lm)):
-                raise SpeechError(f"pocketsphinx's bundled en-us model is missing under {root}")
-            self._decoder = pocketsphinx.Decoder(
-                hmm=hmm, allphone=phone_lm, beam=self.beam, pbeam=self.beam,
-                lw=self.language_weight, loglevel="FATAL",
-            )  # fmt: skip
+            self._decoder = self.new_decoder(live=True)
         return self._decoder
+
+    def new_decoder(self, live: bool = False) -> Any:
+        """A fresh pocketsphinx decoder (about 0.15 s to build).
+
+        Args:
+            live: running cepstral mean normalisation for incremental decoding; otherwise the
+                whole utterance's mean (batch), which needs the utterance complete.
+        """
+        try:
+            import pocketsphinx
+        except ImportError as error:  # pragma: no cover - a declared dependency
+            raise SpeechError(
+                "the phonemes front-end needs pocketsphinx (pip install pocketsphinx)"
+            ) from error
+        root = pocketsphinx.get_model_path()
+        hmm = os.path.join(root, "en-us", "en-us")
+        phone_lm = os.path.join(root, "en-us", "en-us-phone.lm.bin")
+        if not (os.path.isdir(hmm) and os.path.isfile(phone_lm)):
+            raise SpeechError(f"pocketsphinx's bundled en-us model is missing under {root}")
+        return pocketsphinx.Decoder(
+            hmm=hmm, allphone=phone_lm, beam=self.beam, pbeam=self.beam,
+            lw=self.language_weight, cmn="live" if live else "batch", loglevel="FATAL",
+        )  # fmt: skip
 
     def segments(self, audio: Audio) -> list[PhonemeSegment]:
         """Timed phones of a 16 kHz recording, consecutive, covering the speech."""
         samples = self._check(audio)
         pcm = (np.clip(samples, -1.0, 1.0) * 32767.0).astype(np.int16)
-        decoder = self._get_decoder()
+        # A fresh decoder per call: pocketsphinx carries normalisation state from one
+        # utterance to the next, which would make a chunk's phones depend on the chunks before.
+        decoder = self.new_decoder()
         decoder.start_utt()
         decoder.process_raw(pcm.tobytes(), full_utt=True)
         decoder.end_utt()
@@ -171,10 +183,75 @@ def segments_from_decoder(decoder: Any) -> list[PhonemeSegment]:
     return out
 
 
+class _ChunkJob(NamedTuple):
+    """One piece of audio to decode and the time range whose segments it owns [s]."""
+
+    samples: NDArray[np.float32]
+    offset_s: float
+    owned_from_s: float
+    owned_to_s: float
+
+
+def _chunk_jobs(
+    blocks: Iterable[NDArray[np.float32]], chunk: int, context: int
+) -> Iterator[_ChunkJob]:
+    buffer = np.zeros(0, np.float32)
+    buffer_start = 0
+    owned_from = 0  # first sample whose segments no job owns yet
+    total = 0
+    rate = float(SPEECH_RATE_HZ)
+    for block in blocks:
+        block = np.asarray(block, np.float32)
+        total += len(block)
+        buffer = np.concatenate([buffer, block])
+        while buffer_start + len(buffer) >= owned_from + chunk + context:
+            first = max(0, owned_from - context)
+            stop = owned_from + chunk + context
+            yield _ChunkJob(
+                buffer[first - buffer_start : stop - buffer_start].copy(), first / rate,
+                owned_from / rate, (owned_from + chunk) / rate,
+            )  # fmt: skip
+            owned_from += chunk
+            drop = owned_from - context - buffer_start
+            if drop > 0:
+                buffer = buffer[drop:]
+                buffer_start += drop
+    if total == 0:
+        raise SpeechError("audio holds no samples")
+    if owned_from < total:
+        first = max(0, owned_from - context)
+        yield _ChunkJob(
+            buffer[first - buffer_start :].copy(), first / rate, owned_from / rate, np.inf
+        )
+
+
+def _decode_job(frontend: PhonemeFrontend, job: _ChunkJob) -> list[PhonemeSegment]:
+    out = []
+    for seg in frontend.segments(Audio(job.samples, SPEECH_RATE_HZ)):
+        start, end = seg.start + job.offset_s, seg.end + job.offset_s
+        if job.owned_from_s <= (start + end) / 2 < job.owned_to_s:
+            out.append(PhonemeSegment(seg.phoneme, start, end))
+    return out
+
+
+_WORKER_FRONTEND: PhonemeFrontend | None = None
+
+
+def _init_worker(config: dict[str, Any]) -> None:
+    global _WORKER_FRONTEND
+    _WORKER_FRONTEND = PhonemeFrontend(config["beam"], config["language_weight"])
+
+
+def _decode_in_worker(job: _ChunkJob) -> list[PhonemeSegment]:
+    assert _WORKER_FRONTEND is not None
+    return _decode_job(_WORKER_FRONTEND, job)
+
+
 def segments_chunked(
     frontend: PhonemeFrontend,
     blocks: Iterable[NDArray[np.float32]],
     chunk_s: float = 30.0,
+    workers: int = 1,
 ) -> Iterator[PhonemeSegment]:
     """Timed phones of a long recording, decoded chunk by chunk with bounded memory.
 
@@ -185,40 +262,35 @@ def segments_chunked(
         frontend: the phoneme front-end.
         blocks: consecutive 16 kHz mono sample blocks.
         chunk_s: chunk length [s].
+        workers: decoder processes; chunks are independent, so ``workers`` of them decode in
+            parallel (at most ``2 * workers`` chunks in flight, so memory stays bounded).
 
     Yields:
         Segments in time order, times from the start of the recording [s].
     """
     chunk = max(1, round(chunk_s * SPEECH_RATE_HZ))
     context = round(frontend.context_s * SPEECH_RATE_HZ)
-    buffer = np.zeros(0, np.float32)
-    buffer_start = 0
-    owned_from = 0  # first sample whose segments have not been yielded
-    total = 0
+    jobs = _chunk_jobs(blocks, chunk, context)
+    first = next(jobs)
+    second = next(jobs, None)
+    if workers <= 1 or second is None:  # a short file is not worth starting workers for
+        for job in (first, *(() if second is None else (second,))):
+            yield from _decode_job(frontend, job)
+        for job in jobs:
+            yield from _decode_job(frontend, job)
+        return
+    import itertools
+    import multiprocessing
+    from collections import deque
+    from concurrent.futures import Future, ProcessPoolExecutor
 
-    def decode(first: int, stop: int, owned_stop: int | None) -> Iterator[PhonemeSegment]:
-        piece = buffer[first - buffer_start : stop - buffer_start]
-        offset = first / SPEECH_RATE_HZ
-        lo = owned_from / SPEECH_RATE_HZ
-        hi = np.inf if owned_stop is None else owned_stop / SPEECH_RATE_HZ
-        for seg in frontend.segments(Audio(piece, SPEECH_RATE_HZ)):
-            start, end = seg.start + offset, seg.end + offset
-            if lo <= (start + end) / 2 < hi:
-                yield PhonemeSegment(seg.phoneme, start, end)
-
-    for block in blocks:
-        block = np.asarray(block, np.float32)
-        total += len(block)
-        buffer = np.concatenate([buffer, block])
-        while buffer_start + len(buffer) >= owned_from + chunk + context:
-            first = max(0, owned_from - context)
-            yield from decode(first, owned_from + chunk + context, owned_from + chunk)
-            owned_from += chunk
-            drop = owned_from - context - buffer_start
-            if drop > 0:
-                buffer = buffer[drop:]
-                buffer_start += drop
-    if total == 0:
-        raise SpeechError("audio holds no samples")
-    if owned_from < total:
-        yield from decode(max(0, owned_from - context), total, None)
+    # fork: no torch is loaded on this path, and workers start in milliseconds.
+    context_mp = multiprocessing.get_context("fork")
+    with ProcessPoolExecutor(workers, context_mp, _init_worker, (frontend.config(),)) as pool:
+        pending: deque[Future[list[PhonemeSegment]]] = deque()
+        for job in itertools.chain((first, second), jobs):
+            pending.append(pool.submit(_decode_in_worker, job))
+            while len(pending) >= 2 * workers:
+                yield from pending.popleft().result()
+        while pending:
+            yield from pending.popleft().result()
