@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import os
 from pathlib import Path
 
 import numpy as np
@@ -47,6 +48,9 @@ def test_simulate_writes_resampled_streamed_npz(tiny_spec, robot: Path, tmp_path
         np.testing.assert_allclose(vertices, tiny_spec.neutral + skin, atol=1e-7)
         assert np.abs(vertices - tiny_spec.neutral).max() > 1e-3  # the jaw moved
     assert not list(tmp_path.glob(".out.npz.*"))
+    umask = os.umask(0)
+    os.umask(umask)
+    assert out.stat().st_mode & 0o777 == 0o666 & ~umask  # like any file the user writes
 
 
 def test_no_skin_and_smooth(robot: Path, tmp_path: Path) -> None:

@@ -23,8 +23,10 @@ if TYPE_CHECKING:
 
 HELP = "drive a simulated robot with a coefficient file"
 
-#: Frames per IK / simulation chunk (bounds memory for long files).
+#: Frames per IK chunk and per skin chunk (bound memory for long files: a skin chunk of the
+#: FLAME rig's 5023 vertices holds ~100 MB of temporaries).
 CHUNK_FRAMES = 2048
+SKIN_CHUNK_FRAMES = 256
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
@@ -106,6 +108,9 @@ class NpzStreamWriter:
         try:
             with open(self._temporary, "rb+") as handle:
                 os.fsync(handle.fileno())
+            umask = os.umask(0)
+            os.umask(umask)
+            os.chmod(self._temporary, 0o666 & ~umask)  # as a plain open() would have made it
             os.replace(self._temporary, self.path)
         except OSError as error:
             self._temporary.unlink(missing_ok=True)
@@ -198,8 +203,8 @@ def run(args: argparse.Namespace) -> int:
         else:
             shape = (count, len(spec.neutral), 3)
             with archive.stream("vertices", shape, np.dtype(np.float32)) as vertices:
-                for start in range(0, count, CHUNK_FRAMES):
-                    part = slice(start, start + CHUNK_FRAMES)
+                for start in range(0, count, SKIN_CHUNK_FRAMES):
+                    part = slice(start, start + SKIN_CHUNK_FRAMES)
                     state = simulator.run(commands[part], with_skin=True)
                     servo[part] = state.servo_commands
                     assert state.skin is not None
