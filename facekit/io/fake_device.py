@@ -16,13 +16,17 @@ can check that nothing beyond the limits was ever sent.
 
 from __future__ import annotations
 
+import fcntl
 import hashlib
 import os
 import select
 import shutil
 import signal
+import struct
 import subprocess
+import termios
 import threading
+import time
 import tty
 from pathlib import Path
 from typing import NamedTuple
@@ -214,7 +218,21 @@ class FakeDevice:
             self._thread = threading.Thread(target=self._misbehave, daemon=True)
             self._thread.start()
 
+    def _drain(self, timeout_s: float = 1.0) -> None:
+        """Wait (briefly) until the device has read what the host wrote: a test that stops the
+        device right after the host's last frame must still find that frame in the log."""
+        if self._master is None or self._process is None:
+            return
+        deadline = time.monotonic() + timeout_s
+        while time.monotonic() < deadline and self._process.poll() is None:
+            waiting = struct.unpack("i", fcntl.ioctl(self._master, termios.FIONREAD, b"\0" * 4))[0]
+            if waiting == 0:
+                time.sleep(0.01)  # and let it finish the frame it is on
+                return
+            time.sleep(0.002)
+
     def _end_behaviour(self) -> None:
+        self._drain()
         if self._process is not None:
             self._process.send_signal(signal.SIGTERM)
             try:
