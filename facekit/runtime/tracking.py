@@ -30,7 +30,7 @@ from .simulator import Simulator
 FloatArray = NDArray[np.float64]
 
 #: Frames decoded and simulated at once (bounds memory for long sequences).
-CHUNK_FRAMES = 1024
+CHUNK_FRAMES = 256
 
 
 @dataclass(frozen=True)
