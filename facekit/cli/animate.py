@@ -35,6 +35,10 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
         "--robot", default=None, help="robot design folder to drive while streaming"
     )
     parser.add_argument(
+        "--backend", default="sim", choices=("sim", "serial"), help="--robot: servo backend"
+    )
+    parser.add_argument("--port", default=None, help="--robot --backend serial: e.g. /dev/ttyUSB0")
+    parser.add_argument(
         "--lookahead-ms",
         type=float,
         default=120.0,
