@@ -109,3 +109,18 @@ def test_import_is_light() -> None:
         [sys.executable, "-c", code], capture_output=True, text=True, check=True
     )
     assert result.stdout.strip() == "[]"
+
+
+def test_head_pose_in_the_file_drives_the_neck(tiny_spec, robot: Path, tmp_path: Path) -> None:
+    frames = 20
+    values = np.zeros((frames, len(BLENDSHAPE_NAMES)))
+    head = np.zeros((frames, 3))
+    head[:, 0] = np.radians(6.0)  # yaw; neck.yaw turns 30 deg per unit command
+    source = tmp_path / "head.csv"
+    write_coefficients(source, CoefficientSequence.from_rate(values, 25.0, head_pose=head))
+    out = tmp_path / "out.npz"
+    assert main(["simulate", str(robot), str(source), "-o", str(out), "--no-skin"]) == 0
+    neck = tiny_spec.neck_actuator_indices[0]
+    with np.load(out) as data:
+        np.testing.assert_allclose(data["commands"][:, neck], 0.2)
+        assert not np.any(data["commands"][:, tiny_spec.face_actuator_indices])

@@ -291,3 +291,22 @@ def test_committed_designs_reach_every_blendshape(design: Path) -> None:
         skin = Simulator(spec, dynamics=True).run(ik.solve_batch(values)).skin
         rms = np.sqrt(np.mean(np.sum((skin[-1] - spec.blendshapes[b]) ** 2, axis=1)))
         assert rms < 0.1e-3, f"{design.name}: {name} reached to {rms * 1e3:.3f} mm RMS"
+
+
+def test_adversarial_targets_stream_inside_limits_and_rates(tiny_spec) -> None:
+    spec = _rotating_spec(tiny_spec)
+    ik = build_ik(spec)
+    transmissions = Transmissions.from_spec(spec)
+    limits = spec.command_limits
+    rng = np.random.default_rng(9)
+    previous = np.zeros(len(spec.actuators))
+    for k in range(60):
+        scale = [1e-4, 1e-2, 1.0, 100.0][k % 4]
+        if k % 3 == 0:
+            commands = ik.solve_targets(rng.normal(0, scale, (100, 3)))
+        else:
+            commands = ik.solve(rng.choice([0.0, 1.0], len(BLENDSHAPE_NAMES)))
+        low, high = transmissions.rate_bounds(previous)
+        assert np.all(commands >= limits[:, 0]) and np.all(commands <= limits[:, 1])
+        assert np.all(commands >= low - 1e-12) and np.all(commands <= high + 1e-12)
+        previous = commands
