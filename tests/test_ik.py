@@ -142,6 +142,15 @@ def test_box_qp_matches_bvls_on_random_problems() -> None:
     exact = qp.solve_bvls(q, lower, upper)
     np.testing.assert_allclose(fast, exact, atol=1e-7)
     assert np.all(fast >= lower) and np.all(fast <= upper)
+    assert qp.fallbacks < 10  # active sets cycle rarely, even for this dense random H
+    # with no room to iterate every frame takes the fallback, and gets the same answer
+    hurried = BoxQP(qp.hessian, max_iterations=1)
+    np.testing.assert_allclose(hurried.solve(q, lower, upper, np.zeros_like(q)), exact, atol=1e-7)
+    assert hurried.fallbacks > 100
+    one = BoxQP(qp.hessian, max_iterations=1)
+    np.testing.assert_allclose(
+        one.solve(q[:1], lower[:1], upper[:1], q[:1] * 0), exact[:1], atol=1e-7
+    )
 
 
 @pytest.mark.parametrize("rotating", [False, True])
