@@ -14,6 +14,7 @@ present (tiled to ``--frames``), else from a smooth random stream.
 from __future__ import annotations
 
 import argparse
+import math
 import os
 import sys
 import time
@@ -210,7 +211,7 @@ def main() -> int:
     print(f"streaming vs batch at frame 2999: max |du| {agreement.max():.2e}")
 
     rate = spec.control_rate_hz
-    hold = max(1, round(0.5 * rate))
+    hold = max(1, math.ceil(0.5 * rate))
     worst_rms = 0.0
     worst_name = ""
     for b, name in enumerate(spec.blendshape_names):

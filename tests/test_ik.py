@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import dataclasses
+import math
 from pathlib import Path
 
 import numpy as np
@@ -157,7 +158,7 @@ def test_box_qp_matches_bvls_on_random_problems() -> None:
 def test_every_blendshape_is_reached_through_ik_and_fk(tiny_spec, rotating) -> None:
     spec = _rotating_spec(tiny_spec) if rotating else tiny_spec
     ik = build_ik(spec)
-    hold = round(0.5 * spec.control_rate_hz)
+    hold = math.ceil(0.5 * spec.control_rate_hz)
     for b, name in enumerate(spec.blendshape_names):
         values = np.zeros((hold, len(BLENDSHAPE_NAMES)))
         values[:, BLENDSHAPE_NAMES.index(name)] = 1.0
@@ -292,7 +293,7 @@ DESIGNS = sorted((Path(__file__).resolve().parents[1] / "designs").glob("*/robot
 def test_committed_designs_reach_every_blendshape(design: Path) -> None:
     spec = load_spec(design)
     ik = build_ik(spec)
-    hold = round(0.5 * spec.control_rate_hz)
+    hold = math.ceil(0.5 * spec.control_rate_hz)
     for b, name in enumerate(spec.blendshape_names):
         values = np.zeros((hold, len(BLENDSHAPE_NAMES)))
         values[:, BLENDSHAPE_NAMES.index(name)] = 1.0
