@@ -25,6 +25,9 @@ from ..design.control_points import ControlPoint
 from ..errors import FacekitError, OutputError, SpecError
 from .model import SPEC_VERSION, RobotSpec, ServoModel
 
+#: libyaml's safe loader where PyYAML was built with it (several times faster), else PyYAML's.
+_SAFE_LOADER = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
+
 YAML_NAME = "robot.yaml"
 NPZ_NAME = "robot.npz"
 
@@ -347,7 +350,7 @@ def load_spec(directory: str | os.PathLike[str]) -> RobotSpec:
             raise SpecError(f"{path} not found: a spec folder holds {YAML_NAME} and {NPZ_NAME}")
     try:
         with open(yaml_path, encoding="utf-8") as stream:
-            document = yaml.safe_load(stream)
+            document = yaml.load(stream, Loader=_SAFE_LOADER)
     except (OSError, yaml.YAMLError) as error:
         raise SpecError(f"{yaml_path}: not valid YAML: {error}") from error
     fields = _Fields(yaml_path)
