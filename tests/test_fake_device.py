@@ -123,6 +123,7 @@ def test_device_replaced_by_garbage_is_reported_not_fatal(  # type: ignore[no-un
     for k in range(1, 12):
         backend.send(wave(tiny_spec, k))
         time.sleep(0.01)
+    time.sleep(0.3)  # the background attempt ends within its 0.1 s handshake timeout
     status = backend.status()
     backend.close()
     bad.vanish()
@@ -223,18 +224,23 @@ def test_board_that_crashes_behind_an_open_port_is_detected(  # type: ignore[no-
         tiny_spec, device.port, on_event=events.append, timeout_s=0.15, reconnect_interval_s=0.3
     )
     backend.open()
-    for k in range(60):
+    longest = 0.0
+    for k in range(75):
         if k == 5:
             device.become("garbage")  # the port stays open, the firmware is gone
-        if k == 30:
+        if k == 45:
             device.become("firmware")  # the board reboots
+        start = time.monotonic()
         backend.send(wave(tiny_spec, k))
+        longest = max(longest, time.monotonic() - start)
         time.sleep(0.02)
     status = backend.status()
     backend.close()
     device.vanish()
     assert any("no valid answer" in e for e in events)
     assert any("not facekit frames" in e for e in events)  # the reconnection saw the garbage
+    # the attempts (0.15 s handshakes) ran in the background: no send waited for one
+    assert longest < 0.15
     assert status.connected and status.reconnects == 1
     assert status.frames_dropped > 0
     assert_within_limits(tiny_spec, device)

@@ -10,11 +10,14 @@ reported (``on_event`` and :meth:`SerialBackend.status`), frames are counted as 
 the backend reconnects every ``reconnect_interval_s``, repeating the whole handshake (limits
 and a latched e-stop included) before it sends another pulse. A port that stays open while
 nothing valid comes back for ``timeout_s`` (a crashed board, garbage) is treated the same way.
+Reconnection attempts run on a background thread, so a board that takes seconds to come back
+never stalls the control loop; the new connection is taken over by the next ``send``.
 """
 
 from __future__ import annotations
 
 import contextlib
+import threading
 import time
 from collections.abc import Callable, Mapping
 from typing import Any
@@ -48,6 +51,86 @@ BAUD_RATE = 115200
 
 #: Largest number of limit records in one SET_LIMITS frame.
 _LIMITS_PER_FRAME = (MAX_PAYLOAD - 2) // 8
+
+
+class _Connection:
+    """One open port: framing, sequence numbers and request/answer, used by one thread."""
+
+    def __init__(
+        self, port: Any, name: str, timeout_s: float, clock: Callable[[], float], seq: int
+    ) -> None:
+        self.port = port
+        self.name = name
+        self.timeout_s = timeout_s
+        self.clock = clock
+        self.parser = FrameParser()
+        self.seq = seq
+        self.last_answer = clock()
+        self.device: DeviceStatus | None = None
+        self.problems: list[str] = []
+
+    def write(self, message: int, payload: bytes) -> int:
+        self.seq = (self.seq + 1) & 0xFFFF
+        self.port.write(encode_frame(message, self.seq, payload))
+        return self.seq
+
+    def read(self) -> list[Frame]:
+        waiting = self.port.in_waiting
+        data = self.port.read(waiting) if waiting else b""
+        frames = self.parser.feed(data) if data else []
+        for frame in frames:
+            self.last_answer = self.clock()
+            if frame.type == MessageType.STATUS:
+                try:
+                    self.device = decode_status(frame.payload)
+                except ServoIOError as error:
+                    self.problems.append(f"serial: {error}")
+        return frames
+
+    def request(
+        self, message: MessageType, payload: bytes, expect: MessageType, *, retry_s: float = 0.0
+    ) -> Frame:
+        """Send a frame and wait for its answer (same seq); raise if refused or silent.
+
+        With ``retry_s`` > 0 the frame is sent again (new seq) that often until answered: a
+        board that is still booting drops what it receives.
+        """
+        seqs = {self.write(message, payload)}
+        start = self.clock()
+        deadline = start + self.timeout_s
+        next_retry = start + retry_s
+        skipped_before = self.parser.skipped_bytes
+        while self.clock() < deadline:
+            if retry_s > 0 and self.clock() >= next_retry:
+                seqs.add(self.write(message, payload))
+                next_retry += retry_s
+            for frame in self.read():
+                if frame.seq not in seqs:
+                    continue
+                if frame.type == MessageType.STATUS:
+                    status = decode_status(frame.payload)
+                    if status.last_error is not DeviceError.NONE:
+                        raise ServoIOError(
+                            f"device on {self.name} refused {message.name}: "
+                            f"{status.last_error.name}"
+                        )
+                if frame.type == expect:
+                    return frame
+            time.sleep(0.002)
+        noise = self.parser.skipped_bytes - skipped_before
+        hint = (
+            f"; it sent {noise} bytes that are not facekit frames (wrong baud rate, or not the "
+            "facekit firmware?)"
+            if noise
+            else "; is the facekit firmware flashed and the board powered?"
+        )
+        raise ServoIOError(
+            f"no answer to {message.name} from {self.name} within {self.timeout_s:g} s{hint}"
+        )
+
+    def close(self) -> None:
+        with contextlib.suppress(Exception):  # a dead port may fail to close in any way
+            self.port.close()
 
 
 class SerialBackend(BaseBackend):
@@ -96,28 +179,33 @@ class SerialBackend(BaseBackend):
             raise ServoIOError(
                 f"channel {max(self._channels)} is beyond the firmware's {MAX_CHANNELS} channels"
             )
-        self._serial: Any = None
-        self._parser = FrameParser()
-        self._seq = 0
+        self._link: _Connection | None = None
         self._device: DeviceStatus | None = None
-        self._next_attempt = 0.0
+        self._seq = 0
         self._ever_connected = False
         self._failure_reported = False
-        self._last_answer = 0.0
+        self._next_attempt = 0.0
+        # reconnection in the background: the worker hands over a connection or a failure
+        self._lock = threading.Lock()
+        self._worker: threading.Thread | None = None
+        self._handover: _Connection | ServoIOError | None = None
+        self._closing = threading.Event()
         self.firmware: tuple[int, int] | None = None
 
     # ------------------------------------------------------------------ connection
 
     @property
     def connected(self) -> bool:
-        return self._serial is not None
+        return self._link is not None
 
     def open(self) -> None:
         """Connect and handshake; raises ServoIOError with the reason if that fails."""
-        if self._serial is None:
-            self._connect()
+        if self._link is None:
+            self._closing.clear()
+            self._adopt(self._connect())
 
-    def _connect(self) -> None:
+    def _connect(self) -> _Connection:
+        """Open the port and handshake (any thread); the connection is not in use yet."""
         import serial
 
         try:
@@ -134,27 +222,23 @@ class SerialBackend(BaseBackend):
             port.open()
         except (serial.SerialException, OSError, ValueError) as error:
             raise ServoIOError(f"cannot open serial port {self.port}: {error}") from None
-        self._parser = FrameParser()
+        with self._lock:
+            seq = self._seq
+        link = _Connection(port, self.port, self.timeout_s, self.clock, seq)
         try:
             port.reset_input_buffer()
-            self._serial = port
-            self._handshake()
+            self._handshake(link)
         except (ServoIOError, serial.SerialException, OSError) as error:
-            self._serial = None
-            with contextlib.suppress(serial.SerialException, OSError):
-                port.close()
+            link.close()
             if isinstance(error, ServoIOError):
                 raise
             raise ServoIOError(
                 f"serial port {self.port} failed during the handshake: {error}"
             ) from None
-        self._last_answer = self.clock()
-        if self._ever_connected:
-            self.reconnects += 1
-        self._ever_connected = True
+        return link
 
-    def _handshake(self) -> None:
-        hello = self._request(MessageType.HELLO, b"", MessageType.HELLO_REPLY, retry_s=0.1)
+    def _handshake(self, link: _Connection) -> None:
+        hello = link.request(MessageType.HELLO, b"", MessageType.HELLO_REPLY, retry_s=0.1)
         info = decode_hello(hello.payload)
         if info.protocol_version != PROTOCOL_VERSION:
             raise ServoIOError(
@@ -167,100 +251,89 @@ class SerialBackend(BaseBackend):
                 f"{max(self._channels)}"
             )
         self.firmware = info.firmware
-        self._request(MessageType.CONFIG, self._config, MessageType.STATUS)
-        for run in contiguous_runs(list(self._device_limits)):
+        link.request(MessageType.CONFIG, self._config, MessageType.STATUS)
+        self._send_limits(link, dict(self._device_limits))
+        if self._estopped:
+            link.request(MessageType.ESTOP, estop_payload(True), MessageType.STATUS)
+
+    @staticmethod
+    def _send_limits(link: _Connection, limits: dict[int, ChannelLimits]) -> None:
+        for run in contiguous_runs(list(limits)):
             for start in range(0, len(run), _LIMITS_PER_FRAME):
                 chunk = run[start : start + _LIMITS_PER_FRAME]
-                payload = set_limits_payload({c: self._device_limits[c] for c in chunk})
-                self._request(MessageType.SET_LIMITS, payload, MessageType.STATUS)
-        if self._estopped:
-            self._request(MessageType.ESTOP, estop_payload(True), MessageType.STATUS)
+                payload = set_limits_payload({c: limits[c] for c in chunk})
+                link.request(MessageType.SET_LIMITS, payload, MessageType.STATUS)
 
-    def _next_seq(self) -> int:
-        self._seq = (self._seq + 1) & 0xFFFF
-        return self._seq
-
-    def _write(self, message: int, payload: bytes) -> int:
-        seq = self._next_seq()
-        self._serial.write(encode_frame(message, seq, payload))
-        return seq
-
-    def _request(
-        self, message: MessageType, payload: bytes, expect: MessageType, *, retry_s: float = 0.0
-    ) -> Frame:
-        """Send a frame and wait for its answer (same seq); raise if refused or silent.
-
-        With ``retry_s`` > 0 the frame is sent again (new seq) that often until answered: a
-        board that is still booting drops what it receives.
-        """
-        seqs = {self._write(message, payload)}
-        start = self.clock()
-        deadline = start + self.timeout_s
-        next_retry = start + retry_s
-        skipped_before = self._parser.skipped_bytes
-        while self.clock() < deadline:
-            if retry_s > 0 and self.clock() >= next_retry:
-                seqs.add(self._write(message, payload))
-                next_retry += retry_s
-            for frame in self._read():
-                if frame.seq not in seqs:
-                    continue
-                if frame.type == MessageType.STATUS:
-                    status = decode_status(frame.payload)
-                    if status.last_error is not DeviceError.NONE:
-                        raise ServoIOError(
-                            f"device on {self.port} refused {message.name}: "
-                            f"{status.last_error.name}"
-                        )
-                if frame.type == expect:
-                    return frame
-            time.sleep(0.002)
-        noise = self._parser.skipped_bytes - skipped_before
-        hint = (
-            f"; it sent {noise} bytes that are not facekit frames (wrong baud rate, or not the "
-            "facekit firmware?)"
-            if noise
-            else "; is the facekit firmware flashed and the board powered?"
-        )
-        raise ServoIOError(
-            f"no answer to {message.name} from {self.port} within {self.timeout_s:g} s{hint}"
-        )
-
-    def _read(self) -> list[Frame]:
-        waiting = self._serial.in_waiting
-        data = self._serial.read(waiting) if waiting else b""
-        frames = self._parser.feed(data) if data else []
-        for frame in frames:
-            self._last_answer = self.clock()
-            if frame.type == MessageType.STATUS:
-                try:
-                    self._device = decode_status(frame.payload)
-                except ServoIOError as error:
-                    self.report(f"serial: {error}")
-        return frames
+    def _adopt(self, link: _Connection) -> None:
+        """Start using a connection (main thread)."""
+        self._link = link
+        link.last_answer = self.clock()
+        if self._ever_connected:
+            self.reconnects += 1
+            self._failure_reported = False
+            self.report(f"serial port {self.port} reconnected")
+        self._ever_connected = True
+        if self._estopped:  # latched while the handshake ran
+            link.write(MessageType.ESTOP, estop_payload(True))
 
     def _lost(self, error: BaseException) -> None:
         self.report(f"serial port {self.port} lost ({error}); reconnecting")
-        port, self._serial = self._serial, None
-        with contextlib.suppress(Exception):  # a dead port may fail to close in any way
-            port.close()
+        link, self._link = self._link, None
+        if link is not None:
+            self._remember(link)
+            link.close()
         self._next_attempt = self.clock() + self.reconnect_interval_s
 
-    def _try_reconnect(self) -> bool:
-        now = self.clock()
-        if now < self._next_attempt:
-            return False
-        self._next_attempt = now + self.reconnect_interval_s
+    def _remember(self, link: _Connection) -> None:
+        with self._lock:
+            self._seq = link.seq
+        for problem in link.problems:
+            self.report(problem)
+        link.problems.clear()
+        if link.device is not None:
+            self._device = link.device
+
+    def _take_handover(self) -> None:
+        """Adopt a finished background attempt, or report its failure (main thread)."""
+        with self._lock:
+            handover, self._handover = self._handover, None
+        if handover is None:
+            return
+        self._worker = None
+        if isinstance(handover, _Connection):
+            if self._link is None:
+                self._adopt(handover)
+            else:
+                handover.close()
+        elif not self._failure_reported:  # one message per outage, not one per attempt
+            self.report(f"serial: reconnect failed, still trying: {handover}")
+            self._failure_reported = True
+
+    def _reconnect_in_background(self) -> None:
+        """Take over a finished attempt, or start one when it is time (main thread)."""
+        self._take_handover()
+        if self._link is not None or self._worker is not None:
+            return
+        if self.clock() < self._next_attempt:
+            return
+        self._next_attempt = self.clock() + self.reconnect_interval_s
+        self._worker = threading.Thread(
+            target=self._attempt, name=f"facekit-serial-reconnect {self.port}", daemon=True
+        )
+        self._worker.start()
+
+    def _attempt(self) -> None:
+        result: _Connection | ServoIOError
         try:
-            self._connect()
+            result = self._connect()
         except ServoIOError as error:
-            if not self._failure_reported:  # one message per outage, not one per attempt
-                self.report(f"serial: reconnect failed, still trying: {error}")
-                self._failure_reported = True
-            return False
-        self._failure_reported = False
-        self.report(f"serial port {self.port} reconnected")
-        return True
+            result = error
+        with self._lock:
+            if self._closing.is_set():
+                if isinstance(result, _Connection):
+                    result.close()
+                return
+            self._handover = result
 
     # ------------------------------------------------------------------ interface
 
@@ -301,38 +374,37 @@ class SerialBackend(BaseBackend):
                 raise ServoIOError(f"channel {channel} is not one of the spec's channels")
             record.check(channel)
         self._device_limits.update(limits)
-        if self._serial is None:
-            return
-        for run in contiguous_runs(list(limits)):
-            for start in range(0, len(run), _LIMITS_PER_FRAME):
-                chunk = run[start : start + _LIMITS_PER_FRAME]
-                payload = set_limits_payload({c: self._device_limits[c] for c in chunk})
-                self._request(MessageType.SET_LIMITS, payload, MessageType.STATUS)
+        if self._link is not None:
+            self._send_limits(self._link, dict(limits))
 
     def _send_pulses(self, pulses: dict[int, int]) -> None:
         import serial
 
-        if self._serial is None and not self._try_reconnect():
+        if self._link is None:
+            self._reconnect_in_background()
+        link = self._link
+        if link is None:
             self.frames_dropped += 1
             return
         try:
-            self._write(MessageType.SET_PULSES, set_pulses_payload(pulses))
-            self._read()
+            link.write(MessageType.SET_PULSES, set_pulses_payload(pulses))
+            link.read()
         except (serial.SerialException, OSError) as error:
             self._lost(error)
             self.frames_dropped += 1
             return
         self.frames_sent += 1
-        silent = self.clock() - self._last_answer
+        self._remember(link)
+        silent = self.clock() - link.last_answer
         if silent > self.timeout_s:
             # the port is open but nothing valid comes back: a crashed or confused board
             self._lost(ServoIOError(f"no valid answer for {silent:.1f} s"))
             return
-        device = self._device
+        device = link.device
         if device is not None and device.last_error is DeviceError.NO_LIMITS:
             # the board reset behind our back: it forgot its limits
             self.report(f"device on {self.port} lost its limits (reset?); handshaking again")
-            self._device = None
+            link.device = self._device = None
             self._lost(ServoIOError("device reset"))
             self._next_attempt = 0.0
 
@@ -340,10 +412,10 @@ class SerialBackend(BaseBackend):
         import serial
 
         super().estop(engaged)
-        if self._serial is None:
-            return  # applied by the handshake on reconnection
+        if self._link is None:
+            return  # applied by the handshake (or the takeover) on reconnection
         try:
-            self._write(MessageType.ESTOP, estop_payload(engaged))
+            self._link.write(MessageType.ESTOP, estop_payload(engaged))
         except (serial.SerialException, OSError) as error:
             self._lost(error)
 
@@ -355,27 +427,42 @@ class SerialBackend(BaseBackend):
         """
         import serial
 
-        if self._serial is None:
+        link = self._link
+        if link is None:
             raise ServoIOError(f"serial port {self.port} is not connected")
         try:
-            frame = self._request(MessageType.STATUS_REQUEST, b"", MessageType.STATUS)
+            frame = link.request(MessageType.STATUS_REQUEST, b"", MessageType.STATUS)
         except (serial.SerialException, OSError) as error:
             self._lost(error)
             raise ServoIOError(f"serial port {self.port} lost while polling: {error}") from None
+        self._remember(link)
         return decode_status(frame.payload)
 
     def status(self) -> BackendStatus:
-        if self._serial is not None:
+        if self._link is None:
+            self._take_handover()
+        link = self._link
+        if link is not None:
             import serial
 
             try:
-                self._read()
+                link.read()
+                self._remember(link)
             except (serial.SerialException, OSError) as error:
                 self._lost(error)
         return super().status()._replace(device=self._device)
 
     def close(self) -> None:
-        port, self._serial = self._serial, None
-        if port is not None:
-            with contextlib.suppress(Exception):  # closing a dead port must not raise
-                port.close()
+        self._closing.set()
+        worker = self._worker
+        if worker is not None:  # an attempt in flight ends within its handshake timeout
+            worker.join(timeout=self.timeout_s + 1.0)
+            self._worker = None
+        with self._lock:
+            handover, self._handover = self._handover, None
+        if isinstance(handover, _Connection):
+            handover.close()
+        link, self._link = self._link, None
+        if link is not None:
+            self._remember(link)
+            link.close()
