@@ -84,9 +84,17 @@ def live_link_csv_name(name: str) -> str:
     return name[0].upper() + name[1:]
 
 
+#: Shapes whose Left/Right is the direction of the motion, not a side of the face: the
+#: ``_L``/``_R`` spelling keeps them unchanged.
+DIRECTIONAL_NAMES: tuple[str, ...] = ("jawLeft", "jawRight", "mouthLeft", "mouthRight")
+
+
 def suffix_name(name: str) -> str:
-    """Unreal/OpenRoboExp spelling of an ARKit name: ``eyeBlinkLeft`` -> ``eyeBlink_L``."""
+    """Unreal/OpenRoboExp spelling of an ARKit name: ``eyeBlinkLeft`` -> ``eyeBlink_L``;
+    ``jawLeft``, ``jawRight``, ``mouthLeft`` and ``mouthRight`` keep their names."""
     require_arkit_name(name)
+    if name in DIRECTIONAL_NAMES:
+        return name
     if name.endswith("Left"):
         return name[: -len("Left")] + "_L"
     if name.endswith("Right"):
@@ -96,7 +104,13 @@ def suffix_name(name: str) -> str:
 
 _ALIASES: dict[str, str] = {}
 for _name in ARKIT_NAMES:
-    for _alias in (_name, live_link_csv_name(_name), suffix_name(_name)):
+    # Some tools also write the directional shapes with suffixes (``jaw_L``); accept those too.
+    _naive = (
+        _name.replace("Left", "_L").replace("Right", "_R")
+        if _name.endswith(("Left", "Right"))
+        else _name
+    )
+    for _alias in (_name, live_link_csv_name(_name), suffix_name(_name), _naive):
         _ALIASES[_alias] = _name
         _ALIASES[_alias.lower()] = _name
 

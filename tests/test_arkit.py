@@ -62,7 +62,8 @@ def test_every_spelling_maps_back_to_the_arkit_name(name: str) -> None:
 def test_suffix_spelling_of_left_right_names() -> None:
     assert suffix_name("eyeBlinkLeft") == "eyeBlink_L"
     assert suffix_name("mouthSmileRight") == "mouthSmile_R"
-    assert suffix_name("mouthLeft") == "mouth_L"
+    assert suffix_name("mouthLeft") == "mouthLeft"  # a direction, not a side
+    assert suffix_name("jawRight") == "jawRight"
     assert suffix_name("jawOpen") == "jawOpen"
     assert canonical_name("browOuterUp_R") == "browOuterUpRight"
     assert canonical_name("jaw_L") == "jawLeft"

@@ -7,13 +7,12 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from facekit.arkit import BLENDSHAPE_NAMES, LIVE_LINK_CSV_NAMES, LIVE_LINK_POSE_NAMES
+from facekit.arkit import BLENDSHAPE_NAMES, LIVE_LINK_CSV_NAMES, LIVE_LINK_POSE_NAMES, suffix_name
 from facekit.errors import CoefficientFileError, InvalidChoiceError, OutputError
 from facekit.io.coefficients import (
     OPENROBOEXP_NAMES,
     CoefficientSequence,
     livelink_timecode,
-    openroboexp_name,
     read_coefficients,
     resample,
     write_coefficients,
@@ -49,7 +48,7 @@ def test_reads_openroboexp_clips(speech_dir: Path, clip: str) -> None:
     assert sequence.rate_hz == 25.0
     np.testing.assert_array_equal(sequence.time, [float(r[1]) / 1000 for r in rows])
     for name in ("jawOpen", "mouthSmileLeft", "eyeBlinkRight", "mouthLeft", "browInnerUp"):
-        column = header.index(openroboexp_name(name)) + 11
+        column = header.index(suffix_name(name)) + 11
         np.testing.assert_array_equal(sequence.channel(name), [float(r[column]) for r in rows])
     assert sequence.head_pose is not None and sequence.head_pose.shape == (len(rows), 3)
     # the paper model's output has real speech motion in the jaw
@@ -59,7 +58,7 @@ def test_reads_openroboexp_clips(speech_dir: Path, clip: str) -> None:
 def test_openroboexp_header_order_matches_the_shared_files(speech_dir: Path) -> None:
     for clip in CLIPS:
         header = (speech_dir / f"{clip}.openroboexp.txt").read_text().splitlines()[0]
-        assert header.split(",")[1:] == [openroboexp_name(n) for n in OPENROBOEXP_NAMES]
+        assert header.split(",")[1:] == [suffix_name(n) for n in OPENROBOEXP_NAMES]
 
 
 def test_shared_clip_resamples_to_other_rates(speech_dir: Path) -> None:

@@ -910,7 +910,7 @@ actuators:
     max_pulse_us: 1617.0
     neutral_pulse_us: 1500.0
     direction: 1
-    angle_range_deg: 180.0
+    angle_range_deg: 21.060000000000002
 - name: jaw.a1
   module: jaw
   control_point: jaw
@@ -938,7 +938,7 @@ actuators:
     max_pulse_us: 1546.0
     neutral_pulse_us: 1500.0
     direction: -1
-    angle_range_deg: 180.0
+    angle_range_deg: 21.060000000000002
 - name: jaw.a2
   module: jaw
   control_point: jaw
@@ -966,7 +966,7 @@ actuators:
     max_pulse_us: 1506.0
     neutral_pulse_us: 1500.0
     direction: 1
-    angle_range_deg: 180.0
+    angle_range_deg: 20.970000000000002
 - name: eyeball_left.a0
   module: face
   control_point: eyeball_left
@@ -994,7 +994,7 @@ actuators:
     max_pulse_us: 1617.0
     neutral_pulse_us: 1500.0
     direction: -1
-    angle_range_deg: 180.0
+    angle_range_deg: 21.060000000000002
 - name: eyeball_left.a1
   module: face
   control_point: eyeball_left
@@ -1022,7 +1022,7 @@ actuators:
     max_pulse_us: 1617.0
     neutral_pulse_us: 1500.0
     direction: 1
-    angle_range_deg: 180.0
+    angle_range_deg: 21.060000000000002
 - name: eyeball_right.a0
   module: face
   control_point: eyeball_right
@@ -1050,7 +1050,7 @@ actuators:
     max_pulse_us: 1617.0
     neutral_pulse_us: 1500.0
     direction: -1
-    angle_range_deg: 180.0
+    angle_range_deg: 21.060000000000002
 - name: eyeball_right.a1
   module: face
   control_point: eyeball_right
@@ -1078,7 +1078,7 @@ actuators:
     max_pulse_us: 1617.0
     neutral_pulse_us: 1500.0
     direction: 1
-    angle_range_deg: 180.0
+    angle_range_deg: 21.060000000000002
 - name: brow_left_0.a0
   module: face
   control_point: brow_left_0
@@ -1106,7 +1106,7 @@ actuators:
     max_pulse_us: 1578.0
     neutral_pulse_us: 1500.0
     direction: -1
-    angle_range_deg: 180.0
+    angle_range_deg: 20.970000000000002
 - name: brow_right_0.a0
   module: face
   control_point: brow_right_0
@@ -1134,7 +1134,7 @@ actuators:
     max_pulse_us: 1578.0
     neutral_pulse_us: 1500.0
     direction: 1
-    angle_range_deg: 180.0
+    angle_range_deg: 20.970000000000002
 - name: brow_left_1.a0
   module: face
   control_point: brow_left_1
@@ -1162,7 +1162,7 @@ actuators:
     max_pulse_us: 1611.0
     neutral_pulse_us: 1500.0
     direction: -1
-    angle_range_deg: 180.0
+    angle_range_deg: 20.970000000000002
 - name: brow_right_1.a0
   module: face
   control_point: brow_right_1
@@ -1190,7 +1190,7 @@ actuators:
     max_pulse_us: 1611.0
     neutral_pulse_us: 1500.0
     direction: 1
-    angle_range_deg: 180.0
+    angle_range_deg: 20.970000000000002
 - name: eyelid_left_0.a0
   module: face
   control_point: eyelid_left_0
@@ -1218,7 +1218,7 @@ actuators:
     max_pulse_us: 1684.0
     neutral_pulse_us: 1500.0
     direction: -1
-    angle_range_deg: 180.0
+    angle_range_deg: 20.970000000000002
 - name: eyelid_right_0.a0
   module: face
   control_point: eyelid_right_0
@@ -1246,7 +1246,7 @@ actuators:
     max_pulse_us: 1684.0
     neutral_pulse_us: 1500.0
     direction: 1
-    angle_range_deg: 180.0
+    angle_range_deg: 20.970000000000002
 - name: eyelid_left_1.a0
   module: face
   control_point: eyelid_left_1
@@ -1274,7 +1274,7 @@ actuators:
     max_pulse_us: 1694.0
     neutral_pulse_us: 1500.0
     direction: -1
-    angle_range_deg: 180.0
+    angle_range_deg: 20.970000000000002
 - name: eyelid_right_1.a0
   module: face
   control_point: eyelid_right_1
@@ -1302,7 +1302,7 @@ actuators:
     max_pulse_us: 1559.0
     neutral_pulse_us: 1500.0
     direction: 1
-    angle_range_deg: 180.0
+    angle_range_deg: 20.970000000000002
 - name: nose_left_0.a0
   module: face
   control_point: nose_left_0
@@ -1330,7 +1330,7 @@ actuators:
     max_pulse_us: 1522.0
     neutral_pulse_us: 1500.0
     direction: -1
-    angle_range_deg: 180.0
+    angle_range_deg: 20.970000000000002
 - name: nose_right_0.a0
   module: face
   control_point: nose_right_0
@@ -1358,7 +1358,7 @@ actuators:
     max_pulse_us: 1523.0
     neutral_pulse_us: 1500.0
     direction: 1
-    angle_range_deg: 180.0
+    angle_range_deg: 20.970000000000002
 - name: cheek_left_0.a0
   module: face
   control_point: cheek_left_0
@@ -1386,7 +1386,7 @@ actuators:
     max_pulse_us: 1524.0
     neutral_pulse_us: 1500.0
     direction: -1
-    angle_range_deg: 180.0
+    angle_range_deg: 20.970000000000002
 - name: cheek_left_0.a1
   module: face
   control_point: cheek_left_0
@@ -1414,7 +1414,7 @@ actuators:
     max_pulse_us: 1618.0
     neutral_pulse_us: 1500.0
     direction: 1
-    angle_range_deg: 180.0
+    angle_range_deg: 20.970000000000002
 - name: cheek_right_0.a0
   module: face
   control_point: cheek_right_0
@@ -1442,7 +1442,7 @@ actuators:
     max_pulse_us: 1524.0
     neutral_pulse_us: 1500.0
     direction: -1
-    angle_range_deg: 180.0
+    angle_range_deg: 20.970000000000002
 - name: mouth_left_0.a0
   module: face
   control_point: mouth_left_0
@@ -1470,7 +1470,7 @@ actuators:
     max_pulse_us: 1610.0
     neutral_pulse_us: 1500.0
     direction: 1
-    angle_range_deg: 180.0
+    angle_range_deg: 20.970000000000002
 - name: mouth_left_0.a1
   module: face
   control_point: mouth_left_0
@@ -1498,7 +1498,7 @@ actuators:
     max_pulse_us: 1574.0
     neutral_pulse_us: 1500.0
     direction: -1
-    angle_range_deg: 180.0
+    angle_range_deg: 21.060000000000002
 - name: mouth_right_0.a0
   module: face
   control_point: mouth_right_0
@@ -1526,7 +1526,7 @@ actuators:
     max_pulse_us: 1623.0
     neutral_pulse_us: 1500.0
     direction: 1
-    angle_range_deg: 180.0
+    angle_range_deg: 20.970000000000002
 - name: mouth_right_0.a1
   module: face
   control_point: mouth_right_0
@@ -1554,7 +1554,7 @@ actuators:
     max_pulse_us: 1659.0
     neutral_pulse_us: 1500.0
     direction: -1
-    angle_range_deg: 180.0
+    angle_range_deg: 20.970000000000002
 - name: mouth_left_1.a0
   module: face
   control_point: mouth_left_1
@@ -1582,7 +1582,7 @@ actuators:
     max_pulse_us: 1638.0
     neutral_pulse_us: 1500.0
     direction: 1
-    angle_range_deg: 180.0
+    angle_range_deg: 20.970000000000002
 - name: mouth_right_1.a0
   module: face
   control_point: mouth_right_1
@@ -1610,7 +1610,7 @@ actuators:
     max_pulse_us: 1595.0
     neutral_pulse_us: 1500.0
     direction: -1
-    angle_range_deg: 180.0
+    angle_range_deg: 20.970000000000002
 - name: mouth_left_2.a0
   module: face
   control_point: mouth_left_2
@@ -1638,7 +1638,7 @@ actuators:
     max_pulse_us: 1617.0
     neutral_pulse_us: 1500.0
     direction: 1
-    angle_range_deg: 180.0
+    angle_range_deg: 20.970000000000002
 - name: mouth_right_2.a0
   module: face
   control_point: mouth_right_2
@@ -1666,7 +1666,7 @@ actuators:
     max_pulse_us: 1616.0
     neutral_pulse_us: 1500.0
     direction: -1
-    angle_range_deg: 180.0
+    angle_range_deg: 20.970000000000002
 - name: neck.yaw
   module: neck
   control_point: ''
@@ -1694,7 +1694,7 @@ actuators:
     max_pulse_us: 2005.0
     neutral_pulse_us: 1500.0
     direction: 1
-    angle_range_deg: 180.0
+    angle_range_deg: 90.9
 - name: neck.pitch
   module: neck
   control_point: ''
@@ -1722,7 +1722,7 @@ actuators:
     max_pulse_us: 1783.0
     neutral_pulse_us: 1500.0
     direction: 1
-    angle_range_deg: 180.0
+    angle_range_deg: 50.940000000000005
 - name: neck.roll
   module: neck
   control_point: ''
@@ -1750,7 +1750,7 @@ actuators:
     max_pulse_us: 1728.0
     neutral_pulse_us: 1500.0
     direction: 1
-    angle_range_deg: 180.0
+    angle_range_deg: 41.04
 regions:
   eye:
     vertices: 488

@@ -87,15 +87,19 @@ def skin_metrics(
 def _calibration(
     half_range_deg: float, lower: float, upper: float, direction: int
 ) -> ServoCalibration:
+    """Pulse limits just around what the command limits need, at the servo's own us/deg."""
     per_degree = (PULSE_RANGE_US[1] - PULSE_RANGE_US[0]) / SERVO_ANGLE_RANGE_DEG
     neutral = 0.5 * (PULSE_RANGE_US[0] + PULSE_RANGE_US[1])
     ends = sorted(neutral + direction * per_degree * half_range_deg * np.array([lower, upper]))
+    minimum = float(np.floor(ends[0] - PULSE_MARGIN_US))
+    maximum = float(np.ceil(ends[1] + PULSE_MARGIN_US))
     return ServoCalibration(
-        min_pulse_us=float(np.floor(ends[0] - PULSE_MARGIN_US)),
-        max_pulse_us=float(np.ceil(ends[1] + PULSE_MARGIN_US)),
+        min_pulse_us=minimum,
+        max_pulse_us=maximum,
         neutral_pulse_us=neutral,
         direction=direction,
-        angle_range_deg=SERVO_ANGLE_RANGE_DEG,
+        # The rotation between the calibrated limits, so that us/deg stays the servo's own.
+        angle_range_deg=(maximum - minimum) / per_degree,
     )
 
 

@@ -80,16 +80,6 @@ OPENROBOEXP_POSE_VALUES = 10
 _INDEX = {name: i for i, name in enumerate(BLENDSHAPE_NAMES)}
 
 
-def openroboexp_name(name: str) -> str:
-    """OpenRoboExp's header spelling: ``_L``/``_R`` suffixes, except that ``jawLeft``,
-    ``jawRight``, ``mouthLeft`` and ``mouthRight`` (whose side *is* the motion) keep their names.
-    """
-    canonical = canonical_name(name)
-    if canonical in ("jawLeft", "jawRight", "mouthLeft", "mouthRight"):
-        return canonical
-    return suffix_name(canonical)
-
-
 def _check_rate(rate_hz: float, what: str) -> float:
     rate = float(rate_hz)
     if not (math.isfinite(rate) and RATE_RANGE_HZ[0] <= rate <= RATE_RANGE_HZ[1]):
@@ -445,7 +435,7 @@ def _read_openroboexp(table: _Table) -> CoefficientSequence:
             raise table.error(
                 0,
                 f"field {position} {name!r} is not a blendshape name; valid: "
-                f"{', '.join(openroboexp_name(n) for n in OPENROBOEXP_NAMES)}",
+                f"{', '.join(suffix_name(n) for n in OPENROBOEXP_NAMES)}",
             )
         names.append(canonical_name(name))
     if len(set(names)) != len(names):
@@ -579,7 +569,7 @@ def _lines(sequence: CoefficientSequence, format: str, timecode_fps: float) -> l
             )
             lines.append(row)
         return lines
-    header = ["bs", *(openroboexp_name(n) for n in OPENROBOEXP_NAMES)]
+    header = ["bs", *(suffix_name(n) for n in OPENROBOEXP_NAMES)]
     order = [_INDEX.get(n, -1) for n in OPENROBOEXP_NAMES]
     lines = [",".join(header)]
     for k in range(sequence.num_frames):
@@ -682,7 +672,6 @@ __all__ = [
     "livelink_row",
     "livelink_timecode",
     "nominal_rate",
-    "openroboexp_name",
     "read_coefficients",
     "resample",
     "write_coefficients",

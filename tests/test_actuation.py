@@ -1,0 +1,130 @@
+"""Actuation topology: allocation, directions, limits, transmissions and calibration."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from facekit.design.actuation import (
+    NECK_AXES,
+    PULSE_RANGE_US,
+    SERVO_ANGLE_RANGE_DEG,
+    ActuatorDirections,
+    build_actuators,
+    derive_directions,
+    normalise_directions,
+    servo_travel_deg,
+)
+from facekit.design.control_points import ControlPoint
+from facekit.design.optimise import fit_limits_into_bounds, reach_hull
+from facekit.errors import DesignError
+
+
+def _points() -> tuple[ControlPoint, ...]:
+    bounds_mm = np.full((3, 2), [-20.0, 20.0])
+    bounds_deg = np.full((3, 2), [-30.0, 30.0])
+    return (
+        ControlPoint(
+            "mouth_left_0", "mouth", "skin", np.zeros(3), np.eye(3), bounds_mm, bounds_deg, 0
+        ),
+        ControlPoint(
+            "mouth_right_0", "mouth", "skin", np.ones(3) * 0.01, np.eye(3), bounds_mm, bounds_deg, 1
+        ),
+        ControlPoint(
+            "jaw", "jaw", "joint", np.array([0, -0.03, -0.04]), np.eye(3), bounds_mm, bounds_deg
+        ),
+    )
+
+
+def _poses(rng: np.random.Generator) -> np.ndarray:
+    # The handles move along x and (less) y; the jaw rotates about x only.
+    poses = np.zeros((20, 3, 6))
+    poses[:, 0, 3] = rng.uniform(0, 0.01, 20)
+    poses[:, 0, 4] = rng.uniform(-0.002, 0.002, 20)
+    poses[:, 1, 3] = -poses[:, 0, 3]
+    poses[:, 1, 4] = poses[:, 0, 4]
+    poses[:, 2, 0] = rng.uniform(0, 0.4, 20)
+    return poses
+
+
+def test_allocation_gives_every_point_one_and_keeps_twins_together() -> None:
+    rng = np.random.default_rng(0)
+    metrics = np.stack([np.eye(6)] * 3)
+    directions = derive_directions(_points(), _poses(rng), metrics, np.ones(20), face_budget=5)
+    counts = np.bincount(directions.point_index, minlength=3)
+    assert counts.tolist() == [2, 2, 1], "the second servo goes to both mirror twins"
+    jaw = directions.pose_per_unit[directions.point_index == 2][0]
+    assert abs(jaw[0]) > 0.99 * np.linalg.norm(jaw), "the jaw's servo is its hinge rotation"
+
+
+def test_too_small_budget() -> None:
+    with pytest.raises(DesignError, match="each needs one"):
+        derive_directions(
+            _points(), np.zeros((4, 3, 6)), np.stack([np.eye(6)] * 3), np.ones(4), face_budget=2
+        )
+
+
+def test_normalised_commands_fit_their_limits_with_headroom() -> None:
+    rng = np.random.default_rng(1)
+    raw = ActuatorDirections(
+        np.array([0, 1]),
+        rng.normal(size=(2, 6)),
+        np.column_stack([rng.uniform(0, 3, 9), rng.uniform(-2, 5, 9)]),
+    )
+    directions, lower, upper = normalise_directions(raw)
+    assert lower[0] == 0.0, "all-positive commands give a one-sided (tendon) actuator"
+    assert lower[1] < 0 < upper[1]
+    assert np.all(directions.commands >= lower) and np.all(directions.commands <= upper)
+    assert np.all(np.maximum(-lower, upper) <= 1.0 + 1e-12)
+    # The poses themselves are unchanged by the rescaling.
+    np.testing.assert_allclose(
+        directions.commands[:, :, None] * directions.pose_per_unit[None],
+        raw.commands[:, :, None] * raw.pose_per_unit[None],
+    )
+
+
+def test_built_servos_cross_their_range_in_40_ms_and_pulse_inside_calibration() -> None:
+    rng = np.random.default_rng(2)
+    directions, lower, upper = normalise_directions(
+        derive_directions(_points(), _poses(rng), np.stack([np.eye(6)] * 3), np.ones(20), 5)
+    )
+    topology = build_actuators(_points(), directions, lower, upper, neck=True)
+    assert [a.module for a in topology.actuators].count("neck") == len(NECK_AXES)
+    assert topology.commands.shape == (20, len(topology.actuators))
+    per_degree = (PULSE_RANGE_US[1] - PULSE_RANGE_US[0]) / SERVO_ANGLE_RANGE_DEG
+    for actuator in topology.actuators:
+        calibration = actuator.calibration
+        assert calibration.microseconds_per_degree == pytest.approx(per_degree), (
+            "calibration keeps the servo's us/deg"
+        )
+        for command in (actuator.lower, actuator.upper, -5.0, 5.0):
+            assert (
+                calibration.min_pulse_us
+                <= float(actuator.pulse_us(command))
+                <= calibration.max_pulse_us
+            )
+        if actuator.module != "neck":
+            travel = float(
+                actuator.servo_angle_deg(actuator.upper) - actuator.servo_angle_deg(actuator.lower)
+            )
+            assert 0.99 * servo_travel_deg() <= travel <= servo_travel_deg() + 1e-9
+            assert travel * 0.12 / 60.0 <= 0.040 + 1e-12
+            # The full command range really turns the servo by that much.
+            span = float(actuator.pulse_us(actuator.upper) - actuator.pulse_us(actuator.lower))
+            assert abs(span) == pytest.approx(travel * per_degree)
+
+
+def test_limits_shrink_into_bounds() -> None:
+    point_index = np.array([0, 0])
+    pose_per_unit = np.array([[0, 0, 0, 0.02, 0, 0], [0, 0, 0, 0.01, 0.01, 0]])
+    lower, upper = np.array([-1.0, 0.0]), np.array([1.0, 1.0])
+    hull = reach_hull(1, point_index, pose_per_unit, lower, upper)
+    np.testing.assert_allclose(hull[0, 3], [-0.02, 0.03])
+    bounds = np.zeros((1, 6, 2))
+    bounds[0, :, 0], bounds[0, :, 1] = -0.01, 0.015
+    new_lower, new_upper = fit_limits_into_bounds(bounds, point_index, pose_per_unit, lower, upper)
+    shrunk = reach_hull(1, point_index, pose_per_unit, new_lower, new_upper)
+    assert np.all(shrunk[..., 0] >= bounds[..., 0] - 1e-12) and np.all(
+        shrunk[..., 1] <= bounds[..., 1] + 1e-12
+    )
+    assert new_upper[1] == pytest.approx(0.5)
