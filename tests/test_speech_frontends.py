@@ -143,3 +143,12 @@ def test_feature_cache_roundtrip(tmp_path: Path) -> None:
     assert np.array_equal(first, second)
     direct = np.concatenate(list(features_chunked(mel, iter_audio_blocks(path))))
     assert np.allclose(first, direct)
+
+
+def test_phonemes_config_roundtrip_and_validation() -> None:
+    frontend = build_frontend("phonemes", frame_step=2)
+    assert frontend_from_config(frontend.config()).config() == frontend.config()
+    with pytest.raises(SpeechError):
+        build_frontend("phonemes", frame_step=5)
+    with pytest.raises(SpeechError):
+        build_frontend("phonemes", beam=2.0)

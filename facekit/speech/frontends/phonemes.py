@@ -88,18 +88,27 @@ class PhonemeFrontend(Frontend):
     Args:
         beam: HMM beam; pruning beyond it speeds decoding but loses phones on hard audio.
         language_weight: weight of the phone language model against the acoustic score.
+        frame_step: search every n-th 10 ms frame (pocketsphinx ``ds``); 2 decodes about 1.3x
+            faster at a small cost in phone timing.
     """
 
     name: ClassVar[str] = "phonemes"
     context_s: ClassVar[float] = 1.0
 
-    def __init__(self, beam: float = 1e-20, language_weight: float = 2.0) -> None:
+    def __init__(
+        self, beam: float = 1e-20, language_weight: float = 2.0, frame_step: int = 1
+    ) -> None:
         if not (0 < beam < 1) or not language_weight > 0:
             raise SpeechError(
                 f"beam must lie in (0, 1) and language_weight be > 0, got {beam}, {language_weight}"
             )
+        if frame_step not in (1, 2, 3):
+            raise SpeechError(
+                f"frame_step must be 1, 2 or 3 (10 ms frames searched), got {frame_step}"
+            )
         self.beam = float(beam)
         self.language_weight = float(language_weight)
+        self.frame_step = int(frame_step)
         self._decoder: Any = None
 
     @property
@@ -107,7 +116,10 @@ class PhonemeFrontend(Frontend):
         return len(PHONE_CLASSES)
 
     def config(self) -> dict[str, Any]:
-        return {"name": self.name, "beam": self.beam, "language_weight": self.language_weight}
+        return {
+            "name": self.name, "beam": self.beam, "language_weight": self.language_weight,
+            "frame_step": self.frame_step,
+        }  # fmt: skip
 
     def _get_decoder(self) -> Any:
         """The incremental (streaming) decoder, kept across calls: live normalisation."""
@@ -135,7 +147,8 @@ class PhonemeFrontend(Frontend):
             raise SpeechError(f"pocketsphinx's bundled en-us model is missing under {root}")
         return pocketsphinx.Decoder(
             hmm=hmm, allphone=phone_lm, beam=self.beam, pbeam=self.beam,
-            lw=self.language_weight, cmn="live" if live else "batch", loglevel="FATAL",
+            lw=self.language_weight, ds=self.frame_step, cmn="live" if live else "batch",
+            loglevel="FATAL",
         )  # fmt: skip
 
     def segments(self, audio: Audio) -> list[PhonemeSegment]:
@@ -239,7 +252,9 @@ _WORKER_FRONTEND: PhonemeFrontend | None = None
 
 def _init_worker(config: dict[str, Any]) -> None:
     global _WORKER_FRONTEND
-    _WORKER_FRONTEND = PhonemeFrontend(config["beam"], config["language_weight"])
+    _WORKER_FRONTEND = PhonemeFrontend(
+        config["beam"], config["language_weight"], config.get("frame_step", 1)
+    )
 
 
 def _decode_in_worker(job: _ChunkJob) -> list[PhonemeSegment]:
