@@ -40,13 +40,14 @@ class DefaultArticulator:
 
     Attributes:
         params: the coarticulation timing.
-        frontend: the phone recogniser.
+        frontend: the phone recogniser; it searches every second 10 ms frame, which decodes
+            about 1.3x faster for -0.01 of mouth correlation on the tuning clip.
         workers: decoder processes for long recordings (phone decoding is the bottleneck
             and 30 s chunks are independent); 1 decodes in this process.
     """
 
     params: CoarticulationParams = field(default_factory=CoarticulationParams)
-    frontend: PhonemeFrontend = field(default_factory=PhonemeFrontend)
+    frontend: PhonemeFrontend = field(default_factory=lambda: PhonemeFrontend(frame_step=2))
     workers: int = field(default_factory=lambda: default_workers())
 
     @property
