@@ -30,7 +30,10 @@ def test_real_speech_moves_the_whole_face(speech_dir: Path) -> None:
 
 
 def test_chunking_does_not_change_the_result(speech_dir: Path) -> None:
-    model = DefaultArticulator()
+    from facekit.speech.frontends.phonemes import PhonemeFrontend
+
+    # Every 10 ms frame searched, so the comparison isolates the chunking.
+    model = DefaultArticulator(frontend=PhonemeFrontend(frame_step=1))
     whole = model.coefficients(iter_audio_blocks(speech_dir / "song_1.wav"))
     from facekit.speech.default_model import segments_chunked
 
