@@ -103,3 +103,18 @@ def test_stream_to_missing_robot_is_a_clean_error(tmp_path: Path) -> None:
     wav = _wav(tmp_path / "s.wav", rate=16000)
     code = main(["animate", "--stream", "--input", str(wav), "--robot", str(tmp_path / "nope")])
     assert code == 1
+
+
+def test_stream_drives_the_default_robot_in_simulation(tmp_path: Path) -> None:
+    import pytest
+
+    design = Path(__file__).resolve().parents[1] / "designs" / "default"
+    if not (design / "robot.yaml").exists():
+        pytest.skip("designs/default not present")
+    wav = _wav(tmp_path / "s.wav", seconds=1.0, rate=16000)
+    out = tmp_path / "robot.csv"
+    assert (
+        main(["animate", "--stream", "--input", str(wav), "--robot", str(design), "-o", str(out)])
+        == 0
+    )
+    assert read_coefficients(out).num_frames == 25
