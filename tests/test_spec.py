@@ -113,7 +113,7 @@ def test_arrays_that_do_not_match_the_yaml(tiny_spec, tmp_path: Path) -> None:
         arrays = dict(archive)
     arrays["weights"] = arrays["weights"][:, :1]
     np.savez(folder / "robot.npz", **arrays)
-    with pytest.raises(SpecError, match="does not match robot.yaml.*weights"):
+    with pytest.raises(SpecError, match=r"does not match robot\.yaml.*weights"):
         load_spec(folder)
 
 
@@ -125,7 +125,7 @@ def test_unsafe_yaml_is_refused(tiny_spec, tmp_path: Path) -> None:
 
 
 def test_missing_files(tmp_path: Path) -> None:
-    with pytest.raises(SpecError, match="robot.yaml not found"):
+    with pytest.raises(SpecError, match=r"robot\.yaml not found"):
         load_spec(tmp_path)
 
 

@@ -41,7 +41,7 @@ def build_parser() -> argparse.ArgumentParser:
     """The top-level parser with every installed subcommand."""
     parser = argparse.ArgumentParser(prog="facekit", description=__doc__.splitlines()[0])
     sub = parser.add_subparsers(dest="command", metavar="COMMAND")
-    for name, (module, help_text) in _available().items():
+    for name, (_module, help_text) in _available().items():
         sub.add_parser(name, help=help_text, add_help=False)
     return parser
 

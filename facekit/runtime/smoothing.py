@@ -19,7 +19,9 @@ DEFAULT_CUTOFF_HZ = 7.0
 DEFAULT_ORDER = 5
 
 
-def butterworth_sos(rate_hz: float, cutoff_hz: float = DEFAULT_CUTOFF_HZ, order: int = DEFAULT_ORDER) -> NDArray[np.float64]:
+def butterworth_sos(
+    rate_hz: float, cutoff_hz: float = DEFAULT_CUTOFF_HZ, order: int = DEFAULT_ORDER
+) -> NDArray[np.float64]:
     """Second-order sections of a digital Butterworth low-pass.
 
     Args:
