@@ -344,6 +344,7 @@ def train(
         import torch.distributed as dist
 
         dist.barrier()
+        dist.destroy_process_group()
     if not best_path.exists() and rank == 0 and last_path.exists():
         best_path.write_bytes(last_path.read_bytes())
     return TrainResult(best_path, last_path, history)

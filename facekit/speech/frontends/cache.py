@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import hashlib
 import json
+import os
 from pathlib import Path
 
 import numpy as np
@@ -44,7 +45,8 @@ def cached_features(
             file.unlink(missing_ok=True)  # a half-written cache entry: recompute it
     feats = np.concatenate(list(features_chunked(frontend, iter_audio_blocks(audio_path))))
     folder.mkdir(parents=True, exist_ok=True)
-    partial = file.with_suffix(".tmp.npy")
+    # One partial file per process: DDP ranks may compute the same entry at once.
+    partial = file.with_name(f"{file.stem}.{os.getpid()}.partial.npy")
     np.save(partial, feats)
     partial.replace(file)
     return feats
