@@ -39,7 +39,7 @@ def test_demo_writes_the_report_folder(tmp_path, monkeypatch, capsys):
         {"pose_rounds": 1, "command_rounds": 1, "gauss_newton_steps": 1},
     )  # fmt: skip
     monkeypatch.chdir(tmp_path)
-    assert main(["demo", "--quiet"]) == 0
+    assert main(["demo", "--quick", "--quiet"]) == 0
     out = tmp_path / "facekit-demo"  # the default folder, in the current folder
     printed = capsys.readouterr().out
     assert "fewer optimiser rounds" in printed and str(out.resolve()) in printed

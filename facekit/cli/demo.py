@@ -19,8 +19,8 @@ HELP = "run the whole story offline on the embedded defaults"
 #: The example utterance shipped as package data (a copy of ``examples/speech_hello.wav``).
 EXAMPLE_AUDIO = Path(__file__).resolve().parents[1] / "data" / "speech_hello.wav"
 
-#: Optimiser rounds the demo uses: the standard optimiser (3, 3, 3) takes about two minutes
-#: for the default face on a loaded 2-core machine, which alone would spend the demo's budget.
+#: Optimiser rounds of ``--quick``. The standard optimiser designs the default face in about
+#: 20 s on an idle 2-core machine but several times that on a loaded one.
 DEMO_ROUNDS = {"pose_rounds": 1, "command_rounds": 1, "gauss_newton_steps": 2}
 
 
@@ -33,9 +33,9 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
         help="report folder (default: ./facekit-demo)",
     )
     parser.add_argument(
-        "--full-design",
+        "--quick",
         action="store_true",
-        help="the standard optimiser rounds (slower, a little more accurate)",
+        help="fewer optimiser rounds (faster on a busy machine, a little less accurate)",
     )
     parser.add_argument("--audio", type=Path, help="another speech file instead of the example")
     parser.add_argument("--quiet", action="store_true", help="no progress bars")
@@ -81,14 +81,13 @@ def run(args: argparse.Namespace) -> int:
     steps = _Steps()
 
     rig = load_default_face()
-    if args.full_design:
-        options = DesignOptions()
-    else:
+    options = DesignOptions()
+    if args.quick:
         options = DesignOptions(**DEMO_ROUNDS)  # type: ignore[arg-type]
         print(
             "design: fewer optimiser rounds than the standard optimiser "
-            f"({', '.join(f'{k} {v}' for k, v in DEMO_ROUNDS.items())}) to stay within two "
-            "minutes; --full-design or 'facekit design meshes/default_face' for the standard one",
+            f"({', '.join(f'{k} {v}' for k, v in DEMO_ROUNDS.items())}); "
+            "'facekit design meshes/default_face' runs the standard one",
             flush=True,
         )
     result = design_robot(rig, options, name="default_face")
