@@ -25,6 +25,7 @@ from __future__ import annotations
 import math
 import os
 import tempfile
+from collections.abc import Iterator
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -549,36 +550,37 @@ def livelink_row(
     return ",".join(cells)
 
 
-def _lines(sequence: CoefficientSequence, format: str, timecode_fps: float) -> list[str]:
+def _lines(sequence: CoefficientSequence, format: str, timecode_fps: float) -> Iterator[str]:
+    """The file's lines, one at a time (header first)."""
     pose = sequence.head_pose
     if format == "facekit":
         header = ["time", *BLENDSHAPE_NAMES, *(HEAD_POSE_NAMES if pose is not None else ())]
-        columns = [sequence.time[:, None], sequence.values]
-        if pose is not None:
-            columns.append(pose)
-        # repr of Python floats is the shortest text that reads back to the same double
-        rows = np.hstack(columns).tolist()
-        return [",".join(header), *(",".join(map(repr, row)) for row in rows)]
+        yield ",".join(header)
+        for k in range(sequence.num_frames):
+            cells = [sequence.time[k : k + 1], sequence.values[k]]
+            if pose is not None:
+                cells.append(pose[k])
+            # repr of Python floats is the shortest text that reads back to the same double
+            yield ",".join(map(repr, np.concatenate(cells).tolist()))
+        return
     if format == "livelink":
         start = float(sequence.time[0])
-        lines = [",".join(LIVELINK_HEADER)]
+        yield ",".join(LIVELINK_HEADER)
         for k in range(sequence.num_frames):
             head = None if pose is None else pose[k]
-            row = livelink_row(
+            yield livelink_row(
                 float(sequence.time[k]) - start, sequence.values[k], head, timecode_fps
             )
-            lines.append(row)
-        return lines
+        return
     header = ["bs", *(suffix_name(n) for n in OPENROBOEXP_NAMES)]
     order = [_INDEX.get(n, -1) for n in OPENROBOEXP_NAMES]
-    lines = [",".join(header)]
+    yield ",".join(header)
     for k in range(sequence.num_frames):
         head = np.degrees(pose[k]) if pose is not None else np.zeros(3)
         cells = ["k", repr(float(sequence.time[k]) * 1000.0), "0.0", "0.0", "0.0"]
         cells += [repr(float(v)) for v in head] + ["0.0"] * 4
         cells += [repr(float(sequence.values[k, i])) if i >= 0 else "0.0" for i in order]
-        lines.append(",".join(cells))
-    return lines
+        yield ",".join(cells)
 
 
 def write_coefficients(
@@ -605,7 +607,6 @@ def write_coefficients(
     require_choice("coefficient file format", format, WRITE_FORMATS)
     fps = _check_rate(timecode_fps, "timecode_fps")
     destination = Path(path)
-    text = "\n".join(_lines(sequence, format, fps)) + "\n"
     folder = destination.parent if str(destination.parent) else Path(".")
     if not folder.is_dir():
         raise OutputError(f"{destination}: folder {folder} does not exist")
@@ -615,7 +616,10 @@ def write_coefficients(
         raise OutputError(f"{destination}: cannot write in {folder} ({error.strerror})") from None
     try:
         with os.fdopen(handle, "w", encoding="utf-8", newline="") as stream:
-            stream.write(text)
+            # Line by line, so an hour of frames never sits in memory as one string.
+            for line in _lines(sequence, format, fps):
+                stream.write(line)
+                stream.write("\n")
             stream.flush()
             os.fsync(stream.fileno())
         os.replace(temporary, destination)

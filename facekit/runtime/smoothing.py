@@ -10,7 +10,6 @@ from dataclasses import dataclass, field
 
 import numpy as np
 from numpy.typing import NDArray
-from scipy import signal
 
 from ..errors import RuntimeLayerError
 
@@ -37,6 +36,8 @@ def butterworth_sos(
         )
     if int(order) != order or order < 1:
         raise RuntimeLayerError(f"filter order must be a positive integer, got {order}")
+    from scipy import signal  # imported on use: scipy.signal costs ~0.8 s of start-up
+
     return np.asarray(signal.butter(int(order), cutoff_hz, btype="low", fs=rate_hz, output="sos"))
 
 
@@ -63,6 +64,8 @@ def smooth_offline(
         return data.copy()
     sos = butterworth_sos(rate_hz, cutoff_hz, order)
     pad = min(3 * (2 * len(sos) + 1), len(data) - 1)
+    from scipy import signal
+
     return np.asarray(signal.sosfiltfilt(sos, data, axis=0, padlen=pad))
 
 
@@ -101,6 +104,8 @@ class CausalSmoother:
             raise RuntimeLayerError(f"chunk must be (n, {self.channels}), got shape {data.shape}")
         if len(data) == 0:
             return data.copy()
+        from scipy import signal
+
         if self._state is None:
             zi = signal.sosfilt_zi(self._sos)  # (sections, 2)
             self._state = zi[:, :, None] * data[0][None, None, :]
