@@ -195,3 +195,15 @@ def test_stack_control_points_errors() -> None:
     a = handle()
     with pytest.raises(LayoutError, match=r"repeated: \['mouth_corner_left'\]"):
         stack_control_points((a, handle(name="jaw", group="jaw", kind="joint", vertex=-1), a))
+
+
+def test_vertex_must_be_an_integer_index() -> None:
+    import numpy as np
+
+    from facekit.design.control_points import ControlPoint
+    from facekit.errors import LayoutError
+
+    with pytest.raises(LayoutError, match="vertex must be an integer index, got 3.5"):
+        ControlPoint(
+            "p", "mouth", "skin", np.zeros(3), np.eye(3), np.zeros((3, 2)), np.zeros((3, 2)), 3.5
+        )  # type: ignore[arg-type]

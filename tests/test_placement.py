@@ -299,3 +299,13 @@ def test_a_fixed_eyeball_replaces_the_one_on_its_side(face: FaceRig, name: str) 
     assert len(points) == 21
     np.testing.assert_array_equal(rigid[name], found["eyeball_left"].rigid_vertices)
     np.testing.assert_array_equal(rigid["eyeball_right"], found["eyeball_right"].rigid_vertices)
+
+
+def test_budget_must_be_whole_numbers() -> None:
+    from facekit.design.placement import validate_budget
+    from facekit.errors import LayoutError
+
+    with pytest.raises(LayoutError, match=r"whole numbers; not for \['mouth'\]"):
+        validate_budget({"mouth": 2.5})
+    with pytest.raises(LayoutError, match="whole numbers"):
+        validate_budget({"jaw": True})

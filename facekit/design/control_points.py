@@ -116,6 +116,10 @@ class ControlPoint:
                 f"control point {self.name!r}: translation bounds must lie within +-100 mm, "
                 f"got {translation.tolist()} mm"
             )
+        if isinstance(self.vertex, bool) or not isinstance(self.vertex, int | np.integer):
+            raise LayoutError(
+                f"control point {self.name!r}: vertex must be an integer index, got {self.vertex!r}"
+            )
         if self.kind == "skin" and self.vertex < 0:
             raise LayoutError(f"skin control point {self.name!r} needs the vertex it sits on")
         object.__setattr__(self, "pivot", pivot)

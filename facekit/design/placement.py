@@ -76,6 +76,11 @@ def validate_budget(budget: Mapping[str, int]) -> dict[str, int]:
         raise LayoutError(
             f"unknown control-point groups {unknown}; valid: {', '.join(CONTROL_POINT_GROUPS)}"
         )
+    not_whole = sorted(
+        g for g, n in budget.items() if isinstance(n, bool) or not isinstance(n, int | np.integer)
+    )
+    if not_whole:
+        raise LayoutError(f"control-point budget must give whole numbers; not for {not_whole}")
     full = {group: int(budget.get(group, 0)) for group in CONTROL_POINT_GROUPS}
     negative = [g for g, n in full.items() if n < 0]
     if negative:
