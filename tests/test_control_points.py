@@ -203,7 +203,7 @@ def test_vertex_must_be_an_integer_index() -> None:
     from facekit.design.control_points import ControlPoint
     from facekit.errors import LayoutError
 
-    with pytest.raises(LayoutError, match="vertex must be an integer index, got 3.5"):
+    with pytest.raises(LayoutError, match=r"vertex must be an integer index, got 3\.5"):
         ControlPoint(
             "p", "mouth", "skin", np.zeros(3), np.eye(3), np.zeros((3, 2)), np.zeros((3, 2)), 3.5
         )  # type: ignore[arg-type]
