@@ -20,6 +20,8 @@ import tempfile
 import time
 from pathlib import Path
 
+from facekit.spec import load_spec
+
 ROOT = Path(__file__).resolve().parents[1]
 FLAME = ROOT.parent / "shared" / "data" / "flame-arkit"
 DEFAULT_FACE = ROOT / "meshes" / "default_face"
@@ -56,6 +58,30 @@ def standing_still(report: dict) -> dict[str, float]:  # type: ignore[type-arg]
     import numpy as np
 
     return {region: float(np.median(values)) for region, values in by_region.items()}
+
+
+def linear_capacity_bound(rig_path: Path, degrees_of_freedom: int) -> dict:  # type: ignore[type-arg]
+    """The best any robot with this many servos could do to first order.
+
+    Near neutral a robot's skin moves in the span of its servos' fields, so its blendshapes can
+    at best be the projection of the targets onto the best subspace of that dimension: a
+    weighted PCA of the blendshapes (each weighted as the optimiser weights it). Local servos,
+    shared skinning weights and bounds can only do worse.
+    """
+    import numpy as np
+
+    from facekit.design.optimise import DesignOptions, _shape_weights
+    from facekit.design.validation import motion_space_report
+    from facekit.rig.loading import load_rig
+
+    rig = load_rig(rig_path)
+    weights = _shape_weights(rig, DesignOptions().shape_floor_mm)
+    matrix = rig.displacements.reshape(len(weights), -1) * weights[:, None]
+    u, singular, vt = np.linalg.svd(matrix, full_matrices=False)
+    k = degrees_of_freedom
+    best = ((u[:, :k] * singular[:k]) @ vt[:k] / weights[:, None]).reshape(rig.displacements.shape)
+    report = motion_space_report(rig.blendshape_names, best, rig.displacements, 0, k, 0.0)
+    return {"regions": report.regions, "relative_error": report.relative_error}
 
 
 def main() -> int:
@@ -105,6 +131,15 @@ def main() -> int:
             )
             print(
                 f"load average now: {os.getloadavg()[0]:.2f} on {os.cpu_count()} cores (timings inflate under load)"
+            )
+            face_servos = sum(1 for a in load_spec(out).actuators if a.module != "neck")
+            bound = linear_capacity_bound(rig, face_servos)
+            medians = ", ".join(
+                f"{r} {v['median_relative']:.2f}" for r, v in bound["regions"].items()
+            )
+            print(
+                f"first-order bound for any robot with {face_servos} face servos (weighted PCA): "
+                f"median relative {medians}; overall {bound['relative_error']:.3f}"
             )
             print()
     print(f"paper, physical robot: motion-space medians {PAPER_PHYSICAL_MEDIAN_MM} mm")
