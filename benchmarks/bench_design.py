@@ -70,12 +70,12 @@ def linear_capacity_bound(rig_path: Path, degrees_of_freedom: int) -> dict:  # t
     """
     import numpy as np
 
-    from facekit.design.optimise import DesignOptions, _shape_weights
+    from facekit.design.optimise import DesignOptions, blendshape_loss_weights
     from facekit.design.validation import motion_space_report
     from facekit.rig.loading import load_rig
 
     rig = load_rig(rig_path)
-    weights = _shape_weights(rig, DesignOptions().shape_floor_mm)
+    weights = blendshape_loss_weights(rig, DesignOptions().shape_floor_mm)
     matrix = rig.displacements.reshape(len(weights), -1) * weights[:, None]
     u, singular, vt = np.linalg.svd(matrix, full_matrices=False)
     k = degrees_of_freedom

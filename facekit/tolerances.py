@@ -8,14 +8,8 @@ from __future__ import annotations
 #: A vertex that a blendshape moves by less than this is "not moved" by it [m].
 MOVED_VERTEX_THRESHOLD = 0.5e-3
 
-#: Displacements below this are treated as exactly zero [m].
-ZERO_DISPLACEMENT = 1e-7
-
 #: Faces with an area below this are degenerate [m^2].
 DEGENERATE_FACE_AREA = 1e-14
-
-#: Relative tolerance when checking that spec arrays round-trip [-].
-ROUND_TRIP_RTOL = 0.0
 
 #: Plausible size of a face's bounding-box diagonal when expressed in metres [m].
 FACE_DIAGONAL_RANGE_M = (0.05, 1.0)

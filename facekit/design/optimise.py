@@ -172,7 +172,7 @@ class DesignResult:
     history: tuple[str, ...] = field(default=())
 
 
-def _shape_weights(rig: FaceRig, floor_mm: float) -> FloatArray:
+def blendshape_loss_weights(rig: FaceRig, floor_mm: float) -> FloatArray:
     """Per-blendshape loss weights: 1 / size (floored), balanced across regions.
 
     Validation takes the median per region, so a region with few shapes (nose: 2) must not be
@@ -214,7 +214,7 @@ def build_design_problem(
     vertex_weights = mouth[None, :] * np.where(moved, 1.0, options.unmoved_weight)
     return DesignProblem(
         rig, options, points, frozenset(p.name for p in fixed), rigid, influences,
-        vertex_weights, _shape_weights(rig, options.shape_floor_mm),
+        vertex_weights, blendshape_loss_weights(rig, options.shape_floor_mm),
     )  # fmt: skip
 
 
