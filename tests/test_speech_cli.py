@@ -6,6 +6,7 @@ import json
 from pathlib import Path
 
 import numpy as np
+import pytest
 import soundfile
 
 from facekit.cli import main
@@ -45,7 +46,7 @@ def test_animate_clipping_and_silence(tmp_path: Path) -> None:
         assert np.all(np.isfinite(values)) and np.all((values >= 0) & (values <= 1))
 
 
-def test_animate_errors_are_clean(tmp_path: Path, capsys) -> None:  # type: ignore[no-untyped-def]
+def test_animate_errors_are_clean(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
     (tmp_path / "empty.wav").write_bytes(b"")
     assert main(["animate", str(tmp_path / "empty.wav"), "-o", str(tmp_path / "o.csv")]) == 1
     assert "error" in capsys.readouterr().err
@@ -106,8 +107,6 @@ def test_stream_to_missing_robot_is_a_clean_error(tmp_path: Path) -> None:
 
 
 def test_stream_drives_the_default_robot_in_simulation(tmp_path: Path) -> None:
-    import pytest
-
     design = Path(__file__).resolve().parents[1] / "designs" / "default"
     if not (design / "robot.yaml").exists():
         pytest.skip("designs/default not present")
@@ -118,3 +117,45 @@ def test_stream_drives_the_default_robot_in_simulation(tmp_path: Path) -> None:
         == 0
     )
     assert read_coefficients(out).num_frames == 25
+
+
+def test_animate_text_alignment_errors_are_clean(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    wav = _wav(tmp_path / "a.wav", rate=16000)
+    out = str(tmp_path / "o.csv")
+    assert main(["animate", str(wav), "--text", "hello zorblax", "-o", out]) == 1
+    assert "zorblax" in capsys.readouterr().err
+    assert main(["animate", str(wav), "--text", "  ", "-o", out]) == 1
+    assert "no words" in capsys.readouterr().err
+    silence = tmp_path / "silence.wav"
+    soundfile.write(silence, np.zeros(16000), 16000)
+    assert main(["animate", str(silence), "--text", "hello world", "-o", out]) == 1
+    assert "silent" in capsys.readouterr().err
+    text = tmp_path / "t.txt"
+    text.write_text("hello")
+    for extra in (["--text", "hello", "--text-file", str(text)], ["--text", "hi", "--stream"],
+                  ["--text-file", str(tmp_path / "missing.txt")], ["--pronounce", "a=AH"],
+                  ["--text", "hi", "--model", "x.pt"]):  # fmt: skip
+        assert main(["animate", str(wav), "-o", out, *extra]) == 1
+    assert main(["animate", "--text", "hello", "-o", out]) == 1
+    assert not Path(out).exists()
+
+
+def test_animate_text_file_on_real_speech(tmp_path: Path, speech_dir: Path) -> None:
+    from facekit.arkit import BLENDSHAPE_NAMES
+    from facekit.speech.audio import load_audio
+
+    clip = tmp_path / "clip.wav"
+    soundfile.write(clip, load_audio(speech_dir / "jobs_speech_1.wav").samples[: 16000 * 7], 16000)
+    text = tmp_path / "clip.txt"
+    text.write_text(
+        "I can visit. The only thing that kept me going with that, I love what I did. "
+        "You've got to find what you love."
+    )
+    out = tmp_path / "aligned.csv"
+    assert main(["animate", str(clip), "--text-file", str(text), "-o", str(out)]) == 0
+    values = read_coefficients(out).values
+    assert values.shape == (175, 51)
+    jaw = values[:, BLENDSHAPE_NAMES.index("jawOpen")]
+    assert jaw[:10].max() < jaw.max() - 0.1  # the leading pause is still, the speech moves

@@ -28,6 +28,13 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
         "--phonemes", help="JSON phoneme timings [{phoneme, start, end}] instead of audio"
     )
     parser.add_argument(
+        "--text", help="transcript of the speech file: forced alignment instead of recognition"
+    )
+    parser.add_argument("--text-file", help="the transcript as a UTF-8 text file")
+    parser.add_argument("--pronounce", action="append", default=[], metavar='WORD="PH ON ES"',
+                        help="--text: ARPAbet pronunciation of a word the dictionary lacks "
+                        "(repeatable)")  # fmt: skip
+    parser.add_argument(
         "--stream", action="store_true", help="causal streaming, paced in real time"
     )
     parser.add_argument("--input", default=None, help="stream source: 'mic' or an audio file")
@@ -41,8 +48,9 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument(
         "--lookahead-ms",
         type=float,
-        default=120.0,
-        help="streaming look-ahead budget in ms (default 120)",
+        default=None,
+        help="streaming look-ahead budget in ms (default model: 120; a checkpoint: the whole "
+        "window's, exact network windows)",
     )
     parser.add_argument(
         "--no-pacing", action="store_true", help="stream a file as fast as possible"
@@ -77,23 +85,67 @@ def _robot_player(args: argparse.Namespace) -> object:
     return Player(spec, create_backend(args.backend, spec, **options))
 
 
-def run(args: argparse.Namespace) -> int:
+def _write_timed_phones(args: argparse.Namespace, raw: object) -> None:
+    """Raw coefficients of timed phones -> zero-phase 7 Hz filter -> the output file.
+
+    The one path of ``--phonemes`` and ``--text``.
+    """
     import numpy as np
 
-    from ..errors import SpeechError
     from ..io.coefficients import CoefficientSequence
+    from ..runtime.smoothing import smooth_offline
 
+    values = np.clip(smooth_offline(np.asarray(raw), 25.0), 0.0, 1.0)
+    _write(args, CoefficientSequence.from_rate(values, 25.0))
+
+
+def _run_aligned(args: argparse.Namespace) -> int:
+    from ..errors import SpeechError
+    from ..speech.alignment import (
+        ForcedAligner,
+        alignment_coefficients,
+        load_transcript,
+        parse_pronunciation,
+    )
+    from ..speech.audio import load_audio
+
+    if args.text is not None and args.text_file:
+        raise SpeechError("give the transcript once: --text or --text-file, not both")
+    if args.phonemes or args.stream:
+        raise SpeechError("--text aligns a speech file offline; it does not combine with "
+                          "--phonemes or --stream")  # fmt: skip
+    if args.model != "default":
+        raise SpeechError("--text drives the embedded articulator from the aligned phones; "
+                          "--model applies to audio analysis without a transcript")  # fmt: skip
+    if not args.audio:
+        raise SpeechError("--text needs the speech file it transcribes")
+    if not args.output:
+        raise SpeechError("give -o/--output for the coefficient file")
+    text = load_transcript(args.text_file) if args.text_file else args.text
+    aligner = ForcedAligner(dict(parse_pronunciation(p) for p in args.pronounce))
+    alignment = aligner.align(load_audio(args.audio), text)
+    covered = sum(w.end - w.start for w in alignment.words)
+    print(f"aligned {len(alignment.words)} words, {len(alignment.phones)} phones "
+          f"({covered:.1f} of {alignment.duration_s:.1f} s is speech)")  # fmt: skip
+    _write_timed_phones(args, alignment_coefficients(alignment))
+    return 0
+
+
+def run(args: argparse.Namespace) -> int:
+    from ..errors import SpeechError
+
+    if args.text is not None or args.text_file:
+        return _run_aligned(args)
+    if args.pronounce:
+        raise SpeechError("--pronounce applies to --text/--text-file alignment")
     if args.stream:
         return _run_stream(args)
     if args.phonemes:
-        from ..runtime.smoothing import smooth_offline
         from ..speech.phoneme_timings import load_timings, timings_coefficients
 
         if not args.output:
             raise SpeechError("give -o/--output for the coefficient file")
-        raw = timings_coefficients(load_timings(args.phonemes))
-        values = np.clip(smooth_offline(raw, 25.0), 0.0, 1.0)
-        _write(args, CoefficientSequence.from_rate(values, 25.0))
+        _write_timed_phones(args, timings_coefficients(load_timings(args.phonemes)))
         return 0
     if not args.audio:
         raise SpeechError("give a speech file (or --phonemes timings.json, or --stream)")
@@ -122,6 +174,8 @@ def _run_stream(args: argparse.Namespace) -> int:
     source = args.input or args.audio
     if source is None:
         raise SpeechError("give --input mic or --input FILE for --stream")
+    if args.lookahead_ms is None:
+        args.lookahead_ms = 120.0
     animator = StreamingDefault(lookahead_s=args.lookahead_ms / 1000.0)
     blocks = (
         microphone_blocks()

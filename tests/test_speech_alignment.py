@@ -1,0 +1,148 @@
+"""Forced alignment of a transcript: real alignment on a shared clip, and the error paths."""
+
+from __future__ import annotations
+
+import itertools
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from facekit.errors import SpeechError
+from facekit.speech.alignment import (
+    ForcedAligner,
+    align_transcript,
+    alignment_coefficients,
+    load_transcript,
+    parse_pronunciation,
+    transcript_words,
+)
+from facekit.speech.audio import Audio, load_audio
+from facekit.speech.frontends.phonemes import PHONE_CLASSES
+
+#: The first sentences of jobs_speech_1 as pocketsphinx's own recogniser hears them (its
+#: hypothesis, not a human transcript; benchmarks/bench_speech_alignment.py makes it).
+JOBS_OPENING = (
+    "i can visit the only thing that kept me going with that i love what i did you've got "
+    "to find what you love and that is true for work as it is for your lover's"
+)
+JOBS_OPENING_S = 10.0
+
+
+@pytest.fixture(scope="module")
+def aligner() -> ForcedAligner:
+    return ForcedAligner()
+
+
+def _buzz(seconds: float) -> Audio:
+    t = np.arange(int(seconds * 16000)) / 16000
+    buzz = sum(np.sin(2 * np.pi * 150 * k * t) / k for k in range(1, 12))
+    return Audio((0.2 * buzz * (np.mod(t, 0.4) < 0.25)).astype(np.float32), 16000)
+
+
+def test_real_alignment_is_ordered_inside_the_audio_and_covers_the_speech(
+    speech_dir: Path, aligner: ForcedAligner
+) -> None:
+    audio = load_audio(speech_dir / "jobs_speech_1.wav")
+    clip = Audio(audio.samples[: int(JOBS_OPENING_S * 16000)], 16000)
+    result = aligner.align(clip, JOBS_OPENING)
+    assert [w.word for w in result.words] == transcript_words(JOBS_OPENING)
+    phones = result.phones
+    assert all(p.phoneme in PHONE_CLASSES for p in phones)
+    assert phones[0].start == 0.0 and abs(phones[-1].end - clip.duration_s) < 1e-6
+    for before, after in itertools.pairwise(phones):
+        assert before.end <= after.start + 1e-9 and before.start < before.end
+    starts = [w.start for w in result.words]
+    assert starts == sorted(starts)
+    # The words must sit on the speech: most of the loud 10 ms frames lie inside words.
+    frames = clip.samples[: len(clip.samples) // 160 * 160].reshape(-1, 160)
+    loud = 20 * np.log10(np.sqrt(np.mean(frames.astype(np.float64) ** 2, axis=1)) + 1e-12)
+    loud_frames = np.flatnonzero(loud > np.percentile(loud, 60))
+    inside = np.zeros(len(frames), bool)
+    for w in result.words:
+        inside[int(w.start * 100) : int(np.ceil(w.end * 100))] = True
+    assert inside[loud_frames].mean() > 0.9
+    speech_phones = [p for p in phones if p.phoneme != "SIL"]
+    assert len(speech_phones) >= 50
+    # A word's phones are its dictionary pronunciation (cmudict has K EH P T and K AE P T
+    # for "kept"; the aligner picks the one that fits), in order and inside the word.
+    kept = next(w for w in result.words if w.word == "kept")
+    inside_kept = [p.phoneme for p in phones if kept.start <= p.start < kept.end]
+    assert inside_kept in (["K", "EH", "P", "T"], ["K", "AE", "P", "T"])
+
+
+def test_alignment_coefficients_follow_the_phones(speech_dir: Path, aligner: ForcedAligner) -> None:
+    from facekit.arkit import BLENDSHAPE_NAMES
+
+    audio = load_audio(speech_dir / "jobs_speech_1.wav")
+    clip = Audio(audio.samples[: int(JOBS_OPENING_S * 16000)], 16000)
+    result = aligner.align(clip, JOBS_OPENING)
+    values = alignment_coefficients(result)
+    assert values.shape == (250, 51)
+    jaw = values[:, BLENDSHAPE_NAMES.index("jawOpen")]
+    open_vowel = next(p for p in result.phones if p.phoneme == "AY" and p.end - p.start > 0.1)
+    silence = result.phones[0]  # the leading pause
+    mid_vowel = round((open_vowel.start + open_vowel.end) / 2 * 25)
+    mid_silence = round((silence.start + silence.end) / 2 * 25)
+    assert jaw[mid_vowel] > jaw[mid_silence] + 0.1
+
+
+def test_transcript_normalisation() -> None:
+    assert transcript_words('Hello, World! It\'s  "time"...') == ["hello", "world", "it's", "time"]
+    assert transcript_words(" \n ,.; ") == []
+
+
+def test_empty_transcript_is_refused(aligner: ForcedAligner) -> None:
+    with pytest.raises(SpeechError, match="no words"):
+        aligner.align(_buzz(1.0), "  ... ")
+
+
+def test_unknown_words_are_all_named(aligner: ForcedAligner) -> None:
+    with pytest.raises(SpeechError, match=r"'zorblax'.*'42'") as info:
+        aligner.align(_buzz(2.0), "hello zorblax world 42 zorblax")
+    assert "--pronounce" in str(info.value)
+
+
+def test_pronunciations_add_words() -> None:
+    aligner = ForcedAligner({"zorblax": "Z AO1 R B L AE K S"})
+    assert aligner.dictionary_words("Zorblax well-known") == ["zorblax", "well-known"]
+    assert parse_pronunciation('facekit="F EY S K IH T"') == ("facekit", "F EY S K IH T")
+    for bad in ("facekit", "=AH", 'facekit="F EY Q"'):
+        with pytest.raises(SpeechError):
+            parse_pronunciation(bad)
+    with pytest.raises(SpeechError, match="ARPAbet"):
+        ForcedAligner({"x": "XX"})
+
+
+def test_silent_audio_is_refused(aligner: ForcedAligner) -> None:
+    with pytest.raises(SpeechError, match="silent"):
+        aligner.align(Audio(np.zeros(32000, np.float32), 16000), "hello world")
+
+
+def test_audio_too_short_for_the_transcript(aligner: ForcedAligner) -> None:
+    with pytest.raises(SpeechError, match="too short"):
+        aligner.align(_buzz(0.2), "hello world this is a sentence with many words in it")
+
+
+def test_failed_alignment_is_a_speech_error(aligner: ForcedAligner) -> None:
+    # White noise holds no speech for the words' phones to follow: the grammar's end is
+    # never reached and pocketsphinx gives up.
+    noise = np.random.default_rng(0).standard_normal(16000).astype(np.float32) * 0.1
+    with pytest.raises(SpeechError, match="could not align"):
+        aligner.align(Audio(noise, 16000), "hello world this is a long sentence with words")
+
+
+def test_wrong_rate_and_empty_audio(aligner: ForcedAligner) -> None:
+    with pytest.raises(SpeechError, match="16000"):
+        aligner.align(Audio(np.ones(800, np.float32) * 0.1, 8000), "hello")
+    with pytest.raises(SpeechError, match="no samples"):
+        align_transcript(Audio(np.zeros(0, np.float32), 16000), "hello")
+
+
+def test_transcript_file_errors(tmp_path: Path) -> None:
+    with pytest.raises(SpeechError, match="does not exist"):
+        load_transcript(tmp_path / "missing.txt")
+    bad = tmp_path / "bad.txt"
+    bad.write_bytes(b"\xff\xfe\xfa")
+    with pytest.raises(SpeechError, match="UTF-8"):
+        load_transcript(bad)
