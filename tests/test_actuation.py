@@ -11,6 +11,8 @@ from facekit.design.actuation import (
     SERVO_ANGLE_RANGE_DEG,
     ActuatorDirections,
     build_actuators,
+    choose_couplings,
+    coupling_candidates,
     derive_directions,
     normalise_directions,
     servo_travel_deg,
@@ -53,7 +55,7 @@ def test_allocation_gives_every_point_one_and_keeps_twins_together() -> None:
     directions = derive_directions(_points(), _poses(rng), metrics, np.ones(20), face_budget=5)
     counts = np.bincount(directions.point_index, minlength=3)
     assert counts.tolist() == [2, 2, 1], "the second servo goes to both mirror twins"
-    jaw = directions.pose_per_unit[directions.point_index == 2][0]
+    jaw = directions.own_poses()[directions.point_index == 2][0]
     assert abs(jaw[0]) > 0.99 * np.linalg.norm(jaw), "the jaw's servo is its hinge rotation"
 
 
@@ -68,7 +70,7 @@ def test_normalised_commands_fit_their_limits_with_headroom() -> None:
     rng = np.random.default_rng(1)
     raw = ActuatorDirections(
         np.array([0, 1]),
-        rng.normal(size=(2, 6)),
+        rng.normal(size=(12, 2)),
         np.column_stack([rng.uniform(0, 3, 9), rng.uniform(-2, 5, 9)]),
     )
     directions, lower, upper = normalise_directions(raw)
@@ -78,8 +80,7 @@ def test_normalised_commands_fit_their_limits_with_headroom() -> None:
     assert np.all(np.maximum(-lower, upper) <= 1.0 + 1e-12)
     # The poses themselves are unchanged by the rescaling.
     np.testing.assert_allclose(
-        directions.commands[:, :, None] * directions.pose_per_unit[None],
-        raw.commands[:, :, None] * raw.pose_per_unit[None],
+        directions.commands @ directions.mapping.T, raw.commands @ raw.mapping.T
     )
 
 
@@ -115,16 +116,71 @@ def test_built_servos_cross_their_range_in_40_ms_and_pulse_inside_calibration() 
 
 
 def test_limits_shrink_into_bounds() -> None:
-    point_index = np.array([0, 0])
-    pose_per_unit = np.array([[0, 0, 0, 0.02, 0, 0], [0, 0, 0, 0.01, 0.01, 0]])
+    mapping = np.array([[0, 0, 0, 0.02, 0, 0], [0, 0, 0, 0.01, 0.01, 0]]).T
     lower, upper = np.array([-1.0, 0.0]), np.array([1.0, 1.0])
-    hull = reach_hull(1, point_index, pose_per_unit, lower, upper)
+    hull = reach_hull(mapping, lower, upper)
     np.testing.assert_allclose(hull[0, 3], [-0.02, 0.03])
     bounds = np.zeros((1, 6, 2))
     bounds[0, :, 0], bounds[0, :, 1] = -0.01, 0.015
-    new_lower, new_upper = fit_limits_into_bounds(bounds, point_index, pose_per_unit, lower, upper)
-    shrunk = reach_hull(1, point_index, pose_per_unit, new_lower, new_upper)
+    new_lower, new_upper = fit_limits_into_bounds(bounds, mapping, lower, upper)
+    shrunk = reach_hull(mapping, new_lower, new_upper)
     assert np.all(shrunk[..., 0] >= bounds[..., 0] - 1e-12) and np.all(
         shrunk[..., 1] <= bounds[..., 1] + 1e-12
     )
     assert new_upper[1] == pytest.approx(0.5)
+
+
+def test_a_coupled_actuator_shrinks_for_the_tightest_point_it_moves() -> None:
+    # Actuator 0 moves point 0 within its bounds and point 1 twice as far as point 1 allows.
+    mapping = np.zeros((12, 2))
+    mapping[3, 0], mapping[9, 0] = 0.01, 0.04
+    mapping[10, 1] = 0.01
+    bounds = np.zeros((2, 6, 2))
+    bounds[..., 0], bounds[..., 1] = -0.02, 0.02
+    lower, upper = fit_limits_into_bounds(bounds, mapping, np.array([-1.0, -1.0]), np.ones(2))
+    np.testing.assert_allclose([lower[0], upper[0]], [-0.5, 0.5])
+    np.testing.assert_allclose([lower[1], upper[1]], [-1.0, 1.0])
+
+
+def test_coupling_candidates_follow_neighbouring_groups() -> None:
+    points = _points()
+    # Actuators 0, 1 on the mouth handles, 2 on the jaw.
+    allowed = coupling_candidates(points, np.array([0, 1, 2]))
+    assert allowed.tolist() == [[False, True, True], [True, False, True], [True, True, False]]
+    eyelid = ControlPoint(
+        "eyelid_left_0", "eyelid", "skin", np.zeros(3), np.eye(3), np.zeros((3, 2)),
+        np.zeros((3, 2)), 2,
+    )  # fmt: skip
+    allowed = coupling_candidates((*points, eyelid), np.array([0, 3]))
+    assert not allowed[3, 0] and not allowed[0, 1], "an eyelid servo never pulls the mouth"
+
+
+def test_chosen_couplings_are_mirrored_and_capped() -> None:
+    points = _points()
+    point_index = np.array([0, 1, 2])
+    gains = np.zeros((3, 3))
+    gains[2, 0], gains[2, 1] = 5.0, 3.0  # both mouth servos would gain from moving the jaw
+    gains[1, 0], gains[0, 1] = 1.0, 0.5  # ... and a little from the other mouth handle
+    gains[0, 2], gains[1, 2] = 4.0, 0.0  # the jaw from its left handle only
+    chosen = choose_couplings(points, point_index, gains, max_couplings=1, min_gain=0.1)
+    assert chosen[:, 0].tolist() == [False, False, True]
+    assert chosen[:, 1].tolist() == [False, False, True], "the twin mirrors the jaw coupling"
+    assert chosen[:, 2].tolist() == [True, False, False]
+    none = choose_couplings(points, point_index, gains, max_couplings=2, min_gain=10.0)
+    assert not none.any(), "no coupling promises enough"
+
+
+def test_built_actuators_carry_their_couplings() -> None:
+    rng = np.random.default_rng(3)
+    directions, lower, upper = normalise_directions(
+        derive_directions(_points(), _poses(rng), np.stack([np.eye(6)] * 3), np.ones(20), 3)
+    )
+    mapping = directions.mapping.copy()
+    mapping[6 * 2, 0] = 0.05  # the left handle's servo also turns the jaw
+    topology = build_actuators(
+        _points(), directions._replace(mapping=mapping), lower, upper, neck=False
+    )
+    first = topology.actuators[0]
+    assert [c.control_point for c in first.couplings] == ["jaw"]
+    np.testing.assert_allclose(first.couplings[0].pose_per_unit, mapping[12:18, 0])
+    assert all(not a.couplings for a in topology.actuators[1:])

@@ -9,7 +9,14 @@ import numpy as np
 import pytest
 
 from facekit.design.influences import Influences
-from facekit.design.pose_fit import ShapeFit, build_shape_fitter, solve_box_least_squares
+from facekit.design.pose_fit import (
+    ShapeFit,
+    build_direction_problem,
+    build_shape_fitter,
+    coupling_gains,
+    refine_directions,
+    solve_box_least_squares,
+)
 from facekit.kinematics import exp_so3, skin_displacements
 
 
@@ -272,3 +279,55 @@ def test_box_least_squares_matches_cvxpy() -> None:
         problem.solve(solver="CLARABEL")
         step = solve_box_least_squares(hessian, gradient, lower, upper)
         np.testing.assert_allclose(step, x.value, atol=1e-5)
+
+
+def _coupled_problem():  # type: ignore[no-untyped-def]
+    """Six shapes made by two servos; servo 0 moves points 0 and 1 together, servo 1 point 2."""
+    rig = small_rig()
+    true_mapping = np.zeros((18, 2))
+    true_mapping[0:6, 0] = [0.1, 0.0, 0.05, 0.003, 0.0, 0.001]
+    true_mapping[6:12, 0] = [0.0, -0.08, 0.0, 0.0, 0.002, -0.002]
+    true_mapping[12:18, 1] = [0.0, 0.1, 0.0, 0.002, 0.0, 0.002]
+    commands = np.random.default_rng(4).uniform(-1.0, 1.0, (6, 2))
+    targets = np.stack([target_of(rig, (true_mapping @ c).reshape(3, 6)) for c in commands])
+    return rig, true_mapping, commands, targets
+
+
+def test_coupling_gains_point_at_the_missing_coupling() -> None:
+    rig, true_mapping, commands, targets = _coupled_problem()
+    start = true_mapping.copy()
+    start[6:12, 0] = 0.0  # the optimiser does not know servo 0 also moves point 1
+    fitter = fitter_for(rig, shapes=6)
+    problem = build_direction_problem(fitter, targets, np.ones(6), start, commands)
+    gains = coupling_gains(problem, commands, np.ones(18, dtype=bool))
+    assert gains.shape == (3, 2) and np.all(gains >= -1e-18)
+    assert int(np.argmax(gains[:, 0])) == 1, "servo 0 should also move point 1"
+    assert gains[1, 0] == gains.max(), "no other entry promises as much"
+    assert gains[1, 0] < problem.cost, "a first-order gain, not more than the whole cost"
+
+
+def test_refining_a_coupled_mapping_recovers_it() -> None:
+    rig, true_mapping, commands, targets = _coupled_problem()
+    fitter = fitter_for(rig, shapes=6)
+    free = true_mapping != 0
+    start = true_mapping * 0.7
+    start[6:12, 0] = 0.0
+
+    def refined(free_entries: np.ndarray) -> tuple[np.ndarray, float]:
+        mapping = start
+        for _ in range(8):
+            problem = build_direction_problem(fitter, targets, np.ones(6), mapping, commands)
+            mapping = refine_directions(
+                fitter, targets, np.ones(6), problem, mapping, commands, free_entries
+            )
+        final = build_direction_problem(fitter, targets, np.ones(6), mapping, commands)
+        return mapping, final.cost
+
+    coupled, cost = refined(free)
+    np.testing.assert_allclose(coupled, true_mapping, atol=1e-6)
+    assert cost < 1e-14
+    uncoupled_free = free.copy()
+    uncoupled_free[6:12, 0] = False
+    uncoupled, floor = refined(uncoupled_free)
+    assert not np.any(uncoupled[6:12, 0]), "entries that are not free stay where they were"
+    assert floor > 1e6 * max(cost, 1e-24)

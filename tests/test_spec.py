@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import dataclasses
 import re
 from pathlib import Path
 
@@ -9,6 +10,7 @@ import numpy as np
 import pytest
 import yaml
 
+from facekit.design.actuators import Coupling
 from facekit.errors import OutputError, SpecError
 from facekit.spec import load_spec, save_spec
 
@@ -43,6 +45,11 @@ def _assert_specs_equal(a, b) -> None:  # type: ignore[no-untyped-def]
         )
         np.testing.assert_array_equal(p.pose_per_unit, q.pose_per_unit)
         assert p.channel == q.channel and p.calibration == q.calibration
+        assert [(c.control_point, c.lever_mm) for c in p.couplings] == [
+            (c.control_point, c.lever_mm) for c in q.couplings
+        ]
+        for c, d in zip(p.couplings, q.couplings, strict=True):
+            np.testing.assert_array_equal(c.pose_per_unit, d.pose_per_unit)
     assert a.servo_model == b.servo_model and a.control_rate_hz == b.control_rate_hz
 
 
@@ -61,6 +68,52 @@ def test_actuation_matrix_reproduces_commands(tiny_spec) -> None:
     poses = tiny_spec.poses_from_commands(tiny_spec.blendshape_commands)
     assert poses.shape == (3, 2, 6)
     np.testing.assert_allclose(poses[0, 1, 0], 0.8 * np.radians(20.0))
+
+
+def _with_jaw_carrying_the_handle(spec):  # type: ignore[no-untyped-def]
+    jaw = spec.actuators[2]
+    carried = Coupling("mouth_corner_left", np.array([0.3, 0.0, 0.0, 0.0, -0.004, 0.001]), 6.5)
+    actuators = (
+        *spec.actuators[:2],
+        dataclasses.replace(jaw, couplings=(carried,)),
+        spec.actuators[3],
+    )
+    return dataclasses.replace(spec, actuators=actuators)
+
+
+def test_couplings_round_trip_and_enter_the_actuation_matrix(tiny_spec, tmp_path: Path) -> None:
+    spec = _with_jaw_carrying_the_handle(tiny_spec)
+    loaded = load_spec(save_spec(spec, tmp_path / "coupled"))
+    _assert_specs_equal(spec, loaded)
+    assert loaded.actuators[2].couplings[0].control_point == "mouth_corner_left"
+    matrix = loaded.actuation_matrix
+    np.testing.assert_array_equal(matrix[0:6, 2], [0.3, 0.0, 0.0, 0.0, -0.004, 0.001])
+    np.testing.assert_array_equal(matrix[6:12, 2], tiny_spec.actuators[2].pose_per_unit)
+    poses = loaded.poses_from_commands(np.array([0.0, 0.0, 0.5, 0.0]))
+    np.testing.assert_allclose(poses[0], [0.15, 0.0, 0.0, 0.0, -0.002, 0.0005])
+
+
+def test_coupling_errors(tiny_spec, tmp_path: Path) -> None:
+    jaw = tiny_spec.actuators[2]
+    with pytest.raises(SpecError, match="appear once"):
+        dataclasses.replace(jaw, couplings=(Coupling("jaw", np.ones(6), 5.0),))
+    with pytest.raises(SpecError, match="not all 0"):
+        Coupling("mouth_corner_left", np.zeros(6), 5.0)
+    with pytest.raises(SpecError, match="neck actuators have no couplings"):
+        dataclasses.replace(tiny_spec.actuators[3], couplings=(Coupling("jaw", np.ones(6), 5.0),))
+    spec = _with_jaw_carrying_the_handle(tiny_spec)
+
+    def rename(document) -> None:  # type: ignore[no-untyped-def]
+        document["actuators"][2]["couplings"][0]["control_point"] = "nose_tip"
+
+    with pytest.raises(SpecError, match="unknown control point 'nose_tip'"):
+        load_spec(_edit(tmp_path, spec, rename))
+
+    def break_lever(document) -> None:  # type: ignore[no-untyped-def]
+        document["actuators"][2]["couplings"][0]["lever_mm"] = "long"
+
+    with pytest.raises(SpecError, match=re.escape("actuators[2].couplings[0].lever_mm")):
+        load_spec(_edit(tmp_path / "lever", spec, break_lever))
 
 
 def _edit(tmp_path: Path, spec, change) -> Path:  # type: ignore[no-untyped-def]

@@ -22,7 +22,7 @@ from numpy.typing import NDArray
 
 from ..errors import DesignError
 from ..tolerances import RANGE_CROSSING_TIME_S, SERVO_SECONDS_PER_60_DEG
-from .actuators import CHANNELS_PER_BOARD, Actuator, ServoCalibration, ServoChannel
+from .actuators import CHANNELS_PER_BOARD, Actuator, Coupling, ServoCalibration, ServoChannel
 from .control_points import ControlPoint
 from .influences import Influences, skin_jacobian_from_influences
 
@@ -34,6 +34,17 @@ NECK_AXES: tuple[tuple[str, tuple[float, float, float], float], ...] = (
     ("neck.pitch", (1.0, 0.0, 0.0), 25.0),
     ("neck.roll", (0.0, 0.0, 1.0), 20.0),
 )
+#: The groups whose control points an actuator of each group may be coupled to: tendons on
+#: one horn reach the same or a neighbouring part of the face; the jaw carries mouth handles.
+COUPLED_GROUPS: dict[str, tuple[str, ...]] = {
+    "brow": ("brow", "eyelid"),
+    "eyelid": ("eyelid", "brow"),
+    "eyeball": ("eyeball",),
+    "nose": ("nose", "cheek", "mouth"),
+    "cheek": ("cheek", "nose", "mouth"),
+    "mouth": ("mouth", "jaw", "cheek", "nose"),
+    "jaw": ("jaw", "mouth", "cheek"),
+}
 #: Headroom of command limits beyond the largest pose a blendshape needs [-].
 LIMIT_HEADROOM = 1.1
 #: A component capturing less than this fraction of its control point's skin motion gets no
@@ -106,9 +117,14 @@ def _calibration(
 class ActuatorDirections(NamedTuple):
     """Actuators as arrays, while the optimiser still changes them."""
 
-    point_index: NDArray[np.int64]  # (A,) control point each actuator drives
-    pose_per_unit: FloatArray  # (A, 6) local pose at command +1 [rad, m]
+    point_index: NDArray[np.int64]  # (A,) control point each actuator is mounted for
+    mapping: FloatArray  # (6J, A) local poses of all control points at command +1 [rad, m]
     commands: FloatArray  # (B, A) commands of each blendshape, within [-1, 1]
+
+    def own_poses(self) -> FloatArray:
+        """(A, 6) each actuator's pose per unit command of its own control point."""
+        rows = 6 * self.point_index[:, None] + np.arange(6)
+        return self.mapping[rows, np.arange(len(self.point_index))[:, None]]
 
 
 def normalise_directions(
@@ -124,12 +140,12 @@ def normalise_directions(
     peak = np.where(peak > 0, peak, 1.0 / LIMIT_HEADROOM)
     scale = peak * LIMIT_HEADROOM
     commands = directions.commands / scale
-    pose_per_unit = directions.pose_per_unit * scale[:, None]
+    mapping = directions.mapping * scale[None, :]
     lower = np.minimum(0.0, commands.min(axis=0) * LIMIT_HEADROOM)
     upper = np.maximum(0.0, commands.max(axis=0) * LIMIT_HEADROOM)
     idle = upper - lower < 1e-6
     lower[idle], upper[idle] = -1.0, 1.0
-    return ActuatorDirections(directions.point_index, pose_per_unit, commands), lower, upper
+    return ActuatorDirections(directions.point_index, mapping, commands), lower, upper
 
 
 def derive_directions(
@@ -173,18 +189,14 @@ def derive_directions(
     total_energy = np.array([max(float(e.sum()), 1e-30) for _, e in components])
     # Mirror twins (``*_left*`` / ``*_right*``) get their servos together, so a symmetric face
     # gets a symmetric robot.
-    names = [p.name for p in points]
+    twins = _mirror_index(points)
     groups: list[list[int]] = []
     seen: set[int] = set()
-    for j, name in enumerate(names):
+    for j in range(num_points):
         if j in seen:
             continue
-        if "_left" in name:
-            twin_name = name.replace("_left", "_right")
-        else:
-            twin_name = name.replace("_right", "_left")
-        twin = names.index(twin_name) if twin_name != name and twin_name in names else -1
-        members = [j] if twin < 0 or twin in seen else [j, twin]
+        twin = int(twins[j])
+        members = [j] if twin == j or twin in seen else [j, twin]
         seen.update(members)
         groups.append(members)
     remaining = face_budget - num_points
@@ -210,26 +222,94 @@ def derive_directions(
         for j in chosen:
             allocation[j] += 1
         remaining -= len(chosen)
-    point_index, pose_per_unit, columns = [], [], []
+    point_index: list[int] = []
+    columns: list[FloatArray] = []
+    mapping = np.zeros((6 * num_points, face_budget))
     for j in range(num_points):
         basis = components[j][0][:, : allocation[j]]
         gram = basis.T @ metrics[j] @ basis + 1e-15 * np.eye(allocation[j])
         coefficients = np.linalg.solve(gram, basis.T @ metrics[j] @ poses[:, j].T).T  # (B, r)
         for r in range(allocation[j]):
+            mapping[6 * j : 6 * j + 6, len(point_index)] = basis[:, r]
             point_index.append(j)
-            pose_per_unit.append(basis[:, r])
             columns.append(coefficients[:, r])
     return ActuatorDirections(
-        np.array(point_index), np.array(pose_per_unit), np.column_stack(columns)
+        np.array(point_index), mapping[:, : len(point_index)], np.column_stack(columns)
     )
 
 
-def directions_matrix(num_points: int, directions: ActuatorDirections) -> FloatArray:
-    """(6J, A) local poses per unit command of array-form actuators."""
-    matrix = np.zeros((6 * num_points, len(directions.point_index)))
-    for a, j in enumerate(directions.point_index):
-        matrix[6 * j : 6 * j + 6, a] = directions.pose_per_unit[a]
-    return matrix
+def coupling_candidates(
+    points: Sequence[ControlPoint], point_index: NDArray[np.int64]
+) -> NDArray[np.bool_]:
+    """(J, A): the control points each actuator may also move, by :data:`COUPLED_GROUPS`.
+
+    A coupling is a second tendon on the servo's horn or a handle carried by the jaw, so it
+    reaches only control points of the same or a neighbouring group, never the actuator's own.
+    """
+    allowed = np.zeros((len(points), len(point_index)), dtype=bool)
+    for a, own in enumerate(point_index):
+        neighbours = COUPLED_GROUPS[points[own].group]
+        for j, point in enumerate(points):
+            allowed[j, a] = j != own and point.group in neighbours
+    return allowed
+
+
+def _mirror_index(points: Sequence[ControlPoint]) -> NDArray[np.int64]:
+    """(J,) each control point's mirror twin (``*_left*`` <-> ``*_right*``), or itself."""
+    names = [p.name for p in points]
+    twins = []
+    for j, name in enumerate(names):
+        if "_left" in name:
+            swapped = name.replace("_left", "_right")
+        else:
+            swapped = name.replace("_right", "_left")
+        twins.append(names.index(swapped) if swapped in names else j)
+    return np.array(twins, dtype=np.int64)
+
+
+def choose_couplings(
+    points: Sequence[ControlPoint],
+    point_index: NDArray[np.int64],
+    gains: FloatArray,
+    max_couplings: int,
+    min_gain: float,
+) -> NDArray[np.bool_]:
+    """(J, A): the control points each actuator couples to, by expected cost reduction.
+
+    Each actuator takes up to ``max_couplings`` of its :func:`coupling_candidates` with the
+    largest gain above ``min_gain``. Mirror-twin actuators (same rank on twin control points)
+    choose mirrored couplings by their summed gains, so a symmetric face gets a symmetric robot.
+
+    Args:
+        points: (J,) control points.
+        point_index: (A,) each actuator's own control point.
+        gains: (J, A) first-order cost reduction of coupling actuator a to point j.
+        max_couplings: couplings per actuator.
+        min_gain: smallest gain worth a coupling.
+    """
+    allowed = coupling_candidates(points, point_index)
+    twin_point = _mirror_index(points)
+    rank = np.zeros(len(point_index), dtype=np.int64)
+    for a in range(len(point_index)):
+        rank[a] = int(np.sum(point_index[:a] == point_index[a]))
+    chosen = np.zeros_like(allowed)
+    done: set[int] = set()
+    for a in range(len(point_index)):
+        if a in done:
+            continue
+        partners = np.nonzero((point_index == twin_point[point_index[a]]) & (rank == rank[a]))[0]
+        twin = int(partners[0]) if len(partners) and int(partners[0]) != a else -1
+        score = np.where(allowed[:, a], gains[:, a], -np.inf)
+        if twin >= 0:
+            score = score + np.where(allowed[twin_point, twin], gains[twin_point, twin], -np.inf)
+            score = score / 2
+        order = [j for j in np.argsort(score)[::-1][:max_couplings] if score[j] > min_gain]
+        for j in order:
+            chosen[j, a] = True
+            if twin >= 0:
+                chosen[twin_point[j], twin] = True
+        done.update([a, twin])
+    return chosen
 
 
 def build_actuators(
@@ -244,17 +324,23 @@ def build_actuators(
     travel = servo_travel_deg(seconds_per_60deg)
     actuators: list[Actuator] = []
     counts: dict[int, int] = {}
+    own_poses = directions.own_poses()
     for a, j in enumerate(directions.point_index):
         point = points[j]
         r = counts.get(int(j), 0)
         counts[int(j)] = r + 1
         half_range = travel / (upper[a] - lower[a])
-        pose = directions.pose_per_unit[a]
+        pose = own_poses[a]
         joint = point.kind == "joint"
-        lever_mm = (
-            20.0
-            if joint
-            else max(float(np.linalg.norm(pose[3:])) * 1e3 / np.sin(np.radians(half_range)), 1.0)
+        lever_mm = 20.0 if joint else _tendon_lever_mm(pose, half_range)
+        couplings = tuple(
+            Coupling(
+                points[k].name,
+                directions.mapping[6 * k : 6 * k + 6, a],
+                _tendon_lever_mm(directions.mapping[6 * k : 6 * k + 6, a], half_range),
+            )
+            for k in range(len(points))
+            if k != j and np.any(directions.mapping[6 * k : 6 * k + 6, a])
         )
         actuators.append(
             Actuator(
@@ -271,6 +357,7 @@ def build_actuators(
                 calibration=_calibration(
                     half_range, float(lower[a]), float(upper[a]), 1 if a % 2 == 0 else -1
                 ),
+                couplings=couplings,
             )
         )
     columns = [directions.commands[:, a] for a in range(len(actuators))]
@@ -297,12 +384,6 @@ def build_actuators(
     return ActuationTopology(tuple(actuators), np.column_stack(columns))
 
 
-def actuation_matrix(points: Sequence[ControlPoint], actuators: Sequence[Actuator]) -> FloatArray:
-    """(6J, A_face): local poses per unit command, for the actuators that drive control points."""
-    index = {p.name: j for j, p in enumerate(points)}
-    face = [a for a in actuators if a.module != "neck"]
-    matrix = np.zeros((6 * len(points), len(face)))
-    for column, actuator in enumerate(face):
-        j = index[actuator.control_point]
-        matrix[6 * j : 6 * j + 6, column] = actuator.pose_per_unit
-    return matrix
+def _tendon_lever_mm(pose: FloatArray, half_range_deg: float) -> float:
+    """Rocker arm [mm] that pulls a tendon by the pose's translation at the servo's half range."""
+    return max(float(np.linalg.norm(pose[3:])) * 1e3 / np.sin(np.radians(half_range_deg)), 1.0)

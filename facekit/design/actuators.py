@@ -2,7 +2,10 @@
 
 An actuator's *command* ``u`` is dimensionless, 0 at neutral, limited to ``[lower, upper]``
 within ``[-1, 1]``. It moves its control point's local pose linearly by ``u * pose_per_unit``
-(see :mod:`facekit.kinematics`). The transmission turns ``u`` into a servo angle, the servo's
+(see :mod:`facekit.kinematics`). A servo may also move further control points through
+*couplings* (more tendons on the same horn, or handles mounted on the jaw it drives), each by
+its own ``u * pose_per_unit``: one servo then shapes a coordinated motion of several points,
+which is how a small servo budget reaches more of the face. The transmission turns ``u`` into a servo angle, the servo's
 calibration turns that angle into a PWM pulse width; both conversions live here so that the
 design, the runtime and the firmware protocol agree.
 
@@ -110,6 +113,39 @@ class ServoChannel:
         return self.board * CHANNELS_PER_BOARD + self.channel
 
 
+def _checked_pose(pose_per_unit: NDArray[np.float64], what: str) -> NDArray[np.float64]:
+    pose = np.asarray(pose_per_unit, dtype=np.float64)
+    if pose.shape != (6,) or not np.all(np.isfinite(pose)) or not np.any(pose):
+        raise SpecError(f"{what}: pose_per_unit must be 6 finite numbers, not all 0")
+    return pose
+
+
+@dataclass(frozen=True)
+class Coupling:
+    """A further control point that an actuator moves with its own.
+
+    Attributes:
+        control_point: name of the coupled control point.
+        pose_per_unit: (6,) [rad x3, m x3] its local pose at command +1.
+        lever_mm: radius on the servo horn (or arm) of its tendon [mm].
+    """
+
+    control_point: str
+    pose_per_unit: NDArray[np.float64]
+    lever_mm: float
+
+    def __post_init__(self) -> None:
+        pose = _checked_pose(self.pose_per_unit, f"coupling to {self.control_point!r}")
+        if not self.control_point:
+            raise SpecError("a coupling must name the control point it moves")
+        if not (np.isfinite(self.lever_mm) and self.lever_mm > 0.0):
+            raise SpecError(
+                f"coupling to {self.control_point!r}: lever_mm must be > 0, got {self.lever_mm}"
+            )
+        object.__setattr__(self, "pose_per_unit", pose)
+        object.__setattr__(self, "lever_mm", float(self.lever_mm))
+
+
 @dataclass(frozen=True)
 class Actuator:
     """One servo and what it drives.
@@ -127,6 +163,7 @@ class Actuator:
         half_range_deg: servo rotation from neutral at ``|u| = 1`` [deg].
         channel: where the servo is wired.
         calibration: its pulse calibration.
+        couplings: further control points the servo moves (none for the neck).
     """
 
     name: str
@@ -140,14 +177,20 @@ class Actuator:
     half_range_deg: float
     channel: ServoChannel
     calibration: ServoCalibration = field(default_factory=ServoCalibration)
+    couplings: tuple[Coupling, ...] = ()
 
     def __post_init__(self) -> None:
         require_choice(f"module of actuator {self.name!r}", self.module, ACTUATOR_MODULES)
         require_choice(f"transmission of actuator {self.name!r}", self.transmission, TRANSMISSIONS)
-        pose = np.asarray(self.pose_per_unit, dtype=np.float64)
-        if pose.shape != (6,) or not np.all(np.isfinite(pose)) or not np.any(pose):
+        pose = _checked_pose(self.pose_per_unit, f"actuator {self.name!r}")
+        couplings = tuple(self.couplings)
+        driven = [self.control_point] + [c.control_point for c in couplings]
+        if self.module == "neck" and couplings:
+            raise SpecError(f"actuator {self.name!r}: neck actuators have no couplings")
+        if len(set(driven)) != len(driven):
             raise SpecError(
-                f"actuator {self.name!r}: pose_per_unit must be 6 finite numbers, not all 0"
+                f"actuator {self.name!r}: each control point may appear once among its own "
+                f"and its couplings, got {driven}"
             )
         if not (-1.0 <= self.lower <= 0.0 <= self.upper <= 1.0) or self.lower == self.upper:
             raise SpecError(
@@ -179,8 +222,17 @@ class Actuator:
                     f"its calibrated [{self.calibration.min_pulse_us}, {self.calibration.max_pulse_us}] us"
                 )
         object.__setattr__(self, "pose_per_unit", pose)
+        object.__setattr__(self, "couplings", couplings)
         object.__setattr__(self, "lower", float(self.lower))
         object.__setattr__(self, "upper", float(self.upper))
+
+    @property
+    def driven(self) -> tuple[tuple[str, NDArray[np.float64]], ...]:
+        """(control point, pose per unit command) of its own point, then of its couplings."""
+        if self.module == "neck":
+            return ()
+        own = ((self.control_point, self.pose_per_unit),)
+        return own + tuple((c.control_point, c.pose_per_unit) for c in self.couplings)
 
     def servo_angle_deg(self, command: NDArray[np.float64] | float) -> NDArray[np.float64]:
         """Servo angle from neutral [deg] for a command (clipped to the command limits)."""

@@ -35,10 +35,9 @@ from ..tolerances import MOVED_VERTEX_THRESHOLD
 from .actuation import (
     NECK_AXES,
     ActuatorDirections,
-    actuation_matrix,
     build_actuators,
+    choose_couplings,
     derive_directions,
-    directions_matrix,
     normalise_directions,
     skin_metrics,
 )
@@ -46,7 +45,12 @@ from .control_points import MAX_ROTATION_DEG, MAX_TRANSLATION_MM, ControlPoint, 
 from .influences import Influences
 from .layout import Layout
 from .placement import place_control_points, validate_budget
-from .pose_fit import build_shape_fitter, refine_directions
+from .pose_fit import (
+    build_direction_problem,
+    build_shape_fitter,
+    coupling_gains,
+    refine_directions,
+)
 from .skinning import WEIGHT_SOLVERS, build_influences, solve_weights
 from .validation import MotionSpaceReport, motion_space_report
 
@@ -62,6 +66,8 @@ class DesignOptions:
         budget: control points per group (default: the paper's 21).
         max_actuators: servo budget including the 3-servo neck (paper: 31).
         neck: include the 3-servo neck.
+        max_couplings: further control points one actuator may move (0: each servo moves
+            one control point, as in the paper).
         max_influences: K, control points per vertex.
         smoothness: weight smoothness relative to the data term.
         mouth_weight: w_m, extra weight of mouth vertices (paper: 1).
@@ -80,6 +86,7 @@ class DesignOptions:
     budget: Mapping[str, int] | None = None
     max_actuators: int = 31
     neck: bool = True
+    max_couplings: int = 2
     max_influences: int = 6
     smoothness: float = 0.02
     mouth_weight: float = 1.0
@@ -117,6 +124,7 @@ class DesignOptions:
         require_choice("weight solver", self.weight_solver, WEIGHT_SOLVERS)
         checks = {
             "max_actuators": self.max_actuators >= 1,
+            "max_couplings": self.max_couplings >= 0,
             "max_influences": self.max_influences >= 1,
             "smoothness": self.smoothness >= 0,
             "mouth_weight": self.mouth_weight >= 0,
@@ -131,7 +139,7 @@ class DesignOptions:
         if bad:
             raise DesignError(
                 f"invalid design options {bad}: actuators/influences/rounds/steps must be >= 1, "
-                "smoothness and mouth_weight >= 0, shape_floor_mm > 0"
+                "smoothness, mouth_weight and max_couplings >= 0, shape_floor_mm > 0"
             )
 
 
@@ -218,6 +226,9 @@ def build_design_problem(
     )  # fmt: skip
 
 
+#: Couplings must promise at least this fraction of the current cost in first-order gain [-].
+COUPLING_MIN_GAIN = 1e-3
+
 #: State a forked worker fits blendshapes with (set by :func:`_fit_all` before forking).
 _WORKER_STATE: dict[str, object] = {}
 
@@ -262,42 +273,40 @@ def _fit_all(
     return parameters, reached
 
 
-def reach_hull(
-    num_points: int,
-    point_index: NDArray[np.int64],
-    pose_per_unit: FloatArray,
-    lower: FloatArray,
-    upper: FloatArray,
-) -> FloatArray:
-    """(J, 6, 2) the box of local poses each control point's servos can reach."""
-    ends = np.stack([lower[:, None] * pose_per_unit, upper[:, None] * pose_per_unit])  # (2, A, 6)
-    hull = np.zeros((num_points, 6, 2))
-    np.add.at(hull[:, :, 0], point_index, ends.min(axis=0))
-    np.add.at(hull[:, :, 1], point_index, ends.max(axis=0))
-    return hull
+def reach_hull(mapping: FloatArray, lower: FloatArray, upper: FloatArray) -> FloatArray:
+    """(J, 6, 2) the box of local poses each control point's servos can reach.
+
+    Args:
+        mapping: (6J, A) local poses per unit command.
+        lower, upper: (A,) command limits.
+    """
+    ends = np.stack([mapping * lower[None, :], mapping * upper[None, :]])  # (2, 6J, A)
+    hull = np.stack([ends.min(axis=0).sum(axis=1), ends.max(axis=0).sum(axis=1)], axis=-1)
+    return hull.reshape(-1, 6, 2)
 
 
 def fit_limits_into_bounds(
-    bounds: FloatArray,
-    point_index: NDArray[np.int64],
-    pose_per_unit: FloatArray,
-    lower: FloatArray,
-    upper: FloatArray,
+    bounds: FloatArray, mapping: FloatArray, lower: FloatArray, upper: FloatArray
 ) -> tuple[FloatArray, FloatArray]:
     """Shrink command limits so every control point's reachable box lies inside its bounds.
 
     Args:
         bounds: (J, 6, 2) B6DOF bounds [rad, m].
-        point_index, pose_per_unit, lower, upper: the actuators as arrays (A,), (A, 6), (A,), (A,).
+        mapping: (6J, A) local poses per unit command.
+        lower, upper: (A,) command limits.
 
     Returns:
-        New (lower, upper), scaled toward 0 per control point where needed.
+        New (lower, upper): an actuator's limits shrink toward 0 by the factor the tightest
+        pose component it moves needs.
     """
-    hull = reach_hull(len(bounds), point_index, pose_per_unit, lower, upper)
+    hull = reach_hull(mapping, lower, upper)
     with np.errstate(divide="ignore", invalid="ignore"):
         ratio = np.where(np.abs(hull) > 1e-15, bounds / hull, np.inf)
-    factor = np.minimum(1.0, ratio.reshape(len(bounds), -1).min(axis=1))
-    return lower * factor[point_index], upper * factor[point_index]
+    # Scaling every actuator that moves a pose component by that component's factor (or less)
+    # brings the component inside its bounds.
+    component_factor = np.minimum(1.0, ratio.min(axis=2)).ravel()  # (6J,)
+    factor = np.where(mapping != 0, component_factor[:, None], 1.0).min(axis=0)
+    return lower * factor, upper * factor
 
 
 def _rounded_outward(values: FloatArray) -> FloatArray:
@@ -384,40 +393,48 @@ def solve_design(
     directions, lower, upper = normalise_directions(
         derive_directions(points, free_poses, metrics, problem.shape_weights, face_budget)
     )
-    movable = bounds[directions.point_index, :, 1] > bounds[directions.point_index, :, 0]
-    lower, upper = fit_limits_into_bounds(
-        servo_bounds, directions.point_index, directions.pose_per_unit, lower, upper
+    movable = (bounds[:, :, 1] > bounds[:, :, 0]).ravel()  # (6J,)
+    free = np.zeros_like(directions.mapping, dtype=bool)
+    free[6 * directions.point_index[:, None] + np.arange(6), np.arange(len(free[0]))[:, None]] = (
+        True
     )
+    free &= movable[:, None]
+    lower, upper = fit_limits_into_bounds(servo_bounds, directions.mapping, lower, upper)
     say(f"actuation: {len(directions.point_index)} face/jaw actuators")
     commands = np.clip(directions.commands, lower, upper)
     for round_index in range(options.command_rounds):
-        mapping = directions_matrix(num_points, directions)
         commands, reached = _fit_all(
-            problem, influences, pivots, frames, mapping, lower, upper, commands
+            problem, influences, pivots, frames, directions.mapping, lower, upper, commands
         )
         note(f"commands {round_index + 1}/{options.command_rounds}", reached)
         if round_index == options.command_rounds - 1:
             break
         fitter = build_shape_fitter(rig.neutral, influences, pivots, frames, problem.vertex_weights)
+        linearised = build_direction_problem(
+            fitter, rig.displacements, problem.shape_weights, directions.mapping, commands
+        )
+        if round_index == 0 and options.max_couplings > 0:
+            chosen = choose_couplings(
+                points, directions.point_index, coupling_gains(linearised, commands, movable),
+                options.max_couplings, COUPLING_MIN_GAIN * linearised.cost,
+            )  # fmt: skip
+            free |= np.repeat(chosen, 6, axis=0) & movable[:, None]
+            say(f"couplings: {int(chosen.sum())} further control points moved by servos")
         refined = refine_directions(
-            fitter, rig.displacements, problem.shape_weights, directions.point_index,
-            directions.pose_per_unit, commands, movable,
+            fitter, rig.displacements, problem.shape_weights, linearised, directions.mapping,
+            commands, free,
         )  # fmt: skip
         directions, lower, upper = normalise_directions(
             ActuatorDirections(directions.point_index, refined, commands)
         )
-        lower, upper = fit_limits_into_bounds(
-            servo_bounds, directions.point_index, directions.pose_per_unit, lower, upper
-        )
+        lower, upper = fit_limits_into_bounds(servo_bounds, directions.mapping, lower, upper)
         commands = np.clip(directions.commands, lower, upper)
         influences = weights_step(
-            (commands @ directions_matrix(num_points, directions).T).reshape(
-                num_shapes, num_points, 6
-            )
+            (commands @ directions.mapping.T).reshape(num_shapes, num_points, 6)
         )
     topology = build_actuators(
         points,
-        ActuatorDirections(directions.point_index, directions.pose_per_unit, commands),
+        ActuatorDirections(directions.point_index, directions.mapping, commands),
         lower,
         upper,
         options.neck,
@@ -425,11 +442,11 @@ def solve_design(
     actuators = topology.actuators
     points = _bounds_from_hull(
         points,
-        reach_hull(num_points, directions.point_index, directions.pose_per_unit, lower, upper),
+        reach_hull(directions.mapping, lower, upper),
         problem.fixed_names,
     )
     face = [i for i, a in enumerate(actuators) if a.module != "neck"]
-    mapping = actuation_matrix(points, actuators)
+    mapping = directions.mapping
     all_commands = np.zeros((num_shapes, len(actuators)))
     all_commands[:, face] = commands
     weights = influences.dense(num_points)

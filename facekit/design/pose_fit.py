@@ -252,67 +252,125 @@ def build_shape_fitter(
     )  # fmt: skip
 
 
-def refine_directions(
+class DirectionProblem(NamedTuple):
+    """Every blendshape's exact-FK error linearised in pose space, for the actuator mapping.
+
+    Poses ``q_b = M s_b`` are linear in the mapping ``M`` (6J, A) for fixed commands ``s_b``,
+    so a Gauss-Newton step on ``M`` sums the blendshapes' pose-space Hessians and gradients.
+    """
+
+    hessians: FloatArray  # (B, 6J, 6J), each scaled by its shape weight squared
+    gradients: FloatArray  # (B, 6J), likewise
+    cost: float  # shape-weighted sum of squared errors [m^2]
+
+
+def build_direction_problem(
     fitter: ShapeFitter,
     targets: FloatArray,
     shape_weights: FloatArray,
-    point_index: NDArray[np.int64],
-    pose_per_unit: FloatArray,
+    mapping: FloatArray,
     commands: FloatArray,
-    movable: NDArray[np.bool_],
-) -> FloatArray:
-    """One bounded-free Gauss-Newton step on the actuators' directions, commands held fixed.
-
-    Poses are ``q_bj = sum_{a drives j} s_ba d_a``, linear in the directions ``d_a``; the step
-    minimises the shape-weighted exact-FK error over all blendshapes together and backtracks
-    if that went up.
+) -> DirectionProblem:
+    """Linearise every blendshape at the poses its commands give.
 
     Args:
         fitter: for the current skinning.
         targets: (B, U, 3) metres.
         shape_weights: (B,) importance of each blendshape (squared in the cost).
-        point_index: (A,) control point of each actuator.
-        pose_per_unit: (A, 6) current directions.
+        mapping: (6J, A) local poses per unit command.
         commands: (B, A) commands of each blendshape.
-        movable: (A, 6) False for pose components the control point's bounds pin at 0.
-
-    Returns:
-        (A, 6) the new directions.
     """
     num_points = len(fitter.pivots)
-    num_actuators = len(point_index)
-
-    def poses_of(directions: FloatArray, b: int) -> FloatArray:
-        poses = np.zeros((num_points, 6))
-        np.add.at(poses, point_index, commands[b][:, None] * directions)
-        return poses
-
-    hessian = np.zeros((num_actuators, 6, num_actuators, 6))
-    gradient = np.zeros((num_actuators, 6))
-    cost = 0.0
+    hessians, gradients, cost = [], [], 0.0
     for b in range(len(targets)):
         weight = shape_weights[b] ** 2
-        h, g, c = fitter.linearise(b, targets[b], poses_of(pose_per_unit, b))
-        blocks = h.reshape(num_points, 6, num_points, 6)[point_index][
-            :, :, point_index
-        ]  # (A, 6, A, 6)
-        s = commands[b]
-        hessian += weight * blocks * (s[:, None, None, None] * s[None, None, :, None])
-        gradient += weight * g.reshape(num_points, 6)[point_index] * s[:, None]
+        h, g, c = fitter.linearise(b, targets[b], (mapping @ commands[b]).reshape(num_points, 6))
+        hessians.append(weight * h)
+        gradients.append(weight * g)
         cost += weight * c
-    flat = hessian.reshape(6 * num_actuators, 6 * num_actuators)
-    flat = flat + DAMPING * max(float(np.max(np.diag(flat))), 1e-30) * np.eye(6 * num_actuators)
-    keep = movable.ravel()
-    flat_step = np.zeros(6 * num_actuators)
-    flat_step[keep] = -np.linalg.solve(flat[np.ix_(keep, keep)], gradient.ravel()[keep])
-    step = flat_step.reshape(num_actuators, 6)
+    return DirectionProblem(np.stack(hessians), np.stack(gradients), cost)
+
+
+def coupling_gains(
+    problem: DirectionProblem, commands: FloatArray, movable: NDArray[np.bool_]
+) -> FloatArray:
+    """(J, A) first-order cost reduction of letting actuator ``a`` also move control point ``j``.
+
+    The Gauss-Newton decrease ``g^T H^-1 g / 2`` of the mapping block (j, a) alone.
+
+    Args:
+        problem: from :func:`build_direction_problem`.
+        commands: (B, A) the commands it was built at.
+        movable: (6J,) False for pose components the control points' bounds pin at 0.
+    """
+    num_points = problem.hessians.shape[1] // 6
+    blocks = problem.hessians.reshape(len(commands), num_points, 6, num_points, 6)
+    diagonal = blocks[:, np.arange(num_points), :, np.arange(num_points)]  # (J, B, 6, 6)
+    hessian = np.einsum("jbpq,ba->japq", diagonal, commands**2)
+    gradient = np.einsum("bjp,ba->jap", problem.gradients.reshape(-1, num_points, 6), commands)
+    keep = movable.reshape(num_points, 6)
+    gains = np.zeros(hessian.shape[:2])
+    for j in range(num_points):
+        rows = keep[j]
+        if not rows.any():
+            continue
+        h = hessian[j][:, rows][:, :, rows]
+        g = gradient[j][:, rows]
+        h = h + 1e-9 * np.maximum(np.trace(h, axis1=1, axis2=2), 1e-30)[:, None, None] * np.eye(
+            int(rows.sum())
+        )
+        gains[j] = 0.5 * np.einsum("ap,ap->a", g, np.linalg.solve(h, g[..., None])[..., 0])
+    return gains
+
+
+def refine_directions(
+    fitter: ShapeFitter,
+    targets: FloatArray,
+    shape_weights: FloatArray,
+    problem: DirectionProblem,
+    mapping: FloatArray,
+    commands: FloatArray,
+    free: NDArray[np.bool_],
+) -> FloatArray:
+    """One Gauss-Newton step on the actuator mapping's free entries, commands held fixed.
+
+    The step minimises the shape-weighted exact-FK error over all blendshapes together and
+    backtracks if that went up.
+
+    Args:
+        fitter: for the current skinning.
+        targets: (B, U, 3) metres.
+        shape_weights: (B,) importance of each blendshape (squared in the cost).
+        problem: from :func:`build_direction_problem` at ``mapping`` and ``commands``.
+        mapping: (6J, A) current local poses per unit command.
+        commands: (B, A) commands of each blendshape.
+        free: (6J, A) the entries that may change (an actuator's own point and couplings,
+            where the bounds leave room).
+
+    Returns:
+        (6J, A) the new mapping.
+    """
+    num_points = len(fitter.pivots)
+    rows, columns = np.nonzero(free)
+    hessian = np.zeros((len(rows), len(rows)))
+    gradient = np.zeros(len(rows))
+    for b in range(len(targets)):
+        s = commands[b, columns]
+        hessian += problem.hessians[b][np.ix_(rows, rows)] * np.outer(s, s)
+        gradient += problem.gradients[b][rows] * s
+    hessian += (
+        DAMPING * max(float(np.max(np.diag(hessian), initial=0.0)), 1e-30) * np.eye(len(rows))
+    )
+    step = np.zeros_like(mapping)
+    step[rows, columns] = -np.linalg.solve(hessian, gradient)
     for _ in range(6):
-        candidate = pose_per_unit + step
+        candidate = mapping + step
         new_cost = sum(
-            shape_weights[b] ** 2 * fitter.cost(b, targets[b], poses_of(candidate, b))
+            shape_weights[b] ** 2
+            * fitter.cost(b, targets[b], (candidate @ commands[b]).reshape(num_points, 6))
             for b in range(len(targets))
         )
-        if new_cost <= cost:
+        if new_cost <= problem.cost:
             return candidate
         step *= 0.5
-    return pose_per_unit
+    return mapping

@@ -20,7 +20,7 @@ import numpy as np
 import yaml
 
 from ..arkit import REGIONS, VERTEX_REGIONS, region_of
-from ..design.actuators import Actuator, ServoCalibration, ServoChannel
+from ..design.actuators import Actuator, Coupling, ServoCalibration, ServoChannel
 from ..design.control_points import ControlPoint
 from ..errors import FacekitError, OutputError, SpecError
 from .model import SPEC_VERSION, RobotSpec, ServoModel
@@ -78,6 +78,17 @@ def _actuator_to_yaml(actuator: Actuator) -> dict[str, Any]:
             "rotation_rad": _floats(actuator.pose_per_unit[:3]),
             "translation_m": _floats(actuator.pose_per_unit[3:]),
         },
+        "couplings": [
+            {
+                "control_point": coupling.control_point,
+                "pose_per_unit": {
+                    "rotation_rad": _floats(coupling.pose_per_unit[:3]),
+                    "translation_m": _floats(coupling.pose_per_unit[3:]),
+                },
+                "lever_mm": float(coupling.lever_mm),
+            }
+            for coupling in actuator.couplings
+        ],
         "command_limits": [actuator.lower, actuator.upper],
         "transmission": actuator.transmission,
         "lever_mm": float(actuator.lever_mm),
@@ -282,11 +293,14 @@ def _actuator_from_yaml(fields: _Fields, data: Any, path: str) -> Actuator:
         data, path,
         ("name", "module", "control_point", "pose_per_unit", "command_limits", "transmission",
          "lever_mm", "half_range_deg", "servo"),
-        ("stroke_mm", "rotation_range_deg"),
+        ("stroke_mm", "rotation_range_deg", "couplings"),
     )  # fmt: skip
     pose = fields.mapping(
         d["pose_per_unit"], f"{path}.pose_per_unit", ("rotation_rad", "translation_m")
     )
+    couplings = d.get("couplings") or []
+    if not isinstance(couplings, list):
+        raise fields.fail(f"{path}.couplings", f"must be a list, got {type(couplings).__name__}")
     servo = fields.mapping(
         d["servo"], f"{path}.servo",
         ("board", "channel", "min_pulse_us", "max_pulse_us", "neutral_pulse_us", "direction", "angle_range_deg"),
@@ -332,6 +346,30 @@ def _actuator_from_yaml(fields: _Fields, data: Any, path: str) -> Actuator:
             half_range_deg=fields.number(d["half_range_deg"], f"{path}.half_range_deg"),
             channel=channel,
             calibration=calibration,
+            couplings=tuple(
+                _coupling_from_yaml(fields, item, f"{path}.couplings[{i}]")
+                for i, item in enumerate(couplings)
+            ),
+        ),
+    )
+
+
+def _coupling_from_yaml(fields: _Fields, data: Any, path: str) -> Coupling:
+    d = fields.mapping(data, path, ("control_point", "pose_per_unit", "lever_mm"))
+    pose = fields.mapping(
+        d["pose_per_unit"], f"{path}.pose_per_unit", ("rotation_rad", "translation_m")
+    )
+    return fields.build(
+        path,
+        lambda: Coupling(
+            control_point=fields.string(d["control_point"], f"{path}.control_point"),
+            pose_per_unit=np.concatenate(
+                [
+                    fields.vector(pose["rotation_rad"], f"{path}.pose_per_unit.rotation_rad", 3),
+                    fields.vector(pose["translation_m"], f"{path}.pose_per_unit.translation_m", 3),
+                ]
+            ),
+            lever_mm=fields.number(d["lever_mm"], f"{path}.lever_mm"),
         ),
     )
 

@@ -151,11 +151,12 @@ class RobotSpec:
         if len(set(channels)) != len(channels):
             raise SpecError("two actuators share a servo channel")
         for index, actuator in enumerate(self.actuators):
-            if actuator.module != "neck" and actuator.control_point not in point_names:
-                raise SpecError(
-                    f"actuators[{index}] ({actuator.name}) drives unknown control point "
-                    f"{actuator.control_point!r}; control points: {', '.join(sorted(point_names))}"
-                )
+            for driven, _ in actuator.driven:
+                if driven not in point_names:
+                    raise SpecError(
+                        f"actuators[{index}] ({actuator.name}) drives unknown control point "
+                        f"{driven!r}; control points: {', '.join(sorted(point_names))}"
+                    )
         lower = np.array([a.lower for a in self.actuators])
         upper = np.array([a.upper for a in self.actuators])
         if np.any(commands < lower - 1e-9) or np.any(commands > upper + 1e-9):
@@ -197,9 +198,9 @@ class RobotSpec:
         index = {p.name: j for j, p in enumerate(self.control_points)}
         matrix = np.zeros((6 * len(self.control_points), len(self.actuators)))
         for a, actuator in enumerate(self.actuators):
-            if actuator.module != "neck":
-                j = index[actuator.control_point]
-                matrix[6 * j : 6 * j + 6, a] = actuator.pose_per_unit
+            for driven, pose in actuator.driven:
+                j = index[driven]
+                matrix[6 * j : 6 * j + 6, a] = pose
         return matrix
 
     def poses_from_commands(self, commands: NDArray[np.float64]) -> NDArray[np.float64]:
