@@ -159,3 +159,32 @@ def test_animate_text_file_on_real_speech(tmp_path: Path, speech_dir: Path) -> N
     assert values.shape == (175, 51)
     jaw = values[:, BLENDSHAPE_NAMES.index("jawOpen")]
     assert jaw[:10].max() < jaw.max() - 0.1  # the leading pause is still, the speech moves
+
+
+def test_stream_a_checkpoint(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    import torch
+
+    from facekit.arkit import BLENDSHAPE_NAMES
+    from facekit.speech.checkpoint import SpeechCheckpoint, save_checkpoint
+    from facekit.speech.frontends import build_frontend
+    from facekit.speech.network import ArticulationNetwork, NetworkConfig
+
+    torch.manual_seed(0)
+    mel = build_frontend("mel", n_mels=8)
+    network = ArticulationNetwork(NetworkConfig(feature_dim=mel.dim)).eval()
+    ckpt = save_checkpoint(
+        tmp_path / "m.pt", SpeechCheckpoint(network, mel.config(), ["x"], list(BLENDSHAPE_NAMES))
+    )
+    wav = _wav(tmp_path / "s.wav", rate=16000)
+    out = tmp_path / "s.csv"
+    base = ["animate", "--stream", "--input", str(wav), "--no-pacing", "--model", str(ckpt)]
+    assert main([*base, "-o", str(out)]) == 0
+    printed = capsys.readouterr().out
+    assert "look-ahead 147.5 ms, the whole network window" in printed
+    values = read_coefficients(out).values
+    assert values.shape == (50, 51) and np.all((values >= 0) & (values <= 1))
+    assert main([*base, "--lookahead-ms", "110"]) == 0
+    assert "look-ahead 107.5 ms, network window cut short" in capsys.readouterr().out
+    assert main([*base, "--lookahead-ms", "10"]) == 1
+    assert "27.5 ms" in capsys.readouterr().err
+    assert main([*base, "--style", "3"]) == 1

@@ -165,18 +165,23 @@ def _run_stream(args: argparse.Namespace) -> int:
     from ..errors import SpeechError
     from ..io.coefficients import CoefficientSequence
     from ..speech.audio import load_audio
-    from ..speech.streaming import StreamingDefault, microphone_blocks, paced_blocks, run_stream
+    from ..speech.streaming import (
+        StreamingNetwork,
+        load_streaming_animator,
+        microphone_blocks,
+        paced_blocks,
+        run_stream,
+    )
 
-    if args.model != "default":
-        raise SpeechError(
-            "streaming runs the embedded default model; trained checkpoints stream in a later release"
-        )
     source = args.input or args.audio
     if source is None:
         raise SpeechError("give --input mic or --input FILE for --stream")
-    if args.lookahead_ms is None:
-        args.lookahead_ms = 120.0
-    animator = StreamingDefault(lookahead_s=args.lookahead_ms / 1000.0)
+    budget = None if args.lookahead_ms is None else args.lookahead_ms / 1000.0
+    animator = load_streaming_animator(args.model, args.style, budget, args.wav2vec2_model)
+    if isinstance(animator, StreamingNetwork):
+        window = "the whole network window" if animator.exact else "network window cut short"
+        print(f"streaming {args.model} ({animator.animator.frontend.name} front-end): look-ahead "
+              f"{animator.lookahead_s * 1000:.1f} ms, {window}")  # fmt: skip
     blocks = (
         microphone_blocks()
         if source == "mic"
@@ -219,7 +224,7 @@ def _run_stream(args: argparse.Namespace) -> int:
     latency = np.array([t.latency_s for t in timings]) * 1000
     if latency.size:
         print(f"streamed {len(frames)} frames; latency median {np.median(latency):.0f} ms, "
-              f"max {latency.max():.0f} ms (look-ahead {args.lookahead_ms:.0f} ms)")  # fmt: skip
+              f"max {latency.max():.0f} ms (look-ahead {animator.lookahead_s * 1000:.0f} ms)")  # fmt: skip
     if args.output and frames:
         values = np.stack([c for _, c in frames])
         _write(args, CoefficientSequence.from_rate(values, 25.0))
