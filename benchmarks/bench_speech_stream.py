@@ -1,23 +1,69 @@
-"""Streaming latency of the default model: audio in -> coefficients out, per frame.
+"""Streaming latency: audio in -> coefficients out, per frame, default model and checkpoints.
 
 A minute of speech (the shared clips, looped) is paced in real time in 40 ms chunks through
-the causal default model; for each frame, latency = wall time it leaves minus wall time its
-audio sample arrived. Target: <= 200 ms (look-ahead included), none late for 25 Hz.
+each causal animator; for each frame, latency = wall time it leaves minus wall time its audio
+sample arrived. Target: <= 200 ms (look-ahead included), none late for 25 Hz.
 
-    python benchmarks/bench_speech_stream.py [--seconds 60] [--lookahead-ms 120]
+Animators: the default model, then trained checkpoints: those given with ``--model``, or else
+a network with random weights for each of the ``mel`` and ``phonemes`` front-ends (latency
+does not depend on the weights; the paper's shape, K = 8, H = 64). For every checkpoint the
+stream's raw (unfiltered) output is also compared with the offline inference of the same
+audio: max |difference| (mel: exact up to float rounding) and the median per-channel
+correlation (phonemes: the live decoder's phones differ from offline decoding).
+
+    python benchmarks/bench_speech_stream.py [--seconds 60] [--lookahead-ms 120] [--model CKPT]
 """
 
 from __future__ import annotations
 
 import argparse
 import sys
+import tempfile
 import time
 from pathlib import Path
 
 import numpy as np
 
 from facekit.speech.audio import load_audio
-from facekit.speech.streaming import StreamingDefault, paced_blocks, run_stream
+from facekit.speech.streaming import (
+    StreamingAnimator,
+    StreamingDefault,
+    StreamingNetwork,
+    paced_blocks,
+    run_stream,
+)
+
+
+def random_checkpoint(folder: Path, frontend: str) -> Path:
+    """A checkpoint of the paper's network shape with random weights."""
+    import torch
+
+    from facekit.arkit import BLENDSHAPE_NAMES
+    from facekit.speech.checkpoint import SpeechCheckpoint, save_checkpoint
+    from facekit.speech.frontends import build_frontend
+    from facekit.speech.network import ArticulationNetwork, NetworkConfig
+
+    torch.manual_seed(0)
+    fe = build_frontend(frontend)
+    network = ArticulationNetwork(NetworkConfig(feature_dim=fe.dim)).eval()
+    ckpt = SpeechCheckpoint(network, fe.config(), ["speaker"], list(BLENDSHAPE_NAMES))
+    return save_checkpoint(folder / f"random-{frontend}.pt", ckpt)
+
+
+def measure(
+    name: str, animator: StreamingAnimator, samples: np.ndarray, budget_ms: float
+) -> np.ndarray:
+    start = time.perf_counter()
+    frames, timings = run_stream(animator, paced_blocks(samples, chunk_s=0.04, realtime=True))
+    wall = time.perf_counter() - start
+    latency = np.array([t.latency_s for t in timings]) * 1000
+    late = int(np.sum(latency > budget_ms))
+    print(f"{name}: {len(samples) / 16000:.0f} s in {wall:.1f} s wall, {len(frames)} frames, "
+          f"look-ahead {animator.lookahead_s * 1000:.1f} ms")  # fmt: skip
+    print(f"  latency per frame: median {np.median(latency):.0f} ms, p99 "
+          f"{np.percentile(latency, 99):.0f} ms, max {latency.max():.0f} ms; frames over the "
+          f"{budget_ms:.0f} ms budget: {late}")  # fmt: skip
+    return np.stack([c for _, c in frames])
 
 
 def main() -> int:
@@ -26,8 +72,10 @@ def main() -> int:
         "--data", type=Path, default=Path(__file__).resolve().parents[1].parent / "shared" / "data"
     )
     parser.add_argument("--seconds", type=float, default=60.0)
-    parser.add_argument("--lookahead-ms", type=float, default=120.0)
+    parser.add_argument("--lookahead-ms", type=float, default=120.0, help="default model")
     parser.add_argument("--budget-ms", type=float, default=200.0)
+    parser.add_argument("--model", action="append", default=[], help="checkpoint(s) to stream")
+    parser.add_argument("--no-default", action="store_true", help="skip the default model")
     args = parser.parse_args()
     clips = sorted((args.data / "speech").glob("*.wav"))
     if clips:
@@ -37,18 +85,30 @@ def main() -> int:
         samples = (0.3 * np.sin(2 * np.pi * 150 * t) * (np.mod(t, 0.25) < 0.15)).astype(np.float32)
     need = int(args.seconds * 16000)
     samples = np.tile(samples, need // len(samples) + 1)[:need]
-    animator = StreamingDefault(lookahead_s=args.lookahead_ms / 1000)
-    start = time.perf_counter()
-    frames, timings = run_stream(animator, paced_blocks(samples, chunk_s=0.04, realtime=True))
-    wall = time.perf_counter() - start
-    latency = np.array([t.latency_s for t in timings]) * 1000
-    late = int(np.sum(latency > args.budget_ms))
-    print(
-        f"streamed {args.seconds:.0f} s of speech in {wall:.1f} s wall, {len(frames)} frames, "
-        f"look-ahead {args.lookahead_ms:.0f} ms, 40 ms input chunks"
-    )
-    print(f"latency per frame: median {np.median(latency):.0f} ms, p99 {np.percentile(latency, 99):.0f} ms, "
-          f"max {latency.max():.0f} ms; frames over the {args.budget_ms:.0f} ms budget: {late}")  # fmt: skip
+    print("40 ms input chunks, paced in real time")
+    if not args.no_default:
+        measure("default model", StreamingDefault(args.lookahead_ms / 1000), samples,
+                args.budget_ms)  # fmt: skip
+    from facekit.speech.inference import NetworkAnimator, load_animator
+
+    with tempfile.TemporaryDirectory() as tmp:
+        models = args.model or [str(random_checkpoint(Path(tmp), f)) for f in ("mel", "phonemes")]
+        for model in models:
+            animator = load_animator(model)
+            assert isinstance(animator, NetworkAnimator)
+            label = f"{Path(model).name} ({animator.frontend.name})"
+            measure(label, StreamingNetwork(animator), samples, args.budget_ms)
+            # Agreement with offline, unfiltered, on the first 20 s (unpaced).
+            piece = samples[: 16000 * 20]
+            offline = animator.coefficients([piece])
+            streamed_frames, _ = run_stream(
+                StreamingNetwork(animator, smooth=False), paced_blocks(piece, realtime=False)
+            )
+            streamed = np.stack([c for _, c in streamed_frames])
+            varying = [c for c in range(51) if np.std(offline[:, c]) > 1e-9]
+            r = [np.corrcoef(streamed[:, c], offline[:, c])[0, 1] for c in varying]
+            print(f"  vs offline (raw, 20 s): max |diff| {np.abs(streamed - offline).max():.2e}, "
+                  f"median channel r {np.median(r):.3f}")  # fmt: skip
     return 0
 
 

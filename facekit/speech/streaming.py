@@ -372,6 +372,7 @@ class PhoneFeatures:
         self._audio = np.zeros(0, np.float32)
         self._audio_start = 0
         self._ended = False
+        self._segments: list[PhonemeSegment] | None = None  # best path since the last push
 
     @property
     def delay_s(self) -> float:
@@ -380,6 +381,13 @@ class PhoneFeatures:
     def push(self, samples: NDArray[np.float32]) -> None:
         self.phones.feed(samples)
         self._audio = np.concatenate([self._audio, samples])
+        self._segments = None
+
+    def _current(self) -> list[PhonemeSegment]:
+        # Each best path is a backtrace over the open utterance: one per push is enough.
+        if self._segments is None:
+            self._segments = self.phones.segments()
+        return list(self._segments)
 
     def available(self) -> int:
         total = self.phones.samples
@@ -393,12 +401,13 @@ class PhoneFeatures:
             raise SpeechError("the stream held no audio")
         self.phones.finish()
         self._ended = True
+        self._segments = None
         return frame_count(self.phones.samples)
 
     def read(self, first: int, stop: int) -> NDArray[np.float32]:
         t0 = first / FEATURE_RATE_HZ
         lo, hi = t0 - 0.5 / FEATURE_RATE_HZ, (stop - 0.5) / FEATURE_RATE_HZ
-        segments = self.phones.segments()
+        segments = self._current()
         now = self.phones.samples / SPEECH_RATE_HZ
         if not self._ended and segments and segments[-1].end < now:
             # The partial best path lags the audio by tens of ms; until the decoder commits
@@ -422,7 +431,7 @@ class PhoneFeatures:
         before_s = before / FEATURE_RATE_HZ - 0.5 / FEATURE_RATE_HZ
         self.phones.forget(before_s)
         # Keep the audio of every phone still readable (a long pause is one segment).
-        segments = self.phones.segments()
+        segments = self._current()
         keep_s = min([before_s, *(s.start for s in segments if s.end > before_s)])
         drop = int(max(0.0, keep_s) * SPEECH_RATE_HZ) - self._audio_start
         if drop > 0:
