@@ -159,6 +159,17 @@ def test_animate_text_file_on_real_speech(tmp_path: Path, speech_dir: Path) -> N
     assert values.shape == (175, 51)
     jaw = values[:, BLENDSHAPE_NAMES.index("jawOpen")]
     assert jaw[:10].max() < jaw.max() - 0.1  # the leading pause is still, the speech moves
+    # One path for timed phones: the aligned phones written as TTS timings give the same
+    # coefficients through --phonemes (that output runs 0.3 s past the last phone; the
+    # zero-phase filter's start at the end reaches back about a second).
+    from facekit.speech.alignment import align_transcript
+
+    alignment = align_transcript(load_audio(clip), text.read_text())
+    timings = tmp_path / "aligned.json"
+    timings.write_text(json.dumps([p._asdict() for p in alignment.phones]))
+    assert main(["animate", "--phonemes", str(timings), "-o", str(tmp_path / "p.csv")]) == 0
+    via_timings = read_coefficients(tmp_path / "p.csv").values
+    assert np.allclose(via_timings[:140], values[:140], atol=1e-6)
 
 
 def test_stream_a_checkpoint(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:

@@ -304,7 +304,13 @@ def _fill_silence(phones: list[PhonemeSegment], duration_s: float) -> list[Phone
             cursor = end
     if duration_s > cursor + 1e-9:
         out.append(PhonemeSegment("SIL", cursor, duration_s))
-    return out
+    merged: list[PhonemeSegment] = []
+    for seg in out:  # one SIL per pause, however the aligner split it
+        if merged and seg.phoneme == "SIL" == merged[-1].phoneme:
+            merged[-1] = PhonemeSegment("SIL", merged[-1].start, seg.end)
+        else:
+            merged.append(seg)
+    return merged
 
 
 def alignment_coefficients(
