@@ -20,13 +20,15 @@ look-ahead is the front-end's own reach past a frame plus the network's future f
 * ``phonemes``: the incremental allphone decoder (live cepstral normalisation); a frame's phone
   occupancy is read from the current best path once 20 ms + :data:`PHONE_SETTLE_S` past it
   have arrived, and re-read for every later window, so later windows see revised phones.
-  Offline decoding normalises over the utterance and sees all of it, so the phones differ a
-  little; full window 60 + 120 = 180 ms;
+  Offline decoding normalises over the utterance and sees all of it, so the phones differ
+  (a random-weight network's raw outputs correlate at a median r of 0.83 with offline); full
+  window 40 + 120 = 160 ms;
 * ``wav2vec2``: the model re-analyses the last :data:`WAV2VEC2_LEFT_S` of audio for each
   chunk and keeps the logits up to :data:`WAV2VEC2_RIGHT_S` before the newest sample (offline
   pieces see 20 s with 1 s context), so features differ near the analysis edge; full window
-  80 + 120 = 200 ms. Each chunk costs one model pass over about a second of audio: the
-  paper's XLSR-53 keeps up on a GPU, not on a small CPU (the latency report shows it).
+  40 + 120 = 160 ms. Each chunk costs one model pass over about a second of audio; whether
+  the paper's 300M-parameter XLSR-53 keeps up depends on the hardware (the latency report
+  shows it; untested here, its weights are not available offline).
 
 A smaller look-ahead budget (``max_lookahead_s``) drops network future frames; the missing
 future is zero-padded exactly as past the end of a file, so output then differs from offline
