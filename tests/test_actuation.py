@@ -184,3 +184,21 @@ def test_built_actuators_carry_their_couplings() -> None:
     assert [c.control_point for c in first.couplings] == ["jaw"]
     np.testing.assert_allclose(first.couplings[0].pose_per_unit, mapping[12:18, 0])
     assert all(not a.couplings for a in topology.actuators[1:])
+
+
+def test_an_eyeball_gets_two_servos_however_small_its_motion() -> None:
+    rng = np.random.default_rng(5)
+    eye = ControlPoint(
+        "eyeball_left", "eyeball", "joint", np.array([0.03, 0.03, 0.0]), np.eye(3),
+        np.zeros((3, 2)), np.full((3, 2), [-30.0, 30.0]),
+    )  # fmt: skip
+    points = (*_points(), eye)
+    poses = np.zeros((20, 4, 6))
+    poses[:, :3] = _poses(rng)
+    poses[:10, 3, 0] = rng.uniform(-0.01, 0.01, 10)  # tiny look up / down ...
+    poses[10:, 3, 1] = rng.uniform(-0.01, 0.01, 10)  # ... and left / right
+    metrics = np.stack([np.eye(6)] * 4)
+    directions = derive_directions(points, poses, metrics, np.ones(20), face_budget=6)
+    counts = np.bincount(directions.point_index, minlength=4)
+    assert counts[3] == 2, "one servo per eye cannot look both up and sideways"
+    assert counts.sum() == 6

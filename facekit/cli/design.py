@@ -31,6 +31,11 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     )
     parser.add_argument("--no-neck", action="store_true", help="leave out the 3-servo neck")
     parser.add_argument(
+        "--max-couplings", type=int, default=3,
+        help="further control points one servo may move (extra tendons, jaw-carried handles); "
+        "0: one control point per servo, as in the paper (default 3)",
+    )  # fmt: skip
+    parser.add_argument(
         "--units", choices=("m", "cm", "mm"), help="the rig's length unit (default: detect)"
     )
     parser.add_argument(
@@ -62,11 +67,13 @@ def run(args: argparse.Namespace) -> int:
             print(f"note: {note}", file=sys.stderr)
     layout = load_layout(args.layout, rig) if args.layout else None
     budget = None if args.control_points == 21 else scale_budget(args.control_points)
-    options = DesignOptions(budget=budget, max_actuators=args.max_actuators, neck=not args.no_neck)
-    if args.quality == "draft":
-        options = DesignOptions.draft(
-            budget=budget, max_actuators=args.max_actuators, neck=not args.no_neck
-        )
+    settings = {
+        "budget": budget, "max_actuators": args.max_actuators, "neck": not args.no_neck,
+        "max_couplings": args.max_couplings,
+    }  # fmt: skip
+    options = (
+        DesignOptions.draft(**settings) if args.quality == "draft" else DesignOptions(**settings)
+    )
     progress = (
         None if args.quiet else (lambda message: print(f"  {message}", file=sys.stderr, flush=True))
     )

@@ -50,6 +50,9 @@ LIMIT_HEADROOM = 1.1
 #: A component capturing less than this fraction of its control point's skin motion gets no
 #: servo even if budget is left [-].
 MIN_ENERGY_FRACTION = 1e-3
+#: Servos a control point of a group gets before the rest of the budget is shared out (where
+#: its poses need that many directions and the budget allows).
+MIN_SERVOS_BY_GROUP: dict[str, int] = {"eyeball": 2}
 #: Servo pulse calibration defaults: a standard 180-degree hobby servo.
 PULSE_RANGE_US = (500.0, 2500.0)
 SERVO_ANGLE_RANGE_DEG = 180.0
@@ -185,7 +188,19 @@ def derive_directions(
         directions = np.linalg.solve(root.T, vt.T)  # pose-space directions, columns
         directions[pinned] = 0.0
         components.append((directions, singular**2))
-    allocation = np.ones(num_points, dtype=int)
+    # An eyeball gazes about two axes whatever the energies say: its look shapes are small
+    # beside the mouth's, but one servo per eye cannot look both up and sideways.
+    allocation = np.array(
+        [
+            min(
+                MIN_SERVOS_BY_GROUP.get(p.group, 1),
+                max(1, int(np.sum(e > MIN_ENERGY_FRACTION * e.sum()))),
+            )
+            for p, (_, e) in zip(points, components, strict=True)
+        ]
+    )
+    if allocation.sum() > face_budget:
+        allocation[:] = 1
     total_energy = np.array([max(float(e.sum()), 1e-30) for _, e in components])
     # Mirror twins (``*_left*`` / ``*_right*``) get their servos together, so a symmetric face
     # gets a symmetric robot.
@@ -199,7 +214,7 @@ def derive_directions(
         members = [j] if twin == j or twin in seen else [j, twin]
         seen.update(members)
         groups.append(members)
-    remaining = face_budget - num_points
+    remaining = face_budget - int(allocation.sum())
 
     def next_energy(j: int) -> float:
         energies = components[j][1]
@@ -273,12 +288,14 @@ def choose_couplings(
     gains: FloatArray,
     max_couplings: int,
     min_gain: float,
+    existing: NDArray[np.bool_] | None = None,
 ) -> NDArray[np.bool_]:
     """(J, A): the control points each actuator couples to, by expected cost reduction.
 
-    Each actuator takes up to ``max_couplings`` of its :func:`coupling_candidates` with the
-    largest gain above ``min_gain``. Mirror-twin actuators (same rank on twin control points)
-    choose mirrored couplings by their summed gains, so a symmetric face gets a symmetric robot.
+    Each actuator keeps its ``existing`` couplings and takes, up to ``max_couplings`` in all,
+    those of its :func:`coupling_candidates` with the largest gain above ``min_gain``.
+    Mirror-twin actuators (same rank on twin control points) choose mirrored couplings by their
+    summed gains, so a symmetric face gets a symmetric robot.
 
     Args:
         points: (J,) control points.
@@ -286,13 +303,15 @@ def choose_couplings(
         gains: (J, A) first-order cost reduction of coupling actuator a to point j.
         max_couplings: couplings per actuator.
         min_gain: smallest gain worth a coupling.
+        existing: (J, A) couplings chosen before (default: none).
     """
     allowed = coupling_candidates(points, point_index)
+    chosen = np.zeros_like(allowed) if existing is None else existing & allowed
+    allowed &= ~chosen
     twin_point = _mirror_index(points)
     rank = np.zeros(len(point_index), dtype=np.int64)
     for a in range(len(point_index)):
         rank[a] = int(np.sum(point_index[:a] == point_index[a]))
-    chosen = np.zeros_like(allowed)
     done: set[int] = set()
     for a in range(len(point_index)):
         if a in done:
@@ -303,7 +322,10 @@ def choose_couplings(
         if twin >= 0:
             score = score + np.where(allowed[twin_point, twin], gains[twin_point, twin], -np.inf)
             score = score / 2
-        order = [j for j in np.argsort(score)[::-1][:max_couplings] if score[j] > min_gain]
+        slots = max_couplings - int(chosen[:, a].sum())
+        if twin >= 0:
+            slots = min(slots, max_couplings - int(chosen[:, twin].sum()))
+        order = [j for j in np.argsort(score)[::-1][: max(slots, 0)] if score[j] > min_gain]
         for j in order:
             chosen[j, a] = True
             if twin >= 0:

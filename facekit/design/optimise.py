@@ -86,7 +86,7 @@ class DesignOptions:
     budget: Mapping[str, int] | None = None
     max_actuators: int = 31
     neck: bool = True
-    max_couplings: int = 2
+    max_couplings: int = 3
     max_influences: int = 6
     smoothness: float = 0.02
     mouth_weight: float = 1.0
@@ -226,6 +226,8 @@ def build_design_problem(
     )  # fmt: skip
 
 
+#: Refinements of the directions that may add couplings (the first ones) [-].
+COUPLING_ROUNDS = 2
 #: Couplings must promise at least this fraction of the current cost in first-order gain [-].
 COUPLING_MIN_GAIN = 1e-3
 
@@ -402,6 +404,7 @@ def solve_design(
     lower, upper = fit_limits_into_bounds(servo_bounds, directions.mapping, lower, upper)
     say(f"actuation: {len(directions.point_index)} face/jaw actuators")
     commands = np.clip(directions.commands, lower, upper)
+    coupled = np.zeros((num_points, len(directions.point_index)), dtype=bool)
     for round_index in range(options.command_rounds):
         commands, reached = _fit_all(
             problem, influences, pivots, frames, directions.mapping, lower, upper, commands
@@ -413,13 +416,13 @@ def solve_design(
         linearised = build_direction_problem(
             fitter, rig.displacements, problem.shape_weights, directions.mapping, commands
         )
-        if round_index == 0 and options.max_couplings > 0:
-            chosen = choose_couplings(
+        if round_index < COUPLING_ROUNDS and options.max_couplings > 0:
+            coupled = choose_couplings(
                 points, directions.point_index, coupling_gains(linearised, commands, movable),
-                options.max_couplings, COUPLING_MIN_GAIN * linearised.cost,
+                options.max_couplings, COUPLING_MIN_GAIN * linearised.cost, coupled,
             )  # fmt: skip
-            free |= np.repeat(chosen, 6, axis=0) & movable[:, None]
-            say(f"couplings: {int(chosen.sum())} further control points moved by servos")
+            free |= np.repeat(coupled, 6, axis=0) & movable[:, None]
+            say(f"couplings: {int(coupled.sum())} further control points moved by servos")
         refined = refine_directions(
             fitter, rig.displacements, problem.shape_weights, linearised, directions.mapping,
             commands, free,
