@@ -44,24 +44,24 @@ control_points:
     - 1.0
   translation_bounds_mm:
     x:
-    - -0.14
-    - 0.14
+    - -0.16
+    - 0.15
     y:
-    - -3.03
-    - 1.49
+    - -3.45
+    - 2.08
     z:
-    - -16.5
-    - 19.47
+    - -15.51
+    - 18.98
   rotation_bounds_deg:
     x:
-    - -2.26
-    - 19.44
+    - -2.39
+    - 19.69
     y:
-    - -5.0
-    - 5.0
+    - -4.96
+    - 4.96
     z:
-    - -0.03
-    - 0.04
+    - -0.01
+    - 0.01
 - name: eyeball_left
   group: eyeball
   kind: joint
@@ -95,14 +95,14 @@ control_points:
     - 0.0
   rotation_bounds_deg:
     x:
-    - -27.9
-    - 27.93
+    - -27.69
+    - 27.69
     y:
-    - -27.41
-    - 27.43
+    - -27.47
+    - 27.48
     z:
-    - -0.15
-    - 0.15
+    - -0.06
+    - 0.06
 - name: eyeball_right
   group: eyeball
   kind: joint
@@ -136,14 +136,14 @@ control_points:
     - 0.0
   rotation_bounds_deg:
     x:
-    - -27.9
-    - 27.93
+    - -27.69
+    - 27.69
     y:
-    - -27.43
-    - 27.41
+    - -27.48
+    - 27.47
     z:
-    - -0.15
-    - 0.15
+    - -0.06
+    - 0.06
 - name: brow_left_0
   group: brow
   kind: skin
@@ -167,24 +167,24 @@ control_points:
     - 0.8266200408311435
   translation_bounds_mm:
     x:
-    - -0.71
-    - 1.47
+    - -1.14
+    - 3.46
     y:
-    - -3.89
-    - 8.05
+    - -5.72
+    - 8.68
     z:
-    - -0.09
-    - 0.18
+    - -1.42
+    - 1.21
   rotation_bounds_deg:
     x:
-    - -1.22
-    - 2.53
+    - -5.62
+    - 2.86
     y:
-    - -4.8
-    - 2.32
+    - -2.36
+    - 1.3
     z:
-    - -7.83
-    - 16.21
+    - -4.49
+    - 8.89
 - name: brow_right_0
   group: brow
   kind: skin
@@ -208,24 +208,24 @@ control_points:
     - 0.8266200408311434
   translation_bounds_mm:
     x:
-    - -1.47
-    - 0.71
+    - -3.42
+    - 1.12
     y:
-    - -3.89
-    - 8.05
+    - -5.62
+    - 8.64
     z:
-    - -0.09
-    - 0.18
+    - -1.4
+    - 1.19
   rotation_bounds_deg:
     x:
-    - -1.23
-    - 2.53
+    - -5.58
+    - 2.84
     y:
-    - -2.32
-    - 4.8
+    - -1.29
+    - 2.37
     z:
-    - -16.19
-    - 7.82
+    - -8.85
+    - 4.47
 - name: brow_left_1
   group: brow
   kind: skin
@@ -249,24 +249,24 @@ control_points:
     - 0.6797256944238661
   translation_bounds_mm:
     x:
-    - -0.82
-    - 0.9
+    - -2.01
+    - 2.06
     y:
-    - -3.05
-    - 3.34
+    - -3.1
+    - 3.55
     z:
-    - -3.94
-    - 4.32
+    - -4.46
+    - 5.05
   rotation_bounds_deg:
     x:
-    - -6.39
-    - 5.83
+    - -10.07
+    - 8.84
     y:
-    - -7.51
-    - 6.85
+    - -9.46
+    - 8.28
     z:
-    - -2.03
-    - 2.22
+    - -3.7
+    - 4.23
 - name: brow_right_1
   group: brow
   kind: skin
@@ -290,24 +290,24 @@ control_points:
     - 0.679725694423866
   translation_bounds_mm:
     x:
-    - -0.9
-    - 0.82
+    - -2.06
+    - 2.01
     y:
-    - -3.05
-    - 3.34
+    - -3.1
+    - 3.54
     z:
-    - -3.93
-    - 4.31
+    - -4.46
+    - 5.05
   rotation_bounds_deg:
     x:
-    - -6.4
-    - 5.83
+    - -10.12
+    - 8.88
     y:
-    - -6.85
-    - 7.51
+    - -8.33
+    - 9.52
     z:
-    - -2.22
-    - 2.03
+    - -4.24
+    - 3.71
 - name: eyelid_left_0
   group: eyelid
   kind: skin
@@ -331,24 +331,24 @@ control_points:
     - 0.8847107615689289
   translation_bounds_mm:
     x:
-    - -2.46
-    - 0.6
+    - -4.13
+    - 1.44
     y:
-    - -13.21
-    - 3.21
+    - -14.02
+    - 3.64
     z:
-    - -2.88
-    - 11.83
+    - -3.91
+    - 12.81
   rotation_bounds_deg:
     x:
-    - -7.97
-    - 32.8
+    - -4.39
+    - 17.64
     y:
-    - -6.35
-    - 26.13
+    - -4.9
+    - 19.86
     z:
-    - -9.47
-    - 38.95
+    - -7.43
+    - 27.46
 - name: eyelid_right_0
   group: eyelid
   kind: skin
@@ -372,24 +372,24 @@ control_points:
     - 0.8847107615689289
   translation_bounds_mm:
     x:
-    - -0.6
-    - 2.45
+    - -1.43
+    - 4.09
     y:
-    - -13.2
-    - 3.21
+    - -14.02
+    - 3.64
     z:
-    - -2.88
-    - 11.83
+    - -3.87
+    - 12.76
   rotation_bounds_deg:
     x:
-    - -7.96
-    - 32.72
+    - -4.37
+    - 17.53
     y:
-    - -26.04
-    - 6.33
+    - -19.75
+    - 4.86
     z:
-    - -38.88
-    - 9.45
+    - -27.19
+    - 7.36
 - name: eyelid_left_1
   group: eyelid
   kind: skin
@@ -413,24 +413,24 @@ control_points:
     - 0.4877157495896437
   translation_bounds_mm:
     x:
-    - -0.55
-    - 0.1
+    - -0.69
+    - 0.19
     y:
-    - -0.59
-    - 3.26
+    - -1.83
+    - 5.14
     z:
-    - -0.68
-    - 3.72
+    - -1.51
+    - 4.96
   rotation_bounds_deg:
     x:
-    - -0.66
-    - 3.64
+    - -5.04
+    - 8.01
     y:
-    - -2.95
-    - 0.54
+    - -5.47
+    - 2.25
     z:
-    - -0.39
-    - 2.17
+    - -2.46
+    - 3.99
 - name: eyelid_right_1
   group: eyelid
   kind: skin
@@ -454,24 +454,24 @@ control_points:
     - 0.4877157495896438
   translation_bounds_mm:
     x:
-    - -0.21
-    - 0.66
+    - -0.19
+    - 0.69
     y:
-    - -1.15
-    - 3.58
+    - -1.82
+    - 5.15
     z:
-    - -1.07
-    - 3.33
+    - -1.51
+    - 5.0
   rotation_bounds_deg:
     x:
-    - -0.99
-    - 3.1
+    - -5.04
+    - 8.1
     y:
-    - -0.85
-    - 2.67
+    - -2.24
+    - 5.47
     z:
-    - -2.26
-    - 0.73
+    - -3.98
+    - 2.45
 - name: nose_left_0
   group: nose
   kind: skin
@@ -495,24 +495,24 @@ control_points:
     - 0.5608690058857432
   translation_bounds_mm:
     x:
-    - -0.05
-    - 0.58
+    - -0.09
+    - 0.62
     y:
-    - -0.3
-    - 3.58
+    - -0.52
+    - 3.81
     z:
-    - -1.42
-    - 0.12
+    - -1.52
+    - 0.21
   rotation_bounds_deg:
     x:
-    - -0.75
-    - 0.07
+    - -1.08
+    - 0.15
     y:
-    - -0.05
-    - 0.61
+    - -0.07
+    - 0.47
     z:
     - -0.08
-    - 0.9
+    - 0.59
 - name: nose_right_0
   group: nose
   kind: skin
@@ -536,24 +536,24 @@ control_points:
     - 0.5608690058857432
   translation_bounds_mm:
     x:
-    - -0.57
-    - 0.05
+    - -0.62
+    - 0.09
     y:
-    - -0.31
-    - 3.56
+    - -0.52
+    - 3.81
     z:
-    - -1.41
-    - 0.13
+    - -1.52
+    - 0.21
   rotation_bounds_deg:
     x:
-    - -0.81
-    - 0.07
+    - -1.1
+    - 0.15
     y:
-    - -0.69
-    - 0.06
+    - -0.46
+    - 0.07
     z:
-    - -1.02
-    - 0.09
+    - -0.56
+    - 0.08
 - name: cheek_left_0
   group: cheek
   kind: skin
@@ -577,24 +577,24 @@ control_points:
     - 0.49682354163749465
   translation_bounds_mm:
     x:
-    - -2.84
-    - 0.46
+    - -3.01
+    - 0.25
     y:
-    - -3.41
-    - 7.87
+    - -3.24
+    - 8.48
     z:
-    - -3.39
-    - 7.3
+    - -3.29
+    - 7.74
   rotation_bounds_deg:
     x:
-    - -0.72
-    - 0.9
+    - -0.74
+    - 0.96
     y:
-    - -2.05
-    - 4.76
+    - -3.51
+    - 6.31
     z:
-    - -2.06
-    - 0.73
+    - -2.71
+    - 1.22
 - name: cheek_right_0
   group: cheek
   kind: skin
@@ -618,24 +618,24 @@ control_points:
     - 0.4968235416374946
   translation_bounds_mm:
     x:
-    - -0.24
-    - 2.61
+    - -0.37
+    - 3.08
     y:
-    - -0.45
-    - 4.98
+    - -11.87
+    - 16.92
     z:
-    - -0.38
-    - 4.12
+    - -6.82
+    - 11.31
   rotation_bounds_deg:
     x:
-    - -0.1
-    - 1.01
+    - -0.61
+    - 0.59
     y:
     - -3.38
-    - 0.31
+    - 0.47
     z:
-    - -0.11
-    - 1.16
+    - -2.51
+    - 3.84
 - name: mouth_left_0
   group: mouth
   kind: skin
@@ -659,24 +659,24 @@ control_points:
     - 0.868473847721808
   translation_bounds_mm:
     x:
-    - -22.37
-    - 24.22
+    - -28.2
+    - 26.49
     y:
-    - -31.62
-    - 15.74
+    - -37.71
+    - 20.56
     z:
-    - -9.53
-    - 16.79
+    - -40.02
+    - 41.44
   rotation_bounds_deg:
     x:
-    - -14.3
-    - 9.23
+    - -8.52
+    - 6.0
     y:
-    - -20.62
-    - 33.69
+    - -26.96
+    - 37.5
     z:
-    - -16.97
-    - 36.29
+    - -32.87
+    - 52.03
 - name: mouth_right_0
   group: mouth
   kind: skin
@@ -700,24 +700,24 @@ control_points:
     - 0.868473847721808
   translation_bounds_mm:
     x:
-    - -24.16
-    - 22.37
+    - -27.42
+    - 29.36
     y:
-    - -31.37
-    - 15.75
+    - -38.75
+    - 20.77
     z:
-    - -9.63
-    - 16.85
+    - -38.37
+    - 41.04
   rotation_bounds_deg:
     x:
-    - -14.15
-    - 9.24
+    - -8.4
+    - 5.71
     y:
-    - -33.46
-    - 20.61
+    - -37.12
+    - 25.9
     z:
-    - -35.76
-    - 16.91
+    - -53.4
+    - 33.26
 - name: mouth_left_1
   group: mouth
   kind: skin
@@ -741,24 +741,24 @@ control_points:
     - 0.8713075272878914
   translation_bounds_mm:
     x:
-    - -0.84
-    - 0.57
+    - -4.44
+    - 4.74
     y:
-    - -4.18
-    - 6.18
+    - -9.05
+    - 10.04
     z:
-    - -2.48
-    - 3.67
+    - -17.41
+    - 16.18
   rotation_bounds_deg:
     x:
-    - -0.32
-    - 0.47
+    - -4.37
+    - 4.14
     y:
-    - -1.46
-    - 2.16
+    - -3.07
+    - 3.17
     z:
-    - -1.09
-    - 0.74
+    - -4.02
+    - 3.52
 - name: mouth_right_1
   group: mouth
   kind: skin
@@ -782,24 +782,24 @@ control_points:
     - 0.8713075272878914
   translation_bounds_mm:
     x:
-    - -0.57
-    - 0.84
+    - -4.68
+    - 4.41
     y:
-    - -4.2
-    - 6.23
+    - -9.43
+    - 10.23
     z:
-    - -2.48
-    - 3.67
+    - -17.28
+    - 16.06
   rotation_bounds_deg:
     x:
-    - -0.34
-    - 0.5
+    - -4.2
+    - 3.99
     y:
-    - -2.18
-    - 1.47
+    - -2.9
+    - 2.83
     z:
-    - -0.75
-    - 1.11
+    - -3.5
+    - 3.96
 - name: mouth_left_2
   group: mouth
   kind: skin
@@ -823,24 +823,24 @@ control_points:
     - 0.6925424380730371
   translation_bounds_mm:
     x:
-    - -19.34
-    - 19.12
+    - -18.27
+    - 19.28
     y:
-    - -3.83
-    - 3.78
+    - -11.21
+    - 11.17
     z:
-    - -5.0
-    - 4.94
+    - -13.56
+    - 14.11
   rotation_bounds_deg:
     x:
-    - -11.61
-    - 11.74
+    - -12.73
+    - 11.8
     y:
-    - -9.88
-    - 9.99
+    - -6.99
+    - 6.02
     z:
-    - -15.29
-    - 15.12
+    - -13.4
+    - 14.08
 - name: mouth_right_2
   group: mouth
   kind: skin
@@ -864,45 +864,68 @@ control_points:
     - 0.6925424380730371
   translation_bounds_mm:
     x:
-    - -19.1
-    - 19.3
+    - -20.1
+    - 17.92
     y:
-    - -3.84
-    - 3.8
+    - -14.95
+    - 17.73
     z:
-    - -5.02
-    - 4.97
+    - -15.25
+    - 14.82
   rotation_bounds_deg:
     x:
-    - -11.63
-    - 11.75
+    - -12.64
+    - 11.61
     y:
-    - -9.98
-    - 9.88
+    - -6.12
+    - 7.99
     z:
-    - -15.15
-    - 15.31
+    - -14.23
+    - 13.61
 actuators:
 - name: jaw.a0
   module: jaw
   control_point: jaw
   pose_per_unit:
     rotation_rad:
-    - -1.8037359659175064e-06
-    - -0.08716196196152966
-    - 0.0004912989512456912
+    - 1.6239506724371154e-05
+    - -0.08643531011153263
+    - 0.00012056379986708253
     translation_m:
-    - 0.00013122669801865744
-    - -4.2833992320397154e-07
-    - -3.56228740473121e-08
+    - 0.0001459291947294834
+    - 3.242159168951522e-07
+    - 7.683906198840404e-07
+  couplings:
+  - control_point: mouth_left_0
+    pose_per_unit:
+      rotation_rad:
+      - 0.00013335421699598132
+      - -0.06153791759275484
+      - 0.0067503270962846074
+      translation_m:
+      - 0.0004977186872433022
+      - -0.00012786352859270835
+      - -0.0016976563358827466
+    lever_mm: 10.214311044342054
+  - control_point: mouth_right_0
+    pose_per_unit:
+      rotation_rad:
+      - 0.0028892045343257775
+      - -0.05907536303575281
+      - 0.00959521437537913
+      translation_m:
+      - 0.0006511068371728942
+      - 6.675320289913243e-05
+      - 0.0015677255308407046
+    lever_mm: 9.783230511856601
   command_limits:
-  - -1.0
-  - 0.9999924943473375
+  - -0.9999644395276823
+  - 1.0
   transmission: linkage
   lever_mm: 20.0
-  half_range_deg: 10.00003752840415
-  stroke_mm: 0.262
-  rotation_range_deg: 9.988
+  half_range_deg: 10.000177805523013
+  stroke_mm: 0.292
+  rotation_range_deg: 9.905
   servo:
     board: 0
     channel: 0
@@ -916,49 +939,106 @@ actuators:
   control_point: jaw
   pose_per_unit:
     rotation_rad:
-    - 0.17591104928105306
-    - -1.3752762107281711e-05
-    - -1.9471949364289375e-05
+    - -0.17913017395581016
+    - -5.9974481814982685e-05
+    - -3.276778965363543e-05
     translation_m:
-    - 2.1466560200581597e-06
-    - 0.001478562003578323
-    - -0.01644566809725655
+    - 5.456607561801556e-06
+    - -0.0020656108349804757
+    - 0.015459506234596883
+  couplings:
+  - control_point: mouth_left_0
+    pose_per_unit:
+      rotation_rad:
+      - -0.004940549749547359
+      - 0.01763358601473985
+      - 0.0027833558530188838
+      translation_m:
+      - 0.004806989336057474
+      - 0.004100151940162044
+      - 0.012441953935363908
+    lever_mm: 49.80614554177925
+  - control_point: mouth_right_0
+    pose_per_unit:
+      rotation_rad:
+      - -0.0037709019210065073
+      - -0.017284175822137062
+      - -0.0018699560305391319
+      translation_m:
+      - -0.005215360652102097
+      - 0.004170049719420645
+      - 0.011505559514271478
+    lever_mm: 47.481383365628616
+  - control_point: mouth_right_2
+    pose_per_unit:
+      rotation_rad:
+      - 0.00022892751744247212
+      - -0.019439418417205315
+      - 0.0022065636189768896
+      translation_m:
+      - 0.0016251703260069825
+      - -0.005066531034996514
+      - 0.002087733043016002
+    lever_mm: 20.400861742515705
   command_limits:
-  - -0.22083982905174346
-  - 0.9999999999999999
+  - -1.0
+  - 0.22922570872455364
   transmission: linkage
   lever_mm: 20.0
-  half_range_deg: 16.38216539473036
-  stroke_mm: 20.159
-  rotation_range_deg: 12.305
+  half_range_deg: 16.27040490452484
+  stroke_mm: 19.172
+  rotation_range_deg: 12.616
   servo:
     board: 0
     channel: 1
-    min_pulse_us: 1312.0
-    max_pulse_us: 1546.0
+    min_pulse_us: 1453.0
+    max_pulse_us: 1686.0
     neutral_pulse_us: 1500.0
     direction: -1
-    angle_range_deg: 21.060000000000002
+    angle_range_deg: 20.970000000000002
 - name: jaw.a2
   module: jaw
   control_point: jaw
   pose_per_unit:
     rotation_rad:
-    - -0.16336954029786124
-    - -3.748788976593091e-05
-    - -4.0404627262815834e-05
+    - -0.1644496729704411
+    - 2.4979073116026843e-05
+    - 1.7985718549935787e-05
     translation_m:
-    - 4.105102709859139e-06
-    - 0.0026968897257707834
-    - -0.015836007349878115
+    - -2.6724198678079134e-06
+    - 0.002972043378614765
+    - -0.015428114140304273
+  couplings:
+  - control_point: mouth_left_0
+    pose_per_unit:
+      rotation_rad:
+      - 0.0006249981721366068
+      - 0.011048531731037365
+      - 0.04394113447645474
+      translation_m:
+      - -0.003024696850497544
+      - -0.0006570151367002165
+      - -0.006586373729602826
+    lever_mm: 21.339337020855975
+  - control_point: mouth_right_0
+    pose_per_unit:
+      rotation_rad:
+      - 0.00046176553695934
+      - -0.010186292145720477
+      - -0.04336317192095644
+      translation_m:
+      - 0.0029436174401855897
+      - -0.0007044712972781369
+      - -0.0066187515937913945
+    lever_mm: 21.341000495238656
   command_limits:
   - -1.0
-  - 0.0029836199599486855
+  - 0.00301830773910084
   transmission: linkage
   lever_mm: 20.0
-  half_range_deg: 19.940505110939544
-  stroke_mm: 16.112
-  rotation_range_deg: 9.388
+  half_range_deg: 19.93981550055842
+  stroke_mm: 15.759
+  rotation_range_deg: 9.451
   servo:
     board: 0
     channel: 2
@@ -972,21 +1052,22 @@ actuators:
   control_point: eyeball_left
   pose_per_unit:
     rotation_rad:
-    - -0.47853978856563384
-    - 0.0072054121822258885
-    - 4.345276424216901e-05
+    - -0.479245741545523
+    - 0.0038654708214915226
+    - 3.7640351280982695e-05
     translation_m:
     - 0.0
     - 0.0
     - 0.0
+  couplings: []
   command_limits:
-  - -0.9999999999999999
-  - 0.9989495794915217
+  - -0.9999348083415349
+  - 1.0
   transmission: linkage
   lever_mm: 20.0
-  half_range_deg: 10.005254862450036
+  half_range_deg: 10.000325968917553
   stroke_mm: 0.0
-  rotation_range_deg: 54.814
+  rotation_range_deg: 54.918
   servo:
     board: 0
     channel: 3
@@ -1000,21 +1081,22 @@ actuators:
   control_point: eyeball_left
   pose_per_unit:
     rotation_rad:
-    - 0.008803610172684202
-    - 0.47144911440126963
-    - 0.0024835578387906875
+    - 0.00393313265925105
+    - 0.4755961698777637
+    - 0.0009905744862731764
     translation_m:
     - 0.0
     - 0.0
     - 0.0
+  couplings: []
   command_limits:
-  - -0.9993034586575061
+  - -0.999819440304559
   - 1.0
   transmission: linkage
   lever_mm: 20.0
-  half_range_deg: 10.003483920059647
+  half_range_deg: 10.000902879989074
   stroke_mm: 0.0
-  rotation_range_deg: 54.015
+  rotation_range_deg: 54.496
   servo:
     board: 0
     channel: 4
@@ -1028,21 +1110,22 @@ actuators:
   control_point: eyeball_right
   pose_per_unit:
     rotation_rad:
-    - 0.4785439704894087
-    - 0.0071208809618578195
-    - 5.1890077894856526e-05
+    - -0.47924597504297645
+    - -0.0038619511917470538
+    - -3.809206026970915e-05
     translation_m:
     - 0.0
     - 0.0
     - 0.0
+  couplings: []
   command_limits:
-  - -0.9989473776901295
+  - -0.9999445462656863
   - 1.0
   transmission: linkage
   lever_mm: 20.0
-  half_range_deg: 10.005265883042338
+  half_range_deg: 10.000277276359574
   stroke_mm: 0.0
-  rotation_range_deg: 54.814
+  rotation_range_deg: 54.918
   servo:
     board: 0
     channel: 5
@@ -1056,21 +1139,22 @@ actuators:
   control_point: eyeball_right
   pose_per_unit:
     rotation_rad:
-    - -0.00875301104576867
-    - 0.4714809836825653
-    - 0.0024945281946826543
+    - 0.003929945537041875
+    - -0.47561202542323666
+    - -0.0010005077498995536
     translation_m:
     - 0.0
     - 0.0
     - 0.0
+  couplings: []
   command_limits:
-  - -1.0
-  - 0.9993094739410202
+  - -0.999818360324344
+  - 1.0
   transmission: linkage
   lever_mm: 20.0
-  half_range_deg: 10.003453822772213
+  half_range_deg: 10.0009082808682
   stroke_mm: 0.0
-  rotation_range_deg: 54.019
+  rotation_range_deg: 54.498
   servo:
     board: 0
     channel: 6
@@ -1084,26 +1168,38 @@ actuators:
   control_point: brow_left_0
   pose_per_unit:
     rotation_rad:
-    - 0.04401654016129307
-    - -0.08376431104848361
-    - 0.28290477936664615
+    - 0.09676944372190331
+    - 0.04011675789758311
+    - -0.15334520384899586
     translation_m:
-    - 0.001464674647696298
-    - 0.008044640133160927
-    - 0.00017828632883560392
+    - -0.0013065485194627428
+    - -0.0082015012486464
+    - -0.0009651422875603411
+  couplings:
+  - control_point: eyelid_left_0
+    pose_per_unit:
+      rotation_rad:
+      - 0.0010679003082360661
+      - 0.0001887498459336037
+      - 0.013301101780010153
+      translation_m:
+      - 0.001958270641971159
+      - 0.0008671356067598168
+      - 0.0008495327351338831
+    lever_mm: 9.748595737194131
   command_limits:
-  - -0.4830311167265312
-  - 0.9999999999999999
+  - -1.0
+  - 0.46297471357417613
   transmission: rocker
-  lever_mm: 35.07128230463874
-  half_range_deg: 13.485893704068499
-  stroke_mm: 12.129
-  rotation_range_deg: 25.348
+  lever_mm: 35.375821705466954
+  half_range_deg: 13.670776271408162
+  stroke_mm: 12.232
+  rotation_range_deg: 15.567
   servo:
     board: 0
     channel: 7
-    min_pulse_us: 1345.0
-    max_pulse_us: 1578.0
+    min_pulse_us: 1424.0
+    max_pulse_us: 1657.0
     neutral_pulse_us: 1500.0
     direction: -1
     angle_range_deg: 20.970000000000002
@@ -1112,54 +1208,100 @@ actuators:
   control_point: brow_right_0
   pose_per_unit:
     rotation_rad:
-    - -0.04415070657456534
-    - -0.08361172289887331
-    - 0.2824130382074739
+    - 0.09612775659472386
+    - -0.040283398058108606
+    - 0.1525157931813587
     translation_m:
-    - 0.0014636974800368886
-    - -0.008045020621298606
-    - -0.00017780140976799411
+    - 0.0013014329446787746
+    - -0.00818736019399795
+    - -0.0009513811974076708
+  couplings:
+  - control_point: eyelid_right_0
+    pose_per_unit:
+      rotation_rad:
+      - 0.0010232827527649451
+      - -1.0038590780010588e-05
+      - -0.01321237664000417
+      translation_m:
+      - -0.0019423835261506677
+      - 0.00086842182338342
+      - 0.0008207815718956334
+    lever_mm: 9.641132594813607
   command_limits:
-  - -0.9999999999999999
-  - 0.48276695396670194
+  - -1.0
+  - 0.46173700001660994
   transmission: rocker
-  lever_mm: 35.06596036556113
-  half_range_deg: 13.488296287218938
-  stroke_mm: 12.128
-  rotation_range_deg: 25.302
+  lever_mm: 35.27776208714019
+  half_range_deg: 13.682351886675058
+  stroke_mm: 12.198
+  rotation_range_deg: 15.471
   servo:
     board: 0
     channel: 8
-    min_pulse_us: 1345.0
-    max_pulse_us: 1578.0
+    min_pulse_us: 1342.0
+    max_pulse_us: 1576.0
     neutral_pulse_us: 1500.0
     direction: 1
-    angle_range_deg: 20.970000000000002
+    angle_range_deg: 21.060000000000002
 - name: brow_left_1.a0
   module: face
   control_point: brow_left_1
   pose_per_unit:
     rotation_rad:
-    - -0.11151423361051534
-    - -0.13094355663479149
-    - 0.038667466490447264
+    - -0.1740788372838734
+    - -0.1445083731539601
+    - 0.048939028873681546
     translation_m:
-    - 0.0008948876495601348
-    - 0.0033384799860389754
-    - 0.004310464305938524
+    - 0.0013075581131550711
+    - 0.0033537038543142513
+    - 0.004892218898472885
+  couplings:
+  - control_point: brow_right_1
+    pose_per_unit:
+      rotation_rad:
+      - 0.0018876161700720393
+      - 0.020584790971711817
+      - -0.024597404828269397
+      translation_m:
+      - 0.0008570077198778311
+      - 0.00018972057782468924
+      - -0.0001784691301026925
+    lever_mm: 4.838249085657092
+  - control_point: eyelid_left_1
+    pose_per_unit:
+      rotation_rad:
+      - -0.05053968875188011
+      - -0.02171345849855098
+      - -0.029005889067153602
+      translation_m:
+      - -4.2222367986235535e-05
+      - 0.0010283370240898391
+      - -0.0005162443871588019
+    lever_mm: 6.219444637100434
+  - control_point: eyelid_right_1
+    pose_per_unit:
+      rotation_rad:
+      - -0.02051461841892678
+      - 0.006655516146865993
+      - 0.005235569833071533
+      translation_m:
+      - 1.5450408466582585e-05
+      - -5.186975716908479e-05
+      - -2.9556464462190282e-05
+    lever_mm: 1.0
   command_limits:
-  - -0.9117972393874004
+  - -0.8746171535419578
   - 1.0
   transmission: rocker
-  lever_mm: 30.42900907774965
-  half_range_deg: 10.46136043506822
-  stroke_mm: 10.563
-  rotation_range_deg: 19.31
+  lever_mm: 32.80780144120709
+  half_range_deg: 10.66884508242731
+  stroke_mm: 11.386
+  rotation_range_deg: 24.862
   servo:
     board: 0
     channel: 9
-    min_pulse_us: 1378.0
-    max_pulse_us: 1611.0
+    min_pulse_us: 1376.0
+    max_pulse_us: 1609.0
     neutral_pulse_us: 1500.0
     direction: -1
     angle_range_deg: 20.970000000000002
@@ -1168,26 +1310,60 @@ actuators:
   control_point: brow_right_1
   pose_per_unit:
     rotation_rad:
-    - 0.11154194788650108
-    - -0.13104576864779127
-    - 0.03873325172853206
+    - -0.17492191629335832
+    - 0.1454877947051014
+    - -0.04924946770925033
     translation_m:
-    - 0.000893666215370252
-    - -0.0033374696107762456
-    - -0.004308349755113653
+    - -0.0013095231053623937
+    - 0.0033454937579213166
+    - 0.004887147564443926
+  couplings:
+  - control_point: brow_left_1
+    pose_per_unit:
+      rotation_rad:
+      - 0.0019121846580888405
+      - -0.020561897867337933
+      - 0.02483582368458863
+      translation_m:
+      - -0.0008580793766299424
+      - 0.00018801800015184856
+      - -0.00017948433838159352
+    lever_mm: 4.844215421338502
+  - control_point: eyelid_left_1
+    pose_per_unit:
+      rotation_rad:
+      - -0.020547093219422958
+      - -0.006569492423643032
+      - -0.005207832095920737
+      translation_m:
+      - -1.6520685150019017e-05
+      - -4.625953440876991e-05
+      - -2.491593812534351e-05
+    lever_mm: 1.0
+  - control_point: eyelid_right_1
+    pose_per_unit:
+      rotation_rad:
+      - -0.05067909683539752
+      - 0.021772895265157306
+      - 0.029126774448213714
+      translation_m:
+      - 4.023942718987109e-05
+      - 0.0010301002521289843
+      - -0.0005300539175061821
+    lever_mm: 6.262966906803124
   command_limits:
-  - -0.9999999999999999
-  - 0.9119914570929184
+  - -0.8751145699590246
+  - 1.0
   transmission: rocker
-  lever_mm: 30.418527473413498
-  half_range_deg: 10.460297783133896
-  stroke_mm: 10.559
-  rotation_range_deg: 19.324
+  lever_mm: 32.772141678957645
+  half_range_deg: 10.66601493072343
+  stroke_mm: 11.374
+  rotation_range_deg: 25.01
   servo:
     board: 0
     channel: 10
-    min_pulse_us: 1378.0
-    max_pulse_us: 1611.0
+    min_pulse_us: 1391.0
+    max_pulse_us: 1624.0
     neutral_pulse_us: 1500.0
     direction: 1
     angle_range_deg: 20.970000000000002
@@ -1196,21 +1372,33 @@ actuators:
   control_point: eyelid_left_0
   pose_per_unit:
     rotation_rad:
-    - -0.572417718264616
-    - -0.4560429212609959
-    - -0.6797475156685828
+    - -0.3072913371037253
+    - -0.34651905821358125
+    - -0.4729526310790688
     translation_m:
-    - 0.002456975428892375
-    - 0.013202766816962272
-    - -0.011823563557973333
+    - 0.002167160517679629
+    - 0.013142965015576715
+    - -0.012416294994251639
+  couplings:
+  - control_point: brow_left_0
+    pose_per_unit:
+      rotation_rad:
+      - -0.0050064353314031446
+      - -0.004105328333580332
+      - 0.007326733670367186
+      translation_m:
+      - -0.002151704660811966
+      - 0.0019167742556498758
+      - 0.0009665681698778409
+    lever_mm: 10.990485727612787
   command_limits:
   - -0.9999999999999999
-  - 0.24297241087110855
+  - 0.24576095843399112
   transmission: rocker
-  lever_mm: 64.55829922347425
-  half_range_deg: 16.090461723107325
-  stroke_mm: 22.24
-  rotation_range_deg: 71.135
+  lever_mm: 65.84633171003114
+  half_range_deg: 16.054444365587923
+  stroke_mm: 22.685
+  rotation_range_deg: 47.248
   servo:
     board: 0
     channel: 11
@@ -1224,26 +1412,38 @@ actuators:
   control_point: eyelid_right_0
   pose_per_unit:
     rotation_rad:
-    - 0.5710659264396684
-    - -0.4543276670601421
-    - -0.6785434837351368
+    - -0.30536774655603655
+    - 0.34461929209842446
+    - 0.46837014210507094
     translation_m:
-    - 0.0024478464102850833
-    - -0.013199636927271535
-    - 0.011824054404975373
+    - -0.0021437297190486757
+    - 0.013149972119312897
+    - -0.012371383229437382
+  couplings:
+  - control_point: brow_right_0
+    pose_per_unit:
+      rotation_rad:
+      - -0.00505295974343675
+      - 0.003909663327107542
+      - -0.007442220524300909
+      translation_m:
+      - 0.0021092721886059296
+      - 0.001832496243177511
+      - 0.0009592811978120861
+    lever_mm: 10.684383436122166
   command_limits:
-  - -0.243045100148317
-  - 0.9999999999999999
+  - -0.9999999999999999
+  - 0.24600962402476917
   transmission: rocker
-  lever_mm: 64.5502968871781
-  half_range_deg: 16.089520804686533
-  stroke_mm: 22.237
-  rotation_range_deg: 70.97
+  lever_mm: 65.75676239807856
+  half_range_deg: 16.051240387211028
+  stroke_mm: 22.654
+  rotation_range_deg: 46.889
   servo:
     board: 0
     channel: 12
-    min_pulse_us: 1451.0
-    max_pulse_us: 1684.0
+    min_pulse_us: 1316.0
+    max_pulse_us: 1549.0
     neutral_pulse_us: 1500.0
     direction: 1
     angle_range_deg: 20.970000000000002
@@ -1252,26 +1452,27 @@ actuators:
   control_point: eyelid_left_1
   pose_per_unit:
     rotation_rad:
-    - -0.06344572206267404
-    - 0.05138289526779722
-    - -0.037719247643030064
+    - -0.07756321386910278
+    - 0.06708759416254573
+    - -0.03969673717005787
     translation_m:
-    - 0.0005419502530859418
-    - -0.0032581901995073536
-    - -0.003717024277027163
+    - 0.0006301964274384555
+    - -0.004064170781627741
+    - -0.004478900959644068
+  couplings: []
   command_limits:
-  - -1.0
-  - 0.1803327237858954
+  - -0.9999999999999999
+  - 0.2157571354148875
   transmission: rocker
-  lever_mm: 17.061656022879337
-  half_range_deg: 16.944374748715234
-  stroke_mm: 5.869
-  rotation_range_deg: 6.082
+  lever_mm: 21.472277013978122
+  half_range_deg: 16.450654014195717
+  stroke_mm: 7.393
+  rotation_range_deg: 7.66
   servo:
     board: 0
     channel: 13
-    min_pulse_us: 1461.0
-    max_pulse_us: 1694.0
+    min_pulse_us: 1455.0
+    max_pulse_us: 1688.0
     neutral_pulse_us: 1500.0
     direction: -1
     angle_range_deg: 20.970000000000002
@@ -1280,26 +1481,27 @@ actuators:
   control_point: eyelid_right_1
   pose_per_unit:
     rotation_rad:
-    - -0.053976625251015355
-    - -0.04647076993262348
-    - 0.03943108522703354
+    - 0.0789165906926565
+    - 0.06699597894946208
+    - -0.03934285840404645
     translation_m:
-    - -0.0006560819975511771
-    - -0.0035776777003193655
-    - -0.0033293150548009695
+    - 0.0006309788844364384
+    - 0.00407429972534656
+    - 0.004502544201065037
+  couplings: []
   command_limits:
-  - -1.0
-  - 0.31915673916669585
+  - -0.2109024292392218
+  - 0.9999999999999999
   transmission: rocker
-  lever_mm: 18.853949595282636
-  half_range_deg: 15.161200641429382
-  stroke_mm: 6.505
-  rotation_range_deg: 6.153
+  lever_mm: 21.47428551882914
+  half_range_deg: 16.51660738063386
+  stroke_mm: 7.393
+  rotation_range_deg: 7.683
   servo:
     board: 0
     channel: 14
-    min_pulse_us: 1326.0
-    max_pulse_us: 1559.0
+    min_pulse_us: 1456.0
+    max_pulse_us: 1689.0
     neutral_pulse_us: 1500.0
     direction: 1
     angle_range_deg: 20.970000000000002
@@ -1308,26 +1510,38 @@ actuators:
   control_point: nose_left_0
   pose_per_unit:
     rotation_rad:
-    - -0.013075576066094706
-    - 0.010526233845592224
-    - 0.01567334237122848
+    - 0.01876372727517567
+    - -0.008153956476178418
+    - -0.010233538636572786
     translation_m:
-    - 0.0005722737349331749
-    - 0.0035711259429206904
-    - -0.0014154468261490128
+    - -0.0006130315391671413
+    - -0.0038062874930500225
+    - 0.0015177495829565453
+  couplings:
+  - control_point: cheek_left_0
+    pose_per_unit:
+      rotation_rad:
+      - 0.00038004460188909505
+      - -0.0027069342256430527
+      - -0.0015949148322607911
+      translation_m:
+      - 4.549133697210072e-06
+      - -1.6744088680750698e-05
+      - 1.3829252954778047e-05
+    lever_mm: 1.0
   command_limits:
-  - -0.08151662488471369
-  - 0.9999999999999999
+  - -1.0
+  - 0.13566024045694003
   transmission: rocker
-  lever_mm: 12.244740483663387
-  half_range_deg: 18.49254975819899
-  stroke_mm: 4.2
-  rotation_range_deg: 1.423
+  lever_mm: 13.694644076655164
+  half_range_deg: 17.610900943360377
+  stroke_mm: 4.705
+  rotation_range_deg: 1.488
   servo:
     board: 0
     channel: 15
-    min_pulse_us: 1289.0
-    max_pulse_us: 1522.0
+    min_pulse_us: 1468.0
+    max_pulse_us: 1701.0
     neutral_pulse_us: 1500.0
     direction: -1
     angle_range_deg: 20.970000000000002
@@ -1336,26 +1550,38 @@ actuators:
   control_point: nose_right_0
   pose_per_unit:
     rotation_rad:
-    - 0.014107474927396802
-    - 0.011941650267967854
-    - 0.017738256301658303
+    - 0.01912986931723819
+    - 0.008008707981397911
+    - 0.009742616693460429
     translation_m:
-    - 0.0005678558225086455
-    - -0.0035546504403847416
-    - 0.0014073923686272645
+    - 0.0006135379669396402
+    - -0.0038079211737304702
+    - 0.0015187744897994402
+  couplings:
+  - control_point: cheek_right_0
+    pose_per_unit:
+      rotation_rad:
+      - 0.00017410798720127304
+      - 0.0013088423219739438
+      - 0.0015181835373779334
+      translation_m:
+      - -8.378559812599675e-06
+      - 1.1674288616476876e-05
+      - -1.2719877732790185e-05
+    lever_mm: 1.0
   command_limits:
   - -0.9999999999999999
-  - 0.08627567135997283
+  - 0.13513337271512454
   transmission: rocker
-  lever_mm: 12.237424193830854
-  half_range_deg: 18.411532659072464
-  stroke_mm: 4.199
-  rotation_range_deg: 1.594
+  lever_mm: 13.694938273435717
+  half_range_deg: 17.61907497456622
+  stroke_mm: 4.705
+  rotation_range_deg: 1.49
   servo:
     board: 1
     channel: 0
-    min_pulse_us: 1290.0
-    max_pulse_us: 1523.0
+    min_pulse_us: 1299.0
+    max_pulse_us: 1532.0
     neutral_pulse_us: 1500.0
     direction: 1
     angle_range_deg: 20.970000000000002
@@ -1364,26 +1590,38 @@ actuators:
   control_point: cheek_left_0
   pose_per_unit:
     rotation_rad:
-    - 0.0037174844601589705
-    - 0.050950796697003656
-    - -0.025839675484877946
+    - -0.0026029355723479076
+    - 0.07474235869533558
+    - -0.03523475667498302
     translation_m:
-    - -0.0026093056114704473
-    - 0.00498899956803412
-    - 0.00420599841551722
+    - -0.002782138713204537
+    - 0.0051140726661141524
+    - 0.004604186711045206
+  couplings:
+  - control_point: cheek_right_0
+    pose_per_unit:
+      rotation_rad:
+      - -0.006704011423318163
+      - -0.010244415870316149
+      - -0.02769006904502705
+      translation_m:
+      - 0.0005594129722066511
+      - -0.00820351753292592
+      - 0.00816484854840266
+    lever_mm: 35.21308712201592
   command_limits:
-  - -0.0898420934629636
-  - 0.9999999999999999
+  - -0.04098320349311066
+  - 1.0
   transmission: rocker
-  lever_mm: 22.321448255067704
-  half_range_deg: 18.35128237380718
-  stroke_mm: 7.659
-  rotation_range_deg: 3.575
+  lever_mm: 22.5554969418922
+  half_range_deg: 19.2126058642332
+  stroke_mm: 7.727
+  rotation_range_deg: 4.931
   servo:
     board: 1
     channel: 1
-    min_pulse_us: 1291.0
-    max_pulse_us: 1524.0
+    min_pulse_us: 1281.0
+    max_pulse_us: 1514.0
     neutral_pulse_us: 1500.0
     direction: -1
     angle_range_deg: 20.970000000000002
@@ -1392,54 +1630,78 @@ actuators:
   control_point: cheek_left_0
   pose_per_unit:
     rotation_rad:
-    - -0.012211428970147174
-    - 0.03203427542254266
-    - 0.010268431157154678
+    - -0.010498854503852764
+    - 0.03445660356811676
+    - 0.011383750953820333
     translation_m:
-    - -0.00022392077409171885
-    - -0.0029566929791748076
-    - 0.00309104579819053
+    - -0.00012870961032733768
+    - -0.0033132007734241716
+    - 0.003063629079231429
+  couplings:
+  - control_point: cheek_right_0
+    pose_per_unit:
+      rotation_rad:
+      - -0.0036369821600009114
+      - -0.005298000397006125
+      - -0.013050609748592268
+      translation_m:
+      - 0.0002254119484029763
+      - -0.003261187927711937
+      - 0.0032474277394858057
+    lever_mm: 25.39257318382861
   command_limits:
-  - -0.971422851128278
-  - 1.0
+  - -1.0
+  - 0.9129623135180369
   transmission: rocker
-  lever_mm: 24.317756731128785
-  half_range_deg: 10.14495697285525
-  stroke_mm: 8.444
-  rotation_range_deg: 4.042
+  lever_mm: 24.877721608945375
+  half_range_deg: 10.454989028622819
+  stroke_mm: 8.636
+  rotation_range_deg: 4.14
   servo:
     board: 1
     channel: 2
-    min_pulse_us: 1385.0
-    max_pulse_us: 1618.0
+    min_pulse_us: 1378.0
+    max_pulse_us: 1612.0
     neutral_pulse_us: 1500.0
     direction: 1
-    angle_range_deg: 20.970000000000002
+    angle_range_deg: 21.060000000000002
 - name: cheek_right_0.a0
   module: face
   control_point: cheek_right_0
   pose_per_unit:
     rotation_rad:
-    - 0.01761657974139291
-    - -0.05886506681997457
-    - 0.020240332011653563
+    - -0.006254426624609048
+    - 0.04245379294527517
+    - -0.052569595058736415
     translation_m:
-    - 0.0026044948172416075
-    - 0.004979507603784289
-    - 0.00411732088401915
+    - -0.002298305289995259
+    - -0.013316048408061307
+    - 0.003230742051140126
+  couplings:
+  - control_point: cheek_left_0
+    pose_per_unit:
+      rotation_rad:
+      - -0.005944267120391161
+      - 0.02329228020494322
+      - -0.007730695841563764
+      translation_m:
+      - 0.00010575164670385216
+      - -2.6863262604196553e-05
+      - -0.0003337460421906636
+    lever_mm: 1.0763371635427637
   command_limits:
-  - -0.08986519037473786
-  - 1.0
+  - -0.9999999999999999
+  - 0.05042842914736587
   transmission: rocker
-  lever_mm: 22.12721112260457
-  half_range_deg: 18.350893465203
-  stroke_mm: 7.592
-  rotation_range_deg: 4.04
+  lever_mm: 42.58946249851255
+  half_range_deg: 19.039850260178152
+  stroke_mm: 14.594
+  rotation_range_deg: 4.084
   servo:
     board: 1
     channel: 3
-    min_pulse_us: 1291.0
-    max_pulse_us: 1524.0
+    min_pulse_us: 1484.0
+    max_pulse_us: 1717.0
     neutral_pulse_us: 1500.0
     direction: -1
     angle_range_deg: 20.970000000000002
@@ -1448,26 +1710,60 @@ actuators:
   control_point: mouth_left_0
   pose_per_unit:
     rotation_rad:
-    - -0.08339937470252066
-    - -0.22401143978695315
-    - 0.02624142967458606
+    - -0.016937427603022363
+    - -0.10538951355203925
+    - -0.06484359888666641
     translation_m:
-    - 0.019189171747549576
-    - 0.003916171703883723
-    - -0.004712449445854241
+    - 0.017152236579175823
+    - 0.003774034903382139
+    - -0.0023561539247519137
+  couplings:
+  - control_point: mouth_right_0
+    pose_per_unit:
+      rotation_rad:
+      - 0.004345152251258963
+      - 0.04162780752494764
+      - -0.013657990102512712
+      translation_m:
+      - 0.002015244499911324
+      - -0.0014710811421028032
+      - -0.0018693119970137288
+    lever_mm: 16.404753133648185
+  - control_point: mouth_right_1
+    pose_per_unit:
+      rotation_rad:
+      - 0.000956275722656841
+      - 0.0001410099296673706
+      - -0.01221376109002593
+      translation_m:
+      - 0.0023248508329492892
+      - 0.0008052174914557829
+      - 0.0017878023618407223
+    lever_mm: 16.00314247328262
+  - control_point: mouth_right_2
+    pose_per_unit:
+      rotation_rad:
+      - 0.006759448948962232
+      - 0.006174922664509048
+      - 0.013581202837854182
+      translation_m:
+      - -0.0019990210025044213
+      - -0.0020036011013075923
+      - 0.001397893780273276
+    lever_mm: 16.610214924443362
   command_limits:
   - -1.0
-  - 0.8874186413809884
+  - 0.8255886471153884
   transmission: rocker
-  lever_mm: 109.5414086344176
-  half_range_deg: 10.596483239863723
-  stroke_mm: 38.02
-  rotation_range_deg: 26.005
+  lever_mm: 93.24075936154661
+  half_range_deg: 10.955370494663182
+  stroke_mm: 32.349
+  rotation_range_deg: 13.064
   servo:
     board: 1
     channel: 4
-    min_pulse_us: 1377.0
-    max_pulse_us: 1610.0
+    min_pulse_us: 1373.0
+    max_pulse_us: 1606.0
     neutral_pulse_us: 1500.0
     direction: 1
     angle_range_deg: 20.970000000000002
@@ -1476,54 +1772,122 @@ actuators:
   control_point: mouth_left_0
   pose_per_unit:
     rotation_rad:
-    - -0.1754181559706189
-    - 0.36389022585381686
-    - 0.6099465097805472
+    - 0.09106323279990715
+    - -0.34943980984288875
+    - -0.6160583526160006
     translation_m:
-    - 0.007184366167713725
-    - -0.027697821357456576
-    - 0.012069824805769144
+    - -0.0027188454263321836
+    - 0.027774047762871828
+    - -0.014883051654145553
+  couplings:
+  - control_point: mouth_right_0
+    pose_per_unit:
+      rotation_rad:
+      - -0.0008975395937287924
+      - -0.003658683042304878
+      - 0.08029110834663909
+      translation_m:
+      - 0.0003888792018565793
+      - 0.0002250606965626379
+      - 0.007265511389123847
+    lever_mm: 31.393120923460447
+  - control_point: mouth_left_2
+    pose_per_unit:
+      rotation_rad:
+      - -0.0019075509396762028
+      - 0.02018218701465922
+      - 0.04118754629160036
+      translation_m:
+      - 0.0006123124837861092
+      - 0.004753231928263072
+      - -0.0038322122802341824
+    lever_mm: 26.463357708992785
+  - control_point: mouth_right_2
+    pose_per_unit:
+      rotation_rad:
+      - -0.0026789512758209834
+      - -0.021843078112885196
+      - 0.022251160104277336
+      translation_m:
+      - 0.0007255959524749891
+      - -0.0020250789209498216
+      - 0.0021218945973794042
+    lever_mm: 13.030820255466448
   command_limits:
-  - -0.4424538824452134
-  - 0.9999999999999999
+  - -1.0
+  - 0.4916807482375363
   transmission: rocker
-  lever_mm: 129.59401531574161
-  half_range_deg: 13.865261304643223
-  stroke_mm: 44.797
-  rotation_range_deg: 60.463
+  lever_mm: 136.39658716505556
+  half_range_deg: 13.407694658277634
+  stroke_mm: 47.178
+  rotation_range_deg: 61.031
   servo:
     board: 1
     channel: 5
-    min_pulse_us: 1340.0
-    max_pulse_us: 1574.0
+    min_pulse_us: 1421.0
+    max_pulse_us: 1654.0
     neutral_pulse_us: 1500.0
     direction: -1
-    angle_range_deg: 21.060000000000002
+    angle_range_deg: 20.970000000000002
 - name: mouth_right_0.a0
   module: face
   control_point: mouth_right_0
   pose_per_unit:
     rotation_rad:
-    - 0.08446694052052897
-    - -0.223956721752887
-    - 0.027073450742056793
+    - -0.016053975739460272
+    - 0.10386216262245164
+    - 0.06736331636109406
     translation_m:
-    - 0.019184239864400116
-    - -0.003937351875430159
-    - 0.004756082786551457
+    - -0.0172742270485043
+    - 0.0037680647685808173
+    - -0.0022275962154760394
+  couplings:
+  - control_point: mouth_left_0
+    pose_per_unit:
+      rotation_rad:
+      - 0.00625612678529866
+      - -0.04337884243771597
+      - 0.010855513871556595
+      translation_m:
+      - -0.0019016705076242842
+      - -0.0014218998797666496
+      - -0.0016016541575829956
+    lever_mm: 15.05918492682131
+  - control_point: mouth_left_1
+    pose_per_unit:
+      rotation_rad:
+      - -0.0011579584971539772
+      - 0.000930361114199758
+      - 0.014441530468229631
+      translation_m:
+      - -0.002484292190080566
+      - 0.0005396561514937816
+      - 0.0017760490401049916
+    lever_mm: 16.30532966952425
+  - control_point: mouth_left_2
+    pose_per_unit:
+      rotation_rad:
+      - 0.007513115616742602
+      - -0.00863376701933589
+      - -0.01478734401179353
+      translation_m:
+      - 0.002447268938107268
+      - -0.0011705286251160703
+      - 0.0011096103942662833
+    lever_mm: 15.410348773543996
   command_limits:
-  - -0.8881014281914896
-  - 1.0
+  - -1.0
+  - 0.8241346225015896
   transmission: rocker
-  lever_mm: 109.63326274279126
-  half_range_deg: 10.592651274649434
-  stroke_mm: 38.052
-  rotation_range_deg: 26.059
+  lever_mm: 93.69486762547714
+  half_range_deg: 10.964103061961683
+  stroke_mm: 32.506
+  rotation_range_deg: 13.047
   servo:
     board: 1
     channel: 6
-    min_pulse_us: 1390.0
-    max_pulse_us: 1623.0
+    min_pulse_us: 1373.0
+    max_pulse_us: 1606.0
     neutral_pulse_us: 1500.0
     direction: 1
     angle_range_deg: 20.970000000000002
@@ -1532,26 +1896,60 @@ actuators:
   control_point: mouth_right_0
   pose_per_unit:
     rotation_rad:
-    - 0.17183693087647847
-    - 0.3600120291073934
-    - 0.6000448597372597
+    - -0.09203534477565052
+    - -0.36073248282977327
+    - -0.6330261720432443
     translation_m:
-    - 0.007113413123829143
-    - 0.02742493731750815
-    - -0.012089095259396068
+    - -0.002820740314033998
+    - -0.028687575842209292
+    - 0.01509486629090864
+  couplings:
+  - control_point: mouth_left_0
+    pose_per_unit:
+      rotation_rad:
+      - 0.002498428695023982
+      - -0.006034117739092839
+      - 0.08037619978079495
+      translation_m:
+      - 0.00023349482396523857
+      - -0.00029642283183535647
+      - -0.007477885883578694
+    lever_mm: 31.98114898927987
+  - control_point: mouth_left_2
+    pose_per_unit:
+      rotation_rad:
+      - 0.0035061813831897036
+      - -0.024758373152674536
+      - 0.022578788030597163
+      translation_m:
+      - 0.00104551067108418
+      - 0.003390521511973566
+      - -0.0029547842046014506
+    lever_mm: 19.722015513132998
+  - control_point: mouth_right_2
+    pose_per_unit:
+      rotation_rad:
+      - 0.0023575338061955766
+      - 0.02439729206866682
+      - 0.045657874146282404
+      translation_m:
+      - 0.0009494668717696451
+      - -0.0058519445790087095
+      - 0.004120036908451159
+    lever_mm: 30.836937463615016
   command_limits:
-  - -0.9999999999999999
-  - 0.44650465305911685
+  - -0.47713683350369474
+  - 1.0
   transmission: rocker
-  lever_mm: 128.89618779742545
-  half_range_deg: 13.826433228336546
-  stroke_mm: 44.558
-  rotation_range_deg: 59.718
+  lever_mm: 138.98490394438804
+  half_range_deg: 13.539707051080027
+  stroke_mm: 48.065
+  rotation_range_deg: 62.154
   servo:
     board: 1
     channel: 7
-    min_pulse_us: 1426.0
-    max_pulse_us: 1659.0
+    min_pulse_us: 1344.0
+    max_pulse_us: 1577.0
     neutral_pulse_us: 1500.0
     direction: -1
     angle_range_deg: 20.970000000000002
@@ -1560,26 +1958,60 @@ actuators:
   control_point: mouth_left_1
   pose_per_unit:
     rotation_rad:
-    - 0.008128768265982184
-    - 0.03764517759641605
-    - -0.0189607347583784
+    - 0.05340204719251523
+    - -0.03400068196796226
+    - 0.031788358809467614
     translation_m:
-    - -0.0008381589229322331
-    - 0.0061753391505976985
-    - 0.0036654088455402444
+    - 0.0005345416448249198
+    - -0.005859532972868997
+    - -0.002943888948815581
+  couplings:
+  - control_point: mouth_left_0
+    pose_per_unit:
+      rotation_rad:
+      - 0.01030472164326612
+      - -0.07699951398871414
+      - -0.10760843707221954
+      translation_m:
+      - 0.0008616257400869899
+      - 8.314548495056795e-05
+      - -0.004423374699342649
+    lever_mm: 24.390097327745547
+  - control_point: mouth_right_0
+    pose_per_unit:
+      rotation_rad:
+      - 0.022694463473702287
+      - -0.0075624987804285854
+      - 0.020231248040061742
+      translation_m:
+      - 0.002268383108433302
+      - -0.0005272746438260968
+      - 0.0037347280650165647
+    lever_mm: 23.816825681485888
+  - control_point: mouth_left_2
+    pose_per_unit:
+      rotation_rad:
+      - -0.003191724804642107
+      - 0.01102780552793342
+      - -0.034311711838550425
+      translation_m:
+      - 0.0006771094218177541
+      - 8.304126993284251e-06
+      - -0.0005056994177674773
+    lever_mm: 4.573332996432109
   command_limits:
-  - -0.6762443856248159
-  - 1.0
+  - -1.0
+  - 0.8780323596818935
   transmission: rocker
-  lever_mm: 34.971174479493655
-  half_range_deg: 11.931434444473949
-  stroke_mm: 12.119
-  rotation_range_deg: 4.123
+  lever_mm: 35.60201919943582
+  half_range_deg: 10.649443763252119
+  stroke_mm: 12.356
+  rotation_range_deg: 7.623
   servo:
     board: 1
     channel: 8
-    min_pulse_us: 1405.0
-    max_pulse_us: 1638.0
+    min_pulse_us: 1376.0
+    max_pulse_us: 1609.0
     neutral_pulse_us: 1500.0
     direction: 1
     angle_range_deg: 20.970000000000002
@@ -1588,26 +2020,60 @@ actuators:
   control_point: mouth_right_1
   pose_per_unit:
     rotation_rad:
-    - 0.008629482619029643
-    - -0.037884701739809686
-    - 0.019353447735736506
+    - -0.05083186565221416
+    - -0.029864441540052668
+    - 0.033618291257180265
     translation_m:
-    - 0.0008350838257264046
-    - 0.006221075746345066
-    - 0.0036688526384254013
+    - 0.00045519921733298135
+    - 0.005933069242435503
+    - 0.002811999474911736
+  couplings:
+  - control_point: mouth_left_0
+    pose_per_unit:
+      rotation_rad:
+      - -0.023864124691038015
+      - -0.012093816043011808
+      - 0.022664861763894335
+      translation_m:
+      - 0.0020884328381192098
+      - 0.0004199169118630434
+      - -0.003912661847618973
+    lever_mm: 24.2077638824218
+  - control_point: mouth_right_0
+    pose_per_unit:
+      rotation_rad:
+      - -0.00959525467640921
+      - -0.07012206373164798
+      - -0.10954468571138204
+      translation_m:
+      - 0.0010120926309046977
+      - -0.0001497585110736506
+      - 0.00416825500157972
+    lever_mm: 23.322078969867228
+  - control_point: mouth_right_2
+    pose_per_unit:
+      rotation_rad:
+      - 0.0031512219026331154
+      - 0.011164979309015171
+      - -0.03435561773659748
+      translation_m:
+      - 0.0006865101307570968
+      - -6.924073863180852e-05
+      - 0.0005192111631636403
+    lever_mm: 4.692269069140169
   command_limits:
-  - -0.6750244162957924
+  - -0.885967987764905
   - 1.0
   transmission: rocker
-  lever_mm: 35.141786498748694
-  half_range_deg: 11.940124457545938
-  stroke_mm: 12.178
-  rotation_range_deg: 4.166
+  lever_mm: 35.76290900781126
+  half_range_deg: 10.604633869582466
+  stroke_mm: 12.412
+  rotation_range_deg: 7.334
   servo:
     board: 1
     channel: 9
-    min_pulse_us: 1362.0
-    max_pulse_us: 1595.0
+    min_pulse_us: 1377.0
+    max_pulse_us: 1610.0
     neutral_pulse_us: 1500.0
     direction: -1
     angle_range_deg: 20.970000000000002
@@ -1616,26 +2082,60 @@ actuators:
   control_point: mouth_left_2
   pose_per_unit:
     rotation_rad:
-    - 0.20483454245946947
-    - 0.1742856661669598
-    - -0.26681125003054074
+    - -0.20247643359699274
+    - 0.06048145725414563
+    - 0.15278135297753928
     translation_m:
-    - -0.019339497336061495
-    - -0.0038235756782139447
-    - -0.004997565682468845
+    - 0.01465101908025343
+    - 0.0038995788876848418
+    - 0.005458553251093503
+  couplings:
+  - control_point: mouth_left_1
+    pose_per_unit:
+      rotation_rad:
+      - 0.008872325877558847
+      - -0.00988147615464441
+      - -0.007850735676911167
+      translation_m:
+      - 0.000613769388931265
+      - -4.217894852481615e-06
+      - -0.004074650765808608
+    lever_mm: 22.639864528144404
+  - control_point: mouth_right_1
+    pose_per_unit:
+      rotation_rad:
+      - 0.014296151675392445
+      - 0.01244016078484237
+      - 0.014082952263893587
+      translation_m:
+      - 0.0015295194036672709
+      - 0.003292684293056217
+      - -0.009063121755009697
+    lever_mm: 53.64217807722036
+  - control_point: mouth_right_2
+    pose_per_unit:
+      rotation_rad:
+      - 0.0066596365879917985
+      - -0.005218979247287168
+      - -0.0026760458368950114
+      translation_m:
+      - 0.0001488015639450326
+      - 0.0014419621262283903
+      - -0.002541378552726437
+    lever_mm: 16.07489619301793
   command_limits:
-  - -0.9884782415857434
+  - -0.9071777076556986
   - 1.0
   transmission: rocker
-  lever_mm: 116.45083981169785
-  half_range_deg: 10.057942592346741
-  stroke_mm: 40.441
-  rotation_range_deg: 43.162
+  lever_mm: 88.5338799518941
+  half_range_deg: 10.486699755202144
+  stroke_mm: 30.732
+  rotation_range_deg: 28.494
   servo:
     board: 1
     channel: 10
-    min_pulse_us: 1384.0
-    max_pulse_us: 1617.0
+    min_pulse_us: 1389.0
+    max_pulse_us: 1622.0
     neutral_pulse_us: 1500.0
     direction: 1
     angle_range_deg: 20.970000000000002
@@ -1644,26 +2144,60 @@ actuators:
   control_point: mouth_right_2
   pose_per_unit:
     rotation_rad:
-    - 0.20492763781457266
-    - -0.17416568475331384
-    - 0.2670812958656634
+    - 0.20231023830042844
+    - 0.05855413977800664
+    - 0.1514452781272037
     translation_m:
-    - 0.019295488580169728
-    - -0.0038331894314170595
-    - -0.005014606286639033
+    - 0.014895460123826617
+    - -0.0043345165771998375
+    - -0.005191844702411135
+  couplings:
+  - control_point: mouth_left_1
+    pose_per_unit:
+      rotation_rad:
+      - -0.015285673173659302
+      - 0.012837139295075605
+      - 0.016031460164876853
+      translation_m:
+      - 0.0013000588020749492
+      - -0.003727479811432337
+      - 0.008967728528279248
+    lever_mm: 53.62652425097782
+  - control_point: mouth_right_1
+    pose_per_unit:
+      rotation_rad:
+      - -0.009344052407880745
+      - -0.010303090073136767
+      - -0.0091966792262832
+      translation_m:
+      - 0.0005594093262456846
+      - 0.00037398277455232004
+      - 0.003936467465950119
+    lever_mm: 21.857225533660863
+  - control_point: mouth_left_2
+    pose_per_unit:
+      rotation_rad:
+      - -0.007424847498478063
+      - -0.004455904991558344
+      - -0.0009175005158109083
+      translation_m:
+      - 0.000737706099588502
+      - -0.00036010365759414604
+      - 0.002205602267422442
+    lever_mm: 12.88050021361157
   command_limits:
-  - -0.9898250807271536
-  - 1.0
+  - -0.9999999999999999
+  - 0.8997432069386473
   transmission: rocker
-  lever_mm: 116.32361128206668
-  half_range_deg: 10.051134742301711
-  stroke_mm: 40.397
-  rotation_range_deg: 43.212
+  lever_mm: 89.53477047389259
+  half_range_deg: 10.527738658020589
+  stroke_mm: 31.078
+  rotation_range_deg: 28.236
   servo:
     board: 1
     channel: 11
-    min_pulse_us: 1383.0
-    max_pulse_us: 1616.0
+    min_pulse_us: 1389.0
+    max_pulse_us: 1622.0
     neutral_pulse_us: 1500.0
     direction: -1
     angle_range_deg: 20.970000000000002
@@ -1679,6 +2213,7 @@ actuators:
     - 0.0
     - 0.0
     - 0.0
+  couplings: []
   command_limits:
   - -1.0
   - 1.0
@@ -1707,6 +2242,7 @@ actuators:
     - 0.0
     - 0.0
     - 0.0
+  couplings: []
   command_limits:
   - -1.0
   - 1.0
@@ -1735,6 +2271,7 @@ actuators:
     - 0.0
     - 0.0
     - 0.0
+  couplings: []
   command_limits:
   - -1.0
   - 1.0
