@@ -31,6 +31,7 @@ from ..errors import DesignError, require_choice
 from ..kinematics import skin_displacements
 from ..rig.face_rig import FaceRig
 from ..spec.model import RobotSpec
+from ..threads import one_blas_thread
 from ..tolerances import MOVED_VERTEX_THRESHOLD
 from .actuation import (
     NECK_AXES,
@@ -93,7 +94,7 @@ class DesignOptions:
     shape_floor_mm: float = 2.0
     unmoved_weight: float = 0.3
     pose_rounds: int = 3
-    command_rounds: int = 3
+    command_rounds: int = 5
     gauss_newton_steps: int = 3
     weight_solver: str = "clarabel"
     seed: int = 0
@@ -337,11 +338,22 @@ def solve_design(
 ) -> DesignResult:
     """Run the optimiser on a prepared problem and build the robot spec.
 
+    BLAS runs with one thread meanwhile: the work is many small products, in up to
+    ``options.workers`` processes, which a BLAS pool only slows down (measured on FLAME,
+    2 cores: 47 s with the pool, 25 s without).
+
     Args:
         problem: from :func:`build_design_problem`.
         name: the spec's name (default: the rig's).
         progress: called with a short message at each stage (e.g. a progress bar's update).
     """
+    with one_blas_thread():
+        return _solve_design(problem, name, progress)
+
+
+def _solve_design(
+    problem: DesignProblem, name: str | None, progress: Progress | None
+) -> DesignResult:
     started = time.perf_counter()
     say = progress or (lambda message: None)
     rig, options = problem.rig, problem.options

@@ -7,7 +7,7 @@ the target displacement by bounded Gauss-Newton: each step linearises the exact 
 box-constrained least-squares subproblem and backtracks if the exact cost went up.
 
 :func:`build_shape_fitter` precomputes what depends only on the skinning (the vertices that
-move at all, the scatter from per-vertex Jacobian blocks to the pose Hessian); its
+move at all, the sparsity pattern of the pose Jacobian); its
 :meth:`ShapeFitter.fit` then fits one blendshape.
 """
 
@@ -79,8 +79,9 @@ class ShapeFitter:
     static: NDArray[np.int64]  # vertices no control point moves
     static_weights: FloatArray  # (B, U - n) their vertex weights
     num_vertices: int
-    hessian_scatter: sp.csr_matrix  # (J*J, n*K*K)
-    gradient_scatter: sp.csr_matrix  # (J, n*K)
+    jacobian_order: NDArray[np.int64]  # entries of the (n, 3, K, 6) Jacobian in CSR order
+    jacobian_indices: NDArray[np.int32]  # their CSR column indices
+    jacobian_indptr: NDArray[np.int32]  # CSR row pointers of the (3n, 6J) pose Jacobian
 
     def _normal_equations(
         self,
@@ -92,31 +93,22 @@ class ShapeFitter:
     ) -> tuple[FloatArray, FloatArray]:
         """Gauss-Newton Hessian and gradient in parameter space."""
         num_points = len(self.pivots)
-        n, _, k, _ = jacobian.shape
-        by_slot = jacobian.transpose(0, 2, 1, 3)  # (n, K, 3, 6)
-        weights = self.vertex_weights[shape]
-        weighted = by_slot * weights[:, None, None, None]
+        n = len(jacobian)
+        # The pose Jacobian is sparse (each vertex row touches its K control points) with a
+        # pattern fixed by the skinning: fill it, then multiply.
+        pose_jacobian = sp.csr_matrix(
+            (jacobian.ravel()[self.jacobian_order], self.jacobian_indices, self.jacobian_indptr),
+            shape=(3 * n, 6 * num_points),
+        )
+        row_weights = np.repeat(self.vertex_weights[shape], 3)
         if identity:
-            # Each vertex touches only its K control points: assemble (K x K) blocks of 6 x 6.
-            blocks = np.matmul(
-                weighted.transpose(0, 1, 3, 2)[:, :, None], by_slot[:, None]
-            )  # (n, K, K, 6, 6)
-            hessian = (self.hessian_scatter @ blocks.reshape(n * k * k, 36)).reshape(
-                num_points, num_points, 6, 6
-            )
-            hessian = hessian.transpose(0, 2, 1, 3).reshape(6 * num_points, 6 * num_points)
-            slot_gradient = np.einsum("nkap,na->nkp", weighted, residual).reshape(n * k, 6)
-            return hessian, (self.gradient_scatter @ slot_gradient).ravel()
-        blocks_per_point = mapping.reshape(num_points, 6, -1)  # (J, 6, P)
-        parameter_jacobian = np.zeros((n, 3, mapping.shape[1]))
-        for slot in range(k):
-            parameter_jacobian += np.matmul(
-                by_slot[:, slot], blocks_per_point[self.influences.index[:, slot]]
-            )
-        weighted_jacobian = parameter_jacobian * weights[:, None, None]
-        flat = parameter_jacobian.reshape(n * 3, -1)
-        hessian = weighted_jacobian.reshape(n * 3, -1).T @ flat
-        return hessian, weighted_jacobian.reshape(n * 3, -1).T @ residual.ravel()
+            weighted = sp.diags(row_weights) @ pose_jacobian
+            hessian = np.asarray((weighted.T @ pose_jacobian).toarray())
+            return hessian, np.asarray(weighted.T @ residual.ravel())
+        parameter_jacobian = np.asarray(pose_jacobian @ mapping)  # (3n, P)
+        weighted_jacobian = parameter_jacobian * row_weights[:, None]
+        hessian = weighted_jacobian.T @ parameter_jacobian
+        return hessian, weighted_jacobian.T @ residual.ravel()
 
     def linearise(
         self, shape: int, target: FloatArray, poses: FloatArray
@@ -235,20 +227,21 @@ def build_shape_fitter(
     active = np.nonzero(influences.weight.sum(axis=1) > 0)[0]
     sub = Influences(influences.index[active], influences.weight[active], influences.free[active])
     n, k = sub.index.shape
-    num_points = len(pivots)
-    pair = (sub.index[:, :, None] * num_points + sub.index[:, None, :]).ravel()
-    hessian_scatter = sp.csr_matrix(
-        (np.ones(n * k * k), (pair, np.arange(n * k * k))),
-        shape=(num_points * num_points, n * k * k),
-    )
-    gradient_scatter = sp.csr_matrix(
-        (np.ones(n * k), (sub.index.ravel(), np.arange(n * k))), shape=(num_points, n * k)
-    )
     weights = np.asarray(vertex_weights, dtype=np.float64)
     static = np.setdiff1d(np.arange(len(neutral)), active)
+    # Slots of weight 0 have a zero Jacobian; leaving them out makes every (row, column) unique.
+    used = np.broadcast_to((sub.weight > 0)[:, None, :, None], (n, 3, k, 6)).ravel()
+    rows = np.broadcast_to(
+        (3 * np.arange(n)[:, None] + np.arange(3))[:, :, None, None], (n, 3, k, 6)
+    )
+    columns = np.broadcast_to((6 * sub.index)[:, None, :, None] + np.arange(6), (n, 3, k, 6))
+    entries = np.nonzero(used)[0]
+    order = entries[np.lexsort((columns.ravel()[entries], rows.ravel()[entries]))]
+    indptr = np.searchsorted(rows.ravel()[order], np.arange(3 * n + 1)).astype(np.int32)
     return ShapeFitter(
         neutral[active], sub, pivots, frames, weights[:, active], active, static, weights[:, static],
-        len(neutral), hessian_scatter, gradient_scatter,
+        len(neutral), order,
+        columns.ravel()[order].astype(np.int32), indptr,
     )  # fmt: skip
 
 

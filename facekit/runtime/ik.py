@@ -31,7 +31,7 @@ channels; pitch about the face's x axis, yaw about y, roll about z) and stay at 
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import Any, NamedTuple
+from typing import NamedTuple
 
 import numpy as np
 from numpy.typing import NDArray
@@ -40,6 +40,7 @@ from ..arkit import VERTEX_REGIONS
 from ..errors import RuntimeLayerError, require_choice
 from ..kinematics import skew
 from ..spec.model import RobotSpec
+from ..threads import one_blas_thread
 from .decoder import coefficient_columns
 from .safety import COEFFICIENT_TOLERANCE, check_coefficients
 from .skin_model import SkinModel, remainder_gradient, rotation_terms
@@ -361,19 +362,6 @@ def _build_problem(
     )
 
 
-_THREADPOOLS: list[Any] = []
-
-
-def _one_blas_thread() -> Any:
-    """Context with one BLAS thread: a batch is many thin products ((T, A) x (A, A)), which one
-    thread runs several times faster than a pool (and without fighting other processes)."""
-    if not _THREADPOOLS:
-        from threadpoolctl import ThreadpoolController
-
-        _THREADPOOLS.append(ThreadpoolController())
-    return _THREADPOOLS[0].limit(limits=1, user_api="blas")
-
-
 class IKSolver:
     """Streaming and batch IK for one robot; build it with :func:`build_ik`.
 
@@ -683,7 +671,7 @@ class IKSolver:
             raise RuntimeLayerError(
                 f"solve_batch takes (T, 51) coefficients, got shape {np.shape(coefficients)}"
             )
-        with _one_blas_thread():
+        with one_blas_thread():
             terms = self._coefficient_terms(coefficients)
             if len(terms.linear) == 0:
                 return np.zeros((0, self.num_actuators))
@@ -705,7 +693,7 @@ class IKSolver:
         neck = self._neck(head_pose, len(terms.linear))
         if np.ndim(skin_targets) == 2:
             return self._stream(terms, neck)
-        with _one_blas_thread():
+        with one_blas_thread():
             return self._batch(terms, neck)
 
 
@@ -735,6 +723,6 @@ def build_ik(
         RuntimeLayerError: weights or regularisation invalid, or no actuator moves weighted skin.
     """
     require_choice("IK solver", solver, IK_SOLVERS)
-    with _one_blas_thread():
+    with one_blas_thread():
         problem = _build_problem(spec, region_weights, regularisation)
     return IKSolver(spec, problem, rate_limit=bool(rate_limit), solver=solver)
