@@ -377,12 +377,19 @@ def _solve_design(
             problem.vertex_weights, problem.shape_weights, options.smoothness, options.weight_solver,
         )  # fmt: skip
 
-    def note(stage: str, reached: FloatArray) -> None:
+    def note(stage: str, reached: FloatArray) -> float:
+        """Report a stage; returns the optimiser's loss there."""
         total = max(float(np.linalg.norm(rig.displacements)), 1e-30)
         error = float(np.linalg.norm(reached - rig.displacements)) / total
-        message = f"{stage}: relative error {error:.3f} ({time.perf_counter() - started:.1f} s)"
+        squared = np.sum((reached - rig.displacements) ** 2, axis=2)  # (B, U)
+        loss = float(np.sum(problem.shape_weights**2 * np.sum(problem.vertex_weights * squared, 1)))
+        message = (
+            f"{stage}: relative error {error:.3f}, loss {loss:.4g} "
+            f"({time.perf_counter() - started:.1f} s)"
+        )
         history.append(message)
         say(message)
+        return loss
 
     identity = np.eye(6 * num_points)
     pose_lower, pose_upper = bounds[:, :, 0].ravel(), bounds[:, :, 1].ravel()
@@ -417,11 +424,17 @@ def _solve_design(
     say(f"actuation: {len(directions.point_index)} face/jaw actuators")
     commands = np.clip(directions.commands, lower, upper)
     coupled = np.zeros((num_points, len(directions.point_index)), dtype=bool)
+    # The blocks alternate but clipping to new limits can cost more than a round gains: the
+    # round with the lowest loss is the design.
+    best: tuple[float, ActuatorDirections, FloatArray, FloatArray, FloatArray, Influences] | None
+    best = None
     for round_index in range(options.command_rounds):
         commands, reached = _fit_all(
             problem, influences, pivots, frames, directions.mapping, lower, upper, commands
         )
-        note(f"commands {round_index + 1}/{options.command_rounds}", reached)
+        loss = note(f"commands {round_index + 1}/{options.command_rounds}", reached)
+        if best is None or loss < best[0]:
+            best = (loss, directions, lower, upper, commands, influences)
         if round_index == options.command_rounds - 1:
             break
         fitter = build_shape_fitter(rig.neutral, influences, pivots, frames, problem.vertex_weights)
@@ -447,6 +460,8 @@ def _solve_design(
         influences = weights_step(
             (commands @ directions.mapping.T).reshape(num_shapes, num_points, 6)
         )
+    assert best is not None  # command_rounds >= 1
+    _, directions, lower, upper, commands, influences = best
     topology = build_actuators(
         points,
         ActuatorDirections(directions.point_index, directions.mapping, commands),

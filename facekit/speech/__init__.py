@@ -7,6 +7,7 @@
 * :mod:`~facekit.speech.inference`: files -> smoothed coefficients (default or checkpoint).
 * :mod:`~facekit.speech.streaming`: causal real-time streaming with a stated look-ahead.
 * :mod:`~facekit.speech.phoneme_timings`: TTS phoneme timings -> coefficients.
+* :mod:`~facekit.speech.alignment`: a transcript force-aligned to the audio -> timed phones.
 * :mod:`~facekit.speech.datasets`, :mod:`~facekit.speech.training`,
   :mod:`~facekit.speech.checkpoint`: ``facekit train``.
 
