@@ -424,8 +424,9 @@ def _solve_design(
     say(f"actuation: {len(directions.point_index)} face/jaw actuators")
     commands = np.clip(directions.commands, lower, upper)
     coupled = np.zeros((num_points, len(directions.point_index)), dtype=bool)
-    # The blocks alternate but clipping to new limits can cost more than a round gains: the
-    # round with the lowest loss is the design.
+    # The blocks alternate, but shrinking limits can cost more than a round gains: the
+    # alternation stops at the first round that does not lower the loss, and keeps the one
+    # before.
     best: tuple[float, ActuatorDirections, FloatArray, FloatArray, FloatArray, Influences] | None
     best = None
     for round_index in range(options.command_rounds):
@@ -433,8 +434,10 @@ def _solve_design(
             problem, influences, pivots, frames, directions.mapping, lower, upper, commands
         )
         loss = note(f"commands {round_index + 1}/{options.command_rounds}", reached)
-        if best is None or loss < best[0]:
-            best = (loss, directions, lower, upper, commands, influences)
+        if best is not None and loss >= best[0]:
+            say("commands: the last round did not lower the loss; keeping the one before")
+            break
+        best = (loss, directions, lower, upper, commands, influences)
         if round_index == options.command_rounds - 1:
             break
         fitter = build_shape_fitter(rig.neutral, influences, pivots, frames, problem.vertex_weights)
