@@ -21,6 +21,7 @@ import time
 from pathlib import Path
 
 import numpy as np
+from reference import add_data_argument, speech_clips
 
 from facekit.io.coefficients import read_coefficients
 from facekit.rig.loading import load_rig
@@ -52,15 +53,12 @@ def recognise(audio: Audio) -> str:
 
 def main() -> int:
     parser = argparse.ArgumentParser(description=__doc__)
-    parser.add_argument(
-        "--data", type=Path, default=Path(__file__).resolve().parents[1].parent / "shared" / "data"
-    )
+    add_data_argument(parser)
     parser.add_argument("--clips", nargs="+", default=["jobs_speech_1"])
     parser.add_argument("--transcript", type=Path, help="a transcript for the (single) clip")
     args = parser.parse_args()
-    speech = args.data / "speech"
-    if not speech.is_dir():
-        print(f"skipped: no reference clips at {speech}")
+    speech = speech_clips(args.data)
+    if speech is None:
         return 0
     rig = load_rig(args.data / "flame-arkit")
     aligner = ForcedAligner()

@@ -14,9 +14,9 @@ import argparse
 import dataclasses
 import sys
 import time
-from pathlib import Path
 
 import numpy as np
+from reference import add_data_argument, speech_clips
 
 from facekit.io.coefficients import read_coefficients
 from facekit.rig.loading import load_rig
@@ -38,14 +38,11 @@ def energy_envelope(samples: np.ndarray, frames: int) -> np.ndarray:
 
 def main() -> int:
     parser = argparse.ArgumentParser(description=__doc__)
-    parser.add_argument(
-        "--data", type=Path, default=Path(__file__).resolve().parents[1].parent / "shared" / "data"
-    )
+    add_data_argument(parser)
     parser.add_argument("--grid", action="store_true", help="also print a small timing grid")
     args = parser.parse_args()
-    speech = args.data / "speech"
-    if not speech.is_dir():
-        print(f"skipped: no reference clips at {speech}")
+    speech = speech_clips(args.data)
+    if speech is None:
         return 0
     rig = load_rig(args.data / "flame-arkit")
     model = DefaultArticulator()

@@ -17,6 +17,8 @@ import tempfile
 import time
 from pathlib import Path
 
+from reference import add_data_argument, speech_clips
+
 from facekit.io.coefficients import read_coefficients
 from facekit.rig.loading import load_rig
 from facekit.speech.datasets import load_pairs
@@ -28,16 +30,13 @@ from facekit.speech.training import TrainConfig, train
 
 def main() -> int:
     parser = argparse.ArgumentParser(description=__doc__)
-    parser.add_argument(
-        "--data", type=Path, default=Path(__file__).resolve().parents[1].parent / "shared" / "data"
-    )
+    add_data_argument(parser)
     parser.add_argument("--frontend", default="mel", choices=("mel", "phonemes"))
     parser.add_argument("--epochs", type=int, default=200)
     parser.add_argument("--holdout", action="append", default=None)
     args = parser.parse_args()
-    speech = args.data / "speech"
-    if not speech.is_dir():
-        print(f"skipped: no reference clips at {speech}")
+    speech = speech_clips(args.data)
+    if speech is None:
         return 0
     rig = load_rig(args.data / "flame-arkit")
     mouth = json.loads((args.data / "flame-arkit" / "mouth_vertices.json").read_text())
