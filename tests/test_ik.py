@@ -11,6 +11,7 @@ import pytest
 from scipy.optimize import minimize
 
 from facekit.arkit import BLENDSHAPE_NAMES
+from facekit.design.actuators import Coupling
 from facekit.errors import InvalidChoiceError, RuntimeLayerError, SafetyError
 from facekit.kinematics import skin_displacements
 from facekit.runtime import RobotDecoder, Simulator, SkinModel, build_ik
@@ -35,6 +36,19 @@ def _rotating_spec(spec):  # type: ignore[no-untyped-def]
     return dataclasses.replace(probe, blendshapes=reached, target_blendshapes=reached)
 
 
+def _coupled_spec(spec):  # type: ignore[no-untyped-def]
+    """The rotating spec whose jaw servo also carries the handle (rotating it about a third axis)."""
+    probe = _rotating_spec(spec)
+    carried = Coupling("mouth_corner_left", np.array([0.0, 0.0, 0.2, 0.0, -0.003, 0.001]), 5.0)
+    actuators = list(probe.actuators)
+    actuators[2] = dataclasses.replace(actuators[2], couplings=(carried,))
+    probe = dataclasses.replace(probe, actuators=tuple(actuators))
+    pivots, frames, _ = probe.control_point_arrays()
+    poses = probe.poses_from_commands(probe.blendshape_commands)
+    reached = skin_displacements(probe.neutral, probe.weights, pivots, frames, poses)
+    return dataclasses.replace(probe, blendshapes=reached, target_blendshapes=reached)
+
+
 def _coefficients(spec, rng, frames: int, high: float = 1.0) -> np.ndarray:  # type: ignore[no-untyped-def]
     values = np.zeros((frames, len(BLENDSHAPE_NAMES)))
     for name in spec.blendshape_names:
@@ -51,6 +65,18 @@ def _exact_objective(spec, ik, u_face, target) -> float:  # type: ignore[no-unty
     )
     weights = ik.problem.vertex_weights[:, None]
     return 0.5 * float(np.sum(weights * (skin - target) ** 2))
+
+
+def test_a_coupled_servo_moves_both_its_points_exactly(tiny_spec) -> None:
+    spec = _coupled_spec(tiny_spec)
+    model = SkinModel.from_spec(spec)
+    commands = np.zeros((1, len(spec.actuators)))
+    commands[0, 2] = 0.7  # the jaw servo alone
+    poses = spec.poses_from_commands(commands)[0]
+    np.testing.assert_allclose(poses[0], 0.7 * spec.actuators[2].couplings[0].pose_per_unit)
+    pivots, frames, _ = spec.control_point_arrays()
+    exact = skin_displacements(spec.neutral, spec.weights, pivots, frames, poses[None])
+    np.testing.assert_allclose(model.displacements(commands), exact, rtol=0, atol=1e-15)
 
 
 def test_skin_model_is_exact_forward_kinematics(tiny_spec) -> None:
@@ -154,9 +180,11 @@ def test_box_qp_matches_bvls_on_random_problems() -> None:
     )
 
 
-@pytest.mark.parametrize("rotating", [False, True])
-def test_every_blendshape_is_reached_through_ik_and_fk(tiny_spec, rotating) -> None:
-    spec = _rotating_spec(tiny_spec) if rotating else tiny_spec
+@pytest.mark.parametrize("kind", ["translating", "rotating", "coupled"])
+def test_every_blendshape_is_reached_through_ik_and_fk(tiny_spec, kind) -> None:
+    spec = {"translating": lambda s: s, "rotating": _rotating_spec, "coupled": _coupled_spec}[kind](
+        tiny_spec
+    )
     ik = build_ik(spec)
     hold = math.ceil(0.5 * spec.control_rate_hz)
     for b, name in enumerate(spec.blendshape_names):
