@@ -35,13 +35,14 @@ NECK_AXES: tuple[tuple[str, tuple[float, float, float], float], ...] = (
     ("neck.roll", (0.0, 0.0, 1.0), 20.0),
 )
 #: The groups whose control points an actuator of each group may be coupled to: tendons on
-#: one horn reach the same or a neighbouring part of the face; the jaw carries mouth handles.
+#: one horn reach the same or a neighbouring part of the face (the brow pulls the nose's root
+#: down, the cheek pushes the lower lid up); the jaw carries mouth handles.
 COUPLED_GROUPS: dict[str, tuple[str, ...]] = {
-    "brow": ("brow", "eyelid"),
-    "eyelid": ("eyelid", "brow"),
+    "brow": ("brow", "eyelid", "nose"),
+    "eyelid": ("eyelid", "brow", "cheek"),
     "eyeball": ("eyeball",),
     "nose": ("nose", "cheek", "mouth"),
-    "cheek": ("cheek", "nose", "mouth"),
+    "cheek": ("cheek", "nose", "mouth", "eyelid"),
     "mouth": ("mouth", "jaw", "cheek", "nose"),
     "jaw": ("jaw", "mouth", "cheek"),
 }
