@@ -112,8 +112,9 @@ def test_coupling_errors(tiny_spec, tmp_path: Path) -> None:
     def break_lever(document) -> None:  # type: ignore[no-untyped-def]
         document["actuators"][2]["couplings"][0]["lever_mm"] = "long"
 
-    with pytest.raises(SpecError, match=re.escape("actuators[2].couplings[0].lever_mm")):
+    with pytest.raises(SpecError, match=re.escape("actuators[2].couplings[0].lever_mm")) as error:
         load_spec(_edit(tmp_path / "lever", spec, break_lever))
+    assert str(error.value).count("field ") == 1, "the wrong field is named once, not nested"
 
 
 def _edit(tmp_path: Path, spec, change) -> Path:  # type: ignore[no-untyped-def]

@@ -68,23 +68,21 @@ def _control_point_to_yaml(point: ControlPoint) -> dict[str, Any]:
     }
 
 
+def _pose_to_yaml(pose: np.ndarray) -> dict[str, list[float]]:
+    return {"rotation_rad": _floats(pose[:3]), "translation_m": _floats(pose[3:])}
+
+
 def _actuator_to_yaml(actuator: Actuator) -> dict[str, Any]:
     calibration = actuator.calibration
     return {
         "name": actuator.name,
         "module": actuator.module,
         "control_point": actuator.control_point,
-        "pose_per_unit": {
-            "rotation_rad": _floats(actuator.pose_per_unit[:3]),
-            "translation_m": _floats(actuator.pose_per_unit[3:]),
-        },
+        "pose_per_unit": _pose_to_yaml(actuator.pose_per_unit),
         "couplings": [
             {
                 "control_point": coupling.control_point,
-                "pose_per_unit": {
-                    "rotation_rad": _floats(coupling.pose_per_unit[:3]),
-                    "translation_m": _floats(coupling.pose_per_unit[3:]),
-                },
+                "pose_per_unit": _pose_to_yaml(coupling.pose_per_unit),
                 "lever_mm": float(coupling.lever_mm),
             }
             for coupling in actuator.couplings
@@ -253,9 +251,9 @@ class _Fields:
     def build(self, path: str, factory: Callable[[], T]) -> T:
         try:
             return factory()
-        except SpecError as error:
-            raise self.fail(path, str(error)) from error
         except FacekitError as error:
+            if str(error).startswith(f"{self.source}: field "):
+                raise  # a field inside the factory was wrong, and its error names that field
             raise self.fail(path, str(error)) from error
 
 
@@ -295,12 +293,13 @@ def _actuator_from_yaml(fields: _Fields, data: Any, path: str) -> Actuator:
          "lever_mm", "half_range_deg", "servo"),
         ("stroke_mm", "rotation_range_deg", "couplings"),
     )  # fmt: skip
-    pose = fields.mapping(
-        d["pose_per_unit"], f"{path}.pose_per_unit", ("rotation_rad", "translation_m")
+    pose = _pose_from_yaml(fields, d["pose_per_unit"], f"{path}.pose_per_unit")
+    listed = d.get("couplings") or []
+    if not isinstance(listed, list):
+        raise fields.fail(f"{path}.couplings", f"must be a list, got {type(listed).__name__}")
+    couplings = tuple(
+        _coupling_from_yaml(fields, item, f"{path}.couplings[{i}]") for i, item in enumerate(listed)
     )
-    couplings = d.get("couplings") or []
-    if not isinstance(couplings, list):
-        raise fields.fail(f"{path}.couplings", f"must be a list, got {type(couplings).__name__}")
     servo = fields.mapping(
         d["servo"], f"{path}.servo",
         ("board", "channel", "min_pulse_us", "max_pulse_us", "neutral_pulse_us", "direction", "angle_range_deg"),
@@ -333,12 +332,7 @@ def _actuator_from_yaml(fields: _Fields, data: Any, path: str) -> Actuator:
             name=fields.string(d["name"], f"{path}.name"),
             module=fields.string(d["module"], f"{path}.module"),
             control_point=fields.string(d["control_point"], f"{path}.control_point"),
-            pose_per_unit=np.concatenate(
-                [
-                    fields.vector(pose["rotation_rad"], f"{path}.pose_per_unit.rotation_rad", 3),
-                    fields.vector(pose["translation_m"], f"{path}.pose_per_unit.translation_m", 3),
-                ]
-            ),
+            pose_per_unit=pose,
             lower=float(limits[0]),
             upper=float(limits[1]),
             transmission=fields.string(d["transmission"], f"{path}.transmission"),
@@ -346,31 +340,32 @@ def _actuator_from_yaml(fields: _Fields, data: Any, path: str) -> Actuator:
             half_range_deg=fields.number(d["half_range_deg"], f"{path}.half_range_deg"),
             channel=channel,
             calibration=calibration,
-            couplings=tuple(
-                _coupling_from_yaml(fields, item, f"{path}.couplings[{i}]")
-                for i, item in enumerate(couplings)
-            ),
+            couplings=couplings,
         ),
     )
 
 
 def _coupling_from_yaml(fields: _Fields, data: Any, path: str) -> Coupling:
     d = fields.mapping(data, path, ("control_point", "pose_per_unit", "lever_mm"))
-    pose = fields.mapping(
-        d["pose_per_unit"], f"{path}.pose_per_unit", ("rotation_rad", "translation_m")
-    )
+    pose = _pose_from_yaml(fields, d["pose_per_unit"], f"{path}.pose_per_unit")
     return fields.build(
         path,
         lambda: Coupling(
             control_point=fields.string(d["control_point"], f"{path}.control_point"),
-            pose_per_unit=np.concatenate(
-                [
-                    fields.vector(pose["rotation_rad"], f"{path}.pose_per_unit.rotation_rad", 3),
-                    fields.vector(pose["translation_m"], f"{path}.pose_per_unit.translation_m", 3),
-                ]
-            ),
+            pose_per_unit=pose,
             lever_mm=fields.number(d["lever_mm"], f"{path}.lever_mm"),
         ),
+    )
+
+
+def _pose_from_yaml(fields: _Fields, data: Any, path: str) -> np.ndarray:
+    """(6,) a pose per unit command: ``{rotation_rad: [3], translation_m: [3]}``."""
+    pose = fields.mapping(data, path, ("rotation_rad", "translation_m"))
+    return np.concatenate(
+        [
+            fields.vector(pose["rotation_rad"], f"{path}.rotation_rad", 3),
+            fields.vector(pose["translation_m"], f"{path}.translation_m", 3),
+        ]
     )
 
 
