@@ -29,11 +29,15 @@ def _rotating_spec(spec):  # type: ignore[no-untyped-def]
     actuators[1] = dataclasses.replace(
         actuators[1], pose_per_unit=np.array([0.25, 0.0, 0.15, 0.0, 0.0, 0.002])
     )
-    probe = dataclasses.replace(spec, actuators=tuple(actuators))
-    pivots, frames, _ = probe.control_point_arrays()
-    poses = probe.poses_from_commands(probe.blendshape_commands)
-    reached = skin_displacements(probe.neutral, probe.weights, pivots, frames, poses)
-    return dataclasses.replace(probe, blendshapes=reached, target_blendshapes=reached)
+    return _reaching(dataclasses.replace(spec, actuators=tuple(actuators)))
+
+
+def _reaching(spec):  # type: ignore[no-untyped-def]
+    """The spec with its blendshapes (and targets) the exact FK of its blendshape commands."""
+    pivots, frames, _ = spec.control_point_arrays()
+    poses = spec.poses_from_commands(spec.blendshape_commands)
+    reached = skin_displacements(spec.neutral, spec.weights, pivots, frames, poses)
+    return dataclasses.replace(spec, blendshapes=reached, target_blendshapes=reached)
 
 
 def _coupled_spec(spec):  # type: ignore[no-untyped-def]
@@ -42,11 +46,7 @@ def _coupled_spec(spec):  # type: ignore[no-untyped-def]
     carried = Coupling("mouth_corner_left", np.array([0.0, 0.0, 0.2, 0.0, -0.003, 0.001]), 5.0)
     actuators = list(probe.actuators)
     actuators[2] = dataclasses.replace(actuators[2], couplings=(carried,))
-    probe = dataclasses.replace(probe, actuators=tuple(actuators))
-    pivots, frames, _ = probe.control_point_arrays()
-    poses = probe.poses_from_commands(probe.blendshape_commands)
-    reached = skin_displacements(probe.neutral, probe.weights, pivots, frames, poses)
-    return dataclasses.replace(probe, blendshapes=reached, target_blendshapes=reached)
+    return _reaching(dataclasses.replace(probe, actuators=tuple(actuators)))
 
 
 def _coefficients(spec, rng, frames: int, high: float = 1.0) -> np.ndarray:  # type: ignore[no-untyped-def]

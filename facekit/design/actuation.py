@@ -125,10 +125,14 @@ class ActuatorDirections(NamedTuple):
     mapping: FloatArray  # (6J, A) local poses of all control points at command +1 [rad, m]
     commands: FloatArray  # (B, A) commands of each blendshape, within [-1, 1]
 
+    def own_entries(self) -> tuple[NDArray[np.int64], NDArray[np.int64]]:
+        """Index arrays (A, 6) of each actuator's own control point's rows in :attr:`mapping`."""
+        rows = 6 * self.point_index[:, None] + np.arange(6)
+        return rows, np.broadcast_to(np.arange(len(self.point_index))[:, None], rows.shape)
+
     def own_poses(self) -> FloatArray:
         """(A, 6) each actuator's pose per unit command of its own control point."""
-        rows = 6 * self.point_index[:, None] + np.arange(6)
-        return self.mapping[rows, np.arange(len(self.point_index))[:, None]]
+        return self.mapping[self.own_entries()]
 
 
 def normalise_directions(

@@ -415,10 +415,8 @@ def _solve_design(
         derive_directions(points, free_poses, metrics, problem.shape_weights, face_budget)
     )
     movable = (bounds[:, :, 1] > bounds[:, :, 0]).ravel()  # (6J,)
-    free = np.zeros_like(directions.mapping, dtype=bool)
-    free[6 * directions.point_index[:, None] + np.arange(6), np.arange(len(free[0]))[:, None]] = (
-        True
-    )
+    free = np.zeros_like(directions.mapping, dtype=bool)  # mapping entries the refinement moves
+    free[directions.own_entries()] = True
     free &= movable[:, None]
     lower, upper = fit_limits_into_bounds(servo_bounds, directions.mapping, lower, upper)
     say(f"actuation: {len(directions.point_index)} face/jaw actuators")
