@@ -90,6 +90,21 @@ def world_rotations(frames: FloatArray, poses: FloatArray) -> FloatArray:
     return exp_so3(world_vectors)
 
 
+def pose_motions(frames: FloatArray, poses: FloatArray) -> tuple[FloatArray, FloatArray]:
+    """What each control point's pose does to a point ``x``: ``M (x - pivot) + t``.
+
+    Args:
+        frames: (J, 3, 3) local axes as columns.
+        poses: (..., J, 6) local poses [rad, m].
+
+    Returns:
+        ``M = R - I`` (..., J, 3, 3) and the world translation ``t`` (..., J, 3) [m].
+    """
+    poses = np.asarray(poses, dtype=np.float64)
+    translations = np.einsum("jab,...jb->...ja", frames, poses[..., 3:])
+    return world_rotations(frames, poses) - np.eye(3), translations
+
+
 def skin_displacements(
     neutral: FloatArray,
     weights: FloatArray,
@@ -112,8 +127,7 @@ def skin_displacements(
     poses = np.asarray(poses, dtype=np.float64)
     single = poses.ndim == 2
     batch = poses[None] if single else poses
-    rotations = world_rotations(frames, batch) - np.eye(3)  # (T, J, 3, 3)
-    translations = np.einsum("jab,tjb->tja", frames, batch[..., 3:])  # (T, J, 3)
+    rotations, translations = pose_motions(frames, batch)  # (T, J, 3, 3), (T, J, 3)
     out = np.zeros((len(batch), len(neutral), 3))
     active = np.nonzero(np.any(batch != 0.0, axis=(0, 2)))[0]
     for j in active:

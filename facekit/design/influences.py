@@ -12,7 +12,7 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import NDArray
 
-from ..kinematics import left_jacobian_so3, skew, world_rotations
+from ..kinematics import left_jacobian_so3, pose_motions, skew, world_rotations
 
 FloatArray = NDArray[np.float64]
 
@@ -68,8 +68,7 @@ def slot_motion(
         frames: (J, 3, 3).
         poses: (J, 6) local poses [rad, m].
     """
-    rotations = world_rotations(frames, poses) - np.eye(3)  # (J, 3, 3)
-    translations = np.einsum("jab,jb->ja", frames, poses[:, 3:])
+    rotations, translations = pose_motions(frames, poses)  # (J, 3, 3), (J, 3)
     index = influences.index
     local = neutral[:, None, :] - pivots[index]  # (U, K, 3)
     return np.einsum("ukab,ukb->uka", rotations[index], local) + translations[index]
