@@ -18,7 +18,7 @@ from facekit.design.actuation import (
     servo_travel_deg,
 )
 from facekit.design.control_points import ControlPoint
-from facekit.design.optimise import fit_limits_into_bounds, reach_hull
+from facekit.design.optimise import fit_mapping_into_bounds, reach_hull
 from facekit.errors import DesignError
 
 
@@ -115,31 +115,34 @@ def test_built_servos_cross_their_range_in_40_ms_and_pulse_inside_calibration() 
             assert abs(span) == pytest.approx(travel * per_degree)
 
 
-def test_limits_shrink_into_bounds() -> None:
+def test_mapping_shrinks_into_bounds() -> None:
     mapping = np.array([[0, 0, 0, 0.02, 0, 0], [0, 0, 0, 0.01, 0.01, 0]]).T
     lower, upper = np.array([-1.0, 0.0]), np.array([1.0, 1.0])
     hull = reach_hull(mapping, lower, upper)
     np.testing.assert_allclose(hull[0, 3], [-0.02, 0.03])
     bounds = np.zeros((1, 6, 2))
     bounds[0, :, 0], bounds[0, :, 1] = -0.01, 0.015
-    new_lower, new_upper = fit_limits_into_bounds(bounds, mapping, lower, upper)
-    shrunk = reach_hull(mapping, new_lower, new_upper)
+    scaled = fit_mapping_into_bounds(bounds, mapping, lower, upper)
+    shrunk = reach_hull(scaled, lower, upper)
     assert np.all(shrunk[..., 0] >= bounds[..., 0] - 1e-12) and np.all(
         shrunk[..., 1] <= bounds[..., 1] + 1e-12
     )
-    assert new_upper[1] == pytest.approx(0.5)
+    # Component x overshoots on both sides (factor 0.5); y (0.01 of 0.015) fits as it was.
+    np.testing.assert_allclose(scaled[3], 0.5 * mapping[3])
+    np.testing.assert_allclose(scaled[4], mapping[4])
 
 
-def test_a_coupled_actuator_shrinks_for_the_tightest_point_it_moves() -> None:
+def test_only_the_overshooting_component_of_a_coupled_actuator_shrinks() -> None:
     # Actuator 0 moves point 0 within its bounds and point 1 twice as far as point 1 allows.
     mapping = np.zeros((12, 2))
     mapping[3, 0], mapping[9, 0] = 0.01, 0.04
     mapping[10, 1] = 0.01
     bounds = np.zeros((2, 6, 2))
     bounds[..., 0], bounds[..., 1] = -0.02, 0.02
-    lower, upper = fit_limits_into_bounds(bounds, mapping, np.array([-1.0, -1.0]), np.ones(2))
-    np.testing.assert_allclose([lower[0], upper[0]], [-0.5, 0.5])
-    np.testing.assert_allclose([lower[1], upper[1]], [-1.0, 1.0])
+    scaled = fit_mapping_into_bounds(bounds, mapping, np.array([-1.0, -1.0]), np.ones(2))
+    assert scaled[3, 0] == pytest.approx(0.01), "point 0 keeps its full motion"
+    assert scaled[9, 0] == pytest.approx(0.02)
+    assert scaled[10, 1] == pytest.approx(0.01)
 
 
 def test_coupling_candidates_follow_neighbouring_groups() -> None:

@@ -14,9 +14,10 @@ from facekit.design.pose_fit import (
     build_direction_problem,
     build_shape_fitter,
     coupling_gains,
-    refine_directions,
+    refine_actuation,
     solve_box_least_squares,
 )
+from facekit.errors import DesignError
 from facekit.kinematics import exp_so3, skin_displacements
 
 
@@ -312,22 +313,51 @@ def test_refining_a_coupled_mapping_recovers_it() -> None:
     free = true_mapping != 0
     start = true_mapping * 0.7
     start[6:12, 0] = 0.0
+    lower, upper = -1.5 * np.ones(2), 1.5 * np.ones(2)
 
-    def refined(free_entries: np.ndarray) -> tuple[np.ndarray, float]:
-        mapping = start
-        for _ in range(8):
-            problem = build_direction_problem(fitter, targets, np.ones(6), mapping, commands)
-            mapping = refine_directions(
-                fitter, targets, np.ones(6), problem, mapping, commands, free_entries
-            )
-        final = build_direction_problem(fitter, targets, np.ones(6), mapping, commands)
-        return mapping, final.cost
+    def refined(free_entries: np.ndarray) -> tuple[np.ndarray, np.ndarray, float]:
+        mapping, shape_commands = start, 0.8 * commands
+        for _ in range(6):
+            problem = build_direction_problem(fitter, targets, np.ones(6), mapping, shape_commands)
+            mapping, shape_commands, cost = refine_actuation(
+                fitter, targets, np.ones(6), problem, mapping, shape_commands, lower, upper,
+                free_entries,
+            )  # fmt: skip
+            assert cost <= problem.cost
+            assert np.all(shape_commands >= lower) and np.all(shape_commands <= upper)
+        return mapping, shape_commands, cost
 
-    coupled, cost = refined(free)
-    np.testing.assert_allclose(coupled, true_mapping, atol=1e-6)
+    coupled, coupled_commands, cost = refined(free)
+    # Mapping and commands are found up to each actuator's scale: compare the poses.
+    np.testing.assert_allclose(coupled_commands @ coupled.T, commands @ true_mapping.T, atol=1e-6)
     assert cost < 1e-14
     uncoupled_free = free.copy()
     uncoupled_free[6:12, 0] = False
-    uncoupled, floor = refined(uncoupled_free)
+    uncoupled, _, floor = refined(uncoupled_free)
     assert not np.any(uncoupled[6:12, 0]), "entries that are not free stay where they were"
     assert floor > 1e6 * max(cost, 1e-24)
+
+
+def test_refinement_keeps_a_start_it_cannot_improve() -> None:
+    rig, true_mapping, commands, targets = _coupled_problem()
+    fitter = fitter_for(rig, shapes=6)
+    problem = build_direction_problem(fitter, targets, np.ones(6), true_mapping, commands)
+    result = refine_actuation(
+        fitter, targets, np.ones(6), problem, true_mapping, commands, -np.ones(2), np.ones(2),
+        true_mapping != 0,
+    )  # fmt: skip
+    assert result.cost <= problem.cost
+    np.testing.assert_allclose(
+        result.commands @ result.mapping.T, commands @ true_mapping.T, atol=1e-9
+    )
+
+
+def test_refinement_needs_an_alternation() -> None:
+    rig, true_mapping, commands, targets = _coupled_problem()
+    fitter = fitter_for(rig, shapes=6)
+    problem = build_direction_problem(fitter, targets, np.ones(6), true_mapping, commands)
+    with pytest.raises(DesignError, match="alternations must be >= 1"):
+        refine_actuation(
+            fitter, targets, np.ones(6), problem, true_mapping, commands, -np.ones(2),
+            np.ones(2), true_mapping != 0, alternations=0,
+        )  # fmt: skip

@@ -50,7 +50,7 @@ from .pose_fit import (
     build_direction_problem,
     build_shape_fitter,
     coupling_gains,
-    refine_directions,
+    refine_actuation,
 )
 from .skinning import WEIGHT_SOLVERS, build_influences, solve_weights
 from .validation import MotionSpaceReport, motion_space_report
@@ -288,10 +288,15 @@ def reach_hull(mapping: FloatArray, lower: FloatArray, upper: FloatArray) -> Flo
     return hull.reshape(-1, 6, 2)
 
 
-def fit_limits_into_bounds(
+def fit_mapping_into_bounds(
     bounds: FloatArray, mapping: FloatArray, lower: FloatArray, upper: FloatArray
-) -> tuple[FloatArray, FloatArray]:
-    """Shrink command limits so every control point's reachable box lies inside its bounds.
+) -> FloatArray:
+    """Scale the mapping so every control point's reachable box lies inside its bounds.
+
+    Each pose component whose box overshoots is scaled, for every actuator that moves it, by
+    the factor its tighter side needs; the commands and limits stay as they are. (Shrinking
+    the actuators' limits instead would clip every blendshape's commands, and so every pose
+    component they move, for the one that overshoots.)
 
     Args:
         bounds: (J, 6, 2) B6DOF bounds [rad, m].
@@ -299,17 +304,13 @@ def fit_limits_into_bounds(
         lower, upper: (A,) command limits.
 
     Returns:
-        New (lower, upper): an actuator's limits shrink toward 0 by the factor the tightest
-        pose component it moves needs.
+        (6J, A) the scaled mapping.
     """
     hull = reach_hull(mapping, lower, upper)
     with np.errstate(divide="ignore", invalid="ignore"):
         ratio = np.where(np.abs(hull) > 1e-15, bounds / hull, np.inf)
-    # Scaling every actuator that moves a pose component by that component's factor (or less)
-    # brings the component inside its bounds.
-    component_factor = np.minimum(1.0, ratio.min(axis=2)).ravel()  # (6J,)
-    factor = np.where(mapping != 0, component_factor[:, None], 1.0).min(axis=0)
-    return lower * factor, upper * factor
+    factor = np.minimum(1.0, ratio.min(axis=2)).ravel()  # (6J,)
+    return mapping * factor[:, None]
 
 
 def _rounded_outward(values: FloatArray) -> FloatArray:
@@ -418,9 +419,11 @@ def _solve_design(
     free = np.zeros_like(directions.mapping, dtype=bool)  # mapping entries the refinement moves
     free[directions.own_entries()] = True
     free &= movable[:, None]
-    lower, upper = fit_limits_into_bounds(servo_bounds, directions.mapping, lower, upper)
+    directions = directions._replace(
+        mapping=fit_mapping_into_bounds(servo_bounds, directions.mapping, lower, upper)
+    )
     say(f"actuation: {len(directions.point_index)} face/jaw actuators")
-    commands = np.clip(directions.commands, lower, upper)
+    commands = directions.commands
     coupled = np.zeros((num_points, len(directions.point_index)), dtype=bool)
     # The blocks alternate, but shrinking limits can cost more than a round gains: the
     # alternation stops at the first round that does not lower the loss, and keeps the one
@@ -449,15 +452,17 @@ def _solve_design(
             )  # fmt: skip
             free |= np.repeat(coupled, 6, axis=0) & movable[:, None]
             say(f"couplings: {int(coupled.sum())} further control points moved by servos")
-        refined = refine_directions(
+        refined = refine_actuation(
             fitter, rig.displacements, problem.shape_weights, linearised, directions.mapping,
-            commands, free,
+            commands, lower, upper, free,
         )  # fmt: skip
         directions, lower, upper = normalise_directions(
-            ActuatorDirections(directions.point_index, refined, commands)
+            ActuatorDirections(directions.point_index, refined.mapping, refined.commands)
         )
-        lower, upper = fit_limits_into_bounds(servo_bounds, directions.mapping, lower, upper)
-        commands = np.clip(directions.commands, lower, upper)
+        directions = directions._replace(
+            mapping=fit_mapping_into_bounds(servo_bounds, directions.mapping, lower, upper)
+        )
+        commands = directions.commands
         influences = weights_step(
             (commands @ directions.mapping.T).reshape(num_shapes, num_points, 6)
         )

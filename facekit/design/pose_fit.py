@@ -22,6 +22,7 @@ from numpy.typing import NDArray
 from scipy.linalg import cho_factor, solve_triangular
 from scipy.optimize import lsq_linear
 
+from ..errors import DesignError
 from .influences import Influences, skin_from_influences, skin_jacobian_from_influences
 
 FloatArray = NDArray[np.float64]
@@ -316,19 +317,47 @@ def coupling_gains(
     return gains
 
 
-def refine_directions(
+#: Alternations of commands and mapping on one linearisation in :func:`refine_actuation` [-]:
+#: the model holds only near the poses it was built at; more alternations wander off (FLAME:
+#: 10 lowered the exact cost most, 20 ended higher).
+MODEL_ALTERNATIONS = 10
+#: Levenberg damping of the mapping in :func:`refine_actuation`, relative to its largest
+#: curvature [-].
+MODEL_DAMPING = 1e-6
+#: Headroom the commands keep inside their limits while the mapping is rescaled [-].
+COMMAND_HEADROOM = 1.1
+
+
+class RefinedActuation(NamedTuple):
+    """Result of :func:`refine_actuation`."""
+
+    mapping: FloatArray  # (6J, A) local poses per unit command
+    commands: FloatArray  # (B, A) commands of each blendshape
+    cost: float  # shape-weighted exact-FK cost there [m^2]
+
+
+def refine_actuation(
     fitter: ShapeFitter,
     targets: FloatArray,
     shape_weights: FloatArray,
     problem: DirectionProblem,
     mapping: FloatArray,
     commands: FloatArray,
+    lower: FloatArray,
+    upper: FloatArray,
     free: NDArray[np.bool_],
-) -> FloatArray:
-    """One Gauss-Newton step on the actuator mapping's free entries, commands held fixed.
+    alternations: int = MODEL_ALTERNATIONS,
+) -> RefinedActuation:
+    """Refine the actuator mapping and every blendshape's commands together.
 
-    The step minimises the shape-weighted exact-FK error over all blendshapes together and
-    backtracks if that went up.
+    Poses ``q_b = M s_b`` are bilinear in the mapping and the commands. On one exact-FK
+    linearisation of every blendshape (``problem``) this alternates ``alternations`` times:
+    each blendshape's commands inside their limits (a box least-squares each), then the
+    mapping's free entries for all blendshapes together (one linear solve), each actuator's
+    column rescaled so its commands keep :data:`COMMAND_HEADROOM` inside the limits. The
+    alternation is cheap on the model, where one exact refit per alternation would not be.
+    The result is then checked on the exact FK and pulled back toward the start (halving the
+    step) until it lowers the cost.
 
     Args:
         fitter: for the current skinning.
@@ -336,34 +365,59 @@ def refine_directions(
         shape_weights: (B,) importance of each blendshape (squared in the cost).
         problem: from :func:`build_direction_problem` at ``mapping`` and ``commands``.
         mapping: (6J, A) current local poses per unit command.
-        commands: (B, A) commands of each blendshape.
-        free: (6J, A) the entries that may change (an actuator's own point and couplings,
-            where the bounds leave room).
+        commands: (B, A) commands of each blendshape, inside the limits.
+        lower, upper: (A,) command limits.
+        free: (6J, A) the mapping entries that may change (an actuator's own point and
+            couplings, where the bounds leave room).
+        alternations: command / mapping alternations on the model (>= 1).
 
     Returns:
-        (6J, A) the new mapping.
+        The refined mapping and commands and their exact cost; the inputs where no step
+        lowered the cost.
     """
+    if alternations < 1:
+        raise DesignError(f"alternations must be >= 1, got {alternations}")
     num_points = len(fitter.pivots)
+    hessians = problem.hessians
+    # The model of shape b: q^T H q + 2 q^T linear_b + const, around the current poses.
+    start_poses = commands @ mapping.T  # (B, 6J)
+    linear = problem.gradients - np.einsum("bpq,bq->bp", hessians, start_poses)
     rows, columns = np.nonzero(free)
-    hessian = np.zeros((len(rows), len(rows)))
-    gradient = np.zeros(len(rows))
-    for b in range(len(targets)):
-        s = commands[b, columns]
-        hessian += problem.hessians[b][np.ix_(rows, rows)] * np.outer(s, s)
-        gradient += problem.gradients[b][rows] * s
-    hessian += (
-        DAMPING * max(float(np.max(np.diag(hessian), initial=0.0)), 1e-30) * np.eye(len(rows))
-    )
-    step = np.zeros_like(mapping)
-    step[rows, columns] = -np.linalg.solve(hessian, gradient)
-    for _ in range(6):
-        candidate = mapping + step
-        new_cost = sum(
-            shape_weights[b] ** 2
-            * fitter.cost(b, targets[b], (candidate @ commands[b]).reshape(num_points, 6))
+    free_hessians = hessians[:, rows][:, :, rows]  # (B, n, n)
+    reference = np.maximum(np.maximum(np.abs(lower), np.abs(upper)) / COMMAND_HEADROOM, 1e-12)
+    new_mapping, new_commands = mapping.copy(), commands.copy()
+    for _ in range(alternations):
+        for b in range(len(new_commands)):
+            new_commands[b] = solve_box_least_squares(
+                new_mapping.T @ hessians[b] @ new_mapping, new_mapping.T @ linear[b], lower, upper
+            )
+        s = new_commands[:, columns]  # (B, n)
+        hessian = np.einsum("bij,bi,bj->ij", free_hessians, s, s)
+        gradient = np.einsum("bi,bi->i", linear[:, rows], s)
+        # Levenberg damping toward the previous mapping (not toward 0, which would bias the
+        # answer): a trust region for the entries the model barely determines.
+        damping = MODEL_DAMPING * max(float(np.max(np.diag(hessian), initial=0.0)), 1e-30)
+        hessian[np.diag_indices_from(hessian)] += damping
+        previous = new_mapping[rows, columns]
+        new_mapping = np.zeros_like(mapping)
+        new_mapping[rows, columns] = np.linalg.solve(hessian, damping * previous - gradient)
+        peak = np.max(np.abs(new_commands), axis=0)
+        scale = np.where(peak > 0, peak / reference, 1.0)
+        new_mapping *= scale[None, :]
+        new_commands /= scale[None, :]
+
+    def exact_cost(candidate_mapping: FloatArray, candidate_commands: FloatArray) -> float:
+        poses = candidate_commands @ candidate_mapping.T
+        return sum(
+            shape_weights[b] ** 2 * fitter.cost(b, targets[b], poses[b].reshape(num_points, 6))
             for b in range(len(targets))
         )
-        if new_cost <= problem.cost:
-            return candidate
-        step *= 0.5
-    return mapping
+
+    # Blends of the two ends keep the commands inside their limits (the box is convex).
+    for fraction in (1.0, 0.5, 0.25, 0.125):
+        candidate_mapping = mapping + fraction * (new_mapping - mapping)
+        candidate_commands = commands + fraction * (new_commands - commands)
+        cost = exact_cost(candidate_mapping, candidate_commands)
+        if cost < problem.cost:
+            return RefinedActuation(candidate_mapping, candidate_commands, cost)
+    return RefinedActuation(mapping, commands, problem.cost)
