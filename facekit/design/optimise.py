@@ -87,11 +87,11 @@ class DesignOptions:
     budget: Mapping[str, int] | None = None
     max_actuators: int = 31
     neck: bool = True
-    max_couplings: int = 3
+    max_couplings: int = 5
     max_influences: int = 6
-    smoothness: float = 0.02
+    smoothness: float = 0.005
     mouth_weight: float = 1.0
-    shape_floor_mm: float = 2.0
+    shape_floor_mm: float = 4.0
     unmoved_weight: float = 0.3
     pose_rounds: int = 3
     command_rounds: int = 5
@@ -110,10 +110,15 @@ class DesignOptions:
 
     @classmethod
     def draft(cls, **changes: object) -> DesignOptions:
-        """Quick settings for iterating on a layout: one round of each block, fewer steps."""
+        """Quick settings for iterating on a layout: one pose round, two command rounds, fewer steps.
+
+        The second command round is the one that refines the servos' directions and adds
+        couplings; without it a single-servo handle keeps whichever one direction its largest
+        shapes ask for (the default face's cheeks: median relative 0.97 instead of 0.09).
+        """
         settings: dict[str, object] = {
             "pose_rounds": 1,
-            "command_rounds": 1,
+            "command_rounds": 2,
             "gauss_newton_steps": 2,
         }
         settings.update(changes)
