@@ -430,7 +430,8 @@ def _solve_design(
     say(f"actuation: {len(directions.point_index)} face/jaw actuators")
     commands = directions.commands
     coupled = np.zeros((num_points, len(directions.point_index)), dtype=bool)
-    # The blocks alternate, but shrinking limits can cost more than a round gains: the
+    # The blocks alternate, but shrinking the mapping into the bounds can cost more than a
+    # round gains: the
     # alternation stops at the first round that does not lower the loss, and keeps the one
     # before.
     best: tuple[float, ActuatorDirections, FloatArray, FloatArray, FloatArray, Influences] | None
