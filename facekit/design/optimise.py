@@ -431,9 +431,8 @@ def _solve_design(
     commands = directions.commands
     coupled = np.zeros((num_points, len(directions.point_index)), dtype=bool)
     # The blocks alternate, but shrinking the mapping into the bounds can cost more than a
-    # round gains: the
-    # alternation stops at the first round that does not lower the loss, and keeps the one
-    # before.
+    # round gains: the alternation stops at the first round that does not lower the loss, and
+    # keeps the one before.
     best: tuple[float, ActuatorDirections, FloatArray, FloatArray, FloatArray, Influences] | None
     best = None
     for round_index in range(options.command_rounds):
