@@ -76,3 +76,31 @@ def test_too_few_control_points(tmp_path: Path, capsys: pytest.CaptureFixture[st
         == 1
     )
     assert "at least 3" in capsys.readouterr().err
+
+
+def test_unmoved_weight_outside_its_range(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    out = tmp_path / "o"
+    assert main(["design", str(FACE), "--out", str(out), "--unmoved-weight", "2", "--quiet"]) == 1
+    error = capsys.readouterr().err
+    assert "unmoved_weight" in error and "in [0, 1]" in error
+    assert not out.exists()
+
+
+def test_unmoved_weight_reaches_the_optimiser(
+    tmp_path: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    import facekit.design.optimise as optimise
+
+    seen = []
+
+    def stop(rig, options, *args, **kwargs):  # type: ignore[no-untyped-def]
+        seen.append(options)
+        raise optimise.DesignError("stopped here")
+
+    monkeypatch.setattr(optimise, "design_robot", stop)
+    out = tmp_path / "o"
+    assert main(["design", str(FACE), "--out", str(out), "--unmoved-weight", "0.1", "--quiet"]) == 1
+    assert seen[0].unmoved_weight == 0.1
+    assert seen[0].shape_floor_mm == optimise.DesignOptions().shape_floor_mm

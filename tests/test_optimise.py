@@ -6,7 +6,13 @@ import numpy as np
 import pytest
 
 from facekit.design.layout import parse_layout
-from facekit.design.optimise import DesignOptions, build_design_problem, design_robot, solve_design
+from facekit.design.optimise import (
+    DesignOptions,
+    build_design_problem,
+    design_robot,
+    solve_design,
+    still_skin_weights,
+)
 from facekit.errors import DesignError, InvalidChoiceError
 from facekit.kinematics import skin_displacements
 from facekit.rig import load_default_face
@@ -147,3 +153,28 @@ def test_problem_is_inspectable_before_solving(face) -> None:  # type: ignore[no
     assert np.all(weights >= 0) and np.all(weights.sum(axis=1) <= 1 + 1e-9)
     result = solve_design(problem)
     assert result.history and "commands" in result.history[-1]
+
+
+def test_still_skin_weighs_the_same_in_millimetres_for_every_shape() -> None:
+    shape_weights = np.array([1.0, 2.0, 0.5, 40.0])
+    still = still_skin_weights(shape_weights, largest=0.8, floor=0.01)
+    # The largest shape (least weight, 0.5) gets 0.8; a shape weighted twice as much a quarter.
+    np.testing.assert_allclose(still[:3], [0.2, 0.05, 0.8])
+    assert still[3] == 0.01, "the floor holds for a tiny shape"
+    assert np.all(still_skin_weights(shape_weights, largest=0.0, floor=0.05) == 0.0)
+
+
+def test_problem_weights_still_skin_per_shape(face) -> None:  # type: ignore[no-untyped-def]
+    problem = build_design_problem(face, DesignOptions(unmoved_weight=0.5, unmoved_floor=0.1))
+    moved = np.linalg.norm(face.displacements, axis=2) > 5e-4
+    expected = still_skin_weights(problem.shape_weights, 0.5, 0.1)
+    mouth = face.vertex_regions == "mouth"
+    for b in range(len(face.blendshape_names)):
+        still = ~moved[b] & ~mouth
+        np.testing.assert_allclose(problem.vertex_weights[b, still], expected[b])
+    assert problem.vertex_weights[moved & ~mouth[None, :]].min() == 1.0
+
+
+def test_still_skin_options_are_checked() -> None:
+    with pytest.raises(DesignError, match="unmoved_floor"):
+        DesignOptions(unmoved_floor=1.5)

@@ -36,6 +36,13 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
         "0: one control point per servo, as in the paper (default %(default)s)",
     )  # fmt: skip
     parser.add_argument(
+        "--unmoved-weight", type=float, default=1.0,
+        help="loss weight in [0, 1] of the skin the largest blendshape leaves still (smaller "
+        "shapes: less, in proportion, down to 0.05): lower favours each shape's own motion "
+        "(the per-region medians), higher keeps the rest of the face still (the overall "
+        "error) (default %(default)s)",
+    )  # fmt: skip
+    parser.add_argument(
         "--units", choices=("m", "cm", "mm"), help="the rig's length unit (default: detect)"
     )
     parser.add_argument(
@@ -44,7 +51,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--name", help="the design's name (default: the output folder's name)")
     parser.add_argument(
         "--quality", choices=("standard", "draft"), default="standard",
-        help="draft: one round of each optimiser block, for quick layout iterations",
+        help="draft: one pose round and two command rounds, for quick layout iterations",
     )  # fmt: skip
     parser.add_argument("--quiet", action="store_true", help="no progress output")
 
@@ -69,7 +76,7 @@ def run(args: argparse.Namespace) -> int:
     budget = None if args.control_points == 21 else scale_budget(args.control_points)
     settings = {
         "budget": budget, "max_actuators": args.max_actuators, "neck": not args.no_neck,
-        "max_couplings": args.max_couplings,
+        "max_couplings": args.max_couplings, "unmoved_weight": args.unmoved_weight,
     }  # fmt: skip
     options = (
         DesignOptions.draft(**settings) if args.quality == "draft" else DesignOptions(**settings)

@@ -74,8 +74,9 @@ class DesignOptions:
         mouth_weight: w_m, extra weight of mouth vertices (paper: 1).
         shape_floor_mm: blendshapes are weighted by 1 / max(their RMS, this) [mm].
         unmoved_weight: weight of the vertices a blendshape moves by less than
-            :data:`MOVED_VERTEX_THRESHOLD` in that blendshape's loss (validation ignores them;
-            a robot should still leave them nearly still) [-].
+            :data:`MOVED_VERTEX_THRESHOLD` in that blendshape's loss, for the blendshape of
+            least loss weight (the largest); see :func:`still_skin_weights` [-].
+        unmoved_floor: the least such weight any blendshape gets (at most ``unmoved_weight``) [-].
         pose_rounds: alternations of pose fit and weights before actuation.
         command_rounds: alternations of command fit and weights after actuation.
         gauss_newton_steps: Gauss-Newton steps per blendshape fit.
@@ -91,8 +92,9 @@ class DesignOptions:
     max_influences: int = 6
     smoothness: float = 0.005
     mouth_weight: float = 1.0
-    shape_floor_mm: float = 4.0
-    unmoved_weight: float = 0.3
+    shape_floor_mm: float = 6.0
+    unmoved_weight: float = 1.0
+    unmoved_floor: float = 0.05
     pose_rounds: int = 3
     command_rounds: int = 5
     gauss_newton_steps: int = 3
@@ -136,6 +138,7 @@ class DesignOptions:
             "mouth_weight": self.mouth_weight >= 0,
             "shape_floor_mm": self.shape_floor_mm > 0,
             "unmoved_weight": 0 <= self.unmoved_weight <= 1,
+            "unmoved_floor": 0 <= self.unmoved_floor <= 1,
             "pose_rounds": self.pose_rounds >= 1,
             "command_rounds": self.command_rounds >= 1,
             "gauss_newton_steps": self.gauss_newton_steps >= 1,
@@ -145,7 +148,8 @@ class DesignOptions:
         if bad:
             raise DesignError(
                 f"invalid design options {bad}: actuators/influences/rounds/steps must be >= 1, "
-                "smoothness, mouth_weight and max_couplings >= 0, shape_floor_mm > 0"
+                "smoothness, mouth_weight and max_couplings >= 0, shape_floor_mm > 0, "
+                "unmoved_weight and unmoved_floor in [0, 1]"
             )
 
 
@@ -161,7 +165,7 @@ class DesignProblem:
         rigid_vertices: joint name -> vertices it carries rigidly.
         influences: initial skinning influences.
         vertex_weights: (B, U) loss weight per vertex and blendshape (mouth: 1 + w_m;
-            vertices a shape leaves still: ``unmoved_weight`` of that).
+            vertices a shape leaves still: :func:`still_skin_weights` of that).
         shape_weights: (B,) loss weight per blendshape.
     """
 
@@ -204,6 +208,25 @@ def blendshape_loss_weights(rig: FaceRig, floor_mm: float) -> FloatArray:
     return array / array.max()
 
 
+def still_skin_weights(shape_weights: FloatArray, largest: float, floor: float) -> FloatArray:
+    """(B,) weight of the skin each blendshape leaves still, relative to the skin it moves.
+
+    A blendshape's loss is scaled by its shape weight ``s_b`` (about 1 / its size), so its own
+    motion counts as a relative error, as the per-region medians measure it. Skin it should
+    leave still but drags along counts in the overall error in millimetres, whatever the
+    shape's size: weighting it ``largest * (min s / s_b)^2`` gives it the same absolute weight
+    in every shape's loss, down to ``floor`` (measured on FLAME, 28 face servos: brow median
+    0.166, overall 0.181; one weight of 0.3 for every shape: 0.226 / 0.158, of 0.1: 0.181 /
+    0.201).
+
+    Args:
+        shape_weights: (B,) loss weight per blendshape (> 0).
+        largest: the weight for the blendshape of least shape weight [-].
+        floor: the least weight (at most ``largest``) [-].
+    """
+    return np.clip(largest * (shape_weights.min() / shape_weights) ** 2, min(floor, largest), 1.0)
+
+
 def build_design_problem(
     rig: FaceRig, options: DesignOptions | None = None, layout: Layout | None = None
 ) -> DesignProblem:
@@ -225,10 +248,12 @@ def build_design_problem(
     influences = build_influences(rig, points, rigid, options.max_influences)
     mouth = np.where(rig.vertex_regions == "mouth", 1.0 + options.mouth_weight, 1.0)
     moved = np.linalg.norm(rig.displacements, axis=2) > MOVED_VERTEX_THRESHOLD
-    vertex_weights = mouth[None, :] * np.where(moved, 1.0, options.unmoved_weight)
+    shape_weights = blendshape_loss_weights(rig, options.shape_floor_mm)
+    still = still_skin_weights(shape_weights, options.unmoved_weight, options.unmoved_floor)
+    vertex_weights = mouth[None, :] * np.where(moved, 1.0, still[:, None])
     return DesignProblem(
         rig, options, points, frozenset(p.name for p in fixed), rigid, influences,
-        vertex_weights, blendshape_loss_weights(rig, options.shape_floor_mm),
+        vertex_weights, shape_weights,
     )  # fmt: skip
 
 
