@@ -103,4 +103,8 @@ def test_unmoved_weight_reaches_the_optimiser(
     out = tmp_path / "o"
     assert main(["design", str(FACE), "--out", str(out), "--unmoved-weight", "0.1", "--quiet"]) == 1
     assert seen[0].unmoved_weight == 0.1
+    assert seen[0].unmoved_floor == optimise.DesignOptions().unmoved_floor
     assert seen[0].shape_floor_mm == optimise.DesignOptions().shape_floor_mm
+    arguments = ["--unmoved-weight", "0.3", "--unmoved-floor", "0.3", "--quiet"]
+    assert main(["design", str(FACE), "--out", str(out), *arguments]) == 1
+    assert (seen[1].unmoved_weight, seen[1].unmoved_floor) == (0.3, 0.3)

@@ -38,9 +38,14 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument(
         "--unmoved-weight", type=float, default=1.0,
         help="loss weight in [0, 1] of the skin the largest blendshape leaves still (smaller "
-        "shapes: less, in proportion, down to 0.05): lower favours each shape's own motion "
+        "shapes: less, down to --unmoved-floor): lower favours each shape's own motion "
         "(the per-region medians), higher keeps the rest of the face still (the overall "
         "error) (default %(default)s)",
+    )  # fmt: skip
+    parser.add_argument(
+        "--unmoved-floor", type=float, default=0.05,
+        help="the least such weight any blendshape gets; equal to --unmoved-weight: one weight "
+        "for every shape (default %(default)s)",
     )  # fmt: skip
     parser.add_argument(
         "--units", choices=("m", "cm", "mm"), help="the rig's length unit (default: detect)"
@@ -77,6 +82,7 @@ def run(args: argparse.Namespace) -> int:
     settings = {
         "budget": budget, "max_actuators": args.max_actuators, "neck": not args.no_neck,
         "max_couplings": args.max_couplings, "unmoved_weight": args.unmoved_weight,
+        "unmoved_floor": args.unmoved_floor,
     }  # fmt: skip
     options = (
         DesignOptions.draft(**settings) if args.quality == "draft" else DesignOptions(**settings)
