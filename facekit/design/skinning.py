@@ -31,7 +31,7 @@ WEIGHT_SOLVERS: tuple[str, ...] = ("clarabel", "cvxpy-clarabel", "cvxpy-scs")
 
 #: Influence radius of a skin handle, as a multiple of the geodesic distance to its nearest
 #: fellow handle, clamped to a fraction of the face's size [-].
-RADIUS_FACTOR = 3.0
+RADIUS_FACTOR = 2.5
 RADIUS_RANGE = (0.05, 0.15)
 #: A vertex whose geodesic distance from a handle exceeds this multiple of the straight-line
 #: distance (plus a slack, as a fraction of the face's size) is across an opening from it [-].
