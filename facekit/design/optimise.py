@@ -215,9 +215,8 @@ def still_skin_weights(shape_weights: FloatArray, largest: float, floor: float) 
     motion counts as a relative error, as the per-region medians measure it. Skin it should
     leave still but drags along counts in the overall error in millimetres, whatever the
     shape's size: weighting it ``largest * (min s / s_b)^2`` gives it the same absolute weight
-    in every shape's loss, down to ``floor`` (measured on FLAME, 28 face servos: brow median
-    0.166, overall 0.181; one weight of 0.3 for every shape: 0.226 / 0.158, of 0.1: 0.181 /
-    0.201).
+    in every shape's loss, down to ``floor``. (docs/design.md, "How far 28 face servos can
+    go", has what this and single weights measured on FLAME.)
 
     Args:
         shape_weights: (B,) loss weight per blendshape (> 0).
@@ -458,7 +457,7 @@ def _solve_design(
     # The blocks alternate, but shrinking the mapping into the bounds can cost more than a
     # round gains: the alternation stops at the first round that does not lower the loss, and
     # keeps the one before.
-    best: tuple[float, ActuatorDirections, FloatArray, FloatArray, FloatArray, Influences] | None
+    best: tuple[float, ActuatorDirections, FloatArray, FloatArray, Influences] | None
     best = None
     for round_index in range(options.command_rounds):
         commands, reached = _fit_all(
@@ -468,7 +467,7 @@ def _solve_design(
         if best is not None and loss >= best[0]:
             say("commands: the last round did not lower the loss; keeping the one before")
             break
-        best = (loss, directions, lower, upper, commands, influences)
+        best = (loss, directions._replace(commands=commands), lower, upper, influences)
         if round_index == options.command_rounds - 1:
             break
         fitter = build_shape_fitter(rig.neutral, influences, pivots, frames, problem.vertex_weights)
@@ -497,14 +496,8 @@ def _solve_design(
             (commands @ directions.mapping.T).reshape(num_shapes, num_points, 6)
         )
     assert best is not None  # command_rounds >= 1
-    _, directions, lower, upper, commands, influences = best
-    topology = build_actuators(
-        points,
-        ActuatorDirections(directions.point_index, directions.mapping, commands),
-        lower,
-        upper,
-        options.neck,
-    )
+    _, directions, lower, upper, influences = best
+    topology = build_actuators(points, directions, lower, upper, options.neck)
     actuators = topology.actuators
     points = _bounds_from_hull(
         points,
@@ -512,21 +505,19 @@ def _solve_design(
         problem.fixed_names,
     )
     face = [i for i, a in enumerate(actuators) if a.module != "neck"]
-    mapping = directions.mapping
     all_commands = np.zeros((num_shapes, len(actuators)))
-    all_commands[:, face] = commands
+    all_commands[:, face] = directions.commands
     weights = influences.dense(num_points)
-    spec_points = points
     reached = skin_displacements(
         rig.neutral,
         weights,
         pivots,
         frames,
-        (all_commands[:, face] @ mapping.T).reshape(num_shapes, num_points, 6),
+        (directions.commands @ directions.mapping.T).reshape(num_shapes, num_points, 6),
     )
     spec = RobotSpec(
         name=name or rig.name,
-        control_points=spec_points,
+        control_points=points,
         actuators=actuators,
         neutral=rig.neutral,
         faces=rig.faces,
