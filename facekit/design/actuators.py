@@ -5,9 +5,9 @@ within ``[-1, 1]``. It moves its control point's local pose linearly by ``u * po
 (see :mod:`facekit.kinematics`). A servo may also move further control points through
 *couplings* (more tendons on the same horn, or handles mounted on the jaw it drives), each by
 its own ``u * pose_per_unit``: one servo then shapes a coordinated motion of several points,
-which is how a small servo budget reaches more of the face. The transmission turns ``u`` into a servo angle, the servo's
-calibration turns that angle into a PWM pulse width; both conversions live here so that the
-design, the runtime and the firmware protocol agree.
+which is how a small servo budget reaches more of the face. The transmission turns ``u`` into
+a servo angle, the servo's calibration turns that angle into a PWM pulse width; both
+conversions live here so that the design, the runtime and the firmware protocol agree.
 
 Transmissions:
     * ``pulley``: a tendon wound on a pulley of radius r; displacement = r * angle (linear).

@@ -249,8 +249,9 @@ def build_shape_fitter(
 class DirectionProblem(NamedTuple):
     """Every blendshape's exact-FK error linearised in pose space, for the actuator mapping.
 
-    Poses ``q_b = M s_b`` are linear in the mapping ``M`` (6J, A) for fixed commands ``s_b``,
-    so a Gauss-Newton step on ``M`` sums the blendshapes' pose-space Hessians and gradients.
+    Poses ``q_b = M s_b`` are bilinear in the mapping ``M`` (6J, A) and the commands ``s_b``;
+    :func:`refine_actuation` and :func:`coupling_gains` work on this quadratic model of each
+    blendshape's cost in pose space.
     """
 
     hessians: FloatArray  # (B, 6J, 6J), each scaled by its shape weight squared

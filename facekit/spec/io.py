@@ -204,6 +204,10 @@ def save_spec(
     return target
 
 
+class _FieldError(SpecError):
+    """A spec field with a wrong value; its message already names the field."""
+
+
 class _Fields:
     """Reads typed values out of nested YAML data, naming the field on error."""
 
@@ -211,7 +215,7 @@ class _Fields:
         self.source = source
 
     def fail(self, path: str, message: str) -> SpecError:
-        return SpecError(f"{self.source}: field {path}: {message}")
+        return _FieldError(f"{self.source}: field {path}: {message}")
 
     def mapping(
         self, value: Any, path: str, required: tuple[str, ...], optional: tuple[str, ...] = ()
@@ -251,9 +255,9 @@ class _Fields:
     def build(self, path: str, factory: Callable[[], T]) -> T:
         try:
             return factory()
+        except _FieldError:
+            raise  # a field inside the factory was wrong, and its error names that field
         except FacekitError as error:
-            if str(error).startswith(f"{self.source}: field "):
-                raise  # a field inside the factory was wrong, and its error names that field
             raise self.fail(path, str(error)) from error
 
 
