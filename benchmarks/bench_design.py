@@ -20,10 +20,12 @@ import tempfile
 import time
 from pathlib import Path
 
+from reference import SHARED_DATA
+
 from facekit.spec import load_spec
 
 ROOT = Path(__file__).resolve().parents[1]
-FLAME = ROOT.parent / "shared" / "data" / "flame-arkit"
+FLAME = SHARED_DATA / "flame-arkit"
 DEFAULT_FACE = ROOT / "meshes" / "default_face"
 PAPER_PHYSICAL_MEDIAN_MM = "nose 1.76 ... jaw 8.63"
 

@@ -21,6 +21,7 @@ import time
 from pathlib import Path
 
 import numpy as np
+from reference import SHARED_DATA
 
 from facekit.arkit import BLENDSHAPE_NAMES
 from facekit.design.actuators import Actuator, ServoChannel
@@ -31,7 +32,7 @@ from facekit.runtime.ik import build_ik
 from facekit.runtime.simulator import Simulator
 from facekit.spec import RobotSpec, load_spec
 
-SPEECH = Path(__file__).resolve().parents[1].parent / "shared" / "data" / "speech"
+SPEECH = SHARED_DATA / "speech"
 
 
 def synthetic_face_spec(seed: int = 0, num_vertices: int = 5023) -> RobotSpec:

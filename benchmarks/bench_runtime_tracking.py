@@ -19,11 +19,13 @@ import sys
 import time
 from pathlib import Path
 
+from reference import SHARED_DATA
+
 from facekit.io.coefficients import read_coefficients
 from facekit.runtime import validate_tracking
 from facekit.spec import load_spec
 
-SPEECH = Path(__file__).resolve().parents[1].parent / "shared" / "data" / "speech"
+SPEECH = SHARED_DATA / "speech"
 
 
 def main() -> int:

@@ -21,15 +21,14 @@ from pathlib import Path
 
 import numpy as np
 import soundfile
+from reference import add_data_argument
 
 from facekit.speech.audio import load_audio
 
 
 def main() -> int:
     parser = argparse.ArgumentParser(description=__doc__)
-    parser.add_argument(
-        "--data", type=Path, default=Path(__file__).resolve().parents[1].parent / "shared" / "data"
-    )
+    add_data_argument(parser)
     parser.add_argument("--minutes", type=float, default=5.0)
     parser.add_argument("--rate", type=int, default=44100, help="sample rate of the test file [Hz]")
     parser.add_argument("--channels", type=int, default=2)

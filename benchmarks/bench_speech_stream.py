@@ -23,6 +23,7 @@ import time
 from pathlib import Path
 
 import numpy as np
+from reference import add_data_argument
 
 from facekit.speech.audio import load_audio
 from facekit.speech.streaming import (
@@ -68,9 +69,7 @@ def measure(
 
 def main() -> int:
     parser = argparse.ArgumentParser(description=__doc__)
-    parser.add_argument(
-        "--data", type=Path, default=Path(__file__).resolve().parents[1].parent / "shared" / "data"
-    )
+    add_data_argument(parser)
     parser.add_argument("--seconds", type=float, default=60.0)
     parser.add_argument("--lookahead-ms", type=float, default=120.0, help="default model")
     parser.add_argument("--budget-ms", type=float, default=200.0)

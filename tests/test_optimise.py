@@ -16,7 +16,7 @@ from facekit.design.optimise import (
 from facekit.errors import DesignError, InvalidChoiceError
 from facekit.kinematics import skin_displacements
 from facekit.rig import load_default_face
-from facekit.tolerances import RANGE_CROSSING_TIME_S
+from facekit.tolerances import MOVED_VERTEX_THRESHOLD, RANGE_CROSSING_TIME_S
 
 
 @pytest.fixture(scope="module")
@@ -166,7 +166,7 @@ def test_still_skin_weighs_the_same_in_millimetres_for_every_shape() -> None:
 
 def test_problem_weights_still_skin_per_shape(face) -> None:  # type: ignore[no-untyped-def]
     problem = build_design_problem(face, DesignOptions(unmoved_weight=0.5, unmoved_floor=0.1))
-    moved = np.linalg.norm(face.displacements, axis=2) > 5e-4
+    moved = np.linalg.norm(face.displacements, axis=2) > MOVED_VERTEX_THRESHOLD
     expected = still_skin_weights(problem.shape_weights, 0.5, 0.1)
     mouth = face.vertex_regions == "mouth"
     for b in range(len(face.blendshape_names)):
