@@ -48,6 +48,22 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
         "for every shape (default %(default)s)",
     )  # fmt: skip
     parser.add_argument(
+        "--far-skin-mm", type=float, nargs=2, default=(15.0, 30.0), metavar=("START", "END"),
+        help="skin farther than START mm from all a blendshape moves weighs more, as much as the "
+        "moving skin beyond END: keeps servos and couplings from dragging distant skin along "
+        "(default %(default)s)",
+    )  # fmt: skip
+    parser.add_argument(
+        "--region-emphasis", action="append", default=[], metavar="REGION=FACTOR",
+        help="extra loss weight of a region's blendshapes, on top of the defaults "
+        "(brow=2, nose=1.5, cheek=1.2; 1 turns one off); repeatable",
+    )  # fmt: skip
+    parser.add_argument(
+        "--region-goal", type=float, default=0.2,
+        help="median relative error per region the command rounds steer toward, raising the "
+        "weight of regions behind it; 0: fixed weights (default %(default)s)",
+    )  # fmt: skip
+    parser.add_argument(
         "--units", choices=("m", "cm", "mm"), help="the rig's length unit (default: detect)"
     )
     parser.add_argument(
@@ -56,9 +72,31 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--name", help="the design's name (default: the output folder's name)")
     parser.add_argument(
         "--quality", choices=("standard", "draft"), default="standard",
-        help="draft: one pose round and two command rounds, for quick layout iterations",
+        help="draft: one pose round and three command rounds, for quick layout iterations",
     )  # fmt: skip
     parser.add_argument("--quiet", action="store_true", help="no progress output")
+
+
+def parse_region_emphasis(items: list[str]) -> dict[str, float]:
+    """``["brow=3", ...]`` on top of the default emphasis; a facekit error names a bad item."""
+    from ..arkit import REGIONS
+    from ..design.optimise import REGION_EMPHASIS
+    from ..errors import DesignError
+
+    emphasis = dict(REGION_EMPHASIS)
+    for item in items:
+        region, _, factor = item.partition("=")
+        try:
+            value = float(factor)
+        except ValueError:
+            value = float("nan")
+        if region not in REGIONS or not value > 0:
+            raise DesignError(
+                f"--region-emphasis {item!r}: expected REGION=FACTOR with REGION one of "
+                f"{', '.join(REGIONS)} and FACTOR > 0"
+            )
+        emphasis[region] = value
+    return emphasis
 
 
 def run(args: argparse.Namespace) -> int:
@@ -82,7 +120,9 @@ def run(args: argparse.Namespace) -> int:
     settings = {
         "budget": budget, "max_actuators": args.max_actuators, "neck": not args.no_neck,
         "max_couplings": args.max_couplings, "unmoved_weight": args.unmoved_weight,
-        "unmoved_floor": args.unmoved_floor,
+        "unmoved_floor": args.unmoved_floor, "far_skin_mm": tuple(args.far_skin_mm),
+        "region_emphasis": parse_region_emphasis(args.region_emphasis),
+        "region_goal": args.region_goal or None,
     }  # fmt: skip
     options = (
         DesignOptions.draft(**settings) if args.quality == "draft" else DesignOptions(**settings)

@@ -26,7 +26,7 @@ from dataclasses import dataclass, field
 import numpy as np
 from numpy.typing import NDArray
 
-from ..arkit import region_of
+from ..arkit import REGIONS, region_of
 from ..errors import DesignError, require_choice
 from ..kinematics import skin_displacements
 from ..rig.face_rig import FaceRig
@@ -77,6 +77,14 @@ class DesignOptions:
             :data:`MOVED_VERTEX_THRESHOLD` in that blendshape's loss, for the blendshape of
             least loss weight (the largest); see :func:`still_skin_weights` [-].
         unmoved_floor: the least such weight any blendshape gets (at most ``unmoved_weight``) [-].
+        far_skin_mm: (start, end) distances from the nearest vertex a blendshape moves over which
+            the weight of the skin it leaves still rises from the weights above to 1, the moving
+            skin's; see :func:`far_skin_ramp` [mm].
+        region_emphasis: region -> extra loss weight of its blendshapes (regions not named: 1;
+            None: :data:`REGION_EMPHASIS`); see :func:`blendshape_loss_weights` [-].
+        region_goal: median relative error per region that the command rounds steer toward:
+            a region above it gets more loss weight for the next round (see
+            :func:`raise_region_emphasis`); None keeps the weights fixed [-].
         pose_rounds: alternations of pose fit and weights before actuation.
         command_rounds: alternations of command fit and weights after actuation.
         gauss_newton_steps: Gauss-Newton steps per blendshape fit.
@@ -92,9 +100,12 @@ class DesignOptions:
     max_influences: int = 6
     smoothness: float = 0.005
     mouth_weight: float = 1.0
-    shape_floor_mm: float = 6.0
+    shape_floor_mm: float = 8.0
     unmoved_weight: float = 1.0
     unmoved_floor: float = 0.05
+    far_skin_mm: tuple[float, float] = (15.0, 30.0)
+    region_emphasis: Mapping[str, float] | None = None
+    region_goal: float | None = 0.2
     pose_rounds: int = 3
     command_rounds: int = 5
     gauss_newton_steps: int = 3
@@ -112,15 +123,16 @@ class DesignOptions:
 
     @classmethod
     def draft(cls, **changes: object) -> DesignOptions:
-        """Quick settings for iterating on a layout: one pose round, two command rounds, fewer steps.
+        """Quick settings for iterating on a layout: one pose round, three command rounds, fewer steps.
 
-        The second command round is the one that refines the servos' directions and adds
-        couplings; without it a single-servo handle keeps whichever one direction its largest
-        shapes ask for (the default face's cheeks: median relative 0.97 instead of 0.09).
+        The second and third command rounds refine the servos' directions and add couplings;
+        with two, a single-servo handle of the default face (a cheek, serving the puff and
+        the squints) still kept the one direction its largest shapes ask for: cheek median
+        relative 0.97 (three rounds: 0.06, 9 s).
         """
         settings: dict[str, object] = {
             "pose_rounds": 1,
-            "command_rounds": 2,
+            "command_rounds": 3,
             "gauss_newton_steps": 2,
         }
         settings.update(changes)
@@ -130,6 +142,11 @@ class DesignOptions:
         if self.budget is not None:
             validate_budget(self.budget)
         require_choice("weight solver", self.weight_solver, WEIGHT_SOLVERS)
+        for region, factor in (self.region_emphasis or {}).items():
+            require_choice("region_emphasis region", region, REGIONS)
+            if not (np.isfinite(factor) and factor > 0):
+                raise DesignError(f"region_emphasis[{region!r}] must be > 0, got {factor}")
+        far = tuple(self.far_skin_mm)
         checks = {
             "max_actuators": self.max_actuators >= 1,
             "max_couplings": self.max_couplings >= 0,
@@ -139,6 +156,8 @@ class DesignOptions:
             "shape_floor_mm": self.shape_floor_mm > 0,
             "unmoved_weight": 0 <= self.unmoved_weight <= 1,
             "unmoved_floor": 0 <= self.unmoved_floor <= 1,
+            "far_skin_mm": len(far) == 2 and 0 <= far[0] < far[1],
+            "region_goal": self.region_goal is None or self.region_goal > 0,
             "pose_rounds": self.pose_rounds >= 1,
             "command_rounds": self.command_rounds >= 1,
             "gauss_newton_steps": self.gauss_newton_steps >= 1,
@@ -149,7 +168,8 @@ class DesignOptions:
             raise DesignError(
                 f"invalid design options {bad}: actuators/influences/rounds/steps must be >= 1, "
                 "smoothness, mouth_weight and max_couplings >= 0, shape_floor_mm > 0, "
-                "unmoved_weight and unmoved_floor in [0, 1]"
+                "unmoved_weight and unmoved_floor in [0, 1], far_skin_mm two distances "
+                "0 <= start < end, region_goal > 0 or None"
             )
 
 
@@ -165,7 +185,8 @@ class DesignProblem:
         rigid_vertices: joint name -> vertices it carries rigidly.
         influences: initial skinning influences.
         vertex_weights: (B, U) loss weight per vertex and blendshape (mouth: 1 + w_m;
-            vertices a shape leaves still: :func:`still_skin_weights` of that).
+            vertices a shape leaves still: :func:`still_skin_weights` of that near the skin
+            it moves, rising to 1 far from it by :func:`far_skin_ramp`).
         shape_weights: (B,) loss weight per blendshape.
     """
 
@@ -190,20 +211,43 @@ class DesignResult:
     history: tuple[str, ...] = field(default=())
 
 
-def blendshape_loss_weights(rig: FaceRig, floor_mm: float) -> FloatArray:
+#: A shape's loss weight is divided by its region's shape count to this power: 0 would let the
+#: mouth's 23 shapes drown the nose's 2 in the per-region medians, 1/2 (every region alike)
+#: starves the large mouth and eye shapes that make up most of the overall error [-].
+REGION_BALANCE_EXPONENT = 0.25
+#: Default extra loss weight per region (others: 1), for regions of small shapes whose
+#: few handles serve several of them: without it FLAME's brow median is 0.25, its nose 0.28
+#: (docs/design.md, "Region emphasis") [-].
+REGION_EMPHASIS: dict[str, float] = {"brow": 2.0, "nose": 1.5, "cheek": 1.2}
+
+
+def blendshape_loss_weights(
+    rig: FaceRig, floor_mm: float, emphasis: Mapping[str, float] | None = None
+) -> FloatArray:
     """Per-blendshape loss weights: 1 / size (floored), balanced across regions.
 
     Validation takes the median per region, so a region with few shapes (nose: 2) must not be
-    drowned by one with many (mouth: 23): each shape is also weighted by 1/sqrt(its region's
-    shape count).
+    drowned by one with many (mouth: 23): each shape is also divided by its region's shape
+    count to the power :data:`REGION_BALANCE_EXPONENT`, and multiplied by its region's
+    ``emphasis`` (default :data:`REGION_EMPHASIS`; regions not named: 1).
+
+    Args:
+        rig: the face rig.
+        floor_mm: sizes below this count as this [mm].
+        emphasis: region -> extra weight.
+
+    Returns:
+        (B,) weights, the largest 1.
     """
+    emphasis = REGION_EMPHASIS if emphasis is None else emphasis
     regions = [region_of(n) for n in rig.blendshape_names]
     weights = []
     for displacement, region in zip(rig.displacements, regions, strict=True):
         magnitude = np.linalg.norm(displacement, axis=1)
         moved = magnitude > MOVED_VERTEX_THRESHOLD
         rms = float(np.sqrt(np.mean(magnitude[moved] ** 2))) if moved.any() else 0.0
-        weights.append(1.0 / max(rms, floor_mm * 1e-3) / np.sqrt(regions.count(region)))
+        balance = regions.count(region) ** REGION_BALANCE_EXPONENT
+        weights.append(emphasis.get(region, 1.0) / max(rms, floor_mm * 1e-3) / balance)
     array = np.array(weights)
     return array / array.max()
 
@@ -224,6 +268,64 @@ def still_skin_weights(shape_weights: FloatArray, largest: float, floor: float) 
         floor: the least weight (at most ``largest``) [-].
     """
     return np.clip(largest * (shape_weights.min() / shape_weights) ** 2, min(floor, largest), 1.0)
+
+
+def far_skin_ramp(
+    neutral: FloatArray, moved: NDArray[np.bool_], start: float, end: float
+) -> FloatArray:
+    """(B, U) how far each vertex lies from the skin each blendshape moves, as a 0..1 ramp.
+
+    0 within ``start`` of the nearest vertex blendshape b moves, 1 beyond ``end``, linear
+    between. Skin near a moving region follows it wherever the skinning weights fall off
+    smoothly, so it may spill; skin far from it only moves when a servo or a coupling drags a
+    distant control point along, which a robot can avoid (docs/design.md, "Skin far from a
+    shape").
+
+    Args:
+        neutral: (U, 3) metres.
+        moved: (B, U) the vertices each blendshape moves.
+        start, end: ramp distances (0 <= start < end) [m].
+    """
+    from scipy.spatial import cKDTree
+
+    ramp = np.zeros(moved.shape)
+    for b, mask in enumerate(moved):
+        if mask.any():
+            distance, _ = cKDTree(neutral[mask]).query(neutral)
+            ramp[b] = np.clip((distance - start) / (end - start), 0.0, 1.0)
+    return ramp
+
+
+#: The command rounds aim each region's median relative error this far under the goal [-].
+REGION_GOAL_MARGIN = 0.9
+#: Most a region's emphasis grows in one round, and in all [-].
+REGION_EMPHASIS_STEP = 2.0
+REGION_EMPHASIS_MAX = 4.0
+
+
+def raise_region_emphasis(
+    medians: Mapping[str, float], emphasis: Mapping[str, float], goal: float
+) -> dict[str, float]:
+    """Per-region multipliers of the blendshapes' loss weights for the next round.
+
+    A region whose median relative error exceeds ``goal * REGION_GOAL_MARGIN`` gets its
+    emphasis raised by the squared ratio (the loss weights are squared in the loss, so its
+    shapes count about ``ratio^4`` more), at most :data:`REGION_EMPHASIS_STEP` per round and
+    :data:`REGION_EMPHASIS_MAX` in all; the others keep theirs. Emphasis only grows: lowering
+    a region that meets its goal would give its share to regions that already fail.
+
+    Args:
+        medians: region -> median relative error now [-].
+        emphasis: region -> current multiplier (missing: 1).
+        goal: the median relative error each region should stay under [-].
+    """
+    aim = goal * REGION_GOAL_MARGIN
+    out = dict(emphasis)
+    for region, median in medians.items():
+        current = out.get(region, 1.0)
+        growth = min(REGION_EMPHASIS_STEP, max(1.0, (median / aim) ** 2))
+        out[region] = min(REGION_EMPHASIS_MAX, current * growth)
+    return out
 
 
 def build_design_problem(
@@ -247,9 +349,12 @@ def build_design_problem(
     influences = build_influences(rig, points, rigid, options.max_influences)
     mouth = np.where(rig.vertex_regions == "mouth", 1.0 + options.mouth_weight, 1.0)
     moved = np.linalg.norm(rig.displacements, axis=2) > MOVED_VERTEX_THRESHOLD
-    shape_weights = blendshape_loss_weights(rig, options.shape_floor_mm)
-    still = still_skin_weights(shape_weights, options.unmoved_weight, options.unmoved_floor)
-    vertex_weights = mouth[None, :] * np.where(moved, 1.0, still[:, None])
+    shape_weights = blendshape_loss_weights(rig, options.shape_floor_mm, options.region_emphasis)
+    near = still_skin_weights(shape_weights, options.unmoved_weight, options.unmoved_floor)
+    start, end = (distance * 1e-3 for distance in options.far_skin_mm)
+    far = far_skin_ramp(rig.neutral, moved, start, end)
+    still = near[:, None] + (1.0 - near[:, None]) * far
+    vertex_weights = mouth[None, :] * np.where(moved, 1.0, still)
     return DesignProblem(
         rig, options, points, frozenset(p.name for p in fixed), rigid, influences,
         vertex_weights, shape_weights,
@@ -401,18 +506,25 @@ def _solve_design(
     influences = problem.influences
     history: list[str] = []
 
+    regions = np.array([region_of(n) for n in rig.blendshape_names])
+    emphasis: dict[str, float] = {}
+    shape_weights = problem.shape_weights
+
     def weights_step(poses: FloatArray) -> Influences:
         return solve_weights(
             rig.neutral, rig.faces, influences, pivots, frames, poses, rig.displacements,
-            problem.vertex_weights, problem.shape_weights, options.smoothness, options.weight_solver,
+            problem.vertex_weights, shape_weights, options.smoothness, options.weight_solver,
         )  # fmt: skip
+
+    def loss_of(reached: FloatArray) -> float:
+        squared = np.sum((reached - rig.displacements) ** 2, axis=2)  # (B, U)
+        return float(np.sum(shape_weights**2 * np.sum(problem.vertex_weights * squared, 1)))
 
     def note(stage: str, reached: FloatArray) -> float:
         """Report a stage; returns the optimiser's loss there."""
         total = max(float(np.linalg.norm(rig.displacements)), 1e-30)
         error = float(np.linalg.norm(reached - rig.displacements)) / total
-        squared = np.sum((reached - rig.displacements) ** 2, axis=2)  # (B, U)
-        loss = float(np.sum(problem.shape_weights**2 * np.sum(problem.vertex_weights * squared, 1)))
+        loss = loss_of(reached)
         message = (
             f"{stage}: relative error {error:.3f}, loss {loss:.4g} "
             f"({time.perf_counter() - started:.1f} s)"
@@ -457,22 +569,35 @@ def _solve_design(
     # The blocks alternate, but shrinking the mapping into the bounds can cost more than a
     # round gains: the alternation stops at the first round that does not lower the loss, and
     # keeps the one before.
-    best: tuple[float, ActuatorDirections, FloatArray, FloatArray, Influences] | None
+    # The round kept is compared under the emphasis of the latest round.
+    best: tuple[FloatArray, ActuatorDirections, FloatArray, FloatArray, Influences] | None
     best = None
     for round_index in range(options.command_rounds):
         commands, reached = _fit_all(
             problem, influences, pivots, frames, directions.mapping, lower, upper, commands
         )
         loss = note(f"commands {round_index + 1}/{options.command_rounds}", reached)
-        if best is not None and loss >= best[0]:
+        if best is not None and loss >= loss_of(best[0]):
             say("commands: the last round did not lower the loss; keeping the one before")
             break
-        best = (loss, directions._replace(commands=commands), lower, upper, influences)
+        best = (reached, directions._replace(commands=commands), lower, upper, influences)
         if round_index == options.command_rounds - 1:
             break
+        if options.region_goal is not None and round_index >= 1:
+            # From the second fit on (the first is before any refinement), regions behind
+            # their goal weigh more in the refinement, the weights and the next comparison.
+            relative = _moved_relative_errors(reached, rig.displacements)
+            medians = {str(r): float(np.median(relative[regions == r])) for r in np.unique(regions)}
+            raised = raise_region_emphasis(medians, emphasis, options.region_goal)
+            if raised != emphasis:
+                emphasis = raised
+                shape_weights = problem.shape_weights * np.array(
+                    [emphasis.get(r, 1.0) for r in regions]
+                )
+                say("emphasis: " + ", ".join(f"{r} x{e:.2f}" for r, e in emphasis.items() if e > 1))
         fitter = build_shape_fitter(rig.neutral, influences, pivots, frames, problem.vertex_weights)
         linearised = build_direction_problem(
-            fitter, rig.displacements, problem.shape_weights, directions.mapping, commands
+            fitter, rig.displacements, shape_weights, directions.mapping, commands
         )
         if round_index < COUPLING_ROUNDS and options.max_couplings > 0:
             coupled = choose_couplings(
@@ -482,7 +607,7 @@ def _solve_design(
             free |= np.repeat(coupled, 6, axis=0) & movable[:, None]
             say(f"couplings: {int(coupled.sum())} further control points moved by servos")
         refined = refine_actuation(
-            fitter, rig.displacements, problem.shape_weights, linearised, directions.mapping,
+            fitter, rig.displacements, shape_weights, linearised, directions.mapping,
             commands, lower, upper, free,
         )  # fmt: skip
         directions, lower, upper = normalise_directions(
@@ -534,6 +659,18 @@ def _solve_design(
         rig.blendshape_names, reached, rig.displacements, num_points, len(actuators), seconds
     )
     return DesignResult(spec, report, influences, free_poses, tuple(history))
+
+
+def _moved_relative_errors(reached: FloatArray, targets: FloatArray) -> FloatArray:
+    """(B,) each blendshape's RMS error over the skin it moves, relative to its RMS there
+    (:func:`facekit.design.validation.shape_errors`' ``relative``, for all shapes at once)."""
+    squared_target = np.sum(targets**2, axis=2)
+    moved = squared_target > MOVED_VERTEX_THRESHOLD**2
+    moved[~moved.any(axis=1)] = True
+    squared_error = np.sum((reached - targets) ** 2, axis=2)
+    error = np.sum(squared_error * moved, axis=1)
+    size = np.sum(squared_target * moved, axis=1)
+    return np.sqrt(error / np.maximum(size, 1e-30))
 
 
 def _head_pivot(rig: FaceRig) -> FloatArray:
