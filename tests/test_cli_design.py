@@ -108,3 +108,48 @@ def test_unmoved_weight_reaches_the_optimiser(
     arguments = ["--unmoved-weight", "0.3", "--unmoved-floor", "0.3", "--quiet"]
     assert main(["design", str(FACE), "--out", str(out), *arguments]) == 1
     assert (seen[1].unmoved_weight, seen[1].unmoved_floor) == (0.3, 0.3)
+
+
+def test_region_options_reach_the_optimiser(
+    tmp_path: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    import facekit.design.optimise as optimise
+
+    seen = []
+
+    def stop(rig, options, *args, **kwargs):  # type: ignore[no-untyped-def]
+        seen.append(options)
+        raise optimise.DesignError("stopped here")
+
+    monkeypatch.setattr(optimise, "design_robot", stop)
+    out = tmp_path / "o"
+    arguments = ["--region-emphasis", "brow=3", "--region-emphasis", "nose=1", "--quiet"]
+    assert main(["design", str(FACE), "--out", str(out), *arguments]) == 1
+    assert seen[0].region_emphasis == {**optimise.REGION_EMPHASIS, "brow": 3.0, "nose": 1.0}
+    assert seen[0].region_goal == 0.2 and seen[0].far_skin_mm == (15.0, 30.0)
+    arguments = ["--region-goal", "0", "--far-skin-mm", "10", "40", "--quiet"]
+    assert main(["design", str(FACE), "--out", str(out), *arguments]) == 1
+    assert seen[1].region_goal is None and seen[1].far_skin_mm == (10.0, 40.0)
+    assert seen[1].region_emphasis == optimise.REGION_EMPHASIS
+
+
+@pytest.mark.parametrize("item", ["forehead=2", "brow=0", "brow", "brow=much"])
+def test_bad_region_emphasis_is_named(
+    item: str, tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    out = tmp_path / "o"
+    assert main(["design", str(FACE), "--out", str(out), "--region-emphasis", item, "--quiet"]) == 1
+    error = capsys.readouterr().err
+    assert item in error and "eye, brow, nose, cheek, mouth, jaw" in error and "FACTOR > 0" in error
+    assert not out.exists()
+
+
+def test_far_skin_distances_out_of_order(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    out = tmp_path / "o"
+    assert (
+        main(["design", str(FACE), "--out", str(out), "--far-skin-mm", "30", "15", "--quiet"]) == 1
+    )
+    assert "far_skin_mm" in capsys.readouterr().err
+    assert not out.exists()

@@ -7,9 +7,16 @@ import pytest
 
 from facekit.design.layout import parse_layout
 from facekit.design.optimise import (
+    REGION_EMPHASIS,
+    REGION_EMPHASIS_MAX,
+    REGION_EMPHASIS_STEP,
+    REGION_GOAL_MARGIN,
     DesignOptions,
+    blendshape_loss_weights,
     build_design_problem,
     design_robot,
+    far_skin_ramp,
+    raise_region_emphasis,
     solve_design,
     still_skin_weights,
 )
@@ -165,16 +172,71 @@ def test_still_skin_weighs_the_same_in_millimetres_for_every_shape() -> None:
 
 
 def test_problem_weights_still_skin_per_shape(face) -> None:  # type: ignore[no-untyped-def]
-    problem = build_design_problem(face, DesignOptions(unmoved_weight=0.5, unmoved_floor=0.1))
+    options = DesignOptions(unmoved_weight=0.5, unmoved_floor=0.1, far_skin_mm=(15.0, 30.0))
+    problem = build_design_problem(face, options)
     moved = np.linalg.norm(face.displacements, axis=2) > MOVED_VERTEX_THRESHOLD
-    expected = still_skin_weights(problem.shape_weights, 0.5, 0.1)
+    near = still_skin_weights(problem.shape_weights, 0.5, 0.1)
+    far = far_skin_ramp(face.neutral, moved, 0.015, 0.030)
     mouth = face.vertex_regions == "mouth"
     for b in range(len(face.blendshape_names)):
         still = ~moved[b] & ~mouth
-        np.testing.assert_allclose(problem.vertex_weights[b, still], expected[b])
+        expected = near[b] + (1.0 - near[b]) * far[b, still]
+        np.testing.assert_allclose(problem.vertex_weights[b, still], expected)
+        assert np.any(far[b, still] == 0.0) and np.any(far[b, still] == 1.0)
     assert problem.vertex_weights[moved & ~mouth[None, :]].min() == 1.0
+
+
+def test_far_skin_ramp_rises_with_the_distance_from_the_moving_skin() -> None:
+    neutral = np.array([[0.0, 0, 0], [0.005, 0, 0], [0.02, 0, 0], [0.03, 0, 0], [0.1, 0, 0]])
+    moved = np.array([[True, False, False, False, False], [False] * 5])
+    ramp = far_skin_ramp(neutral, moved, 0.01, 0.04)
+    np.testing.assert_allclose(ramp[0], [0.0, 0.0, 1 / 3, 2 / 3, 1.0])
+    assert np.all(ramp[1] == 0.0), "a shape that moves nothing has no far skin"
+
+
+def test_region_emphasis_raises_only_regions_behind_their_goal() -> None:
+    aim = 0.2 * REGION_GOAL_MARGIN
+    medians = {"brow": aim * 1.2, "mouth": aim * 0.5, "nose": aim * 10, "eye": aim * 1.1}
+    raised = raise_region_emphasis(medians, {"mouth": 1.5, "eye": 3.5}, goal=0.2)
+    assert raised["brow"] == pytest.approx(1.44)
+    assert raised["mouth"] == 1.5, "a region that meets its goal keeps its emphasis"
+    assert raised["nose"] == REGION_EMPHASIS_STEP, "at most one step per round"
+    assert raised["eye"] == REGION_EMPHASIS_MAX, "at most the cap in all"
+    assert raise_region_emphasis({"jaw": 0.01}, {}, goal=0.2) == {"jaw": 1.0}
+
+
+def test_region_emphasis_weighs_a_region_more(face) -> None:  # type: ignore[no-untyped-def]
+    plain = blendshape_loss_weights(face, 8.0, {})
+    brow = np.array([n.startswith("brow") for n in face.blendshape_names])
+    heavier = blendshape_loss_weights(face, 8.0, {"brow": 3.0})
+    np.testing.assert_allclose(
+        heavier[brow] / heavier[~brow].max(), 3 * plain[brow] / plain[~brow].max()
+    )
+    assert heavier.max() == 1.0
+    np.testing.assert_allclose(
+        blendshape_loss_weights(face, 8.0), blendshape_loss_weights(face, 8.0, REGION_EMPHASIS)
+    )
 
 
 def test_still_skin_options_are_checked() -> None:
     with pytest.raises(DesignError, match="unmoved_floor"):
         DesignOptions(unmoved_floor=1.5)
+
+
+def test_region_options_are_checked() -> None:
+    with pytest.raises(InvalidChoiceError, match="eye, brow, nose, cheek, mouth, jaw"):
+        DesignOptions(region_emphasis={"forehead": 2.0})
+    with pytest.raises(DesignError, match=r"region_emphasis\['brow'\] must be > 0"):
+        DesignOptions(region_emphasis={"brow": 0.0})
+    with pytest.raises(DesignError, match="far_skin_mm"):
+        DesignOptions(far_skin_mm=(30.0, 15.0))
+    with pytest.raises(DesignError, match="region_goal"):
+        DesignOptions(region_goal=-0.1)
+
+
+def test_regions_behind_the_goal_weigh_more_in_later_rounds(face) -> None:  # type: ignore[no-untyped-def]
+    options = DesignOptions.draft(command_rounds=3, region_goal=1e-3)
+    history = design_robot(face, options).history
+    raised = [line for line in history if line.startswith("emphasis:")]
+    assert len(raised) == 1, history
+    assert raised[0].count(f"x{REGION_EMPHASIS_STEP:.2f}") == 6, "every region is behind 0.001"

@@ -594,7 +594,11 @@ def _solve_design(
                 shape_weights = problem.shape_weights * np.array(
                     [emphasis.get(r, 1.0) for r in regions]
                 )
-                say("emphasis: " + ", ".join(f"{r} x{e:.2f}" for r, e in emphasis.items() if e > 1))
+                message = "emphasis: " + ", ".join(
+                    f"{r} x{e:.2f}" for r, e in sorted(emphasis.items()) if e > 1
+                )
+                history.append(message)
+                say(message)
         fitter = build_shape_fitter(rig.neutral, influences, pivots, frames, problem.vertex_weights)
         linearised = build_direction_problem(
             fitter, rig.displacements, shape_weights, directions.mapping, commands
