@@ -6,12 +6,14 @@ Alternating convex blocks, as skinning-decomposition methods (SSDR, Dem Bones) d
 2. fit every blendshape's control-point poses inside their B6DOF bounds (bounded
    Gauss-Newton on exact FK), then solve the skinning weights (one convex QP); repeat,
 3. derive the actuation topology from those poses (:mod:`facekit.design.actuation`),
-4. fit every blendshape's actuator commands inside their limits, then the weights; repeat,
+4. fit every blendshape's actuator commands inside their limits, then refine the servos'
+   directions and the weights; repeat, regions behind their goal weighing more each round,
 5. the reached blendshapes are the exact FK of the final commands.
 
 The loss is the paper's: squared vertex error plus ``mouth_weight`` times the mouth vertices'
-squared error, each blendshape scaled by its own size (floored) so small shapes count too.
-Deterministic for a given rig, options and layout.
+squared error, each blendshape scaled by its own size (floored) so small shapes count too and
+balanced across regions; skin a shape leaves still weighs less next to the skin it moves and as
+much far from it. Deterministic for a given rig, options and layout.
 """
 
 from __future__ import annotations
@@ -217,7 +219,7 @@ class DesignResult:
 REGION_BALANCE_EXPONENT = 0.25
 #: Default extra loss weight per region (others: 1), for regions of small shapes whose
 #: few handles serve several of them: without it FLAME's brow median is 0.25, its nose 0.28
-#: (docs/design.md, "Region emphasis") [-].
+#: (docs/design.md, "Skin far from a shape") [-].
 REGION_EMPHASIS: dict[str, float] = {"brow": 2.0, "nose": 1.5, "cheek": 1.2}
 
 
@@ -259,8 +261,8 @@ def still_skin_weights(shape_weights: FloatArray, largest: float, floor: float) 
     motion counts as a relative error, as the per-region medians measure it. Skin it should
     leave still but drags along counts in the overall error in millimetres, whatever the
     shape's size: weighting it ``largest * (min s / s_b)^2`` gives it the same absolute weight
-    in every shape's loss, down to ``floor``. (docs/design.md, "How far 28 face servos can
-    go", has what this and single weights measured on FLAME.)
+    in every shape's loss, down to ``floor``. (docs/design.md, "Skin far from a shape", has
+    what this and single weights measured on FLAME.)
 
     Args:
         shape_weights: (B,) loss weight per blendshape (> 0).
