@@ -88,18 +88,24 @@ def test_unmoved_weight_outside_its_range(
     assert not out.exists()
 
 
-def test_unmoved_weight_reaches_the_optimiser(
-    tmp_path: Path, monkeypatch: pytest.MonkeyPatch
-) -> None:
+@pytest.fixture
+def seen(monkeypatch: pytest.MonkeyPatch) -> list[object]:
+    """The options ``facekit design`` hands the optimiser, which stops there."""
     import facekit.design.optimise as optimise
 
-    seen = []
+    options_seen: list[object] = []
 
     def stop(rig, options, *args, **kwargs):  # type: ignore[no-untyped-def]
-        seen.append(options)
+        options_seen.append(options)
         raise optimise.DesignError("stopped here")
 
     monkeypatch.setattr(optimise, "design_robot", stop)
+    return options_seen
+
+
+def test_unmoved_weight_reaches_the_optimiser(tmp_path: Path, seen) -> None:  # type: ignore[no-untyped-def]
+    import facekit.design.optimise as optimise
+
     out = tmp_path / "o"
     assert main(["design", str(FACE), "--out", str(out), "--unmoved-weight", "0.1", "--quiet"]) == 1
     assert seen[0].unmoved_weight == 0.1
@@ -110,18 +116,9 @@ def test_unmoved_weight_reaches_the_optimiser(
     assert (seen[1].unmoved_weight, seen[1].unmoved_floor) == (0.3, 0.3)
 
 
-def test_region_options_reach_the_optimiser(
-    tmp_path: Path, monkeypatch: pytest.MonkeyPatch
-) -> None:
+def test_region_options_reach_the_optimiser(tmp_path: Path, seen) -> None:  # type: ignore[no-untyped-def]
     import facekit.design.optimise as optimise
 
-    seen = []
-
-    def stop(rig, options, *args, **kwargs):  # type: ignore[no-untyped-def]
-        seen.append(options)
-        raise optimise.DesignError("stopped here")
-
-    monkeypatch.setattr(optimise, "design_robot", stop)
     out = tmp_path / "o"
     arguments = ["--region-emphasis", "brow=3", "--region-emphasis", "nose=1", "--quiet"]
     assert main(["design", str(FACE), "--out", str(out), *arguments]) == 1
