@@ -228,8 +228,12 @@ def test_region_options_are_checked() -> None:
         DesignOptions(region_emphasis={"forehead": 2.0})
     with pytest.raises(DesignError, match=r"region_emphasis\['brow'\] must be > 0"):
         DesignOptions(region_emphasis={"brow": 0.0})
-    with pytest.raises(DesignError, match="far_skin_mm"):
-        DesignOptions(far_skin_mm=(30.0, 15.0))
+    with pytest.raises(DesignError, match=r"region_emphasis\['nose'\] must be > 0"):
+        DesignOptions(region_emphasis={"nose": "much"})  # type: ignore[dict-item]
+    for far in [(30.0, 15.0), (10.0,), "near", (-1.0, 5.0)]:
+        with pytest.raises(DesignError, match="far_skin_mm"):
+            DesignOptions(far_skin_mm=far)  # type: ignore[arg-type]
+    assert DesignOptions(far_skin_mm=[10, 20]).far_skin_mm == (10.0, 20.0)  # type: ignore[arg-type]
     with pytest.raises(DesignError, match="region_goal"):
         DesignOptions(region_goal=-0.1)
 

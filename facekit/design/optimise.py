@@ -146,9 +146,14 @@ class DesignOptions:
         require_choice("weight solver", self.weight_solver, WEIGHT_SOLVERS)
         for region, factor in (self.region_emphasis or {}).items():
             require_choice("region_emphasis region", region, REGIONS)
-            if not (np.isfinite(factor) and factor > 0):
+            if not (isinstance(factor, int | float) and np.isfinite(factor) and factor > 0):
                 raise DesignError(f"region_emphasis[{region!r}] must be > 0, got {factor}")
-        far = tuple(self.far_skin_mm)
+        try:
+            far = tuple(float(distance) for distance in self.far_skin_mm)
+        except (TypeError, ValueError):
+            far = ()
+        if len(far) == 2:
+            object.__setattr__(self, "far_skin_mm", far)
         checks = {
             "max_actuators": self.max_actuators >= 1,
             "max_couplings": self.max_couplings >= 0,
@@ -569,9 +574,8 @@ def _solve_design(
     commands = directions.commands
     coupled = np.zeros((num_points, len(directions.point_index)), dtype=bool)
     # The blocks alternate, but shrinking the mapping into the bounds can cost more than a
-    # round gains: the alternation stops at the first round that does not lower the loss, and
-    # keeps the one before.
-    # The round kept is compared under the emphasis of the latest round.
+    # round gains: the alternation stops at the first round that does not lower the loss (both
+    # measured under the latest region emphasis), and keeps the one before.
     best: tuple[FloatArray, ActuatorDirections, FloatArray, FloatArray, Influences] | None
     best = None
     for round_index in range(options.command_rounds):
