@@ -31,7 +31,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     )
     parser.add_argument("--no-neck", action="store_true", help="leave out the 3-servo neck")
     parser.add_argument(
-        "--max-couplings", type=int, default=5,
+        "--max-couplings", type=int, default=6,
         help="further control points one servo may move (extra tendons, jaw-carried handles); "
         "0: one control point per servo, as in the paper (default %(default)s)",
     )  # fmt: skip

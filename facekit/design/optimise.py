@@ -98,7 +98,7 @@ class DesignOptions:
     budget: Mapping[str, int] | None = None
     max_actuators: int = 31
     neck: bool = True
-    max_couplings: int = 5
+    max_couplings: int = 6
     max_influences: int = 6
     smoothness: float = 0.005
     mouth_weight: float = 1.0
