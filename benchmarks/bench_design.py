@@ -30,7 +30,7 @@ DEFAULT_FACE = ROOT / "meshes" / "default_face"
 PAPER_PHYSICAL_MEDIAN_MM = "nose 1.76 ... jaw 8.63"
 
 
-def run_design(rig: Path, out: Path, extra: list[str]) -> tuple[float, dict]:  # type: ignore[type-arg]
+def run_design(rig: Path, out: Path, extra: list[str]) -> tuple[float, dict]:
     started = time.perf_counter()
     command = [
         sys.executable,
@@ -53,7 +53,7 @@ def run_design(rig: Path, out: Path, extra: list[str]) -> tuple[float, dict]:  #
     return seconds, json.loads((out / "report.json").read_text())
 
 
-def standing_still(report: dict) -> dict[str, float]:  # type: ignore[type-arg]
+def standing_still(report: dict) -> dict[str, float]:
     by_region: dict[str, list[float]] = {}
     for row in report["blendshapes"].values():
         by_region.setdefault(row["region"], []).append(row["target_rms_mm"])
@@ -62,7 +62,7 @@ def standing_still(report: dict) -> dict[str, float]:  # type: ignore[type-arg]
     return {region: float(np.median(values)) for region, values in by_region.items()}
 
 
-def linear_capacity_bound(rig_path: Path, degrees_of_freedom: int) -> dict:  # type: ignore[type-arg]
+def linear_capacity_bound(rig_path: Path, degrees_of_freedom: int) -> dict:
     """The best any robot with this many servos could do to first order.
 
     Near neutral a robot's skin moves in the span of its servos' fields, so its blendshapes can

@@ -32,7 +32,7 @@ from facekit.io.protocol import FrameParser, MessageType, encode_frame, set_puls
 from facekit.spec import RobotSpec, load_spec
 
 
-def timed(function, repeat: int = 1) -> float:  # type: ignore[no-untyped-def]
+def timed(function, repeat: int = 1) -> float:
     best = float("inf")
     for _ in range(repeat):
         start = time.perf_counter()
@@ -96,7 +96,7 @@ def bench_tick(spec: RobotSpec, ticks: int = 500) -> None:
     class Timed(SimBackend):
         last = time.perf_counter()
 
-        def send(self, frame):  # type: ignore[no-untyped-def]
+        def send(self, frame):
             super().send(frame)
             now = time.perf_counter()
             costs.append(now - Timed.last)

@@ -56,19 +56,19 @@ def synthetic_face_spec(seed: int = 0, num_vertices: int = 5023) -> RobotSpec:
                 "skin",
                 neutral[vertex],
                 normal_aligned_frame(normal),
-                [[-6, 6], [-6, 6], [-3, 3]],
-                [[-5, 5], [-5, 5], [-5, 5]],
+                np.array([[-6.0, 6], [-6, 6], [-3, 3]]),
+                np.array([[-5.0, 5], [-5, 5], [-5, 5]]),
                 vertex=int(vertex),
             )
         )
     points.append(
         ControlPoint("jaw", "jaw", "joint", np.array([0.0, 0.02, -0.02]), np.eye(3),
-                     [[-3, 3], [-3, 3], [-3, 3]], [[-5, 30], [-8, 8], [-8, 8]])
+                     np.array([[-3.0, 3], [-3, 3], [-3, 3]]), np.array([[-5.0, 30], [-8, 8], [-8, 8]]))
     )  # fmt: skip
     for side, x in (("left", 0.03), ("right", -0.03)):
         points.append(
             ControlPoint(f"eyeball_{side}", "eyeball", "joint", np.array([x, 0.03, 0.05]),
-                         np.eye(3), [[0, 0], [0, 0], [0, 0]], [[-25, 25], [-25, 25], [0, 0]])
+                         np.eye(3), np.zeros((3, 2)), np.array([[-25.0, 25], [-25, 25], [0, 0]]))
         )  # fmt: skip
     pivots = np.stack([p.pivot for p in points])
     weights = np.zeros((num_vertices, len(points)))
@@ -84,7 +84,7 @@ def synthetic_face_spec(seed: int = 0, num_vertices: int = 5023) -> RobotSpec:
     actuators: list[Actuator] = []
     channel = 0
 
-    def add(name, point, pose, lower, transmission="pulley", half=30.0):  # type: ignore[no-untyped-def]
+    def add(name, point, pose, lower, transmission="pulley", half=30.0):
         nonlocal channel
         actuators.append(
             Actuator(name, "jaw" if point == "jaw" else "face", point, np.asarray(pose, float),
