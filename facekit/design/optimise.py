@@ -592,8 +592,12 @@ def _solve_design(
         if options.region_goal is not None and round_index >= 1:
             # From the second fit on (the first is before any refinement), regions behind
             # their goal weigh more in the refinement, the weights and the next comparison.
-            relative = _moved_relative_errors(reached, rig.displacements)
-            medians = {str(r): float(np.median(relative[regions == r])) for r in np.unique(regions)}
+            medians = {
+                region: row["median_relative"]
+                for region, row in motion_space_report(
+                    rig.blendshape_names, reached, rig.displacements, num_points, 0, 0.0
+                ).regions.items()
+            }
             raised = raise_region_emphasis(medians, emphasis, options.region_goal)
             if raised != emphasis:
                 emphasis = raised
@@ -669,18 +673,6 @@ def _solve_design(
         rig.blendshape_names, reached, rig.displacements, num_points, len(actuators), seconds
     )
     return DesignResult(spec, report, influences, free_poses, tuple(history))
-
-
-def _moved_relative_errors(reached: FloatArray, targets: FloatArray) -> FloatArray:
-    """(B,) each blendshape's RMS error over the skin it moves, relative to its RMS there
-    (:func:`facekit.design.validation.shape_errors`' ``relative``, for all shapes at once)."""
-    squared_target = np.sum(targets**2, axis=2)
-    moved = squared_target > MOVED_VERTEX_THRESHOLD**2
-    moved[~moved.any(axis=1)] = True
-    squared_error = np.sum((reached - targets) ** 2, axis=2)
-    error = np.sum(squared_error * moved, axis=1)
-    size = np.sum(squared_target * moved, axis=1)
-    return np.sqrt(error / np.maximum(size, 1e-30))
 
 
 def _head_pivot(rig: FaceRig) -> FloatArray:
