@@ -19,9 +19,10 @@ HELP = "run the whole story offline on the embedded defaults"
 #: The example utterance shipped as package data (a copy of ``examples/speech_hello.wav``).
 EXAMPLE_AUDIO = Path(__file__).resolve().parents[1] / "data" / "speech_hello.wav"
 
-#: Optimiser rounds of ``--quick``. The standard optimiser designs the default face in about
-#: 20 s on an idle 2-core machine but several times that on a loaded one.
-DEMO_ROUNDS = {"pose_rounds": 1, "command_rounds": 1, "gauss_newton_steps": 2}
+#: Optimiser rounds of ``--quick``: :meth:`DesignOptions.draft`'s (about 9 s for the default
+#: face instead of 20 on an idle 2-core machine, several times both on a loaded one). One
+#: command round leaves the servos' directions unrefined (cheek median relative 0.98).
+DEMO_ROUNDS = {"pose_rounds": 1, "command_rounds": 3, "gauss_newton_steps": 2}
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
