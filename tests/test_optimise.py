@@ -240,7 +240,9 @@ def test_region_options_are_checked() -> None:
 
 def test_regions_behind_the_goal_weigh_more_in_later_rounds(face) -> None:  # type: ignore[no-untyped-def]
     options = DesignOptions.draft(command_rounds=3, region_goal=1e-3)
-    history = design_robot(face, options).history
-    raised = [line for line in history if line.startswith("emphasis:")]
-    assert len(raised) == 1, history
+    result = design_robot(face, options)
+    raised = [line for line in result.history if line.startswith("emphasis:")]
+    assert len(raised) == 1, result.history
     assert raised[0].count(f"x{REGION_EMPHASIS_STEP:.2f}") == 6, "every region is behind 0.001"
+    assert set(result.raised_emphasis.values()) == {REGION_EMPHASIS_STEP}
+    assert len(result.raised_emphasis) == 6

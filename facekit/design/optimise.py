@@ -216,6 +216,8 @@ class DesignResult:
     influences: Influences
     free_poses: FloatArray  # (B, J, 6) poses before actuation
     history: tuple[str, ...] = field(default=())
+    #: region -> what the region goal multiplied its loss weights by at the end (raised only)
+    raised_emphasis: Mapping[str, float] = field(default_factory=dict)
 
 
 #: A shape's loss weight is divided by its region's shape count to this power: 0 would let the
@@ -672,7 +674,7 @@ def _solve_design(
     report = motion_space_report(
         rig.blendshape_names, reached, rig.displacements, num_points, len(actuators), seconds
     )
-    return DesignResult(spec, report, influences, free_poses, tuple(history))
+    return DesignResult(spec, report, influences, free_poses, tuple(history), emphasis)
 
 
 def _head_pivot(rig: FaceRig) -> FloatArray:
