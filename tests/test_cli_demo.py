@@ -30,14 +30,13 @@ def test_demo_writes_the_report_folder(tmp_path, monkeypatch, capsys):
     import imageio_ffmpeg
     from PIL import Image
 
+    from facekit.design.optimise import DesignOptions
     from facekit.io.coefficients import read_coefficients
     from facekit.spec import load_spec
 
     # The fewest rounds keep the test short; the rounds' effect is the optimiser's business.
-    monkeypatch.setattr(
-        demo_module, "DEMO_ROUNDS",
-        {"pose_rounds": 1, "command_rounds": 1, "gauss_newton_steps": 1},
-    )  # fmt: skip
+    fewest = DesignOptions(pose_rounds=1, command_rounds=1, gauss_newton_steps=1)
+    monkeypatch.setattr(DesignOptions, "draft", classmethod(lambda cls: fewest))
     monkeypatch.chdir(tmp_path)
     assert main(["demo", "--quick", "--quiet"]) == 0
     out = tmp_path / "facekit-demo"  # the default folder, in the current folder

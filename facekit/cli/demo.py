@@ -19,11 +19,6 @@ HELP = "run the whole story offline on the embedded defaults"
 #: The example utterance shipped as package data (a copy of ``examples/speech_hello.wav``).
 EXAMPLE_AUDIO = Path(__file__).resolve().parents[1] / "data" / "speech_hello.wav"
 
-#: Optimiser rounds of ``--quick``: :meth:`DesignOptions.draft`'s (about 9 s for the default
-#: face instead of 20 on an idle 2-core machine, several times both on a loaded one). One
-#: command round leaves the servos' directions unrefined (cheek median relative 0.98).
-DEMO_ROUNDS = {"pose_rounds": 1, "command_rounds": 3, "gauss_newton_steps": 2}
-
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
     """The ``demo`` arguments."""
@@ -84,10 +79,13 @@ def run(args: argparse.Namespace) -> int:
     rig = load_default_face()
     options = DesignOptions()
     if args.quick:
-        options = DesignOptions(**DEMO_ROUNDS)  # type: ignore[arg-type]
+        # The draft's rounds: about 9 s for the default face instead of 20 on an idle 2-core
+        # machine (several times both on a loaded one).
+        options = DesignOptions.draft()
         print(
-            "design: fewer optimiser rounds than the standard optimiser "
-            f"({', '.join(f'{k} {v}' for k, v in DEMO_ROUNDS.items())}); "
+            "design: fewer optimiser rounds than the standard optimiser (the draft's: "
+            f"pose_rounds {options.pose_rounds}, command_rounds {options.command_rounds}, "
+            f"gauss_newton_steps {options.gauss_newton_steps}); "
             "'facekit design meshes/default_face' runs the standard one",
             flush=True,
         )
