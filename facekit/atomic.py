@@ -1,0 +1,192 @@
+"""Atomic file output: the one way facekit writes a file.
+
+Every writer in facekit goes through :func:`atomic_path` or :func:`atomic_write`: the data is
+written to a temporary file in the destination's own folder, flushed to disk (``fsync``), given
+the mode a plain ``open()`` would have given it (``0o666`` less the umask), and renamed over the
+destination in one step. A reader therefore sees the old file or the new one, never half of
+one, and a failed or interrupted write leaves no debris and the previous file intact.
+
+:func:`check_output` is the one output rule that commands apply before long work starts: the
+destination's folder exists (or can be made) and is writable, and the output is not one of the
+inputs.
+"""
+
+from __future__ import annotations
+
+import contextlib
+import os
+import tempfile
+from collections.abc import Iterable, Iterator
+from pathlib import Path
+from typing import IO, Literal, cast, overload
+
+from facekit.errors import OutputError
+
+__all__ = ["atomic_path", "atomic_write", "check_output", "default_file_mode"]
+
+
+def default_file_mode() -> int:
+    """Return the mode a new file gets from ``open()``: ``0o666`` less the process umask."""
+    mask = os.umask(0)
+    os.umask(mask)
+    return 0o666 & ~mask
+
+
+def _prepare_folder(destination: Path) -> Path:
+    folder = destination.parent if str(destination.parent) else Path(".")
+    try:
+        folder.mkdir(parents=True, exist_ok=True)
+    except OSError as error:
+        raise OutputError(
+            f"cannot create the folder {folder} for {destination}: {error}"
+        ) from error
+    if destination.is_dir():
+        raise OutputError(f"{destination} is a folder; give a file name to write")
+    return folder
+
+
+@contextlib.contextmanager
+def atomic_path(destination: str | os.PathLike[str], suffix: str = "") -> Iterator[Path]:
+    """Yield a temporary path beside ``destination``; on success it replaces ``destination``.
+
+    For libraries that write by file name (``np.savez``, matplotlib, ffmpeg). The temporary
+    name ends with ``suffix`` (default: the destination's own suffix, so format detection by
+    extension works). On an exception the temporary file is removed and ``destination`` is
+    untouched.
+
+    Args:
+        destination: the file to produce.
+        suffix: the temporary file's suffix; empty means ``destination``'s suffix.
+
+    Raises:
+        OutputError: the folder cannot be created or written, or ``destination`` is a folder.
+    """
+    target = Path(destination)
+    folder = _prepare_folder(target)
+    try:
+        handle, name = tempfile.mkstemp(
+            prefix=f".{target.name}.part.", suffix=suffix or target.suffix, dir=folder
+        )
+    except OSError as error:
+        raise OutputError(f"cannot write in {folder}: {error}") from error
+    os.close(handle)
+    temporary = Path(name)
+    try:
+        yield temporary
+        with open(temporary, "rb+") as stream:
+            stream.flush()
+            os.fsync(stream.fileno())
+        os.chmod(temporary, default_file_mode())
+        os.replace(temporary, target)
+    except BaseException:
+        with contextlib.suppress(OSError):
+            temporary.unlink()
+        raise
+
+
+@overload
+def atomic_write(
+    destination: str | os.PathLike[str],
+    mode: Literal["w"] = "w",
+    *,
+    encoding: str = "utf-8",
+    newline: str | None = None,
+) -> contextlib.AbstractContextManager[IO[str]]: ...
+
+
+@overload
+def atomic_write(
+    destination: str | os.PathLike[str],
+    mode: Literal["wb"],
+    *,
+    encoding: str = "utf-8",
+    newline: str | None = None,
+) -> contextlib.AbstractContextManager[IO[bytes]]: ...
+
+
+def atomic_write(
+    destination: str | os.PathLike[str],
+    mode: Literal["w", "wb"] = "w",
+    *,
+    encoding: str = "utf-8",
+    newline: str | None = None,
+) -> contextlib.AbstractContextManager[IO[str]] | contextlib.AbstractContextManager[IO[bytes]]:
+    """Open ``destination`` for writing atomically (``"w"`` text or ``"wb"`` binary).
+
+    The stream writes a temporary file; when the ``with`` block ends without an exception the
+    file is flushed, fsynced and renamed over ``destination``.
+
+    Raises:
+        OutputError: the folder cannot be created or written, or ``destination`` is a folder.
+    """
+    if mode not in ("w", "wb"):
+        raise ValueError(f"atomic_write mode must be 'w' or 'wb', not {mode!r}")
+    stream = _atomic_stream(Path(destination), mode, encoding, newline)
+    return cast("contextlib.AbstractContextManager[IO[str]]", stream)
+
+
+@contextlib.contextmanager
+def _atomic_stream(
+    destination: Path, mode: str, encoding: str, newline: str | None
+) -> Iterator[IO[str] | IO[bytes]]:
+    with atomic_path(destination) as temporary:
+        if mode == "wb":
+            with open(temporary, "wb") as binary:
+                yield binary
+        else:
+            with open(temporary, "w", encoding=encoding, newline=newline) as text:
+                yield text
+
+
+def _same_file(a: Path, b: Path) -> bool:
+    try:
+        return a.exists() and b.exists() and os.path.samefile(a, b)
+    except OSError:
+        return False
+
+
+def check_output(
+    destination: str | os.PathLike[str],
+    inputs: Iterable[str | os.PathLike[str]] = (),
+    *,
+    what: str = "output",
+) -> Path:
+    """Refuse an output that cannot be written or that would overwrite an input.
+
+    Run before long work starts. ``inputs`` may hold files or folders: an output inside an
+    input folder (e.g. a spec's ``robot.npz``) is refused as well as an output that is an input
+    file. Nothing is created.
+
+    Returns:
+        ``destination`` as a :class:`~pathlib.Path`.
+
+    Raises:
+        OutputError: the output is an input or inside an input folder, is a folder, or its
+            folder is not writable.
+    """
+    target = Path(destination)
+    resolved = target.resolve()
+    for item in inputs:
+        source = Path(item)
+        if source.is_dir():
+            if resolved.parent == source.resolve() or source.resolve() in resolved.parents:
+                raise OutputError(
+                    f"{what} {target} is inside the input folder {source}; "
+                    "write it somewhere else so the input is not overwritten"
+                )
+        elif resolved == source.resolve() or _same_file(target, source):
+            raise OutputError(
+                f"{what} {target} is also an input; give another output file so the input "
+                "is not overwritten"
+            )
+    if target.is_dir():
+        raise OutputError(f"{what} {target} is a folder; give a file name to write")
+    folder = resolved.parent
+    probe = folder
+    while not probe.exists() and probe != probe.parent:
+        probe = probe.parent
+    if not probe.is_dir() or not os.access(probe, os.W_OK | os.X_OK):
+        raise OutputError(f"cannot write the {what} {target}: {probe} is not a writable folder")
+    if target.exists() and not os.access(target, os.W_OK) and not os.access(folder, os.W_OK):
+        raise OutputError(f"cannot write the {what} {target}: permission denied")
+    return target
