@@ -3,6 +3,10 @@
 Mouth opening is the distance between an upper- and a lower-lip vertex of a face rig driven
 by the coefficients (neutral + sum_b c_b * displacement_b); two animations of the same audio
 are compared by the Pearson correlation of their mouth openings at the lag that maximises it.
+
+:func:`compare_lip_sync` is the one score every speech benchmark prints against a reference
+animation of the same audio (the paper model's ``*.openroboexp.txt``): mouth-opening r at
+zero lag and at the best lag, jawOpen r, and the median / 95th percentile opening of both.
 """
 
 from __future__ import annotations
@@ -12,7 +16,7 @@ from typing import NamedTuple
 import numpy as np
 from numpy.typing import NDArray
 
-from ..arkit import NUM_BLENDSHAPES
+from ..arkit import BLENDSHAPE_NAMES, NUM_BLENDSHAPES
 from ..errors import SpeechError
 from ..rig.face_rig import FaceRig
 
@@ -53,6 +57,19 @@ def mouth_opening(
     return np.asarray(np.linalg.norm(points[:, 0] - points[:, 1], axis=1))
 
 
+def pearson(a: NDArray[np.floating], b: NDArray[np.floating]) -> float:
+    """Pearson r of two equally long (T,) signals; 0 where either is constant."""
+    x = np.asarray(a, np.float64)
+    y = np.asarray(b, np.float64)
+    if x.shape != y.shape or x.ndim != 1:
+        raise SpeechError(
+            f"signals must be two (T,) arrays of one length, got {x.shape}, {y.shape}"
+        )
+    if len(x) < 2 or np.std(x) == 0 or np.std(y) == 0:
+        return 0.0
+    return float(np.corrcoef(x, y)[0, 1])
+
+
 def best_lag_correlation(
     signal: NDArray[np.floating],
     reference: NDArray[np.floating],
@@ -78,3 +95,88 @@ def best_lag_correlation(
     if best.correlation < -1:
         return LagCorrelation(0.0, 0, 0.0)  # a constant signal correlates with nothing
     return best
+
+
+class LipSyncScore(NamedTuple):
+    """One animation's lip sync against a reference animation of the same audio.
+
+    Openings are the lip distance through the rig (:func:`mouth_opening`), in millimetres;
+    ``rest_mm`` is the rig's neutral lip distance (all coefficients 0), so ``median_mm -
+    rest_mm`` is how far the mouth is open above rest.
+
+    Attributes:
+        frames: frames compared (the shorter of the two animations).
+        opening_r: Pearson r of the mouth openings at zero lag.
+        best: r of the mouth openings at the best lag within +-``max_lag`` frames
+            (positive lag: the animation is late).
+        jaw_open_r: Pearson r of the ``jawOpen`` coefficients at zero lag.
+        median_mm: median mouth opening of the animation [mm].
+        p95_mm: 95th percentile mouth opening of the animation [mm].
+        reference_median_mm: median mouth opening of the reference [mm].
+        reference_p95_mm: 95th percentile mouth opening of the reference [mm].
+        rest_mm: the rig's neutral lip distance [mm].
+    """
+
+    frames: int
+    opening_r: float
+    best: LagCorrelation
+    jaw_open_r: float
+    median_mm: float
+    p95_mm: float
+    reference_median_mm: float
+    reference_p95_mm: float
+    rest_mm: float
+
+
+def compare_lip_sync(
+    values: NDArray[np.floating],
+    reference: NDArray[np.floating],
+    rig: FaceRig,
+    rate_hz: float = 25.0,
+    max_lag_s: float = 0.2,
+    upper: int = FLAME_UPPER_LIP,
+    lower: int = FLAME_LOWER_LIP,
+) -> LipSyncScore:
+    """Score (T, 51) coefficients against (T', 51) reference coefficients of the same audio.
+
+    Both are ARKit-ordered (:data:`facekit.arkit.BLENDSHAPE_NAMES`) at the same frame rate,
+    starting at the start of the audio; the shorter length is compared.
+
+    Args:
+        values: (T, 51) the animation to score.
+        reference: (T', 51) the reference animation (e.g. the paper model's output).
+        rig: the face rig that turns coefficients into lip positions.
+        rate_hz: frame rate of both [Hz].
+        max_lag_s: largest lag searched for the best-lag r [s].
+        upper: upper-lip vertex of ``rig`` (default: FLAME's upper-lip centre).
+        lower: lower-lip vertex of ``rig`` (default: FLAME's lower-lip centre).
+
+    Returns:
+        The :class:`LipSyncScore`.
+
+    Raises:
+        SpeechError: wrong shapes, lip vertices outside the rig, or too few frames for the lag.
+    """
+    if not np.isfinite(rate_hz) or rate_hz <= 0:
+        raise SpeechError(f"rate_hz must be a positive number of frames per second, got {rate_hz}")
+    if not np.isfinite(max_lag_s) or max_lag_s < 0:
+        raise SpeechError(f"max_lag_s must be >= 0 seconds, got {max_lag_s}")
+    ours = mouth_opening(values, rig, upper, lower)
+    theirs = mouth_opening(reference, rig, upper, lower)
+    n = min(len(ours), len(theirs))
+    ours, theirs = ours[:n], theirs[:n]
+    best = best_lag_correlation(ours, theirs, round(max_lag_s * rate_hz), rate_hz)
+    jaw = BLENDSHAPE_NAMES.index("jawOpen")
+    jaw_r = pearson(np.asarray(values)[:n, jaw], np.asarray(reference)[:n, jaw])
+    rest = float(mouth_opening(np.zeros((1, NUM_BLENDSHAPES)), rig, upper, lower)[0])
+    return LipSyncScore(
+        frames=n,
+        opening_r=pearson(ours, theirs),
+        best=best,
+        jaw_open_r=jaw_r,
+        median_mm=float(np.median(ours)) * 1e3,
+        p95_mm=float(np.percentile(ours, 95)) * 1e3,
+        reference_median_mm=float(np.median(theirs)) * 1e3,
+        reference_p95_mm=float(np.percentile(theirs, 95)) * 1e3,
+        rest_mm=rest * 1e3,
+    )
