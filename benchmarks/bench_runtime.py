@@ -24,13 +24,14 @@ import numpy as np
 from reference import SHARED_DATA
 
 from facekit.arkit import BLENDSHAPE_NAMES
-from facekit.design.actuators import Actuator, ServoChannel
-from facekit.design.control_points import ControlPoint, normal_aligned_frame
 from facekit.kinematics import skin_displacements
 from facekit.runtime.decoder import RobotDecoder
 from facekit.runtime.ik import build_ik
 from facekit.runtime.simulator import Simulator
 from facekit.spec import RobotSpec, load_spec
+from facekit.spec.actuators import Actuator
+from facekit.spec.control_points import ControlPoint, normal_aligned_frame
+from facekit.spec.servo import ServoChannel
 
 SPEECH = SHARED_DATA / "speech"
 

@@ -22,3 +22,7 @@ CONTROL_RATE_HZ = 25.0
 
 #: Time within which every control point must cross its range [s] (paper: 40 ms).
 RANGE_CROSSING_TIME_S = 0.040
+
+#: Pulses this close are the same pulse [us]: far below the 1 us the servo protocol resolves,
+#: far above float rounding of a ~1500 us value (the pulses at a command limit, computed twice).
+PULSE_TOLERANCE_US = 1e-6

@@ -43,10 +43,8 @@ def build_tiny_spec():  # type: ignore[no-untyped-def]
     """
     import numpy as np
 
-    from facekit.design.actuators import Actuator, ServoChannel
-    from facekit.design.control_points import ControlPoint
     from facekit.kinematics import skin_displacements
-    from facekit.spec import RobotSpec
+    from facekit.spec import Actuator, ControlPoint, RobotSpec, ServoChannel
 
     xs, ys = np.meshgrid(np.linspace(-0.05, 0.05, 10), np.linspace(-0.05, 0.05, 10))
     neutral = np.column_stack([xs.ravel(), ys.ravel(), np.zeros(100)])

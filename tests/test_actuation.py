@@ -17,9 +17,9 @@ from facekit.design.actuation import (
     normalise_directions,
     servo_travel_deg,
 )
-from facekit.design.control_points import ControlPoint
 from facekit.design.optimise import fit_mapping_into_bounds, reach_hull
 from facekit.errors import DesignError
+from facekit.spec.control_points import ControlPoint
 
 
 def _points() -> tuple[ControlPoint, ...]:

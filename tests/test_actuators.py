@@ -1,4 +1,4 @@
-"""Actuators: servo calibration, transmissions, command limits, pulses and channels."""
+"""Actuators: transmissions, command limits, couplings, pulses."""
 
 from __future__ import annotations
 
@@ -7,15 +7,10 @@ from typing import Any
 import numpy as np
 import pytest
 
-from facekit.design.actuators import (
-    ACTUATOR_MODULES,
-    CHANNELS_PER_BOARD,
-    TRANSMISSIONS,
-    Actuator,
-    ServoCalibration,
-    ServoChannel,
-)
 from facekit.errors import InvalidChoiceError, SpecError
+from facekit.spec.actuators import ACTUATOR_MODULES, Actuator
+from facekit.spec.servo import ServoCalibration, ServoChannel
+from facekit.spec.transmissions import TRANSMISSIONS
 
 RNG = np.random.default_rng(20)
 
@@ -29,87 +24,6 @@ def actuator(**overrides: Any) -> Actuator:
     }  # fmt: skip
     arguments.update(overrides)
     return Actuator(**arguments)
-
-
-# --- calibration ----------------------------------------------------------------------------
-
-
-def test_default_calibration() -> None:
-    calibration = ServoCalibration()
-    assert calibration.microseconds_per_degree == pytest.approx(1000.0 / 90.0)
-    assert float(calibration.pulse_us(0.0)) == 1500.0
-    assert float(calibration.pulse_us(45.0)) == pytest.approx(2000.0)
-    assert float(calibration.pulse_us(-45.0)) == pytest.approx(1000.0)
-
-
-@pytest.mark.parametrize(
-    ("arguments", "match"),
-    [
-        ({"min_pulse_us": float("nan")}, "finite"),
-        ({"angle_range_deg": float("inf")}, "finite"),
-        ({"min_pulse_us": 300.0}, "400 <= min_pulse_us"),
-        ({"max_pulse_us": 2700.0}, "max_pulse_us <= 2600"),
-        ({"min_pulse_us": 1600.0, "max_pulse_us": 1600.0, "neutral_pulse_us": 1600.0},
-         "min_pulse_us < max_pulse_us"),
-        ({"min_pulse_us": 2000.0, "max_pulse_us": 1000.0}, "min_pulse_us < max_pulse_us"),
-        ({"neutral_pulse_us": 2100.0}, "must lie in"),
-        ({"neutral_pulse_us": 900.0}, "must lie in"),
-        ({"direction": 0}, "direction must be"),
-        ({"direction": 2}, "direction must be"),
-        ({"angle_range_deg": 0.0}, r"\(0, 360\]"),
-        ({"angle_range_deg": 361.0}, r"\(0, 360\]"),
-    ],
-)  # fmt: skip
-def test_invalid_calibrations(arguments: dict[str, Any], match: str) -> None:
-    with pytest.raises(SpecError, match=match):
-        ServoCalibration(**arguments)
-
-
-@pytest.mark.parametrize("direction", [1, -1])
-def test_pulse_angle_round_trip(direction: int) -> None:
-    calibration = ServoCalibration(800.0, 2200.0, 1400.0, direction, 120.0)
-    per_degree = 1400.0 / 120.0
-    low = (800.0 - 1400.0) / per_degree
-    high = (2200.0 - 1400.0) / per_degree
-    angles = np.linspace(min(low, high) if direction > 0 else -high, 0, 7)
-    angles = np.concatenate([angles, RNG.uniform(-600 / per_degree, 600 / per_degree, 50)])
-    pulses = calibration.pulse_us(angles)
-    np.testing.assert_allclose(calibration.angle_deg(pulses), angles, atol=1e-9)
-    np.testing.assert_allclose(calibration.pulse_us(calibration.angle_deg(pulses)), pulses)
-    # direction: a positive angle lengthens the pulse for +1, shortens it for -1
-    assert np.sign(float(calibration.pulse_us(10.0)) - 1400.0) == direction
-    assert float(calibration.angle_deg(1400.0)) == 0.0
-
-
-@pytest.mark.parametrize("direction", [1, -1])
-def test_pulses_are_clamped_to_the_calibrated_limits_for_any_angle(direction: int) -> None:
-    calibration = ServoCalibration(950.0, 2050.0, 1600.0, direction, 100.0)
-    angles = np.concatenate([RNG.normal(scale=1e3, size=200), RNG.uniform(-1e12, 1e12, 200),
-                             [1e300, -1e300, 0.0]])  # fmt: skip
-    pulses = calibration.pulse_us(angles)
-    assert pulses.shape == angles.shape
-    assert np.all(np.isfinite(pulses))
-    assert pulses.min() >= 950.0 and pulses.max() <= 2050.0
-    assert float(calibration.pulse_us(1e9)) == (2050.0 if direction > 0 else 950.0)
-    assert float(calibration.pulse_us(-1e9)) == (950.0 if direction > 0 else 2050.0)
-
-
-# --- channels -------------------------------------------------------------------------------
-
-
-def test_servo_channel_index() -> None:
-    assert CHANNELS_PER_BOARD == 16
-    assert ServoChannel(0, 0).index == 0
-    assert ServoChannel(0, 15).index == 15
-    assert ServoChannel(1, 0).index == 16
-    assert ServoChannel(3, 7).index == 55
-    assert ServoChannel(61, 15).index == 61 * 16 + 15
-
-
-@pytest.mark.parametrize(("board", "channel"), [(-1, 0), (62, 0), (0, -1), (0, 16), (1, 99)])
-def test_servo_channel_bounds(board: int, channel: int) -> None:
-    with pytest.raises(SpecError, match="board index" if board in (-1, 62) else "channel must"):
-        ServoChannel(board, channel)
 
 
 # --- actuators ------------------------------------------------------------------------------

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import dataclasses
 import json
 import socket
 from pathlib import Path
@@ -10,10 +11,9 @@ import numpy as np
 import pytest
 
 from facekit.arkit import BLENDSHAPE_NAMES
-from facekit.errors import InvalidChoiceError, OutputError, SafetyError, ServoIOError
+from facekit.errors import InvalidChoiceError, OutputError, ServoIOError
 from facekit.io.backends import (
     LiveLinkBackend,
-    PulseLimits,
     ServoBackend,
     ServoFrame,
     SimBackend,
@@ -22,6 +22,7 @@ from facekit.io.backends import (
 )
 from facekit.io.coefficients import read_coefficients
 from facekit.io.serial_backend import SerialBackend
+from facekit.spec import PulseMap, ServoCalibration
 
 
 def frame_at(spec, k: int, command: float = 0.5) -> ServoFrame:  # type: ignore[no-untyped-def]
@@ -55,24 +56,25 @@ def test_create_backend_errors(tiny_spec) -> None:  # type: ignore[no-untyped-de
         create_backend("sim", tiny_spec, colour="red")
 
 
-def test_pulse_limits_clamp(tiny_spec) -> None:  # type: ignore[no-untyped-def]
-    limits = PulseLimits.from_spec(tiny_spec)
-    assert np.all(limits.low <= limits.neutral) and np.all(limits.neutral <= limits.high)
-    pulses, clamped = limits.clamp(np.full(len(tiny_spec.actuators), 2500.0))
-    assert clamped == len(tiny_spec.actuators)
-    np.testing.assert_array_equal(pulses, limits.high)
-    # commands exactly at their limits are not clamps, whatever the rounding
-    ends = np.array(
-        [[float(a.pulse_us(a.lower)), float(a.pulse_us(a.upper))] for a in tiny_spec.actuators]
-    )
-    for column in (0, 1):
-        pulses, clamped = limits.clamp(ends[:, column])
-        assert clamped == 0
-        assert np.all((pulses >= limits.low) & (pulses <= limits.high))
-    with pytest.raises(SafetyError, match="non-finite"):
-        limits.clamp(np.full(len(tiny_spec.actuators), np.nan))
-    with pytest.raises(SafetyError, match="shape"):
-        limits.clamp(np.zeros(2))
+def test_frames_at_a_command_limit_report_no_clamp(tiny_spec) -> None:  # type: ignore[no-untyped-def]
+    # every actuator at a command limit whose pulse the wire limits round inwards by > 0.5 us
+    calibration = ServoCalibration(1000.0, 2000.0, 1500.3, 1, 100.0)
+    actuators = tuple(dataclasses.replace(a, calibration=calibration) for a in tiny_spec.actuators)
+    spec = dataclasses.replace(tiny_spec, actuators=actuators)
+    pulse_map = PulseMap.from_spec(spec)
+    events: list[str] = []
+    with SimBackend(spec, on_event=events.append) as backend:
+        for column in (0, 1, 0):
+            commands = np.array([(a.lower, a.upper)[column] for a in spec.actuators])
+            backend.send(ServoFrame(0.0, commands, pulse_map.pulses(commands)))
+        assert events == [] and backend.status().clamped == 0
+        np.testing.assert_array_equal(backend.pulses[0], pulse_map.wire_limits.low)
+        np.testing.assert_array_equal(backend.pulses[1], pulse_map.wire_limits.high)
+        lower = np.array([a.lower for a in spec.actuators])
+        backend.send(ServoFrame(0.0, lower, pulse_map.limit_pulses_us[:, 0] - 0.3))
+    assert backend.status().clamped == len(spec.actuators)
+    assert events == [f"sim: clamped {len(spec.actuators)} pulse(s) to the calibrated limits"]
+    np.testing.assert_array_equal(backend.pulses[-1], pulse_map.wire_limits.low)
 
 
 def test_sim_records_and_clamps(tiny_spec) -> None:  # type: ignore[no-untyped-def]
@@ -85,7 +87,7 @@ def test_sim_records_and_clamps(tiny_spec) -> None:  # type: ignore[no-untyped-d
         backend.send(wild._replace(pulses_us=wild.pulses_us + 800.0))
     assert backend.times.shape == (6,)
     assert backend.commands.shape == (6, len(tiny_spec.actuators))
-    assert np.all(backend.pulses <= PulseLimits.from_spec(tiny_spec).high)
+    assert np.all(backend.pulses <= PulseMap.from_spec(tiny_spec).wire_limits.high)
     status = backend.status()
     assert status.frames_sent == 6 and status.clamped == len(tiny_spec.actuators)
     assert events and "clamped" in events[0]

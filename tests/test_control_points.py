@@ -7,18 +7,18 @@ from typing import Any
 import numpy as np
 import pytest
 
-from facekit.design.control_points import (
+from facekit.design.placement import PAPER_BUDGET
+from facekit.errors import FacekitError, InvalidChoiceError, LayoutError
+from facekit.kinematics import exp_so3
+from facekit.spec.control_points import (
     CONTROL_POINT_GROUPS,
     CONTROL_POINT_KINDS,
     GROUP_REGIONS,
     JOINT_GROUPS,
-    PAPER_BUDGET,
     ControlPoint,
     normal_aligned_frame,
     stack_control_points,
 )
-from facekit.errors import FacekitError, InvalidChoiceError, LayoutError
-from facekit.kinematics import exp_so3
 
 
 def handle(**overrides: Any) -> ControlPoint:
@@ -200,8 +200,8 @@ def test_stack_control_points_errors() -> None:
 def test_vertex_must_be_an_integer_index() -> None:
     import numpy as np
 
-    from facekit.design.control_points import ControlPoint
     from facekit.errors import LayoutError
+    from facekit.spec.control_points import ControlPoint
 
     with pytest.raises(LayoutError, match=r"vertex must be an integer index, got 3\.5"):
         ControlPoint(

@@ -194,7 +194,7 @@ def test_device_watchdog_eases_to_neutral_when_the_host_goes_quiet(  # type: ign
 def test_more_than_two_boards(tiny_spec, tmp_path: Path, executable: Path) -> None:  # type: ignore[no-untyped-def]
     import dataclasses
 
-    from facekit.design.actuators import ServoChannel
+    from facekit.spec.servo import ServoChannel
 
     neck = dataclasses.replace(tiny_spec.actuators[3], channel=ServoChannel(3, 2))  # channel 50
     spec = dataclasses.replace(tiny_spec, actuators=(*tiny_spec.actuators[:3], neck))

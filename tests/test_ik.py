@@ -11,13 +11,13 @@ import pytest
 from scipy.optimize import minimize
 
 from facekit.arkit import BLENDSHAPE_NAMES
-from facekit.design.actuators import Coupling
 from facekit.errors import InvalidChoiceError, RuntimeLayerError, SafetyError
 from facekit.kinematics import skin_displacements
 from facekit.runtime import RobotDecoder, Simulator, SkinModel, build_ik
 from facekit.runtime.ik import BoxQP
-from facekit.runtime.transmissions import Transmissions
 from facekit.spec import load_spec
+from facekit.spec.actuators import Coupling
+from facekit.spec.transmissions import Transmissions
 
 
 def _rotating_spec(spec):  # type: ignore[no-untyped-def]

@@ -8,7 +8,6 @@ from typing import Any
 import numpy as np
 import pytest
 
-from facekit.design.control_points import CONTROL_POINT_GROUPS, normal_aligned_frame
 from facekit.design.layout import POINT_KEYS, TOP_KEYS, Layout, load_layout, parse_layout
 from facekit.design.mesh_graph import vertex_normals
 from facekit.design.placement import (
@@ -21,6 +20,7 @@ from facekit.design.placement import (
 )
 from facekit.errors import InvalidChoiceError, LayoutError
 from facekit.rig import FaceRig, load_default_face
+from facekit.spec.control_points import CONTROL_POINT_GROUPS, normal_aligned_frame
 
 
 @pytest.fixture(scope="module")

@@ -5,14 +5,9 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from facekit.design.control_points import (
-    CONTROL_POINT_GROUPS,
-    GROUP_REGIONS,
-    PAPER_BUDGET,
-    ControlPoint,
-)
 from facekit.design.mesh_graph import connected_parts
 from facekit.design.placement import (
+    PAPER_BUDGET,
     JointPart,
     find_eyeballs,
     find_jaw,
@@ -25,6 +20,11 @@ from facekit.design.placement import (
 from facekit.errors import DesignError, LayoutError
 from facekit.kinematics import exp_so3
 from facekit.rig import FaceRig, default_face, load_default_face
+from facekit.spec.control_points import (
+    CONTROL_POINT_GROUPS,
+    GROUP_REGIONS,
+    ControlPoint,
+)
 
 
 @pytest.fixture(scope="module")

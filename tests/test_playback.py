@@ -15,8 +15,8 @@ from facekit.arkit import BLENDSHAPE_NAMES
 from facekit.errors import RuntimeLayerError, SafetyError, SpeechError
 from facekit.io.backends import ServoFrame, SimBackend
 from facekit.io.coefficients import CoefficientSequence, read_coefficients
-from facekit.runtime.playback import CommandPulses, Player, SoundDeviceAudio
-from facekit.runtime.transmissions import Transmissions
+from facekit.runtime.playback import Player, SoundDeviceAudio
+from facekit.spec.transmissions import Transmissions
 
 JAW = BLENDSHAPE_NAMES.index("jawOpen")
 SMILE = BLENDSHAPE_NAMES.index("mouthSmileLeft")
@@ -267,17 +267,6 @@ def test_audio_latency_delays_the_frames(tiny_spec) -> None:  # type: ignore[no-
     make_player(tiny_spec, clock, backend, settle_s=0.2).play(speech_like(), audio=SlowSpeaker())
     assert backend.wall[5] == pytest.approx(SlowSpeaker.started + 0.12)
     np.testing.assert_allclose(np.diff(backend.wall[5:55]), 0.04, atol=1e-9)
-
-
-def test_command_pulses_match_each_actuator(tiny_spec) -> None:  # type: ignore[no-untyped-def]
-    pulses = CommandPulses(tiny_spec)
-    rng = np.random.default_rng(0)
-    for _ in range(20):
-        commands = rng.uniform(-1.2, 1.2, len(tiny_spec.actuators))
-        expected = [
-            float(a.pulse_us(c)) for a, c in zip(tiny_spec.actuators, commands, strict=True)
-        ]
-        np.testing.assert_allclose(pulses(commands), expected, rtol=0, atol=1e-9)
 
 
 def test_settle_validation(tiny_spec) -> None:  # type: ignore[no-untyped-def]

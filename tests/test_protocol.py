@@ -24,10 +24,10 @@ from facekit.io.protocol import (
     decode_status,
     encode_frame,
     estop_payload,
-    pulse_limits,
     set_limits_payload,
     set_pulses_payload,
 )
+from facekit.spec import PulseMap
 
 
 def test_crc_check_value() -> None:
@@ -137,12 +137,17 @@ def test_decode_status_and_hello() -> None:
 
 def test_channel_limits_from_spec(tiny_spec) -> None:  # type: ignore[no-untyped-def]
     limits = channel_limits(tiny_spec)
+    wire = PulseMap.from_spec(tiny_spec).wire_limits
     assert sorted(limits) == [a.channel.index for a in tiny_spec.actuators]
-    for actuator in tiny_spec.actuators:
+    for a, actuator in enumerate(tiny_spec.actuators):
         record = limits[actuator.channel.index]
+        assert (record.min_us, record.max_us, record.neutral_us) == (
+            wire.low[a],
+            wire.high[a],
+            wire.neutral[a],
+        )
         low, high = sorted(float(actuator.pulse_us(u)) for u in (actuator.lower, actuator.upper))
         assert low <= record.min_us <= record.neutral_us <= record.max_us <= high
         assert record.max_us - record.min_us >= high - low - 2
-        assert (record.min_us, record.max_us, record.neutral_us) == pulse_limits(actuator)
         # 0.12 s / 60 deg at ~11 us/deg: thousands of us/s
         assert 1000 < record.slew_us_per_s <= 0xFFFF

@@ -10,7 +10,7 @@ import pytest
 from facekit.arkit import BLENDSHAPE_NAMES
 from facekit.errors import RuntimeLayerError, SafetyError
 from facekit.runtime import SafetyGuard, check_coefficients
-from facekit.runtime.transmissions import Transmissions
+from facekit.spec.transmissions import Transmissions
 
 
 def _assert_safe(spec, outputs, previous) -> None:  # type: ignore[no-untyped-def]

@@ -7,7 +7,6 @@ from typing import NamedTuple
 import numpy as np
 import pytest
 
-from facekit.design.control_points import ControlPoint, normal_aligned_frame
 from facekit.design.influences import Influences
 from facekit.design.mesh_graph import mesh_edges, vertex_normals
 from facekit.design.placement import place_control_points
@@ -15,6 +14,7 @@ from facekit.design.skinning import WEIGHT_SOLVERS, build_influences, solve_weig
 from facekit.errors import DesignError, InvalidChoiceError
 from facekit.kinematics import exp_so3, skin_displacements
 from facekit.rig import FaceRig, default_face, load_default_face
+from facekit.spec.control_points import ControlPoint, normal_aligned_frame
 
 
 class Placed(NamedTuple):

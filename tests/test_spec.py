@@ -10,9 +10,9 @@ import numpy as np
 import pytest
 import yaml
 
-from facekit.design.actuators import Coupling
 from facekit.errors import OutputError, SpecError
-from facekit.spec import load_spec, save_spec
+from facekit.spec import ServoChannel, load_spec, save_spec
+from facekit.spec.actuators import Coupling
 
 
 def _assert_specs_equal(a, b) -> None:  # type: ignore[no-untyped-def]
@@ -151,6 +151,27 @@ def test_hand_edited_wrong_value_names_the_field(
     folder = _edit(tmp_path, tiny_spec, change)
     with pytest.raises(SpecError, match="field " + re.escape(field)):
         load_spec(folder)
+
+
+@pytest.mark.parametrize(
+    ("key", "value", "message"),
+    [
+        ("board", 9, r"field actuators\[1\]\.servo\.board: servo board 9 is not in 0\.\.3 "),
+        ("board", -1, r"field actuators\[1\]\.servo\.board: servo board -1 is not in 0\.\.3"),
+        ("channel", 16, r"field actuators\[1\]\.servo\.channel: servo channel 16 is not in 0\.\.15"),
+        ("board", "two", r"field actuators\[1\]\.servo\.board: must be an integer"),
+    ],
+)  # fmt: skip
+def test_a_servo_the_hardware_lacks_is_refused_on_load(
+    tiny_spec, tmp_path: Path, key: str, value: object, message: str
+) -> None:  # type: ignore[no-untyped-def]
+    folder = _edit(
+        tmp_path, tiny_spec, lambda d: d["actuators"][1]["servo"].__setitem__(key, value)
+    )
+    with pytest.raises(SpecError, match=message):
+        load_spec(folder)
+    with pytest.raises(SpecError, match="servo board 9 is not in 0..3"):
+        dataclasses.replace(tiny_spec.actuators[1], channel=ServoChannel(9, 0))
 
 
 def test_unknown_group_lists_valid_choices(tiny_spec, tmp_path: Path) -> None:

@@ -21,9 +21,10 @@ import numpy as np
 from numpy.typing import NDArray
 
 from ..errors import DesignError
+from ..spec.actuators import Actuator, Coupling
+from ..spec.control_points import ControlPoint
+from ..spec.servo import ServoCalibration, ServoChannel
 from ..tolerances import RANGE_CROSSING_TIME_S, SERVO_SECONDS_PER_60_DEG
-from .actuators import CHANNELS_PER_BOARD, Actuator, Coupling, ServoCalibration, ServoChannel
-from .control_points import ControlPoint
 from .influences import Influences, skin_jacobian_from_influences
 
 FloatArray = NDArray[np.float64]
@@ -380,7 +381,7 @@ def build_actuators(
                 transmission="linkage" if joint else "rocker",
                 lever_mm=float(lever_mm),
                 half_range_deg=float(half_range),
-                channel=ServoChannel(a // CHANNELS_PER_BOARD, a % CHANNELS_PER_BOARD),
+                channel=ServoChannel.from_index(a),
                 calibration=_calibration(
                     half_range, float(lower[a]), float(upper[a]), 1 if a % 2 == 0 else -1
                 ),
@@ -403,7 +404,7 @@ def build_actuators(
                     transmission="linkage",
                     lever_mm=20.0,
                     half_range_deg=range_deg,
-                    channel=ServoChannel(index // CHANNELS_PER_BOARD, index % CHANNELS_PER_BOARD),
+                    channel=ServoChannel.from_index(index),
                     calibration=_calibration(range_deg, -1.0, 1.0, 1),
                 )
             )

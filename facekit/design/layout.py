@@ -31,7 +31,12 @@ import yaml
 
 from ..errors import LayoutError
 from ..rig.face_rig import FaceRig
-from .control_points import CONTROL_POINT_GROUPS, JOINT_GROUPS, ControlPoint, normal_aligned_frame
+from ..spec.control_points import (
+    CONTROL_POINT_GROUPS,
+    JOINT_GROUPS,
+    ControlPoint,
+    normal_aligned_frame,
+)
 from .mesh_graph import vertex_normals
 from .placement import (
     EYEBALL_ROTATION_DEG,

@@ -32,6 +32,12 @@ from ..arkit import REGIONS, region_of
 from ..errors import DesignError, require_choice
 from ..kinematics import skin_displacements
 from ..rig.face_rig import FaceRig
+from ..spec.control_points import (
+    MAX_ROTATION_DEG,
+    MAX_TRANSLATION_MM,
+    ControlPoint,
+    stack_control_points,
+)
 from ..spec.model import RobotSpec
 from ..threads import one_blas_thread
 from ..tolerances import MOVED_VERTEX_THRESHOLD
@@ -44,7 +50,6 @@ from .actuation import (
     normalise_directions,
     skin_metrics,
 )
-from .control_points import MAX_ROTATION_DEG, MAX_TRANSLATION_MM, ControlPoint, stack_control_points
 from .influences import Influences
 from .layout import Layout
 from .placement import place_control_points, validate_budget

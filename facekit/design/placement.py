@@ -23,19 +23,23 @@ from numpy.typing import NDArray
 from ..arkit import region_of
 from ..errors import DesignError, LayoutError
 from ..rig.face_rig import FaceRig
-from ..tolerances import MOVED_VERTEX_THRESHOLD
-from .control_points import (
+from ..spec.control_points import (
     CONTROL_POINT_GROUPS,
     GROUP_REGIONS,
     JOINT_GROUPS,
-    PAPER_BUDGET,
     ControlPoint,
     normal_aligned_frame,
 )
+from ..tolerances import MOVED_VERTEX_THRESHOLD
 from .mesh_graph import connected_parts, vertex_normals
 from .rigid_fit import RigidMotion, common_pivot, fit_rigid_motion, rotation_axis
 
 FloatArray = NDArray[np.float64]
+
+#: The paper's 21 control points per group.
+PAPER_BUDGET: dict[str, int] = {
+    "brow": 4, "eyelid": 4, "eyeball": 2, "nose": 2, "cheek": 2, "mouth": 6, "jaw": 1,
+}  # fmt: skip
 
 #: Translation bounds of a freshly placed skin handle: this multiple of the largest motion any
 #: blendshape asks of its vertex, clamped to a range [mm]; actuation tightens them later.

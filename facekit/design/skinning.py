@@ -18,8 +18,8 @@ from numpy.typing import NDArray
 
 from ..errors import DesignError, require_choice
 from ..rig.face_rig import FaceRig
+from ..spec.control_points import ControlPoint
 from ..tolerances import MOVED_VERTEX_THRESHOLD
-from .control_points import ControlPoint
 from .influences import Influences, slot_motion
 from .mesh_graph import edge_length_graph, geodesic_distances, mesh_edges
 

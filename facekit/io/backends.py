@@ -11,7 +11,7 @@ commands, the pulses they map to and the coefficients they came from) and is cho
   twin (format in ``docs/protocol.md``).
 
 Whatever a caller passes, a backend never emits a pulse outside the actuator's limits
-(:func:`facekit.io.protocol.pulse_limits`): it clamps, counts the clamp and reports it.
+(:meth:`facekit.spec.pulses.PulseMap.to_wire`): it clamps, counts the clamp and reports it.
 """
 
 from __future__ import annotations
@@ -27,10 +27,11 @@ import numpy as np
 from numpy.typing import NDArray
 
 from ..arkit import BLENDSHAPE_NAMES, live_link_csv_name
-from ..errors import OutputError, SafetyError, ServoIOError, require_choice
-from ..spec import RobotSpec
+from ..errors import OutputError, ServoIOError, require_choice
+from ..spec.model import RobotSpec
+from ..spec.pulses import PulseMap
 from .coefficients import LIVELINK_HEADER, livelink_row
-from .protocol import DeviceStatus, pulse_limits
+from .protocol import DeviceStatus
 
 #: Backend names accepted by :func:`create_backend`.
 BACKENDS: tuple[str, ...] = ("sim", "serial", "livelink")
@@ -105,36 +106,6 @@ class ServoBackend(Protocol):
         """Release the hardware or output; safe to call twice."""
 
 
-class PulseLimits(NamedTuple):
-    """Integer pulse limits [us] of a spec's actuators, (A,) each."""
-
-    low: NDArray[np.int64]
-    high: NDArray[np.int64]
-    neutral: NDArray[np.int64]
-
-    @classmethod
-    def from_spec(cls, spec: RobotSpec) -> PulseLimits:
-        rows = np.array([pulse_limits(a) for a in spec.actuators], dtype=np.int64).reshape(-1, 3)
-        return cls(rows[:, 0], rows[:, 1], rows[:, 2])
-
-    def clamp(self, pulses_us: FloatArray) -> tuple[NDArray[np.int64], int]:
-        """Round to integer microseconds and clamp; returns (pulses, how many were clamped).
-
-        Raises:
-            SafetyError: wrong shape or a non-finite pulse (nothing may be sent then).
-        """
-        pulses = np.asarray(pulses_us, dtype=np.float64)
-        if pulses.shape != self.low.shape:
-            raise SafetyError(f"pulses must have shape {self.low.shape}, got {pulses.shape}")
-        if not np.all(np.isfinite(pulses)):
-            raise SafetyError("refusing to send non-finite servo pulses")
-        safe = np.clip(np.rint(pulses).astype(np.int64), self.low, self.high)
-        # the limits are rounded inwards: a pulse within half a microsecond of one is not an
-        # excursion, just rounding (IK often sits exactly on a command limit)
-        beyond = (pulses < self.low - 0.5) | (pulses > self.high + 0.5)
-        return safe, int(np.count_nonzero(beyond))
-
-
 class BaseBackend:
     """Shared bookkeeping: limits, counters, reported problems, context management.
 
@@ -148,7 +119,7 @@ class BaseBackend:
 
     def __init__(self, spec: RobotSpec, *, on_event: Callable[[str], None] | None = None) -> None:
         self.spec = spec
-        self.limits = PulseLimits.from_spec(spec)
+        self.pulse_map = PulseMap.from_spec(spec)
         self.on_event = on_event
         self.frames_sent = 0
         self.frames_dropped = 0
@@ -165,7 +136,7 @@ class BaseBackend:
 
     def safe_pulses(self, frame: ServoFrame) -> NDArray[np.int64]:
         """The frame's pulses, clamped to the limits (a clamp is counted and reported)."""
-        pulses, clamped = self.limits.clamp(frame.pulses_us)
+        pulses, clamped = self.pulse_map.to_wire(frame.pulses_us)
         if clamped:
             self.clamped += clamped
             self.report(f"{self.name}: clamped {clamped} pulse(s) to the calibrated limits")

@@ -7,8 +7,8 @@ through a :class:`CalibrationLink`: :class:`SerialLink` (the real board, via
 
 While calibrating, every channel may move inside an *envelope*: its current calibrated
 pulse range widened by ``widen_us`` (the firmware is given the envelope as its limits, so it
-clamps too), never outside :data:`facekit.io.protocol.PULSE_FLOOR_US` ..
-:data:`facekit.io.protocol.PULSE_CEILING_US`. A move is at most ``max_step_us`` at a time and
+clamps too), never outside :data:`facekit.spec.servo.PULSE_FLOOR_US` ..
+:data:`facekit.spec.servo.PULSE_CEILING_US`. A move is at most ``max_step_us`` at a time and
 the firmware slews at ``slew_us_per_s``, so a typo cannot slam a servo into its end stop.
 """
 
@@ -19,10 +19,11 @@ import os
 from collections.abc import Callable
 from typing import NamedTuple, Protocol
 
-from ..design.actuators import Actuator, ServoCalibration
 from ..errors import FacekitError, ServoIOError
 from ..spec import RobotSpec, save_spec
-from .protocol import PULSE_CEILING_US, PULSE_FLOOR_US, ChannelLimits
+from ..spec.actuators import Actuator
+from ..spec.servo import PULSE_CEILING_US, PULSE_FLOOR_US, ServoCalibration
+from .protocol import ChannelLimits
 
 #: Default widening of a channel's calibrated range while calibrating it [us].
 WIDEN_US = 200

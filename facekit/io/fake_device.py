@@ -35,7 +35,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from ..errors import ServoIOError, require_choice
-from .protocol import MAX_CHANNELS
+from ..spec.servo import MAX_CHANNELS
 
 #: The repository's firmware folder (sources are not installed with the package).
 FIRMWARE_DIR = Path(__file__).resolve().parents[2] / "firmware"

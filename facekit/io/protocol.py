@@ -10,30 +10,25 @@ little-endian, CRC-16/CCITT-FALSE over everything after the two sync bytes.
 
 from __future__ import annotations
 
-import math
 import struct
 from collections.abc import Mapping, Sequence
 from enum import IntEnum, IntFlag
 from typing import NamedTuple
 
-import numpy as np
-from numpy.typing import NDArray
-
-from ..design.actuators import Actuator
 from ..errors import ServoIOError
-from ..spec import RobotSpec
+from ..spec.model import RobotSpec
+from ..spec.pulses import PulseMap
+from ..spec.servo import MAX_CHANNELS, PULSE_CEILING_US, PULSE_FLOOR_US
 
 SYNC = b"\xfa\xce"
 PROTOCOL_VERSION = 1
-#: Most channels the protocol addresses: four PCA9685 boards of 16. A device says in its
-#: HELLO_REPLY how many it drives (the sketch's default: two boards, 32).
-MAX_CHANNELS = 64
+#: The protocol addresses :data:`~facekit.spec.servo.MAX_CHANNELS` channels (four PCA9685
+#: boards of 16); a device says in its HELLO_REPLY how many it drives (the sketch's default: two
+#: boards, 32). Pulses stay inside :data:`~facekit.spec.servo.PULSE_FLOOR_US` ..
+#: :data:`~facekit.spec.servo.PULSE_CEILING_US`, the firmware's absolute envelope.
 MAX_PAYLOAD = 200
 HEADER_SIZE = 8
 CRC_SIZE = 2
-#: Absolute pulse envelope [us] the firmware never leaves, whatever the limits say.
-PULSE_FLOOR_US = 400
-PULSE_CEILING_US = 2600
 #: Per-message channel-range record sizes.
 LIMIT_RECORD_SIZE = 8
 
@@ -331,31 +326,19 @@ def decode_hello(payload: bytes) -> DeviceHello:
 # --------------------------------------------------------------------------- from a spec
 
 
-def pulse_limits(actuator: Actuator) -> tuple[int, int, int]:
-    """Integer (min, max, neutral) pulses [us] an actuator may receive: the pulses at its
-    command limits, rounded inwards, so that the firmware's clamp is never looser than the host's.
-    """
-    ends = sorted(float(actuator.pulse_us(u)) for u in (actuator.lower, actuator.upper))
-    neutral = float(actuator.pulse_us(0.0))
-    low, high = math.ceil(ends[0] - 1e-9), math.floor(ends[1] + 1e-9)
-    return low, high, min(max(round(neutral), low), high)
-
-
 def channel_limits(spec: RobotSpec) -> dict[int, ChannelLimits]:
     """Firmware limits for every actuator of a spec, keyed by global channel number.
 
-    Slew: the servo model's top speed in pulse units (deg/s x us/deg), at most 65535 us/s.
+    Pulses: the spec's wire limits (:attr:`facekit.spec.pulses.PulseMap.wire_limits`, the
+    pulses at the command limits rounded inwards). Slew: the servo model's top speed in pulse
+    units (deg/s x us/deg), at most 65535 us/s.
     """
+    wire = PulseMap.from_spec(spec).wire_limits
     limits = {}
-    for actuator in spec.actuators:
-        low, high, neutral = pulse_limits(actuator)
+    for a, actuator in enumerate(spec.actuators):
+        low, high, neutral = int(wire.low[a]), int(wire.high[a]), int(wire.neutral[a])
         slew = spec.servo_model.degrees_per_second * actuator.calibration.microseconds_per_degree
         limits[_check_channel(actuator.channel.index)] = ChannelLimits(
             low, high, neutral, min(int(slew), 0xFFFF)
         ).check(actuator.channel.index)
     return limits
-
-
-def round_pulses(pulses_us: NDArray[np.float64]) -> NDArray[np.int64]:
-    """Pulses [us] rounded to the integer microseconds the protocol carries."""
-    return np.rint(np.asarray(pulses_us, dtype=np.float64)).astype(np.int64)

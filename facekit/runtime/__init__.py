@@ -23,7 +23,6 @@ if TYPE_CHECKING:
     from .skin_model import SkinModel
     from .smoothing import CausalSmoother, smooth_offline
     from .tracking import TrackingReport, validate_tracking
-    from .transmissions import Transmissions
 
 _EXPORTS: dict[str, str] = {
     "RobotDecoder": "decoder",
@@ -41,7 +40,6 @@ _EXPORTS: dict[str, str] = {
     "smooth_offline": "smoothing",
     "TrackingReport": "tracking",
     "validate_tracking": "tracking",
-    "Transmissions": "transmissions",
 }
 
 __all__ = [
@@ -56,7 +54,6 @@ __all__ = [
     "Simulator",
     "SkinModel",
     "TrackingReport",
-    "Transmissions",
     "build_ik",
     "check_coefficients",
     "smooth_offline",

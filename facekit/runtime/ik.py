@@ -40,11 +40,11 @@ from ..arkit import VERTEX_REGIONS
 from ..errors import RuntimeLayerError, require_choice
 from ..kinematics import skew
 from ..spec.model import RobotSpec
+from ..spec.transmissions import Transmissions
 from ..threads import one_blas_thread
 from .decoder import coefficient_columns
 from .safety import COEFFICIENT_TOLERANCE, check_coefficients
 from .skin_model import SkinModel, remainder_gradient, rotation_terms
-from .transmissions import Transmissions
 
 FloatArray = NDArray[np.float64]
 

@@ -7,7 +7,8 @@ One control tick every ``1 / spec.control_rate_hz`` seconds of wall-clock time:
 2. :meth:`IKSolver.solve` turns them into actuator commands;
 3. :meth:`SafetyGuard.filter` clamps and slew-limits them (:meth:`SafetyGuard.idle` when a
    stream has no new frame: the watchdog holds, then eases to neutral);
-4. each actuator's calibration turns commands into pulses, and the backend sends them.
+4. the spec's :class:`~facekit.spec.pulses.PulseMap` turns commands into pulses, and the
+   backend sends them.
 
 The robot is brought to neutral before the first frame and eased back to neutral after the
 last one, also when playback is interrupted (Ctrl-C) or fails. An e-stop (:meth:`Player.estop`)
@@ -31,9 +32,9 @@ from ..errors import RuntimeLayerError, SpeechError
 from ..io.backends import BackendStatus, ServoBackend, ServoFrame
 from ..io.coefficients import CoefficientSequence, resample
 from ..spec.model import RobotSpec
+from ..spec.pulses import PulseMap
 from .ik import IKSolver, build_ik
 from .safety import SafetyGuard
-from .transmissions import Transmissions
 
 FloatArray = NDArray[np.float64]
 
@@ -112,22 +113,6 @@ class SoundDeviceAudio:
         self._sounddevice.stop()
 
 
-class CommandPulses:
-    """Vectorised commands (A,) -> pulses (A,) [us], the same as each ``Actuator.pulse_us``."""
-
-    def __init__(self, spec: RobotSpec) -> None:
-        self.transmissions = Transmissions.from_spec(spec)
-        calibrations = [a.calibration for a in spec.actuators]
-        self.neutral = np.array([c.neutral_pulse_us for c in calibrations])
-        self.gain = np.array([c.direction * c.microseconds_per_degree for c in calibrations])
-        self.low = np.array([c.min_pulse_us for c in calibrations])
-        self.high = np.array([c.max_pulse_us for c in calibrations])
-
-    def __call__(self, commands: FloatArray) -> FloatArray:
-        angles = self.transmissions.angle_deg(self.transmissions.clamp(commands))
-        return np.clip(self.neutral + self.gain * angles, self.low, self.high)
-
-
 class Player:
     """Plays coefficients on a robot through a backend, in real time.
 
@@ -165,7 +150,7 @@ class Player:
         self.clock = clock
         self.sleep = sleep
         self.on_event = on_event
-        self.pulses = CommandPulses(spec)
+        self.pulses = PulseMap.from_spec(spec)
         self._estop_request: bool | None = None
         self._lock = threading.Lock()
 
@@ -206,7 +191,7 @@ class Player:
         coefficients: FloatArray | None = None,
         head_pose: FloatArray | None = None,
     ) -> None:
-        frame = ServoFrame(play_s, commands, self.pulses(commands), coefficients, head_pose)
+        frame = ServoFrame(play_s, commands, self.pulses.pulses(commands), coefficients, head_pose)
         self.backend.send(frame)
 
     def _wait_until(self, target: float) -> float:

@@ -22,8 +22,8 @@ from numpy.typing import NDArray
 from ..arkit import BLENDSHAPE_NAMES
 from ..errors import SafetyError
 from ..spec.model import RobotSpec
+from ..spec.transmissions import Transmissions
 from .decoder import as_coefficients
-from .transmissions import Transmissions
 
 FloatArray = NDArray[np.float64]
 

@@ -23,8 +23,8 @@ from numpy.typing import NDArray
 
 from ..errors import RuntimeLayerError
 from ..spec.model import RobotSpec, ServoModel
+from ..spec.transmissions import Transmissions
 from .skin_model import SkinModel
-from .transmissions import Transmissions
 
 FloatArray = NDArray[np.float64]
 

@@ -20,10 +20,11 @@ import numpy as np
 import yaml
 
 from ..arkit import REGIONS, VERTEX_REGIONS, region_of
-from ..design.actuators import Actuator, Coupling, ServoCalibration, ServoChannel
-from ..design.control_points import ControlPoint
 from ..errors import FacekitError, OutputError, SpecError
-from .model import SPEC_VERSION, RobotSpec, ServoModel
+from .actuators import Actuator, Coupling
+from .control_points import ControlPoint
+from .model import SPEC_VERSION, RobotSpec
+from .servo import ServoCalibration, ServoChannel, ServoModel, check_board, check_channel
 
 #: libyaml's safe loader where PyYAML was built with it (several times faster), else PyYAML's.
 _SAFE_LOADER = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
@@ -323,13 +324,11 @@ def _actuator_from_yaml(fields: _Fields, data: Any, path: str) -> Actuator:
             ),
         ),
     )
-    channel = fields.build(
-        f"{path}.servo",
-        lambda: ServoChannel(
-            fields.integer(servo["board"], f"{path}.servo.board"),
-            fields.integer(servo["channel"], f"{path}.servo.channel"),
-        ),
-    )
+    board = fields.integer(servo["board"], f"{path}.servo.board")
+    number = fields.integer(servo["channel"], f"{path}.servo.channel")
+    fields.build(f"{path}.servo.board", lambda: check_board(board))
+    fields.build(f"{path}.servo.channel", lambda: check_channel(number))
+    channel = ServoChannel(board, number)
     return fields.build(
         path,
         lambda: Actuator(

@@ -12,43 +12,14 @@ import numpy as np
 from numpy.typing import NDArray
 
 from ..arkit import BLENDSHAPE_NAMES, VERTEX_REGIONS
-from ..design.actuators import Actuator
-from ..design.control_points import ControlPoint, stack_control_points
 from ..errors import SpecError
-from ..tolerances import CONTROL_RATE_HZ, SERVO_SECONDS_PER_60_DEG
+from ..tolerances import CONTROL_RATE_HZ
+from .actuators import Actuator
+from .control_points import ControlPoint, stack_control_points
+from .servo import ServoModel
 
 #: Version of the spec format this facekit writes and reads.
 SPEC_VERSION = 1
-
-
-@dataclass(frozen=True)
-class ServoModel:
-    """Servo dynamics used by the simulator.
-
-    Attributes:
-        seconds_per_60deg: no-load speed [s / 60 deg] (paper: 0.12).
-        time_constant_s: optional first-order lag [s]; 0 disables it.
-        delay_s: optional transport delay [s]; 0 disables it.
-    """
-
-    seconds_per_60deg: float = SERVO_SECONDS_PER_60_DEG
-    time_constant_s: float = 0.0
-    delay_s: float = 0.0
-
-    def __post_init__(self) -> None:
-        if not (np.isfinite(self.seconds_per_60deg) and self.seconds_per_60deg > 0):
-            raise SpecError(
-                f"servo_model.seconds_per_60deg must be > 0, got {self.seconds_per_60deg}"
-            )
-        for field_name in ("time_constant_s", "delay_s"):
-            value = getattr(self, field_name)
-            if not (np.isfinite(value) and 0.0 <= value <= 1.0):
-                raise SpecError(f"servo_model.{field_name} must be in [0, 1] s, got {value}")
-
-    @property
-    def degrees_per_second(self) -> float:
-        """Maximum servo speed [deg/s]."""
-        return 60.0 / self.seconds_per_60deg
 
 
 @dataclass(frozen=True)

@@ -34,7 +34,9 @@ extern "C" {
 #define FK_CRC_SIZE 2u
 #define FK_MAX_FRAME (FK_HEADER_SIZE + FK_MAX_PAYLOAD + FK_CRC_SIZE)
 
-/* Absolute pulse envelope [us]: nothing outside it is ever emitted, limits or not. */
+/* Absolute pulse envelope [us]: nothing outside it is ever emitted, limits or not. These and
+ * FK_MAX_CHANNELS are facekit/spec/servo.py's PULSE_FLOOR_US, PULSE_CEILING_US and MAX_CHANNELS
+ * (tests/test_servo.py compares them). */
 #define FK_PULSE_FLOOR_US 400u
 #define FK_PULSE_CEILING_US 2600u
 

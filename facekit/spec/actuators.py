@@ -1,4 +1,4 @@
-"""Actuators: servos that drive control points (or the neck), and their transmissions.
+"""Actuators: servos that drive control points (or the neck).
 
 An actuator's *command* ``u`` is dimensionless, 0 at neutral, limited to ``[lower, upper]``
 within ``[-1, 1]``. It moves its control point's local pose linearly by ``u * pose_per_unit``
@@ -6,13 +6,9 @@ within ``[-1, 1]``. It moves its control point's local pose linearly by ``u * po
 *couplings* (more tendons on the same horn, or handles mounted on the jaw it drives), each by
 its own ``u * pose_per_unit``: one servo then shapes a coordinated motion of several points,
 which is how a small servo budget reaches more of the face. The transmission turns ``u`` into
-a servo angle, the servo's calibration turns that angle into a PWM pulse width; both
-conversions live here so that the design, the runtime and the firmware protocol agree.
-
-Transmissions:
-    * ``pulley``: a tendon wound on a pulley of radius r; displacement = r * angle (linear).
-    * ``rocker``: a tendon on a rocker arm of length r; displacement = r * sin(angle).
-    * ``linkage``: the jaw's ball-joint linkage and the neck; pose linear in the angle.
+a servo angle (:mod:`facekit.spec.transmissions`), the servo's calibration turns that angle
+into a PWM pulse width (:mod:`facekit.spec.servo`); :mod:`facekit.spec.pulses` does both for
+every actuator at once, so that the design, the runtime and the firmware protocol agree.
 """
 
 from __future__ import annotations
@@ -23,94 +19,10 @@ import numpy as np
 from numpy.typing import NDArray
 
 from ..errors import SpecError, require_choice
+from .servo import ServoCalibration, ServoChannel
+from .transmissions import TRANSMISSIONS, command_from_angle, servo_angle_deg
 
 ACTUATOR_MODULES: tuple[str, ...] = ("face", "jaw", "neck")
-TRANSMISSIONS: tuple[str, ...] = ("pulley", "rocker", "linkage")
-
-#: Channels per PCA9685 board.
-CHANNELS_PER_BOARD = 16
-
-
-@dataclass(frozen=True)
-class ServoCalibration:
-    """Calibration of one hobby servo on a PCA9685 channel.
-
-    Attributes:
-        min_pulse_us: shortest pulse ever sent [us]; the servo's calibrated limit.
-        max_pulse_us: longest pulse ever sent [us].
-        neutral_pulse_us: pulse at the robot's neutral pose [us].
-        direction: +1 or -1, the sign between servo angle and pulse width.
-        angle_range_deg: servo rotation between ``min_pulse_us`` and ``max_pulse_us`` [deg].
-    """
-
-    min_pulse_us: float = 1000.0
-    max_pulse_us: float = 2000.0
-    neutral_pulse_us: float = 1500.0
-    direction: int = 1
-    angle_range_deg: float = 90.0
-
-    def __post_init__(self) -> None:
-        values = (self.min_pulse_us, self.max_pulse_us, self.neutral_pulse_us, self.angle_range_deg)
-        if not all(np.isfinite(v) for v in values):
-            raise SpecError(f"servo calibration values must be finite, got {values}")
-        if not (400.0 <= self.min_pulse_us < self.max_pulse_us <= 2600.0):
-            raise SpecError(
-                "servo calibration needs 400 <= min_pulse_us < max_pulse_us <= 2600 us, got "
-                f"{self.min_pulse_us}..{self.max_pulse_us}"
-            )
-        if not (self.min_pulse_us <= self.neutral_pulse_us <= self.max_pulse_us):
-            raise SpecError(
-                f"neutral_pulse_us {self.neutral_pulse_us} must lie in "
-                f"[{self.min_pulse_us}, {self.max_pulse_us}]"
-            )
-        if self.direction not in (1, -1):
-            raise SpecError(f"servo direction must be +1 or -1, got {self.direction}")
-        if not (0.0 < self.angle_range_deg <= 360.0):
-            raise SpecError(f"angle_range_deg must be in (0, 360], got {self.angle_range_deg}")
-
-    @property
-    def microseconds_per_degree(self) -> float:
-        """Pulse-width change per degree of servo rotation [us/deg]."""
-        return (self.max_pulse_us - self.min_pulse_us) / self.angle_range_deg
-
-    def pulse_us(self, angle_deg: NDArray[np.float64] | float) -> NDArray[np.float64]:
-        """Pulse widths [us] for servo angles relative to neutral [deg], clamped to the limits."""
-        pulse = (
-            self.neutral_pulse_us
-            + self.direction * np.asarray(angle_deg) * self.microseconds_per_degree
-        )
-        return np.clip(pulse, self.min_pulse_us, self.max_pulse_us)
-
-    def angle_deg(self, pulse_us: NDArray[np.float64] | float) -> NDArray[np.float64]:
-        """Servo angles relative to neutral [deg] for pulse widths [us]."""
-        return (
-            (np.asarray(pulse_us) - self.neutral_pulse_us)
-            * self.direction
-            / self.microseconds_per_degree
-        )
-
-
-@dataclass(frozen=True)
-class ServoChannel:
-    """Where a servo is wired: PCA9685 board index and channel on it."""
-
-    board: int
-    channel: int
-
-    def __post_init__(self) -> None:
-        if not (0 <= self.board < 62):
-            raise SpecError(
-                f"servo board index must be in 0..61 (PCA9685 addresses), got {self.board}"
-            )
-        if not (0 <= self.channel < CHANNELS_PER_BOARD):
-            raise SpecError(
-                f"servo channel must be in 0..{CHANNELS_PER_BOARD - 1}, got {self.channel}"
-            )
-
-    @property
-    def index(self) -> int:
-        """Global channel number: ``board * 16 + channel``."""
-        return self.board * CHANNELS_PER_BOARD + self.channel
 
 
 def _checked_pose(pose_per_unit: NDArray[np.float64], what: str) -> NDArray[np.float64]:
@@ -208,10 +120,7 @@ class Actuator:
         if not (np.isfinite(self.lever_mm) and self.lever_mm > 0.0):
             raise SpecError(f"actuator {self.name!r}: lever_mm must be > 0, got {self.lever_mm}")
         for limit in (self.lower, self.upper):
-            angle = float(self.servo_angle_deg(limit))
-            unclamped = self.calibration.neutral_pulse_us + (
-                self.calibration.direction * angle * self.calibration.microseconds_per_degree
-            )
+            unclamped = float(self.calibration.unclamped_pulse_us(self.servo_angle_deg(limit)))
             if not (
                 self.calibration.min_pulse_us - 1e-6
                 <= unclamped
@@ -237,16 +146,16 @@ class Actuator:
     def servo_angle_deg(self, command: NDArray[np.float64] | float) -> NDArray[np.float64]:
         """Servo angle from neutral [deg] for a command (clipped to the command limits)."""
         u = np.clip(np.asarray(command, dtype=np.float64), self.lower, self.upper)
-        if self.transmission == "rocker":
-            return np.degrees(np.arcsin(u * np.sin(np.radians(self.half_range_deg))))
-        return u * self.half_range_deg
+        return servo_angle_deg(u, self.half_range_deg, self.rocker)
 
     def command_from_angle(self, angle_deg: NDArray[np.float64] | float) -> NDArray[np.float64]:
-        """Inverse of :meth:`servo_angle_deg` (not clipped)."""
-        angle = np.asarray(angle_deg, dtype=np.float64)
-        if self.transmission == "rocker":
-            return np.sin(np.radians(angle)) / np.sin(np.radians(self.half_range_deg))
-        return angle / self.half_range_deg
+        """Inverse of :meth:`servo_angle_deg` (not clipped to the command limits)."""
+        return command_from_angle(angle_deg, self.half_range_deg, self.rocker)
+
+    @property
+    def rocker(self) -> bool:
+        """True if the transmission is a rocker arm (``u = sin(angle) / sin(half_range)``)."""
+        return self.transmission == "rocker"
 
     def pulse_us(self, command: NDArray[np.float64] | float) -> NDArray[np.float64]:
         """PWM pulse [us] for a command; always inside the calibrated limits."""

@@ -32,12 +32,6 @@ CONTROL_POINT_GROUPS: tuple[str, ...] = tuple(GROUP_REGIONS)
 #: Groups whose control points are rigid joints rather than skin handles.
 JOINT_GROUPS: tuple[str, ...] = ("eyeball", "jaw")
 
-#: The paper's 21 control points per group.
-PAPER_BUDGET: dict[str, int] = {
-    "brow": 4, "eyelid": 4, "eyeball": 2, "nose": 2, "cheek": 2, "mouth": 6, "jaw": 1,
-}  # fmt: skip
-
-
 #: Largest B6DOF bounds a control point may have, per local axis [deg] and [mm].
 MAX_ROTATION_DEG = 90.0
 MAX_TRANSLATION_MM = 100.0
