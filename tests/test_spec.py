@@ -170,7 +170,7 @@ def test_a_servo_the_hardware_lacks_is_refused_on_load(
     )
     with pytest.raises(SpecError, match=message):
         load_spec(folder)
-    with pytest.raises(SpecError, match="servo board 9 is not in 0..3"):
+    with pytest.raises(SpecError, match=r"servo board 9 is not in 0\.\.3"):
         dataclasses.replace(tiny_spec.actuators[1], channel=ServoChannel(9, 0))
 
 
