@@ -72,7 +72,8 @@ def linear_capacity_bound(rig_path: Path, degrees_of_freedom: int) -> dict:
     """
     import numpy as np
 
-    from facekit.design.optimise import DesignOptions, blendshape_loss_weights
+    from facekit.design.loss_weights import blendshape_loss_weights
+    from facekit.design.options import DesignOptions
     from facekit.design.validation import motion_space_report
     from facekit.rig.loading import load_rig
 

@@ -17,7 +17,7 @@ from facekit.design.actuation import (
     normalise_directions,
     servo_travel_deg,
 )
-from facekit.design.optimise import fit_mapping_into_bounds, reach_hull
+from facekit.design.reach import fit_mapping_into_bounds, reach_hull
 from facekit.errors import DesignError
 from facekit.spec.control_points import ControlPoint
 

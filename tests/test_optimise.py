@@ -6,20 +6,18 @@ import numpy as np
 import pytest
 
 from facekit.design.layout import parse_layout
-from facekit.design.optimise import (
+from facekit.design.loss_weights import (
     REGION_EMPHASIS,
     REGION_EMPHASIS_MAX,
     REGION_EMPHASIS_STEP,
     REGION_GOAL_MARGIN,
-    DesignOptions,
     blendshape_loss_weights,
-    build_design_problem,
-    design_robot,
     far_skin_ramp,
     raise_region_emphasis,
-    solve_design,
     still_skin_weights,
 )
+from facekit.design.optimise import build_design_problem, design_robot, solve_design
+from facekit.design.options import DesignOptions
 from facekit.errors import DesignError, InvalidChoiceError
 from facekit.kinematics import skin_displacements
 from facekit.rig import load_default_face

@@ -11,7 +11,8 @@ import pytest
 from facekit.arkit import BLENDSHAPE_NAMES, suffix_name
 from facekit.errors import InvalidChoiceError, OutputError, RigError
 from facekit.rig import FaceRig, load_rig, save_rig_npz, save_rig_obj_folder
-from facekit.rig.loading import detect_units, read_obj
+from facekit.rig.obj import read_obj
+from facekit.rig.units import detect_units
 
 
 def small_rig(names: tuple[str, ...] = ("eyeBlinkLeft", "jawOpen", "mouthSmileLeft")) -> FaceRig:

@@ -80,7 +80,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
 def parse_region_emphasis(items: list[str]) -> dict[str, float]:
     """``["brow=3", ...]`` on top of the default emphasis; a facekit error names a bad item."""
     from ..arkit import REGIONS
-    from ..design.optimise import REGION_EMPHASIS
+    from ..design.loss_weights import REGION_EMPHASIS
     from ..errors import DesignError
 
     emphasis = dict(REGION_EMPHASIS)

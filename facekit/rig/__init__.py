@@ -5,7 +5,9 @@ from __future__ import annotations
 from typing import TYPE_CHECKING, Any
 
 from .face_rig import FaceRig
-from .loading import load_rig, save_rig_npz, save_rig_obj_folder
+from .loading import load_rig
+from .npz import save_rig_npz
+from .obj import save_rig_obj_folder
 from .regions import label_vertex_regions
 
 if TYPE_CHECKING:

@@ -644,7 +644,7 @@ def _mirror_check(rig: FaceRig) -> float:
 
 def main(argv: Sequence[str] | None = None, write: Callable[[str], object] = print) -> int:
     """``python -m facekit.rig.default_face --out meshes/default_face``."""
-    from .loading import save_rig_obj_folder
+    from .obj import save_rig_obj_folder
 
     parser = argparse.ArgumentParser(
         prog="python -m facekit.rig.default_face",

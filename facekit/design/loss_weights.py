@@ -1,0 +1,162 @@
+"""The optimiser's loss weights: per blendshape (size, region balance, emphasis) and per vertex.
+
+The loss is the paper's: squared vertex error plus ``mouth_weight`` times the mouth vertices'
+squared error, each blendshape scaled by its own size (floored) so small shapes count too and
+balanced across regions; skin a shape leaves still weighs less next to the skin it moves and
+as much far from it. The command rounds raise the emphasis of regions behind their goal
+(:func:`raise_region_emphasis`).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+
+import numpy as np
+from numpy.typing import NDArray
+
+from ..arkit import region_of
+from ..rig.face_rig import FaceRig
+from ..tolerances import MOVED_VERTEX_THRESHOLD
+from .options import DesignOptions
+
+FloatArray = NDArray[np.float64]
+
+
+#: A shape's loss weight is divided by its region's shape count to this power: 0 would let the
+#: mouth's 23 shapes drown the nose's 2 in the per-region medians, 1/2 (every region alike)
+#: starves the large mouth and eye shapes that make up most of the overall error [-].
+REGION_BALANCE_EXPONENT = 0.25
+#: Default extra loss weight per region (others: 1), for regions of small shapes whose
+#: few handles serve several of them: without it FLAME's brow median is 0.25, its nose 0.28
+#: (docs/design.md, "Skin far from a shape") [-].
+REGION_EMPHASIS: dict[str, float] = {"brow": 2.0, "nose": 1.5, "cheek": 1.2}
+
+
+def blendshape_loss_weights(
+    rig: FaceRig, floor_mm: float, emphasis: Mapping[str, float] | None = None
+) -> FloatArray:
+    """Per-blendshape loss weights: 1 / size (floored), balanced across regions.
+
+    Validation takes the median per region, so a region with few shapes (nose: 2) must not be
+    drowned by one with many (mouth: 23): each shape is also divided by its region's shape
+    count to the power :data:`REGION_BALANCE_EXPONENT`, and multiplied by its region's
+    ``emphasis`` (default :data:`REGION_EMPHASIS`; regions not named: 1).
+
+    Args:
+        rig: the face rig.
+        floor_mm: sizes below this count as this [mm].
+        emphasis: region -> extra weight.
+
+    Returns:
+        (B,) weights, the largest 1.
+    """
+    emphasis = REGION_EMPHASIS if emphasis is None else emphasis
+    regions = [region_of(n) for n in rig.blendshape_names]
+    weights = []
+    for displacement, region in zip(rig.displacements, regions, strict=True):
+        magnitude = np.linalg.norm(displacement, axis=1)
+        moved = magnitude > MOVED_VERTEX_THRESHOLD
+        rms = float(np.sqrt(np.mean(magnitude[moved] ** 2))) if moved.any() else 0.0
+        balance = regions.count(region) ** REGION_BALANCE_EXPONENT
+        weights.append(emphasis.get(region, 1.0) / max(rms, floor_mm * 1e-3) / balance)
+    array = np.array(weights)
+    return array / array.max()
+
+
+def still_skin_weights(shape_weights: FloatArray, largest: float, floor: float) -> FloatArray:
+    """(B,) weight of the skin each blendshape leaves still, relative to the skin it moves.
+
+    A blendshape's loss is scaled by its shape weight ``s_b`` (about 1 / its size), so its own
+    motion counts as a relative error, as the per-region medians measure it. Skin it should
+    leave still but drags along counts in the overall error in millimetres, whatever the
+    shape's size: weighting it ``largest * (min s / s_b)^2`` gives it the same absolute weight
+    in every shape's loss, down to ``floor``. (docs/design.md, "Skin far from a shape", has
+    what this and single weights measured on FLAME.)
+
+    Args:
+        shape_weights: (B,) loss weight per blendshape (> 0).
+        largest: the weight for the blendshape of least shape weight [-].
+        floor: the least weight (at most ``largest``) [-].
+    """
+    return np.clip(largest * (shape_weights.min() / shape_weights) ** 2, min(floor, largest), 1.0)
+
+
+def far_skin_ramp(
+    neutral: FloatArray, moved: NDArray[np.bool_], start: float, end: float
+) -> FloatArray:
+    """(B, U) how far each vertex lies from the skin each blendshape moves, as a 0..1 ramp.
+
+    0 within ``start`` of the nearest vertex blendshape b moves, 1 beyond ``end``, linear
+    between. Skin near a moving region follows it wherever the skinning weights fall off
+    smoothly, so it may spill; skin far from it only moves when a servo or a coupling drags a
+    distant control point along, which a robot can avoid (docs/design.md, "Skin far from a
+    shape").
+
+    Args:
+        neutral: (U, 3) metres.
+        moved: (B, U) the vertices each blendshape moves.
+        start, end: ramp distances (0 <= start < end) [m].
+    """
+    from scipy.spatial import cKDTree
+
+    ramp = np.zeros(moved.shape)
+    for b, mask in enumerate(moved):
+        if mask.any():
+            distance, _ = cKDTree(neutral[mask]).query(neutral)
+            ramp[b] = np.clip((distance - start) / (end - start), 0.0, 1.0)
+    return ramp
+
+
+#: The command rounds aim each region's median relative error this far under the goal [-].
+REGION_GOAL_MARGIN = 0.9
+#: Most a region's emphasis grows in one round, and in all [-].
+REGION_EMPHASIS_STEP = 2.0
+REGION_EMPHASIS_MAX = 4.0
+
+
+def raise_region_emphasis(
+    medians: Mapping[str, float], emphasis: Mapping[str, float], goal: float
+) -> dict[str, float]:
+    """Per-region multipliers of the blendshapes' loss weights for the next round.
+
+    A region whose median relative error exceeds ``goal * REGION_GOAL_MARGIN`` gets its
+    emphasis raised by the squared ratio (the loss weights are squared in the loss, so its
+    shapes count about ``ratio^4`` more), at most :data:`REGION_EMPHASIS_STEP` per round and
+    :data:`REGION_EMPHASIS_MAX` in all; the others keep theirs. Emphasis only grows: lowering
+    a region that meets its goal would give its share to regions that already fail.
+
+    Args:
+        medians: region -> median relative error now [-].
+        emphasis: region -> current multiplier (missing: 1).
+        goal: the median relative error each region should stay under [-].
+    """
+    aim = goal * REGION_GOAL_MARGIN
+    out = dict(emphasis)
+    for region, median in medians.items():
+        current = out.get(region, 1.0)
+        growth = min(REGION_EMPHASIS_STEP, max(1.0, (median / aim) ** 2))
+        out[region] = min(REGION_EMPHASIS_MAX, current * growth)
+    return out
+
+
+def vertex_loss_weights(
+    rig: FaceRig, shape_weights: FloatArray, options: DesignOptions
+) -> FloatArray:
+    """(B, U) loss weight per vertex and blendshape.
+
+    Mouth vertices weigh ``1 + options.mouth_weight``; the vertices a blendshape leaves still
+    weigh :func:`still_skin_weights` of that near the skin it moves, rising to 1 far from it by
+    :func:`far_skin_ramp` over ``options.far_skin_mm``.
+
+    Args:
+        rig: the face rig (regions labelled).
+        shape_weights: (B,) from :func:`blendshape_loss_weights`.
+        options: the settings.
+    """
+    mouth = np.where(rig.vertex_regions == "mouth", 1.0 + options.mouth_weight, 1.0)
+    moved = np.linalg.norm(rig.displacements, axis=2) > MOVED_VERTEX_THRESHOLD
+    near = still_skin_weights(shape_weights, options.unmoved_weight, options.unmoved_floor)
+    start, end = (distance * 1e-3 for distance in options.far_skin_mm)
+    far = far_skin_ramp(rig.neutral, moved, start, end)
+    still = near[:, None] + (1.0 - near[:, None]) * far
+    return mouth[None, :] * np.where(moved, 1.0, still)

@@ -1,0 +1,135 @@
+"""The design optimiser's settings (:class:`DesignOptions`), validated on construction."""
+
+from __future__ import annotations
+
+import multiprocessing
+import os
+import sys
+from collections.abc import Mapping
+from dataclasses import dataclass
+
+import numpy as np
+
+from ..arkit import REGIONS
+from ..errors import DesignError, require_choice
+from .placement import validate_budget
+from .skinning import WEIGHT_SOLVERS
+
+
+@dataclass(frozen=True)
+class DesignOptions:
+    """Settings of the design optimiser.
+
+    Attributes:
+        budget: control points per group (default: the paper's 21).
+        max_actuators: servo budget including the 3-servo neck (paper: 31).
+        neck: include the 3-servo neck.
+        max_couplings: further control points one actuator may move (0: each servo moves
+            one control point, as in the paper).
+        max_influences: K, control points per vertex.
+        smoothness: weight smoothness relative to the data term.
+        mouth_weight: w_m, extra weight of mouth vertices (paper: 1).
+        shape_floor_mm: blendshapes are weighted by 1 / max(their RMS, this) [mm].
+        unmoved_weight: weight of the vertices a blendshape moves by less than
+            :data:`facekit.tolerances.MOVED_VERTEX_THRESHOLD` in that blendshape's loss, for the blendshape of
+            least loss weight (the largest); see :func:`facekit.design.loss_weights.still_skin_weights` [-].
+        unmoved_floor: the least such weight any blendshape gets (at most ``unmoved_weight``) [-].
+        far_skin_mm: (start, end) distances from the nearest vertex a blendshape moves over which
+            the weight of the skin it leaves still rises from the weights above to 1, the moving
+            skin's; see :func:`facekit.design.loss_weights.far_skin_ramp` [mm].
+        region_emphasis: region -> extra loss weight of its blendshapes (regions not named: 1;
+            None: :data:`REGION_EMPHASIS`); see :func:`blendshape_loss_weights` [-].
+        region_goal: median relative error per region that the command rounds steer toward:
+            a region above it gets more loss weight for the next round (see
+            :func:`facekit.design.loss_weights.raise_region_emphasis`); None keeps the weights fixed [-].
+        pose_rounds: alternations of pose fit and weights before actuation.
+        command_rounds: alternations of command fit and weights after actuation.
+        gauss_newton_steps: Gauss-Newton steps per blendshape fit.
+        weight_solver: QP solver for the weights, one of :data:`WEIGHT_SOLVERS`.
+        seed: placement seed.
+        workers: processes fitting blendshapes in parallel (default: up to 2 on Linux).
+    """
+
+    budget: Mapping[str, int] | None = None
+    max_actuators: int = 31
+    neck: bool = True
+    max_couplings: int = 6
+    max_influences: int = 6
+    smoothness: float = 0.005
+    mouth_weight: float = 1.0
+    shape_floor_mm: float = 8.0
+    unmoved_weight: float = 1.0
+    unmoved_floor: float = 0.05
+    far_skin_mm: tuple[float, float] = (15.0, 30.0)
+    region_emphasis: Mapping[str, float] | None = None
+    region_goal: float | None = 0.2
+    pose_rounds: int = 3
+    command_rounds: int = 5
+    gauss_newton_steps: int = 3
+    weight_solver: str = "clarabel"
+    seed: int = 0
+    workers: int | None = None
+
+    def resolved_workers(self) -> int:
+        """Processes for the blendshape fits: ``workers``, or up to 2 where the OS forks."""
+        if self.workers is not None:
+            return self.workers
+        if sys.platform != "linux" or "fork" not in multiprocessing.get_all_start_methods():
+            return 1
+        return max(1, min(2, os.cpu_count() or 1))
+
+    @classmethod
+    def draft(cls, **changes: object) -> DesignOptions:
+        """Quick settings for iterating on a layout: one pose round, three command rounds, fewer steps.
+
+        The second and third command rounds refine the servos' directions and add couplings;
+        with two, a single-servo handle of the default face (a cheek, serving the puff and
+        the squints) still kept the one direction its largest shapes ask for: cheek median
+        relative 0.97 (three rounds: 0.06, 9 s).
+        """
+        settings: dict[str, object] = {
+            "pose_rounds": 1,
+            "command_rounds": 3,
+            "gauss_newton_steps": 2,
+        }
+        settings.update(changes)
+        return cls(**settings)  # type: ignore[arg-type]
+
+    def __post_init__(self) -> None:
+        if self.budget is not None:
+            validate_budget(self.budget)
+        require_choice("weight solver", self.weight_solver, WEIGHT_SOLVERS)
+        for region, factor in (self.region_emphasis or {}).items():
+            require_choice("region_emphasis region", region, REGIONS)
+            if not (isinstance(factor, int | float) and np.isfinite(factor) and factor > 0):
+                raise DesignError(f"region_emphasis[{region!r}] must be > 0, got {factor}")
+        try:
+            far = tuple(float(distance) for distance in self.far_skin_mm)
+        except (TypeError, ValueError):
+            far = ()
+        if len(far) == 2:
+            object.__setattr__(self, "far_skin_mm", far)
+        checks = {
+            "max_actuators": self.max_actuators >= 1,
+            "max_couplings": self.max_couplings >= 0,
+            "max_influences": self.max_influences >= 1,
+            "smoothness": self.smoothness >= 0,
+            "mouth_weight": self.mouth_weight >= 0,
+            "shape_floor_mm": self.shape_floor_mm > 0,
+            "unmoved_weight": 0 <= self.unmoved_weight <= 1,
+            "unmoved_floor": 0 <= self.unmoved_floor <= 1,
+            "far_skin_mm": len(far) == 2 and 0 <= far[0] < far[1],
+            "region_goal": self.region_goal is None or self.region_goal > 0,
+            "pose_rounds": self.pose_rounds >= 1,
+            "command_rounds": self.command_rounds >= 1,
+            "gauss_newton_steps": self.gauss_newton_steps >= 1,
+            "workers": self.workers is None or self.workers >= 1,
+        }
+        bad = [name for name, ok in checks.items() if not ok]
+        if bad:
+            raise DesignError(
+                f"invalid design options {bad}: actuators/influences/rounds/steps must be >= 1, "
+                "smoothness, mouth_weight and max_couplings >= 0, shape_floor_mm > 0, "
+                "unmoved_weight and unmoved_floor in [0, 1], far_skin_mm two distances "
+                "0 <= start < end, region_goal > 0 or None"
+            )
