@@ -119,8 +119,8 @@ def bench_serial(spec: RobotSpec, folder: Path, count: int = 200) -> None:
     if shutil.which("gcc") is None:
         print("serial round trip: skipped (no gcc)")
         return
+    from facekit.io.backends import SerialBackend
     from facekit.io.fake_device import FakeDevice
-    from facekit.io.serial_backend import SerialBackend
 
     boards = max(a.channel.index for a in spec.actuators) // 16 + 1
     with FakeDevice(folder / "device", channels=16 * boards) as device:

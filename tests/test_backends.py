@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import dataclasses
+import inspect
 import json
 import socket
 from pathlib import Path
@@ -12,8 +13,11 @@ import pytest
 
 from facekit.arkit import BLENDSHAPE_NAMES
 from facekit.errors import InvalidChoiceError, OutputError, ServoIOError
+from facekit.io import backends
 from facekit.io.backends import (
+    BACKEND_OPTIONS,
     LiveLinkBackend,
+    SerialBackend,
     ServoBackend,
     ServoFrame,
     SimBackend,
@@ -21,7 +25,6 @@ from facekit.io.backends import (
     parse_host_port,
 )
 from facekit.io.coefficients import read_coefficients
-from facekit.io.serial_backend import SerialBackend
 from facekit.spec import PulseMap, ServoCalibration
 
 
@@ -52,8 +55,59 @@ def test_create_backend_errors(tiny_spec) -> None:  # type: ignore[no-untyped-de
         create_backend("serial", tiny_spec)
     with pytest.raises(ServoIOError, match="needs path"):
         create_backend("livelink", tiny_spec)
-    with pytest.raises(ServoIOError, match="sim backend"):
+    with pytest.raises(ServoIOError, match=r"needs a port, e\.g\. port="):
+        create_backend("serial", tiny_spec, port="")
+    with pytest.raises(
+        ServoIOError, match=r"sim backend: unknown option.s. colour; valid: simulate, simulator"
+    ):
         create_backend("sim", tiny_spec, colour="red")
+    with pytest.raises(ServoIOError, match="option baudrate must be an integer, got 'fast'"):
+        create_backend("serial", tiny_spec, port="/dev/x", baudrate="fast")
+    with pytest.raises(ServoIOError, match="option baudrate must be an integer, got True"):
+        create_backend("serial", tiny_spec, port="/dev/x", baudrate=True)
+    with pytest.raises(ServoIOError, match="option timecode_fps must be a number"):
+        create_backend("livelink", tiny_spec, path="t.csv", timecode_fps="60")
+    with pytest.raises(ServoIOError, match="option path must be a file path, got 3"):
+        create_backend("livelink", tiny_spec, path=3)
+    with pytest.raises(ServoIOError, match="option on_event must be a function"):
+        create_backend("sim", tiny_spec, on_event="print")
+    with pytest.raises(
+        ServoIOError, match=r"option simulator must be an object with step\(commands\)"
+    ):
+        create_backend("sim", tiny_spec, simulator=object())
+    # None means the backend's default
+    assert create_backend("livelink", tiny_spec, path="t.csv", stream=None).address is None  # type: ignore[attr-defined]
+
+
+def test_backend_options_are_the_constructors_keywords() -> None:
+    constructors = {"sim": SimBackend, "serial": SerialBackend, "livelink": LiveLinkBackend}
+    extra = {"sim": {"simulate"}, "serial": set(), "livelink": set()}
+    for name, backend in constructors.items():
+        parameters = inspect.signature(backend.__init__).parameters
+        keywords = {n for n, p in parameters.items() if n not in ("self", "spec")}
+        assert set(BACKEND_OPTIONS[name]) == keywords | extra[name], name
+
+
+def test_a_bug_inside_a_backend_is_not_reported_as_a_user_error(
+    tiny_spec, monkeypatch: pytest.MonkeyPatch
+) -> None:  # type: ignore[no-untyped-def]
+    class Broken(SimBackend):
+        def __init__(self, *args: object, **kwargs: object) -> None:
+            raise TypeError("a bug in the backend")
+
+    monkeypatch.setattr(backends, "SimBackend", Broken)
+    with pytest.raises(TypeError, match="a bug in the backend"):
+        create_backend("sim", tiny_spec)
+
+
+def test_simulate_steps_the_runtime_simulator(tiny_spec) -> None:  # type: ignore[no-untyped-def]
+    from facekit.runtime.simulator import SimState, Simulator
+
+    backend = create_backend("sim", tiny_spec, simulate=True)
+    assert isinstance(backend, SimBackend) and isinstance(backend.simulator, Simulator)
+    with backend:
+        backend.send(frame_at(tiny_spec, 1))
+    assert len(backend.simulated) == 1 and isinstance(backend.simulated[0], SimState)
 
 
 def test_frames_at_a_command_limit_report_no_clamp(tiny_spec) -> None:  # type: ignore[no-untyped-def]

@@ -15,10 +15,9 @@ import numpy as np
 import pytest
 
 from facekit.errors import InvalidChoiceError, ServoIOError
-from facekit.io.backends import ServoFrame
+from facekit.io.backends import SerialBackend, ServoFrame
 from facekit.io.fake_device import FakeDevice, build_fake_device, read_device_log
 from facekit.io.protocol import StatusFlag, channel_limits
-from facekit.io.serial_backend import SerialBackend
 
 pytestmark = pytest.mark.skipif(shutil.which("gcc") is None, reason="gcc is not installed")
 

@@ -301,9 +301,9 @@ def test_plays_shared_clip_with_clipping(tiny_spec, speech_dir: Path) -> None:  
 
 @pytest.mark.skipif(shutil.which("gcc") is None, reason="gcc is not installed")
 def test_serial_port_lost_mid_playback_playback_continues(tiny_spec, tmp_path: Path) -> None:  # type: ignore[no-untyped-def]
+    from facekit.io.backends import SerialBackend
     from facekit.io.fake_device import FakeDevice
     from facekit.io.protocol import channel_limits
-    from facekit.io.serial_backend import SerialBackend
 
     device = FakeDevice(tmp_path)
     device.start()

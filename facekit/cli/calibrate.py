@@ -31,8 +31,8 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
 
 def run(args: argparse.Namespace) -> int:
     from ..errors import ServoIOError
+    from ..io.backends import SerialBackend
     from ..io.calibration import Calibrator, RecordingLink, SerialLink
-    from ..io.serial_backend import SerialBackend
     from ..spec import load_spec
 
     spec = load_spec(args.robot)

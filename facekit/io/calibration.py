@@ -3,7 +3,7 @@
 :class:`Calibrator` is the state machine behind ``facekit calibrate``: it takes one text
 command at a time (so a session can be scripted) and answers with one line. Motion goes
 through a :class:`CalibrationLink`: :class:`SerialLink` (the real board, via
-:class:`facekit.io.serial_backend.SerialBackend`) or :class:`RecordingLink` (no hardware).
+:class:`facekit.io.backends.serial.SerialBackend`) or :class:`RecordingLink` (no hardware).
 
 While calibrating, every channel may move inside an *envelope*: its current calibrated
 pulse range widened by ``widen_us`` (the firmware is given the envelope as its limits, so it
@@ -23,6 +23,7 @@ from ..errors import FacekitError, ServoIOError
 from ..spec import RobotSpec, save_spec
 from ..spec.actuators import Actuator
 from ..spec.servo import PULSE_CEILING_US, PULSE_FLOOR_US, ServoCalibration
+from .backends.serial import SerialBackend
 from .protocol import ChannelLimits
 
 #: Default widening of a channel's calibrated range while calibrating it [us].
@@ -96,13 +97,13 @@ class RecordingLink:
 
 
 class SerialLink:
-    """The real board through a :class:`~facekit.io.serial_backend.SerialBackend`."""
+    """The real board through a :class:`~facekit.io.backends.serial.SerialBackend`."""
 
-    def __init__(self, backend: object) -> None:
-        from .serial_backend import SerialBackend
-
+    def __init__(self, backend: SerialBackend) -> None:
         if not isinstance(backend, SerialBackend):
-            raise ServoIOError("SerialLink needs a SerialBackend")
+            raise ServoIOError(
+                f"SerialLink needs a facekit.io.backends.SerialBackend, got {type(backend).__name__}"
+            )
         self.backend = backend
         backend.open()
 

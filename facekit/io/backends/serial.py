@@ -20,13 +20,12 @@ import contextlib
 import threading
 import time
 from collections.abc import Callable, Mapping
-from typing import Any
+from typing import Protocol
 
-from ..errors import ServoIOError
-from ..spec import RobotSpec
-from .backends import BackendStatus, BaseBackend, ServoFrame
-from .protocol import (
-    MAX_CHANNELS,
+from ...errors import ServoIOError
+from ...spec.model import RobotSpec
+from ..protocol import (
+    LIMIT_RECORD_SIZE,
     MAX_PAYLOAD,
     PROTOCOL_VERSION,
     ChannelLimits,
@@ -45,19 +44,42 @@ from .protocol import (
     set_limits_payload,
     set_pulses_payload,
 )
+from .base import BaseBackend
+from .protocol import BackendStatus, ServoFrame
 
 #: Default serial speed [baud] (the sketch's).
 BAUD_RATE = 115200
 
 #: Largest number of limit records in one SET_LIMITS frame.
-_LIMITS_PER_FRAME = (MAX_PAYLOAD - 2) // 8
+_LIMITS_PER_FRAME = (MAX_PAYLOAD - 2) // LIMIT_RECORD_SIZE
+
+
+class Port(Protocol):
+    """The part of a pyserial port the backend uses (``serial.Serial`` and its URL handlers)."""
+
+    @property
+    def in_waiting(self) -> int:
+        """Bytes received and not read yet."""
+        ...
+
+    def read(self, size: int = 1) -> bytes:
+        """Up to ``size`` received bytes (never blocks: the port has timeout 0)."""
+        ...
+
+    def write(self, data: bytes, /) -> int | None:
+        """Send bytes."""
+        ...
+
+    def close(self) -> None:
+        """Release the port."""
+        ...
 
 
 class _Connection:
     """One open port: framing, sequence numbers and request/answer, used by one thread."""
 
     def __init__(
-        self, port: Any, name: str, timeout_s: float, clock: Callable[[], float], seq: int
+        self, port: Port, name: str, timeout_s: float, clock: Callable[[], float], seq: int
     ) -> None:
         self.port = port
         self.name = name
@@ -174,11 +196,8 @@ class SerialBackend(BaseBackend):
         self.clock = clock
         self._config = config_payload(round(watchdog_s * 1000), round(ease_s * 1000))
         self._device_limits = channel_limits(spec)
+        # every channel is inside the protocol's MAX_CHANNELS: the spec refuses any other
         self._channels = [a.channel.index for a in spec.actuators]
-        if max(self._channels, default=0) >= MAX_CHANNELS:
-            raise ServoIOError(
-                f"channel {max(self._channels)} is beyond the firmware's {MAX_CHANNELS} channels"
-            )
         self._link: _Connection | None = None
         self._device: DeviceStatus | None = None
         self._seq = 0
