@@ -60,6 +60,10 @@ class SpeechError(FacekitError):
     """Audio, a speech front-end or a speech model could not be used."""
 
 
+class BehaviourError(FacekitError):
+    """The behaviour layer (blinks, gaze, gestures, emotion) refused its input or settings."""
+
+
 class OutputError(FacekitError):
     """An output location cannot be written."""
 

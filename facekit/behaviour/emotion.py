@@ -1,0 +1,404 @@
+"""Emotions: named ARKit expressions, valence/arousal, timelines, and blending with speech.
+
+The expressions follow the prototypes of the Facial Action Coding System (Ekman & Friesen
+1978; action units mapped to the ARKit shapes that show them), e.g. happy = AU6 + AU12
+(cheekSquint, mouthSmile), sad = AU1 + AU4 + AU15 (browInnerUp, browDown, mouthFrown),
+surprised = AU1 + AU2 + AU5 + AU26, afraid = AU1 + AU2 + AU4 + AU5 + AU20 + AU26,
+angry = AU4 + AU5 + AU7 + AU24, disgusted = AU9 + AU10 (+ AU4). Each also has a place on
+Russell's (1980) circumplex, so an emotion can be set by valence and arousal too.
+
+Blending keeps speech readable (:func:`blend_emotion`): emotion owns the upper face (eyes,
+brows, cheeks, nose; combined with the input by a soft maximum), biases the rest of the mouth
+(smile, frown, dimple, stretch, shrug), never touches the jaw and the lip closures while speech
+owns them, and never parts lips that the speech holds closed (b, m, p).
+"""
+
+from __future__ import annotations
+
+import csv
+import json
+import math
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+from numpy.typing import NDArray
+
+from ..arkit import BLENDSHAPE_NAMES, region_of
+from ..errors import BehaviourError, InvalidChoiceError
+from .config import EmotionConfig
+
+FloatArray = NDArray[np.float64]
+
+
+def _both(name: str, weight: float) -> dict[str, float]:
+    return {f"{name}Left": weight, f"{name}Right": weight}
+
+
+#: ARKit weights of each named expression at intensity 1.
+EXPRESSIONS: dict[str, dict[str, float]] = {
+    "neutral": {},
+    "happy": {
+        **_both("mouthSmile", 0.7), **_both("cheekSquint", 0.5), **_both("eyeSquint", 0.3),
+        **_both("mouthDimple", 0.15),
+    },
+    "sad": {
+        "browInnerUp": 0.7, **_both("browDown", 0.25), **_both("mouthFrown", 0.55),
+        "mouthShrugLower": 0.3, **_both("eyeSquint", 0.1),
+    },
+    "angry": {
+        **_both("browDown", 0.8), **_both("eyeSquint", 0.35), **_both("eyeWide", 0.15),
+        **_both("noseSneer", 0.25), **_both("mouthFrown", 0.3), **_both("mouthPress", 0.35),
+    },
+    "surprised": {
+        "browInnerUp": 0.8, **_both("browOuterUp", 0.8), **_both("eyeWide", 0.7),
+        "jawOpen": 0.25,
+    },
+    "afraid": {
+        "browInnerUp": 0.85, **_both("browOuterUp", 0.45), **_both("browDown", 0.2),
+        **_both("eyeWide", 0.7), **_both("mouthStretch", 0.5), "jawOpen": 0.12,
+    },
+    "disgusted": {
+        **_both("noseSneer", 0.7), **_both("mouthUpperUp", 0.45), **_both("browDown", 0.45),
+        **_both("eyeSquint", 0.3), **_both("cheekSquint", 0.35), "mouthShrugUpper": 0.2,
+        **_both("mouthFrown", 0.2),
+    },
+}  # fmt: skip
+
+#: The named emotions, in order.
+EMOTIONS: tuple[str, ...] = tuple(EXPRESSIONS)
+
+#: (valence, arousal) of each emotion in [-1, 1]^2 (Russell 1980's circumplex).
+CIRCUMPLEX: dict[str, tuple[float, float]] = {
+    "neutral": (0.0, 0.0),
+    "happy": (0.85, 0.35),
+    "surprised": (0.25, 0.9),
+    "afraid": (-0.45, 0.8),
+    "angry": (-0.7, 0.6),
+    "disgusted": (-0.8, 0.25),
+    "sad": (-0.7, -0.5),
+}
+
+#: (E, 51) expression matrix in :data:`EMOTIONS` order.
+EXPRESSION_MATRIX: FloatArray = np.zeros((len(EMOTIONS), len(BLENDSHAPE_NAMES)))
+for _e, _name in enumerate(EMOTIONS):
+    for _shape, _weight in EXPRESSIONS[_name].items():
+        EXPRESSION_MATRIX[_e, BLENDSHAPE_NAMES.index(_shape)] = _weight
+
+#: Channels speech owns while it speaks: the jaw and every lip closure or rounding.
+SPEECH_CHANNELS: tuple[str, ...] = (
+    "jawOpen", "jawForward", "jawLeft", "jawRight", "mouthClose", "mouthFunnel", "mouthPucker",
+    "mouthRollLower", "mouthRollUpper", "mouthPressLeft", "mouthPressRight", "mouthLeft",
+    "mouthRight",
+)  # fmt: skip
+
+#: Channels that part the lips: emotion adds them only where the speech mouth is open.
+LIP_OPENERS: tuple[str, ...] = (
+    "mouthUpperUpLeft", "mouthUpperUpRight", "mouthLowerDownLeft", "mouthLowerDownRight",
+)  # fmt: skip
+
+_SPEECH = np.array([n in SPEECH_CHANNELS for n in BLENDSHAPE_NAMES])
+_OPENERS = np.array([n in LIP_OPENERS for n in BLENDSHAPE_NAMES])
+_FREE = ~(_SPEECH | _OPENERS)  # upper face and the rest of the mouth: a soft maximum
+_COL = {n: i for i, n in enumerate(BLENDSHAPE_NAMES)}
+
+
+def emotion_index(name: str) -> int:
+    """Position of a named emotion in :data:`EMOTIONS`.
+
+    Raises:
+        InvalidChoiceError: an unknown name (the message lists the valid ones).
+    """
+    key = name.strip().lower()
+    if key not in EXPRESSIONS:
+        raise InvalidChoiceError("emotion", name, EMOTIONS)
+    return EMOTIONS.index(key)
+
+
+def check_intensity(value: object, what: str = "emotion intensity") -> float:
+    """``value`` as a float in [0, 1].
+
+    Raises:
+        BehaviourError: not a number, or outside [0, 1].
+    """
+    try:
+        number = float(value)  # type: ignore[arg-type]
+    except (TypeError, ValueError):
+        raise BehaviourError(f"{what} must be a number in [0, 1], got {value!r}") from None
+    if not (math.isfinite(number) and 0.0 <= number <= 1.0):
+        raise BehaviourError(f"{what} must lie in [0, 1], got {value!r}")
+    return number
+
+
+def check_ramp(value: object, what: str = "emotion ramp") -> float:
+    """``value`` as a float number of seconds in [0, 60]."""
+    try:
+        number = float(value)  # type: ignore[arg-type]
+    except (TypeError, ValueError):
+        raise BehaviourError(f"{what} must be a number of seconds, got {value!r}") from None
+    if not (math.isfinite(number) and 0.0 <= number <= 60.0):
+        raise BehaviourError(f"{what} must lie in [0, 60] s, got {value!r}")
+    return number
+
+
+def emotion_mix(name: str, intensity: float = 1.0) -> FloatArray:
+    """(E,) weights of one named emotion at an intensity."""
+    mix = np.zeros(len(EMOTIONS))
+    mix[emotion_index(name)] = check_intensity(intensity)
+    return mix
+
+
+def valence_arousal_mix(valence: float, arousal: float) -> FloatArray:
+    """(E,) weights for a point of the circumplex: the two neighbouring emotions by angle.
+
+    The intensity is the point's distance from the centre (at most 1).
+
+    Raises:
+        BehaviourError: valence or arousal not finite numbers in [-1, 1].
+    """
+    for what, value in (("valence", valence), ("arousal", arousal)):
+        if not (isinstance(value, int | float) and math.isfinite(value) and -1 <= value <= 1):
+            raise BehaviourError(f"{what} must be a number in [-1, 1], got {value!r}")
+    radius = min(1.0, math.hypot(valence, arousal))
+    mix = np.zeros(len(EMOTIONS))
+    if radius == 0.0:
+        return mix
+    angle = math.atan2(arousal, valence)
+    named = [(math.atan2(a, v), EMOTIONS.index(n)) for n, (v, a) in CIRCUMPLEX.items() if n != "neutral"]
+    named.sort()
+    for k, (lower, i) in enumerate(named):
+        upper, j = named[(k + 1) % len(named)]
+        span = (upper - lower) % (2 * math.pi)
+        offset = (angle - lower) % (2 * math.pi)
+        if offset <= span:
+            share = offset / span if span > 0 else 0.0
+            mix[i] += radius * (1.0 - share)
+            mix[j] += radius * share
+            return mix
+    raise AssertionError("the circumplex covers every angle")  # pragma: no cover
+
+
+def mix_valence_arousal(mix: FloatArray) -> tuple[float, float]:
+    """(valence, arousal) of a mix of emotions (weighted sum, clipped to [-1, 1])."""
+    v = sum(float(w) * CIRCUMPLEX[n][0] for n, w in zip(EMOTIONS, mix, strict=True))
+    a = sum(float(w) * CIRCUMPLEX[n][1] for n, w in zip(EMOTIONS, mix, strict=True))
+    return float(np.clip(v, -1, 1)), float(np.clip(a, -1, 1))
+
+
+def parse_emotion(text: str) -> tuple[str, float]:
+    """``"happy=0.6"`` (or ``"happy"``, intensity 1) -> ("happy", 0.6).
+
+    Raises:
+        InvalidChoiceError: an unknown emotion (lists the valid ones).
+        BehaviourError: an intensity that is no number in [0, 1].
+    """
+    if not isinstance(text, str) or not text.strip():
+        raise BehaviourError(
+            f"an emotion is NAME or NAME=INTENSITY (e.g. happy=0.6), got {text!r}; "
+            f"names: {', '.join(EMOTIONS)}"
+        )
+    name, sep, value = text.partition("=")
+    index = emotion_index(name)
+    intensity = check_intensity(value.strip(), f"intensity of {name.strip()!r}") if sep else 1.0
+    return EMOTIONS[index], intensity
+
+
+@dataclass(frozen=True)
+class EmotionEvent:
+    """One change of emotion on a timeline.
+
+    Attributes:
+        time_s: when the change starts [s].
+        emotion: one of :data:`EMOTIONS`.
+        intensity: in [0, 1].
+        ramp_s: time to reach it from the previous emotion [s].
+    """
+
+    time_s: float
+    emotion: str
+    intensity: float
+    ramp_s: float
+
+    def __post_init__(self) -> None:
+        if not (isinstance(self.time_s, int | float) and math.isfinite(self.time_s) and self.time_s >= 0):
+            raise BehaviourError(f"emotion event time must be a finite number of seconds >= 0, got {self.time_s!r}")
+        object.__setattr__(self, "time_s", float(self.time_s))
+        object.__setattr__(self, "emotion", EMOTIONS[emotion_index(self.emotion)])
+        object.__setattr__(self, "intensity", check_intensity(self.intensity))
+        object.__setattr__(self, "ramp_s", check_ramp(self.ramp_s))
+
+
+@dataclass(frozen=True)
+class EmotionTimeline:
+    """Emotion changes in time order, none starting before the previous one's ramp ends.
+
+    Raises:
+        BehaviourError: events out of order, or overlapping (a change starting while the
+            previous one still ramps).
+    """
+
+    events: tuple[EmotionEvent, ...]
+
+    def __post_init__(self) -> None:
+        events = tuple(self.events)
+        for k in range(1, len(events)):
+            before, event = events[k - 1], events[k]
+            if event.time_s <= before.time_s:
+                raise BehaviourError(
+                    f"emotion timeline is not sorted: event {k} at {event.time_s} s follows "
+                    f"event {k - 1} at {before.time_s} s; events must be in strictly increasing time"
+                )
+            if event.time_s < before.time_s + before.ramp_s - 1e-9:
+                raise BehaviourError(
+                    f"emotion timeline events overlap: event {k} ({event.emotion} at "
+                    f"{event.time_s} s) starts before event {k - 1}'s ramp ends at "
+                    f"{before.time_s + before.ramp_s} s"
+                )
+        object.__setattr__(self, "events", events)
+
+
+def _event(row: dict[str, object], where: str, default_ramp_s: float) -> EmotionEvent:
+    known = {"time", "emotion", "intensity", "ramp"}
+    unknown = sorted(set(row) - known)
+    if unknown:
+        raise BehaviourError(f"{where}: unknown field(s) {unknown}; fields: time, emotion, intensity, ramp")
+    for field_name in ("time", "emotion"):
+        if row.get(field_name) in (None, ""):
+            raise BehaviourError(f"{where}: missing {field_name!r}")
+    try:
+        time_s = float(row["time"])  # type: ignore[arg-type]
+    except (TypeError, ValueError):
+        raise BehaviourError(f"{where}: time must be a number of seconds, got {row['time']!r}") from None
+    intensity = row.get("intensity")
+    ramp = row.get("ramp")
+    try:
+        return EmotionEvent(
+            time_s,
+            str(row["emotion"]),
+            check_intensity(1.0 if intensity in (None, "") else intensity),
+            check_ramp(default_ramp_s if ramp in (None, "") else ramp),
+        )
+    except BehaviourError as error:
+        raise BehaviourError(f"{where}: {error}") from None
+
+
+def load_emotion_timeline(path: str | Path, default_ramp_s: float = 0.5) -> EmotionTimeline:
+    """An emotion timeline from JSON or CSV.
+
+    JSON: a list (or ``{"events": [...]}``) of ``{"time": s, "emotion": name,
+    "intensity": 0..1, "ramp": s}``; CSV: header ``time,emotion,intensity[,ramp]``.
+    ``intensity`` defaults to 1 and ``ramp`` to ``default_ramp_s``.
+
+    Raises:
+        BehaviourError: unreadable file, malformed rows (named by number), unsorted or
+            overlapping events.
+        InvalidChoiceError: an unknown emotion.
+    """
+    file = Path(path)
+    try:
+        text = file.read_text(encoding="utf-8")
+    except (OSError, UnicodeDecodeError) as error:
+        raise BehaviourError(f"{file}: cannot read the emotion timeline ({error})") from None
+    rows: list[dict[str, object]]
+    if file.suffix.lower() == ".json" or text.lstrip().startswith(("[", "{")):
+        try:
+            data = json.loads(text)
+        except json.JSONDecodeError as error:
+            raise BehaviourError(f"{file}: not valid JSON ({error})") from None
+        if isinstance(data, dict):
+            data = data.get("events")
+        if not isinstance(data, list) or not all(isinstance(r, dict) for r in data):
+            raise BehaviourError(
+                f"{file}: a JSON timeline is a list of {{time, emotion, intensity, ramp}} objects "
+                "(or {\"events\": [...]})"
+            )
+        rows = data
+        where = [f"{file}: event {k}" for k in range(len(rows))]
+    else:
+        reader = csv.DictReader(text.splitlines())
+        header = [h.strip().lower() for h in (reader.fieldnames or [])]
+        if "time" not in header or "emotion" not in header:
+            raise BehaviourError(
+                f"{file}: a CSV timeline needs the header time,emotion,intensity[,ramp], got {header}"
+            )
+        rows = [
+            {k.strip().lower(): (v.strip() if isinstance(v, str) else v) for k, v in r.items() if k}
+            for r in reader
+        ]
+        where = [f"{file}: line {k + 2}" for k in range(len(rows))]
+    if not rows:
+        raise BehaviourError(f"{file}: the emotion timeline has no events")
+    events = tuple(_event(r, w, default_ramp_s) for r, w in zip(rows, where, strict=True))
+    try:
+        return EmotionTimeline(events)
+    except BehaviourError as error:
+        raise BehaviourError(f"{file}: {error}") from None
+
+
+class EmotionState:
+    """The current mix of emotions, ramping between settings (smooth in time)."""
+
+    def __init__(self) -> None:
+        self._from = np.zeros(len(EMOTIONS))
+        self._to = np.zeros(len(EMOTIONS))
+        self._start = 0.0
+        self._ramp = 0.0
+
+    def mix(self, t: float) -> FloatArray:
+        """(E,) weights at time ``t``."""
+        if self._ramp <= 0.0 or t >= self._start + self._ramp:
+            return self._to.copy()
+        x = max(0.0, (t - self._start) / self._ramp)
+        share = 0.5 - 0.5 * math.cos(math.pi * x)
+        return self._from + (self._to - self._from) * share
+
+    def set(self, t: float, mix: FloatArray, ramp_s: float) -> None:
+        """Ramp from the mix shown at ``t`` to ``mix`` over ``ramp_s`` seconds."""
+        self._from = self.mix(t)
+        self._to = np.asarray(mix, dtype=np.float64).copy()
+        self._start, self._ramp = float(t), float(ramp_s)
+
+
+def lip_opening(values: FloatArray) -> float:
+    """How far a frame's lips are apart, in coefficient units (0: closed).
+
+    The jaw's opening less what ``mouthClose`` takes back, plus the lips' own parting.
+    """
+    c = _COL
+    jaw = max(0.0, values[c["jawOpen"]] - values[c["mouthClose"]])
+    lips = 0.25 * (
+        values[c["mouthLowerDownLeft"]] + values[c["mouthLowerDownRight"]]
+        + values[c["mouthUpperUpLeft"]] + values[c["mouthUpperUpRight"]]
+    )  # fmt: skip
+    return float(jaw + lips)
+
+
+def blend_emotion(
+    values: FloatArray, expression: FloatArray, speech_weight: float, config: EmotionConfig
+) -> FloatArray:
+    """Coefficients (51,) with an expression (51,) blended in, keeping speech readable.
+
+    Args:
+        values: the frame (speech and the other gestures), in [0, 1].
+        expression: the emotion's weights (51,), in [0, 1].
+        speech_weight: 1 while speech owns the mouth, 0 in silence (ramps between).
+        config: the lip-closure thresholds.
+
+    Returns:
+        (51,) blended: a soft maximum ``1 - (1 - a)(1 - b)`` of input and emotion on the
+        upper face and the rest of the mouth; the jaw and closures take the emotion only as
+        far as speech does not own them; lip openers only where the speech lips are apart.
+    """
+    gate = (lip_opening(values) - config.lip_closed_below) / (
+        config.lip_open_above - config.lip_closed_below
+    )
+    speech = float(np.clip(speech_weight, 0.0, 1.0))
+    opener = max(1.0 - speech, float(np.clip(gate, 0.0, 1.0)))
+    scale = np.where(_FREE, 1.0, np.where(_OPENERS, opener, 1.0 - speech))
+    added = expression * scale
+    return 1.0 - (1.0 - values) * (1.0 - added)
+
+
+def upper_face_channels() -> tuple[str, ...]:
+    """The channels emotion owns (eyes, brows, cheeks, nose)."""
+    return tuple(n for n in BLENDSHAPE_NAMES if region_of(n) in ("eye", "brow", "cheek", "nose"))

@@ -1,0 +1,239 @@
+"""Gaze: fixations and saccades, aversion and return, micro-saccades, targets, eyes-then-head.
+
+Angles are degrees, per eye ``(yaw, pitch)``: yaw toward the subject's left (+x), pitch
+downward (the robot's rotation convention: +x rotation tilts the forward axis down). The
+*gaze* is the eye's direction in the head's neutral frame (head motion included); the
+*eye-in-head* angle is what the eyeball servos show (gaze minus the head's own rotation, so
+the eyes stay on their target while the head nods and sways: the vestibulo-ocular reflex).
+
+A fixation point is the listener (straight ahead, or the gaze target) or a glance away from it
+(:class:`facekit.behaviour.config.GazeConfig` cites the distributions). A saccade moves the
+gaze along a minimum-jerk profile whose duration follows the main sequence and is never
+shorter than the eyeball servos need. The head follows the gaze with a critically damped lag
+for the part beyond the eyes' comfortable range (plus a small share of the rest), so large
+shifts are made by the eyes first and the head after (Freedman 2008).
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+from numpy.typing import NDArray
+
+from ..arkit import BLENDSHAPE_NAMES
+from ..errors import BehaviourError
+from .config import GazeConfig
+from .prosody import ProsodyFrame
+from .robot import EYE_LOOK_NAMES, RobotCapabilities
+from .shapes import minimum_jerk
+
+FloatArray = NDArray[np.float64]
+
+#: Main sequence of saccades: duration = intercept + slope x amplitude (Carpenter 1988).
+MAIN_SEQUENCE_S = (0.021, 0.0022)
+
+#: A minimum-jerk profile's steepest slope relative to its mean slope.
+MINIMUM_JERK_PEAK_SLOPE = 1.875
+
+#: A gaze target must lie at least this far in front of each eye [m].
+MIN_TARGET_DEPTH_M = 0.05
+
+#: The eyes are kept this far inside their reach [-].
+EYE_RANGE_MARGIN = 0.95
+
+#: Largest micro-saccade [deg].
+MAX_MICROSACCADE_DEG = 1.0
+
+_LOOK_COLUMNS = np.array(
+    [[BLENDSHAPE_NAMES.index(n) for n in eye] for eye in EYE_LOOK_NAMES], dtype=np.int64
+)
+
+
+def eye_look_angles(values: FloatArray, robot: RobotCapabilities) -> FloatArray:
+    """Eye-in-head angles (2 eyes, yaw/pitch) [deg] that (51,) coefficients' eyeLook* show."""
+    looks = np.clip(values[_LOOK_COLUMNS], 0.0, 1.0) * robot.eye_deg  # (2, 4)
+    return np.stack([looks[:, 0] - looks[:, 1], looks[:, 3] - looks[:, 2]], axis=1)
+
+
+def write_eye_look(values: FloatArray, angles: FloatArray, robot: RobotCapabilities) -> None:
+    """Set the eyeLook* coefficients of ``values`` (51,) in place to show ``angles`` (2, 2)."""
+    degrees = robot.eye_deg
+    for eye in range(2):
+        yaw, pitch = float(angles[eye, 0]), float(angles[eye, 1])
+        left, right, up, down = _LOOK_COLUMNS[eye]
+        values[left] = min(1.0, max(yaw, 0.0) / degrees[eye, 0])
+        values[right] = min(1.0, max(-yaw, 0.0) / degrees[eye, 1])
+        values[down] = min(1.0, max(pitch, 0.0) / degrees[eye, 3])
+        values[up] = min(1.0, max(-pitch, 0.0) / degrees[eye, 2])
+
+
+def target_angles(point: object, robot: RobotCapabilities) -> FloatArray:
+    """Per-eye gaze (2, 2) [deg] that looks at a point of the head's neutral frame.
+
+    Args:
+        point: (3,) metres: x toward the robot's left, y up, z forward (the rig's frame).
+
+    Raises:
+        BehaviourError: not 3 finite numbers, or behind (or within 5 cm in front of) the eyes.
+    """
+    try:
+        p = np.asarray(point, dtype=np.float64)
+    except (TypeError, ValueError):
+        p = np.full(1, np.nan)
+    if p.shape != (3,) or not np.all(np.isfinite(p)):
+        raise BehaviourError(
+            f"a gaze target is 3 finite numbers (x left, y up, z forward) [m] in the head "
+            f"frame, got {point!r}"
+        )
+    d = p - robot.eye_pivots
+    if np.any(d[:, 2] < MIN_TARGET_DEPTH_M):
+        eyes_z = float(robot.eye_pivots[:, 2].max())
+        raise BehaviourError(
+            f"gaze target {p.tolist()} m is behind the head (or closer than "
+            f"{MIN_TARGET_DEPTH_M * 100:.0f} cm in front of the eyes): the robot looks forward "
+            f"along +z, so a target needs z >= {eyes_z + MIN_TARGET_DEPTH_M:.3f} m"
+        )
+    yaw = np.degrees(np.arctan2(d[:, 0], d[:, 2]))
+    pitch = np.degrees(np.arctan2(-d[:, 1], np.hypot(d[:, 0], d[:, 2])))
+    return np.stack([yaw, pitch], axis=1)
+
+
+class GazeGenerator:
+    """Gaze for one run, frame by frame.
+
+    Args:
+        config: gaze settings.
+        robot: eye reach, servo speed, head range and control rate.
+        rng: this generator's own random stream.
+        head_range_deg: (2, 2) yaw/pitch range the head-following may use [deg].
+    """
+
+    def __init__(
+        self,
+        config: GazeConfig,
+        robot: RobotCapabilities,
+        rng: np.random.Generator,
+        head_range_deg: FloatArray,
+    ) -> None:
+        self.config = config
+        self.robot = robot
+        self.rng = rng
+        self.dt = 1.0 / robot.rate_hz
+        self.head_range_deg = np.asarray(head_range_deg, dtype=np.float64)
+        self._target: FloatArray | None = None
+        self._base = np.zeros((2, 2))
+        self._from = np.zeros((2, 2))
+        self._to = np.zeros((2, 2))
+        self._goal = np.zeros((2, 2))  # the fixation point (micro-saccades scatter around it)
+        self._start = 0.0
+        self._duration = self.dt
+        self._next: float | None = None
+        self._micro: float | None = None
+        self._retarget = False
+        self._head = np.zeros(2)
+        self._head_velocity = np.zeros(2)
+        self.saccades = 0
+        limit = robot.eye_limit_deg * EYE_RANGE_MARGIN
+        self._eye_low = -np.stack([robot.eye_deg[:, 1], robot.eye_deg[:, 2]], axis=1) * EYE_RANGE_MARGIN
+        self._eye_high = np.stack([robot.eye_deg[:, 0], robot.eye_deg[:, 3]], axis=1) * EYE_RANGE_MARGIN
+        self._comfort = np.minimum(config.eye_comfort_deg, limit)
+
+    @property
+    def target(self) -> FloatArray | None:
+        """Per-eye gaze of the current target (2, 2) [deg], or None (the listener ahead)."""
+        return None if self._target is None else self._target.copy()
+
+    def set_target(self, angles: FloatArray | None) -> None:
+        """Look at per-eye gaze angles from :func:`target_angles` (None: straight ahead)."""
+        self._target = None if angles is None else np.array(angles, dtype=np.float64)
+        self._retarget = True
+
+    def _gaze(self, t: float) -> FloatArray:
+        x = (t - self._start) / self._duration
+        return self._from + (self._to - self._from) * minimum_jerk(x)
+
+    def _saccade(self, t: float, to: FloatArray) -> None:
+        current = self._gaze(t)
+        amplitude = float(np.max(np.hypot(*(to - current).T)))
+        duration = MAIN_SEQUENCE_S[0] + MAIN_SEQUENCE_S[1] * amplitude
+        servo = MINIMUM_JERK_PEAK_SLOPE * amplitude * self.robot.eye_seconds_per_deg
+        self._from, self._to = current, to
+        self._start, self._duration = t, max(duration, servo, 1e-3)
+        self.saccades += 1
+
+    def _fixation_s(self, speaking: bool) -> float:
+        config = self.config
+        mean = config.speaking_fixation_s if speaking else config.silent_fixation_s
+        shape = config.fixation_shape
+        return max(config.min_fixation_s, float(self.rng.gamma(shape, mean / shape)))
+
+    def _glance(self, size_deg: float, upward: bool = False) -> FloatArray:
+        angle = float(self.rng.uniform(0.0, 2.0 * math.pi))
+        direction = np.array([math.cos(angle), 0.6 * math.sin(angle)])
+        if upward:
+            direction[1] = -abs(direction[1])  # looking away while speaking: sideways or up
+        offset = size_deg * direction / max(float(np.hypot(*direction)), 1e-9)
+        return self._base + offset[None, :]
+
+    def step(
+        self, t: float, prosody: ProsodyFrame, head_deg: FloatArray, bias_deg: FloatArray
+    ) -> tuple[FloatArray, FloatArray]:
+        """Eye-in-head angles (2, 2) and the head's gaze-following (yaw, pitch) [deg] at ``t``.
+
+        Args:
+            t: frame time [s].
+            prosody: the frame's prosody.
+            head_deg: (2,) the rest of the layer's head rotation (yaw, pitch) [deg], which
+                the eyes compensate.
+            bias_deg: (2,) offset of the listener direction (an emotion looking down) [deg].
+        """
+        config = self.config
+        self._base = (np.zeros((2, 2)) if self._target is None else self._target) + bias_deg
+        rng = self.rng
+        new: FloatArray | None = None
+        if self._next is None:
+            self._next = t + float(rng.uniform(0.0, 1.0)) * self._fixation_s(prosody.speaking)
+        if self._retarget:
+            new, self._retarget = self._base.copy(), False
+        elif prosody.phrase_start and rng.random() < config.aversion_probability:
+            new = self._glance(config.aversion_deg, upward=True)
+        elif prosody.phrase_end and rng.random() < config.return_probability:
+            new = self._base.copy()
+        elif t >= self._next:
+            mutual = (
+                config.speaking_mutual_probability
+                if prosody.speaking
+                else config.silent_mutual_probability
+            )
+            if rng.random() < mutual:
+                new = self._base + rng.normal(0.0, 0.5, 2)[None, :]
+            else:
+                size = min(config.max_amplitude_deg, float(rng.exponential(config.amplitude_deg)))
+                new = self._glance(size)
+        if new is not None:
+            self._goal = new
+            self._saccade(t, new)
+            self._next = t + self._duration + self._fixation_s(prosody.speaking)
+            self._micro = t + self._duration + float(rng.exponential(config.microsaccade_interval_s))
+        elif self._micro is not None and t >= self._micro and self.robot.has_eyes:
+            size = min(MAX_MICROSACCADE_DEG, float(rng.exponential(config.microsaccade_deg)))
+            angle = float(rng.uniform(0.0, 2.0 * math.pi))
+            jump = size * np.array([math.cos(angle), math.sin(angle)])
+            self._saccade(t, self._goal + jump[None, :])
+            self._micro = t + max(0.25, float(rng.exponential(config.microsaccade_interval_s)))
+        gaze = self._gaze(t)
+        goal = self._goal.mean(axis=0)
+        if self.robot.has_eyes:
+            comfortable = np.clip(goal, -self._comfort, self._comfort)
+            head_goal = goal - comfortable + config.head_fraction * comfortable
+        else:
+            head_goal = goal
+        head_goal = np.clip(head_goal, self.head_range_deg[:, 0], self.head_range_deg[:, 1])
+        omega = 1.0 / config.head_follow_s
+        acceleration = omega * omega * (head_goal - self._head) - 2.0 * omega * self._head_velocity
+        self._head_velocity = self._head_velocity + self.dt * acceleration
+        self._head = self._head + self.dt * self._head_velocity
+        eyes = gaze - (self._head + np.asarray(head_deg, dtype=np.float64))[None, :]
+        eyes = np.clip(eyes, self._eye_low, self._eye_high)
+        return eyes, self._head.copy()

@@ -1,0 +1,96 @@
+"""Time profiles of gestures and the mean-reverting noise of slow motion, as pure functions.
+
+Profiles take the time since a gesture's onset [s] and return its weight in [0, 1]; they are
+continuous in time and sampled at each control frame, so a gesture keeps its shape whatever
+the frame phase.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+
+def ramp(x: float) -> float:
+    """Raised-cosine ease from 0 (x <= 0) to 1 (x >= 1); steepest slope pi/2 at x = 1/2."""
+    if x <= 0.0:
+        return 0.0
+    if x >= 1.0:
+        return 1.0
+    return 0.5 - 0.5 * math.cos(math.pi * x)
+
+
+def minimum_jerk(x: float) -> float:
+    """Minimum-jerk step from 0 (x <= 0) to 1 (x >= 1) (Flash & Hogan 1985)."""
+    if x <= 0.0:
+        return 0.0
+    if x >= 1.0:
+        return 1.0
+    return x * x * x * (10.0 + x * (-15.0 + 6.0 * x))
+
+
+def blink_profile(t: float, close_s: float, closed_s: float, open_s: float) -> float:
+    """Eyelid closure of a blink ``t`` seconds after its onset: close, stay closed, reopen.
+
+    Args:
+        t: time since onset [s].
+        close_s: closing time [s].
+        closed_s: time fully closed [s].
+        open_s: reopening time [s].
+    """
+    if t <= 0.0:
+        return 0.0
+    if t < close_s:
+        return ramp(t / close_s)
+    t -= close_s
+    if t <= closed_s:
+        return 1.0
+    return 1.0 - ramp((t - closed_s) / open_s)
+
+
+def envelope(t: float, attack_s: float, hold_s: float, release_s: float) -> float:
+    """Attack-hold-release weight ``t`` seconds after onset (0 before and after)."""
+    if t <= 0.0:
+        return 0.0
+    if t < attack_s:
+        return ramp(t / attack_s)
+    t -= attack_s
+    if t <= hold_s:
+        return 1.0
+    return 1.0 - ramp((t - hold_s) / release_s) if release_s > 0 else 0.0
+
+
+def nod_profile(t: float, duration_s: float) -> float:
+    """A nod: down and back up with a small rebound, over ``duration_s`` (0 outside)."""
+    if t <= 0.0 or t >= duration_s:
+        return 0.0
+    x = t / duration_s
+    return math.sin(math.pi * x) * (1.0 - 0.35 * x) if x < 0.8 else math.sin(math.pi * x) * 0.72
+
+
+class OrnsteinUhlenbeck:
+    """Mean-reverting noise sampled at a fixed step (exact discretisation): never drifts.
+
+    Args:
+        std: stationary standard deviation, per channel.
+        time_s: correlation time [s].
+        step_s: sampling step [s].
+        rng: random generator.
+    """
+
+    def __init__(
+        self, std: np.ndarray, time_s: float, step_s: float, rng: np.random.Generator
+    ) -> None:
+        self.std = np.asarray(std, dtype=np.float64)
+        self.decay = math.exp(-step_s / time_s)
+        self.gain = math.sqrt(1.0 - self.decay * self.decay)
+        self.rng = rng
+        self.value = self.std * rng.standard_normal(self.std.shape)
+
+    def step(self) -> np.ndarray:
+        """The next sample."""
+        self.value = self.decay * self.value + self.gain * self.std * self.rng.standard_normal(
+            self.std.shape
+        )
+        return self.value
