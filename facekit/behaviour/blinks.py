@@ -132,7 +132,9 @@ class BlinkGenerator:
                 self._last_onset = t
                 self._due = t + self._interval(mean)
                 if self.rng.random() < config.double_probability:
-                    second = t + self.timing.close_s + self.timing.closed_s + 0.5 * self.timing.open_s
+                    second = (
+                        t + self.timing.close_s + self.timing.closed_s + 0.5 * self.timing.open_s
+                    )
                     self._start(second)
         out = np.zeros(2)
         timing = self.timing

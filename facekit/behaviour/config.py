@@ -256,22 +256,35 @@ class EmotionConfig:
         enabled: show emotions at all.
         ramp_s: default ramp time of an emotion change [s].
         lip_closed_below: speech lip opening (coefficient units) at or below which the lips
-            count as closed: emotion adds nothing that parts them [-].
-        lip_open_above: opening above which emotion biases the lips fully [-].
-        speech_release_s: time after speech during which speech still owns the jaw and
-            closures [s].
+            always count as closed: emotion adds nothing that parts them [-].
+        lip_open_above: opening above which emotion may bias the lips fully [-].
+        closed_fraction: the lips also count as closed below this fraction of the speech's
+            own recent widest opening (so the threshold follows the speaker and the model).
+        open_fraction: and as fully open above this fraction of it.
+        speech_hold_s: silence after speech during which speech still owns the jaw and the
+            closures (pauses between phrases stay speech's) [s].
+        speech_release_s: then the hand-over to the emotion takes this long [s].
     """
 
     enabled: bool = True
     ramp_s: float = 0.5
     lip_closed_below: float = 0.03
     lip_open_above: float = 0.12
-    speech_release_s: float = 0.4
+    closed_fraction: float = 0.4
+    open_fraction: float = 0.75
+    speech_hold_s: float = 1.0
+    speech_release_s: float = 0.5
 
     def __post_init__(self) -> None:
         _check_section(self)
-        if self.lip_open_above <= self.lip_closed_below:
-            raise BehaviourError("EmotionConfig.lip_open_above must exceed lip_closed_below")
+        if (
+            self.lip_open_above <= self.lip_closed_below
+            or self.open_fraction <= self.closed_fraction
+        ):
+            raise BehaviourError(
+                "EmotionConfig.lip_open_above must exceed lip_closed_below, and open_fraction "
+                "closed_fraction"
+            )
 
 
 @dataclass(frozen=True)

@@ -95,12 +95,18 @@ SPEECH_CHANNELS: tuple[str, ...] = (
 #: Channels that part the lips: emotion adds them only where the speech mouth is open.
 LIP_OPENERS: tuple[str, ...] = (
     "mouthUpperUpLeft", "mouthUpperUpRight", "mouthLowerDownLeft", "mouthLowerDownRight",
+    "mouthShrugUpper",
 )  # fmt: skip
 
 _SPEECH = np.array([n in SPEECH_CHANNELS for n in BLENDSHAPE_NAMES])
 _OPENERS = np.array([n in LIP_OPENERS for n in BLENDSHAPE_NAMES])
 _FREE = ~(_SPEECH | _OPENERS)  # upper face and the rest of the mouth: a soft maximum
-_COL = {n: i for i, n in enumerate(BLENDSHAPE_NAMES)}
+_FREE_WEIGHT = _FREE.astype(np.float64)
+_OPENER_WEIGHT = _OPENERS.astype(np.float64)
+_SPEECH_WEIGHT = _SPEECH.astype(np.float64)
+_JAW = BLENDSHAPE_NAMES.index("jawOpen")
+_CLOSE = BLENDSHAPE_NAMES.index("mouthClose")
+_LIPS = np.array([BLENDSHAPE_NAMES.index(n) for n in LIP_OPENERS])
 
 
 def emotion_index(name: str) -> int:
@@ -164,7 +170,9 @@ def valence_arousal_mix(valence: float, arousal: float) -> FloatArray:
     if radius == 0.0:
         return mix
     angle = math.atan2(arousal, valence)
-    named = [(math.atan2(a, v), EMOTIONS.index(n)) for n, (v, a) in CIRCUMPLEX.items() if n != "neutral"]
+    named = [
+        (math.atan2(a, v), EMOTIONS.index(n)) for n, (v, a) in CIRCUMPLEX.items() if n != "neutral"
+    ]
     named.sort()
     for k, (lower, i) in enumerate(named):
         upper, j = named[(k + 1) % len(named)]
@@ -178,11 +186,13 @@ def valence_arousal_mix(valence: float, arousal: float) -> FloatArray:
     raise AssertionError("the circumplex covers every angle")  # pragma: no cover
 
 
+_CIRCUMPLEX = np.array([CIRCUMPLEX[n] for n in EMOTIONS])
+
+
 def mix_valence_arousal(mix: FloatArray) -> tuple[float, float]:
     """(valence, arousal) of a mix of emotions (weighted sum, clipped to [-1, 1])."""
-    v = sum(float(w) * CIRCUMPLEX[n][0] for n, w in zip(EMOTIONS, mix, strict=True))
-    a = sum(float(w) * CIRCUMPLEX[n][1] for n, w in zip(EMOTIONS, mix, strict=True))
-    return float(np.clip(v, -1, 1)), float(np.clip(a, -1, 1))
+    v, a = (float(x) for x in mix @ _CIRCUMPLEX)
+    return min(1.0, max(-1.0, v)), min(1.0, max(-1.0, a))
 
 
 def parse_emotion(text: str) -> tuple[str, float]:
@@ -220,8 +230,12 @@ class EmotionEvent:
     ramp_s: float
 
     def __post_init__(self) -> None:
-        if not (isinstance(self.time_s, int | float) and math.isfinite(self.time_s) and self.time_s >= 0):
-            raise BehaviourError(f"emotion event time must be a finite number of seconds >= 0, got {self.time_s!r}")
+        if not (
+            isinstance(self.time_s, int | float) and math.isfinite(self.time_s) and self.time_s >= 0
+        ):
+            raise BehaviourError(
+                f"emotion event time must be a finite number of seconds >= 0, got {self.time_s!r}"
+            )
         object.__setattr__(self, "time_s", float(self.time_s))
         object.__setattr__(self, "emotion", EMOTIONS[emotion_index(self.emotion)])
         object.__setattr__(self, "intensity", check_intensity(self.intensity))
@@ -261,14 +275,18 @@ def _event(row: dict[str, object], where: str, default_ramp_s: float) -> Emotion
     known = {"time", "emotion", "intensity", "ramp"}
     unknown = sorted(set(row) - known)
     if unknown:
-        raise BehaviourError(f"{where}: unknown field(s) {unknown}; fields: time, emotion, intensity, ramp")
+        raise BehaviourError(
+            f"{where}: unknown field(s) {unknown}; fields: time, emotion, intensity, ramp"
+        )
     for field_name in ("time", "emotion"):
         if row.get(field_name) in (None, ""):
             raise BehaviourError(f"{where}: missing {field_name!r}")
     try:
         time_s = float(row["time"])  # type: ignore[arg-type]
     except (TypeError, ValueError):
-        raise BehaviourError(f"{where}: time must be a number of seconds, got {row['time']!r}") from None
+        raise BehaviourError(
+            f"{where}: time must be a number of seconds, got {row['time']!r}"
+        ) from None
     intensity = row.get("intensity")
     ramp = row.get("ramp")
     try:
@@ -310,7 +328,7 @@ def load_emotion_timeline(path: str | Path, default_ramp_s: float = 0.5) -> Emot
         if not isinstance(data, list) or not all(isinstance(r, dict) for r in data):
             raise BehaviourError(
                 f"{file}: a JSON timeline is a list of {{time, emotion, intensity, ramp}} objects "
-                "(or {\"events\": [...]})"
+                '(or {"events": [...]})'
             )
         rows = data
         where = [f"{file}: event {k}" for k in range(len(rows))]
@@ -344,9 +362,13 @@ class EmotionState:
         self._start = 0.0
         self._ramp = 0.0
 
+    def ramping(self, t: float) -> bool:
+        """Whether the mix still changes at time ``t``."""
+        return self._ramp > 0.0 and t < self._start + self._ramp
+
     def mix(self, t: float) -> FloatArray:
         """(E,) weights at time ``t``."""
-        if self._ramp <= 0.0 or t >= self._start + self._ramp:
+        if not self.ramping(t):
             return self._to.copy()
         x = max(0.0, (t - self._start) / self._ramp)
         share = 0.5 - 0.5 * math.cos(math.pi * x)
@@ -364,17 +386,16 @@ def lip_opening(values: FloatArray) -> float:
 
     The jaw's opening less what ``mouthClose`` takes back, plus the lips' own parting.
     """
-    c = _COL
-    jaw = max(0.0, values[c["jawOpen"]] - values[c["mouthClose"]])
-    lips = 0.25 * (
-        values[c["mouthLowerDownLeft"]] + values[c["mouthLowerDownRight"]]
-        + values[c["mouthUpperUpLeft"]] + values[c["mouthUpperUpRight"]]
-    )  # fmt: skip
-    return float(jaw + lips)
+    jaw = max(0.0, float(values[_JAW]) - float(values[_CLOSE]))
+    return jaw + 0.25 * float(values[_LIPS[:4]].sum())
 
 
 def blend_emotion(
-    values: FloatArray, expression: FloatArray, speech_weight: float, config: EmotionConfig
+    values: FloatArray,
+    expression: FloatArray,
+    speech_weight: float,
+    config: EmotionConfig,
+    widest_opening: float = 0.0,
 ) -> FloatArray:
     """Coefficients (51,) with an expression (51,) blended in, keeping speech readable.
 
@@ -383,20 +404,21 @@ def blend_emotion(
         expression: the emotion's weights (51,), in [0, 1].
         speech_weight: 1 while speech owns the mouth, 0 in silence (ramps between).
         config: the lip-closure thresholds.
+        widest_opening: the speech's recent widest :func:`lip_opening`; the closure
+            thresholds scale with it (``config.closed_fraction``, ``open_fraction``).
 
     Returns:
         (51,) blended: a soft maximum ``1 - (1 - a)(1 - b)`` of input and emotion on the
         upper face and the rest of the mouth; the jaw and closures take the emotion only as
         far as speech does not own them; lip openers only where the speech lips are apart.
     """
-    gate = (lip_opening(values) - config.lip_closed_below) / (
-        config.lip_open_above - config.lip_closed_below
-    )
-    speech = float(np.clip(speech_weight, 0.0, 1.0))
-    opener = max(1.0 - speech, float(np.clip(gate, 0.0, 1.0)))
-    scale = np.where(_FREE, 1.0, np.where(_OPENERS, opener, 1.0 - speech))
-    added = expression * scale
-    return 1.0 - (1.0 - values) * (1.0 - added)
+    closed = max(config.lip_closed_below, config.closed_fraction * widest_opening)
+    opened = max(config.lip_open_above, config.open_fraction * widest_opening)
+    gate = (lip_opening(values) - closed) / (opened - closed)
+    speech = min(1.0, max(0.0, float(speech_weight)))
+    opener = max(1.0 - speech, min(1.0, max(0.0, gate)))
+    scale = _FREE_WEIGHT + opener * _OPENER_WEIGHT + (1.0 - speech) * _SPEECH_WEIGHT
+    return 1.0 - (1.0 - values) * (1.0 - expression * scale)
 
 
 def upper_face_channels() -> tuple[str, ...]:

@@ -26,7 +26,7 @@ from ..errors import BehaviourError
 from .config import GazeConfig
 from .prosody import ProsodyFrame
 from .robot import EYE_LOOK_NAMES, RobotCapabilities
-from .shapes import minimum_jerk
+from .shapes import clamp, minimum_jerk
 
 FloatArray = NDArray[np.float64]
 
@@ -52,20 +52,14 @@ _LOOK_COLUMNS = np.array(
 
 def eye_look_angles(values: FloatArray, robot: RobotCapabilities) -> FloatArray:
     """Eye-in-head angles (2 eyes, yaw/pitch) [deg] that (51,) coefficients' eyeLook* show."""
-    looks = np.clip(values[_LOOK_COLUMNS], 0.0, 1.0) * robot.eye_deg  # (2, 4)
-    return np.stack([looks[:, 0] - looks[:, 1], looks[:, 3] - looks[:, 2]], axis=1)
+    looks = clamp(values[_LOOK_COLUMNS], 0.0, 1.0) * robot.eye_deg  # (2, 4)
+    return looks[:, [0, 3]] - looks[:, [1, 2]]
 
 
 def write_eye_look(values: FloatArray, angles: FloatArray, robot: RobotCapabilities) -> None:
     """Set the eyeLook* coefficients of ``values`` (51,) in place to show ``angles`` (2, 2)."""
-    degrees = robot.eye_deg
-    for eye in range(2):
-        yaw, pitch = float(angles[eye, 0]), float(angles[eye, 1])
-        left, right, up, down = _LOOK_COLUMNS[eye]
-        values[left] = min(1.0, max(yaw, 0.0) / degrees[eye, 0])
-        values[right] = min(1.0, max(-yaw, 0.0) / degrees[eye, 1])
-        values[down] = min(1.0, max(pitch, 0.0) / degrees[eye, 3])
-        values[up] = min(1.0, max(-pitch, 0.0) / degrees[eye, 2])
+    signed = np.concatenate([angles, -angles], axis=1)[:, [0, 2, 3, 1]]  # +yaw, -yaw, up, down
+    values[_LOOK_COLUMNS] = np.minimum(np.maximum(signed, 0.0) / robot.eye_deg, 1.0)
 
 
 def target_angles(point: object, robot: RobotCapabilities) -> FloatArray:
@@ -135,8 +129,12 @@ class GazeGenerator:
         self._head_velocity = np.zeros(2)
         self.saccades = 0
         limit = robot.eye_limit_deg * EYE_RANGE_MARGIN
-        self._eye_low = -np.stack([robot.eye_deg[:, 1], robot.eye_deg[:, 2]], axis=1) * EYE_RANGE_MARGIN
-        self._eye_high = np.stack([robot.eye_deg[:, 0], robot.eye_deg[:, 3]], axis=1) * EYE_RANGE_MARGIN
+        self._eye_low = (
+            -np.stack([robot.eye_deg[:, 1], robot.eye_deg[:, 2]], axis=1) * EYE_RANGE_MARGIN
+        )
+        self._eye_high = (
+            np.stack([robot.eye_deg[:, 0], robot.eye_deg[:, 3]], axis=1) * EYE_RANGE_MARGIN
+        )
         self._comfort = np.minimum(config.eye_comfort_deg, limit)
 
     @property
@@ -215,7 +213,9 @@ class GazeGenerator:
             self._goal = new
             self._saccade(t, new)
             self._next = t + self._duration + self._fixation_s(prosody.speaking)
-            self._micro = t + self._duration + float(rng.exponential(config.microsaccade_interval_s))
+            self._micro = (
+                t + self._duration + float(rng.exponential(config.microsaccade_interval_s))
+            )
         elif self._micro is not None and t >= self._micro and self.robot.has_eyes:
             size = min(MAX_MICROSACCADE_DEG, float(rng.exponential(config.microsaccade_deg)))
             angle = float(rng.uniform(0.0, 2.0 * math.pi))
@@ -225,15 +225,15 @@ class GazeGenerator:
         gaze = self._gaze(t)
         goal = self._goal.mean(axis=0)
         if self.robot.has_eyes:
-            comfortable = np.clip(goal, -self._comfort, self._comfort)
+            comfortable = clamp(goal, -self._comfort, self._comfort)
             head_goal = goal - comfortable + config.head_fraction * comfortable
         else:
             head_goal = goal
-        head_goal = np.clip(head_goal, self.head_range_deg[:, 0], self.head_range_deg[:, 1])
+        head_goal = clamp(head_goal, self.head_range_deg[:, 0], self.head_range_deg[:, 1])
         omega = 1.0 / config.head_follow_s
         acceleration = omega * omega * (head_goal - self._head) - 2.0 * omega * self._head_velocity
         self._head_velocity = self._head_velocity + self.dt * acceleration
         self._head = self._head + self.dt * self._head_velocity
         eyes = gaze - (self._head + np.asarray(head_deg, dtype=np.float64))[None, :]
-        eyes = np.clip(eyes, self._eye_low, self._eye_high)
+        eyes = clamp(eyes, self._eye_low, self._eye_high)
         return eyes, self._head.copy()

@@ -10,6 +10,7 @@ never sits at a limit.
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 import numpy as np
@@ -36,8 +37,9 @@ class _Nod:
 
 def soft_limit(value: FloatArray, limit: FloatArray) -> FloatArray:
     """``limit * tanh(value / limit)`` per channel (0 where the limit is 0)."""
-    safe = np.where(limit > 0, limit, 1.0)
-    return np.where(limit > 0, safe * np.tanh(value / safe), 0.0)
+    return np.array(
+        [m * math.tanh(float(v) / m) if m > 0 else 0.0 for v, m in zip(value, limit, strict=True)]
+    )
 
 
 class HeadMotion:
@@ -58,7 +60,7 @@ class HeadMotion:
         self._roll = 0.0
         self._lean = 0.0
         self._gain = 1.0
-        self._alpha = 1.0 - np.exp(-step_s / PROSODY_SMOOTHING_S)
+        self._alpha = 1.0 - math.exp(-step_s / PROSODY_SMOOTHING_S)
         self.nods = 0
 
     def step(self, t: float, prosody: ProsodyFrame, gain: float = 1.0) -> FloatArray:
@@ -77,4 +79,6 @@ class HeadMotion:
         sway = self._sway.step() * self._gain
         nod = sum(n.amplitude_deg * nod_profile(t - n.onset_s, config.nod_s) for n in self._nods)
         self._nods = [n for n in self._nods if t - n.onset_s < config.nod_s]
-        return gain * (sway + np.array([0.0, nod + self._lean, self._roll]))
+        return np.array(
+            [gain * sway[0], gain * (sway[1] + nod + self._lean), gain * (sway[2] + self._roll)]
+        )

@@ -44,8 +44,10 @@ class Breathing:
             self._period = self._draw()
         # inhale over the first 40 % of the cycle, exhale over the rest
         x = self._phase
-        breath = 0.5 - 0.5 * math.cos(math.pi * x / 0.4) if x < 0.4 else (
-            0.5 + 0.5 * math.cos(math.pi * (x - 0.4) / 0.6)
+        breath = (
+            0.5 - 0.5 * math.cos(math.pi * x / 0.4)
+            if x < 0.4
+            else (0.5 + 0.5 * math.cos(math.pi * (x - 0.4) / 0.6))
         )
         # inhalation lifts the head: negative pitch is up
         return -self.config.head_pitch_deg * (breath - 0.5), self.config.nostril * breath

@@ -46,14 +46,22 @@ from .emotion import (
     blend_emotion,
     check_ramp,
     emotion_mix,
+    lip_opening,
     mix_valence_arousal,
     valence_arousal_mix,
 )
 from .gaze import GazeGenerator, eye_look_angles, target_angles, write_eye_look
 from .head import HeadMotion, soft_limit
 from .idle import Breathing
-from .prosody import MouthActivityTracker, ProsodyFrame, silent_frame
+from .prosody import (
+    LEVEL_WINDOW_S,
+    MouthActivityTracker,
+    ProsodyFrame,
+    SlidingExtremes,
+    silent_frame,
+)
 from .robot import RobotCapabilities, robot_capabilities
+from .shapes import clamp
 
 FloatArray = NDArray[np.float64]
 
@@ -117,7 +125,9 @@ def _frame_arrays(
         )
     head = np.zeros(3) if head_pose is None else np.array(head_pose, dtype=np.float64)
     if head.shape != (3,) or not np.all(np.isfinite(head)):
-        raise BehaviourError(f"head_pose must be 3 finite angles (yaw, pitch, roll) [rad], got {head_pose!r}")
+        raise BehaviourError(
+            f"head_pose must be 3 finite angles (yaw, pitch, roll) [rad], got {head_pose!r}"
+        )
     eyes = None if eye_pose is None else np.array(eye_pose, dtype=np.float64)
     if eyes is not None and (eyes.shape != (6,) or not np.all(np.isfinite(eyes))):
         raise BehaviourError(f"eye_pose must be 6 finite angles [rad], got {eye_pose!r}")
@@ -155,7 +165,9 @@ class Behaviour:
             raise BehaviourError(f"config must be a BehaviourConfig, got {type(config).__name__}")
         robot = robot_capabilities(spec)
         if rate_hz is not None:
-            if not (isinstance(rate_hz, int | float) and math.isfinite(rate_hz) and 1 <= rate_hz <= 1000):
+            if not (
+                isinstance(rate_hz, int | float) and math.isfinite(rate_hz) and 1 <= rate_hz <= 1000
+            ):
                 raise BehaviourError(f"rate_hz must be in [1, 1000] Hz, got {rate_hz!r}")
             robot = replace(robot, rate_hz=float(rate_hz))
         self.robot: RobotCapabilities = robot
@@ -169,8 +181,6 @@ class Behaviour:
         self.timeline = timeline
         notices = list(robot.notices)
         if self.config.blinks.enabled:
-            from .blinks import blink_timing
-
             timing = blink_timing(self.config.blinks, robot)
             if timing.stretched:
                 notices.append(
@@ -203,10 +213,14 @@ class Behaviour:
         self._mouth = MouthActivityTracker(self.rate_hz)
         self._emotion = EmotionState()
         self._emotion.set(0.0, self._initial_emotion, 0.0)
-        self._pending: list[tuple[str, object]] = []
+        self._pending_emotion: tuple[FloatArray, float] | None = None
+        self._pending_target: tuple[FloatArray | None] | None = None
         self._events = list(self.timeline.events) if self.timeline is not None else []
         self._speech = 0.0
+        self._widest = SlidingExtremes(max(1, round(LEVEL_WINDOW_S * self.rate_hz)))
+        self._silence_s = math.inf
         self._added = np.zeros(3)
+        self._cached: tuple[FloatArray, FloatArray, NDArray[np.bool_], float] | None = None
         self._frame = 0
 
     @property
@@ -233,7 +247,7 @@ class Behaviour:
         """
         mix = emotion_mix(name, intensity)
         ramp = self.config.emotion.ramp_s if ramp_s is None else check_ramp(ramp_s)
-        self._pending.append(("emotion", (mix, ramp)))
+        self._pending_emotion = (mix, ramp)
 
     def set_valence_arousal(
         self, valence: float, arousal: float, ramp_s: float | None = None
@@ -241,7 +255,7 @@ class Behaviour:
         """Change the emotion to a point of the valence/arousal circumplex."""
         mix = valence_arousal_mix(valence, arousal)
         ramp = self.config.emotion.ramp_s if ramp_s is None else check_ramp(ramp_s)
-        self._pending.append(("emotion", (mix, ramp)))
+        self._pending_emotion = (mix, ramp)
 
     def set_gaze_target(self, point: object | None) -> None:
         """Look at a point of the head's neutral frame (metres: x left, y up, z forward).
@@ -252,7 +266,7 @@ class Behaviour:
             BehaviourError: a target behind the head or not 3 finite numbers.
         """
         angles = None if point is None else target_angles(point, self.robot)
-        self._pending.append(("gaze", angles))
+        self._pending_target = (angles,)
 
     @property
     def emotion_mix(self) -> dict[str, float]:
@@ -285,8 +299,9 @@ class Behaviour:
             BehaviourError: a frame that is not 51 finite numbers, bad poses.
         """
         if isinstance(frame, BehaviourFrame):
-            frame, head_pose, eye_pose = frame.values, frame.head_pose, frame.eye_pose
-        values, head_in, eyes_in = _frame_arrays(frame, head_pose, eye_pose)
+            values, head_in, eyes_in = _frame_arrays(frame.values, frame.head_pose, frame.eye_pose)
+        else:
+            values, head_in, eyes_in = _frame_arrays(frame, head_pose, eye_pose)
         k = self._frame
         self._frame += 1
         t = k / self.rate_hz
@@ -295,25 +310,37 @@ class Behaviour:
         if prosody is None:
             prosody = mouth
         elif not isinstance(prosody, ProsodyFrame):
-            raise BehaviourError(f"prosody must be a ProsodyFrame or None, got {type(prosody).__name__}")
-        for kind, payload in self._pending:
-            if kind == "emotion":
-                mix, ramp = payload  # type: ignore[misc]
-                self._emotion.set(t, mix, ramp)
-            else:
-                self._gaze.set_target(payload)  # type: ignore[arg-type]
-        self._pending = []
+            raise BehaviourError(
+                f"prosody must be a ProsodyFrame or None, got {type(prosody).__name__}"
+            )
+        requested, self._pending_emotion = self._pending_emotion, None
+        if requested is not None:
+            self._emotion.set(t, requested[0], requested[1])
+            self._cached = None
+        target, self._pending_target = self._pending_target, None
+        if target is not None:
+            self._gaze.set_target(target[0])
         while self._events and self._events[0].time_s <= t + 1e-9:
             event = self._events.pop(0)
             self._emotion.set(t, emotion_mix(event.emotion, event.intensity), event.ramp_s)
-        mix = self._emotion.mix(t) if config.emotion.enabled else np.zeros(len(EMOTIONS))
-        _, arousal = mix_valence_arousal(mix)
+            self._cached = None
+        if self._cached is None or self._emotion.ramping(t):
+            mix = self._emotion.mix(t) if config.emotion.enabled else np.zeros(len(EMOTIONS))
+            expression = np.minimum(mix @ EXPRESSION_MATRIX, 1.0)
+            self._cached = (mix, expression, expression > 0, mix_valence_arousal(mix)[1])
+        mix, expression, touched, arousal = self._cached
         gain = 1.0 + AROUSAL_GAIN * arousal
         if prosody.speaking or mouth.speaking:
-            self._speech = 1.0
+            self._silence_s = 0.0
         else:
-            self._speech = max(0.0, self._speech - 1.0 / (self.rate_hz * max(config.emotion.speech_release_s, 1e-3)))
+            self._silence_s += 1.0 / self.rate_hz
+        emotion_config = config.emotion
+        over = self._silence_s - emotion_config.speech_hold_s
+        self._speech = (
+            1.0 if over <= 0 else max(0.0, 1.0 - over / max(emotion_config.speech_release_s, 1e-3))
+        )
 
+        self._widest.push(lip_opening(values))
         out = values.copy()
         own = np.zeros(3)  # the layer's own head motion (yaw, pitch, roll) [deg]
         if config.head.enabled:
@@ -327,7 +354,9 @@ class Behaviour:
         eye_angles: FloatArray | None = None
         if config.gaze.enabled:
             bias = np.array([0.0, SAD_GAZE_DOWN_DEG * mix[_SAD]])
-            eyes, follow = self._gaze.step(t, prosody, soft_limit(own, self._head_limit_deg)[:2], bias)
+            eyes, follow = self._gaze.step(
+                t, prosody, soft_limit(own, self._head_limit_deg)[:2], bias
+            )
             if self.robot.has_eyes:
                 eye_angles = eye_look_angles(values, self.robot) + eyes
                 write_eye_look(out, eye_angles, self.robot)
@@ -348,23 +377,25 @@ class Behaviour:
             for column in _NOSE:
                 base = min(max(out[column], 0.0), 1.0)
                 out[column] = 1.0 - (1.0 - base) * (1.0 - nostril)
-        if config.emotion.enabled and np.any(mix > 0):
-            expression = np.clip(mix @ EXPRESSION_MATRIX, 0.0, 1.0)
-            touched = expression > 0
-            blended = blend_emotion(np.clip(out, 0.0, 1.0), expression, self._speech, config.emotion)
+        if config.emotion.enabled and touched.any():
+            blended = blend_emotion(
+                clamp(out, 0.0, 1.0), expression, self._speech, config.emotion, self._widest.high
+            )
             out[touched] = blended[touched]
         head = head_in
         moving = config.head.enabled or config.idle.enabled or config.gaze.enabled or mix[_SAD] > 0
         if moving and self.robot.has_neck:
-            added = np.radians(soft_limit(own + np.array([follow[0], follow[1], 0.0]), self._head_limit_deg))
+            added = np.radians(
+                soft_limit(own + np.array([follow[0], follow[1], 0.0]), self._head_limit_deg)
+            )
             added[~self.robot.neck_axes] = 0.0
             bounds = self.robot.head_range_rad
             step = self.robot.head_step_rad
-            added = np.clip(added, self._added - step, self._added + step)  # the neck's speed
+            added = clamp(added, self._added - step, self._added + step)  # the neck's speed
             self._added = added
             head = head_in + added
             inside = self.robot.neck_axes
-            head[inside] = np.clip(head[inside], bounds[inside, 0], bounds[inside, 1])
+            head[inside] = clamp(head[inside], bounds[inside, 0], bounds[inside, 1])
         eye_out = eyes_in
         if eye_angles is not None:
             rad = np.radians(eye_angles)
@@ -424,4 +455,3 @@ class Behaviour:
         if count and all(e is not None for e in out_eyes):
             eye_table = np.stack(out_eyes)  # type: ignore[arg-type]
         return BehaviourTrack(out, out_head, eye_table)
-

@@ -154,7 +154,7 @@ class _RunningStats:
         return math.sqrt(max(self.var, 0.0))
 
 
-class _Window:
+class SlidingExtremes:
     """Minimum and maximum over the last N values (amortised O(1), monotone deques)."""
 
     def __init__(self, size: int) -> None:
@@ -217,7 +217,13 @@ class PhraseTracker:
         self._frame = 0
 
     def push(
-        self, time_s: float, voice: bool, f0_hz: float, energy: float, level: float, energy_db: float
+        self,
+        time_s: float,
+        voice: bool,
+        f0_hz: float,
+        energy: float,
+        level: float,
+        energy_db: float,
     ) -> ProsodyFrame:
         """The prosody of the next frame.
 
@@ -309,7 +315,9 @@ class PhraseTracker:
         return bool(rise / self._pitch.std >= QUESTION_RISE_Z)
 
 
-def _yin(segments: FloatArray, window: int, min_lag: int, max_lag: int) -> tuple[FloatArray, FloatArray]:
+def _yin(
+    segments: FloatArray, window: int, min_lag: int, max_lag: int
+) -> tuple[FloatArray, FloatArray]:
     """YIN on S segments of ``window + max_lag`` samples: (S,) F0 [Hz] (NaN unvoiced), (S,) dip."""
     count, length = segments.shape
     size = 1 << (window + length - 1).bit_length()
@@ -378,8 +386,8 @@ class ProsodyTracker:
         self._received = 0
         self._frame = 0
         self._phrases = PhraseTracker(rate_hz)
-        self._floor = _Window(max(1, round(FLOOR_WINDOW_S * rate_hz)))
-        self._level = _Window(max(1, round(LEVEL_WINDOW_S * rate_hz)))
+        self._floor = SlidingExtremes(max(1, round(FLOOR_WINDOW_S * rate_hz)))
+        self._level = SlidingExtremes(max(1, round(LEVEL_WINDOW_S * rate_hz)))
         self._voice = False
         self._finished = False
 
@@ -398,7 +406,9 @@ class ProsodyTracker:
             raise BehaviourError("the prosody tracker has finished; make a new one")
         data = np.asarray(samples, dtype=np.float64)
         if data.ndim != 1:
-            raise BehaviourError(f"audio must be (n,) mono samples at 16 kHz, got shape {data.shape}")
+            raise BehaviourError(
+                f"audio must be (n,) mono samples at 16 kHz, got shape {data.shape}"
+            )
         if not np.all(np.isfinite(data)):
             raise BehaviourError("audio holds NaN or infinite samples")
         self._buffer = np.concatenate([self._buffer, data])
@@ -418,7 +428,9 @@ class ProsodyTracker:
     def _emit(self, available: int, limit: int | None = None) -> list[ProsodyFrame]:
         out: list[ProsodyFrame] = []
         reach = max(self._reach, self.hop)
-        while (limit is None or self._frame < limit) and self._frame * self.hop + reach <= available:
+        while (
+            limit is None or self._frame < limit
+        ) and self._frame * self.hop + reach <= available:
             out.append(self._analyse(self._frame))
             self._frame += 1
         keep_from = self._frame * self.hop + min(-(self.hop // 2), int(self._starts.min()))
@@ -505,11 +517,10 @@ class MouthActivityTracker:
 
     def __init__(self, rate_hz: float = CONTROL_RATE_HZ) -> None:
         self.rate_hz = float(rate_hz)
-        self._weights = np.zeros(len(BLENDSHAPE_NAMES))
-        for name, weight in MOUTH_ACTIVITY_WEIGHTS.items():
-            self._weights[BLENDSHAPE_NAMES.index(name)] = weight
+        self._columns = np.array([BLENDSHAPE_NAMES.index(n) for n in MOUTH_ACTIVITY_WEIGHTS])
+        self._weights = np.array(list(MOUTH_ACTIVITY_WEIGHTS.values()))
         self._motion: deque[float] = deque(maxlen=max(1, round(MOTION_WINDOW_S * rate_hz)))
-        self._peak = _Window(max(1, round(LEVEL_WINDOW_S * rate_hz)))
+        self._peak = SlidingExtremes(max(1, round(LEVEL_WINDOW_S * rate_hz)))
         self._previous: float | None = None
         self._phrases = PhraseTracker(rate_hz)
         self._frame = 0
@@ -517,7 +528,7 @@ class MouthActivityTracker:
 
     def push(self, coefficients: FloatArray) -> ProsodyFrame:
         """The prosody of the next frame from its (51,) coefficients."""
-        opening = float(np.clip(coefficients, 0.0, 1.0) @ self._weights)
+        opening = float(np.clip(coefficients[self._columns], 0.0, 1.0) @ self._weights)
         change = 0.0 if self._previous is None else abs(opening - self._previous)
         self._previous = opening
         self._motion.append(change * self.rate_hz)
@@ -525,10 +536,12 @@ class MouthActivityTracker:
         self._peak.push(motion)
         threshold = max(STILL_MOTION_PER_S, ACTIVITY_FRACTION * self._peak.high)
         self._voice = motion > (0.7 * threshold if self._voice else threshold)
-        level = float(np.clip(opening, 0.0, 1.0))
+        level = min(1.0, max(0.0, opening))
         # a wide opening stands for a loud syllable: its peaks stand in for F0 accents
         pseudo_f0 = 100.0 * 2.0 ** (opening * 2.0) if self._voice else math.nan
         k = self._frame
         self._frame += 1
-        frame = self._phrases.push(k / self.rate_hz, self._voice, pseudo_f0, opening, level, math.nan)
+        frame = self._phrases.push(
+            k / self.rate_hz, self._voice, pseudo_f0, opening, level, math.nan
+        )
         return frame._replace(f0_hz=math.nan, voiced=False, question=False, f0_z=0.0)

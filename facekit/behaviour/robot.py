@@ -155,7 +155,9 @@ def robot_capabilities(spec: RobotSpec | None) -> RobotCapabilities:
                     )
     has_eyes = bool(np.all(eye_deg > 0.5))
     if not has_eyes:
-        missing = "no eyeball control points" if not eyeballs else "eyeLook shapes that turn no eyeball"
+        missing = (
+            "no eyeball control points" if not eyeballs else "eyeLook shapes that turn no eyeball"
+        )
         notices.append(
             f"robot {spec.name!r} has {missing}: gaze moves the head only and leaves the "
             "eyeLook coefficients as they come"
@@ -165,7 +167,9 @@ def robot_capabilities(spec: RobotSpec | None) -> RobotCapabilities:
     head_range = np.zeros((3, 2))
     for a in neck:
         actuator = spec.actuators[int(a)]
-        rotation = actuator.pose_per_unit[:3][[1, 0, 2]]  # (yaw about y, pitch about x, roll about z)
+        rotation = actuator.pose_per_unit[:3][
+            [1, 0, 2]
+        ]  # (yaw about y, pitch about x, roll about z)
         ends = np.stack([actuator.lower * rotation, actuator.upper * rotation])
         head_range[:, 0] += ends.min(axis=0)
         head_range[:, 1] += ends.max(axis=0)
@@ -187,7 +191,9 @@ def robot_capabilities(spec: RobotSpec | None) -> RobotCapabilities:
     for a in neck:
         actuator = spec.actuators[int(a)]
         rotation = np.abs(actuator.pose_per_unit[:3][[1, 0, 2]])
-        per_degree = rotation / math.radians(actuator.half_range_deg)  # rad of head per rad of servo
+        per_degree = rotation / math.radians(
+            actuator.half_range_deg
+        )  # rad of head per rad of servo
         for axis in range(3):
             if per_degree[axis] > 1e-9:
                 head_step[axis] = min(head_step[axis], step * per_degree[axis])
@@ -199,7 +205,10 @@ def robot_capabilities(spec: RobotSpec | None) -> RobotCapabilities:
             "eye: blinks are written to the coefficients but move no eyelid servo there"
         )
     close_min = np.array(
-        [RAMP_PEAK_SLOPE * _servo_time(spec, transmissions, n) for n in ("eyeBlinkLeft", "eyeBlinkRight")]
+        [
+            RAMP_PEAK_SLOPE * _servo_time(spec, transmissions, n)
+            for n in ("eyeBlinkLeft", "eyeBlinkRight")
+        ]
     )
     limit = np.array([eye_deg[:, :2].min(), eye_deg[:, 2:].min()])
     return RobotCapabilities(
@@ -216,4 +225,3 @@ def robot_capabilities(spec: RobotSpec | None) -> RobotCapabilities:
         blink_shapes=blink_shapes,
         notices=tuple(notices),
     )
-

@@ -12,6 +12,11 @@ import math
 import numpy as np
 
 
+def clamp(value: np.ndarray, low: np.ndarray | float, high: np.ndarray | float) -> np.ndarray:
+    """``value`` clipped to ``[low, high]`` elementwise (cheaper than np.clip on tiny arrays)."""
+    return np.minimum(np.maximum(value, low), high)
+
+
 def ramp(x: float) -> float:
     """Raised-cosine ease from 0 (x <= 0) to 1 (x >= 1); steepest slope pi/2 at x = 1/2."""
     if x <= 0.0:
