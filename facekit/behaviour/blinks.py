@@ -1,7 +1,8 @@
 """Spontaneous blinks placed at pauses, phrase ends and after stressed words, robot-paced.
 
 A renewal process: each blink's successor is drawn from a log-normal inter-blink interval
-whose mean follows the speaking state (:class:`facekit.behaviour.config.BlinkConfig`). Blinks
+(counted from the time the blink was due, so moving blinks does not change the rate) whose
+mean follows the speaking state (:class:`facekit.behaviour.config.BlinkConfig`). Blinks
 gravitate to the moments people blink at in conversation (pauses, phrase ends, after stressed
 words; Ponder & Kennedy 1927, Nakano & Kitazawa 2010): a blink due soon is brought forward to
 such a moment, and one due in mid-phrase waits for one (up to ``max_hold_s``). Some blinks are
@@ -130,7 +131,9 @@ class BlinkGenerator:
             if fire:
                 self._start(t)
                 self._last_onset = t
-                self._due = t + self._interval(mean)
+                # the schedule renews from the due time, not the blink: pulling a blink to a
+                # pause or holding it for one moves that blink, not the long-run rate
+                self._due = max(self._due, t - config.max_hold_s) + self._interval(mean)
                 if self.rng.random() < config.double_probability:
                     second = (
                         t + self.timing.close_s + self.timing.closed_s + 0.5 * self.timing.open_s

@@ -418,7 +418,8 @@ def blend_emotion(
     speech = min(1.0, max(0.0, float(speech_weight)))
     opener = max(1.0 - speech, min(1.0, max(0.0, gate)))
     scale = _FREE_WEIGHT + opener * _OPENER_WEIGHT + (1.0 - speech) * _SPEECH_WEIGHT
-    return 1.0 - (1.0 - values) * (1.0 - expression * scale)
+    added = expression * scale
+    return np.where(added > 0.0, 1.0 - (1.0 - values) * (1.0 - added), values)
 
 
 def upper_face_channels() -> tuple[str, ...]:

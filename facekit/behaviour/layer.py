@@ -193,13 +193,20 @@ class Behaviour:
                 on_notice(line)
         fraction = self.config.head.range_fraction
         range_rad = robot.head_range_rad
+        self._pending_emotion: tuple[FloatArray, float] | None = None
+        self._pending_target: tuple[FloatArray | None] | None = None
+        self._target: FloatArray | None = None
         self._head_limit_deg = np.degrees(fraction * np.minimum(-range_rad[:, 0], range_rad[:, 1]))
         self.reset()
 
     # ------------------------------------------------------------------ control
 
     def reset(self) -> None:
-        """Back to the first frame: the same seed gives the same run again."""
+        """Back to the first frame: the same seed gives the same run again.
+
+        The constructor's emotion and timeline start over; the gaze target stays set (a
+        change requested but not yet applied by a frame is kept for the next one).
+        """
         config = self.config
         streams = np.random.SeedSequence(config.seed).spawn(5)
         rng = [np.random.default_rng(s) for s in streams]
@@ -207,14 +214,14 @@ class Behaviour:
         self._blinks = BlinkGenerator(config.blinks, self.robot, rng[0])
         follow = np.stack([self._head_limit_deg[:2] * -1.0, self._head_limit_deg[:2]], axis=1)
         self._gaze = GazeGenerator(config.gaze, self.robot, rng[1], follow)
+        if self._target is not None:
+            self._gaze.set_target(self._target)
         self._brows = BrowGenerator(config.brows, rng[2])
         self._head = HeadMotion(config.head, step_s, rng[3])
         self._breathing = Breathing(config.idle, step_s, rng[4])
         self._mouth = MouthActivityTracker(self.rate_hz)
         self._emotion = EmotionState()
         self._emotion.set(0.0, self._initial_emotion, 0.0)
-        self._pending_emotion: tuple[FloatArray, float] | None = None
-        self._pending_target: tuple[FloatArray | None] | None = None
         self._events = list(self.timeline.events) if self.timeline is not None else []
         self._speech = 0.0
         self._widest = SlidingExtremes(max(1, round(LEVEL_WINDOW_S * self.rate_hz)))
@@ -267,6 +274,7 @@ class Behaviour:
         """
         angles = None if point is None else target_angles(point, self.robot)
         self._pending_target = (angles,)
+        self._target = angles
 
     @property
     def emotion_mix(self) -> dict[str, float]:

@@ -83,6 +83,11 @@ ACCENT_GAP_S = 0.3
 QUESTION_RISE_Z = 1.0
 QUESTION_WINDOW_S = 0.35
 
+#: Floor of the speaker's F0 spread in accent and question z-scores [semitones]: pitch
+#: movements under about a semitone are not heard as prominence ('t Hart 1981), so a monotone
+#: voice's tiny wobble never counts as an accent or a question.
+MIN_PITCH_SPREAD_ST = 1.0
+
 #: Energy z-score (against the speaker's own voiced frames) of an emphasised accent.
 EMPHASIS_Z = 1.0
 
@@ -152,6 +157,10 @@ class _RunningStats:
     @property
     def std(self) -> float:
         return math.sqrt(max(self.var, 0.0))
+
+    def spread(self, floor: float) -> float:
+        """The standard deviation, at least ``floor``."""
+        return max(self.std, floor)
 
 
 class SlidingExtremes:
@@ -262,8 +271,8 @@ class PhraseTracker:
         while self._recent and self._recent[0][0] <= k - self._window:
             self._recent.popleft()
         f0_z = 0.0
-        if voiced and self._pitch.count >= MIN_STATS_FRAMES and self._pitch.std > 0:
-            f0_z = (semitones - self._pitch.mean) / self._pitch.std
+        if voiced and self._pitch.count >= MIN_STATS_FRAMES:
+            f0_z = (semitones - self._pitch.mean) / self._pitch.spread(MIN_PITCH_SPREAD_ST)
         return ProsodyFrame(
             float(time_s), float(energy_db), float(level), bool(voice), voiced,
             float(f0_hz) if voiced else math.nan, state.speaking, phrase_start, phrase_end,
@@ -281,14 +290,15 @@ class PhraseTracker:
         was_rising = self._rising
         self._rising = not falling
         stats = self._pitch
-        if not (falling and was_rising) or stats.count < MIN_STATS_FRAMES or stats.std <= 0:
+        if not (falling and was_rising) or stats.count < MIN_STATS_FRAMES:
             return 0.0, False
         if k - 1 - self._last_accent < ACCENT_GAP_S * self.rate_hz:
             return 0.0, False
-        z = (peak - stats.mean) / stats.std
+        spread = stats.spread(MIN_PITCH_SPREAD_ST)
+        z = (peak - stats.mean) / spread
         window = [s for i, s in self._recent if i >= k - 1 - ACCENT_WINDOW_S * self.rate_hz]
         floor = min(window) if window else peak
-        if z < ACCENT_Z or (peak - floor) / stats.std < ACCENT_PROMINENCE_Z:
+        if z < ACCENT_Z or (peak - floor) / spread < ACCENT_PROMINENCE_Z:
             return 0.0, False
         self._last_accent = k - 1
         loud = self._loudness
@@ -301,7 +311,7 @@ class PhraseTracker:
 
     def _question(self, k: int) -> bool:
         """Whether the phrase that just ended rose in F0 over its final voiced stretch."""
-        if not self._recent or self._pitch.count < MIN_STATS_FRAMES or self._pitch.std <= 0:
+        if not self._recent or self._pitch.count < MIN_STATS_FRAMES:
             return False
         last = self._recent[-1][0]
         span = QUESTION_WINDOW_S * self.rate_hz
@@ -312,7 +322,7 @@ class PhraseTracker:
         values = np.array([s for _, s in tail])
         slope = float(np.polyfit(frames, values, 1)[0])
         rise = slope * (frames[-1] - frames[0])
-        return bool(rise / self._pitch.std >= QUESTION_RISE_Z)
+        return bool(rise / self._pitch.spread(MIN_PITCH_SPREAD_ST) >= QUESTION_RISE_Z)
 
 
 def _yin(
