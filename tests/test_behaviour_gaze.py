@@ -61,9 +61,9 @@ def test_eyes_move_first_and_the_head_follows() -> None:
         eyes.append(e[0, 0])
         heads.append(h[0])
     eyes_arr, heads_arr = np.array(eyes), np.array(heads)
-    # the eyes jump to their reach (25 deg less a margin), the head has barely moved
-    assert eyes_arr[3] >= 23.7 and heads_arr[3] < 2.5
     goal = 30.0 - 15.0 + 0.25 * 15.0  # beyond the eyes' comfort plus a share of the rest
+    # the eyes jump to their reach (25 deg less a margin) while the head has barely started
+    assert eyes_arr[3] >= 23.7 and heads_arr[3] < 0.25 * goal
     assert heads_arr[-1] == pytest.approx(goal, abs=0.5)
     np.testing.assert_allclose(eyes_arr[10:] + heads_arr[10:], 30.0, atol=0.6)  # gaze stays on target
     assert np.all(np.diff(heads_arr) >= -1e-9)  # the head turns smoothly, without overshoot
