@@ -51,7 +51,9 @@ def speechlike(
     return samples.astype(np.float32)
 
 
-def mouth_motion(phrases: list[tuple[float, float]], total_s: float, rate: float = 25.0) -> np.ndarray:
+def mouth_motion(
+    phrases: list[tuple[float, float]], total_s: float, rate: float = 25.0
+) -> np.ndarray:
     """(T, 51) coefficients: jawOpen moving at 4 Hz inside the phrases, still outside."""
     from facekit.arkit import BLENDSHAPE_NAMES
 

@@ -22,7 +22,7 @@ def test_presets() -> None:
     off = behaviour_preset("none")
     assert not off.active and BehaviourConfig().active
     assert off.with_seed(3).seed == 3 and not off.with_seed(3).active
-    with pytest.raises(InvalidChoiceError, match="behaviour preset 'lively'.*default, none"):
+    with pytest.raises(InvalidChoiceError, match=r"behaviour preset 'lively'.*default, none"):
         behaviour_preset("lively")
 
 

@@ -58,7 +58,7 @@ def test_parse_never_crashes(text: str) -> None:
 
 def test_parse_errors_say_what_is_valid() -> None:
     assert parse_emotion("happy") == ("happy", 1.0)
-    with pytest.raises(InvalidChoiceError, match="unknown emotion 'joyful'.*happy, sad"):
+    with pytest.raises(InvalidChoiceError, match=r"unknown emotion 'joyful'.*happy, sad"):
         parse_emotion("joyful=0.5")
     for bad in ("happy=1.5", "happy=-0.1", "happy=nan", "happy=lots"):
         with pytest.raises(BehaviourError, match=r"\[0, 1\]"):
@@ -90,7 +90,10 @@ def test_state_ramps_smoothly() -> None:
 
 
 def test_timeline_files(tmp_path) -> None:  # type: ignore[no-untyped-def]
-    events = [{"time": 0, "emotion": "happy", "intensity": 0.6}, {"time": 2.5, "emotion": "sad", "ramp": 1}]
+    events = [
+        {"time": 0, "emotion": "happy", "intensity": 0.6},
+        {"time": 2.5, "emotion": "sad", "ramp": 1},
+    ]
     path = tmp_path / "t.json"
     path.write_text(json.dumps(events))
     timeline = load_emotion_timeline(path)
@@ -137,7 +140,9 @@ def test_timeline_type_checks_order() -> None:
 
 def test_blend_keeps_speech_closures_and_owns_the_upper_face() -> None:
     config = EmotionConfig()
-    expression = np.clip(emotion_mix("disgusted", 1.0) @ _matrix() + emotion_mix("surprised", 1.0) @ _matrix(), 0, 1)
+    expression = np.clip(
+        emotion_mix("disgusted", 1.0) @ _matrix() + emotion_mix("surprised", 1.0) @ _matrix(), 0, 1
+    )
     closed = np.zeros(51)
     closed[C["jawOpen"]], closed[C["mouthClose"]] = 0.12, 0.12  # a /p/: jaw down, lips shut
     out = blend_emotion(closed, expression, 1.0, config, widest_opening=0.4)

@@ -23,7 +23,9 @@ HEAD_RANGE = np.array([[-20.0, 20.0], [-12.0, 12.0]])
 
 
 def _generator(config: GazeConfig | None = None, seed: int = 0) -> GazeGenerator:
-    return GazeGenerator(config or GazeConfig(), free_face(), np.random.default_rng(seed), HEAD_RANGE)
+    return GazeGenerator(
+        config or GazeConfig(), free_face(), np.random.default_rng(seed), HEAD_RANGE
+    )
 
 
 def test_target_angles_and_vergence() -> None:
@@ -40,7 +42,7 @@ def test_target_angles_and_vergence() -> None:
 
 @pytest.mark.parametrize("point", [[0.0, 0.0, -1.0], [0.5, 0.0, 0.0], [0.0, 0.0, 0.09]])
 def test_a_target_behind_the_head_is_refused(point) -> None:  # type: ignore[no-untyped-def]
-    with pytest.raises(BehaviourError, match="behind the head.*z >= 0.120 m"):
+    with pytest.raises(BehaviourError, match=r"behind the head.*z >= 0.120 m"):
         target_angles(point, free_face())
 
 
@@ -65,7 +67,9 @@ def test_eyes_move_first_and_the_head_follows() -> None:
     # the eyes jump to their reach (25 deg less a margin) while the head has barely started
     assert eyes_arr[3] >= 23.7 and heads_arr[3] < 0.25 * goal
     assert heads_arr[-1] == pytest.approx(goal, abs=0.5)
-    np.testing.assert_allclose(eyes_arr[10:] + heads_arr[10:], 30.0, atol=0.6)  # gaze stays on target
+    np.testing.assert_allclose(
+        eyes_arr[10:] + heads_arr[10:], 30.0, atol=0.6
+    )  # gaze stays on target
     assert np.all(np.diff(heads_arr) >= -1e-9)  # the head turns smoothly, without overshoot
 
 

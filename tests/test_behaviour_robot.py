@@ -34,7 +34,9 @@ def test_default_robot(default_spec) -> None:  # type: ignore[no-untyped-def]
 
 
 def test_slower_servos_lengthen_the_minimum_blink(default_spec) -> None:  # type: ignore[no-untyped-def]
-    slow = replace(default_spec, servo_model=replace(default_spec.servo_model, seconds_per_60deg=1.2))
+    slow = replace(
+        default_spec, servo_model=replace(default_spec.servo_model, seconds_per_60deg=1.2)
+    )
     fast = robot_capabilities(default_spec).blink_close_min_s
     np.testing.assert_allclose(robot_capabilities(slow).blink_close_min_s, 10 * fast)
 

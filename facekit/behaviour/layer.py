@@ -228,6 +228,7 @@ class Behaviour:
         self._silence_s = math.inf
         self._added = np.zeros(3)
         self._cached: tuple[FloatArray, FloatArray, NDArray[np.bool_], float] | None = None
+        self._cached_ramping = False
         self._frame = 0
 
     @property
@@ -310,6 +311,10 @@ class Behaviour:
             values, head_in, eyes_in = _frame_arrays(frame.values, frame.head_pose, frame.eye_pose)
         else:
             values, head_in, eyes_in = _frame_arrays(frame, head_pose, eye_pose)
+        if prosody is not None and not isinstance(prosody, ProsodyFrame):
+            raise BehaviourError(
+                f"prosody must be a ProsodyFrame or None, got {type(prosody).__name__}"
+            )
         k = self._frame
         self._frame += 1
         t = k / self.rate_hz
@@ -317,10 +322,6 @@ class Behaviour:
         mouth = self._mouth.push(values)
         if prosody is None:
             prosody = mouth
-        elif not isinstance(prosody, ProsodyFrame):
-            raise BehaviourError(
-                f"prosody must be a ProsodyFrame or None, got {type(prosody).__name__}"
-            )
         requested, self._pending_emotion = self._pending_emotion, None
         if requested is not None:
             self._emotion.set(t, requested[0], requested[1])
@@ -332,7 +333,8 @@ class Behaviour:
             event = self._events.pop(0)
             self._emotion.set(t, emotion_mix(event.emotion, event.intensity), event.ramp_s)
             self._cached = None
-        if self._cached is None or self._emotion.ramping(t):
+        if self._cached is None or self._cached_ramping:
+            self._cached_ramping = self._emotion.ramping(t)
             mix = self._emotion.mix(t) if config.emotion.enabled else np.zeros(len(EMOTIONS))
             expression = np.minimum(mix @ EXPRESSION_MATRIX, 1.0)
             self._cached = (mix, expression, expression > 0, mix_valence_arousal(mix)[1])

@@ -66,12 +66,19 @@ def envelope(t: float, attack_s: float, hold_s: float, release_s: float) -> floa
     return 1.0 - ramp((t - hold_s) / release_s) if release_s > 0 else 0.0
 
 
+def _nod_shape(x: float) -> float:
+    # down quickly, back up more slowly (the peak comes early)
+    return math.sin(math.pi * x) * (1.0 - 0.35 * min(x, 0.8))
+
+
+_NOD_PEAK = max(_nod_shape(i / 1000.0) for i in range(1001))
+
+
 def nod_profile(t: float, duration_s: float) -> float:
-    """A nod: down and back up with a small rebound, over ``duration_s`` (0 outside)."""
+    """A nod: down and back up over ``duration_s``, peak 1 (0 outside)."""
     if t <= 0.0 or t >= duration_s:
         return 0.0
-    x = t / duration_s
-    return math.sin(math.pi * x) * (1.0 - 0.35 * x) if x < 0.8 else math.sin(math.pi * x) * 0.72
+    return _nod_shape(t / duration_s) / _NOD_PEAK
 
 
 class OrnsteinUhlenbeck:
