@@ -230,19 +230,22 @@ def main() -> int:
         gap_emotion = lip_gap_mm(skin, emo_commands, upper, lower)
         r = float(np.corrcoef(gap_plain, gap_emotion)[0, 1])
         kept = 0
+        worst = 0.0
         for k in closures:
             end = k
             while end < count and closed_speech[end]:
                 end += 1
             kept += int(np.min(gap_emotion[k:end]) <= threshold)
+            worst = max(worst, float(np.min(gap_emotion[k:end]) - np.min(gap_speech[k:end])))
         print(f"mouth opening (robot lip gap, FK of the IK commands), {name}={intensity:g} vs no "
               f"emotion: r = {r:.3f} (target >= 0.95); bilabial closures (gap <= {threshold:.2f} mm "
-              f"while speaking): {kept} of {len(closures)} still close")  # fmt: skip
+              f"while speaking): {kept} of {len(closures)} still close, the widest {worst:+.2f} mm "
+              f"from speech only")  # fmt: skip
 
     # ---- cost
     layer = Behaviour(spec, BehaviourConfig(seed=args.seed), emotion=parse_emotion(args.emotion))
     tracker = ProsodyTracker(RATE)
-    step_times, prosody_times = [], []
+    step_times, step_cpu, prosody_times = [], [], []
     hop = 640
     produced: list = []
     for k in range(count):
@@ -250,17 +253,20 @@ def main() -> int:
         produced += tracker.push(audio[k * hop : (k + 1) * hop])
         prosody_times.append(time.perf_counter() - start)
         frame = produced[k] if k < len(produced) else None
-        start = time.perf_counter()
+        start, cpu = time.perf_counter(), time.thread_time()
         layer.step(speech[k], frame)
         step_times.append(time.perf_counter() - start)
+        step_cpu.append(time.thread_time() - cpu)
     reference = time.perf_counter()
     probe = np.zeros(3)
     for _ in range(10000):
         np.minimum(np.maximum(probe, 0.0), 1.0)
     probe_us = (time.perf_counter() - reference) / 10000 * 1e6
     step_ms = np.array(step_times) * 1000
-    print(f"cost per streamed frame: behaviour mean {step_ms.mean():.3f} ms, median "
-          f"{np.median(step_ms):.3f} ms, p99 {np.percentile(step_ms, 99):.3f} ms (target <= 0.2 ms); "
+    cpu_ms = np.array(step_cpu) * 1000
+    print(f"cost per streamed frame: behaviour CPU time mean {cpu_ms.mean():.3f} ms, median "
+          f"{np.median(cpu_ms):.3f} ms (target <= 0.2 ms); wall time mean {step_ms.mean():.3f} ms, "
+          f"median {np.median(step_ms):.3f} ms, p99 {np.percentile(step_ms, 99):.3f} ms; "
           f"prosody tracker mean {np.mean(prosody_times) * 1000:.3f} ms per 40 ms of audio; machine "
           f"load {os.getloadavg()[0]:.1f} on {os.cpu_count()} CPUs (a 3-element numpy clamp takes "
           f"{probe_us:.2f} us here)")  # fmt: skip

@@ -106,7 +106,7 @@ _OPENER_WEIGHT = _OPENERS.astype(np.float64)
 _SPEECH_WEIGHT = _SPEECH.astype(np.float64)
 _JAW = BLENDSHAPE_NAMES.index("jawOpen")
 _CLOSE = BLENDSHAPE_NAMES.index("mouthClose")
-_LIPS = np.array([BLENDSHAPE_NAMES.index(n) for n in LIP_OPENERS])
+_LIPS = [BLENDSHAPE_NAMES.index(n) for n in LIP_OPENERS]
 
 
 def emotion_index(name: str) -> int:
@@ -387,7 +387,8 @@ def lip_opening(values: FloatArray) -> float:
     The jaw's opening less what ``mouthClose`` takes back, plus the lips' own parting.
     """
     jaw = max(0.0, float(values[_JAW]) - float(values[_CLOSE]))
-    return jaw + 0.25 * float(values[_LIPS[:4]].sum())
+    a, b, c, d = _LIPS[:4]
+    return jaw + 0.25 * (float(values[a]) + float(values[b]) + float(values[c]) + float(values[d]))
 
 
 def blend_emotion(
@@ -396,6 +397,9 @@ def blend_emotion(
     speech_weight: float,
     config: EmotionConfig,
     widest_opening: float = 0.0,
+    *,
+    opening: float | None = None,
+    columns: NDArray[np.int64] | None = None,
 ) -> FloatArray:
     """Coefficients (51,) with an expression (51,) blended in, keeping speech readable.
 
@@ -406,6 +410,8 @@ def blend_emotion(
         config: the lip-closure thresholds.
         widest_opening: the speech's recent widest :func:`lip_opening`; the closure
             thresholds scale with it (``config.closed_fraction``, ``open_fraction``).
+        opening: the speech frame's :func:`lip_opening` when ``values`` is not the whole frame.
+        columns: the channels ``values`` and ``expression`` hold (default all 51, in order).
 
     Returns:
         (51,) blended: a soft maximum ``1 - (1 - a)(1 - b)`` of input and emotion on the
@@ -414,11 +420,16 @@ def blend_emotion(
     """
     closed = max(config.lip_closed_below, config.closed_fraction * widest_opening)
     opened = max(config.lip_open_above, config.open_fraction * widest_opening)
-    gate = (lip_opening(values) - closed) / (opened - closed)
+    lips = lip_opening(values) if opening is None else opening
+    gate = (lips - closed) / (opened - closed)
     speech = min(1.0, max(0.0, float(speech_weight)))
     opener = max(1.0 - speech, min(1.0, max(0.0, gate)))
-    scale = _FREE_WEIGHT + opener * _OPENER_WEIGHT + (1.0 - speech) * _SPEECH_WEIGHT
-    added = expression * scale
+    free, openers, owned = (
+        (_FREE_WEIGHT, _OPENER_WEIGHT, _SPEECH_WEIGHT)
+        if columns is None
+        else (_FREE_WEIGHT[columns], _OPENER_WEIGHT[columns], _SPEECH_WEIGHT[columns])
+    )
+    added = expression * (free + opener * openers + (1.0 - speech) * owned)
     return np.where(added > 0.0, 1.0 - (1.0 - values) * (1.0 - added), values)
 
 

@@ -45,21 +45,26 @@ EYE_RANGE_MARGIN = 0.95
 #: Largest micro-saccade [deg].
 MAX_MICROSACCADE_DEG = 1.0
 
-_LOOK_COLUMNS = np.array(
-    [[BLENDSHAPE_NAMES.index(n) for n in eye] for eye in EYE_LOOK_NAMES], dtype=np.int64
-)
+_LOOK_FLAT = np.array([BLENDSHAPE_NAMES.index(n) for eye in EYE_LOOK_NAMES for n in eye])
 
 
 def eye_look_angles(values: FloatArray, robot: RobotCapabilities) -> FloatArray:
     """Eye-in-head angles (2 eyes, yaw/pitch) [deg] that (51,) coefficients' eyeLook* show."""
-    looks = clamp(values[_LOOK_COLUMNS], 0.0, 1.0) * robot.eye_deg  # (2, 4)
-    return looks[:, [0, 3]] - looks[:, [1, 2]]
+    looks = np.minimum(np.maximum(values[_LOOK_FLAT], 0.0), 1.0) * robot.eye_deg.ravel()
+    angles = np.empty((2, 2))
+    angles[:, 0] = looks[0::4] - looks[1::4]
+    angles[:, 1] = looks[3::4] - looks[2::4]
+    return angles
 
 
 def write_eye_look(values: FloatArray, angles: FloatArray, robot: RobotCapabilities) -> None:
     """Set the eyeLook* coefficients of ``values`` (51,) in place to show ``angles`` (2, 2)."""
-    signed = np.concatenate([angles, -angles], axis=1)[:, [0, 2, 3, 1]]  # +yaw, -yaw, up, down
-    values[_LOOK_COLUMNS] = np.minimum(np.maximum(signed, 0.0) / robot.eye_deg, 1.0)
+    signed = np.empty(8)  # per eye: toward +x, toward -x, up, down
+    signed[0::4] = angles[:, 0]
+    signed[1::4] = -angles[:, 0]
+    signed[2::4] = -angles[:, 1]
+    signed[3::4] = angles[:, 1]
+    values[_LOOK_FLAT] = np.minimum(np.maximum(signed, 0.0) / robot.eye_deg.ravel(), 1.0)
 
 
 def target_angles(point: object, robot: RobotCapabilities) -> FloatArray:
@@ -127,6 +132,8 @@ class GazeGenerator:
         self._retarget = False
         self._head = np.zeros(2)
         self._head_velocity = np.zeros(2)
+        self._head_goal: FloatArray | None = None
+        self._zero = np.zeros((2, 2))
         self.saccades = 0
         limit = robot.eye_limit_deg * EYE_RANGE_MARGIN
         self._eye_low = (
@@ -187,7 +194,7 @@ class GazeGenerator:
             bias_deg: (2,) offset of the listener direction (an emotion looking down) [deg].
         """
         config = self.config
-        self._base = (np.zeros((2, 2)) if self._target is None else self._target) + bias_deg
+        self._base = (self._zero if self._target is None else self._target) + bias_deg
         rng = self.rng
         new: FloatArray | None = None
         if self._next is None:
@@ -211,6 +218,7 @@ class GazeGenerator:
                 new = self._glance(size)
         if new is not None:
             self._goal = new
+            self._head_goal = None
             self._saccade(t, new)
             self._next = t + self._duration + self._fixation_s(prosody.speaking)
             self._micro = (
@@ -222,18 +230,18 @@ class GazeGenerator:
             jump = size * np.array([math.cos(angle), math.sin(angle)])
             self._saccade(t, self._goal + jump[None, :])
             self._micro = t + max(0.25, float(rng.exponential(config.microsaccade_interval_s)))
-        gaze = self._gaze(t)
-        goal = self._goal.mean(axis=0)
-        if self.robot.has_eyes:
-            comfortable = clamp(goal, -self._comfort, self._comfort)
-            head_goal = goal - comfortable + config.head_fraction * comfortable
-        else:
-            head_goal = goal
-        head_goal = clamp(head_goal, self.head_range_deg[:, 0], self.head_range_deg[:, 1])
+        gaze = self._to if t >= self._start + self._duration else self._gaze(t)
+        if self._head_goal is None:
+            goal = 0.5 * (self._goal[0] + self._goal[1])
+            if self.robot.has_eyes:
+                comfortable = clamp(goal, -self._comfort, self._comfort)
+                goal = goal - comfortable + config.head_fraction * comfortable
+            self._head_goal = clamp(goal, self.head_range_deg[:, 0], self.head_range_deg[:, 1])
         omega = 1.0 / config.head_follow_s
-        acceleration = omega * omega * (head_goal - self._head) - 2.0 * omega * self._head_velocity
+        acceleration = (
+            omega * omega * (self._head_goal - self._head) - (2.0 * omega) * self._head_velocity
+        )
         self._head_velocity = self._head_velocity + self.dt * acceleration
         self._head = self._head + self.dt * self._head_velocity
-        eyes = gaze - (self._head + np.asarray(head_deg, dtype=np.float64))[None, :]
-        eyes = clamp(eyes, self._eye_low, self._eye_high)
-        return eyes, self._head.copy()
+        eyes = clamp(gaze - (self._head + head_deg), self._eye_low, self._eye_high)
+        return eyes, self._head

@@ -63,7 +63,9 @@ class HeadMotion:
         self._alpha = 1.0 - math.exp(-step_s / PROSODY_SMOOTHING_S)
         self.nods = 0
 
-    def step(self, t: float, prosody: ProsodyFrame, gain: float = 1.0) -> FloatArray:
+    def step(
+        self, t: float, prosody: ProsodyFrame, gain: float = 1.0
+    ) -> tuple[float, float, float]:
         """(yaw, pitch, roll) [deg] at time ``t``; ``gain`` scales the amplitude (arousal)."""
         config = self.config
         if prosody.accent > 0 and self.rng.random() < config.nod_probability:
@@ -76,9 +78,15 @@ class HeadMotion:
         self._roll += alpha * (config.tilt_deg_per_std * prosody.f0_z - self._roll)
         lean = config.energy_pitch_deg * prosody.level if prosody.speaking else 0.0
         self._lean += alpha * (lean - self._lean)
-        sway = self._sway.step() * self._gain
-        nod = sum(n.amplitude_deg * nod_profile(t - n.onset_s, config.nod_s) for n in self._nods)
-        self._nods = [n for n in self._nods if t - n.onset_s < config.nod_s]
-        return np.array(
-            [gain * sway[0], gain * (sway[1] + nod + self._lean), gain * (sway[2] + self._roll)]
+        sway_yaw, sway_pitch, sway_roll = (self._gain * v for v in self._sway.step().tolist())
+        nod = 0.0
+        if self._nods:
+            nod = sum(
+                n.amplitude_deg * nod_profile(t - n.onset_s, config.nod_s) for n in self._nods
+            )
+            self._nods = [n for n in self._nods if t - n.onset_s < config.nod_s]
+        return (
+            gain * sway_yaw,
+            gain * (sway_pitch + nod + self._lean),
+            gain * (sway_roll + self._roll),
         )

@@ -51,7 +51,7 @@ from .emotion import (
     valence_arousal_mix,
 )
 from .gaze import GazeGenerator, eye_look_angles, target_angles, write_eye_look
-from .head import HeadMotion, soft_limit
+from .head import HeadMotion
 from .idle import Breathing
 from .prosody import (
     LEVEL_WINDOW_S,
@@ -79,6 +79,11 @@ _BROWS = (_C["browInnerUp"], _C["browOuterUpLeft"], _C["browOuterUpRight"])
 _BROW_SHARE = (1.0, 0.8, 0.8)
 _NOSE = (_C["noseSneerLeft"], _C["noseSneerRight"])
 _SAD = EMOTIONS.index("sad")
+
+
+def _soft(value: float, limit: float) -> float:
+    """``limit * tanh(value / limit)``: a soft saturation that never reaches the limit."""
+    return limit * math.tanh(value / limit) if limit > 0.0 else 0.0
 
 
 class BehaviourFrame(NamedTuple):
@@ -117,14 +122,14 @@ def _frame_arrays(
         coefficients = np.array(values, dtype=np.float64)
     except (TypeError, ValueError):
         raise BehaviourError(f"a frame's coefficients must be {NUM_BLENDSHAPES} numbers") from None
-    if coefficients.shape != (NUM_BLENDSHAPES,) or not np.all(np.isfinite(coefficients)):
+    if coefficients.shape != (NUM_BLENDSHAPES,) or not np.isfinite(coefficients).all():
         raise BehaviourError(
             f"a frame is ({NUM_BLENDSHAPES},) finite coefficients in facekit.arkit.BLENDSHAPE_NAMES "
             f"order, got shape {coefficients.shape}"
             + ("" if coefficients.shape != (NUM_BLENDSHAPES,) else " with NaN or infinite values")
         )
     head = np.zeros(3) if head_pose is None else np.array(head_pose, dtype=np.float64)
-    if head.shape != (3,) or not np.all(np.isfinite(head)):
+    if head.shape != (3,) or not np.isfinite(head).all():
         raise BehaviourError(
             f"head_pose must be 3 finite angles (yaw, pitch, roll) [rad], got {head_pose!r}"
         )
@@ -197,6 +202,11 @@ class Behaviour:
         self._pending_target: tuple[FloatArray | None] | None = None
         self._target: FloatArray | None = None
         self._head_limit_deg = np.degrees(fraction * np.minimum(-range_rad[:, 0], range_rad[:, 1]))
+        self._head_limits = [float(v) for v in self._head_limit_deg]
+        self._neck_axes = [bool(v) for v in robot.neck_axes]
+        self._head_step = [float(v) for v in robot.head_step_rad]
+        self._head_bounds = [(float(a), float(b)) for a, b in robot.head_range_rad]
+        self._no_bias = np.zeros(2)
         self.reset()
 
     # ------------------------------------------------------------------ control
@@ -226,8 +236,8 @@ class Behaviour:
         self._speech = 0.0
         self._widest = SlidingExtremes(max(1, round(LEVEL_WINDOW_S * self.rate_hz)))
         self._silence_s = math.inf
-        self._added = np.zeros(3)
-        self._cached: tuple[FloatArray, FloatArray, NDArray[np.bool_], float] | None = None
+        self._added = [0.0, 0.0, 0.0]
+        self._cached: tuple[FloatArray, FloatArray, NDArray[np.int64], float] | None = None
         self._cached_ramping = False
         self._frame = 0
 
@@ -319,9 +329,11 @@ class Behaviour:
         self._frame += 1
         t = k / self.rate_hz
         config = self.config
-        mouth = self._mouth.push(values)
         if prosody is None:
-            prosody = mouth
+            prosody = self._mouth.push(values)
+            mouth_moving = prosody.voice
+        else:
+            mouth_moving = self._mouth.moving(values)
         requested, self._pending_emotion = self._pending_emotion, None
         if requested is not None:
             self._emotion.set(t, requested[0], requested[1])
@@ -337,10 +349,11 @@ class Behaviour:
             self._cached_ramping = self._emotion.ramping(t)
             mix = self._emotion.mix(t) if config.emotion.enabled else np.zeros(len(EMOTIONS))
             expression = np.minimum(mix @ EXPRESSION_MATRIX, 1.0)
-            self._cached = (mix, expression, expression > 0, mix_valence_arousal(mix)[1])
+            touched = np.nonzero(expression > 0)[0]
+            self._cached = (mix, expression, touched, mix_valence_arousal(mix)[1])
         mix, expression, touched, arousal = self._cached
         gain = 1.0 + AROUSAL_GAIN * arousal
-        if prosody.speaking or mouth.speaking:
+        if prosody.speaking or mouth_moving:
             self._silence_s = 0.0
         else:
             self._silence_s += 1.0 / self.rate_hz
@@ -350,62 +363,70 @@ class Behaviour:
             1.0 if over <= 0 else max(0.0, 1.0 - over / max(emotion_config.speech_release_s, 1e-3))
         )
 
-        self._widest.push(lip_opening(values))
+        opening = lip_opening(values)
+        self._widest.push(opening)
         out = values.copy()
-        own = np.zeros(3)  # the layer's own head motion (yaw, pitch, roll) [deg]
+        sad = float(mix[_SAD])
+        yaw = pitch = roll = 0.0  # the layer's own head motion [deg]
         if config.head.enabled:
-            own += self._head.step(t, prosody, gain)
+            yaw, pitch, roll = self._head.step(t, prosody, gain)
         nostril = 0.0
         if config.idle.enabled:
-            pitch, nostril = self._breathing.step()
-            own[1] += pitch
-        own[1] += SAD_HEAD_DOWN_DEG * mix[_SAD]
-        follow = np.zeros(2)
+            breath, nostril = self._breathing.step()
+            pitch += breath
+        pitch += SAD_HEAD_DOWN_DEG * sad
+        limit = self._head_limits
+        follow = (0.0, 0.0)
         eye_angles: FloatArray | None = None
         if config.gaze.enabled:
-            bias = np.array([0.0, SAD_GAZE_DOWN_DEG * mix[_SAD]])
-            eyes, follow = self._gaze.step(
-                t, prosody, soft_limit(own, self._head_limit_deg)[:2], bias
-            )
+            bias = self._no_bias if sad == 0.0 else np.array([0.0, SAD_GAZE_DOWN_DEG * sad])
+            own = np.array([_soft(yaw, limit[0]), _soft(pitch, limit[1])])
+            eyes, head_follow = self._gaze.step(t, prosody, own, bias)
+            follow = (float(head_follow[0]), float(head_follow[1]))
             if self.robot.has_eyes:
                 eye_angles = eye_look_angles(values, self.robot) + eyes
                 write_eye_look(out, eye_angles, self.robot)
         if config.blinks.enabled:
             closure = self._blinks.step(t, prosody, gain)
-            for eye in range(2):
-                b, s = _BLINK[eye], _SQUINT[eye]
-                out[b] = max(min(max(values[b], 0.0), 1.0), closure[eye])
-                out[s] = max(min(max(values[s], 0.0), 1.0), config.blinks.squint * closure[eye])
+            squint = config.blinks.squint
+            for eye in (0, 1):
+                b, q = _BLINK[eye], _SQUINT[eye]
+                out[b] = max(min(max(float(values[b]), 0.0), 1.0), closure[eye])
+                out[q] = max(min(max(float(values[q]), 0.0), 1.0), squint * closure[eye])
         if config.brows.enabled:
-            raise_, squint = self._brows.step(t, prosody, gain)
-            for column, share in zip(_BROWS, _BROW_SHARE, strict=True):
-                base = min(max(out[column], 0.0), 1.0)
-                out[column] = 1.0 - (1.0 - base) * (1.0 - share * raise_)
-            for column in _SQUINT:
-                out[column] = max(min(max(out[column], 0.0), 1.0), squint)
+            raised, narrowed = self._brows.step(t, prosody, gain)
+            if raised > 0.0:
+                for column, share in zip(_BROWS, _BROW_SHARE, strict=True):
+                    base = min(max(float(out[column]), 0.0), 1.0)
+                    out[column] = 1.0 - (1.0 - base) * (1.0 - share * raised)
+            if narrowed > 0.0:
+                for column in _SQUINT:
+                    out[column] = max(min(max(float(out[column]), 0.0), 1.0), narrowed)
         if nostril > 0.0:
             for column in _NOSE:
-                base = min(max(out[column], 0.0), 1.0)
+                base = min(max(float(out[column]), 0.0), 1.0)
                 out[column] = 1.0 - (1.0 - base) * (1.0 - nostril)
-        if config.emotion.enabled and touched.any():
+        if config.emotion.enabled and len(touched):
             blended = blend_emotion(
-                clamp(out, 0.0, 1.0), expression, self._speech, config.emotion, self._widest.high
-            )
-            out[touched] = blended[touched]
+                clamp(out[touched], 0.0, 1.0), expression[touched], self._speech, config.emotion,
+                self._widest.high, opening=opening, columns=touched,
+            )  # fmt: skip
+            out[touched] = blended
         head = head_in
-        moving = config.head.enabled or config.idle.enabled or config.gaze.enabled or mix[_SAD] > 0
+        moving = config.head.enabled or config.idle.enabled or config.gaze.enabled or sad > 0
         if moving and self.robot.has_neck:
-            added = np.radians(
-                soft_limit(own + np.array([follow[0], follow[1], 0.0]), self._head_limit_deg)
-            )
-            added[~self.robot.neck_axes] = 0.0
-            bounds = self.robot.head_range_rad
-            step = self.robot.head_step_rad
-            added = clamp(added, self._added - step, self._added + step)  # the neck's speed
-            self._added = added
-            head = head_in + added
-            inside = self.robot.neck_axes
-            head[inside] = clamp(head[inside], bounds[inside, 0], bounds[inside, 1])
+            wanted = (yaw + follow[0], pitch + follow[1], roll)
+            axes, step, bounds = self._neck_axes, self._head_step, self._head_bounds
+            head = head_in.copy()
+            for axis in (0, 1, 2):
+                if not axes[axis]:
+                    continue
+                added = math.radians(_soft(wanted[axis], limit[axis]))
+                previous = self._added[axis]
+                added = min(max(added, previous - step[axis]), previous + step[axis])  # neck speed
+                self._added[axis] = added
+                low, high = bounds[axis]
+                head[axis] = min(max(float(head_in[axis]) + added, low), high)
         eye_out = eyes_in
         if eye_angles is not None:
             rad = np.radians(eye_angles)

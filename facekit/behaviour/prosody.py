@@ -535,23 +535,34 @@ class MouthActivityTracker:
         self._phrases = PhraseTracker(rate_hz)
         self._frame = 0
         self._voice = False
+        self._opening = 0.0
 
-    def push(self, coefficients: FloatArray) -> ProsodyFrame:
-        """The prosody of the next frame from its (51,) coefficients."""
-        opening = float(np.clip(coefficients[self._columns], 0.0, 1.0) @ self._weights)
+    def moving(self, coefficients: FloatArray) -> bool:
+        """Advance the motion detector by one frame; True while the mouth moves like speech.
+
+        (Use either this alone, where another source gives the prosody, or :meth:`push`.)
+        """
+        opening = float(
+            np.minimum(np.maximum(coefficients[self._columns], 0.0), 1.0) @ self._weights
+        )
         change = 0.0 if self._previous is None else abs(opening - self._previous)
         self._previous = opening
+        self._opening = opening
         self._motion.append(change * self.rate_hz)
         motion = sum(self._motion) / len(self._motion)
         self._peak.push(motion)
         threshold = max(STILL_MOTION_PER_S, ACTIVITY_FRACTION * self._peak.high)
         self._voice = motion > (0.7 * threshold if self._voice else threshold)
+        return self._voice
+
+    def push(self, coefficients: FloatArray) -> ProsodyFrame:
+        """The prosody of the next frame from its (51,) coefficients."""
+        voice = self.moving(coefficients)
+        opening = self._opening
         level = min(1.0, max(0.0, opening))
         # a wide opening stands for a loud syllable: its peaks stand in for F0 accents
-        pseudo_f0 = 100.0 * 2.0 ** (opening * 2.0) if self._voice else math.nan
+        pseudo_f0 = 100.0 * 2.0 ** (opening * 2.0) if voice else math.nan
         k = self._frame
         self._frame += 1
-        frame = self._phrases.push(
-            k / self.rate_hz, self._voice, pseudo_f0, opening, level, math.nan
-        )
+        frame = self._phrases.push(k / self.rate_hz, voice, pseudo_f0, opening, level, math.nan)
         return frame._replace(f0_hz=math.nan, voiced=False, question=False, f0_z=0.0)
