@@ -41,7 +41,7 @@ from facekit.behaviour.prosody import ProsodyTracker
 from facekit.behaviour.robot import EYE_LOOK_NAMES
 from facekit.runtime import build_ik
 from facekit.runtime.skin_model import SkinModel
-from facekit.runtime.transmissions import Transmissions
+from facekit.spec.transmissions import Transmissions
 from facekit.spec import load_spec
 from facekit.speech.audio import load_audio
 from facekit.speech.inference import animate_file

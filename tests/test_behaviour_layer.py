@@ -208,7 +208,7 @@ def test_bad_input_gets_clear_errors(default_spec) -> None:  # type: ignore[no-u
 
 
 def _assert_safe(spec, commands, previous) -> None:  # type: ignore[no-untyped-def]
-    from facekit.runtime.transmissions import Transmissions
+    from facekit.spec.transmissions import Transmissions
 
     limits = spec.command_limits
     transmissions = Transmissions.from_spec(spec)

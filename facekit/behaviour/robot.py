@@ -16,7 +16,7 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import NDArray
 
-from ..runtime.transmissions import Transmissions
+from ..spec.transmissions import Transmissions
 from ..spec.model import RobotSpec
 from ..tolerances import CONTROL_RATE_HZ
 
