@@ -41,8 +41,8 @@ from facekit.behaviour.prosody import ProsodyTracker
 from facekit.behaviour.robot import EYE_LOOK_NAMES
 from facekit.runtime import build_ik
 from facekit.runtime.skin_model import SkinModel
-from facekit.spec.transmissions import Transmissions
 from facekit.spec import load_spec
+from facekit.spec.transmissions import Transmissions
 from facekit.speech.audio import load_audio
 from facekit.speech.inference import animate_file
 

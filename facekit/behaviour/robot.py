@@ -16,8 +16,8 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import NDArray
 
-from ..spec.transmissions import Transmissions
 from ..spec.model import RobotSpec
+from ..spec.transmissions import Transmissions
 from ..tolerances import CONTROL_RATE_HZ
 
 FloatArray = NDArray[np.float64]
