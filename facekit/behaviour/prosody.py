@@ -343,25 +343,26 @@ def _yin(
     normalised = np.ones_like(diff)
     with np.errstate(divide="ignore", invalid="ignore"):
         normalised[:, 1:] = np.where(cumulative > 0, diff[:, 1:] * lags[1:] / cumulative, 1.0)
-    f0 = np.full(count, np.nan)
-    dips = np.ones(count)
-    for s in range(count):
-        curve = normalised[s]
-        below = np.nonzero(curve[min_lag : max_lag + 1] < YIN_THRESHOLD)[0]
-        if len(below) == 0:
-            dips[s] = float(curve[min_lag : max_lag + 1].min())
-            continue
-        tau = int(below[0]) + min_lag
-        while tau + 1 <= max_lag and curve[tau + 1] < curve[tau]:
-            tau += 1
-        dips[s] = float(curve[tau])
-        if 1 <= tau < max_lag:
-            a, b, c = curve[tau - 1], curve[tau], curve[tau + 1]
-            denominator = a - 2.0 * b + c
-            shift = 0.5 * (a - c) / denominator if denominator > 0 else 0.0
-        else:
-            shift = 0.0
-        f0[s] = AUDIO_RATE_HZ / (tau + float(np.clip(shift, -1.0, 1.0)))
+    band = normalised[:, min_lag : max_lag + 1]
+    below = band < YIN_THRESHOLD
+    found = below.any(axis=1)
+    # the first dip under the threshold, then down to the bottom of that dip
+    first = np.argmax(below, axis=1)
+    rising = np.ones_like(band, dtype=bool)
+    rising[:, :-1] = band[:, 1:] >= band[:, :-1]
+    columns = np.arange(band.shape[1])
+    bottom = np.argmax(rising & (columns[None, :] >= first[:, None]), axis=1)
+    tau = bottom + min_lag
+    rows = np.arange(count)
+    dips = np.where(found, normalised[rows, tau], band.min(axis=1))
+    inner = (tau >= 1) & (tau < max_lag)
+    left = normalised[rows, np.maximum(tau - 1, 0)]
+    right = normalised[rows, np.minimum(tau + 1, max_lag)]
+    centre = normalised[rows, tau]
+    denominator = left - 2.0 * centre + right
+    with np.errstate(divide="ignore", invalid="ignore"):
+        shift = np.where(inner & (denominator > 0), 0.5 * (left - right) / denominator, 0.0)
+    f0 = np.where(found, AUDIO_RATE_HZ / (tau + np.clip(shift, -1.0, 1.0)), np.nan)
     return f0, dips
 
 
