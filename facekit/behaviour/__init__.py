@@ -12,6 +12,7 @@ blended so that speech stays readable. Causal, seeded and shaped to the robot's 
   F0, pauses, phrases, accents and questions from 16 kHz audio.
 * :mod:`.emotion`: named expressions, valence/arousal, ``happy=0.6`` parsing, timelines.
 * :func:`robot_capabilities` (:mod:`.robot`): what a spec lets the layer do.
+* :class:`BehaviourStream` (:mod:`.stream`): prosody tapped from a live stream's audio.
 """
 
 from __future__ import annotations
@@ -38,6 +39,7 @@ from .emotion import (
 from .layer import Behaviour, BehaviourFrame, BehaviourTrack
 from .prosody import MouthActivityTracker, ProsodyFrame, ProsodyTracker, track_prosody
 from .robot import RobotCapabilities, robot_capabilities
+from .stream import BehaviourStream
 
 __all__ = [
     "BEHAVIOUR_PRESETS",
@@ -46,6 +48,7 @@ __all__ = [
     "Behaviour",
     "BehaviourConfig",
     "BehaviourFrame",
+    "BehaviourStream",
     "BehaviourTrack",
     "BlinkConfig",
     "BrowConfig",
