@@ -27,7 +27,7 @@ from pathlib import Path
 
 import numpy as np
 
-from facekit.io.coefficients import CoefficientSequence, read_coefficients, write_coefficients
+from facekit.coefficients import CoefficientSequence, read_coefficients, write_coefficients
 from facekit.io.protocol import FrameParser, MessageType, encode_frame, set_pulses_payload
 from facekit.spec import RobotSpec, load_spec
 

@@ -37,7 +37,7 @@ def numpy_baseline_s() -> float:
 def main() -> int:
     import soundfile
 
-    from facekit.io.coefficients import CoefficientSequence
+    from facekit.coefficients import CoefficientSequence
     from facekit.spec import load_spec
     from facekit.speech.inference import animate_file
     from facekit.viz.render import render_video

@@ -145,7 +145,7 @@ def speech_coefficients(frames: int) -> tuple[np.ndarray, str]:
     """(frames, 51) coefficients: the paper model's clips tiled, or a smooth random stream."""
     clips = sorted(SPEECH.glob("*.openroboexp.txt")) if SPEECH.is_dir() else []
     if clips:
-        from facekit.io.coefficients import read_coefficients
+        from facekit.coefficients import read_coefficients
 
         data = np.concatenate([read_coefficients(p).values for p in clips])
         data = np.clip(data, 0.0, 1.0)

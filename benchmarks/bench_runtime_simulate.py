@@ -27,7 +27,7 @@ sys.path.insert(0, str(Path(__file__).resolve().parent))
 
 from bench_runtime import speech_coefficients, synthetic_face_spec
 
-from facekit.io.coefficients import CoefficientSequence, write_coefficients
+from facekit.coefficients import CoefficientSequence, write_coefficients
 from facekit.spec import save_spec
 
 

@@ -21,7 +21,7 @@ from pathlib import Path
 
 from reference import SHARED_DATA
 
-from facekit.io.coefficients import read_coefficients
+from facekit.coefficients import read_coefficients
 from facekit.runtime import validate_tracking
 from facekit.spec import load_spec
 

@@ -23,9 +23,9 @@ from pathlib import Path
 import numpy as np
 from reference import add_data_argument, speech_clips
 
-from facekit.io.coefficients import read_coefficients
+from facekit.coefficients import read_coefficients
+from facekit.coefficients.smoothing import smooth_offline
 from facekit.rig.loading import load_rig
-from facekit.runtime.smoothing import smooth_offline
 from facekit.speech.alignment import ForcedAligner, alignment_coefficients
 from facekit.speech.audio import Audio, load_audio
 from facekit.speech.default_model import DefaultArticulator

@@ -18,9 +18,9 @@ import time
 import numpy as np
 from reference import add_data_argument, speech_clips
 
-from facekit.io.coefficients import read_coefficients
+from facekit.coefficients import read_coefficients
+from facekit.coefficients.smoothing import smooth_offline
 from facekit.rig.loading import load_rig
-from facekit.runtime.smoothing import smooth_offline
 from facekit.speech.audio import iter_audio_blocks, load_audio
 from facekit.speech.coarticulation import articulate
 from facekit.speech.default_model import DefaultArticulator

@@ -19,7 +19,7 @@ from pathlib import Path
 
 from reference import add_data_argument, speech_clips
 
-from facekit.io.coefficients import read_coefficients
+from facekit.coefficients import read_coefficients
 from facekit.rig.loading import load_rig
 from facekit.speech.datasets import load_pairs
 from facekit.speech.evaluation import best_lag_correlation, mouth_opening

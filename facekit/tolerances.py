@@ -26,3 +26,14 @@ RANGE_CROSSING_TIME_S = 0.040
 #: Pulses this close are the same pulse [us]: far below the 1 us the servo protocol resolves,
 #: far above float rounding of a ~1500 us value (the pulses at a command limit, computed twice).
 PULSE_TOLERANCE_US = 1e-6
+
+#: Coefficients real producers emit outside [0, 1] and that are clipped (with one summary line)
+#: rather than refused: low-pass overshoot. A causal 5th-order Butterworth (the paper model's
+#: inference filter) rings by up to ~13 % of a step on each side, and a step that already
+#: starts near a bound adds to it: the paper model's own output reaches about -0.03 and 1.34.
+#: A value beyond this band is not overshoot but a file for another scale (0..100) or a bug.
+COEFFICIENT_OVERSHOOT_BAND = (-0.1, 1.4)
+
+#: How far outside [0, 1] a coefficient may lie from floating-point rounding alone (e.g. linear
+#: interpolation of two values at 1.0); ``strict`` checks accept this much.
+COEFFICIENT_ROUNDING = 1e-9

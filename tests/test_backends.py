@@ -12,6 +12,7 @@ import numpy as np
 import pytest
 
 from facekit.arkit import BLENDSHAPE_NAMES
+from facekit.coefficients import read_coefficients
 from facekit.errors import InvalidChoiceError, OutputError, ServoIOError
 from facekit.io import backends
 from facekit.io.backends import (
@@ -24,7 +25,6 @@ from facekit.io.backends import (
     create_backend,
     parse_host_port,
 )
-from facekit.io.coefficients import read_coefficients
 from facekit.spec import PulseMap, ServoCalibration
 
 

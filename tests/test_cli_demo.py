@@ -30,8 +30,8 @@ def test_demo_writes_the_report_folder(tmp_path, monkeypatch, capsys):
     import imageio_ffmpeg
     from PIL import Image
 
+    from facekit.coefficients import read_coefficients
     from facekit.design.optimise import DesignOptions
-    from facekit.io.coefficients import read_coefficients
     from facekit.spec import load_spec
 
     # The fewest rounds keep the test short; the rounds' effect is the optimiser's business.

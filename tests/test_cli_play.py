@@ -10,7 +10,7 @@ import pytest
 
 from facekit.arkit import BLENDSHAPE_NAMES
 from facekit.cli import main
-from facekit.io.coefficients import CoefficientSequence, read_coefficients, write_coefficients
+from facekit.coefficients import CoefficientSequence, read_coefficients, write_coefficients
 from facekit.spec import save_spec
 
 

@@ -11,8 +11,8 @@ import pytest
 from facekit.arkit import BLENDSHAPE_NAMES
 from facekit.cli import main
 from facekit.cli.simulate import NpzStreamWriter
+from facekit.coefficients import CoefficientSequence, write_coefficients
 from facekit.errors import OutputError
-from facekit.io.coefficients import CoefficientSequence, write_coefficients
 from facekit.runtime import SkinModel
 from facekit.spec import save_spec
 

@@ -4,12 +4,13 @@ from __future__ import annotations
 
 from pathlib import Path
 
+import hypothesis
+import hypothesis.strategies as st
 import numpy as np
 import pytest
 
 from facekit.arkit import BLENDSHAPE_NAMES, LIVE_LINK_CSV_NAMES, LIVE_LINK_POSE_NAMES, suffix_name
-from facekit.errors import CoefficientFileError, InvalidChoiceError, OutputError
-from facekit.io.coefficients import (
+from facekit.coefficients import (
     OPENROBOEXP_NAMES,
     CoefficientSequence,
     livelink_timecode,
@@ -17,6 +18,7 @@ from facekit.io.coefficients import (
     resample,
     write_coefficients,
 )
+from facekit.errors import CoefficientFileError, InvalidChoiceError, OutputError
 
 CLIPS = ("jobs_speech_1", "mawanglang", "song_1")
 
@@ -128,9 +130,11 @@ def test_write_is_atomic_and_leaves_no_temporary_files(tmp_path: Path) -> None:
     assert target.read_text().startswith("time,")
 
 
-def test_write_into_missing_folder_is_an_output_error(tmp_path: Path) -> None:
-    with pytest.raises(OutputError, match="does not exist"):
-        write_coefficients(tmp_path / "nope" / "c.csv", random_sequence())
+def test_write_creates_a_missing_folder_and_refuses_a_folder_target(tmp_path: Path) -> None:
+    written = write_coefficients(tmp_path / "new" / "c.csv", random_sequence())
+    assert read_coefficients(written).num_frames == 40
+    with pytest.raises(OutputError, match="is a folder"):
+        write_coefficients(tmp_path / "new", random_sequence())
 
 
 def test_write_unknown_format() -> None:
@@ -359,3 +363,162 @@ def test_livelink_timecode_carries_and_short_takes_default_to_60_fps(tmp_path: P
     path = write_text(tmp_path / "short.csv", livelink_text(["10:00:00:00.000", "10:00:00:12.000"]))
     np.testing.assert_allclose(read_coefficients(path).time, [0.0, 0.2])
     np.testing.assert_allclose(read_coefficients(path, timecode_fps=24.0).time, [0.0, 0.5])
+
+
+# --------------------------------------------------------------------------- poses, timestamps
+
+
+def test_eye_rotations_round_trip_in_facekit_and_livelink(tmp_path: Path) -> None:
+    rng = np.random.default_rng(3)
+    eyes = rng.uniform(-0.4, 0.4, (30, 6))
+    sequence = CoefficientSequence.from_rate(
+        rng.uniform(0, 1, (30, 51)), 60.0, head_pose=rng.uniform(-0.2, 0.2, (30, 3)), eye_pose=eyes
+    )
+    again = read_coefficients(write_coefficients(tmp_path / "c.csv", sequence))
+    assert again.eye_pose is not None
+    np.testing.assert_array_equal(again.eye_pose, eyes)
+    header = (tmp_path / "c.csv").read_text().splitlines()[0].split(",")
+    assert header[-9:] == list(LIVE_LINK_POSE_NAMES)
+    live = read_coefficients(write_coefficients(tmp_path / "l.csv", sequence, format="livelink"))
+    assert live.eye_pose is not None and live.head_pose is not None
+    np.testing.assert_array_equal(live.eye_pose, eyes)
+    # resampling keeps both poses
+    out = resample(live, 25.0)
+    assert out.head_pose is not None and out.eye_pose is not None
+    assert out.eye_pose.shape == (out.num_frames, 6)
+
+
+def test_facekit_partial_eye_rotation(tmp_path: Path) -> None:
+    path = write_text(tmp_path / "c.csv", "time,jawOpen,LeftEyeYaw\n0,0,0\n")
+    with pytest.raises(CoefficientFileError, match="RightEyeRoll"):
+        read_coefficients(path)
+
+
+def test_negative_timestamps_are_refused_everywhere(tmp_path: Path) -> None:
+    text = "time,jawOpen\n" + "".join(f"{(k - 49) / 25},0.5\n" for k in range(50))
+    with pytest.raises(CoefficientFileError, match=r"line 2: time starts at -1.96 s.*>= 0"):
+        read_coefficients(write_text(tmp_path / "n.csv", text))
+    with pytest.raises(CoefficientFileError, match="frame 0: time starts at"):
+        CoefficientSequence.from_rate(np.zeros((3, 51)), 25.0, start_s=-0.5)
+
+
+@pytest.mark.parametrize("last", [1e5, 1e7, 1e9, 1e12])
+def test_a_timestamp_outlier_is_refused_before_resampling(tmp_path: Path, last: float) -> None:
+    rows = [f"{k / 25},0.5" for k in range(10)] + [f"{last!r},0.5"]
+    path = write_text(tmp_path / "o.csv", "time,jawOpen\n" + "\n".join(rows) + "\n")
+    with pytest.raises(CoefficientFileError, match=r"o.csv, line 12: .*outlier"):
+        read_coefficients(path)
+
+
+def test_gap_and_duration_bounds() -> None:
+    # a few dropped frames are fine, a thousand in a row are not
+    time = np.concatenate([np.arange(20) / 25, 20 / 25 + 5 / 25 + np.arange(20) / 25])
+    assert CoefficientSequence(time, np.zeros((40, 51)), 25.0).num_frames == 40
+    time[-1] += 1000 / 25 * 1.01
+    with pytest.raises(CoefficientFileError, match=r"frame 39: .*gap of .* frames"):
+        CoefficientSequence(time, np.zeros((40, 51)), 25.0)
+    # two frames a day apart: the duration bound
+    with pytest.raises(CoefficientFileError, match="at most a day"):
+        CoefficientSequence(np.array([0.0, 1.0, 2.0, 90000.0]), np.zeros((4, 51)), 1.0)
+
+
+def test_chunked_reading_keeps_rows_and_line_numbers(
+    tmp_path: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    from facekit.coefficients import csv_table
+
+    monkeypatch.setattr(csv_table, "CHUNK_ROWS", 7)
+    sequence = random_sequence(60)
+    path = write_coefficients(tmp_path / "c.csv", sequence)
+    again = read_coefficients(path)
+    np.testing.assert_array_equal(again.values, sequence.values)
+    np.testing.assert_array_equal(again.time, sequence.time)
+    lines = path.read_text().splitlines()
+    lines[30] = lines[30].replace(",", ",x", 1)  # line 31 of the file, in the fifth chunk
+    lines.insert(10, "")  # a blank line shifts the numbering
+    path.write_text("\n".join(lines) + "\n")
+    with pytest.raises(CoefficientFileError, match=r"line 32: field 2 \(eyeBlinkLeft\) is 'x"):
+        read_coefficients(path)
+
+
+def test_a_read_sequence_is_not_copied_on_construction(tmp_path: Path) -> None:
+    sequence = read_coefficients(write_coefficients(tmp_path / "c.csv", random_sequence()))
+    assert not sequence.values.flags.writeable
+    rebuilt = CoefficientSequence(sequence.time, sequence.values, sequence.rate_hz)
+    assert rebuilt.values is sequence.values  # read-only input: kept, not copied
+    mine = np.zeros((3, 51))
+    made = CoefficientSequence.from_rate(mine, 25.0)
+    mine[0, 0] = 1.0  # the caller's array stays writable and the sequence does not change
+    assert made.values[0, 0] == 0.0
+
+
+@pytest.mark.parametrize(("delimiter", "name"), [(";", "semicolons"), ("\t", "tabs")])
+def test_other_delimiters_are_named(tmp_path: Path, delimiter: str, name: str) -> None:
+    text = delimiter.join(["time", "jawOpen"]) + "\n" + delimiter.join(["0", "0.5"]) + "\n"
+    with pytest.raises(CoefficientFileError, match=f"separated by {name}"):
+        read_coefficients(write_text(tmp_path / "d.csv", text))
+
+
+def test_to_rate_is_the_one_resampling_rule() -> None:
+    from facekit.coefficients import on_grid, to_rate
+
+    even = CoefficientSequence.from_rate(np.full((50, 51), 0.5), 25.0, start_s=1.0)
+    assert to_rate(even, 25.0) is even
+    assert on_grid(even, 25.0) and not on_grid(even, 30.0)
+    # a nominal rate that agrees but timestamps that jitter: resampled onto the grid
+    jitter = even.time + np.random.default_rng(0).uniform(-2e-3, 2e-3, 50)
+    jitter[0] = even.time[0]
+    jittered = CoefficientSequence(jitter, even.values, 25.0)
+    out = to_rate(jittered, 25.0)
+    assert out is not jittered and on_grid(out, 25.0)
+    # float rounding of k / rate is on the grid
+    drift = CoefficientSequence(np.cumsum(np.full(5000, 0.04)) - 0.04, np.zeros((5000, 51)), 25.0)
+    assert to_rate(drift, 25.0).time is drift.time
+
+
+# --------------------------------------------------------------------------- any bytes
+
+
+@hypothesis.settings(max_examples=200, deadline=None)
+@hypothesis.given(
+    data=st.one_of(
+        st.binary(max_size=400),
+        st.lists(
+            st.sampled_from(
+                [
+                    "time",
+                    "jawOpen",
+                    "HeadYaw",
+                    "0",
+                    "0.04",
+                    "-1",
+                    "nan",
+                    "1e300",
+                    "k",
+                    "bs",
+                    "Timecode",
+                    "BlendShapeCount",
+                    "00:00:00:01.000",
+                    ",",
+                    ";",
+                    "\n",
+                    "\r\n",
+                    "x",
+                ]
+            ),
+            max_size=60,
+        ).map(lambda parts: "".join(parts).encode()),
+    )
+)
+def test_any_bytes_give_a_sequence_or_a_coefficient_file_error(data: bytes) -> None:
+    import tempfile
+
+    with tempfile.TemporaryDirectory() as folder:
+        path = Path(folder) / "any.csv"
+        path.write_bytes(data)
+        try:
+            sequence = read_coefficients(path)
+        except CoefficientFileError:
+            return
+        assert sequence.values.shape == (sequence.num_frames, 51)
+        assert np.all(np.isfinite(sequence.values)) and sequence.time[0] >= 0

@@ -12,9 +12,9 @@ import numpy as np
 import pytest
 
 from facekit.arkit import BLENDSHAPE_NAMES
+from facekit.coefficients import CoefficientSequence, read_coefficients
 from facekit.errors import RuntimeLayerError, SafetyError, SpeechError
 from facekit.io.backends import ServoFrame, SimBackend
-from facekit.io.coefficients import CoefficientSequence, read_coefficients
 from facekit.runtime.playback import Player, SoundDeviceAudio
 from facekit.spec.transmissions import Transmissions
 

@@ -6,8 +6,8 @@ import numpy as np
 import pytest
 from PIL import Image
 
+from facekit.coefficients import CoefficientSequence
 from facekit.errors import CoefficientFileError, InvalidChoiceError, OutputError
-from facekit.io.coefficients import CoefficientSequence
 from facekit.viz.plots import (
     TIMELINE_CHANNELS,
     actuator_trace_plot,

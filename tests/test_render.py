@@ -9,8 +9,8 @@ import numpy as np
 import pytest
 
 from facekit.arkit import BLENDSHAPE_NAMES
+from facekit.coefficients import CoefficientSequence, write_coefficients
 from facekit.errors import OutputError, RuntimeLayerError, SpeechError
-from facekit.io.coefficients import CoefficientSequence, write_coefficients
 from facekit.viz import render as render_module
 from facekit.viz.playback import check_blendshape_sets, frame_times, simulate_playback
 from facekit.viz.render import (

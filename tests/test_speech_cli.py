@@ -10,7 +10,7 @@ import pytest
 import soundfile
 
 from facekit.cli import main
-from facekit.io.coefficients import read_coefficients
+from facekit.coefficients import read_coefficients
 
 
 def _wav(path: Path, seconds: float = 2.0, rate: int = 8000, channels: int = 1) -> Path:
@@ -53,7 +53,10 @@ def test_animate_errors_are_clean(tmp_path: Path, capsys: pytest.CaptureFixture[
     wav = _wav(tmp_path / "a.wav")
     assert main(["animate", str(wav), "-o", str(tmp_path / "o.csv"), "--model", "missing.pt"]) == 1
     assert main(["animate", str(wav)]) == 1
-    assert main(["animate", str(wav), "-o", str(tmp_path / "nodir" / "o.csv")]) == 1
+    (tmp_path / "taken").mkdir()
+    assert main(["animate", str(wav), "-o", str(tmp_path / "taken")]) == 1  # a folder
+    # a missing folder is made (facekit.atomic's rule)
+    assert main(["animate", str(wav), "-o", str(tmp_path / "nodir" / "o.csv")]) == 0
 
 
 def test_animate_phoneme_timings(tmp_path: Path) -> None:
@@ -73,7 +76,7 @@ def test_stream_file_unpaced(tmp_path: Path) -> None:
 
 def test_train_cli_pairs(tmp_path: Path) -> None:
     from facekit.arkit import BLENDSHAPE_NAMES
-    from facekit.io.coefficients import CoefficientSequence, write_coefficients
+    from facekit.coefficients import CoefficientSequence, write_coefficients
 
     data = tmp_path / "data"
     data.mkdir()

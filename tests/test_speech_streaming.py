@@ -108,7 +108,7 @@ def _stream(animator: object, samples: np.ndarray, chunk_s: float = 0.04) -> np.
 
 
 def test_mel_checkpoint_streams_exactly_the_offline_network(tmp_path: Path) -> None:
-    from facekit.runtime.smoothing import CausalSmoother
+    from facekit.coefficients.smoothing import CausalSmoother
     from facekit.speech.streaming import StreamingNetwork
 
     animator = _animator(tmp_path, n_mels=8)

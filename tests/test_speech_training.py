@@ -10,8 +10,8 @@ import soundfile
 import torch
 
 from facekit.arkit import BLENDSHAPE_NAMES
+from facekit.coefficients import CoefficientSequence, write_coefficients
 from facekit.errors import SpeechError
-from facekit.io.coefficients import CoefficientSequence, write_coefficients
 from facekit.speech.checkpoint import load_checkpoint
 from facekit.speech.datasets import load_pairs, load_vocaset, resample_frames, split_groups
 from facekit.speech.frontends import build_frontend

@@ -9,8 +9,8 @@ import numpy as np
 import pytest
 
 from facekit.arkit import BLENDSHAPE_NAMES
+from facekit.coefficients import CoefficientSequence, read_coefficients
 from facekit.errors import RuntimeLayerError, SafetyError
-from facekit.io.coefficients import CoefficientSequence, read_coefficients
 from facekit.runtime import validate_tracking
 
 

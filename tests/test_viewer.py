@@ -12,8 +12,8 @@ import numpy as np
 import pytest
 
 from facekit.arkit import BLENDSHAPE_NAMES
+from facekit.coefficients import CoefficientSequence, write_coefficients
 from facekit.errors import InvalidChoiceError, RuntimeLayerError, SpeechError, ViewerError
-from facekit.io.coefficients import CoefficientSequence, write_coefficients
 from facekit.viz.viewer import FaceViewer
 
 JAW = BLENDSHAPE_NAMES.index("jawOpen")

@@ -60,7 +60,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
 
 
 def _write(args: argparse.Namespace, sequence: object) -> None:
-    from ..io.coefficients import CoefficientSequence, write_coefficients
+    from ..coefficients import CoefficientSequence, write_coefficients
 
     assert isinstance(sequence, CoefficientSequence)
     written = write_coefficients(
@@ -92,8 +92,8 @@ def _write_timed_phones(args: argparse.Namespace, raw: object) -> None:
     """
     import numpy as np
 
-    from ..io.coefficients import CoefficientSequence
-    from ..runtime.smoothing import smooth_offline
+    from ..coefficients import CoefficientSequence
+    from ..coefficients.smoothing import smooth_offline
 
     values = np.clip(smooth_offline(np.asarray(raw), 25.0), 0.0, 1.0)
     _write(args, CoefficientSequence.from_rate(values, 25.0))
@@ -162,8 +162,8 @@ def run(args: argparse.Namespace) -> int:
 def _run_stream(args: argparse.Namespace) -> int:
     import numpy as np
 
+    from ..coefficients import CoefficientSequence
     from ..errors import SpeechError
-    from ..io.coefficients import CoefficientSequence
     from ..speech.audio import load_audio
     from ..speech.streaming import (
         StreamingNetwork,

@@ -52,9 +52,9 @@ class _Steps:
 
 def run(args: argparse.Namespace) -> int:
     """Run every step and print where the report is."""
+    from ..coefficients import write_coefficients
     from ..design.optimise import DesignOptions, design_robot
     from ..errors import OutputError
-    from ..io.coefficients import write_coefficients
     from ..rig import load_default_face
     from ..runtime.tracking import validate_tracking
     from ..spec import save_spec

@@ -49,9 +49,9 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
 def run(args: argparse.Namespace) -> int:
     from pathlib import Path
 
+    from ..coefficients import read_coefficients
     from ..errors import ServoIOError
     from ..io.backends import create_backend
-    from ..io.coefficients import read_coefficients
     from ..runtime.playback import Player, SoundDeviceAudio
     from ..runtime.safety import SafetyGuard
     from ..spec import load_spec

@@ -30,7 +30,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
 
 def run(args: argparse.Namespace) -> int:
     """Render and print what was written."""
-    from ..io.coefficients import read_coefficients
+    from ..coefficients import read_coefficients
     from ..spec import load_spec
     from ..viz.render import render_video
 

@@ -168,7 +168,7 @@ def run(args: argparse.Namespace) -> int:
 
     import numpy as np
 
-    from ..io.coefficients import read_coefficients, resample
+    from ..coefficients import read_coefficients, resample
     from ..runtime.ik import build_ik
     from ..runtime.safety import COEFFICIENT_TOLERANCE, check_coefficients
     from ..runtime.simulator import Simulator
@@ -183,7 +183,7 @@ def run(args: argparse.Namespace) -> int:
     tolerance = math.inf if args.clip else COEFFICIENT_TOLERANCE
     values = check_coefficients(sequence.values, tolerance=tolerance)
     if args.smooth:
-        from ..runtime.smoothing import smooth_offline
+        from ..coefficients.smoothing import smooth_offline
 
         values = np.clip(smooth_offline(values, rate), 0.0, 1.0)
     count = len(values)

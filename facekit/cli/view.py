@@ -48,7 +48,7 @@ def run(args: argparse.Namespace) -> int:
     viewer = FaceViewer(spec)
     what = "regions"
     if args.coeffs:
-        from ..io.coefficients import read_coefficients
+        from ..coefficients import read_coefficients
 
         sequence = read_coefficients(args.coeffs)
         if args.audio:

@@ -5,7 +5,6 @@
 * :class:`Simulator` (:mod:`.simulator`): commands -> servo positions -> poses -> skin.
 * :class:`SafetyGuard`, :func:`check_coefficients` (:mod:`.safety`): limits, slew, watchdog.
 * :func:`validate_tracking` (:mod:`.tracking`): the paper's Fig. 7 in simulation.
-* :mod:`.smoothing`: the paper's Butterworth low-pass.
 
 Names are imported on first use, so ``import facekit.runtime`` stays cheap.
 """
@@ -21,7 +20,6 @@ if TYPE_CHECKING:
     from .safety import COEFFICIENT_TOLERANCE, SafetyGuard, check_coefficients
     from .simulator import SimState, Simulator
     from .skin_model import SkinModel
-    from .smoothing import CausalSmoother, smooth_offline
     from .tracking import TrackingReport, validate_tracking
 
 _EXPORTS: dict[str, str] = {
@@ -36,8 +34,6 @@ _EXPORTS: dict[str, str] = {
     "SimState": "simulator",
     "Simulator": "simulator",
     "SkinModel": "skin_model",
-    "CausalSmoother": "smoothing",
-    "smooth_offline": "smoothing",
     "TrackingReport": "tracking",
     "validate_tracking": "tracking",
 }
@@ -45,7 +41,6 @@ _EXPORTS: dict[str, str] = {
 __all__ = [
     "COEFFICIENT_TOLERANCE",
     "IK_SOLVERS",
-    "CausalSmoother",
     "IKSolver",
     "IKStatistics",
     "RobotDecoder",
@@ -56,7 +51,6 @@ __all__ = [
     "TrackingReport",
     "build_ik",
     "check_coefficients",
-    "smooth_offline",
     "validate_tracking",
 ]
 

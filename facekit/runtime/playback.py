@@ -28,9 +28,9 @@ from typing import Any, NamedTuple, Protocol
 import numpy as np
 from numpy.typing import NDArray
 
+from ..coefficients import CoefficientSequence, resample
 from ..errors import RuntimeLayerError, SpeechError
 from ..io.backends import BackendStatus, ServoBackend, ServoFrame
-from ..io.coefficients import CoefficientSequence, resample
 from ..spec.model import RobotSpec
 from ..spec.pulses import PulseMap
 from .ik import IKSolver, build_ik

@@ -113,7 +113,7 @@ def _named_sequences(
     sequences: Any, rate_hz: float
 ) -> list[tuple[str, FloatArray, FloatArray | None]]:
     """(name, (T, 51) coefficients at ``rate_hz``, head pose or None) for each sequence."""
-    from ..io.coefficients import CoefficientSequence, resample
+    from ..coefficients import CoefficientSequence, resample
 
     if isinstance(sequences, Mapping):
         items = list(sequences.items())
@@ -152,7 +152,7 @@ def validate_tracking(
 
     Args:
         spec: the robot.
-        sequences: a :class:`facekit.io.coefficients.CoefficientSequence` or a (T, 51) array at
+        sequences: a :class:`facekit.coefficients.CoefficientSequence` or a (T, 51) array at
             the control rate, or a list of them, or a dict name -> one of them. Sequences at
             other rates are resampled to ``spec.control_rate_hz``.
         dynamics: simulate servo dynamics (else ideal servos).

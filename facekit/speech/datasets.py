@@ -6,7 +6,7 @@
   frame minus the subject's zero pose (``templates/<subject>.ply|obj`` when present, else the
   subject's first frame), i.e. vertex offsets to be matched through a human LBS decoder.
 * :func:`load_pairs`: ``<stem>.wav`` with ``<stem>.*.csv|txt`` in any format
-  :func:`facekit.io.coefficients.read_coefficients` reads (facekit CSV, Live Link Face,
+  :func:`facekit.coefficients.read_coefficients` reads (facekit CSV, Live Link Face,
   OpenRoboExp), resampled to 25 Hz.
 
 Both return :class:`Sequence` items: features (T, D) and targets at 25 Hz, plus the
@@ -73,7 +73,7 @@ def load_pairs(
     folder: str | Path, frontend: Frontend, cache_dir: str | Path | None = None
 ) -> list[Sequence]:
     """Audio + coefficient-file pairs of a folder (``<stem>.wav`` + ``<stem>.*.csv|txt``)."""
-    from ..io.coefficients import read_coefficients, resample
+    from ..coefficients import read_coefficients, resample
 
     root = Path(folder)
     if not root.is_dir():

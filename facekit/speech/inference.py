@@ -16,9 +16,9 @@ import numpy as np
 from numpy.typing import NDArray
 
 from ..arkit import NUM_BLENDSHAPES
+from ..coefficients import CoefficientSequence
+from ..coefficients.smoothing import smooth_offline
 from ..errors import SpeechError
-from ..io.coefficients import CoefficientSequence
-from ..runtime.smoothing import smooth_offline
 from .audio import iter_audio_blocks
 from .frontends.base import FEATURE_RATE_HZ, Frontend, features_chunked
 

@@ -36,7 +36,7 @@ by design (every frame still independent of how the audio was chunked).
 
 The causal 7 Hz Butterworth adds its own smoothing (group delay ~50 ms at low frequency) but
 no waiting; it is the same filter as offline, run forward only with state carried across
-chunks (:class:`facekit.runtime.smoothing.CausalSmoother`).
+chunks (:class:`facekit.coefficients.smoothing.CausalSmoother`).
 """
 
 from __future__ import annotations
@@ -50,8 +50,8 @@ import numpy as np
 from numpy.typing import NDArray
 
 from ..arkit import NUM_BLENDSHAPES
+from ..coefficients.smoothing import CausalSmoother
 from ..errors import SpeechError
-from ..runtime.smoothing import CausalSmoother
 from .audio import SPEECH_RATE_HZ, Audio
 from .coarticulation import CoarticulationParams, articulate
 from .frontends.base import FEATURE_RATE_HZ, SAMPLES_PER_FRAME, Frontend, frame_count

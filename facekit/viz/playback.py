@@ -78,7 +78,7 @@ def check_blendshape_sets(spec: RobotSpec, values: FloatArray, source: str) -> N
 
 def as_sequence(coefficients: Any, rate_hz: float) -> Any:
     """A :class:`CoefficientSequence` from a sequence or a (T, 51) array at ``rate_hz``."""
-    from ..io.coefficients import CoefficientSequence
+    from ..coefficients import CoefficientSequence
 
     if isinstance(coefficients, CoefficientSequence):
         return coefficients
@@ -103,7 +103,7 @@ def simulate_playback(
 
     Args:
         spec: the robot.
-        coefficients: a :class:`facekit.io.coefficients.CoefficientSequence` (any rate; it is
+        coefficients: a :class:`facekit.coefficients.CoefficientSequence` (any rate; it is
             resampled to ``spec.control_rate_hz``) or a (T, 51) array at the control rate.
         dynamics: simulate servo speed, lag and delay (else ideal servos).
         clip: clip a model's overshoot outside [0, 1] instead of refusing it.
@@ -113,7 +113,7 @@ def simulate_playback(
         RuntimeLayerError: coefficients for blendshapes the robot lacks, or a bad shape.
         SafetyError: coefficients outside [0, 1] without ``clip``.
     """
-    from ..io.coefficients import resample
+    from ..coefficients import resample
     from ..runtime.ik import build_ik
     from ..runtime.safety import COEFFICIENT_TOLERANCE, check_coefficients
     from ..runtime.simulator import Simulator

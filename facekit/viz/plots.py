@@ -123,7 +123,7 @@ def coefficient_timeline_plot(
     """Coefficient curves over time under the speech waveform (the paper's Fig. 1).
 
     Args:
-        sequence: a :class:`facekit.io.coefficients.CoefficientSequence`.
+        sequence: a :class:`facekit.coefficients.CoefficientSequence`.
         path: PNG to write.
         waveform: optional (samples (N,), rate [Hz]) drawn above the curves on the same time
             axis (starting at the sequence's first frame).

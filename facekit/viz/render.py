@@ -392,7 +392,7 @@ def render_video(
 
     Args:
         spec: the robot.
-        coefficients: a :class:`facekit.io.coefficients.CoefficientSequence` or (T, 51) array at
+        coefficients: a :class:`facekit.coefficients.CoefficientSequence` or (T, 51) array at
             the spec's control rate.
         path: destination MP4 (written atomically).
         audio: optional speech file muxed in.

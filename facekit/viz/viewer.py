@@ -446,7 +446,7 @@ class FaceViewer:
         """Play a coefficient sequence on the simulated robot (IK + servo simulator).
 
         Args:
-            coefficients: a :class:`facekit.io.coefficients.CoefficientSequence` or (T, 51)
+            coefficients: a :class:`facekit.coefficients.CoefficientSequence` or (T, 51)
                 array at the spec's control rate (ignored when ``playback`` is given).
             side_by_side: the rig's target face beside the robot's (target on the viewer's
                 left).

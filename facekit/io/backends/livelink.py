@@ -20,7 +20,7 @@ from numpy.typing import NDArray
 from ...arkit import BLENDSHAPE_NAMES, live_link_csv_name
 from ...errors import OutputError, ServoIOError
 from ...spec.model import RobotSpec
-from ..coefficients import LIVELINK_HEADER, livelink_row
+from ...coefficients.livelink_csv import LIVELINK_HEADER, livelink_row
 from .base import BaseBackend
 from .protocol import ServoFrame
 

@@ -1,7 +1,9 @@
 """Low-pass smoothing of coefficient streams: the paper's 5th-order 7 Hz Butterworth.
 
-Zero-phase (forward-backward) for whole files; causal with carried state for streaming. Away
-from the edges the two agree up to the causal filter's group delay.
+Zero-phase (forward-backward, :func:`smooth_offline`) for whole sequences; causal with carried
+state (:class:`CausalSmoother`) for streaming. Away from the edges the two agree up to the
+causal filter's group delay. Both may overshoot [0, 1] a little (the band
+:func:`facekit.coefficients.check_values` clips).
 """
 
 from __future__ import annotations
