@@ -84,7 +84,7 @@ def test_compare_lip_sync_refuses_bad_input() -> None:
 
 
 def test_compare_lip_sync_on_the_flame_rig(flame_rig_dir: Path, speech_dir: Path) -> None:
-    from facekit.io.coefficients import read_coefficients
+    from facekit.coefficients import read_coefficients
     from facekit.rig.loading import load_rig
 
     rig = load_rig(flame_rig_dir)
