@@ -26,7 +26,7 @@ import numpy as np
 from reference import add_data_argument
 
 from facekit.speech.audio import load_audio
-from facekit.speech.streaming import (
+from facekit.speech.stream import (
     StreamingAnimator,
     StreamingDefault,
     StreamingNetwork,

@@ -13,7 +13,7 @@ from facekit.speech.audio import Audio, load_audio
 from facekit.speech.default_model import DefaultArticulator
 from facekit.speech.evaluation import best_lag_correlation
 from facekit.speech.inference import NetworkAnimator
-from facekit.speech.streaming import StreamingDefault, paced_blocks, run_stream
+from facekit.speech.stream import StreamingDefault, paced_blocks, run_stream
 
 JAW = BLENDSHAPE_NAMES.index("jawOpen")
 
@@ -48,21 +48,6 @@ def test_lookahead_is_validated() -> None:
         StreamingDefault(lookahead_s=2.0)
     with pytest.raises(SpeechError):
         StreamingDefault().feed(np.zeros((10, 2), np.float32))
-
-
-def test_frame_slot_hands_newest_frame_then_stops() -> None:
-    from facekit.speech.streaming import FrameSlot
-
-    slot = FrameSlot()
-    assert slot.next_frame() is None
-    slot.on_frame(0.0, np.zeros(51))
-    slot.on_frame(0.04, np.ones(51))
-    frame = slot.next_frame()
-    assert frame is not None and frame[0] == 1.0 and slot.dropped == 1
-    assert slot.next_frame() is None
-    slot.end()
-    with pytest.raises(StopIteration):
-        slot.next_frame()
 
 
 # --- trained checkpoints -------------------------------------------------------------------
@@ -109,7 +94,7 @@ def _stream(animator: object, samples: np.ndarray, chunk_s: float = 0.04) -> np.
 
 def test_mel_checkpoint_streams_exactly_the_offline_network(tmp_path: Path) -> None:
     from facekit.coefficients.smoothing import CausalSmoother
-    from facekit.speech.streaming import StreamingNetwork
+    from facekit.speech.stream import StreamingNetwork
 
     animator = _animator(tmp_path, n_mels=8)
     samples = _speechlike()
@@ -128,7 +113,7 @@ def test_mel_checkpoint_streams_exactly_the_offline_network(tmp_path: Path) -> N
 
 
 def test_shorter_lookahead_drops_future_frames_independent_of_chunking(tmp_path: Path) -> None:
-    from facekit.speech.streaming import StreamingNetwork
+    from facekit.speech.stream import StreamingNetwork
 
     animator = _animator(tmp_path, n_mels=8)
     stream = StreamingNetwork(animator, max_lookahead_s=0.09, smooth=False)
@@ -145,7 +130,7 @@ def test_shorter_lookahead_drops_future_frames_independent_of_chunking(tmp_path:
 
 
 def test_phonemes_checkpoint_streams_every_frame(tmp_path: Path) -> None:
-    from facekit.speech.streaming import StreamingNetwork
+    from facekit.speech.stream import StreamingNetwork
 
     animator = _animator(tmp_path, "phonemes")
     stream = StreamingNetwork(animator)
@@ -155,7 +140,7 @@ def test_phonemes_checkpoint_streams_every_frame(tmp_path: Path) -> None:
 
 
 def test_phonemes_checkpoint_stream_tracks_offline(tmp_path: Path, speech_dir: Path) -> None:
-    from facekit.speech.streaming import StreamingNetwork
+    from facekit.speech.stream import StreamingNetwork
 
     animator = _animator(tmp_path, "phonemes")
     samples = load_audio(speech_dir / "jobs_speech_1.wav").samples[: 16000 * 8]
@@ -171,7 +156,7 @@ def test_wav2vec2_checkpoint_streams(tmp_path: Path) -> None:
     import torch
     from transformers import Wav2Vec2Config, Wav2Vec2ForCTC
 
-    from facekit.speech.streaming import StreamingNetwork
+    from facekit.speech.stream import StreamingNetwork
 
     torch.manual_seed(0)
     config = Wav2Vec2Config(
@@ -192,7 +177,7 @@ def test_wav2vec2_checkpoint_streams(tmp_path: Path) -> None:
 
 
 def test_streaming_errors(tmp_path: Path) -> None:
-    from facekit.speech.streaming import StreamingNetwork, feature_stream, load_streaming_animator
+    from facekit.speech.stream import StreamingNetwork, feature_stream, load_streaming_animator
 
     path = str(_checkpoint(tmp_path, n_mels=8))
     with pytest.raises(SpeechError, match="look-ahead"):

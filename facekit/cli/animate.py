@@ -131,9 +131,18 @@ def _run_aligned(args: argparse.Namespace) -> int:
     return 0
 
 
+def _inputs(args: argparse.Namespace) -> list[str]:
+    """Every file or folder the command reads (an output must be none of them)."""
+    named = (args.audio, args.input, args.phonemes, args.text_file, args.robot, args.model)
+    return [str(p) for p in named if p and p not in ("mic", "default")]
+
+
 def run(args: argparse.Namespace) -> int:
+    from ..atomic import check_output
     from ..errors import SpeechError
 
+    if args.output:
+        check_output(args.output, _inputs(args), what="coefficient file")
     if args.text is not None or args.text_file:
         return _run_aligned(args)
     if args.pronounce:
@@ -160,18 +169,23 @@ def run(args: argparse.Namespace) -> int:
 
 
 def _run_stream(args: argparse.Namespace) -> int:
+    from collections.abc import Iterator
+
     import numpy as np
+    from numpy.typing import NDArray
 
     from ..coefficients import CoefficientSequence
     from ..errors import SpeechError
     from ..speech.audio import load_audio
-    from ..speech.streaming import (
+    from ..speech.stream import (
         StreamingNetwork,
+        iter_stream,
         load_streaming_animator,
         microphone_blocks,
         paced_blocks,
         run_stream,
     )
+    from ..speech.stream.driver import FrameTiming
 
     source = args.input or args.audio
     if source is None:
@@ -188,33 +202,22 @@ def _run_stream(args: argparse.Namespace) -> int:
         else paced_blocks(load_audio(source).samples, realtime=not args.no_pacing)
     )
     if args.robot:
-        import threading
-
+        from ..runtime.bridge import stream_to_robot
         from ..runtime.playback import Player
-        from ..speech.streaming import FrameSlot
 
         player = _robot_player(args)
         assert isinstance(player, Player)
-        slot = FrameSlot()
-        result: dict[str, object] = {}
+        frames: list[tuple[float, NDArray[np.float64]]] = []
+        timings: list[FrameTiming] = []
 
-        def produce() -> None:
-            try:
-                result["stream"] = run_stream(animator, blocks, slot.on_frame)
-            except BaseException as error:  # handed to the main thread below
-                result["error"] = error
-            finally:
-                slot.end()
+        def produced() -> Iterator[tuple[float, NDArray[np.float64]]]:
+            for frame in iter_stream(animator, blocks, timings):
+                frames.append(frame)
+                yield frame
 
-        worker = threading.Thread(target=produce, name="speech-stream", daemon=True)
-        worker.start()
-        report = player.play_stream(slot.next_frame)
-        worker.join(timeout=1.0)
-        if "error" in result:
-            raise result["error"]  # type: ignore[misc]
-        frames, timings = result.get("stream", ([], []))  # type: ignore[misc]
-        print(f"robot: {report.frames} ticks, {report.late_ticks} late; "
-              f"{slot.delivered} speech frames delivered, {slot.dropped} superseded")  # fmt: skip
+        bridge = stream_to_robot(player, produced())
+        print(f"robot: {bridge.playback.frames} ticks, {bridge.playback.late_ticks} late; "
+              f"{bridge.delivered} speech frames delivered, {bridge.dropped} superseded")  # fmt: skip
     else:
         try:
             frames, timings = run_stream(animator, blocks)

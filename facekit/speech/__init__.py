@@ -5,7 +5,7 @@
 * :mod:`~facekit.speech.network`: the paper's articulation network and LBS decoder.
 * :mod:`~facekit.speech.default_model`: the embedded phones + coarticulation model.
 * :mod:`~facekit.speech.inference`: files -> smoothed coefficients (default or checkpoint).
-* :mod:`~facekit.speech.streaming`: causal real-time streaming with a stated look-ahead.
+* :mod:`~facekit.speech.stream`: causal real-time streaming with a stated look-ahead (one module per concept).
 * :mod:`~facekit.speech.phoneme_timings`: TTS phoneme timings -> coefficients.
 * :mod:`~facekit.speech.alignment`: a transcript force-aligned to the audio -> timed phones.
 * :mod:`~facekit.speech.datasets`, :mod:`~facekit.speech.training`,
