@@ -18,9 +18,9 @@ import numpy as np
 from numpy.typing import NDArray
 
 from ...arkit import BLENDSHAPE_NAMES, live_link_csv_name
+from ...coefficients.livelink_csv import LIVELINK_HEADER, livelink_row
 from ...errors import OutputError, ServoIOError
 from ...spec.model import RobotSpec
-from ...coefficients.livelink_csv import LIVELINK_HEADER, livelink_row
 from .base import BaseBackend
 from .protocol import ServoFrame
 
