@@ -7,7 +7,7 @@ from behaviour_signals import mouth_motion, speechlike
 
 from facekit.behaviour import Behaviour, BehaviourConfig, track_prosody
 from facekit.behaviour.sequence import behave_sequence
-from facekit.io.coefficients import CoefficientSequence
+from facekit.coefficients import CoefficientSequence
 
 PHRASES = [(0.5, 2.5), (3.2, 5.0)]
 

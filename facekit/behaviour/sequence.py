@@ -11,7 +11,7 @@ from __future__ import annotations
 import numpy as np
 from numpy.typing import NDArray
 
-from ..io.coefficients import CoefficientSequence, resample
+from ..coefficients import CoefficientSequence, resample
 from .layer import Behaviour
 from .prosody import ProsodyFrame, silent_frame, track_prosody
 
