@@ -150,7 +150,7 @@ class Player:
         self.clock = clock
         self.sleep = sleep
         self.on_event = on_event
-        self.pulses = PulseMap.from_spec(spec)
+        self.pulse_map = PulseMap.from_spec(spec)
         self._estop_request: bool | None = None
         self._lock = threading.Lock()
 
@@ -191,7 +191,9 @@ class Player:
         coefficients: FloatArray | None = None,
         head_pose: FloatArray | None = None,
     ) -> None:
-        frame = ServoFrame(play_s, commands, self.pulses.pulses(commands), coefficients, head_pose)
+        frame = ServoFrame(
+            play_s, commands, self.pulse_map.pulses(commands), coefficients, head_pose
+        )
         self.backend.send(frame)
 
     def _wait_until(self, target: float) -> float:
