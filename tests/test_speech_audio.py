@@ -73,4 +73,36 @@ def test_as_audio_from_memory() -> None:
     with pytest.raises(SpeechError):
         as_audio(np.zeros(0), 16000)
     with pytest.raises(SpeechError, match="NaN"):
-        as_audio(np.array([0.0, np.nan, 0.0]), 16000)
+        as_audio(np.r_[np.zeros(1000), np.nan, np.zeros(1000)], 16000)
+
+
+@pytest.mark.parametrize("rate", [1, 100, 4000, 7999, 400000])
+def test_sample_rate_outside_speech_range_is_refused(tmp_path: Path, rate: int) -> None:
+    path = tmp_path / "low.wav"
+    soundfile.write(path, np.full(max(rate, 16), 0.1, np.float32), rate)
+    with pytest.raises(SpeechError, match=rf"sample rate of {rate} Hz; speech needs 8000 to 384000"):
+        audio_info(path)
+    with pytest.raises(SpeechError, match="speech needs 8000 to 384000 Hz"):
+        load_audio(path)
+    with pytest.raises(SpeechError, match="speech needs 8000 to 384000 Hz"):
+        as_audio(np.full(max(rate, 16), 0.1), rate)
+
+
+def test_lowest_and_highest_rates_are_accepted(tmp_path: Path) -> None:
+    for rate in (8000, 384000):
+        path = tmp_path / f"r{rate}.wav"
+        soundfile.write(path, _tone(rate, 0.1), rate)
+        assert audio_info(path).rate_hz == rate
+
+
+@pytest.mark.parametrize("samples", [1, 5, 10, 11, 639])
+def test_recording_shorter_than_one_frame_is_refused(tmp_path: Path, samples: int) -> None:
+    path = tmp_path / "short.wav"
+    soundfile.write(path, np.full(samples, 0.1, np.float32), 16000)
+    with pytest.raises(SpeechError, match=rf"is {samples} samples .* at least 40 ms"):
+        load_audio(path)
+    with pytest.raises(SpeechError, match="at least 40 ms"):
+        as_audio(np.full(samples, 0.1), 16000)
+    # One frame's worth is the shortest recording accepted.
+    soundfile.write(path, np.full(640, 0.1, np.float32), 16000)
+    assert len(load_audio(path).samples) == 640

@@ -80,6 +80,15 @@ def test_phonemes_frontend_decodes_speechlike_audio() -> None:
     assert silence.shape == (25, len(PHONE_CLASSES))
 
 
+@pytest.mark.parametrize("samples", [1, 10, 11, 200])
+def test_phonemes_of_a_few_samples_are_empty_not_a_crash(samples: int) -> None:
+    # The decoder finds no path in a few samples (its seg() is None): no phones, no TypeError.
+    frontend = build_frontend("phonemes")
+    audio = Audio(np.full(samples, 0.1, np.float32), 16000)
+    assert frontend.segments(audio) == []  # type: ignore[attr-defined]
+    assert frontend.features(audio).shape == (frame_count(samples), len(PHONE_CLASSES))
+
+
 def test_real_speech_phonemes(speech_dir: Path) -> None:
     frontend = build_frontend("phonemes")
     audio = load_audio(speech_dir / "song_1.wav")  # 44.1 kHz stereo

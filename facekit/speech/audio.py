@@ -22,6 +22,43 @@ SPEECH_RATE_HZ = 16000
 #: Default read block for chunked loading [s].
 DEFAULT_BLOCK_S = 30.0
 
+#: Lowest file sample rate accepted [Hz]: telephone band; below it the formants that carry the
+#: articulation (F1 up to ~1 kHz, F2 up to ~3 kHz) are not in the signal.
+MIN_RATE_HZ = 8000
+
+#: Highest file sample rate accepted [Hz] (studio rates go to 384 kHz).
+MAX_RATE_HZ = 384000
+
+#: Shortest recording animated [s]: one 25 Hz coefficient frame.
+MIN_DURATION_S = 0.04
+
+
+def check_rate(rate_hz: float, source: str = "audio") -> None:
+    """Refuse a sample rate outside [:data:`MIN_RATE_HZ`, :data:`MAX_RATE_HZ`].
+
+    Raises:
+        SpeechError: naming the rate and the valid range.
+    """
+    if not (np.isfinite(rate_hz) and MIN_RATE_HZ <= rate_hz <= MAX_RATE_HZ):
+        raise SpeechError(
+            f"{source} has a sample rate of {rate_hz:g} Hz; speech needs {MIN_RATE_HZ} to "
+            f"{MAX_RATE_HZ} Hz (8 kHz is telephone quality, 16 kHz or more is best)"
+        )
+
+
+def check_duration(frames: int, rate_hz: float, source: str = "audio") -> None:
+    """Refuse a recording shorter than :data:`MIN_DURATION_S` (one coefficient frame).
+
+    Raises:
+        SpeechError: naming its length and the minimum.
+    """
+    if frames < MIN_DURATION_S * rate_hz:
+        raise SpeechError(
+            f"{source} is {frames} samples ({frames / rate_hz * 1000:.2f} ms) long; it must "
+            f"last at least {MIN_DURATION_S * 1000:.0f} ms (one 25 Hz frame, "
+            f"{int(np.ceil(MIN_DURATION_S * rate_hz))} samples at {rate_hz:g} Hz)"
+        )
+
 
 @dataclass(frozen=True)
 class AudioInfo:
@@ -77,7 +114,9 @@ def audio_info(path: str | Path) -> AudioInfo:
     """Header of an audio file.
 
     Raises:
-        SpeechError: the file is missing, not audio, or holds no samples.
+        SpeechError: the file is missing, not audio, holds no samples, is shorter than one
+            frame (:data:`MIN_DURATION_S`) or has a rate outside
+            [:data:`MIN_RATE_HZ`, :data:`MAX_RATE_HZ`].
     """
     import soundfile
 
@@ -90,6 +129,8 @@ def audio_info(path: str | Path) -> AudioInfo:
         raise SpeechError(f"{file} is not a readable audio file ({error})") from error
     if info.frames <= 0 or info.channels <= 0:
         raise SpeechError(f"{file} holds no audio samples")
+    check_rate(info.samplerate, str(file))
+    check_duration(info.frames, info.samplerate, str(file))
     _check_riff_length(file)
     return AudioInfo(file, int(info.samplerate), int(info.channels), int(info.frames))
 
@@ -199,4 +240,6 @@ def as_audio(samples: NDArray[np.floating], rate_hz: float) -> Audio:
     data = np.asarray(samples, dtype=np.float32)
     if data.size == 0:
         raise SpeechError("audio holds no samples")
+    check_rate(rate_hz)
+    check_duration(len(data), rate_hz)
     return Audio(resample(data, rate_hz, SPEECH_RATE_HZ), SPEECH_RATE_HZ)

@@ -188,7 +188,8 @@ def gate_silence(
 def segments_from_decoder(decoder: Any) -> list[PhonemeSegment]:
     """The decoder's current best path as :class:`PhonemeSegment` s."""
     out = []
-    for seg in decoder.seg():
+    # seg() is None when the decoder found no path at all (a few samples of audio).
+    for seg in decoder.seg() or ():
         start = seg.start_frame * SPHINX_FRAME_S
         end = (seg.end_frame + 1) * SPHINX_FRAME_S
         if end > start:
