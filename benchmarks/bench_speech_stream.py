@@ -71,7 +71,9 @@ def main() -> int:
     parser = argparse.ArgumentParser(description=__doc__)
     add_data_argument(parser)
     parser.add_argument("--seconds", type=float, default=60.0)
-    parser.add_argument("--lookahead-ms", type=float, default=120.0, help="default model")
+    parser.add_argument(
+        "--lookahead-ms", type=float, default=120.0, help="previous default (phones)"
+    )
     parser.add_argument("--budget-ms", type=float, default=200.0)
     parser.add_argument("--model", action="append", default=[], help="checkpoint(s) to stream")
     parser.add_argument("--no-default", action="store_true", help="skip the default model")
@@ -86,7 +88,10 @@ def main() -> int:
     samples = np.tile(samples, need // len(samples) + 1)[:need]
     print("40 ms input chunks, paced in real time")
     if not args.no_default:
-        measure("default model", StreamingDefault(args.lookahead_ms / 1000), samples,
+        from facekit.speech.default_model import StreamingArticulator
+
+        measure("default model", StreamingArticulator(), samples, args.budget_ms)
+        measure("previous default (phones)", StreamingDefault(args.lookahead_ms / 1000), samples,
                 args.budget_ms)  # fmt: skip
     from facekit.speech.inference import NetworkAnimator, load_animator
 

@@ -78,3 +78,7 @@ def require_choice(what: str, value: str, valid: Iterable[str]) -> str:
     if value not in choices:
         raise InvalidChoiceError(what, value, choices)
     return value
+
+
+class FilterError(FacekitError, ValueError):
+    """A digital filter's design or input is out of range (cutoff, order, rate, padding)."""

@@ -80,7 +80,9 @@ def test_as_audio_from_memory() -> None:
 def test_sample_rate_outside_speech_range_is_refused(tmp_path: Path, rate: int) -> None:
     path = tmp_path / "low.wav"
     soundfile.write(path, np.full(max(rate, 16), 0.1, np.float32), rate)
-    with pytest.raises(SpeechError, match=rf"sample rate of {rate} Hz; speech needs 8000 to 384000"):
+    with pytest.raises(
+        SpeechError, match=rf"sample rate of {rate} Hz; speech needs 8000 to 384000"
+    ):
         audio_info(path)
     with pytest.raises(SpeechError, match="speech needs 8000 to 384000 Hz"):
         load_audio(path)

@@ -1,23 +1,119 @@
-"""The embedded default model on real and synthetic audio; lip sync against the paper."""
+"""The embedded default model on real and synthetic audio: rest, syllables, closures, chunking."""
 
 from __future__ import annotations
 
+from importlib import resources
 from pathlib import Path
 
 import numpy as np
+import pytest
 
 from facekit.arkit import BLENDSHAPE_NAMES
-from facekit.speech.audio import iter_audio_blocks
-from facekit.speech.default_model import DefaultArticulator
+from facekit.errors import SpeechError
+from facekit.coefficients.smoothing import CausalSmoother, smooth_offline
+from facekit.speech.audio import Audio, iter_audio_blocks, load_audio
+from facekit.speech.default_model import (
+    DefaultArticulator,
+    NetFrames,
+    PhoneArticulator,
+    StreamingArticulator,
+)
 from facekit.speech.evaluation import best_lag_correlation
+from facekit.speech.frontends.mel import MelFrontend
 
 JAW = BLENDSHAPE_NAMES.index("jawOpen")
+OPENING = [
+    BLENDSHAPE_NAMES.index(n) for n in ("jawOpen", "mouthLowerDownLeft", "mouthLowerDownRight")
+]
+PRESS = [BLENDSHAPE_NAMES.index(n) for n in ("mouthPressLeft", "mouthPressRight")]
+
+#: eSpeak NG 1.51's own phone events for facekit/data/speech_hello.wav (en-us, 150 wpm; the
+#: synthesiser reproduces that file sample for sample): bilabial closures and open vowels [s].
+HELLO_BILABIALS = [(0.873, 0.931), (1.169, 1.233), (2.301, 2.379), (2.684, 2.771),
+                   (2.853, 2.943), (3.498, 3.535)]  # fmt: skip
+HELLO_OPEN_VOWELS = [(0.25, 0.522), (0.716, 0.806), (1.233, 1.388), (1.538, 1.796),
+                     (2.379, 2.472), (3.318, 3.402)]  # fmt: skip
+
+
+def _hello() -> np.ndarray:
+    with resources.as_file(resources.files("facekit") / "data" / "speech_hello.wav") as path:
+        return load_audio(path).samples
+
+
+def _opening(coefficients: np.ndarray) -> np.ndarray:
+    return coefficients[:, OPENING].mean(axis=1)
 
 
 def test_silence_gives_a_still_rest_face() -> None:
     out = DefaultArticulator().coefficients([np.zeros(32000, np.float32)])
     assert out.shape == (50, 51)
-    assert np.ptp(out[:, JAW]) < 0.05
+    assert np.ptp(out, axis=0).max() < 1e-6
+    assert _opening(out).max() < 0.25  # lips at rest, not mid-vowel
+
+
+def test_every_syllable_opens_and_every_bilabial_closes() -> None:
+    out = smooth_offline(DefaultArticulator().coefficients([_hello()]), 25.0)
+    opening = _opening(out)
+
+    def at(span: tuple[float, float]) -> float:
+        lo, hi = (round(t * 25) for t in span)
+        return float(opening[lo : max(hi, lo + 1)].mean())
+
+    vowels = [max(opening[round(a * 25) : round(b * 25) + 1]) for a, b in HELLO_OPEN_VOWELS]
+    closures = [min(opening[round(a * 25) - 1 : round(b * 25) + 2]) for a, b in HELLO_BILABIALS]
+    # Each open vowel opens the mouth well beyond each closure; the quietest vowel beats the
+    # most open closure.
+    assert min(vowels) > max(closures) + 0.03, (vowels, closures)
+    press = out[:, PRESS].mean(axis=1)
+    assert np.mean([press[round((a + b) * 12.5)] for a, b in HELLO_BILABIALS]) > 2 * np.mean(
+        [press[round((a + b) * 12.5)] for a, b in HELLO_OPEN_VOWELS]
+    )
+    assert at((0.52, 0.70)) < np.mean(vowels)  # the pause after "hello" rests
+
+
+def test_chunking_and_block_sizes_do_not_change_the_result() -> None:
+    samples = _hello()
+    model = DefaultArticulator()
+    whole = model.coefficients([samples])
+    pieces = model.coefficients(np.array_split(samples, [1000, 1500, 20000, 21111]))
+    assert np.allclose(whole, pieces, atol=1e-6)
+    # Network frames pushed a few at a time equal the whole sequence.
+    log_mel = MelFrontend(40).features(Audio(samples, 16000))
+    frames = NetFrames(model.net)
+    parts = [frames.push(log_mel[a:b]) for a, b in ((0, 1), (1, 3), (3, 50), (50, len(log_mel)))]
+    assert np.allclose(np.concatenate([*parts, frames.finish()]), whole, atol=1e-6)
+
+
+def test_long_recording_in_blocks_matches_whole(speech_dir: Path) -> None:
+    model = DefaultArticulator()
+    path = speech_dir / "jobs_speech_1.wav"
+    whole = model.coefficients([load_audio(path).samples])
+    chunked = model.coefficients(iter_audio_blocks(path, block_s=7.0))
+    assert chunked.shape == whole.shape
+    # Mel frames at 30 s chunk borders see 0.1 s of context: identical to rounding.
+    assert np.allclose(chunked, whole, atol=1e-4)
+
+
+def test_stream_gives_the_offline_frames_causally_smoothed() -> None:
+    samples = _hello()
+    model = StreamingArticulator()
+    assert 0.1 < model.lookahead_s <= 0.2
+    model.prepare()
+    frames = []
+    for chunk in np.array_split(samples, np.arange(640, len(samples), 640)):
+        frames += model.feed(chunk)
+    frames += model.finish()
+    raw = DefaultArticulator().coefficients([samples])
+    expected = np.clip(CausalSmoother(51, 25.0).process(raw), 0, 1)
+    assert np.allclose([t for t, _ in frames], np.arange(len(raw)) / 25)
+    assert np.allclose(np.stack([c for _, c in frames]), expected, atol=1e-6)
+
+
+def test_stream_refuses_bad_chunks() -> None:
+    with pytest.raises(SpeechError, match="finite mono"):
+        StreamingArticulator().feed(np.zeros((10, 2), np.float32))
+    with pytest.raises(SpeechError, match="finite mono"):
+        StreamingArticulator().feed(np.full(10, np.nan, np.float32))
 
 
 def test_real_speech_moves_the_whole_face(speech_dir: Path) -> None:
@@ -25,18 +121,18 @@ def test_real_speech_moves_the_whole_face(speech_dir: Path) -> None:
     assert out.shape == (158, 51)
     moving = {BLENDSHAPE_NAMES[i] for i in range(51) if np.ptp(out[:, i]) > 0.05}
     assert {"jawOpen", "mouthLowerDownLeft"} <= moving
-    assert any(n.startswith("brow") for n in moving)
-    assert any(n.startswith("cheek") for n in moving)
 
 
-def test_chunking_does_not_change_the_result(speech_dir: Path) -> None:
+# --- the previous default: pocketsphinx phones -----------------------------------------------
+
+
+def test_phone_articulator_chunking_does_not_change_the_result(speech_dir: Path) -> None:
+    from facekit.speech.default_model import segments_chunked
     from facekit.speech.frontends.phonemes import PhonemeFrontend
 
     # Every 10 ms frame searched, so the comparison isolates the chunking.
-    model = DefaultArticulator(frontend=PhonemeFrontend(frame_step=1))
+    model = PhoneArticulator(frontend=PhonemeFrontend(frame_step=1))
     whole = model.coefficients(iter_audio_blocks(speech_dir / "song_1.wav"))
-    from facekit.speech.default_model import segments_chunked
-
     blocks = list(iter_audio_blocks(speech_dir / "song_1.wav"))
     segments = list(segments_chunked(model.frontend, blocks, chunk_s=3.0))
     chunked = model.coefficients_from_segments(segments, len(whole))
@@ -48,7 +144,7 @@ def test_chunking_does_not_change_the_result(speech_dir: Path) -> None:
 def test_parallel_decoding_matches_sequential(speech_dir: Path) -> None:
     from facekit.speech.default_model import segments_chunked
 
-    model = DefaultArticulator()
+    model = PhoneArticulator()
     blocks = list(iter_audio_blocks(speech_dir / "song_1.wav"))
     one = list(segments_chunked(model.frontend, blocks, chunk_s=2.0, workers=1))
     two = list(segments_chunked(model.frontend, blocks, chunk_s=2.0, workers=2))

@@ -10,7 +10,7 @@ import pytest
 from facekit.arkit import BLENDSHAPE_NAMES
 from facekit.errors import InvalidChoiceError, SpeechError
 from facekit.speech.audio import Audio, load_audio
-from facekit.speech.default_model import DefaultArticulator
+from facekit.speech.default_model import PhoneArticulator
 from facekit.speech.evaluation import best_lag_correlation
 from facekit.speech.inference import NetworkAnimator
 from facekit.speech.stream import StreamingDefault, paced_blocks, run_stream
@@ -36,7 +36,7 @@ def test_stream_follows_offline(speech_dir: Path) -> None:
     samples = load_audio(speech_dir / "jobs_speech_1.wav").samples[: 16000 * 8]
     frames, _ = run_stream(StreamingDefault(), paced_blocks(samples, realtime=False))
     streamed = np.stack([c for _, c in frames])[:, JAW]
-    offline = DefaultArticulator().coefficients([samples])[:, JAW]
+    offline = PhoneArticulator().coefficients([samples])[:, JAW]
     # Partial phone hypotheses are revised later offline and the causal filter delays, so
     # the agreement is loose, but the stream must track the same syllables, a little late.
     r = best_lag_correlation(streamed, offline, max_lag=4)
@@ -216,3 +216,14 @@ def test_streaming_errors(tmp_path: Path) -> None:
 
     with pytest.raises(SpeechError, match="mel, phonemes, wav2vec2"):
         feature_stream(Energy())
+
+
+def test_default_model_streams_the_listening_network() -> None:
+    from facekit.speech.default_model import StreamingArticulator
+    from facekit.speech.stream import load_streaming_animator
+
+    animator = load_streaming_animator("default")
+    assert isinstance(animator, StreamingArticulator)
+    assert isinstance(load_streaming_animator("default", lookahead_s=0.5), StreamingArticulator)
+    with pytest.raises(SpeechError, match=r"needs 147.5 ms of look-ahead .* got 100 ms"):
+        load_streaming_animator("default", lookahead_s=0.1)

@@ -49,8 +49,8 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
         "--lookahead-ms",
         type=float,
         default=None,
-        help="streaming look-ahead budget in ms (default model: 120; a checkpoint: the whole "
-        "window's, exact network windows)",
+        help="streaming look-ahead budget in ms (default model: the 147.5 ms it needs, less is "
+        "refused; a checkpoint: the whole window's, exact network windows)",
     )
     parser.add_argument(
         "--no-pacing", action="store_true", help="stream a file as fast as possible"

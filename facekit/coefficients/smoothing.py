@@ -38,9 +38,9 @@ def butterworth_sos(
         )
     if int(order) != order or order < 1:
         raise RuntimeLayerError(f"filter order must be a positive integer, got {order}")
-    from scipy import signal  # imported on use: scipy.signal costs ~0.8 s of start-up
+    from ..filters import butterworth_lowpass_sos  # numpy: no scipy.signal start-up
 
-    return np.asarray(signal.butter(int(order), cutoff_hz, btype="low", fs=rate_hz, output="sos"))
+    return butterworth_lowpass_sos(int(order), cutoff_hz, rate_hz)
 
 
 def smooth_offline(
@@ -66,9 +66,9 @@ def smooth_offline(
         return data.copy()
     sos = butterworth_sos(rate_hz, cutoff_hz, order)
     pad = min(3 * (2 * len(sos) + 1), len(data) - 1)
-    from scipy import signal
+    from ..filters import sosfiltfilt
 
-    return np.asarray(signal.sosfiltfilt(sos, data, axis=0, padlen=pad))
+    return sosfiltfilt(sos, data, padlen=pad)
 
 
 @dataclass
@@ -106,13 +106,13 @@ class CausalSmoother:
             raise RuntimeLayerError(f"chunk must be (n, {self.channels}), got shape {data.shape}")
         if len(data) == 0:
             return data.copy()
-        from scipy import signal
+        from ..filters import sosfilt, sosfilt_zi
 
         if self._state is None:
-            zi = signal.sosfilt_zi(self._sos)  # (sections, 2)
+            zi = sosfilt_zi(self._sos)  # (sections, 2)
             self._state = zi[:, :, None] * data[0][None, None, :]
-        out, self._state = signal.sosfilt(self._sos, data, axis=0, zi=self._state)
-        return np.asarray(out)
+        out, self._state = sosfilt(self._sos, data, self._state)
+        return out
 
     def step(self, frame: NDArray[np.float64]) -> NDArray[np.float64]:
         """Filter one frame (C,); returns (C,)."""

@@ -126,7 +126,7 @@ def articulate(
 
 def _brow_envelope(emphasis: NDArray[np.float64], p: CoarticulationParams) -> NDArray[np.float64]:
     """Attack-release envelope (fast rise, slow fall) of the emphasis track."""
-    from scipy import signal
+    from ..filters import butterworth_lowpass_sos, sosfiltfilt
 
     if len(emphasis) == 0:
         return emphasis
@@ -136,5 +136,5 @@ def _brow_envelope(emphasis: NDArray[np.float64], p: CoarticulationParams) -> ND
     for i, value in enumerate(emphasis):  # peak hold with exponential release
         level = max(value, level * release)
         held[i] = level
-    sos = signal.butter(2, 2.0, fs=FINE_RATE_HZ, output="sos")
-    return np.asarray(np.clip(signal.sosfiltfilt(sos, held) if len(held) > 15 else held, 0, 1))
+    sos = butterworth_lowpass_sos(2, 2.0, FINE_RATE_HZ)
+    return np.asarray(np.clip(sosfiltfilt(sos, held) if len(held) > 15 else held, 0, 1))

@@ -1,10 +1,19 @@
-"""The embedded default model: phoneme recognition + coarticulated visemes, fully offline.
+"""The embedded default model: a listening network that hears the articulation, fully offline.
 
-Speech is decoded into timed phones by pocketsphinx's bundled English model (allphone mode,
-:mod:`facekit.speech.frontends.phonemes`), and the phones drive the dominance-function
-articulator of :mod:`facekit.speech.coarticulation`. No weights, no download, nothing learnt
-from the reference data: the viseme targets are hand-set phonetics and the four timing
-parameters were tuned on one clip (``jobs_speech_1``) only.
+Speech goes through the mel front-end (:mod:`.frontends.mel`, 40 bands, four 10 ms sub-frames
+per 25 Hz frame), the causal live normalisation of :mod:`.acoustic` (the voice's and the room's
+colour and level cancel), and a small temporal convolution network
+(:mod:`.articulation_net`, numpy, ``facekit/data/speech_articulation.npz``) that gives the 51
+coefficients directly. The network was trained (``scripts/train_speech_default.py``) on speech
+the project synthesises itself: eSpeak NG voices in 25 languages and Festival's recorded-diphone
+and HTS voices, with exact phone timings, augmented with speed, level, tilt, rooms, telephone
+band, noise and babble. Its targets are what the embedded viseme articulator
+(:mod:`.visemes`, :mod:`.coarticulation`) makes of those exact phones, so it opens and closes
+the mouth with every syllable and shapes it by what is said, in any voice and language. No
+reference data went into it.
+
+:class:`PhoneArticulator` is the previous default, kept for comparison and for benchmarks:
+pocketsphinx's English phones (1-best) driving the same articulator.
 """
 
 from __future__ import annotations
@@ -15,12 +24,21 @@ from dataclasses import dataclass, field
 import numpy as np
 from numpy.typing import NDArray
 
+from ..arkit import NUM_BLENDSHAPES
+from ..errors import SpeechError
+from .acoustic import NUM_BANDS, LiveNormaliser
+from .articulation_net import ArticulationNet, default_net
+from .audio import SPEECH_RATE_HZ
 from .coarticulation import CoarticulationParams, articulate
-from .frontends.base import FEATURE_RATE_HZ, frame_count
+from .frontends.base import FEATURE_RATE_HZ, features_chunked, frame_count
+from .frontends.mel import HOP_SAMPLES, SUBFRAMES, WINDOW_SAMPLES, MelFrontend
 from .frontends.phonemes import PhonemeFrontend, PhonemeSegment, segments_chunked
 
 #: Name of the embedded model on the command line (``--model default``).
 DEFAULT_MODEL_NAME = "default"
+
+#: Audio past a frame's time that its mel features need: the last sub-frame's window [s].
+MEL_DELAY_S = ((SUBFRAMES - 1) * HOP_SAMPLES // 2 + WINDOW_SAMPLES // 2) / SPEECH_RATE_HZ
 
 
 def default_workers() -> int:
@@ -34,9 +52,98 @@ def default_workers() -> int:
     return max(1, min(4, cores))
 
 
+class NetFrames:
+    """Feature frames in, network frames out, chunk by chunk, as soon as their context is in.
+
+    Frame t is emitted once the features of frame ``t + future_frames`` are known; before the
+    first and after the last frame the features are repeated, as
+    :meth:`ArticulationNet.forward` pads a whole sequence, so the output does not depend on
+    how the input was chunked.
+    """
+
+    def __init__(self, net: ArticulationNet) -> None:
+        self.net = net
+        self._normalise = LiveNormaliser()
+        self._buffer = np.zeros((0, net.input_dim), np.float32)
+        self._buffer_start = -net.past_frames  # frame index of _buffer[0]
+        self._emitted = 0
+
+    def push(self, log_mel: NDArray[np.floating]) -> NDArray[np.float64]:
+        """(n, 51) frames made ready by (m, 160) more log-mel frames."""
+        if len(log_mel) == 0:
+            return np.zeros((0, NUM_BLENDSHAPES))
+        feats = self._normalise(log_mel)
+        if len(self._buffer) == 0:  # the first frames: repeat the first as the past
+            feats = np.concatenate([np.repeat(feats[:1], self.net.past_frames, 0), feats])
+        self._buffer = np.concatenate([self._buffer, feats])
+        return self._run(self._buffer_start + len(self._buffer) - self.net.future_frames)
+
+    def finish(self) -> NDArray[np.float64]:
+        """The frames left, the last input frame repeated as the future."""
+        if len(self._buffer) == 0:
+            return np.zeros((0, NUM_BLENDSHAPES))
+        stop = self._buffer_start + len(self._buffer)
+        self._buffer = np.concatenate(
+            [self._buffer, np.repeat(self._buffer[-1:], self.net.future_frames, 0)]
+        )
+        return self._run(stop)
+
+    def _run(self, stop: int) -> NDArray[np.float64]:
+        if stop <= self._emitted:
+            return np.zeros((0, NUM_BLENDSHAPES))
+        lo = self._emitted - self.net.past_frames - self._buffer_start
+        hi = stop + self.net.future_frames - self._buffer_start
+        out = self.net.forward(self._buffer[lo:hi], pad=False)
+        self._emitted = stop
+        keep = self._emitted - self.net.past_frames - self._buffer_start
+        if keep > 0:
+            self._buffer = self._buffer[keep:]
+            self._buffer_start += keep
+        return out
+
+
 @dataclass
 class DefaultArticulator:
-    """Audio -> raw (unsmoothed) 25 Hz coefficients through phones and visemes.
+    """Audio -> raw (unsmoothed) 25 Hz coefficients through the articulation network.
+
+    Attributes:
+        net: the network; the shipped one by default.
+    """
+
+    net: ArticulationNet = field(default_factory=default_net)
+
+    def __post_init__(self) -> None:
+        if self.net.input_dim != SUBFRAMES * (NUM_BANDS + 1):
+            raise SpeechError(
+                f"the articulation network takes {self.net.input_dim}-d features; the default "
+                f"model gives {SUBFRAMES * (NUM_BANDS + 1)}-d"
+            )
+
+    @property
+    def lookahead_s(self) -> float:
+        """Audio after a frame's time that the frame depends on [s]."""
+        return self.net.future_frames / FEATURE_RATE_HZ + MEL_DELAY_S
+
+    def raw_frames(self, blocks: Iterable[NDArray[np.float32]]) -> Iterator[NDArray[np.float64]]:
+        """(n, 51) raw coefficient blocks of a recording given as 16 kHz blocks."""
+        frames = NetFrames(self.net)
+        for chunk in features_chunked(MelFrontend(NUM_BANDS), blocks):
+            out = frames.push(chunk)
+            if len(out):
+                yield out
+        out = frames.finish()
+        if len(out):
+            yield out
+
+    def coefficients(self, blocks: Iterable[NDArray[np.float32]]) -> NDArray[np.float64]:
+        """(T, 51) raw coefficients for a whole recording given as 16 kHz blocks."""
+        parts = list(self.raw_frames(blocks))
+        return np.concatenate(parts) if parts else np.zeros((0, NUM_BLENDSHAPES))
+
+
+@dataclass
+class PhoneArticulator:
+    """The previous default: pocketsphinx's 1-best English phones -> coarticulated visemes.
 
     Attributes:
         params: the coarticulation timing.
@@ -92,3 +199,66 @@ class DefaultArticulator:
                 near, stop - first, self.params, start_s=first / FEATURE_RATE_HZ
             )
         return out
+
+
+@dataclass
+class StreamingArticulator:
+    """The default model, incremental: the same frames as offline, then the causal 7 Hz filter.
+
+    A frame is emitted once the audio up to its time plus :attr:`lookahead_s` has arrived (the
+    network's future frames and the mel window); the raw frames equal the offline ones
+    exactly, whatever the chunking.
+
+    Attributes:
+        net: the network; the shipped one by default.
+    """
+
+    net: ArticulationNet = field(default_factory=default_net)
+
+    def __post_init__(self) -> None:
+        from ..coefficients.smoothing import CausalSmoother
+        from .stream.features import feature_stream
+
+        self._features = feature_stream(MelFrontend(NUM_BANDS))
+        self._frames = NetFrames(self.net)
+        self._smoother = CausalSmoother(NUM_BLENDSHAPES, FEATURE_RATE_HZ)
+        self._read = 0
+        self._next_frame = 0
+
+    @property
+    def lookahead_s(self) -> float:
+        """Audio after a frame's time needed before it is emitted [s]."""
+        return self.net.future_frames / FEATURE_RATE_HZ + MEL_DELAY_S
+
+    def prepare(self) -> None:
+        """Nothing to load: the network is in memory (kept for the streaming interface)."""
+        self._smoother.process(np.zeros((0, NUM_BLENDSHAPES)))
+
+    def feed(self, samples: NDArray[np.float32]) -> list[tuple[float, NDArray[np.float64]]]:
+        """Push 16 kHz mono samples; returns the frames that became ready, smoothed."""
+        data = np.asarray(samples, np.float32)
+        if data.ndim != 1 or not np.all(np.isfinite(data)):
+            raise SpeechError("stream samples must be (n,) finite mono floats at 16 kHz")
+        self._features.push(data)
+        return self._emit(self._frames.push(self._new_features()))
+
+    def finish(self) -> list[tuple[float, NDArray[np.float64]]]:
+        """End of stream: emit the remaining frames."""
+        self._features.end()
+        out = self._frames.push(self._new_features())
+        return self._emit(np.concatenate([out, self._frames.finish()]))
+
+    def _new_features(self) -> NDArray[np.float32]:
+        stop = self._features.available()
+        feats = self._features.read(self._read, stop)
+        self._features.forget(stop)
+        self._read = stop
+        return feats
+
+    def _emit(self, raw: NDArray[np.float64]) -> list[tuple[float, NDArray[np.float64]]]:
+        if len(raw) == 0:
+            return []
+        smoothed = np.clip(self._smoother.process(raw), 0.0, 1.0)
+        first = self._next_frame
+        self._next_frame += len(raw)
+        return [((first + i) / FEATURE_RATE_HZ, smoothed[i]) for i in range(len(raw))]

@@ -81,7 +81,19 @@ _IPA: dict[str, str] = {
     "ɹ": "R", "r": "R", "ɾ": "D", "s": "S", "ʃ": "SH", "t": "T", "θ": "TH", "ʊ": "UH",
     "u": "UW", "v": "V", "w": "W", "j": "Y", "z": "Z", "ʒ": "ZH", "ʔ": "T", "x": "HH",
     "y": "UW", "ø": "OW", "œ": "AO",
+    # Sounds of other languages (eSpeak NG's IPA), by the nearest English lip and jaw posture.
+    "ɯ": "IY", "ɨ": "IH", "ᵻ": "IH", "ʉ": "UW", "ʏ": "UH", "ɵ": "UH", "ɤ": "AH", "ɘ": "AH",
+    "ɞ": "AH", "ε": "EH", "ä": "AA", "ɶ": "AO", "ʁ": "G", "ʀ": "G", "ɣ": "G", "ɟ": "G",
+    "ɢ": "G", "c": "K", "q": "K", "χ": "HH", "ħ": "HH", "ʕ": "HH", "ɦ": "HH", "ç": "HH",
+    "β": "V", "ʋ": "V", "ɸ": "F", "ɲ": "N", "ɳ": "N", "ɴ": "NG", "ɭ": "L", "ʎ": "L", "ɬ": "L",
+    "ɮ": "L", "ʟ": "L", "ɽ": "D", "ɖ": "D", "ʈ": "T", "ɕ": "SH", "ʂ": "SH", "ʑ": "ZH",
+    "ʐ": "ZH", "ʝ": "Y", "ɰ": "W", "ɥ": "W", "ʍ": "W", "ɺ": "L", "ɻ": "R",
 }  # fmt: skip
+
+#: Marks dropped from an IPA symbol before lookup: stress, length, syllabicity, nasality,
+#: aspiration, palatalisation, dental/lowered/raised/voiceless diacritics, and eSpeak NG's
+#: ``.``/``-``/``?``/``:`` annotations.
+_IPA_MARKS = "\u02c8\u02cc\u02d0\u02d1\u0329\u032f\u0303\u02b0\u02b2\u02b7\u032a\u031e\u031d\u0325\u030a\u0320\u031f\u0339\u031c\u02c0\u02e4.-?:'"
 _SILENCE = {"", "SIL", "SP", "SPN", "PAU", "PAUSE", "_", "#", "<SIL>", "<S>", "</S>", "NOISE"}
 
 
@@ -97,7 +109,7 @@ def arpabet(symbol: str) -> str:
         return upper
     if upper in _SILENCE or (upper.startswith("+") and upper.endswith("+")):
         return "SIL"
-    ipa = raw.lower().translate({ord(c): None for c in "ˈˌːˑ̩̯̃ʰʲʷ"})
+    ipa = raw.lower().translate({ord(c): None for c in _IPA_MARKS})
     if ipa in _IPA:
         return _IPA[ipa]
     if ipa and ipa[0] in _IPA and all(c in _IPA for c in ipa):

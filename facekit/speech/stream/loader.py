@@ -2,9 +2,13 @@
 
 from __future__ import annotations
 
+from typing import TYPE_CHECKING
+
 from ...errors import SpeechError
-from .default_animator import DEFAULT_LOOKAHEAD_S, StreamingDefault
 from .network_animator import StreamingNetwork
+
+if TYPE_CHECKING:
+    from ..default_model import StreamingArticulator
 
 
 def load_streaming_animator(
@@ -12,14 +16,15 @@ def load_streaming_animator(
     style: str | int | None = None,
     lookahead_s: float | None = None,
     wav2vec2_model: str | None = None,
-) -> StreamingDefault | StreamingNetwork:
+) -> StreamingArticulator | StreamingNetwork:
     """The streaming form of ``--model``: the default model or a checkpoint.
 
     Args:
         model: ``"default"`` or a checkpoint path written by ``facekit train``.
         style: style index or name (checkpoints only).
-        lookahead_s: look-ahead budget [s]; None: :data:`DEFAULT_LOOKAHEAD_S` for the default
-            model, the whole network window for a checkpoint.
+        lookahead_s: look-ahead budget [s]; None: what the default model needs (its
+            ``lookahead_s``; a smaller budget is refused), the whole network window for a
+            checkpoint.
         wav2vec2_model: override of a wav2vec2 checkpoint's hub id / local folder.
 
     Raises:
@@ -33,7 +38,15 @@ def load_streaming_animator(
             raise SpeechError(
                 "the default model has one speaking style (0); --style applies to checkpoints"
             )
-        return StreamingDefault(DEFAULT_LOOKAHEAD_S if lookahead_s is None else lookahead_s)
+        from ..default_model import StreamingArticulator
+
+        default = StreamingArticulator()
+        if lookahead_s is not None and lookahead_s + 1e-9 < default.lookahead_s:
+            raise SpeechError(
+                f"the default model needs {default.lookahead_s * 1000:.1f} ms of look-ahead "
+                f"(its network's future frames and the mel window); got {lookahead_s * 1000:g} ms"
+            )
+        return default
     animator = load_animator(model, style, wav2vec2_model=wav2vec2_model)
     assert isinstance(animator, NetworkAnimator)
     return StreamingNetwork(animator, lookahead_s)

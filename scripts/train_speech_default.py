@@ -1,0 +1,265 @@
+"""Train the default model's articulation network on self-synthesised speech (no reference data).
+
+Input: corpora written by ``scripts/speech_tts_corpus.py`` (eSpeak NG and Festival voices with
+exact phone timings). Each utterance is augmented (``scripts/speech_augment.py``) into several
+copies; the features are :func:`facekit.speech.acoustic.articulation_features` of the mel
+front-end, exactly what the default model computes at run time; the target is what the
+embedded articulator (:func:`facekit.speech.coarticulation.articulate`) makes of the exact
+phones, so the network learns to hear the articulation the phones would drive, in any voice.
+The weights are written as the ``.npz`` of :mod:`facekit.speech.articulation_net`.
+
+    python scripts/speech_tts_corpus.py /tmp/tts/train --minutes 45 --seed 1 --split train
+    python scripts/speech_tts_corpus.py /tmp/tts/heldout --minutes 12 --seed 2 --split heldout
+    python scripts/train_speech_default.py /tmp/tts/train --heldout /tmp/tts/heldout \\
+        -o facekit/data/speech_articulation.npz
+
+Needs torch (training only; the shipped network runs in numpy).
+"""
+
+from __future__ import annotations
+
+import argparse
+import dataclasses
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+from speech_augment import Utterance, augment, load_corpus
+
+from facekit.arkit import BLENDSHAPE_NAMES
+from facekit.speech.acoustic import articulation_features
+from facekit.speech.articulation_net import ArticulationNet, ConvLayer, save_net
+from facekit.speech.audio import Audio
+from facekit.speech.coarticulation import CoarticulationParams, articulate
+from facekit.speech.frontends.base import frame_count
+from facekit.speech.frontends.mel import MelFrontend
+
+#: Channels the loss weighs more: the opening and the lip closures the eye reads first.
+HEAVY = {
+    "jawOpen": 4.0, "mouthLowerDownLeft": 3.0, "mouthLowerDownRight": 3.0,
+    "mouthUpperUpLeft": 2.0, "mouthUpperUpRight": 2.0, "mouthPressLeft": 2.0,
+    "mouthPressRight": 2.0, "mouthPucker": 2.0, "mouthFunnel": 2.0,
+}  # fmt: skip
+
+
+def target_params(rest_openness: float) -> CoarticulationParams:
+    """The articulator's timing for the training targets."""
+    return dataclasses.replace(CoarticulationParams(), rest_openness=rest_openness)
+
+
+def make_examples(
+    corpus: list[Utterance], copies: int, seed: int, params: CoarticulationParams,
+    strength: float = 1.0, cache: Path | None = None,
+) -> list[tuple[np.ndarray, np.ndarray]]:  # fmt: skip
+    """(features (T, D), target (T, 51)) per augmented copy of every utterance.
+
+    With ``cache``, the examples are kept in (and read back from) that ``.npz``.
+    """
+    if cache is not None and cache.is_file():
+        with np.load(cache) as data:
+            n = len([k for k in data.files if k.startswith("f")])
+            return [(data[f"f{i}"], data[f"t{i}"]) for i in range(n)]
+    rng = np.random.default_rng(seed)
+    frontend = MelFrontend(40)
+    out = []
+    for utterance in corpus:
+        for copy in range(copies):
+            samples, phones = augment(
+                utterance, rng, babble=corpus, strength=0.0 if copy == 0 else strength
+            )
+            frames = frame_count(len(samples))
+            feats = articulation_features(frontend.features(Audio(samples, 16000)))
+            target = articulate(phones, frames, params)
+            out.append((feats, target.astype(np.float32)))
+    if cache is not None:
+        arrays = {f"f{i}": f for i, (f, _) in enumerate(out)}
+        arrays.update({f"t{i}": t for i, (_, t) in enumerate(out)})
+        np.savez(cache, **arrays)  # type: ignore[arg-type]
+    return out
+
+
+def build_torch(dim: int, hidden: int, layout: list[list[int]]):  # type: ignore[no-untyped-def]
+    """The torch twin of an ArticulationNet: pointwise in, temporal layers, pointwise out."""
+    import torch
+
+    class Net(torch.nn.Module):
+        def __init__(self) -> None:
+            super().__init__()
+            self.offsets = [[0], *layout, [0]]
+            sizes = [dim] + [hidden] * (len(layout) + 1) + [len(BLENDSHAPE_NAMES)]
+            self.weights = torch.nn.ParameterList()
+            self.biases = torch.nn.ParameterList()
+            for i, offs in enumerate(self.offsets):
+                w = torch.empty(len(offs), sizes[i], sizes[i + 1])
+                torch.nn.init.normal_(w, 0.0, (2.0 / (len(offs) * sizes[i])) ** 0.5)
+                self.weights.append(torch.nn.Parameter(w))
+                self.biases.append(torch.nn.Parameter(torch.zeros(sizes[i + 1])))
+
+        @property
+        def past(self) -> int:
+            return sum(max(0, -o[0]) for o in self.offsets)
+
+        @property
+        def future(self) -> int:
+            return sum(max(0, o[-1]) for o in self.offsets)
+
+        def forward(self, x: torch.Tensor) -> torch.Tensor:  # (B, T_in, D) -> (B, T, 51)
+            last = len(self.offsets) - 1
+            for i, offs in enumerate(self.offsets):
+                past, future = max(0, -offs[0]), max(0, offs[-1])
+                n = x.shape[1] - past - future
+                y = self.biases[i].expand(x.shape[0], n, -1)
+                for k, o in enumerate(offs):
+                    y = y + x[:, past + o : past + o + n] @ self.weights[i][k]
+                if i < last:
+                    y = torch.relu(y)
+                    if self.weights[i].shape[1] == self.weights[i].shape[2]:
+                        y = y + x[:, past : past + n]
+                x = y
+            return torch.sigmoid(x)
+
+    return Net()
+
+
+def to_numpy(net, mean: np.ndarray, std: np.ndarray, meta: dict) -> ArticulationNet:  # type: ignore[no-untyped-def,type-arg]
+    layers = tuple(
+        ConvLayer(
+            w.detach().numpy().astype(np.float32),
+            b.detach().numpy().astype(np.float32),
+            np.array(offs, np.int64),
+        )
+        for w, b, offs in zip(net.weights, net.biases, net.offsets, strict=True)
+    )
+    return ArticulationNet(mean.astype(np.float32), std.astype(np.float32), layers, meta)
+
+
+def padded(feats: np.ndarray, past: int, future: int) -> np.ndarray:
+    return np.concatenate([np.repeat(feats[:1], past, 0), feats, np.repeat(feats[-1:], future, 0)])
+
+
+def main() -> int:
+    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    parser.add_argument("train", type=Path, nargs="+", help="corpus folders")
+    parser.add_argument("--heldout", type=Path, help="a held-out corpus folder for validation")
+    parser.add_argument("-o", "--output", type=Path, required=True)
+    parser.add_argument("--copies", type=int, default=3, help="augmented copies per utterance")
+    parser.add_argument("--hidden", type=int, default=64)
+    parser.add_argument("--layout", default="-3,-2,-1,0,1;-6,-4,-2,0,2",
+                        help="temporal layers' frame offsets, ';' between layers")  # fmt: skip
+    parser.add_argument("--steps", type=int, default=3000)
+    parser.add_argument("--batch", type=int, default=32)
+    parser.add_argument("--crop", type=int, default=150, help="frames per training crop")
+    parser.add_argument("--lr", type=float, default=2e-3)
+    parser.add_argument("--rest-openness", type=float, default=0.1)
+    parser.add_argument("--seed", type=int, default=0)
+    parser.add_argument("--threads", type=int, default=2)
+    parser.add_argument("--limit", type=int, default=None, help="utterances per corpus (tests)")
+    parser.add_argument("--cache", type=Path, default=None,
+                        help="folder that keeps the augmented examples between runs")  # fmt: skip
+    args = parser.parse_args()
+    import torch
+
+    torch.manual_seed(args.seed)
+    torch.set_num_threads(args.threads)
+    params = target_params(args.rest_openness)
+    layout = [[int(v) for v in layer.split(",")] for layer in args.layout.split(";") if layer]
+    start = time.perf_counter()
+    corpus = [u for folder in args.train for u in load_corpus(folder, args.limit)]
+
+    def cache_file(tag: str) -> Path | None:
+        if args.cache is None:
+            return None
+        args.cache.mkdir(parents=True, exist_ok=True)
+        return (
+            args.cache
+            / f"{tag}_c{args.copies}_s{args.seed}_r{args.rest_openness}_n{args.limit}.npz"
+        )
+
+    examples = make_examples(corpus, args.copies, args.seed, params, cache=cache_file("train"))
+    frames = sum(len(f) for f, _ in examples)
+    print(f"{len(corpus)} utterances x {args.copies} copies: {frames} frames "
+          f"({frames / 25 / 60:.1f} min) in {time.perf_counter() - start:.0f} s")  # fmt: skip
+    heldout = []
+    if args.heldout:
+        held = load_corpus(args.heldout, args.limit)
+        heldout = make_examples(held, 2, args.seed + 1, params, cache=cache_file("heldout"))
+    stacked = np.concatenate([f for f, _ in examples])
+    mean, std = stacked.mean(axis=0), stacked.std(axis=0) + 1e-3
+    net = build_torch(stacked.shape[1], args.hidden, layout)
+    past, future = net.past, net.future
+    weights = np.ones(len(BLENDSHAPE_NAMES), np.float32)
+    for name, w in HEAVY.items():
+        weights[BLENDSHAPE_NAMES.index(name)] = w
+    channel_w = torch.from_numpy(weights)
+    data = [(padded((f - mean) / std, past, future).astype(np.float32), t) for f, t in examples]
+    lengths = np.array([len(t) for _, t in data])
+    chance = lengths / lengths.sum()
+    optimiser = torch.optim.AdamW(net.parameters(), lr=args.lr, weight_decay=1e-4)
+    schedule = torch.optim.lr_scheduler.OneCycleLR(optimiser, args.lr, total_steps=args.steps)
+    rng = np.random.default_rng(args.seed)
+
+    def batch() -> tuple[torch.Tensor, torch.Tensor]:
+        xs, ys = [], []
+        for i in rng.choice(len(data), size=args.batch, p=chance):
+            f, t = data[i]
+            n = min(args.crop, len(t))
+            s = int(rng.integers(0, len(t) - n + 1))
+            x = f[s : s + n + past + future]
+            y = t[s : s + n]
+            if n < args.crop:  # short utterance: repeat its last frames (masked below)
+                x = np.concatenate([x, np.repeat(x[-1:], args.crop - n, 0)])
+                y = np.concatenate([y, np.full((args.crop - n, y.shape[1]), np.nan, np.float32)])
+            xs.append(x)
+            ys.append(y)
+        return torch.from_numpy(np.stack(xs)), torch.from_numpy(np.stack(ys))
+
+    def evaluate(sets: list[tuple[np.ndarray, np.ndarray]]) -> tuple[float, float]:
+        net.eval()
+        errors, rs = [], []
+        jaw = BLENDSHAPE_NAMES.index("jawOpen")
+        with torch.no_grad():
+            for f, t in sets:
+                x = torch.from_numpy(padded((f - mean) / std, past, future).astype(np.float32))
+                y = net(x[None])[0].numpy()
+                errors.append(float(np.mean((y - t) ** 2 * weights)))
+                if np.std(t[:, jaw]) > 0:
+                    rs.append(float(np.corrcoef(y[:, jaw], t[:, jaw])[0, 1]))
+        net.train()
+        return float(np.mean(errors)), float(np.median(rs))
+
+    for step in range(1, args.steps + 1):
+        x, y = batch()
+        out = net(x)
+        mask = ~torch.isnan(y)
+        loss = (((out - torch.nan_to_num(y)) ** 2) * channel_w * mask).sum() / mask.sum()
+        optimiser.zero_grad()
+        loss.backward()
+        optimiser.step()
+        schedule.step()
+        if step % 50 == 0 and step < 200:
+            print(
+                f"step {step}: train loss {loss.item():.5f} ({time.perf_counter() - start:.0f} s)",
+                flush=True,
+            )
+        if step % 500 == 0 or step == args.steps:
+            line = f"step {step}: train loss {loss.item():.5f}"
+            if heldout:
+                err, r = evaluate(heldout)
+                line += f", held-out loss {err:.5f}, median jawOpen r {r:.3f}"
+            print(line, f"({time.perf_counter() - start:.0f} s)", flush=True)
+    meta = {
+        "trained_by": "scripts/train_speech_default.py", "corpora": [str(p) for p in args.train],
+        "utterances": len(corpus), "copies": args.copies, "frames": int(frames),
+        "hidden": args.hidden, "layout": layout, "steps": args.steps,
+        "rest_openness": args.rest_openness, "seed": args.seed,
+    }  # fmt: skip
+    save_net(args.output, to_numpy(net, mean, std, meta))
+    print(f"wrote {args.output} ({args.output.stat().st_size / 1024:.0f} KiB)")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

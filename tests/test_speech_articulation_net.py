@@ -1,0 +1,89 @@
+"""The numpy articulation network: padding, receptive field, file format and its errors."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from facekit.arkit import NUM_BLENDSHAPES
+from facekit.errors import SpeechError
+from facekit.speech.articulation_net import (
+    ArticulationNet,
+    ConvLayer,
+    default_net,
+    load_net,
+    save_net,
+)
+
+
+def _net(seed: int = 0, dim: int = 6, hidden: int = 5) -> ArticulationNet:
+    rng = np.random.default_rng(seed)
+
+    def layer(k: int, a: int, b: int, offsets: list[int]) -> ConvLayer:
+        return ConvLayer(
+            rng.normal(0, 0.5, (k, a, b)).astype(np.float16).astype(np.float32),
+            rng.normal(0, 0.1, b).astype(np.float32), np.array(offsets),
+        )  # fmt: skip
+
+    layers = (
+        layer(1, dim, hidden, [0]), layer(3, hidden, hidden, [-2, -1, 1]),
+        layer(2, hidden, hidden, [-3, 2]), layer(1, hidden, NUM_BLENDSHAPES, [0]),
+    )  # fmt: skip
+    return ArticulationNet(np.zeros(dim, np.float32), np.ones(dim, np.float32), layers, {"x": 1})
+
+
+def test_receptive_field_and_padding() -> None:
+    net = _net()
+    assert (net.past_frames, net.future_frames) == (5, 3)
+    x = np.random.default_rng(1).normal(size=(30, 6)).astype(np.float32)
+    out = net.forward(x)
+    assert out.shape == (30, NUM_BLENDSHAPES) and np.all((out > 0) & (out < 1))
+    changed = x.copy()
+    changed[20] += 5.0
+    moved = np.flatnonzero(np.any(net.forward(changed) != out, axis=1))
+    assert moved.min() == 20 - 3 and moved.max() == 20 + 5  # future 3 frames, past 5
+    manual = np.concatenate([np.repeat(x[:1], 5, 0), x, np.repeat(x[-1:], 3, 0)])
+    assert np.allclose(net.forward(manual, pad=False), out)
+
+
+def test_save_load_roundtrip(tmp_path: Path) -> None:
+    net = _net()
+    save_net(tmp_path / "n.npz", net)
+    back = load_net(tmp_path / "n.npz")
+    x = np.random.default_rng(2).normal(size=(12, 6))
+    assert np.allclose(back.forward(x), net.forward(x), atol=1e-6)
+    assert back.meta == {"x": 1}
+
+
+def test_bad_files_are_refused(tmp_path: Path) -> None:
+    (tmp_path / "junk.npz").write_bytes(b"not a zip")
+    with pytest.raises(SpeechError, match="is not an articulation network file"):
+        load_net(tmp_path / "junk.npz")
+    net = _net()
+    save_net(tmp_path / "n.npz", net)
+    with np.load(tmp_path / "n.npz") as data:
+        arrays = {k: data[k] for k in data.files}
+    np.savez(tmp_path / "missing.npz", **{k: v for k, v in arrays.items() if k != "b2"})
+    with pytest.raises(SpeechError, match="lacks the array 'b2'"):
+        load_net(tmp_path / "missing.npz")
+    np.savez(tmp_path / "names.npz", **{**arrays, "output_names": arrays["output_names"][::-1]})
+    with pytest.raises(SpeechError, match="not the 51 ARKit blendshapes"):
+        load_net(tmp_path / "names.npz")
+    np.savez(tmp_path / "shape.npz", **{**arrays, "w1": arrays["w1"][:, :3]})
+    with pytest.raises(SpeechError, match="layer 1 takes 3 inputs"):
+        load_net(tmp_path / "shape.npz")
+
+
+def test_layer_and_input_validation() -> None:
+    with pytest.raises(SpeechError, match="increasing frame offsets"):
+        ConvLayer(np.zeros((2, 3, 3), np.float32), np.zeros(3, np.float32), np.array([1, 0]))
+    with pytest.raises(SpeechError, match="features must be"):
+        _net().forward(np.zeros((4, 7)))
+
+
+def test_shipped_network_loads() -> None:
+    net = default_net()
+    assert net.input_dim == 164 and net.future_frames <= 3
+    assert net.meta["trained_by"] == "scripts/train_speech_default.py"
