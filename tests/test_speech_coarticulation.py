@@ -30,7 +30,16 @@ def test_arpabet_and_ipa() -> None:
     assert arpabet("ʃ") == "SH" and arpabet("aɪ") == "AY" and arpabet("ˈɑː") == "AA"
     assert arpabet("sil") == "SIL" and arpabet("") == "SIL"
     with pytest.raises(SpeechError, match="unknown phoneme"):
-        arpabet("QQ")
+        arpabet("ʘ")  # a click: no lip posture of English is near it
+    with pytest.raises(SpeechError, match="unknown phoneme"):
+        arpabet("ʲ")  # a mark alone is no phone
+
+
+def test_ipa_of_other_languages_maps_to_the_nearest_posture() -> None:
+    # eSpeak NG's IPA for German, French, Czech, Mandarin, Japanese...
+    cases = {"ʏ": "UH", "ʁ": "G", "ɯ": "IY", "ɕ": "SH", "β": "V", "ɲ": "N", "ø": "OW",
+             "ts.h": "T", "?ɑ": "AA", "r̝": "R", "ɑ̃": "AA", "eː": "EH", "t̪": "T"}  # fmt: skip
+    assert {k: arpabet(k) for k in cases} == cases
 
 
 def test_bilabial_closes_between_vowels() -> None:
