@@ -41,8 +41,8 @@ ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT / "scripts"))
 
 from facekit.coefficients import read_coefficients  # noqa: E402
-from facekit.rig.loading import load_rig  # noqa: E402
 from facekit.coefficients.smoothing import smooth_offline  # noqa: E402
+from facekit.rig.loading import load_rig  # noqa: E402
 from facekit.speech.audio import load_audio  # noqa: E402
 from facekit.speech.coarticulation import CoarticulationParams, articulate  # noqa: E402
 from facekit.speech.default_model import DefaultArticulator, PhoneArticulator  # noqa: E402

@@ -9,8 +9,8 @@ import numpy as np
 import pytest
 
 from facekit.arkit import BLENDSHAPE_NAMES
-from facekit.errors import SpeechError
 from facekit.coefficients.smoothing import CausalSmoother, smooth_offline
+from facekit.errors import SpeechError
 from facekit.speech.audio import Audio, iter_audio_blocks, load_audio
 from facekit.speech.default_model import (
     DefaultArticulator,
