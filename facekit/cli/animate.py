@@ -9,6 +9,13 @@ HELP = "speech audio -> ARKit coefficients"
 
 FORMATS = ("csv", "livelink")
 
+#: What each --smoothing does, as printed.
+SMOOTHING_TEXT = {
+    "release": "the OpenRoboExp release's causal 5th-order 6.5 Hz Butterworth (lfilter)",
+    "zero-phase": "facekit's zero-phase 5th-order 7 Hz Butterworth",
+    "none": "none (the network's raw frames)",
+}
+
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument(
@@ -20,9 +27,22 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument(
         "--model",
         default="default",
-        help="'default' (embedded, offline) or a checkpoint from 'facekit train'",
+        help="'default' (embedded, offline), a checkpoint file or run folder of 'facekit train', "
+        "or openroboexp:PATH/best.pth (the paper's released model)",
     )
-    parser.add_argument("--style", default=None, help="speaking style index or name (checkpoints)")
+    parser.add_argument(
+        "--style",
+        default=None,
+        help="speaking style index or name (checkpoints; the release's 12 VOCASET subjects)",
+    )
+    parser.add_argument(
+        "--smoothing",
+        default=None,
+        choices=("release", "zero-phase", "none"),
+        help="output low-pass: 'release' (the OpenRoboExp release's causal 6.5 Hz Butterworth, "
+        "the default for openroboexp:), 'zero-phase' (facekit's 7 Hz, the default otherwise) "
+        "or 'none'",
+    )
     parser.add_argument("--format", default="csv", choices=FORMATS, help="output format")
     parser.add_argument(
         "--phonemes", help="JSON phoneme timings [{phoneme, start, end}] instead of audio"
@@ -133,7 +153,8 @@ def _run_aligned(args: argparse.Namespace) -> int:
 
 def _inputs(args: argparse.Namespace) -> list[str]:
     """Every file or folder the command reads (an output must be none of them)."""
-    named = (args.audio, args.input, args.phonemes, args.text_file, args.robot, args.model)
+    model = args.model.removeprefix("openroboexp:") if args.model else None
+    named = (args.audio, args.input, args.phonemes, args.text_file, args.robot, model)
     return [str(p) for p in named if p and p not in ("mic", "default")]
 
 
@@ -141,6 +162,9 @@ def run(args: argparse.Namespace) -> int:
     from ..atomic import check_output
     from ..errors import SpeechError
 
+    if args.smoothing and (args.stream or args.phonemes or args.text is not None or args.text_file):
+        raise SpeechError("--smoothing applies to animating a speech file offline with --model; "
+                          "not to --stream, --phonemes or --text")  # fmt: skip
     if args.output:
         check_output(args.output, _inputs(args), what="coefficient file")
     if args.text is not None or args.text_file:
@@ -163,7 +187,9 @@ def run(args: argparse.Namespace) -> int:
     from ..speech.inference import animate_file, load_animator
 
     animator = load_animator(args.model, args.style, wav2vec2_model=args.wav2vec2_model)
-    sequence = animate_file(args.audio, animator=animator)
+    smoothing = args.smoothing or getattr(animator, "smoothing", "zero-phase")
+    sequence = animate_file(args.audio, animator=animator, smoothing=smoothing)
+    print(f"smoothing: {SMOOTHING_TEXT[smoothing]}")
     _write(args, sequence)
     return 0
 

@@ -9,6 +9,7 @@ state, epoch and seed for ``--resume``.
 
 from __future__ import annotations
 
+import re
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -116,51 +117,172 @@ def save_checkpoint(path: str | Path, checkpoint: SpeechCheckpoint) -> Path:
     return destination
 
 
-def load_checkpoint(path: str | Path, device: str | torch.device = "cpu") -> SpeechCheckpoint:
-    """Read a checkpoint with ``torch.load(weights_only=True)``.
+def _torch_reason(error: BaseException) -> str:
+    """What torch's error says about a file, without its advice to load unsafely."""
+    text = str(error)
+    unsafe = re.search(r"WeightsUnpickler error:\s*(.+?)(?:\n\n|$)", text, re.S)
+    if unsafe:
+        return (
+            f"it holds Python objects other than tensors, numbers and strings "
+            f"({unsafe.group(1).strip()}); facekit reads checkpoints with weights_only=True and "
+            "never runs code from a file"
+        )
+    sentences = re.split(r"(?<=[.!?])\s+", text.strip())
+    kept = [x for x in sentences if "weights_only" not in x and "trusted source" not in x]
+    return " ".join(kept[:2]) or type(error).__name__
+
+
+def torch_load(path: str | Path, device: str | torch.device, what: str) -> Any:
+    """``torch.load(weights_only=True)`` of a file, every failure a :class:`SpeechError`.
+
+    Args:
+        path: the file.
+        device: where to map its tensors.
+        what: what the file should be, for the messages (e.g. "model checkpoint").
 
     Raises:
-        SpeechError: missing, not a facekit speech checkpoint, or inconsistent.
+        SpeechError: the file is missing or not a torch file of plain data.
     """
     file = Path(path)
     if not file.is_file():
         raise SpeechError(
-            f"model checkpoint {file} does not exist (use --model default for the embedded one)"
+            f"{what} {file} does not exist" + (" (it is a folder)" if file.is_dir() else "")
         )
     try:
-        data = torch.load(file, map_location=device, weights_only=True)
+        return torch.load(file, map_location=device, weights_only=True)
     except Exception as error:  # torch raises many types for foreign/corrupt files
-        raise SpeechError(f"{file} is not a loadable torch checkpoint ({error})") from error
-    if not isinstance(data, dict) or data.get("format") != FORMAT:
-        raise SpeechError(f"{file} is not a facekit speech checkpoint (format tag missing)")
-    if int(data.get("version", 0)) > VERSION:
+        raise SpeechError(f"{file} is not a loadable {what}: {_torch_reason(error)}") from error
+
+
+def resolve_checkpoint_path(path: str | Path) -> Path:
+    """A checkpoint file, or the run folder of ``facekit train -o RUN`` (its ``best.pt``).
+
+    Raises:
+        SpeechError: neither an existing file nor a run folder with ``best.pt``/``last.pt``.
+    """
+    file = Path(path)
+    if file.is_dir():
+        for name in ("best.pt", "last.pt"):
+            if (file / name).is_file():
+                return file / name
         raise SpeechError(
-            f"{file} has checkpoint version {data['version']}; this facekit reads <= {VERSION}"
+            f"{file} is a folder without best.pt or last.pt: give a checkpoint file or the run "
+            "folder that 'facekit train -o RUN' wrote"
+        )
+    if not file.is_file():
+        raise SpeechError(
+            f"model checkpoint {file} does not exist (use --model default for the embedded one, "
+            "a run folder of 'facekit train', a checkpoint file, or openroboexp:PATH/best.pth)"
+        )
+    return file
+
+
+def _number(data: dict[str, Any], key: str, file: Path, integer: bool = False) -> float:
+    value = data.get(key)
+    if isinstance(value, torch.Tensor) and value.numel() == 1:
+        value = value.item()
+    if isinstance(value, bool) or not isinstance(value, (int, float)) or not np.isfinite(value):
+        raise SpeechError(f"{file}: '{key}' must be a number, got {value!r}")
+    if integer and value != int(value):
+        raise SpeechError(f"{file}: '{key}' must be a whole number, got {value!r}")
+    return float(value)
+
+
+def _names(data: dict[str, Any], key: str, count: int, what: str, file: Path) -> list[str]:
+    value = data.get(key)
+    if value is None:
+        raise SpeechError(f"{file}: '{key}' is missing (the {count} {what}, in output order)")
+    if isinstance(value, str) or not isinstance(value, (list, tuple)):
+        raise SpeechError(f"{file}: '{key}' must be a list of {count} names, got {value!r}")
+    if not all(isinstance(n, str) for n in value):
+        raise SpeechError(f"{file}: '{key}' must hold names (strings), got {list(value)!r}")
+    if len(value) != count:
+        raise SpeechError(f"{file}: {len(value)} {what} in '{key}' for {count} network {what}")
+    return list(value)
+
+
+def _normaliser(data: dict[str, Any], key: str, dim: int, file: Path) -> torch.Tensor | None:
+    value = data.get(key)
+    if value is None:
+        return None
+    if not isinstance(value, torch.Tensor) or not value.is_floating_point():
+        raise SpeechError(
+            f"{file}: '{key}' must be a float tensor of shape ({dim},), got {value!r}"
+        )
+    if tuple(value.shape) != (dim,):
+        raise SpeechError(
+            f"{file}: '{key}' has shape {tuple(value.shape)}; the network takes {dim}-d features, "
+            f"so it must be ({dim},)"
+        )
+    if not bool(torch.isfinite(value).all()) or (key == "feature_std" and bool((value <= 0).any())):
+        raise SpeechError(
+            f"{file}: '{key}' holds NaN, infinite or (for the std) non-positive values"
+        )
+    return value.float()
+
+
+def load_checkpoint(path: str | Path, device: str | torch.device = "cpu") -> SpeechCheckpoint:
+    """Read a checkpoint with ``torch.load(weights_only=True)``.
+
+    Args:
+        path: a checkpoint file, or the run folder ``facekit train -o RUN`` wrote (its
+            ``best.pt``).
+        device: where to map the tensors.
+
+    Raises:
+        SpeechError: missing, not a facekit speech checkpoint, or inconsistent (every field
+            is checked: type, shape, and agreement with the network).
+    """
+    file = resolve_checkpoint_path(path)
+    data = torch_load(file, device, "facekit speech checkpoint")
+    if not isinstance(data, dict) or data.get("format") != FORMAT:
+        hint = (
+            " (it looks like the OpenRoboExp release: use --model openroboexp:PATH)"
+            if isinstance(data, dict) and "state_dict" in data and "format" not in data
+            else ""
+        )
+        raise SpeechError(f"{file} is not a facekit speech checkpoint (format tag missing){hint}")
+    version = _number(data, "version", file, integer=True)
+    if version > VERSION:
+        raise SpeechError(
+            f"{file} has checkpoint version {int(version)}; this facekit reads <= {VERSION}"
+        )
+    if not isinstance(data.get("network"), dict):
+        raise SpeechError(
+            f"{file}: 'network' must be a dict of the network's shape, got {data.get('network')!r}"
         )
     try:
         config = NetworkConfig(**data["network"])
         network = ArticulationNetwork(config)
         network.load_state_dict(data["state_dict"])
-    except (KeyError, TypeError, RuntimeError) as error:
+    except (KeyError, TypeError, ValueError, RuntimeError, AttributeError) as error:
         raise SpeechError(
             f"{file}: network weights do not match its stored shape ({error})"
         ) from error
-    names = [str(n) for n in data["blendshape_names"]]
-    if len(names) != config.num_blendshapes:
+    frontend = data.get("frontend")
+    if not isinstance(frontend, dict) or not isinstance(frontend.get("name"), str):
         raise SpeechError(
-            f"{file}: {len(names)} blendshape names for {config.num_blendshapes} network outputs"
+            f"{file}: 'frontend' must be a dict with the front-end's 'name' and options "
+            f"(e.g. {{'name': 'phonemes'}}), got {frontend!r}"
         )
-    styles = [str(s) for s in data["style_names"]]
-    if len(styles) != config.num_styles:
-        raise SpeechError(f"{file}: {len(styles)} style names for {config.num_styles} styles")
-    if float(data["rate_hz"]) != FEATURE_RATE_HZ:
+    names = _names(data, "blendshape_names", config.num_blendshapes, "blendshape names", file)
+    styles = _names(data, "style_names", config.num_styles, "style names", file)
+    rate_hz = _number(data, "rate_hz", file)
+    if rate_hz != FEATURE_RATE_HZ:
         raise SpeechError(
-            f"{file}: trained at {data['rate_hz']} Hz; facekit front-ends run at {FEATURE_RATE_HZ} Hz"
+            f"{file}: trained at {rate_hz} Hz; facekit front-ends run at {FEATURE_RATE_HZ} Hz"
         )
+    if "window" in data and _number(data, "window", file, integer=True) != config.window:
+        raise SpeechError(
+            f"{file}: 'window' {data['window']} differs from the network's {config.window}"
+        )
+    training = data.get("training") or {}
+    if not isinstance(training, dict):
+        raise SpeechError(f"{file}: 'training' must be a dict, got {type(training).__name__}")
     checkpoint = SpeechCheckpoint(
-        network.eval(), dict(data["frontend"]), styles, names,
-        data.get("feature_mean"), data.get("feature_std"), float(data["rate_hz"]),
-        dict(data.get("training") or {}),
+        network.eval(), dict(frontend), styles, names,
+        _normaliser(data, "feature_mean", config.feature_dim, file),
+        _normaliser(data, "feature_std", config.feature_dim, file), rate_hz, dict(training),
     )  # fmt: skip
     checkpoint.output_columns()
     return checkpoint

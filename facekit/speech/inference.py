@@ -17,7 +17,6 @@ from numpy.typing import NDArray
 
 from ..arkit import NUM_BLENDSHAPES
 from ..coefficients import CoefficientSequence
-from ..coefficients.smoothing import smooth_offline
 from ..errors import SpeechError
 from .audio import iter_audio_blocks
 from .frontends.base import FEATURE_RATE_HZ, Frontend, features_chunked
@@ -35,11 +34,15 @@ class NetworkAnimator:
         checkpoint: the loaded checkpoint (see :mod:`facekit.speech.checkpoint`).
         frontend: the front-end it was trained on.
         style: style index.
+        smoothing: how :func:`animate_file` smooths the output by default, one of
+            :data:`facekit.speech.openroboexp.SMOOTHING` (the release's causal 6.5 Hz filter
+            for the OpenRoboExp release, facekit's zero-phase 7 Hz otherwise).
     """
 
     checkpoint: SpeechCheckpoint
     frontend: Frontend
     style: int = 0
+    smoothing: str = "zero-phase"
 
     @property
     def lookahead_s(self) -> float:
@@ -103,11 +106,12 @@ def load_animator(
     device: str = "auto",
     wav2vec2_model: str | None = None,
 ) -> DefaultArticulator | NetworkAnimator:
-    """The embedded default (``"default"``) or a checkpoint file, ready to animate.
+    """The embedded default (``"default"``) or a checkpoint, ready to animate.
 
     Args:
-        model: ``"default"`` or a checkpoint path written by ``facekit train``.
-        style: style index or name (checkpoints only).
+        model: ``"default"``, a checkpoint file or run folder written by ``facekit train``, or
+            ``openroboexp:PATH/best.pth`` (the paper's released checkpoint).
+        style: style index or name (checkpoints only; the release has 12 named styles).
         device: torch device for a wav2vec2 front-end.
         wav2vec2_model: override of a wav2vec2 checkpoint's hub id / local folder.
 
@@ -124,9 +128,21 @@ def load_animator(
         return DefaultArticulator()
     from .checkpoint import load_checkpoint
     from .frontends import frontend_from_config
+    from .openroboexp import is_openroboexp_model, load_openroboexp, release_path, release_style
 
+    if is_openroboexp_model(model):
+        checkpoint = load_openroboexp(release_path(model))
+        index = release_style(style)  # checked before the front-end loads
+        options: dict[str, object] = {"device": device}
+        if wav2vec2_model:
+            options["model"] = wav2vec2_model
+        frontend = frontend_from_config(checkpoint.frontend, **options)
+        return NetworkAnimator(checkpoint, frontend, index, smoothing="release")
     if not Path(model).exists():
-        raise SpeechError(f"model {model!r} is neither 'default' nor an existing checkpoint file")
+        raise SpeechError(
+            f"model {model!r} is neither 'default', an existing checkpoint file or run folder, "
+            "nor openroboexp:PATH/best.pth"
+        )
     checkpoint = load_checkpoint(model)
     overrides: dict[str, object] = {}
     if checkpoint.frontend.get("name") == "wav2vec2":
@@ -147,9 +163,24 @@ def animate_file(
     model: str = "default",
     style: str | int | None = None,
     animator: DefaultArticulator | NetworkAnimator | None = None,
+    smoothing: str | None = None,
 ) -> CoefficientSequence:
-    """Speech file -> 25 Hz coefficients, smoothed zero-phase (7 Hz, 5th order)."""
+    """Speech file -> 25 Hz coefficients in [0, 1], smoothed.
+
+    Args:
+        path: the speech file.
+        model: see :func:`load_animator` (when ``animator`` is None).
+        style: see :func:`load_animator`.
+        animator: an animator already loaded.
+        smoothing: ``"zero-phase"`` (5th-order 7 Hz Butterworth forwards and backwards),
+            ``"release"`` (the OpenRoboExp release's causal 6.5 Hz ``lfilter``) or ``"none"``;
+            None: the animator's own (``release`` for the release, else ``zero-phase``).
+            The smoothed values are clipped to [0, 1].
+    """
+    from .openroboexp import smooth
+
     engine = animator if animator is not None else load_animator(model, style)
+    method = smoothing or getattr(engine, "smoothing", "zero-phase")
     raw = engine.coefficients(iter_audio_blocks(path))
-    smoothed = np.clip(smooth_offline(raw, FEATURE_RATE_HZ), 0.0, 1.0)
+    smoothed = np.clip(smooth(raw, method, FEATURE_RATE_HZ), 0.0, 1.0)
     return CoefficientSequence.from_rate(smoothed, FEATURE_RATE_HZ)
