@@ -202,3 +202,53 @@ def test_stream_a_checkpoint(tmp_path: Path, capsys: pytest.CaptureFixture[str])
     assert main([*base, "--lookahead-ms", "10"]) == 1
     assert "27.5 ms" in capsys.readouterr().err
     assert main([*base, "--style", "3"]) == 1
+
+
+def _pair_folder(folder: Path, frames: tuple[int, ...] = (50, 50)) -> Path:
+    from facekit.arkit import BLENDSHAPE_NAMES
+    from facekit.io.coefficients import CoefficientSequence, write_coefficients
+
+    folder.mkdir()
+    for i, count in enumerate(frames):
+        _wav(folder / f"c{i}.wav", rate=16000)  # 2 s: 50 frames
+        values = np.zeros((count, 51))
+        values[:, BLENDSHAPE_NAMES.index("jawOpen")] = np.linspace(0, 1, count)
+        write_coefficients(folder / f"c{i}.take.csv", CoefficientSequence.from_rate(values, 25.0))
+    return folder
+
+
+def test_train_run_folder_validation_and_animate_the_folder(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    data = _pair_folder(tmp_path / "data")
+    run = tmp_path / "runs" / "x"
+    assert main(["train", str(data), "-o", str(run), "--frontend", "mel", "--epochs", "1"]) == 0
+    out = capsys.readouterr().out
+    assert "validation: held-out time spans: the last 10% of 2 of 2 sequences" in out
+    assert "'val'" in out
+    # The run folder itself is a model: its best checkpoint.
+    assert main(["animate", str(data / "c0.wav"), "-o", str(tmp_path / "c.csv"), "--model",
+                 str(run)]) == 0  # fmt: skip
+    assert read_coefficients(tmp_path / "c.csv").values.shape == (50, 51)
+
+
+def test_train_bad_device_output_and_data_leave_nothing(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    data = _pair_folder(tmp_path / "data")
+    run = tmp_path / "run"
+    argv = ["train", str(data), "-o", str(run), "--frontend", "mel", "--epochs", "1"]
+    assert main([*argv, "--device", "bogus"]) == 1
+    err = capsys.readouterr().err
+    assert "unknown training device 'bogus'; valid on this machine: auto, cpu" in err
+    assert "Traceback" not in err and not run.exists()
+    assert main(["train", str(data), "-o", str(data / "run"), "--frontend", "mel"]) == 1
+    assert "is inside the input folder" in capsys.readouterr().err
+    # The second pair's motion is 5 s for 2 s of audio: the run fails after caching c0's
+    # features, and leaves no run folder and no features/*.npy behind.
+    bad = _pair_folder(tmp_path / "bad", frames=(50, 125))
+    assert main(["train", str(bad), "-o", str(run), "--frontend", "mel", "--epochs", "1"]) == 1
+    assert "they do not cover the same time" in capsys.readouterr().err
+    assert not run.exists()
+    assert main([*argv, "--style", "x"]) == 1
+    assert "--style chooses the style of an --init checkpoint" in capsys.readouterr().err

@@ -248,3 +248,41 @@ def test_release_refuses_wrong_xlsr_models_and_styles(
     assert "11=FaceTalk_170915_00223_TA" in err
     assert main([*argv, "--stream", "--smoothing", "release"]) == 1
     assert "--smoothing applies to animating a speech file offline" in capsys.readouterr().err
+
+
+def test_train_fine_tunes_the_release(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    from facekit.io.coefficients import CoefficientSequence, write_coefficients
+    from facekit.speech.checkpoint import load_checkpoint
+
+    w2v = _tiny_wav2vec2(tmp_path / "xlsr")
+    net = _release_network()
+    release = _save_release(tmp_path / "best.pth", _release_state(net))
+    data = tmp_path / "data"
+    data.mkdir()
+    _wav(data / "talk.wav", seconds=4.0)
+    values = np.zeros((100, 51))
+    values[:, BLENDSHAPE_NAMES.index("jawOpen")] = 0.5 + 0.5 * np.sin(np.arange(100) / 3)
+    write_coefficients(data / "talk.take.csv", CoefficientSequence.from_rate(values, 25.0))
+    run = tmp_path / "run"
+    argv = ["train", str(data), "-o", str(run), "--init", f"openroboexp:{release}",
+            "--wav2vec2-model", str(w2v), "--epochs", "1", "--lr", "1e-9"]  # fmt: skip
+    assert main([*argv, "--style", "nobody"]) == 1
+    assert "unknown speaking style 'nobody'; valid choices: FaceTalk_170725_00137_TA" in (
+        capsys.readouterr().err
+    )
+    assert main([*argv, "--frontend", "mel"]) == 1
+    assert "was trained on the wav2vec2 front-end" in capsys.readouterr().err
+    assert main([*argv, "--style", "FaceTalk_170811_03275_TA"]) == 0
+    out = capsys.readouterr().out
+    assert "fine-tuning openroboexp:" in out and "validation: held-out time spans" in out
+    tuned = load_checkpoint(run)
+    assert tuned.style_names == list(RELEASE_STYLES)
+    assert tuned.frontend == {"name": "wav2vec2", "model": str(w2v), "frames": "every_second",
+                              "vocab_size": 392}  # fmt: skip
+    start = load_openroboexp(release).network.state_dict()
+    for key, value in tuned.network.state_dict().items():
+        if key.endswith("weight") and value.dim() == 2:  # FC layers: lr 1e-9, barely moved
+            assert torch.allclose(value, start[key], atol=1e-6), key
+    assert main(["animate", str(data / "talk.wav"), "--model", str(run), "--style", "5",
+                 "-o", str(tmp_path / "tuned.csv")]) == 0  # fmt: skip
+    assert read_coefficients(tmp_path / "tuned.csv").values.shape == (100, 51)

@@ -13,10 +13,17 @@ from facekit.arkit import BLENDSHAPE_NAMES
 from facekit.coefficients import CoefficientSequence, write_coefficients
 from facekit.errors import SpeechError
 from facekit.speech.checkpoint import load_checkpoint
-from facekit.speech.datasets import load_pairs, load_vocaset, resample_frames, split_groups
+from facekit.speech.datasets import (
+    Sequence,
+    hold_out_spans,
+    load_pairs,
+    load_vocaset,
+    resample_frames,
+    split_groups,
+)
 from facekit.speech.frontends import build_frontend
 from facekit.speech.inference import animate_file, load_animator
-from facekit.speech.training import TrainConfig, train
+from facekit.speech.training import TrainConfig, no_debris_on_failure, resolve_device, train
 
 JAW = BLENDSHAPE_NAMES.index("jawOpen")
 
@@ -127,3 +134,82 @@ def test_bad_data_folders(tmp_path: Path) -> None:
         load_pairs(tmp_path / "empty", frontend)
     with pytest.raises(SpeechError, match="VOCASET"):
         load_vocaset(tmp_path / "empty", frontend)
+
+
+def test_too_few_sequences_validate_on_held_out_time_spans(tmp_path: Path) -> None:
+    frontend = build_frontend("mel", n_mels=8)
+    sequences = load_pairs(_pairs(tmp_path / "data"), frontend)  # 3 files of 75 frames
+    result = train(sequences, frontend.config(), tmp_path / "run", TrainConfig(epochs=2, lr=1e-3),
+                   progress=False)  # fmt: skip
+    assert result.validation.startswith("held-out time spans: the last 10% of 3 of 3 sequences")
+    assert "(24 frames, 8 frames apart from training" in result.validation
+    assert all(h["val"] != h["train"] for h in result.history)
+    assert load_checkpoint(result.last).training["validation"] == result.validation
+
+
+def test_sequences_too_short_to_validate_say_so(tmp_path: Path) -> None:
+    frontend = build_frontend("mel", n_mels=8)
+    short = [
+        Sequence(f"s{i}", np.random.default_rng(i).random((20, 8), np.float32),
+                 np.zeros((20, 51), np.float32), "default", f"s{i}")
+        for i in range(2)
+    ]  # fmt: skip
+    result = train(short, frontend.config(), tmp_path / "run", TrainConfig(epochs=2),
+                   progress=False)  # fmt: skip
+    assert result.validation.startswith("none: 2 sequence(s), too few and too short")
+    assert all("val" not in h for h in result.history)
+    assert result.best.exists()
+
+
+def test_hold_out_spans_keeps_training_and_validation_apart() -> None:
+    rng = np.random.default_rng(0)
+    seqs = [
+        Sequence("long", rng.random((200, 3), np.float32), rng.random((200, 51), np.float32),
+                 "a", "long"),
+        Sequence("short", rng.random((20, 3), np.float32), rng.random((20, 51), np.float32),
+                 "a", "short"),
+    ]  # fmt: skip
+    split = hold_out_spans(seqs, 0.1, gap_frames=8)
+    assert [s.name for s in split.validation] == ["long[180:200]"]
+    assert len(split.train[0].targets) == 172 and len(split.train[1].targets) == 20
+    assert np.array_equal(split.validation[0].features, seqs[0].features[180:])
+    with pytest.raises(SpeechError, match=r"fraction must lie in \(0, 0.5\]"):
+        hold_out_spans(seqs, 0.7)
+
+
+def test_devices_are_checked_with_the_valid_ones_listed() -> None:
+    assert resolve_device("cpu") == torch.device("cpu")
+    assert resolve_device("auto").type in ("cpu", "cuda")
+    with pytest.raises(
+        SpeechError, match="unknown training device 'bogus'; valid on this machine: auto, cpu"
+    ):
+        resolve_device("bogus")
+    with pytest.raises(SpeechError, match="'cuda:99' is not on this machine"):
+        resolve_device("cuda:99")
+    with pytest.raises(
+        SpeechError, match="'meta' is not supported; valid on this machine: auto, cpu"
+    ):
+        resolve_device("meta")
+
+
+def test_a_failed_run_leaves_no_debris(tmp_path: Path) -> None:
+    run, cache = tmp_path / "run", tmp_path / "cache"
+    with pytest.raises(SpeechError, match="boom"), no_debris_on_failure(run, cache):
+        (run / "features").mkdir(parents=True)
+        (run / "features" / "mel-x.npy").write_bytes(b"1")
+        cache.mkdir()
+        (cache / "mel-y.npy").write_bytes(b"2")
+        raise SpeechError("boom")
+    assert not run.exists() and not cache.exists()
+    # Earlier entries and a checkpoint this run wrote are kept.
+    cache.mkdir()
+    (cache / "old.npy").write_bytes(b"0")
+    with pytest.raises(KeyboardInterrupt), no_debris_on_failure(run, cache):
+        (cache / "new.npy").write_bytes(b"1")
+        raise KeyboardInterrupt
+    assert sorted(p.name for p in cache.iterdir()) == ["old.npy"]
+    with pytest.raises(SpeechError), no_debris_on_failure(run):
+        run.mkdir()
+        (run / "last.pt").write_bytes(b"checkpoint")
+        raise SpeechError("interrupted after an epoch")
+    assert (run / "last.pt").exists()

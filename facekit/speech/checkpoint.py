@@ -121,12 +121,14 @@ def _torch_reason(error: BaseException) -> str:
     """What torch's error says about a file, without its advice to load unsafely."""
     text = str(error)
     unsafe = re.search(r"WeightsUnpickler error:\s*(.+?)(?:\n\n|$)", text, re.S)
-    if unsafe:
+    if unsafe and "Unsupported global" in unsafe.group(1):
         return (
             f"it holds Python objects other than tensors, numbers and strings "
             f"({unsafe.group(1).strip()}); facekit reads checkpoints with weights_only=True and "
             "never runs code from a file"
         )
+    if unsafe:
+        return f"it is not a torch file of tensors and plain data ({unsafe.group(1).strip()})"
     sentences = re.split(r"(?<=[.!?])\s+", text.strip())
     kept = [x for x in sentences if "weights_only" not in x and "trusted source" not in x]
     return " ".join(kept[:2]) or type(error).__name__

@@ -19,6 +19,7 @@ import random
 from collections.abc import Sequence as Seq
 from dataclasses import dataclass
 from pathlib import Path
+from typing import NamedTuple
 
 import numpy as np
 from numpy.typing import NDArray
@@ -203,3 +204,58 @@ def is_vocaset(root: str | Path) -> bool:
     """True for a folder in VOCASET's layout."""
     base = Path(root)
     return (base / "unposedcleaneddata").is_dir() and (base / "audio").is_dir()
+
+
+class SpanSplit(NamedTuple):
+    """Sequences cut into a training part and a held-out validation span.
+
+    Attributes:
+        train: the sequences' training parts (and the sequences too short to cut, whole).
+        validation: the held-out spans, one per cut sequence (named ``<name>[a:b]``).
+        gap_frames: frames dropped between each training part and its span.
+    """
+
+    train: list[Sequence]
+    validation: list[Sequence]
+    gap_frames: int
+
+
+def hold_out_spans(
+    sequences: Seq[Sequence], fraction: float = 0.1, gap_frames: int = 8, min_frames: int = 8
+) -> SpanSplit:
+    """Hold out the last ``fraction`` of every sequence's frames for validation.
+
+    For data with too few sequences (files or subjects) for a split by group: validation then
+    measures frames the network has not trained on, of the same speakers. ``gap_frames``
+    frames between the two parts are dropped so that no training window (K frames) overlaps
+    the span and neighbouring, strongly correlated frames do not count as unseen.
+
+    Args:
+        sequences: the training sequences.
+        fraction: share of each sequence's frames held out, in (0, 0.5].
+        gap_frames: frames dropped between the training part and the span (the window K).
+        min_frames: shortest span [frames]; sequences that cannot give one (with a training
+            part at least as long) stay whole in training.
+
+    Returns:
+        The :class:`SpanSplit` (``validation`` empty when no sequence is long enough).
+    """
+    if not 0 < fraction <= 0.5:
+        raise SpeechError(f"fraction must lie in (0, 0.5], got {fraction}")
+    train: list[Sequence] = []
+    validation: list[Sequence] = []
+    for s in sequences:
+        n = len(s.targets)
+        span = max(min_frames, round(fraction * n))
+        cut = n - span
+        if cut - gap_frames < span:
+            train.append(s)
+            continue
+        train.append(
+            Sequence(s.name, s.features[: cut - gap_frames], s.targets[: cut - gap_frames],
+                     s.style, s.group)
+        )  # fmt: skip
+        validation.append(
+            Sequence(f"{s.name}[{cut}:{n}]", s.features[cut:], s.targets[cut:], s.style, s.group)
+        )
+    return SpanSplit(train, validation, gap_frames)

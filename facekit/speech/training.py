@@ -11,10 +11,12 @@ carry weights and the full config; ``resume`` continues from ``last.pt``.
 
 from __future__ import annotations
 
+import contextlib
 import json
 import math
 import os
 import random
+from collections.abc import Iterator
 from dataclasses import asdict, dataclass, field
 from pathlib import Path
 from typing import Any
@@ -25,9 +27,10 @@ from numpy.typing import NDArray
 from torch import nn
 
 from ..arkit import BLENDSHAPE_NAMES
+from ..atomic import atomic_write
 from ..errors import SpeechError
 from .checkpoint import SpeechCheckpoint, load_checkpoint, save_checkpoint
-from .datasets import Sequence, split_groups
+from .datasets import Sequence, hold_out_spans, split_groups
 from .network import ArticulationNetwork, LBSDecoder, NetworkConfig
 
 
@@ -73,12 +76,50 @@ class TrainResult:
     Attributes:
         best: path of ``best.pt``.
         last: path of ``last.pt``.
-        history: per-epoch ``{"epoch", "train", "val"}`` losses.
+        history: per-epoch ``{"epoch", "train", "val"}`` losses (no ``"val"`` without a
+            validation set).
+        validation: what the validation loss was measured on, in words (or that there is
+            no validation set).
     """
 
     best: Path
     last: Path
     history: list[dict[str, float]] = field(default_factory=list)
+    validation: str = ""
+
+
+#: Share of each sequence held out for validation when there are too few sequences to hold
+#: out whole ones (see :func:`facekit.speech.datasets.hold_out_spans`).
+VALIDATION_SPAN_FRACTION = 0.1
+
+
+def resolve_device(device: str, local_rank: int = 0) -> torch.device:
+    """The torch device for ``"auto"``, ``"cpu"``, ``"cuda"`` or ``"cuda:N"``.
+
+    Raises:
+        SpeechError: an unknown device string, or CUDA where this machine has none; the
+            message lists the devices valid here.
+    """
+    count = torch.cuda.device_count() if torch.cuda.is_available() else 0
+    valid = ["auto", "cpu"] + (["cuda"] + [f"cuda:{i}" for i in range(count)] if count else [])
+    if device == "auto":
+        return torch.device(f"cuda:{local_rank}" if count else "cpu")
+    try:
+        dev = torch.device(device)
+    except (RuntimeError, ValueError, TypeError):
+        raise SpeechError(
+            f"unknown training device {device!r}; valid on this machine: {', '.join(valid)}"
+        ) from None
+    if dev.type == "cuda" and (not count or (dev.index is not None and dev.index >= count)):
+        raise SpeechError(
+            f"training device {device!r} is not on this machine ({count} CUDA devices); "
+            f"valid: {', '.join(valid)}"
+        )
+    if dev.type not in ("cpu", "cuda"):
+        raise SpeechError(
+            f"training device {device!r} is not supported; valid on this machine: {', '.join(valid)}"
+        )
+    return dev
 
 
 class _Frames(torch.utils.data.Dataset[tuple[torch.Tensor, torch.Tensor, torch.Tensor]]):
@@ -91,6 +132,7 @@ class _Frames(torch.utils.data.Dataset[tuple[torch.Tensor, torch.Tensor, torch.T
         window: int,
         mean: NDArray[np.float32],
         std: NDArray[np.float32],
+        unknown_style: int | None = None,
     ) -> None:
         half = window // 2
         self.window = window
@@ -103,7 +145,10 @@ class _Frames(torch.utils.data.Dataset[tuple[torch.Tensor, torch.Tensor, torch.T
         self.targets = [
             torch.from_numpy(np.ascontiguousarray(s.targets, np.float32)) for s in sequences
         ]
-        self.styles = [styles.index(s.style) for s in sequences]
+        self.styles = [
+            styles.index(s.style) if s.style in styles else _fallback(s, styles, unknown_style)
+            for s in sequences
+        ]
         self.index = [(i, t) for i, s in enumerate(sequences) for t in range(len(s.targets))]
         self.num_styles = len(styles)
 
@@ -117,6 +162,12 @@ class _Frames(torch.utils.data.Dataset[tuple[torch.Tensor, torch.Tensor, torch.T
         style = torch.zeros(self.num_styles)
         style[self.styles[i]] = 1.0
         return window, style, self.targets[i][t]
+
+
+def _fallback(sequence: Sequence, styles: list[str], unknown_style: int | None) -> int:
+    if unknown_style is None:
+        raise SpeechError(f"{sequence.name}: style {sequence.style!r} is not one of {styles}")
+    return unknown_style
 
 
 class _Loss(nn.Module):
@@ -195,6 +246,8 @@ def train(
     device: str = "auto",
     progress: bool = True,
     cpu_threads: int | None = 1,
+    init: SpeechCheckpoint | None = None,
+    init_style: str | int | None = None,
 ) -> TrainResult:
     """Train an articulation network and write checkpoints under ``output``.
 
@@ -212,6 +265,16 @@ def train(
         cpu_threads: torch intra-op threads when training on the CPU. The network is small, so
             one thread per process is fastest (several threads on a busy machine were 40x
             slower per step here); None leaves torch's setting.
+        init: a checkpoint to fine-tune (e.g. the OpenRoboExp release, see
+            :func:`facekit.speech.openroboexp.load_openroboexp`): its network shape, weights,
+            styles and feature normalisation are the starting point.
+        init_style: with ``init``: the style (name or index) that sequences whose style is
+            not one of ``init``'s train as (default: the first).
+
+    Validation: whole groups (files, subjects) held out 80/10/10 when there are enough; with
+    too few groups for a validation group, the last 10 % of every sequence (a time span,
+    8 frames apart from its training part); with sequences too short for that, none, and
+    ``TrainResult.validation`` says so (``best.pt`` is then the last epoch's).
     """
     from tqdm import tqdm
 
@@ -227,10 +290,12 @@ def train(
     dims = {s.features.shape[1] for s in sequences}
     if len(dims) != 1:
         raise SpeechError(f"features of different sizes {sorted(dims)}")
+    if init is not None and resume:
+        raise SpeechError(
+            "give --resume (continue OUTPUT/last.pt) or --init (start from a checkpoint), not both"
+        )
     rank, world, local_rank = _distributed()
-    if device == "auto":
-        device = f"cuda:{local_rank}" if torch.cuda.is_available() else "cpu"
-    dev = torch.device(device)
+    dev = resolve_device(device, local_rank)
     if dev.type == "cpu" and cpu_threads is not None:
         torch.set_num_threads(cpu_threads)
     _seed(cfg.seed + rank)
@@ -240,16 +305,63 @@ def train(
     )
     train_set = [s for s in sequences if s.group in train_groups]
     val_set = [s for s in sequences if s.group in val_groups]
-    styles = sorted({s.style for s in train_set})
-    val_set = [s for s in val_set if s.style in styles] or []
-    stacked = np.concatenate([s.features for s in train_set])
-    mean = stacked.mean(axis=0).astype(np.float32)
-    std = (stacked.std(axis=0) + 1e-3).astype(np.float32)
-    net_config = NetworkConfig(
-        feature_dim=dims.pop(), num_styles=len(styles), window=cfg.window,
-        hidden=cfg.hidden, dropout=cfg.dropout,
-    )  # fmt: skip
+    window = cfg.window if init is None else init.network.config.window
+    if val_set:
+        validation = (
+            f"held-out groups {sorted(val_groups)} ({sum(len(s.targets) for s in val_set)} frames)"
+        )
+    else:
+        spans = hold_out_spans(train_set, VALIDATION_SPAN_FRACTION, gap_frames=window)
+        train_set, val_set = spans.train, spans.validation
+        validation = (
+            f"held-out time spans: the last {VALIDATION_SPAN_FRACTION:.0%} of {len(val_set)} "
+            f"of {len(train_set)} sequences ({sum(len(s.targets) for s in val_set)} frames, "
+            f"{spans.gap_frames} frames apart from training; too few sequences, "
+            f"{len(set(train_groups))}, to hold out whole ones)"
+            if val_set
+            else f"none: {len(set(train_groups))} sequence(s), too few and too short to hold "
+            "any out; the loss reported is the training loss only"
+        )
+    unknown_style: int | None = None
+    dim = dims.pop()
+    if init is None:
+        styles = sorted({s.style for s in train_set})
+        stacked = np.concatenate([s.features for s in train_set])
+        mean = stacked.mean(axis=0).astype(np.float32)
+        std = (stacked.std(axis=0) + 1e-3).astype(np.float32)
+        net_config = NetworkConfig(
+            feature_dim=dim, num_styles=len(styles), window=cfg.window,
+            hidden=cfg.hidden, dropout=cfg.dropout,
+        )  # fmt: skip
+        # held-out subjects (VOCASET) are validated in the first training subject's style
+        unknown_style = 0
+    else:
+        net_config = init.network.config
+        if net_config.feature_dim != dim:
+            raise SpeechError(
+                f"the checkpoint to fine-tune takes {net_config.feature_dim}-d features, the "
+                f"training data's front-end gives {dim}-d: use the checkpoint's front-end "
+                f"({init.frontend})"
+            )
+        if net_config.num_blendshapes != len(BLENDSHAPE_NAMES) or list(
+            init.blendshape_names
+        ) != list(BLENDSHAPE_NAMES):
+            raise SpeechError("fine-tuning needs a checkpoint whose outputs are ARKit-ordered")
+        styles = list(init.style_names)
+        unknown_style = init.style_index(init_style)
+        mean = (
+            np.zeros(dim, np.float32)
+            if init.feature_mean is None
+            else init.feature_mean.cpu().numpy().astype(np.float32)
+        )
+        std = (
+            np.ones(dim, np.float32)
+            if init.feature_std is None
+            else init.feature_std.cpu().numpy().astype(np.float32)
+        )
     network = ArticulationNetwork(net_config).to(dev)
+    if init is not None:
+        network.load_state_dict(init.network.state_dict())
     decoder = None
     if decoder_displacements is not None:
         disp = torch.as_tensor(np.asarray(decoder_displacements), dtype=torch.float32)
@@ -286,7 +398,7 @@ def train(
         model = nn.parallel.DistributedDataParallel(
             network, device_ids=[dev.index] if dev.type == "cuda" else None
         )
-    frames = _Frames(train_set, styles, cfg.window, mean, std)
+    frames = _Frames(train_set, styles, window, mean, std, unknown_style)
     sampler: torch.utils.data.DistributedSampler[int] | None = (
         torch.utils.data.DistributedSampler(frames, world, rank, shuffle=True, seed=cfg.seed)
         if world > 1
@@ -297,17 +409,20 @@ def train(
         frames, batch_size=cfg.batch_size, shuffle=sampler is None, sampler=sampler,
         generator=generator if sampler is None else None, drop_last=False,
     )  # fmt: skip
-    val_frames = _Frames(val_set, styles, cfg.window, mean, std) if val_set else None
+    val_frames = _Frames(val_set, styles, window, mean, std, unknown_style) if val_set else None
     val_loader = (
         None if val_frames is None else torch.utils.data.DataLoader(val_frames, batch_size=512)
     )
-    out_dir.mkdir(parents=True, exist_ok=True)
     if rank == 0:
-        (out_dir / "config.json").write_text(json.dumps({
-            "train": asdict(cfg), "network": net_config.to_dict(), "frontend": frontend_config,
-            "styles": styles, "train_groups": sorted(train_groups), "val_groups": sorted(val_groups),
-            "test_groups": sorted(test_groups), "targets": "vertices" if vertex_targets else "coefficients",
-        }, indent=2))  # fmt: skip
+        with atomic_write(out_dir / "config.json") as stream:
+            stream.write(json.dumps({
+                "train": asdict(cfg), "network": net_config.to_dict(), "frontend": frontend_config,
+                "styles": styles, "train_groups": sorted(train_groups),
+                "val_groups": sorted(val_groups), "test_groups": sorted(test_groups),
+                "validation": validation,
+                "targets": "vertices" if vertex_targets else "coefficients",
+                "init": None if init is None else init.training.get("source", "checkpoint"),
+            }, indent=2))  # fmt: skip
     bar = tqdm(range(start_epoch, cfg.epochs), disable=not progress or rank != 0, desc="epochs",
                initial=start_epoch, total=cfg.epochs)  # fmt: skip
     for epoch in bar:
@@ -324,20 +439,25 @@ def train(
             total += float(loss.detach()) * len(target)
             count += len(target)
         train_loss = total / max(count, 1)
-        val_loss = (
-            _evaluate(network, loss_fn, val_loader, dev) if val_loader is not None else train_loss
-        )
-        history.append({"epoch": epoch + 1, "train": train_loss, "val": val_loss})
-        bar.set_postfix(train=f"{train_loss:.3g}", val=f"{val_loss:.3g}")
+        entry = {"epoch": epoch + 1, "train": train_loss}
+        if val_loader is not None:
+            val_loss = _evaluate(network, loss_fn, val_loader, dev)
+            entry["val"] = val_loss
+            bar.set_postfix(train=f"{train_loss:.3g}", val=f"{val_loss:.3g}")
+        else:
+            val_loss = math.inf  # no validation: best.pt is the last epoch's (below)
+            bar.set_postfix(train=f"{train_loss:.3g}", val="none")
+        history.append(entry)
         if rank == 0:
             checkpoint = SpeechCheckpoint(
                 network, frontend_config, styles, list(BLENDSHAPE_NAMES),
                 torch.from_numpy(mean), torch.from_numpy(std),
                 training={"epoch": epoch + 1, "optimiser": optimiser.state_dict(), "seed": cfg.seed,
-                          "best_val": min(best_val, val_loss), "history": history},
+                          "best_val": min(best_val, val_loss), "history": history,
+                          "validation": validation},
             )  # fmt: skip
             save_checkpoint(last_path, checkpoint)
-            if val_loss <= best_val:
+            if val_loader is None or val_loss <= best_val:
                 best_val = val_loss
                 save_checkpoint(best_path, checkpoint)
     if world > 1:
@@ -346,8 +466,9 @@ def train(
         dist.barrier()
         dist.destroy_process_group()
     if not best_path.exists() and rank == 0 and last_path.exists():
-        best_path.write_bytes(last_path.read_bytes())
-    return TrainResult(best_path, last_path, history)
+        with atomic_write(best_path, "wb") as stream:
+            stream.write(last_path.read_bytes())
+    return TrainResult(best_path, last_path, history, validation)
 
 
 def _evaluate(
@@ -361,3 +482,45 @@ def _evaluate(
             total += float(loss_fn(network(windows, style), target)) * len(target)
             count += len(target)
     return total / max(count, 1)
+
+
+@contextlib.contextmanager
+def no_debris_on_failure(output: str | Path, cache: str | Path | None = None) -> Iterator[None]:
+    """Remove what a failed run created before it wrote a checkpoint.
+
+    On an exception inside the block, if the run wrote no ``last.pt``: the files it created
+    under ``output`` (``config.json``, the feature cache ``output/features``) and under
+    ``cache`` (new ``*.npy`` entries and partial files), and the folders it created, are
+    removed, so a ``facekit train`` that failed on its data or arguments leaves nothing
+    behind. A run that got as far as a checkpoint keeps it and its cache, for ``--resume``.
+
+    Args:
+        output: the run folder.
+        cache: a feature cache folder outside ``output`` that the run created entries in
+            (its earlier entries are kept).
+    """
+    folders = [Path(output)] + ([Path(cache)] if cache is not None else [])
+    existed = {folder: folder.exists() for folder in folders}
+    before = {p for folder in folders if folder.is_dir() for p in folder.rglob("*")}
+    last = Path(output) / "last.pt"
+    last_before = last.stat().st_mtime_ns if last.exists() else None
+    try:
+        yield
+    except BaseException:
+        wrote_checkpoint = last.exists() and last.stat().st_mtime_ns != last_before
+        if not wrote_checkpoint:
+            for folder in folders:
+                if not folder.is_dir():
+                    continue
+                created = sorted(
+                    (p for p in folder.rglob("*") if p not in before),
+                    key=lambda p: len(p.parts),
+                    reverse=True,
+                )
+                for path in created:
+                    with contextlib.suppress(OSError):
+                        path.rmdir() if path.is_dir() else path.unlink()
+                if not existed[folder]:
+                    with contextlib.suppress(OSError):
+                        folder.rmdir()
+        raise

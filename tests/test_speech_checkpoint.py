@@ -1,0 +1,122 @@
+"""Checkpoint loading: every malformed field a SpeechError naming it; run folders."""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Any
+
+import pytest
+import torch
+
+from facekit.arkit import BLENDSHAPE_NAMES
+from facekit.errors import SpeechError
+from facekit.speech.checkpoint import (
+    SpeechCheckpoint,
+    load_checkpoint,
+    resolve_checkpoint_path,
+    save_checkpoint,
+    torch_load,
+)
+from facekit.speech.network import ArticulationNetwork, NetworkConfig
+
+
+def _data() -> dict[str, Any]:
+    torch.manual_seed(0)
+    net = ArticulationNetwork(NetworkConfig(feature_dim=6, num_styles=2))
+    checkpoint = SpeechCheckpoint(
+        net.eval(), {"name": "mel", "n_mels": 6}, ["a", "b"], list(BLENDSHAPE_NAMES),
+        torch.zeros(6), torch.ones(6),
+    )  # fmt: skip
+    return checkpoint.to_dict()
+
+
+def _save(tmp_path: Path, name: str, **changes: Any) -> Path:
+    data = _data()
+    for key, value in changes.items():
+        if value is KeyError:
+            del data[key]
+        else:
+            data[key] = value
+    torch.save(data, tmp_path / name)
+    return tmp_path / name
+
+
+def test_a_good_checkpoint_loads(tmp_path: Path) -> None:
+    checkpoint = load_checkpoint(_save(tmp_path, "good.pt"))
+    assert checkpoint.style_names == ["a", "b"] and checkpoint.rate_hz == 25.0
+    assert checkpoint.feature_mean is not None and tuple(checkpoint.feature_mean.shape) == (6,)
+
+
+@pytest.mark.parametrize(
+    ("changes", "message"),
+    [
+        ({"frontend": "mel"}, r"'frontend' must be a dict with the front-end's 'name'"),
+        ({"frontend": {"n_mels": 6}}, r"'frontend' must be a dict with the front-end's 'name'"),
+        ({"feature_mean": torch.zeros(5)}, r"'feature_mean' has shape \(5,\).*must be \(6,\)"),
+        ({"feature_std": torch.zeros(6)}, r"'feature_std' holds NaN, infinite or .*non-positive"),
+        ({"feature_mean": [0.0] * 6}, r"'feature_mean' must be a float tensor of shape \(6,\)"),
+        ({"blendshape_names": 51}, r"'blendshape_names' must be a list of 51 names, got 51"),
+        ({"blendshape_names": KeyError}, r"'blendshape_names' is missing"),
+        ({"blendshape_names": "jawOpen"}, r"'blendshape_names' must be a list of 51 names"),
+        ({"blendshape_names": [1] * 51}, r"'blendshape_names' must hold names"),
+        ({"blendshape_names": ["jawOpen"]}, r"1 blendshape names in 'blendshape_names' for 51"),
+        ({"style_names": ["a"]}, r"1 style names in 'style_names' for 2 network style names"),
+        ({"rate_hz": "25"}, r"'rate_hz' must be a number, got '25'"),
+        ({"rate_hz": KeyError}, r"'rate_hz' must be a number, got None"),
+        ({"rate_hz": 30.0}, r"trained at 30.0 Hz; facekit front-ends run at 25.0 Hz"),
+        ({"version": "1"}, r"'version' must be a number, got '1'"),
+        ({"version": 1.5}, r"'version' must be a whole number, got 1.5"),
+        ({"version": 9}, r"checkpoint version 9; this facekit reads <= 1"),
+        ({"window": 4}, r"'window' 4 differs from the network's 8"),
+        ({"network": "big"}, r"'network' must be a dict of the network's shape"),
+        ({"network": {"feature_dim": 7, "num_styles": 2}}, r"network weights do not match"),
+        ({"training": [1]}, r"'training' must be a dict, got list"),
+        ({"format": "other"}, r"not a facekit speech checkpoint \(format tag missing\)"),
+    ],
+)
+def test_malformed_fields_are_speech_errors(
+    tmp_path: Path, changes: dict[str, Any], message: str
+) -> None:
+    with pytest.raises(SpeechError, match=message):
+        load_checkpoint(_save(tmp_path, "bad.pt", **changes))
+
+
+class _Code:
+    """A pickled object that weights_only=True refuses to build."""
+
+
+def test_unsafe_and_corrupt_files_never_pass_on_torchs_advice(tmp_path: Path) -> None:
+    torch.save({"format": "facekit-speech-checkpoint", "payload": _Code()}, tmp_path / "code.pt")
+    with pytest.raises(SpeechError, match="holds Python objects other than tensors") as caught:
+        load_checkpoint(tmp_path / "code.pt")
+    assert "weights_only=False" not in str(caught.value) and "will likely succeed" not in str(
+        caught.value
+    )
+    (tmp_path / "junk.pt").write_bytes(b"\x80\x02 not a torch file at all")
+    with pytest.raises(SpeechError, match="not a torch file of tensors and plain data") as junk:
+        load_checkpoint(tmp_path / "junk.pt")
+    assert "weights_only=False" not in str(junk.value)
+    good = _save(tmp_path, "good.pt").read_bytes()
+    (tmp_path / "cut.pt").write_bytes(good[: len(good) // 2])
+    with pytest.raises(SpeechError, match="not a loadable") as cut:
+        load_checkpoint(tmp_path / "cut.pt")
+    assert "weights_only=False" not in str(cut.value)
+    with pytest.raises(SpeechError, match=r"model file .*missing\.pt does not exist"):
+        torch_load(tmp_path / "missing.pt", "cpu", "model file")
+
+
+def test_a_run_folder_means_its_best_checkpoint(tmp_path: Path) -> None:
+    run = tmp_path / "run"
+    torch.manual_seed(0)
+    net = ArticulationNetwork(NetworkConfig(feature_dim=6))
+    checkpoint = SpeechCheckpoint(net.eval(), {"name": "mel", "n_mels": 6}, ["default"])
+    save_checkpoint(run / "last.pt", checkpoint)
+    assert resolve_checkpoint_path(run) == run / "last.pt"  # an interrupted run: its last
+    save_checkpoint(run / "best.pt", checkpoint)
+    assert resolve_checkpoint_path(run) == run / "best.pt"
+    assert load_checkpoint(run).style_names == ["default"]
+    (tmp_path / "empty").mkdir()
+    with pytest.raises(SpeechError, match=r"is a folder without best\.pt or last\.pt"):
+        load_checkpoint(tmp_path / "empty")
+    with pytest.raises(SpeechError, match=r"model checkpoint .*nothing\.pt does not exist"):
+        load_checkpoint(tmp_path / "nothing.pt")
