@@ -180,7 +180,7 @@ def animate_file(
     from .openroboexp import smooth
 
     engine = animator if animator is not None else load_animator(model, style)
-    method = smoothing or getattr(engine, "smoothing", "zero-phase")
+    method = str(smoothing or getattr(engine, "smoothing", "zero-phase"))
     raw = engine.coefficients(iter_audio_blocks(path))
     smoothed = np.clip(smooth(raw, method, FEATURE_RATE_HZ), 0.0, 1.0)
     return CoefficientSequence.from_rate(smoothed, FEATURE_RATE_HZ)

@@ -75,9 +75,10 @@ class Wav2Vec2Frontend(Frontend):
         verbosity = hf_logging.get_verbosity()
         hf_logging.set_verbosity_error()  # its load report is checked below, not printed
         try:
-            network, info = Wav2Vec2ForCTC.from_pretrained(
+            loaded: Any = Wav2Vec2ForCTC.from_pretrained(
                 self.model_id, local_files_only=local_files_only, output_loading_info=True
             )
+            network, info = loaded
         except (OSError, ValueError, KeyError, TypeError) as error:
             where = "local folder" if Path(self.model_id).exists() else "model id"
             raise SpeechError(
