@@ -206,7 +206,7 @@ def test_stream_a_checkpoint(tmp_path: Path, capsys: pytest.CaptureFixture[str])
 
 def _pair_folder(folder: Path, frames: tuple[int, ...] = (50, 50)) -> Path:
     from facekit.arkit import BLENDSHAPE_NAMES
-    from facekit.io.coefficients import CoefficientSequence, write_coefficients
+    from facekit.coefficients import CoefficientSequence, write_coefficients
 
     folder.mkdir()
     for i, count in enumerate(frames):

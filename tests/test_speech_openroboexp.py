@@ -11,8 +11,8 @@ import torch
 
 from facekit.arkit import BLENDSHAPE_NAMES
 from facekit.cli import main
-from facekit.errors import InvalidChoiceError, SpeechError
 from facekit.coefficients import read_coefficients
+from facekit.errors import InvalidChoiceError, SpeechError
 from facekit.speech.frontends import build_frontend
 from facekit.speech.inference import NetworkAnimator, animate_file, load_animator
 from facekit.speech.network import ArticulationNetwork, NetworkConfig
@@ -251,7 +251,7 @@ def test_release_refuses_wrong_xlsr_models_and_styles(
 
 
 def test_train_fine_tunes_the_release(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
-    from facekit.io.coefficients import CoefficientSequence, write_coefficients
+    from facekit.coefficients import CoefficientSequence, write_coefficients
     from facekit.speech.checkpoint import load_checkpoint
 
     w2v = _tiny_wav2vec2(tmp_path / "xlsr")
