@@ -104,13 +104,17 @@ class BlinkGenerator:
         self._active.append(_Blink(onsets, (amplitude[0], amplitude[1])))
         self.count += 1
 
-    def step(self, t: float, prosody: ProsodyFrame, rate_scale: float = 1.0) -> FloatArray:
+    def step(
+        self, t: float, prosody: ProsodyFrame, rate_scale: float = 1.0, gaze_shift_deg: float = 0.0
+    ) -> FloatArray:
         """Eyelid closure (left, right) in [0, 1] at time ``t``.
 
         Args:
             t: frame time [s].
             prosody: the frame's prosody (speaking, pauses, accents).
             rate_scale: factor on the blink rate (arousal raises it).
+            gaze_shift_deg: size of a saccade starting on this frame [deg]; large gaze
+                shifts bring a due blink forward (gaze-evoked blinks, Evinger et al. 1994).
         """
         config = self.config
         rate = config.speaking_rate_per_min if prosody.speaking else config.silent_rate_per_min
@@ -126,6 +130,10 @@ class BlinkGenerator:
             fire = (
                 (prosody.phrase_end and wait <= config.pause_pull_fraction * mean)
                 or (prosody.accent > 0 and wait <= config.accent_pull_fraction * mean)
+                or (
+                    gaze_shift_deg >= config.gaze_shift_deg
+                    and wait <= config.gaze_pull_fraction * mean
+                )
                 or (wait <= 0 and (not prosody.speaking or -wait >= config.max_hold_s))
             )
             if fire:

@@ -58,6 +58,9 @@ class BlinkConfig:
         pause_pull_fraction: at a pause or phrase end, a blink due within this fraction of
             the mean interval is made now.
         accent_pull_fraction: the same after a stressed word (pitch accent).
+        gaze_shift_deg: a saccade at least this large [deg] ...
+        gaze_pull_fraction: ... brings a blink due within this fraction of the mean interval
+            forward to it (gaze-evoked blinks, Evinger et al. 1994).
         max_hold_s: in mid-phrase, a due blink waits up to this long for a pause, a phrase
             end or a stressed word [s].
         jitter_s: left/right onset jitter, uniform in +-jitter_s [s].
@@ -75,6 +78,8 @@ class BlinkConfig:
     double_probability: float = 0.08
     pause_pull_fraction: float = 0.9
     accent_pull_fraction: float = 0.3
+    gaze_shift_deg: float = 12.0
+    gaze_pull_fraction: float = 0.5
     max_hold_s: float = 1.2
     jitter_s: float = 0.006
     squint: float = 0.15

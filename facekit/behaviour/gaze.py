@@ -135,6 +135,8 @@ class GazeGenerator:
         self._head_goal: FloatArray | None = None
         self._zero = np.zeros((2, 2))
         self.saccades = 0
+        #: largest saccade started by the last :meth:`step` [deg] (0 if none)
+        self.shift_deg = 0.0
         limit = robot.eye_limit_deg * EYE_RANGE_MARGIN
         self._eye_low = (
             -np.stack([robot.eye_deg[:, 1], robot.eye_deg[:, 2]], axis=1) * EYE_RANGE_MARGIN
@@ -166,6 +168,7 @@ class GazeGenerator:
         self._from, self._to = current, to
         self._start, self._duration = t, max(duration, servo, 1e-3)
         self.saccades += 1
+        self.shift_deg = max(self.shift_deg, amplitude)
 
     def _fixation_s(self, speaking: bool) -> float:
         config = self.config
@@ -194,6 +197,7 @@ class GazeGenerator:
             bias_deg: (2,) offset of the listener direction (an emotion looking down) [deg].
         """
         config = self.config
+        self.shift_deg = 0.0
         self._base = (self._zero if self._target is None else self._target) + bias_deg
         rng = self.rng
         new: FloatArray | None = None

@@ -387,7 +387,8 @@ class Behaviour:
                 eye_angles = eye_look_angles(values, self.robot) + eyes
                 write_eye_look(out, eye_angles, self.robot)
         if config.blinks.enabled:
-            closure = self._blinks.step(t, prosody, gain)
+            shift = self._gaze.shift_deg if config.gaze.enabled else 0.0
+            closure = self._blinks.step(t, prosody, gain, shift)
             squint = config.blinks.squint
             for eye in (0, 1):
                 b, q = _BLINK[eye], _SQUINT[eye]
