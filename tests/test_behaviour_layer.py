@@ -146,8 +146,8 @@ def test_a_robot_without_eyes_and_neck_degrades_and_says_so_once(tiny_spec, spee
     track = layer.apply(values, np.zeros((len(values), 3)), prosody=prosody)
     layer.apply(values, prosody=prosody)
     assert len(heard) == 3  # said once, at construction
-    looks = [C[n] for n in BLENDSHAPE_NAMES if n.startswith("eyeLook")]
-    np.testing.assert_array_equal(track.values[:, looks], values[:, looks])  # eyes left alone
+    lacking = [C[n] for n in BLENDSHAPE_NAMES if n not in tiny_spec.blendshape_names]
+    np.testing.assert_array_equal(track.values[:, lacking], values[:, lacking])  # nothing it lacks
     assert track.eye_pose is None
     assert np.all(track.head_pose[:, 1:] == 0.0) and np.std(track.head_pose[:, 0]) > 0.005
     no_neck = replace(

@@ -47,7 +47,8 @@ def test_a_robot_without_eyes_or_full_neck_says_what_it_leaves_out(tiny_spec) ->
     assert not robot.has_eyes and "no eyeball control points" in text and "head only" in text
     assert robot.has_neck and list(robot.neck_axes) == [True, False, False]
     assert "no neck servo for head pitch, roll" in text
-    assert "lacks the eyeBlink shape of the left and right eye" in text
+    assert "lacks 16 of the shapes the behaviour layer writes (eyeBlinkLeft" in text
+    assert robot.channels.sum() == 3
     no_neck = replace(
         tiny_spec, actuators=tiny_spec.actuators[:3],
         blendshape_commands=tiny_spec.blendshape_commands[:, :3],

@@ -207,6 +207,7 @@ class Behaviour:
         self._head_step = [float(v) for v in robot.head_step_rad]
         self._head_bounds = [(float(a), float(b)) for a, b in robot.head_range_rad]
         self._no_bias = np.zeros(2)
+        self._lacking = [int(i) for i in np.nonzero(~robot.channels)[0]]
         self.reset()
 
     # ------------------------------------------------------------------ control
@@ -428,6 +429,8 @@ class Behaviour:
                 self._added[axis] = added
                 low, high = bounds[axis]
                 head[axis] = min(max(float(head_in[axis]) + added, low), high)
+        if self._lacking:
+            out[self._lacking] = values[self._lacking]  # shapes the robot does not have
         eye_out = eyes_in
         if eye_angles is not None:
             rad = np.radians(eye_angles)

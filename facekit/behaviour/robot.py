@@ -16,6 +16,7 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import NDArray
 
+from ..arkit import BLENDSHAPE_NAMES
 from ..spec.model import RobotSpec
 from ..spec.transmissions import Transmissions
 from ..tolerances import CONTROL_RATE_HZ
@@ -28,6 +29,13 @@ EYE_LOOK_NAMES: tuple[tuple[str, str, str, str], ...] = (
     ("eyeLookOutLeft", "eyeLookInLeft", "eyeLookUpLeft", "eyeLookDownLeft"),
     ("eyeLookInRight", "eyeLookOutRight", "eyeLookUpRight", "eyeLookDownRight"),
 )
+
+#: The shapes the behaviour layer writes (besides an emotion's).
+WRITTEN_SHAPES: tuple[str, ...] = (
+    "eyeBlinkLeft", "eyeBlinkRight", "eyeSquintLeft", "eyeSquintRight", "browInnerUp",
+    "browOuterUpLeft", "browOuterUpRight", "noseSneerLeft", "noseSneerRight",
+    *(n for eye in EYE_LOOK_NAMES for n in eye),
+)  # fmt: skip
 
 #: Eye rotation at eyeLook weight 1 assumed without a robot [deg] (a rig-free face).
 NOMINAL_EYE_DEG = 25.0
@@ -65,6 +73,9 @@ class RobotCapabilities:
         blink_close_min_s: (2,) shortest closing time the eyelid servos can follow, per eye
             (0 where no servo closes that eye) [s].
         blink_shapes: (2,) whether the robot has each eye's eyeBlink shape.
+        channels: (51,) which of the driven ARKit shapes the robot has; the layer writes no
+            other (a coefficient for a shape the robot lacks would move nothing, and the
+            viewer and the simulator refuse such channels).
         notices: one line per thing the layer degrades (empty for a complete robot).
     """
 
@@ -79,6 +90,7 @@ class RobotCapabilities:
     head_step_rad: FloatArray
     blink_close_min_s: FloatArray
     blink_shapes: NDArray[np.bool_]
+    channels: NDArray[np.bool_]
     notices: tuple[str, ...]
 
     @property
@@ -101,6 +113,7 @@ def free_face(rate_hz: float = CONTROL_RATE_HZ) -> RobotCapabilities:
         head_step_rad=np.full(3, np.inf),
         blink_close_min_s=np.zeros(2),
         blink_shapes=np.ones(2, dtype=bool),
+        channels=np.ones(len(BLENDSHAPE_NAMES), dtype=bool),
         notices=(),
     )
 
@@ -198,11 +211,12 @@ def robot_capabilities(spec: RobotSpec | None) -> RobotCapabilities:
             if per_degree[axis] > 1e-9:
                 head_step[axis] = min(head_step[axis], step * per_degree[axis])
     blink_shapes = np.array([n in spec.blendshape_names for n in ("eyeBlinkLeft", "eyeBlinkRight")])
-    if not blink_shapes.all():
+    channels = np.array([n in spec.blendshape_names for n in BLENDSHAPE_NAMES])
+    lacking = [n for n in WRITTEN_SHAPES if n not in spec.blendshape_names]
+    if lacking:
         notices.append(
-            f"robot {spec.name!r} lacks the eyeBlink shape of the "
-            f"{' and '.join(e for e, has in zip(('left', 'right'), blink_shapes, strict=True) if not has)} "
-            "eye: blinks are written to the coefficients but move no eyelid servo there"
+            f"robot {spec.name!r} lacks {len(lacking)} of the shapes the behaviour layer "
+            f"writes ({', '.join(lacking)}): those gestures are left out"
         )
     close_min = np.array(
         [
@@ -223,5 +237,6 @@ def robot_capabilities(spec: RobotSpec | None) -> RobotCapabilities:
         head_step_rad=head_step,
         blink_close_min_s=close_min,
         blink_shapes=blink_shapes,
+        channels=channels,
         notices=tuple(notices),
     )
