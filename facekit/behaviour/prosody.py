@@ -4,7 +4,7 @@ Two sources, one output (:class:`ProsodyFrame`, one per control frame):
 
 * :class:`ProsodyTracker`: 16 kHz mono float audio, pushed in chunks of any size. Frame ``k``
   (time ``k / rate``) is analysed from a 2-frame window centred on it; F0 by YIN
-  (de Cheveigne & Kawahara 2002) on four sub-frames, so a frame is final once about
+  (de Cheveigne & Kawahara 2002) on two half-frame windows, so a frame is final once about
   45 ms of audio past it have arrived. The output does not depend on how the audio was
   chunked, and :func:`track_prosody` (offline) is the same tracker over the whole signal.
 * :class:`MouthActivityTracker`: when there is no audio, speaking is inferred from the jaw and
@@ -23,6 +23,7 @@ Veronis 2002); being causal, a pause is known only once it has lasted that long,
 from __future__ import annotations
 
 import math
+import warnings
 from collections import deque
 from dataclasses import dataclass
 from typing import NamedTuple
@@ -47,6 +48,9 @@ F0_RANGE_HZ = (60.0, 450.0)
 #: stays well under 0.3).
 YIN_THRESHOLD = 0.25
 
+#: F0 windows per control frame (20 ms each at 25 Hz, tiling the frame).
+F0_WINDOWS = 2
+
 #: Shortest silence that counts as a pause [s].
 MIN_PAUSE_S = 0.2
 
@@ -57,6 +61,9 @@ MIN_ONSET_S = 0.08
 FLOOR_WINDOW_S = 3.0
 #: ... and the speech level (highest frame energy) [s].
 LEVEL_WINDOW_S = 6.0
+
+#: Frames analysed together (vectorised) when several are ready at once.
+_BLOCK_FRAMES = 64
 
 #: Voice activity: the energy must exceed the floor by this fraction of the floor-to-level
 #: range, and by at least :data:`MIN_SNR_DB`.
@@ -385,11 +392,11 @@ class ProsodyTracker:
             )
         self.rate_hz = float(rate_hz)
         self.hop = round(hop)
-        self.sub = self.hop // 4  # four F0 sub-frames per frame
+        self.sub = self.hop // F0_WINDOWS  # the F0 windows tile the frame
         self.window = round(0.02 * AUDIO_RATE_HZ)  # YIN integration window (20 ms)
         self.min_lag = math.floor(AUDIO_RATE_HZ / F0_RANGE_HZ[1])
         self.max_lag = math.ceil(AUDIO_RATE_HZ / F0_RANGE_HZ[0])
-        offsets = (np.arange(4) - 1.5) * self.sub  # sub-frame centres around the frame time
+        offsets = (np.arange(F0_WINDOWS) - (F0_WINDOWS - 1) / 2) * self.sub  # their centres
         self._starts = np.round(offsets - self.window / 2).astype(np.int64)
         self._reach = int(self._starts.max()) + self.window + self.max_lag
         self._buffer = np.zeros(0, dtype=np.float64)
@@ -437,13 +444,19 @@ class ProsodyTracker:
         return self._emit(self._received + pad, limit=frames)
 
     def _emit(self, available: int, limit: int | None = None) -> list[ProsodyFrame]:
-        out: list[ProsodyFrame] = []
         reach = max(self._reach, self.hop)
-        while (
-            limit is None or self._frame < limit
-        ) and self._frame * self.hop + reach <= available:
-            out.append(self._analyse(self._frame))
-            self._frame += 1
+        last = (available - reach) // self.hop  # the last frame whose audio has all arrived
+        if limit is not None:
+            last = min(last, limit - 1)
+        out: list[ProsodyFrame] = []
+        first = self._frame
+        for block in range(first, last + 1, _BLOCK_FRAMES):
+            frames = np.arange(block, min(block + _BLOCK_FRAMES, last + 1))
+            energy, f0 = self._measure(frames)
+            out.extend(
+                self._decide(int(k), e, f) for k, e, f in zip(frames, energy, f0, strict=True)
+            )
+        self._frame = max(first, last + 1)
         keep_from = self._frame * self.hop + min(-(self.hop // 2), int(self._starts.min()))
         drop = keep_from - self._offset
         if drop > 0:
@@ -451,17 +464,33 @@ class ProsodyTracker:
             self._offset += drop
         return out
 
-    def _slice(self, start: int, length: int) -> FloatArray:
-        first = start - self._offset
-        if first >= 0:
-            return self._buffer[first : first + length]
-        return np.concatenate([np.zeros(-first), self._buffer[: length + first]])
+    def _gather(self, starts: NDArray[np.int64], length: int) -> FloatArray:
+        """(N, length) windows of the signal from absolute sample ``starts`` (zeros before 0)."""
+        low = int(starts.min()) - self._offset
+        pad = max(0, -low)
+        data = np.concatenate([np.zeros(pad), self._buffer]) if pad else self._buffer
+        index = (starts - self._offset + pad)[:, None] + np.arange(length)[None, :]
+        return data[index]
 
-    def _analyse(self, k: int) -> ProsodyFrame:
-        centre = k * self.hop
-        frame = self._slice(centre - self.hop // 2, self.hop)
-        rms = math.sqrt(float(np.mean(frame * frame)))
-        energy_db = 20.0 * math.log10(max(rms, 1e-10))
+    def _measure(self, frames: NDArray[np.int64]) -> tuple[FloatArray, FloatArray]:
+        """Energy [dB] and F0 [Hz, NaN unvoiced] of frames, vectorised."""
+        centres = frames * self.hop
+        windows = self._gather(centres - self.hop // 2, self.hop)
+        rms = np.sqrt(np.mean(windows * windows, axis=1))
+        energy = 20.0 * np.log10(np.maximum(rms, 1e-10))
+        length = self.window + self.max_lag
+        starts = (centres[:, None] + self._starts[None, :]).ravel()
+        pitches, _ = _yin(self._gather(starts, length), self.window, self.min_lag, self.max_lag)
+        pitches = pitches.reshape(len(frames), len(self._starts))
+        finite = np.isfinite(pitches)
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore", RuntimeWarning)  # all-NaN rows: unvoiced
+            f0 = np.nanmedian(pitches, axis=1)
+        f0[finite.sum(axis=1) < (F0_WINDOWS + 1) // 2] = np.nan  # voiced over half the frame
+        return energy, f0
+
+    def _decide(self, k: int, energy_db: float, pitch: float) -> ProsodyFrame:
+        energy_db = float(energy_db)
         self._floor.push(energy_db)
         self._level.push(energy_db)
         floor, top = self._floor.low, self._level.high
@@ -469,15 +498,8 @@ class ProsodyTracker:
         on = floor + max(MIN_SNR_DB, ACTIVITY_FRACTION * span)
         off = floor + 0.7 * (on - floor)  # hysteresis: once speaking, a dip must go deeper
         self._voice = energy_db > (off if self._voice else on)
-        level = 0.0 if span <= 0 else float(np.clip((energy_db - floor) / span, 0.0, 1.0))
-        f0 = math.nan
-        if self._voice:
-            length = self.window + self.max_lag
-            segments = np.stack([self._slice(centre + int(s), length) for s in self._starts])
-            pitches, _ = _yin(segments, self.window, self.min_lag, self.max_lag)
-            voiced = pitches[np.isfinite(pitches)]
-            if len(voiced) >= 2:
-                f0 = float(np.median(voiced))
+        level = 0.0 if span <= 0 else min(1.0, max(0.0, (energy_db - floor) / span))
+        f0 = float(pitch) if self._voice else math.nan
         return self._phrases.push(k / self.rate_hz, self._voice, f0, energy_db, level, energy_db)
 
 
