@@ -157,7 +157,10 @@ def test_animate_text_file_on_real_speech(tmp_path: Path, speech_dir: Path) -> N
         "You've got to find what you love."
     )
     out = tmp_path / "aligned.csv"
-    assert main(["animate", str(clip), "--text-file", str(text), "-o", str(out)]) == 0
+    # --behaviour none: the articulator's own output (the behaviour layer hears the audio on
+    # one path and only the coefficients on the other, so its blinks differ)
+    plain = ["--behaviour", "none"]
+    assert main(["animate", str(clip), "--text-file", str(text), "-o", str(out), *plain]) == 0
     values = read_coefficients(out).values
     assert values.shape == (175, 51)
     jaw = values[:, BLENDSHAPE_NAMES.index("jawOpen")]
@@ -170,7 +173,7 @@ def test_animate_text_file_on_real_speech(tmp_path: Path, speech_dir: Path) -> N
     alignment = align_transcript(load_audio(clip), text.read_text())
     timings = tmp_path / "aligned.json"
     timings.write_text(json.dumps([p._asdict() for p in alignment.phones]))
-    assert main(["animate", "--phonemes", str(timings), "-o", str(tmp_path / "p.csv")]) == 0
+    assert main(["animate", "--phonemes", str(timings), "-o", str(tmp_path / "p.csv"), *plain]) == 0
     via_timings = read_coefficients(tmp_path / "p.csv").values
     assert np.allclose(via_timings[:140], values[:140], atol=1e-6)
 

@@ -3,7 +3,8 @@
 :func:`behave_sequence` resamples the sequence to the layer's control rate when it is not on
 that grid already, tracks the prosody of the recording if one is given (frame ``k`` of the
 sequence, at ``time[k]`` seconds of the take, gets the prosody of the audio at that time), and
-returns the sequence with behaviour added: coefficients, head pose and eye rotations.
+returns the sequence with behaviour added: coefficients, head pose and eye rotations (the
+Live Link ``HeadYaw/HeadPitch/HeadRoll`` and eye columns that every coefficient file keeps).
 """
 
 from __future__ import annotations
@@ -11,14 +12,9 @@ from __future__ import annotations
 import numpy as np
 from numpy.typing import NDArray
 
-from ..coefficients import CoefficientSequence, resample
+from ..coefficients import CoefficientSequence, to_rate
 from .layer import Behaviour
 from .prosody import ProsodyFrame, silent_frame, track_prosody
-
-
-def _on_grid(sequence: CoefficientSequence, rate_hz: float) -> bool:
-    steps = np.diff(sequence.time)
-    return bool(len(steps) == 0 or np.all(np.abs(steps * rate_hz - 1.0) < 1e-6))
 
 
 def behave_sequence(
@@ -38,7 +34,7 @@ def behave_sequence(
         The sequence at the layer's rate, with the head pose (and eye rotations) it wrote.
     """
     rate = behaviour.rate_hz
-    frames = sequence if _on_grid(sequence, rate) else resample(sequence, rate)
+    frames = to_rate(sequence, rate)
     prosody: list[ProsodyFrame] | None = None
     if audio is not None:
         track = track_prosody(audio, rate)
@@ -46,5 +42,7 @@ def behave_sequence(
         for t in frames.time:
             k = round(float(t) * rate)
             prosody.append(track[k] if 0 <= k < len(track) else silent_frame(float(t)))
-    result = behaviour.apply(frames.values, frames.head_pose, prosody)
-    return CoefficientSequence(frames.time, result.values, rate, result.head_pose)
+    result = behaviour.apply(frames.values, frames.head_pose, prosody, frames.eye_pose)
+    return CoefficientSequence(
+        frames.time, result.values, rate, result.head_pose, result.eye_pose
+    )

@@ -5,6 +5,8 @@ from __future__ import annotations
 import argparse
 import sys
 
+from .behaviour_options import add_behaviour_arguments, behaviour_from_args
+
 HELP = "speech audio -> ARKit coefficients"
 
 FORMATS = ("csv", "livelink")
@@ -77,12 +79,29 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     )
     parser.add_argument("--wav2vec2-model", default=None,
                         help="hub id or local folder replacing a wav2vec2 checkpoint's front-end model")  # fmt: skip
+    add_behaviour_arguments(parser)
 
 
-def _write(args: argparse.Namespace, sequence: object) -> None:
+def _behaviour(args: argparse.Namespace) -> object:
+    """The behaviour layer the options ask for (robot-aware with ``--robot``), or None."""
+    from ..spec import load_spec
+
+    return behaviour_from_args(args, load_spec(args.robot) if args.robot else None)
+
+
+def _write(args: argparse.Namespace, sequence: object, audio: object = None) -> None:
+    """Add the behaviour (prosody from ``audio``, a speech file, when there is one), write."""
+    from ..behaviour import Behaviour
+    from ..behaviour.sequence import behave_sequence
     from ..coefficients import CoefficientSequence, write_coefficients
 
     assert isinstance(sequence, CoefficientSequence)
+    layer = _behaviour(args)
+    if isinstance(layer, Behaviour):
+        from ..speech.audio import load_audio
+
+        samples = None if audio is None else load_audio(str(audio)).samples
+        sequence = behave_sequence(layer, sequence, samples)
     written = write_coefficients(
         args.output, sequence, format="facekit" if args.format == "csv" else "livelink"
     )
@@ -105,7 +124,7 @@ def _robot_player(args: argparse.Namespace) -> object:
     return Player(spec, create_backend(args.backend, spec, **options))
 
 
-def _write_timed_phones(args: argparse.Namespace, raw: object) -> None:
+def _write_timed_phones(args: argparse.Namespace, raw: object, audio: object = None) -> None:
     """Raw coefficients of timed phones -> zero-phase 7 Hz filter -> the output file.
 
     The one path of ``--phonemes`` and ``--text``.
@@ -116,7 +135,7 @@ def _write_timed_phones(args: argparse.Namespace, raw: object) -> None:
     from ..coefficients.smoothing import smooth_offline
 
     values = np.clip(smooth_offline(np.asarray(raw), 25.0), 0.0, 1.0)
-    _write(args, CoefficientSequence.from_rate(values, 25.0))
+    _write(args, CoefficientSequence.from_rate(values, 25.0), audio)
 
 
 def _run_aligned(args: argparse.Namespace) -> int:
@@ -147,7 +166,7 @@ def _run_aligned(args: argparse.Namespace) -> int:
     covered = sum(w.end - w.start for w in alignment.words)
     print(f"aligned {len(alignment.words)} words, {len(alignment.phones)} phones "
           f"({covered:.1f} of {alignment.duration_s:.1f} s is speech)")  # fmt: skip
-    _write_timed_phones(args, alignment_coefficients(alignment))
+    _write_timed_phones(args, alignment_coefficients(alignment), args.audio)
     return 0
 
 
@@ -190,7 +209,7 @@ def run(args: argparse.Namespace) -> int:
     smoothing = args.smoothing or getattr(animator, "smoothing", "zero-phase")
     sequence = animate_file(args.audio, animator=animator, smoothing=smoothing)
     print(f"smoothing: {SMOOTHING_TEXT[smoothing]}")
-    _write(args, sequence)
+    _write(args, sequence, args.audio)
     return 0
 
 
@@ -209,7 +228,6 @@ def _run_stream(args: argparse.Namespace) -> int:
         load_streaming_animator,
         microphone_blocks,
         paced_blocks,
-        run_stream,
     )
     from ..speech.stream.driver import FrameTiming
 
@@ -227,26 +245,50 @@ def _run_stream(args: argparse.Namespace) -> int:
         if source == "mic"
         else paced_blocks(load_audio(source).samples, realtime=not args.no_pacing)
     )
+    from ..behaviour import Behaviour, BehaviourStream
+
+    layer = _behaviour(args)
+    live = BehaviourStream(layer) if isinstance(layer, Behaviour) else None
+    heads: list[NDArray[np.float64]] = []
+    frames: list[tuple[float, NDArray[np.float64]]] = []
+    timings: list[FrameTiming] = []
+    if live is not None:
+        blocks = live.tap(blocks)  # the prosody tracker hears the audio the animator hears
+
+    def behave(
+        stream: Iterator[tuple[float, NDArray[np.float64]]],
+    ) -> Iterator[tuple[float, NDArray[np.float64]]]:
+        for time_s, values in stream:
+            if live is not None:
+                frame = live.frame(time_s, values)
+                values = frame.values
+                heads.append(frame.head_pose)
+            yield time_s, values
+
+    def with_heads(
+        stream: Iterator[tuple[float, NDArray[np.float64]]],
+    ) -> Iterator[tuple[float, NDArray[np.float64], NDArray[np.float64]]]:
+        for time_s, values in stream:  # the behaviour's head pose goes to the neck
+            yield time_s, values, heads[-1] if heads else np.zeros(3)
+
     if args.robot:
         from ..runtime.bridge import stream_to_robot
         from ..runtime.playback import Player
 
         player = _robot_player(args)
         assert isinstance(player, Player)
-        frames: list[tuple[float, NDArray[np.float64]]] = []
-        timings: list[FrameTiming] = []
 
         def produced() -> Iterator[tuple[float, NDArray[np.float64]]]:
-            for frame in iter_stream(animator, blocks, timings):
+            for frame in behave(iter_stream(animator, blocks, timings)):
                 frames.append(frame)
                 yield frame
 
-        bridge = stream_to_robot(player, produced())
+        bridge = stream_to_robot(player, with_heads(produced()) if live is not None else produced())
         print(f"robot: {bridge.playback.frames} ticks, {bridge.playback.late_ticks} late; "
               f"{bridge.delivered} speech frames delivered, {bridge.dropped} superseded")  # fmt: skip
     else:
         try:
-            frames, timings = run_stream(animator, blocks)
+            frames.extend(behave(iter_stream(animator, blocks, timings)))
         except KeyboardInterrupt:
             print("stream stopped", file=sys.stderr)
             return 130
@@ -255,6 +297,15 @@ def _run_stream(args: argparse.Namespace) -> int:
         print(f"streamed {len(frames)} frames; latency median {np.median(latency):.0f} ms, "
               f"max {latency.max():.0f} ms (look-ahead {animator.lookahead_s * 1000:.0f} ms)")  # fmt: skip
     if args.output and frames:
+        from ..coefficients import write_coefficients
+
         values = np.stack([c for _, c in frames])
-        _write(args, CoefficientSequence.from_rate(values, 25.0))
+        head = np.stack(heads) if len(heads) == len(frames) else None
+        sequence = CoefficientSequence.from_rate(values, 25.0, head_pose=head)
+        written = write_coefficients(
+            args.output, sequence, format="facekit" if args.format == "csv" else "livelink"
+        )
+        print(
+            f"wrote {sequence.num_frames} frames ({sequence.duration_s:.1f} s at 25 Hz) to {written}"
+        )
     return 0

@@ -8,6 +8,8 @@ import threading
 from collections.abc import Callable
 from typing import TYPE_CHECKING, Any
 
+from .behaviour_options import add_behaviour_arguments, behaviour_from_args
+
 if TYPE_CHECKING:
     from ..runtime.playback import Player
 
@@ -44,6 +46,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
         help="coefficient file format (default: from the header)",
     )
     parser.add_argument("--quiet", action="store_true", help="print only errors")
+    add_behaviour_arguments(parser, default="none")
 
 
 def run(args: argparse.Namespace) -> int:
@@ -62,6 +65,13 @@ def run(args: argparse.Namespace) -> int:
 
     spec = load_spec(args.robot)
     sequence = read_coefficients(args.coefficients, format=args.format)
+    layer = behaviour_from_args(args, spec)
+    if layer is not None:
+        from ..behaviour.sequence import behave_sequence
+        from ..speech.audio import load_audio
+
+        samples = load_audio(args.audio).samples if args.audio else None
+        sequence = behave_sequence(layer, sequence, samples)
     options: dict[str, object] = {"on_event": say}
     if args.backend == "serial":
         if not args.port:

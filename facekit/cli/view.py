@@ -13,6 +13,8 @@ import argparse
 import sys
 from pathlib import Path
 
+from .behaviour_options import add_behaviour_arguments, behaviour_from_args
+
 HELP = "open the 3-D viewer or export a static HTML page"
 
 
@@ -31,6 +33,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     )
     parser.add_argument("--no-target", action="store_true", help="playback without the target")
     parser.add_argument("--ideal", action="store_true", help="ideal servos (no servo dynamics)")
+    add_behaviour_arguments(parser, default="none")
 
 
 def run(args: argparse.Namespace) -> int:
@@ -51,6 +54,13 @@ def run(args: argparse.Namespace) -> int:
         from ..coefficients import read_coefficients
 
         sequence = read_coefficients(args.coeffs)
+        layer = behaviour_from_args(args, spec)
+        if layer is not None:
+            from ..behaviour.sequence import behave_sequence
+            from ..speech.audio import load_audio
+
+            samples = load_audio(args.audio).samples if args.audio else None
+            sequence = behave_sequence(layer, sequence, samples)
         if args.audio:
             viewer.attach_audio(args.audio)
         frames = viewer.animate(

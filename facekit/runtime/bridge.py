@@ -21,8 +21,13 @@ from .playback import PlaybackReport, Player
 
 FloatArray = NDArray[np.float64]
 
-#: A frame as producers yield it: coefficients (51,), or (time [s], coefficients (51,)).
-StreamFrame = FloatArray | tuple[float, FloatArray]
+#: A frame as producers yield it: coefficients (51,), (time [s], coefficients (51,)), or
+#: (time [s], coefficients (51,), head pose (3,) yaw, pitch, roll [rad]).
+StreamFrame = FloatArray | tuple[float, FloatArray] | tuple[float, FloatArray, FloatArray]
+
+#: What :meth:`FrameSlot.next_frame` hands the player: coefficients, or coefficients and a
+#: head pose.
+SlotFrame = FloatArray | tuple[FloatArray, FloatArray]
 
 
 class FrameSlot:
@@ -41,18 +46,23 @@ class FrameSlot:
 
     def __init__(self) -> None:
         self._lock = threading.Lock()
-        self._latest: FloatArray | None = None
+        self._latest: SlotFrame | None = None
         self._ended = False
         self.delivered = 0
         self.dropped = 0
         self.closed = threading.Event()
 
-    def put(self, coefficients: FloatArray) -> None:
-        """Offer the newest frame (51,); an untaken older one is superseded."""
+    def put(self, coefficients: FloatArray, head_pose: FloatArray | None = None) -> None:
+        """Offer the newest frame (51,) (and its head pose (3,) [rad]); an untaken older one
+        is superseded."""
+        values = np.array(coefficients, dtype=np.float64)
+        frame: SlotFrame = (
+            values if head_pose is None else (values, np.array(head_pose, dtype=np.float64))
+        )
         with self._lock:
             if self._latest is not None:
                 self.dropped += 1  # the consumer missed it; only the newest pose matters
-            self._latest = np.array(coefficients, dtype=np.float64)
+            self._latest = frame
 
     def on_frame(self, time_s: float, coefficients: FloatArray) -> None:
         """:meth:`put` in the shape of a frame callback ``on_frame(time_s, coefficients)``."""
@@ -67,8 +77,9 @@ class FrameSlot:
         """The consumer has stopped; a producer checking :attr:`closed` stops too."""
         self.closed.set()
 
-    def next_frame(self) -> FloatArray | None:
-        """The newest frame not yet taken, or None; StopIteration after the end."""
+    def next_frame(self) -> SlotFrame | None:
+        """The newest frame not yet taken (coefficients, or coefficients and head pose), or
+        None; StopIteration after the end."""
         with self._lock:
             frame, self._latest = self._latest, None
             if frame is None and self._ended:
@@ -103,8 +114,9 @@ def stream_to_robot(player: Player, frames: Iterable[StreamFrame]) -> BridgeRepo
 
     Args:
         player: the robot's player (spec, backend, IK, guard).
-        frames: coefficients (51,) or (time [s], coefficients) per frame, yielded as they
-            become ready (e.g. :func:`facekit.speech.stream.iter_stream`).
+        frames: coefficients (51,), (time [s], coefficients) or (time [s], coefficients,
+            head pose (3,) [rad]) per frame, yielded as they become ready (e.g.
+            :func:`facekit.speech.stream.iter_stream`, or the behaviour layer's frames).
 
     Returns:
         The report; the producer's exception, if any, is raised after the robot is at neutral.
@@ -119,7 +131,10 @@ def stream_to_robot(player: Player, frames: Iterable[StreamFrame]) -> BridgeRepo
             for item in frames:
                 if slot.closed.is_set():
                     break
-                slot.put(item[1] if isinstance(item, tuple) else item)
+                if isinstance(item, tuple):
+                    slot.put(item[1], item[2] if len(item) > 2 else None)
+                else:
+                    slot.put(item)
                 produced += 1
         except BaseException as error:  # handed to the calling thread below
             failure.append(error)
@@ -138,4 +153,4 @@ def stream_to_robot(player: Player, frames: Iterable[StreamFrame]) -> BridgeRepo
     return BridgeReport(report, produced, slot.delivered, slot.dropped)
 
 
-__all__ = ["BridgeReport", "FrameSlot", "StreamFrame", "stream_to_robot"]
+__all__ = ["BridgeReport", "FrameSlot", "SlotFrame", "StreamFrame", "stream_to_robot"]

@@ -295,7 +295,7 @@ class Player:
 
     def play_stream(
         self,
-        next_frame: Callable[[], FloatArray | None],
+        next_frame: Callable[[], FloatArray | tuple[FloatArray, FloatArray] | None],
         *,
         stop: Callable[[], bool] | None = None,
         max_ticks: int | None = None,
@@ -304,6 +304,8 @@ class Player:
 
         Args:
             next_frame: called once per tick without blocking; returns the newest (51,)
+                coefficients (or a tuple of them and a (3,) head yaw, pitch, roll [rad] for
+                the neck)
                 coefficients, or None if no new frame has come (the watchdog then holds the
                 last pose and, after ``guard.watchdog_s``, eases to neutral). Raising
                 StopIteration ends the stream.
@@ -336,10 +338,15 @@ class Player:
                     self._send(ticks * self.tick_s, commands)
                     idle += 1
                 else:
+                    head = None
+                    if isinstance(incoming, tuple):
+                        incoming, head = incoming
                     values = self.guard.check_coefficients(np.asarray(incoming, dtype=np.float64))
-                    commands = self.guard.filter(self.ik.solve(values), now)
-                    shown = None if self.guard.estopped else values
-                    self._send(ticks * self.tick_s, commands, shown)
+                    commands = self.guard.filter(self.ik.solve(values, head), now)
+                    if self.guard.estopped:  # what is shown is what the robot does
+                        self._send(ticks * self.tick_s, commands)
+                    else:
+                        self._send(ticks * self.tick_s, commands, values, head)
                 ticks += 1
             end = self.clock()
         except KeyboardInterrupt:
