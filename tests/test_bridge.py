@@ -65,3 +65,21 @@ def test_bad_frames_are_refused_by_the_players_guard(tiny_spec) -> None:  # type
     with pytest.raises(SafetyError, match="jawOpen"):
         stream_to_robot(Player(tiny_spec, backend, settle_s=0.0), paced(5, value=np.nan))
     np.testing.assert_allclose(backend.commands[-1], 0.0, atol=1e-12)
+
+
+def test_frames_with_a_head_pose_turn_the_neck(tiny_spec) -> None:  # type: ignore[no-untyped-def]
+    def with_head(count: int) -> Iterator[object]:
+        for k in range(count):
+            time.sleep(0.04)
+            yield k * 0.04, np.zeros(51), np.array([0.2, 0.0, 0.0])  # yaw 0.2 rad
+
+    slot = FrameSlot()
+    slot.put(np.zeros(51), np.array([0.1, 0.0, 0.0]))
+    values, head = slot.next_frame()  # type: ignore[misc]
+    assert values.shape == (51,) and head[0] == 0.1
+    backend = SimBackend(tiny_spec)
+    stream_to_robot(Player(tiny_spec, backend, settle_s=0.0), with_head(12))
+    neck = [a.module for a in tiny_spec.actuators].index("neck")
+    yaw_per_unit = tiny_spec.actuators[neck].pose_per_unit[1]
+    assert backend.commands[:, neck].max() == pytest.approx(0.2 / yaw_per_unit, rel=1e-6)
+    np.testing.assert_allclose(backend.commands[-1], 0.0, atol=1e-12)
