@@ -38,6 +38,23 @@ def test_demo_writes_the_report_folder(tmp_path, monkeypatch, capsys):
     fewest = DesignOptions(pose_rounds=1, command_rounds=1, gauss_newton_steps=1)
     monkeypatch.setattr(DesignOptions, "draft", classmethod(lambda cls: fewest))
     monkeypatch.chdir(tmp_path)
+    from facekit.runtime.ik import IKSolver
+    from facekit.runtime.simulator import Simulator
+
+    solved: list[int] = []
+    simulated: list[int] = []
+    solve_batch, run = IKSolver.solve_batch, Simulator.run
+
+    def counting_solve(self, coefficients, head_pose=None):  # type: ignore[no-untyped-def]
+        solved.append(len(coefficients))
+        return solve_batch(self, coefficients, head_pose)
+
+    def counting_run(self, commands, with_skin=True):  # type: ignore[no-untyped-def]
+        simulated.append(len(commands))
+        return run(self, commands, with_skin)
+
+    monkeypatch.setattr(IKSolver, "solve_batch", counting_solve)
+    monkeypatch.setattr(Simulator, "run", counting_run)
     assert main(["demo", "--quick", "--quiet"]) == 0
     out = tmp_path / "facekit-demo"  # the default folder, in the current folder
     printed = capsys.readouterr().out
@@ -48,6 +65,9 @@ def test_demo_writes_the_report_folder(tmp_path, monkeypatch, capsys):
     assert len(spec.control_points) == 21
     sequence = read_coefficients(out / "speech.csv")
     assert sequence.num_frames > 50 and sequence.channel("jawOpen").max() > 0.1
+    # IK and the simulator ran once over the speech: not once per product
+    assert sum(solved) == sequence.num_frames
+    assert sum(simulated) == sequence.num_frames
     tracking = json.loads((out / "tracking.json").read_text())
     assert "mouth" in tracking["regions"] and tracking["dynamics"] is True
     for name in sorted(f for f in EXPECTED if f.endswith(".png")):

@@ -10,9 +10,9 @@ import pytest
 
 from facekit.arkit import BLENDSHAPE_NAMES
 from facekit.cli import main
-from facekit.cli.simulate import NpzStreamWriter
 from facekit.coefficients import CoefficientSequence, write_coefficients
 from facekit.errors import OutputError
+from facekit.npz_stream import NpzStreamWriter
 from facekit.runtime import SkinModel
 from facekit.spec import save_spec
 
@@ -62,17 +62,39 @@ def test_no_skin_and_smooth(robot: Path, tmp_path: Path) -> None:
 
 
 def test_out_of_range_coefficients_need_clip(robot: Path, tmp_path: Path, capsys) -> None:
-    source = _coefficients(tmp_path / "in.csv", 30, 25.0, peak=1.4)
+    source = _coefficients(tmp_path / "in.csv", 30, 25.0, peak=3.0)
     out = tmp_path / "out.npz"
     assert main(["simulate", str(robot), str(source), "-o", str(out)]) == 1
-    assert "--clip" in capsys.readouterr().err and not out.exists()
+    error = capsys.readouterr().err
+    assert "jawOpen = 1.5 at frame" in error and "--clip" in error and not out.exists()
     assert main(["simulate", str(robot), str(source), "-o", str(out), "--clip"]) == 0
+    assert "clipped" in capsys.readouterr().err
+
+
+def test_filter_overshoot_is_clipped_with_one_line_unless_strict(
+    robot: Path, tmp_path: Path, capsys
+) -> None:
+    source = _coefficients(tmp_path / "in.csv", 30, 25.0, peak=1.3)
+    out = tmp_path / "out.npz"
+    assert main(["simulate", str(robot), str(source), "-o", str(out)]) == 0
+    notes = [line for line in capsys.readouterr().err.splitlines() if "clipped" in line]
+    assert len(notes) == 1 and "the worst, jawOpen = 1.29" in notes[0]
+    with np.load(out) as data:
+        assert data["commands"].shape == (30, 4)
+    assert main(["simulate", str(robot), str(source), "-o", str(out), "--strict"]) == 1
+    assert "strict" in capsys.readouterr().err
+    with pytest.raises(SystemExit, match="2"):
+        main(["simulate", str(robot), str(source), "-o", str(out), "--strict", "--clip"])
 
 
 def test_errors_are_reported_without_output(robot: Path, tmp_path: Path, capsys) -> None:
     source = _coefficients(tmp_path / "in.csv", 10, 25.0)
-    assert main(["simulate", str(robot), str(source), "-o", str(tmp_path / "no" / "o.npz")]) == 1
-    assert "does not exist" in capsys.readouterr().err
+    before = source.read_bytes(), (robot / "robot.npz").read_bytes()
+    assert main(["simulate", str(robot), str(source), "-o", str(source)]) == 1
+    assert "is also an input" in capsys.readouterr().err
+    assert main(["simulate", str(robot), str(source), "-o", str(robot / "robot.npz")]) == 1
+    assert "inside the input folder" in capsys.readouterr().err
+    assert (source.read_bytes(), (robot / "robot.npz").read_bytes()) == before
     assert main(["simulate", str(tmp_path / "nowhere"), str(source), "-o", "x.npz"]) == 1
     (tmp_path / "bad.csv").write_text("time,notAShape\n0,1\n")
     out = tmp_path / "o.npz"

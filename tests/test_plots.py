@@ -40,8 +40,10 @@ def test_region_violin_plot_writes_png_with_single_samples(tmp_path):
 
 
 def test_region_violin_plot_missing_folder_is_output_error(tmp_path):
-    with pytest.raises(OutputError, match="does not exist"):
-        region_violin_plot({"mouth": [1.0]}, tmp_path / "nope" / "v.png", "mm", "t")
+    (tmp_path / "taken").mkdir()
+    with pytest.raises(OutputError, match="is a folder"):
+        region_violin_plot({"mouth": [1.0]}, tmp_path / "taken", "mm", "t")
+    assert not list((tmp_path / "taken").iterdir())
 
 
 def test_coefficient_timeline_draws_waveform_and_curves(tmp_path):

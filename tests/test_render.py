@@ -10,9 +10,10 @@ import pytest
 
 from facekit.arkit import BLENDSHAPE_NAMES
 from facekit.coefficients import CoefficientSequence, write_coefficients
-from facekit.errors import OutputError, RuntimeLayerError, SpeechError
+from facekit.errors import OutputError, RuntimeLayerError, SafetyError, SpeechError
+from facekit.runtime.pipeline import foreign_channels
 from facekit.viz import render as render_module
-from facekit.viz.playback import check_blendshape_sets, frame_times, simulate_playback
+from facekit.viz.playback import frame_times, simulate_playback
 from facekit.viz.render import (
     BACKGROUND_RGB,
     Rasteriser,
@@ -64,14 +65,16 @@ def test_rasteriser_fills_the_frame_and_the_jaw_moves_lower_pixels(tiny_spec):
     assert rows.mean() > 64  # the jaw hangs below the middle of the image (y down)
 
 
-def test_check_blendshape_sets_names_foreign_channels(tiny_spec):
+def test_channels_the_robot_lacks_are_ignored_and_reported(tiny_spec):
     values = np.zeros((5, 51))
     values[:, BLENDSHAPE_NAMES.index("eyeBlinkLeft")] = 0.5
-    with pytest.raises(RuntimeLayerError, match=r"eyeBlinkLeft.*'tiny'.*jawOpen"):
-        check_blendshape_sets(tiny_spec, values, "speech.csv")
+    assert foreign_channels(tiny_spec, values) == ("eyeBlinkLeft",)
+    playback = simulate_playback(tiny_spec, values)
+    assert playback.result.ignored_channels == ("eyeBlinkLeft",)
+    assert "ignored eyeBlinkLeft" in playback.result.notes("speech.csv")[0]
     values[:] = 0.0
     values[:, JAW] = 1.0
-    check_blendshape_sets(tiny_spec, values, "speech.csv")
+    assert foreign_channels(tiny_spec, values) == ()
 
 
 def test_simulate_playback_shapes_and_target(tiny_spec):
@@ -89,6 +92,8 @@ def test_frame_times_cover_the_duration():
     assert len(frame_times(0.99, 25.0)) == 25
     with pytest.raises(RuntimeLayerError, match="fps"):
         frame_times(1.0, 0.0)
+    with pytest.raises(RuntimeLayerError, match=r"\(0, 240\] frames/s, got 1000000000"):
+        frame_times(1.0, 1e9)
 
 
 def _probe(path) -> str:  # type: ignore[no-untyped-def]
@@ -123,13 +128,19 @@ def test_render_video_writes_mp4_with_audio_and_frames_that_change(tmp_path, tin
     assert report.path.stat().st_mode & 0o044  # readable by others like any written file
 
 
-def test_render_rejects_foreign_blendshapes_without_writing(tmp_path, tiny_spec):
+def test_render_refuses_coefficients_beyond_the_band_without_writing(tmp_path, tiny_spec):
     values = np.zeros((10, 51))
-    values[:, BLENDSHAPE_NAMES.index("eyeBlinkLeft")] = 1.0
-    with pytest.raises(RuntimeLayerError, match="eyeBlinkLeft"):
+    values[:, JAW] = 5.0  # the viewer and the renderer used to clip this silently
+    with pytest.raises(SafetyError, match=r"jawOpen = 5\.0 at frame 0"):
         render_video(tiny_spec, CoefficientSequence.from_rate(values, 25.0),
-                     tmp_path / "out.mp4", progress=False)  # fmt: skip
+                     tmp_path / "out.mp4", size=64, progress=False)  # fmt: skip
     assert list(tmp_path.iterdir()) == []
+    values[:, JAW] = 1.2  # overshoot: clipped, said once
+    report = render_video(tiny_spec, CoefficientSequence.from_rate(values, 25.0),
+                          tmp_path / "out.mp4", size=64, progress=False)  # fmt: skip
+    assert report.notes == (
+        "the coefficients: clipped 10 value(s) outside [0, 1]; the worst, jawOpen = 1.2 at frame 0",
+    )
 
 
 def test_render_missing_audio_is_a_speech_error(tmp_path, tiny_spec):
@@ -157,12 +168,17 @@ def test_failed_render_leaves_no_partial_mp4(tmp_path, tiny_spec, monkeypatch):
     assert sorted(p.name for p in tmp_path.iterdir()) == ["out.mp4"]
 
 
-def test_bad_output_folder_or_size_is_an_output_error(tmp_path, tiny_spec):
+def test_bad_output_folder_size_or_fps_is_refused_before_work(tmp_path, tiny_spec):
     frames = iter([np.zeros((64, 64, 4), np.uint8)] * 3)
-    with pytest.raises(OutputError, match="does not exist"):
-        render_module.encode_mp4(frames, tmp_path / "missing" / "x.mp4", (64, 64))
-    with pytest.raises(OutputError, match="multiple of 16"):
-        render_video(tiny_spec, _jaw_sequence(), tmp_path / "x.mp4", size=70, progress=False)
+    (tmp_path / "taken").mkdir()
+    with pytest.raises(OutputError, match="is a folder"):
+        render_module.encode_mp4(frames, tmp_path / "taken", (64, 64))
+    for size in (70, 32, 100000):
+        with pytest.raises(RuntimeLayerError, match=r"multiple of 16 px in \[64, 2160\]"):
+            render_video(tiny_spec, _jaw_sequence(), tmp_path / "x.mp4", size=size, progress=False)
+    with pytest.raises(RuntimeLayerError, match=r"fps must be a number in \(0, 240\]"):
+        render_video(tiny_spec, _jaw_sequence(), tmp_path / "x.mp4", fps=1e9, progress=False)
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["taken"]
 
 
 def test_cli_render(tmp_path, tiny_spec, capsys):

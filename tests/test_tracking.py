@@ -60,10 +60,14 @@ def test_bad_sequences(tiny_spec) -> None:
         validate_tracking(tiny_spec, 3)
     with pytest.raises(RuntimeLayerError, match="51"):
         validate_tracking(tiny_spec, [np.zeros((4, 50))])
-    overshoot = np.full((4, len(BLENDSHAPE_NAMES)), 1.3)
-    with pytest.raises(SafetyError):
-        validate_tracking(tiny_spec, overshoot)
-    assert validate_tracking(tiny_spec, overshoot, clip=True).frames == (4,)
+    beyond = np.full((4, len(BLENDSHAPE_NAMES)), 1.6)
+    with pytest.raises(SafetyError, match="at frame 0"):
+        validate_tracking(tiny_spec, beyond)
+    assert validate_tracking(tiny_spec, beyond, clip=True).frames == (4,)
+    overshoot = np.full((4, len(BLENDSHAPE_NAMES)), 1.3)  # a filter's overshoot: clipped
+    assert validate_tracking(tiny_spec, overshoot).frames == (4,)
+    with pytest.raises(SafetyError, match="strict"):
+        validate_tracking(tiny_spec, overshoot, strict=True)
 
 
 def test_speech_clips_run_through_tracking(tiny_spec, speech_dir: Path) -> None:

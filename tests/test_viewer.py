@@ -105,12 +105,18 @@ def test_animation_frames_and_subsampling(tiny_spec):
         viewer.animate(_jaw_steps(), max_frames=1)
 
 
-def test_animation_refuses_another_robots_coefficients(tiny_spec):
+def test_animation_ignores_and_reports_channels_the_robot_lacks(tiny_spec):
+    from facekit.viz.playback import simulate_playback
+
     values = np.zeros((5, 51))
     values[:, BLENDSHAPE_NAMES.index("mouthPucker")] = 0.7
-    with pytest.raises(RuntimeLayerError, match=r"hello\.csv drives blendshapes mouthPucker"):
-        FaceViewer(tiny_spec).animate(CoefficientSequence.from_rate(values, 25.0),
-                                      source="hello.csv")  # fmt: skip
+    playback = simulate_playback(tiny_spec, values, source="hello.csv")
+    assert playback.result.notes("hello.csv") == [
+        "hello.csv: ignored mouthPucker (the robot was not designed for them)"
+    ]
+    assert FaceViewer(tiny_spec).animate(None, playback=playback) == 5
+    with pytest.raises(RuntimeLayerError, match="coefficients or a simulated playback"):
+        FaceViewer(tiny_spec).animate(None)
 
 
 def test_audio_embedding(tiny_spec, tmp_path):
@@ -134,8 +140,10 @@ def test_notebook_display_and_save(tiny_spec, tmp_path):
     assert written.read_text(encoding="utf-8") == viewer.static_html()
     from facekit.errors import OutputError
 
-    with pytest.raises(OutputError, match="does not exist"):
-        viewer.save_html(tmp_path / "no" / "v.html")
+    (tmp_path / "taken").mkdir()
+    with pytest.raises(OutputError, match="is a folder"):
+        viewer.save_html(tmp_path / "taken")
+    assert viewer.save_html(tmp_path / "new" / "v.html").exists()  # folders are made
 
 
 def test_open_without_a_browser_is_a_viewer_error(tiny_spec, monkeypatch):
@@ -169,10 +177,18 @@ def test_cli_view_html(tiny_spec, tmp_path, capsys):
     assert "--audio goes with --coeffs" in capsys.readouterr().err
     values = np.zeros((4, 51))
     values[:, BLENDSHAPE_NAMES.index("eyeBlinkRight")] = 1.0
+    values[:, BLENDSHAPE_NAMES.index("jawOpen")] = 5.0  # beyond the overshoot band
     write_coefficients(tmp_path / "other.csv", CoefficientSequence.from_rate(values, 25.0))
     assert main(["view", str(tmp_path / "robot"), "--coeffs", str(tmp_path / "other.csv"),
                  "--html", str(tmp_path / "e.html")]) == 1  # fmt: skip
-    assert "eyeBlinkRight" in capsys.readouterr().err and not (tmp_path / "e.html").exists()
+    assert "jawOpen = 5.0" in capsys.readouterr().err and not (tmp_path / "e.html").exists()
+    assert main(["view", str(tmp_path / "robot"), "--coeffs", str(tmp_path / "other.csv"),
+                 "--html", str(tmp_path / "e.html"), "--clip"]) == 0  # fmt: skip
+    error = capsys.readouterr().err
+    assert "ignored eyeBlinkRight" in error and "clipped 4 value(s)" in error
+    assert main(["view", str(tmp_path / "robot"), "--coeffs", str(tmp_path / "other.csv"),
+                 "--html", str(tmp_path / "other.csv")]) == 1  # fmt: skip
+    assert "is also an input" in capsys.readouterr().err
 
 
 # -- headless Chromium ---------------------------------------------------------------------------

@@ -52,15 +52,17 @@ class _Steps:
 
 def run(args: argparse.Namespace) -> int:
     """Run every step and print where the report is."""
+    from ..atomic import atomic_write, check_output
     from ..coefficients import write_coefficients
     from ..design.optimise import DesignOptions, design_robot
     from ..errors import OutputError
     from ..rig import load_default_face
-    from ..runtime.tracking import validate_tracking
+    from ..runtime.pipeline import PipelineOptions, simulate_sequence
+    from ..runtime.tracking import tracking_from_results
     from ..spec import save_spec
     from ..speech.audio import audio_info, load_audio
     from ..speech.inference import animate_file
-    from ..viz.playback import simulate_playback
+    from ..viz.playback import playback_from_result
     from ..viz.plots import actuator_trace_plot, coefficient_timeline_plot, region_violin_plot
     from ..viz.render import render_video
     from ..viz.viewer import FaceViewer
@@ -70,6 +72,7 @@ def run(args: argparse.Namespace) -> int:
     audio = audio_info(args.audio or EXAMPLE_AUDIO).path
     if out.exists() and not out.is_dir():
         raise OutputError(f"--out {out} exists and is not a folder")
+    check_output(out / "speech.csv", [audio], what="report")  # before the design starts
     try:
         out.mkdir(parents=True, exist_ok=True)
     except OSError as error:
@@ -93,7 +96,8 @@ def run(args: argparse.Namespace) -> int:
     spec, report = result.spec, result.report
     robot = out / "robot"
     save_spec(spec, robot, extra_files={"report.json": report.write_json})
-    (out / "motion_space.txt").write_text(report.table() + "\n", encoding="utf-8")
+    with atomic_write(out / "motion_space.txt") as stream:
+        stream.write(report.table() + "\n")
     region_violin_plot(
         report.errors_by_region(), out / "motion_space_mm.png", "RMS error per blendshape [mm]",
         f"{spec.name}: motion-space error (simulation)", PAPER_MEDIANS_MM,
@@ -116,8 +120,13 @@ def run(args: argparse.Namespace) -> int:
     )  # fmt: skip
     steps.done(f"animated {audio.name}: {sequence.num_frames} frames at {sequence.rate_hz:g} Hz")
 
-    playback = simulate_playback(spec, sequence, dynamics=True, source=audio.name)
-    tracking = validate_tracking(spec, {audio.stem: sequence}, dynamics=True, clip=True)
+    # IK and the simulator run once; the playback, the traces, the video and the tracking
+    # report all read this one result
+    simulated = simulate_sequence(spec, sequence, PipelineOptions(dynamics=True), source=audio.name)
+    for note in simulated.notes(audio.name):
+        print(f"note: {note}", flush=True)
+    playback = playback_from_result(spec, simulated)
+    tracking = tracking_from_results(spec, {audio.stem: simulated})
     tracking.to_json(out / "tracking.json")
     tracking.plot_violin(out / "tracking_violin.png")
     actuator_trace_plot(

@@ -14,6 +14,7 @@ import sys
 from pathlib import Path
 
 from .behaviour_options import add_behaviour_arguments, behaviour_from_args
+from .value_rule import add_value_rule_arguments, value_rule_options
 
 HELP = "open the 3-D viewer or export a static HTML page"
 
@@ -34,10 +35,12 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--no-target", action="store_true", help="playback without the target")
     parser.add_argument("--ideal", action="store_true", help="ideal servos (no servo dynamics)")
     add_behaviour_arguments(parser, default="none")
+    add_value_rule_arguments(parser)
 
 
 def run(args: argparse.Namespace) -> int:
     """Build the scene, then write it or serve it."""
+    from ..atomic import check_output
     from ..errors import ViewerError
     from ..spec import load_spec
     from ..viz.viewer import FaceViewer
@@ -47,11 +50,15 @@ def run(args: argparse.Namespace) -> int:
         raise ViewerError(f"choose one of --coeffs, --blendshape, --weights (got {chosen})")
     if args.audio and not args.coeffs:
         raise ViewerError("--audio goes with --coeffs (the speech the coefficients animate)")
+    if args.html:
+        inputs = [p for p in (args.robot, args.coeffs, args.audio) if p is not None]
+        check_output(args.html, inputs, what="page")
     spec = load_spec(args.robot)
     viewer = FaceViewer(spec)
     what = "regions"
     if args.coeffs:
         from ..coefficients import read_coefficients
+        from ..viz.playback import simulate_playback
 
         sequence = read_coefficients(args.coeffs)
         layer = behaviour_from_args(args, spec)
@@ -63,10 +70,13 @@ def run(args: argparse.Namespace) -> int:
             sequence = behave_sequence(layer, sequence, samples)
         if args.audio:
             viewer.attach_audio(args.audio)
-        frames = viewer.animate(
-            sequence, side_by_side=not args.no_target, dynamics=not args.ideal,
-            source=str(args.coeffs),
+        playback = simulate_playback(
+            spec, sequence, dynamics=not args.ideal, source=str(args.coeffs),
+            **value_rule_options(args),
         )  # fmt: skip
+        for note in playback.result.notes(str(args.coeffs)):
+            print(f"note: {note}", file=sys.stderr)
+        frames = viewer.animate(sequence, side_by_side=not args.no_target, playback=playback)
         what = f"playback of {args.coeffs} ({frames} frames)"
     elif args.blendshape:
         error = viewer.show_blendshape(args.blendshape)

@@ -1,7 +1,8 @@
 """Tracking validation in simulation (the paper's Fig. 7): how well the robot follows its target.
 
-Each sequence's coefficients go through IK and the simulator (servo dynamics on by default);
-per frame and per vertex region the error is the mean distance [mm] between the decoder's
+Each sequence goes through the one offline pipeline
+(:func:`facekit.runtime.pipeline.simulate_sequence`, the same as ``facekit simulate`` and the
+viewer; servo dynamics on by default); per frame and per vertex region the error is the mean distance [mm] between the decoder's
 reference skin (what the robot should show) and the simulated skin. The report gives each
 region's median, mean and 95th percentile over all frames, as JSON and as a violin plot.
 """
@@ -9,7 +10,6 @@ region's median, mean and 95th percentile over all frames, as JSON and as a viol
 from __future__ import annotations
 
 import json
-import math
 import os
 from collections.abc import Iterable, Mapping
 from dataclasses import dataclass, field
@@ -20,17 +20,19 @@ import numpy as np
 from numpy.typing import NDArray
 
 from ..arkit import VERTEX_REGIONS
+from ..atomic import atomic_write
+from ..coefficients import CoefficientSequence
 from ..errors import OutputError, RuntimeLayerError
 from ..spec.model import RobotSpec
-from .decoder import RobotDecoder, as_coefficients
+from .decoder import RobotDecoder
 from .ik import build_ik
-from .safety import COEFFICIENT_TOLERANCE, check_coefficients
-from .simulator import Simulator
+from .pipeline import PipelineOptions, SimulationResult, simulate_sequence, skin_chunks
 
 FloatArray = NDArray[np.float64]
 
-#: Frames decoded and simulated at once (bounds memory for long sequences).
-CHUNK_FRAMES = 256
+#: One sequence as :func:`validate_tracking` takes it: a sequence (any rate) or a (T, 51)
+#: array at the control rate.
+SequenceInput = CoefficientSequence | FloatArray
 
 
 @dataclass(frozen=True)
@@ -77,10 +79,15 @@ class TrackingReport:
         }
 
     def to_json(self, path: str | os.PathLike[str]) -> Path:
-        """Write :meth:`summary` as JSON (atomically)."""
+        """Write :meth:`summary` as JSON (:func:`facekit.atomic.atomic_write`)."""
         destination = Path(path)
         text = json.dumps(self.summary(), indent=2) + "\n"
-        return _write_atomically(destination, text.encode("utf-8"))
+        try:
+            with atomic_write(destination) as stream:
+                stream.write(text)
+        except OSError as error:
+            raise OutputError(f"{destination}: cannot be written ({error.strerror})") from None
+        return destination
 
     def plot_violin(self, path: str | os.PathLike[str], title: str | None = None) -> Path:
         """Violin plot of the per-frame errors per region (Fig. 7 style) as PNG."""
@@ -95,28 +102,12 @@ class TrackingReport:
         )
 
 
-def _write_atomically(destination: Path, data: bytes) -> Path:
-    folder = destination.parent if str(destination.parent) else Path(".")
-    if not folder.is_dir():
-        raise OutputError(f"{destination}: folder {folder} does not exist")
-    temporary = folder / f".{destination.name}.part"
-    try:
-        temporary.write_bytes(data)
-        os.replace(temporary, destination)
-    except OSError as error:
-        temporary.unlink(missing_ok=True)
-        raise OutputError(f"{destination}: cannot be written ({error.strerror})") from None
-    return destination
-
-
 def _named_sequences(
-    sequences: Any, rate_hz: float
-) -> list[tuple[str, FloatArray, FloatArray | None]]:
-    """(name, (T, 51) coefficients at ``rate_hz``, head pose or None) for each sequence."""
-    from ..coefficients import CoefficientSequence, resample
-
+    sequences: SequenceInput | Mapping[str, SequenceInput] | Iterable[SequenceInput],
+) -> list[tuple[str, SequenceInput]]:
+    """(name, sequence) for each of the sequences given."""
     if isinstance(sequences, Mapping):
-        items = list(sequences.items())
+        items = [(str(name), s) for name, s in sequences.items()]
     elif isinstance(sequences, (CoefficientSequence, np.ndarray)):
         items = [("sequence 0", sequences)]
     elif isinstance(sequences, Iterable):
@@ -126,63 +117,40 @@ def _named_sequences(
             "sequences must be CoefficientSequences or (T, 51) arrays (a list, a dict by name, "
             f"or one), got {type(sequences).__name__}"
         )
-    out = []
-    for name, sequence in items:
-        if isinstance(sequence, CoefficientSequence):
-            if abs(sequence.rate_hz - rate_hz) > 1e-9:
-                sequence = resample(sequence, rate_hz)
-            out.append((str(name), sequence.values, sequence.head_pose))
-        else:
-            values = as_coefficients(sequence, what=f"sequence {name!r}")
-            out.append((str(name), np.atleast_2d(values), None))
-    if not out:
+    if not items:
         raise RuntimeLayerError("validate_tracking needs at least one sequence")
-    return out
+    return [
+        (name, s if isinstance(s, CoefficientSequence) else np.atleast_2d(np.asarray(s, float)))
+        for name, s in items
+    ]
 
 
-def validate_tracking(
-    spec: RobotSpec,
-    sequences: Any,
-    dynamics: bool = True,
-    *,
-    region_weights: dict[str, float] | None = None,
-    clip: bool = False,
+def tracking_from_results(
+    spec: RobotSpec, results: Mapping[str, SimulationResult]
 ) -> TrackingReport:
-    """Run sequences through IK and the simulator and measure the tracking error per region.
+    """The tracking report of sequences already run through the offline pipeline.
 
     Args:
-        spec: the robot.
-        sequences: a :class:`facekit.coefficients.CoefficientSequence` or a (T, 51) array at
-            the control rate, or a list of them, or a dict name -> one of them. Sequences at
-            other rates are resampled to ``spec.control_rate_hz``.
-        dynamics: simulate servo dynamics (else ideal servos).
-        region_weights: passed to :func:`facekit.runtime.ik.build_ik`.
-        clip: clip out-of-range coefficients (a model's overshoot) instead of refusing them.
-
-    Returns:
-        The report; each sequence starts from the neutral pose.
+        spec: the robot they were simulated on.
+        results: name -> :func:`facekit.runtime.pipeline.simulate_sequence`'s result, all with
+            the same ``dynamics``.
 
     Raises:
-        SafetyError: out-of-range coefficients without ``clip``.
+        RuntimeLayerError: no results, or results with and without servo dynamics.
     """
-    named = _named_sequences(sequences, spec.control_rate_hz)
+    if not results:
+        raise RuntimeLayerError("a tracking report needs at least one simulated sequence")
+    dynamics = {r.dynamics for r in results.values()}
+    if len(dynamics) != 1:
+        raise RuntimeLayerError("the sequences were simulated with and without servo dynamics")
     decoder = RobotDecoder(spec)
-    ik = build_ik(spec, region_weights=region_weights)
-    simulator = Simulator(spec, dynamics=dynamics)
     present = [r for r in VERTEX_REGIONS if np.any(spec.vertex_regions == r)]
     masks = {r: spec.vertex_regions == r for r in present}
     errors: dict[str, list[FloatArray]] = {r: [] for r in present}
-    tolerance = math.inf if clip else COEFFICIENT_TOLERANCE
-    for _, values, head in named:
-        coefficients = check_coefficients(values, tolerance=tolerance)
-        ik.reset()
-        simulator.reset()
-        for start in range(0, len(coefficients), CHUNK_FRAMES):
-            part = slice(start, start + CHUNK_FRAMES)
-            commands = ik.solve_batch(coefficients[part], None if head is None else head[part])
-            skin = simulator.run(commands, with_skin=True).skin
-            assert skin is not None
-            distance = np.linalg.norm(skin - decoder.decode(coefficients[part]), axis=2) * 1e3
+    for result in results.values():
+        values = result.sequence.values
+        for part, skin in skin_chunks(spec, result):
+            distance = np.linalg.norm(skin - decoder.decode(values[part]), axis=2) * 1e3
             for region, mask in masks.items():
                 errors[region].append(distance[:, mask].mean(axis=1))
     per_frame = {r: np.concatenate(errors[r]) for r in present}
@@ -196,12 +164,51 @@ def validate_tracking(
         )
         for r, e in per_frame.items()
     }
+    with_dynamics = dynamics.pop()
     return TrackingReport(
         robot=spec.name,
-        dynamics=bool(dynamics),
-        sequences=tuple(n for n, _, _ in named),
-        frames=tuple(len(v) for _, v, _ in named),
+        dynamics=with_dynamics,
+        sequences=tuple(results),
+        frames=tuple(r.num_frames for r in results.values()),
         regions=regions,
         errors_mm=per_frame,
-        servo_model=dict(vars(spec.servo_model)) if dynamics else {},
+        servo_model=dict(vars(spec.servo_model)) if with_dynamics else {},
     )
+
+
+def validate_tracking(
+    spec: RobotSpec,
+    sequences: SequenceInput | Mapping[str, SequenceInput] | Iterable[SequenceInput],
+    dynamics: bool = True,
+    *,
+    region_weights: dict[str, float] | None = None,
+    clip: bool = False,
+    strict: bool = False,
+) -> TrackingReport:
+    """Run sequences through the offline pipeline and measure the tracking error per region.
+
+    Args:
+        spec: the robot.
+        sequences: a :class:`facekit.coefficients.CoefficientSequence` (any rate) or a
+            (T, 51) array at the control rate, or a list of them, or a dict name -> one of them.
+        dynamics: simulate servo dynamics (else ideal servos).
+        region_weights: passed to :func:`facekit.runtime.ik.build_ik`.
+        clip: clip every out-of-range coefficient (the value rule's ``--clip``).
+        strict: refuse any coefficient outside [0, 1].
+
+    Returns:
+        The report; each sequence starts from the neutral pose.
+
+    Raises:
+        SafetyError: coefficients the value rule refuses.
+    """
+    named = _named_sequences(sequences)
+    options = PipelineOptions(
+        dynamics=dynamics, clip=clip, strict=strict, region_weights=region_weights
+    )
+    ik = build_ik(spec, region_weights=region_weights)
+    results = {
+        name: simulate_sequence(spec, sequence, options, source=name, ik=ik)
+        for name, sequence in named
+    }
+    return tracking_from_results(spec, results)

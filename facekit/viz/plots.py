@@ -12,24 +12,19 @@ from typing import Any
 
 import numpy as np
 
+from ..atomic import atomic_path
 from ..errors import OutputError
 
 
 def save_figure(figure: Any, path: str | os.PathLike[str]) -> Path:
-    """Write a matplotlib figure as PNG atomically (temporary file, then rename) and close it."""
+    """Write a matplotlib figure as PNG atomically (:func:`facekit.atomic.atomic_path`), close it."""
     import matplotlib.pyplot as plt
 
     destination = Path(path)
-    folder = destination.parent if str(destination.parent) else Path(".")
-    if not folder.is_dir():
-        plt.close(figure)
-        raise OutputError(f"{destination}: folder {folder} does not exist")
-    temporary = folder / f".{destination.name}.part.png"
     try:
-        figure.savefig(temporary, format="png")
-        os.replace(temporary, destination)
+        with atomic_path(destination, suffix=".png") as temporary:
+            figure.savefig(temporary, format="png")
     except OSError as error:
-        temporary.unlink(missing_ok=True)
         raise OutputError(f"{destination}: cannot be written ({error.strerror})") from None
     finally:
         plt.close(figure)

@@ -12,8 +12,8 @@ subject's left, which therefore appears on the image's right.
 
 from __future__ import annotations
 
+import math
 import os
-import tempfile
 import time as clock
 from collections.abc import Callable, Iterator
 from pathlib import Path
@@ -22,9 +22,11 @@ from typing import Any, NamedTuple
 import numpy as np
 from numpy.typing import NDArray
 
+from ..atomic import atomic_path
+from ..coefficients import CoefficientSequence
 from ..errors import OutputError, RuntimeLayerError
 from ..spec.model import RobotSpec
-from .playback import SimulatedPlayback, frame_times, simulate_playback
+from .playback import MAX_FPS, SimulatedPlayback, frame_times, simulate_playback
 
 FloatArray = NDArray[np.float64]
 
@@ -33,6 +35,10 @@ VIDEO_FPS = 25.0
 
 #: Default image size [px] of one face; even, and a multiple of 16 for H.264 macro blocks.
 DEFAULT_SIZE = 512
+
+#: Image sizes [px] a render accepts (the largest, 4K video's height: a frame's z-buffer and
+#: RGBA image stay below ~100 MB).
+SIZE_RANGE_PX = (64, 2160)
 
 #: Skin albedo (linear RGB 0..1), the colour seen through the mouth, and the background.
 SKIN_RGB = (0.86, 0.70, 0.60)
@@ -225,6 +231,8 @@ class RenderReport(NamedTuple):
         audio: the muxed audio file, or None.
         seconds_simulate: wall time of IK and simulation [s].
         seconds_render: wall time of rasterising and encoding [s].
+        notes: what the value rule clipped and which channels the robot ignored, one line
+            each (see :meth:`facekit.runtime.pipeline.SimulationResult.notes`).
     """
 
     path: Path
@@ -235,6 +243,7 @@ class RenderReport(NamedTuple):
     audio: Path | None
     seconds_simulate: float
     seconds_render: float
+    notes: tuple[str, ...] = ()
 
 
 def _check_audio(audio: str | os.PathLike[str] | None) -> Path | None:
@@ -245,24 +254,6 @@ def _check_audio(audio: str | os.PathLike[str] | None) -> Path | None:
     return audio_info(Path(audio)).path  # raises SpeechError naming a missing or unreadable file
 
 
-def _umask() -> int:
-    mask = os.umask(0o022)
-    os.umask(mask)
-    return mask
-
-
-def _temporary_beside(destination: Path) -> Path:
-    folder = destination.parent if str(destination.parent) else Path(".")
-    if not folder.is_dir():
-        raise OutputError(f"{destination}: folder {folder} does not exist")
-    try:
-        handle, name = tempfile.mkstemp(prefix=f".{destination.name}.", suffix=".part", dir=folder)
-    except OSError as error:
-        raise OutputError(f"{destination}: cannot write in {folder} ({error.strerror})") from None
-    os.close(handle)
-    return Path(name)
-
-
 def encode_mp4(
     frames: Iterator[NDArray[np.uint8]],
     path: str | os.PathLike[str],
@@ -270,7 +261,8 @@ def encode_mp4(
     fps: float = VIDEO_FPS,
     audio: str | os.PathLike[str] | None = None,
 ) -> Path:
-    """Encode RGB frames (and optionally audio) to an MP4, atomically.
+    """Encode RGB frames (and optionally audio) to an MP4, atomically
+    (:func:`facekit.atomic.atomic_path`).
 
     Args:
         frames: (height, width, 4) uint8 RGBA images (alpha ignored).
@@ -280,38 +272,35 @@ def encode_mp4(
         audio: optional audio file muxed in as AAC.
 
     Raises:
-        OutputError: the folder is missing or ffmpeg fails; nothing is left under ``path``.
+        OutputError: the folder cannot be written or ffmpeg fails; nothing is left under
+            ``path``.
         SpeechError: the audio file is missing or unreadable.
     """
     import imageio_ffmpeg
 
     destination = Path(path)
     audio_path = _check_audio(audio)
-    temporary = _temporary_beside(destination)
     output = ["-f", "mp4", "-movflags", "+faststart", "-preset", "veryfast"]
-    writer = imageio_ffmpeg.write_frames(
-        str(temporary), size, pix_fmt_in="rgba", fps=fps, codec="libx264", quality=None, bitrate=None,
-        macro_block_size=16, ffmpeg_log_level="error", output_params=output,
-        audio_path=None if audio_path is None else str(audio_path),
-        audio_codec=None if audio_path is None else "aac",
-    )  # fmt: skip
-    try:
-        writer.send(None)
-        for frame in frames:
-            writer.send(np.ascontiguousarray(frame))
-        writer.close()
-        os.chmod(temporary, 0o666 & ~_umask())  # mkstemp made it private; a video is not
-        os.replace(temporary, destination)
-    except (OSError, RuntimeError) as error:
-        writer.close()
-        temporary.unlink(missing_ok=True)
-        raise OutputError(f"{destination}: ffmpeg could not write the video ({error})") from None
-    except BaseException:
-        writer.close()
-        temporary.unlink(missing_ok=True)
-        raise
-    finally:
-        temporary.unlink(missing_ok=True)
+    with atomic_path(destination, suffix=".mp4") as temporary:
+        writer = imageio_ffmpeg.write_frames(
+            str(temporary), size, pix_fmt_in="rgba", fps=fps, codec="libx264", quality=None,
+            bitrate=None, macro_block_size=16, ffmpeg_log_level="error", output_params=output,
+            audio_path=None if audio_path is None else str(audio_path),
+            audio_codec=None if audio_path is None else "aac",
+        )  # fmt: skip
+        try:
+            writer.send(None)
+            for frame in frames:
+                writer.send(np.ascontiguousarray(frame))
+            writer.close()
+        except (OSError, RuntimeError) as error:
+            writer.close()
+            raise OutputError(
+                f"{destination}: ffmpeg could not write the video ({error})"
+            ) from None
+        except BaseException:
+            writer.close()
+            raise
     return destination
 
 
@@ -374,9 +363,25 @@ def playback_frames(
     return generate(), len(times), (width, size)
 
 
+def check_video_format(size: int, fps: float) -> None:
+    """Refuse an image size or frame rate a render cannot produce (before any work).
+
+    Raises:
+        RuntimeLayerError: ``size`` is not a multiple of 16 in :data:`SIZE_RANGE_PX`, or
+            ``fps`` is not in (0, :data:`facekit.viz.playback.MAX_FPS`].
+    """
+    low, high = SIZE_RANGE_PX
+    if not (isinstance(size, int) and size % 16 == 0 and low <= size <= high):
+        raise RuntimeLayerError(
+            f"size must be a multiple of 16 px in [{low}, {high}] (the image height), got {size!r}"
+        )
+    if not (isinstance(fps, (int, float)) and math.isfinite(fps) and 0 < fps <= MAX_FPS):
+        raise RuntimeLayerError(f"fps must be a number in (0, {MAX_FPS:g}] frames/s, got {fps!r}")
+
+
 def render_video(
     spec: RobotSpec,
-    coefficients: Any,
+    coefficients: CoefficientSequence | FloatArray,
     path: str | os.PathLike[str],
     *,
     audio: str | os.PathLike[str] | None = None,
@@ -384,6 +389,8 @@ def render_video(
     size: int = DEFAULT_SIZE,
     side_by_side: bool = False,
     dynamics: bool = True,
+    clip: bool = False,
+    strict: bool = False,
     progress: bool = True,
     source: str = "the coefficients",
     playback: SimulatedPlayback | None = None,
@@ -396,27 +403,32 @@ def render_video(
             the spec's control rate.
         path: destination MP4 (written atomically).
         audio: optional speech file muxed in.
-        fps: video frame rate [Hz].
-        size: image height (and width per face) [px].
+        fps: video frame rate [Hz], in (0, :data:`facekit.viz.playback.MAX_FPS`].
+        size: image height (and width per face) [px], a multiple of 16 in
+            :data:`SIZE_RANGE_PX`.
         side_by_side: also draw the rig's target face (left).
         dynamics: simulate servo dynamics.
+        clip: clip every out-of-range coefficient (the value rule's ``--clip``).
+        strict: refuse any coefficient outside [0, 1] (``--strict``).
         progress: show a tqdm progress bar on stderr.
         source: the coefficients' origin, for error messages.
         playback: an already simulated playback of ``coefficients`` (skips the simulation).
 
     Raises:
-        RuntimeLayerError: coefficients for another blendshape set.
+        RuntimeLayerError: a bad size or frame rate, or a single frame.
+        SafetyError: coefficients the value rule refuses.
         SpeechError: missing or unreadable audio.
         OutputError: the MP4 cannot be written.
     """
     from tqdm import tqdm
 
-    if size % 16 or size < 64:
-        raise OutputError(f"size must be a multiple of 16 of at least 64 px, got {size}")
+    check_video_format(size, fps)
     _check_audio(audio)
     started = clock.perf_counter()
     if playback is None:
-        playback = simulate_playback(spec, coefficients, dynamics=dynamics, source=source)
+        playback = simulate_playback(
+            spec, coefficients, dynamics=dynamics, clip=clip, strict=strict, source=source
+        )
     if len(playback.time) < 2:
         raise RuntimeLayerError(f"{source} has a single frame; a video needs at least two")
     simulated = clock.perf_counter()
@@ -430,4 +442,5 @@ def render_video(
     return RenderReport(
         written, count, float(fps), dimensions[0], dimensions[1],
         None if audio is None else Path(audio), simulated - started, finished - simulated,
+        tuple(playback.result.notes(source)),
     )  # fmt: skip

@@ -29,7 +29,7 @@ import html
 import os
 from collections.abc import Mapping
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 from numpy.typing import NDArray
@@ -37,6 +37,10 @@ from numpy.typing import NDArray
 from ..arkit import VERTEX_REGIONS
 from ..errors import OutputError, RuntimeLayerError, ViewerError
 from ..spec.model import RobotSpec
+
+if TYPE_CHECKING:  # the viewer's page imports stay light; playback pulls in the runtime
+    from ..coefficients import CoefficientSequence
+    from .playback import SimulatedPlayback
 
 FloatArray = NDArray[np.float64]
 
@@ -435,12 +439,14 @@ class FaceViewer:
     # -- playback -----------------------------------------------------------------------------
     def animate(
         self,
-        coefficients: Any,
+        coefficients: CoefficientSequence | FloatArray | None,
         *,
         side_by_side: bool = True,
         dynamics: bool = True,
+        clip: bool = False,
+        strict: bool = False,
         max_frames: int = MAX_ANIMATION_FRAMES,
-        playback: Any = None,
+        playback: SimulatedPlayback | None = None,
         source: str = "the coefficients",
     ) -> int:
         """Play a coefficient sequence on the simulated robot (IK + servo simulator).
@@ -451,6 +457,8 @@ class FaceViewer:
             side_by_side: the rig's target face beside the robot's (target on the viewer's
                 left).
             dynamics: simulate servo dynamics.
+            clip: clip every out-of-range coefficient (the value rule's ``--clip``).
+            strict: refuse any coefficient outside [0, 1] (``--strict``).
             max_frames: frames the page holds at most (longer playbacks are subsampled).
             playback: an already simulated :class:`facekit.viz.playback.SimulatedPlayback`.
             source: where the coefficients came from, for error messages.
@@ -459,7 +467,8 @@ class FaceViewer:
             The number of animation frames in the scene.
 
         Raises:
-            RuntimeLayerError: coefficients for blendshapes the robot lacks.
+            SafetyError: coefficients the value rule refuses.
+            RuntimeLayerError: a bad shape, or neither coefficients nor a playback.
         """
         from meshcat.animation import Animation, AnimationClip
 
@@ -468,7 +477,12 @@ class FaceViewer:
         if max_frames < 2:
             raise RuntimeLayerError(f"max_frames must be at least 2, got {max_frames}")
         if playback is None:
-            playback = simulate_playback(self.spec, coefficients, dynamics=dynamics, source=source)
+            if coefficients is None:
+                raise RuntimeLayerError("animate needs coefficients or a simulated playback")
+            playback = simulate_playback(
+                self.spec, coefficients, dynamics=dynamics, clip=clip, strict=strict,
+                source=source,
+            )  # fmt: skip
         count = len(playback.time)
         step = max(1, int(np.ceil(count / max_frames)))
         rows = np.arange(0, count, step)
@@ -489,13 +503,13 @@ class FaceViewer:
             )  # fmt: skip
             node[label].set_transform(_translation([offset, 0.0, 0.0]))
             # One morph target per frame: frame k's weight rises 0 -> 1 -> 0 around key k.
-            clip = AnimationClip(fps=fps)
+            motion = AnimationClip(fps=fps)
             for k in range(len(rows)):
                 track = f"morphTargetInfluences[{k}]"
                 for frame, value in ((k - 1, 0.0), (k, 1.0), (k + 1, 0.0)):
                     if 0 <= frame <= last:
-                        clip.set_property(frame, track, "number", value)
-            animation.clips[node[label].path.append("<object>")] = clip
+                        motion.set_property(frame, track, "number", value)
+            animation.clips[node[label].path.append("<object>")] = motion
         self.vis.set_animation(animation, play=True, repetitions=1)
         self.frame_camera(2.0 + SIDE_GAP if side_by_side else 1.0)
         return len(rows)
@@ -526,17 +540,14 @@ class FaceViewer:
         return self.recorder.get_scene()
 
     def save_html(self, path: str | os.PathLike[str]) -> Path:
-        """Write :meth:`static_html` atomically (temporary file, then rename)."""
+        """Write :meth:`static_html` atomically (:func:`facekit.atomic.atomic_write`)."""
+        from ..atomic import atomic_write
+
         destination = Path(path)
-        folder = destination.parent if str(destination.parent) else Path(".")
-        if not folder.is_dir():
-            raise OutputError(f"{destination}: folder {folder} does not exist")
-        temporary = folder / f".{destination.name}.part"
         try:
-            temporary.write_text(self.static_html(), encoding="utf-8")
-            os.replace(temporary, destination)
+            with atomic_write(destination) as stream:
+                stream.write(self.static_html())
         except OSError as error:
-            temporary.unlink(missing_ok=True)
             raise OutputError(f"{destination}: cannot be written ({error.strerror})") from None
         return destination
 
