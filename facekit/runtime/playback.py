@@ -28,7 +28,7 @@ from typing import Any, NamedTuple, Protocol
 import numpy as np
 from numpy.typing import NDArray
 
-from ..coefficients import CoefficientSequence, resample
+from ..coefficients import CoefficientSequence, to_rate
 from ..errors import RuntimeLayerError, SpeechError
 from ..io.backends import BackendStatus, ServoBackend, ServoFrame
 from ..spec.model import RobotSpec
@@ -231,7 +231,8 @@ class Player:
     def play(
         self, sequence: CoefficientSequence, *, audio: AudioOutput | None = None
     ) -> PlaybackReport:
-        """Play a whole sequence (any frame rate; resampled to the control rate by time).
+        """Play a whole sequence (any frame rate; brought to the control rate by
+        :func:`facekit.coefficients.to_rate`, the rule every consumer follows).
 
         The audio, if given, starts with playback time 0 of the sequence (its first frame is
         shown at ``sequence.time[0]`` seconds after the audio starts).
@@ -239,7 +240,7 @@ class Player:
         Raises:
             SafetyError: a coefficient is NaN or out of range (checked before anything moves).
         """
-        frames = resample(sequence, self.spec.control_rate_hz)
+        frames = to_rate(sequence, self.spec.control_rate_hz)  # the one resampling rule
         values = self.guard.check_coefficients(frames.values)
         head = frames.head_pose
         times = frames.time
