@@ -8,12 +8,16 @@ from __future__ import annotations
 import os
 from collections.abc import Mapping, Sequence
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
 from ..atomic import atomic_path
 from ..errors import OutputError
+
+if TYPE_CHECKING:
+    from ..coefficients import CoefficientSequence
+    from ..spec.model import RobotSpec
 
 
 def save_figure(figure: Any, path: str | os.PathLike[str]) -> Path:
@@ -109,7 +113,7 @@ def _agg_pyplot() -> Any:
 
 
 def coefficient_timeline_plot(
-    sequence: Any,
+    sequence: CoefficientSequence,
     path: str | os.PathLike[str],
     waveform: tuple[np.ndarray, float] | None = None,
     names: Sequence[str] | None = None,
@@ -189,7 +193,7 @@ def coefficient_timeline_plot(
 def actuator_trace_plot(
     time: np.ndarray,
     commands: np.ndarray,
-    spec: Any,
+    spec: RobotSpec,
     path: str | os.PathLike[str],
     servo_commands: np.ndarray | None = None,
     title: str | None = None,
