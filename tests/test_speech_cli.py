@@ -57,6 +57,10 @@ def test_animate_errors_are_clean(tmp_path: Path, capsys: pytest.CaptureFixture[
     assert main(["animate", str(wav), "-o", str(tmp_path / "taken")]) == 1  # a folder
     # a missing folder is made (facekit.atomic's rule)
     assert main(["animate", str(wav), "-o", str(tmp_path / "nodir" / "o.csv")]) == 0
+    before = wav.read_bytes()
+    capsys.readouterr()
+    assert main(["animate", str(wav), "-o", str(wav)]) == 1  # the output would be the input
+    assert "is also an input" in capsys.readouterr().err and wav.read_bytes() == before
 
 
 def test_animate_phoneme_timings(tmp_path: Path) -> None:
