@@ -101,3 +101,228 @@ def build_tiny_spec():  # type: ignore[no-untyped-def]
 def tiny_spec():  # type: ignore[no-untyped-def]
     """A small complete :class:`facekit.spec.RobotSpec` (see :func:`build_tiny_spec`)."""
     return build_tiny_spec()
+
+
+# --- the default face, designed once per run ------------------------------------------------
+
+
+@pytest.fixture(scope="session")
+def default_face():  # type: ignore[no-untyped-def]
+    """The default face rig (:func:`facekit.rig.load_default_face`), loaded once per run."""
+    from facekit.rig import load_default_face
+
+    return load_default_face()
+
+
+@pytest.fixture(scope="session")
+def default_draft_design(default_face):  # type: ignore[no-untyped-def]
+    """The default face designed with :meth:`DesignOptions.draft`, once per run (~30 s).
+
+    Tests that only read the result share it; it must not be modified (the arrays are
+    read-only and the dataclasses frozen).
+    """
+    from facekit.design.optimise import DesignOptions, design_robot
+
+    return design_robot(default_face, DesignOptions.draft(), name="default_face")
+
+
+def _same_draft_design(rig, options, layout, default_face) -> bool:  # type: ignore[no-untyped-def]
+    import dataclasses
+
+    import numpy as np
+
+    from facekit.design.optimise import REGION_EMPHASIS, DesignOptions
+
+    if layout is not None or not isinstance(options, DesignOptions):
+        return False
+    emphasis = options.region_emphasis if options.region_emphasis is not None else REGION_EMPHASIS
+    if dataclasses.replace(options, region_emphasis=dict(emphasis)) != dataclasses.replace(
+        DesignOptions.draft(), region_emphasis=dict(REGION_EMPHASIS)
+    ):
+        return False
+    return (
+        rig.blendshape_names == default_face.blendshape_names
+        and np.array_equal(rig.neutral, default_face.neutral)
+        and np.array_equal(rig.faces, default_face.faces)
+        and np.array_equal(rig.displacements, default_face.displacements)
+        and np.array_equal(rig.vertex_regions, default_face.vertex_regions)
+    )
+
+
+@pytest.fixture()
+def reuse_default_design(monkeypatch, default_face, default_draft_design):  # type: ignore[no-untyped-def]
+    """Let commands that design the default face with the draft settings reuse the session's
+    design instead of optimising again (about 15-30 s each).
+
+    The design is deterministic (``test_optimise.py::test_deterministic``), so the command
+    sees exactly what it would have computed; any other rig, option or layout is designed for
+    real. Returns the list of design names served from the cache.
+    """
+    import dataclasses
+
+    from facekit.design import optimise
+
+    real = optimise.design_robot
+    served: list[str | None] = []
+
+    def design_robot(rig, options=None, layout=None, name=None, progress=None):  # type: ignore[no-untyped-def]
+        if not _same_draft_design(rig, options, layout, default_face):
+            return real(rig, options, layout, name=name, progress=progress)
+        served.append(name)
+        spec = dataclasses.replace(default_draft_design.spec, name=name or "robot")
+        return dataclasses.replace(default_draft_design, spec=spec)
+
+    monkeypatch.setattr(optimise, "design_robot", design_robot)
+    return served
+
+
+# --- processes a test starts: always ended, even when the test fails ------------------------
+
+
+@pytest.fixture(scope="session")
+def fk_device_executable(tmp_path_factory: pytest.TempPathFactory) -> Path:
+    """The fake board's executable (``firmware/host/fk_device.c``), compiled once per run."""
+    import shutil
+
+    from facekit.io.fake_device import build_fake_device
+
+    if shutil.which("gcc") is None:
+        pytest.skip("gcc is not installed")
+    return build_fake_device(tmp_path_factory.mktemp("fk_device"))
+
+
+@pytest.fixture()
+def fake_device(request: pytest.FixtureRequest):  # type: ignore[no-untyped-def]
+    """Factory ``fake_device(folder, **options) -> FakeDevice`` (not started).
+
+    Every device made is unplugged (:meth:`FakeDevice.vanish`: its process ended, its pty
+    closed) when the test ends, passed or failed, so no ``fk_device`` process outlives it.
+    Firmware devices use the session's compiled executable unless ``executable`` is given.
+    """
+    import shutil
+
+    from facekit.io.fake_device import FakeDevice
+
+    made: list[FakeDevice] = []
+
+    def make(folder: Path, **options: object) -> FakeDevice:
+        firmware = options.get("behaviour", "firmware") == "firmware"
+        if "executable" not in options and (firmware or shutil.which("gcc")):
+            # also for a device that may become() the firmware later
+            options["executable"] = request.getfixturevalue("fk_device_executable")
+        device = FakeDevice(folder, **options)  # type: ignore[arg-type]
+        made.append(device)
+        return device
+
+    yield make
+    for device in made:
+        device.vanish()
+
+
+class PtySession:
+    """A command whose stdin, stdout and stderr are a pseudo-terminal.
+
+    :meth:`expect` waits for a marker in the output and fails the test (with the output so
+    far) if it does not come in time or the command exits first.
+    """
+
+    def __init__(self, argv: list[str], **popen: object) -> None:
+        import os
+        import subprocess
+
+        master, slave = os.openpty()
+        self.master = master
+        self.process = subprocess.Popen(
+            argv, stdin=slave, stdout=slave, stderr=slave, close_fds=True, **popen  # type: ignore[call-overload]
+        )  # fmt: skip
+        os.close(slave)
+        self.output = b""
+
+    def read(self, timeout: float = 0.05) -> bytes | None:
+        """Read what the command wrote within ``timeout`` s (b"" if nothing); None once the
+        pty has closed (the command ended)."""
+        import os
+        import select
+
+        if not select.select([self.master], [], [], timeout)[0]:
+            return b""
+        try:
+            data = os.read(self.master, 4096)
+        except OSError:  # the command ended and the pty closed
+            return None
+        if not data:
+            return None
+        self.output += data
+        return data
+
+    def expect(self, marker: bytes, timeout: float = 60.0) -> None:
+        """Wait until ``marker`` is in the output; fail the test after ``timeout`` s."""
+        import time
+
+        deadline = time.monotonic() + timeout
+        while marker not in self.output:
+            if time.monotonic() > deadline:
+                pytest.fail(f"no {marker!r} within {timeout} s; output:\n{self.text}")
+            if self.read() is None and marker not in self.output:
+                pytest.fail(f"the command ended before {marker!r}; output:\n{self.text}")
+
+    def send(self, data: bytes) -> None:
+        import os
+
+        os.write(self.master, data)
+
+    def wait(self, timeout: float = 30.0) -> int:
+        """Wait for the command's exit status, reading its output meanwhile."""
+        import subprocess
+        import time
+
+        deadline = time.monotonic() + timeout
+        while self.process.poll() is None:
+            if time.monotonic() > deadline:
+                raise subprocess.TimeoutExpired(self.process.args, timeout, self.output)
+            self.read()
+        while self.read(0.0):
+            pass
+        return self.process.returncode
+
+    @property
+    def text(self) -> str:
+        return self.output.decode(errors="replace")
+
+    def close(self) -> None:
+        import contextlib
+        import os
+
+        if self.process.poll() is None:
+            self.process.kill()
+        self.process.wait()
+        with contextlib.suppress(OSError):
+            os.close(self.master)
+
+
+@pytest.fixture()
+def pty_session():  # type: ignore[no-untyped-def]
+    """Factory ``pty_session(argv) -> PtySession``; each is killed and closed at the end."""
+    sessions: list[PtySession] = []
+
+    def start(argv: list[str], **popen: object) -> PtySession:
+        session = PtySession(argv, **popen)
+        sessions.append(session)
+        return session
+
+    yield start
+    for session in sessions:
+        session.close()
+
+
+#: Runs ``facekit`` in a fresh interpreter: ``[sys.executable, "-c", FACEKIT_CODE, *args]``.
+FACEKIT_CODE = "import sys; from facekit.cli import main; sys.exit(main(sys.argv[1:]))"
+
+
+@pytest.fixture()
+def facekit_on_pty(pty_session):  # type: ignore[no-untyped-def]
+    """Factory ``facekit_on_pty(args) -> PtySession``: ``facekit ARGS`` in a fresh interpreter
+    on a terminal (killed and closed at the end of the test)."""
+    import sys
+
+    return lambda args: pty_session([sys.executable, "-c", FACEKIT_CODE, *map(str, args)])

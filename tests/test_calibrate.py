@@ -115,11 +115,11 @@ def test_cli_needs_port_or_sim(robot: Path, capsys) -> None:  # type: ignore[no-
 
 
 @pytest.mark.skipif(shutil.which("gcc") is None, reason="gcc is not installed")
-def test_cli_on_the_fake_board(robot: Path, tmp_path: Path, monkeypatch, tiny_spec) -> None:  # type: ignore[no-untyped-def]
-    from facekit.io.fake_device import FakeDevice
-
+def test_cli_on_the_fake_board(
+    robot: Path, tmp_path: Path, monkeypatch, tiny_spec, fake_device
+) -> None:  # type: ignore[no-untyped-def]
     monkeypatch.setattr("sys.stdin", io.StringIO("+ 80\n+ 80\n+ 80\n+ 20\nmax\nsave\n"))
-    with FakeDevice(tmp_path / "dev") as device:
+    with fake_device(tmp_path / "dev") as device:
         args = ["calibrate", "--robot", str(robot), "--port", device.port, "--channel", "16"]
         assert main([*args, "--script", "-"]) == 0
     received = device.log().received[:, 16]
@@ -129,42 +129,15 @@ def test_cli_on_the_fake_board(robot: Path, tmp_path: Path, monkeypatch, tiny_sp
     assert load_spec(robot).actuators[3].calibration.max_pulse_us == 1760
 
 
-def test_cli_single_keys_on_a_terminal(robot: Path) -> None:
-    import os
-    import select
-    import subprocess
-    import sys
-    import time
-
-    master, slave = os.openpty()
-    code = "import sys; from facekit.cli import main; sys.exit(main(sys.argv[1:]))"
-    process = subprocess.Popen(
-        [sys.executable, "-c", code, "calibrate", "--robot", str(robot), "--sim"],
-        stdin=slave, stdout=slave, stderr=slave, close_fds=True,
-    )  # fmt: skip
-    os.close(slave)
-    output = b""
-
-    def read_until(marker: bytes, timeout: float = 60.0) -> None:
-        nonlocal output
-        deadline = time.monotonic() + timeout
-        while marker not in output and time.monotonic() < deadline:
-            ready, _, _ = select.select([master], [], [], 0.1)
-            if ready:
-                try:
-                    output += os.read(master, 4096)
-                except OSError:
-                    break
-
-    read_until(b"keys:")  # the terminal is in key mode
+def test_cli_single_keys_on_a_terminal(robot: Path, facekit_on_pty) -> None:  # type: ignore[no-untyped-def]
+    session = facekit_on_pty(["calibrate", "--robot", robot, "--sim"])
+    session.expect(b"keys:")  # the terminal is in key mode
     for keys, answer in (
         (b"[", b"1450 us"), (b"[", b"1400 us"), (b"m", b"min = 1400"),
         (b":goto 1480\n", b"1480 us"), (b"x", b"no key 'x'"), (b"s", b"saved"), (b"q", b"bye"),
     ):  # fmt: skip
-        os.write(master, keys)
-        read_until(answer, timeout=20.0)
-        assert answer in output, output.decode(errors="replace")
-    assert process.wait(timeout=30) == 0
-    os.close(master)
+        session.send(keys)
+        session.expect(answer, timeout=20.0)
+    assert session.wait() == 0, session.text
     saved = load_spec(robot).actuators[0].calibration
     assert saved.min_pulse_us == 1400

@@ -26,17 +26,13 @@ def test_example_audio_ships_inside_the_package():
 
 
 @pytest.mark.slow
-def test_demo_writes_the_report_folder(tmp_path, monkeypatch, capsys):
+def test_demo_writes_the_report_folder(tmp_path, monkeypatch, capsys, reuse_default_design):
     import imageio_ffmpeg
     from PIL import Image
 
     from facekit.coefficients import read_coefficients
-    from facekit.design.optimise import DesignOptions
     from facekit.spec import load_spec
 
-    # The fewest rounds keep the test short; the rounds' effect is the optimiser's business.
-    fewest = DesignOptions(pose_rounds=1, command_rounds=1, gauss_newton_steps=1)
-    monkeypatch.setattr(DesignOptions, "draft", classmethod(lambda cls: fewest))
     monkeypatch.chdir(tmp_path)
     from facekit.runtime.ik import IKSolver
     from facekit.runtime.simulator import Simulator
@@ -56,6 +52,7 @@ def test_demo_writes_the_report_folder(tmp_path, monkeypatch, capsys):
     monkeypatch.setattr(IKSolver, "solve_batch", counting_solve)
     monkeypatch.setattr(Simulator, "run", counting_run)
     assert main(["demo", "--quick", "--quiet"]) == 0
+    assert reuse_default_design == ["default_face"]  # the session's draft design, not a new one
     out = tmp_path / "facekit-demo"  # the default folder, in the current folder
     printed = capsys.readouterr().out
     assert "fewer optimiser rounds" in printed and str(out.resolve()) in printed

@@ -15,10 +15,11 @@ FACE = Path(__file__).resolve().parents[1] / "meshes" / "default_face"
 
 @pytest.mark.slow
 def test_design_writes_spec_report_and_plots(
-    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+    tmp_path: Path, capsys: pytest.CaptureFixture[str], reuse_default_design: list[str]
 ) -> None:
     out = tmp_path / "designs" / "robot"
     assert main(["design", str(FACE), "--out", str(out), "--quality", "draft", "--quiet"]) == 0
+    assert reuse_default_design == ["robot"]  # the session's draft design, not a new one
     printed = capsys.readouterr().out
     assert "median mm" in printed and "overall relative error" in printed
     for name in (

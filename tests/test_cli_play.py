@@ -44,11 +44,12 @@ def test_play_to_livelink_csv(robot: Path, tmp_path: Path) -> None:
 
 
 @pytest.mark.skipif(shutil.which("gcc") is None, reason="gcc is not installed")
-def test_play_over_serial_to_fake_device(robot: Path, tmp_path: Path, tiny_spec) -> None:  # type: ignore[no-untyped-def]
-    from facekit.io.fake_device import FakeDevice
+def test_play_over_serial_to_fake_device(
+    robot: Path, tmp_path: Path, tiny_spec, fake_device
+) -> None:  # type: ignore[no-untyped-def]
     from facekit.io.protocol import channel_limits
 
-    with FakeDevice(tmp_path / "dev") as device:
+    with fake_device(tmp_path / "dev") as device:
         args = ["play", str(clip_file(tmp_path)), "--robot", str(robot), "--backend", "serial"]
         assert main([*args, "--port", device.port, "--quiet"]) == 0
     log = device.log()
@@ -103,28 +104,25 @@ def test_audio_without_sound_library(
     assert main(args) == 0
 
 
-def test_ctrl_c_in_a_real_process_ends_at_neutral(robot: Path, tmp_path: Path) -> None:
+def test_ctrl_c_in_a_real_process_ends_at_neutral(
+    robot: Path, tmp_path: Path, facekit_on_pty
+) -> None:  # type: ignore[no-untyped-def]
     import signal
-    import subprocess
-    import sys
     import time
 
     values = np.full((250, 51), 0.0)
     values[:, BLENDSHAPE_NAMES.index("jawOpen")] = 0.7  # ten seconds, mouth open
     clip = write_coefficients(tmp_path / "long.csv", CoefficientSequence.from_rate(values, 25.0))
     out = tmp_path / "twin.csv"
-    code = "import sys; from facekit.cli import main; sys.exit(main(sys.argv[1:]))"
     args = ["play", str(clip), "--robot", str(robot), "--backend", "livelink", "--out", str(out)]
-    process = subprocess.Popen([sys.executable, "-c", code, *args], stderr=subprocess.PIPE)
+    session = facekit_on_pty(args)
     deadline = time.monotonic() + 60
-    while time.monotonic() < deadline:  # wait until the mouth is open on the twin
-        if out.exists() and ",0.7," in out.read_text():
-            break
-        time.sleep(0.05)
-    process.send_signal(signal.SIGINT)
-    _, err = process.communicate(timeout=30)
-    assert process.returncode == 130, err.decode()
-    assert b"interrupted: the robot is at neutral" in err
+    while not (out.exists() and ",0.7," in out.read_text()):  # the mouth is open on the twin
+        assert time.monotonic() < deadline, f"the jaw never opened; output:\n{session.text}"
+        session.read()
+    session.process.send_signal(signal.SIGINT)
+    assert session.wait() == 130, session.text
+    assert "interrupted: the robot is at neutral" in session.text
     take = read_coefficients(out)
     jaw = take.channel("jawOpen")
     assert jaw.max() == pytest.approx(0.7) and len(jaw) < 250
@@ -142,60 +140,36 @@ def test_livelink_default_output_goes_to_the_current_folder(  # type: ignore[no-
     assert (work / "clip.livelink.csv").exists()
 
 
-def test_estop_keys_on_a_terminal(robot: Path, tmp_path: Path) -> None:
-    import os
-    import select
+def test_estop_keys_on_a_terminal(robot: Path, tmp_path: Path, facekit_on_pty) -> None:  # type: ignore[no-untyped-def]
     import signal
-    import subprocess
-    import sys
     import time
 
     values = np.full((500, 51), 0.0)
     values[:, BLENDSHAPE_NAMES.index("jawOpen")] = 0.7
     clip = write_coefficients(tmp_path / "long.csv", CoefficientSequence.from_rate(values, 25.0))
     out = tmp_path / "twin.csv"
-    master, slave = os.openpty()
-    code = "import sys; from facekit.cli import main; sys.exit(main(sys.argv[1:]))"
     args = ["play", str(clip), "--robot", str(robot), "--backend", "livelink", "--out", str(out)]
-    process = subprocess.Popen(
-        [sys.executable, "-c", code, *args], stdin=slave, stdout=slave, stderr=slave
-    )
-    os.close(slave)
-    output = b""
-
-    def wait_for(marker: bytes, timeout: float = 60.0) -> None:
-        nonlocal output
-        deadline = time.monotonic() + timeout
-        while marker not in output and time.monotonic() < deadline:
-            if select.select([master], [], [], 0.05)[0]:
-                try:
-                    output += os.read(master, 4096)
-                except OSError:
-                    return
+    session = facekit_on_pty(args)
 
     def rows() -> int:
         return len(out.read_text().splitlines()) if out.exists() else 0
 
     def wait_rows(count: int) -> None:
         deadline = time.monotonic() + 30
-        while rows() < count and time.monotonic() < deadline:
-            wait_for(b"\0", timeout=0.05)
+        while rows() < count:
+            assert time.monotonic() < deadline, f"fewer than {count} rows; output:\n{session.text}"
+            session.read()
 
-    try:
-        wait_for(b"keys: space")
-        wait_rows(rows() + 15)  # ~0.6 s into the mouth-open part
-        os.write(master, b"e")
-        wait_for(b"e-stop: holding neutral")
-        wait_rows(rows() + 10)
-        os.write(master, b"r")
-        wait_for(b"e-stop released")
-        wait_rows(rows() + 20)
-        process.send_signal(signal.SIGINT)
-        assert process.wait(timeout=30) == 130
-    finally:
-        if process.poll() is None:
-            process.kill()
-        os.close(master)
+    session.expect(b"keys: space")
+    wait_rows(rows() + 15)  # ~0.6 s into the mouth-open part
+    session.send(b"e")
+    session.expect(b"e-stop: holding neutral")
+    wait_rows(rows() + 10)
+    session.send(b"r")
+    session.expect(b"e-stop released")
+    wait_rows(rows() + 20)
+    session.process.send_signal(signal.SIGINT)
+    assert session.wait() == 130, session.text
     jaw = read_coefficients(out).channel("jawOpen")
     opened = np.flatnonzero(jaw > 0.5)
     gap = np.flatnonzero(

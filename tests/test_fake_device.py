@@ -16,15 +16,10 @@ import pytest
 
 from facekit.errors import InvalidChoiceError, ServoIOError
 from facekit.io.backends import SerialBackend, ServoFrame
-from facekit.io.fake_device import FakeDevice, build_fake_device, read_device_log
+from facekit.io.fake_device import FakeDevice, read_device_log
 from facekit.io.protocol import StatusFlag, channel_limits
 
 pytestmark = pytest.mark.skipif(shutil.which("gcc") is None, reason="gcc is not installed")
-
-
-@pytest.fixture(scope="module")
-def executable(tmp_path_factory: pytest.TempPathFactory) -> Path:
-    return build_fake_device(tmp_path_factory.mktemp("fk_device"))
 
 
 def wave(spec, k: int, overshoot: float = 0.0) -> ServoFrame:  # type: ignore[no-untyped-def]
@@ -54,9 +49,9 @@ def assert_within_limits(spec, device: FakeDevice) -> None:  # type: ignore[no-u
 
 
 def test_plays_through_the_pty_and_the_device_clamps_nothing(  # type: ignore[no-untyped-def]
-    tiny_spec, tmp_path: Path, executable: Path
+    tiny_spec, tmp_path: Path, fake_device
 ) -> None:
-    with FakeDevice(tmp_path, executable=executable) as device:
+    with fake_device(tmp_path) as device:
         backend = SerialBackend(tiny_spec, device.port)
         backend.open()
         assert backend.firmware == (1, 0)
@@ -76,10 +71,10 @@ def test_plays_through_the_pty_and_the_device_clamps_nothing(  # type: ignore[no
 
 
 def test_device_vanishes_mid_run_and_comes_back(  # type: ignore[no-untyped-def]
-    tiny_spec, tmp_path: Path, executable: Path
+    tiny_spec, tmp_path: Path, fake_device
 ) -> None:
     events: list[str] = []
-    device = FakeDevice(tmp_path, executable=executable)
+    device = fake_device(tmp_path)
     device.start()
     backend = SerialBackend(
         tiny_spec, device.port, on_event=events.append, reconnect_interval_s=0.05
@@ -105,10 +100,10 @@ def test_device_vanishes_mid_run_and_comes_back(  # type: ignore[no-untyped-def]
 
 
 def test_device_replaced_by_garbage_is_reported_not_fatal(  # type: ignore[no-untyped-def]
-    tiny_spec, tmp_path: Path, executable: Path
+    tiny_spec, tmp_path: Path, fake_device
 ) -> None:
     events: list[str] = []
-    good = FakeDevice(tmp_path / "good", executable=executable)
+    good = fake_device(tmp_path / "good")
     good.start()
     backend = SerialBackend(
         tiny_spec, good.port, on_event=events.append, reconnect_interval_s=0.05, timeout_s=0.1
@@ -116,7 +111,7 @@ def test_device_replaced_by_garbage_is_reported_not_fatal(  # type: ignore[no-un
     backend.open()
     backend.send(wave(tiny_spec, 0))
     good.vanish()
-    bad = FakeDevice(tmp_path / "bad", behaviour="garbage")
+    bad = fake_device(tmp_path / "bad", behaviour="garbage")
     bad.port = good.port  # the garbage device appears where the robot was
     bad.start()
     for k in range(1, 12):
@@ -133,11 +128,13 @@ def test_device_replaced_by_garbage_is_reported_not_fatal(  # type: ignore[no-un
     assert "not facekit frames" in failures[0]
 
 
-def test_garbage_and_silent_devices_fail_to_open_with_reasons(tiny_spec, tmp_path: Path) -> None:  # type: ignore[no-untyped-def]
-    garbage = FakeDevice(tmp_path / "g", behaviour="garbage")
+def test_garbage_and_silent_devices_fail_to_open_with_reasons(
+    tiny_spec, tmp_path: Path, fake_device
+) -> None:  # type: ignore[no-untyped-def]
+    garbage = fake_device(tmp_path / "g", behaviour="garbage")
     with garbage, pytest.raises(ServoIOError, match="not facekit frames"):
         SerialBackend(tiny_spec, garbage.port, timeout_s=0.2).open()
-    silent = FakeDevice(tmp_path / "s", behaviour="silent")
+    silent = fake_device(tmp_path / "s", behaviour="silent")
     with silent, pytest.raises(ServoIOError, match="is the facekit firmware flashed"):
         SerialBackend(tiny_spec, silent.port, timeout_s=0.2).open()
     with pytest.raises(InvalidChoiceError, match="firmware, garbage, silent"):
@@ -145,9 +142,9 @@ def test_garbage_and_silent_devices_fail_to_open_with_reasons(tiny_spec, tmp_pat
 
 
 def test_estop_is_latched_across_a_reconnection(  # type: ignore[no-untyped-def]
-    tiny_spec, tmp_path: Path, executable: Path
+    tiny_spec, tmp_path: Path, fake_device
 ) -> None:
-    device = FakeDevice(tmp_path, executable=executable)
+    device = fake_device(tmp_path)
     device.start()
     backend = SerialBackend(tiny_spec, device.port, reconnect_interval_s=0.01)
     backend.open()
@@ -169,9 +166,9 @@ def test_estop_is_latched_across_a_reconnection(  # type: ignore[no-untyped-def]
 
 
 def test_device_watchdog_eases_to_neutral_when_the_host_goes_quiet(  # type: ignore[no-untyped-def]
-    tiny_spec, tmp_path: Path, executable: Path
+    tiny_spec, tmp_path: Path, fake_device
 ) -> None:
-    device = FakeDevice(tmp_path, executable=executable)
+    device = fake_device(tmp_path)
     device.start()
     backend = SerialBackend(tiny_spec, device.port, watchdog_s=0.05, ease_s=0.1)
     backend.open()
@@ -190,20 +187,20 @@ def test_device_watchdog_eases_to_neutral_when_the_host_goes_quiet(  # type: ign
     assert StatusFlag.WATCHDOG in [StatusFlag(f) & StatusFlag.WATCHDOG for f in log.flags]
 
 
-def test_more_than_two_boards(tiny_spec, tmp_path: Path, executable: Path) -> None:  # type: ignore[no-untyped-def]
+def test_more_than_two_boards(tiny_spec, tmp_path: Path, fake_device) -> None:  # type: ignore[no-untyped-def]
     import dataclasses
 
     from facekit.spec.servo import ServoChannel
 
     neck = dataclasses.replace(tiny_spec.actuators[3], channel=ServoChannel(3, 2))  # channel 50
     spec = dataclasses.replace(tiny_spec, actuators=(*tiny_spec.actuators[:3], neck))
-    two_boards = FakeDevice(tmp_path / "two", executable=executable)
+    two_boards = fake_device(tmp_path / "two")
     with (
         two_boards,
         pytest.raises(ServoIOError, match="drives 32 channels; the spec uses channel 50"),
     ):
         SerialBackend(spec, two_boards.port).open()
-    with FakeDevice(tmp_path / "four", executable=executable, channels=64) as device:
+    with fake_device(tmp_path / "four", channels=64) as device:
         backend = SerialBackend(spec, device.port)
         backend.open()
         for k in range(5):
@@ -214,10 +211,10 @@ def test_more_than_two_boards(tiny_spec, tmp_path: Path, executable: Path) -> No
 
 
 def test_board_that_crashes_behind_an_open_port_is_detected(  # type: ignore[no-untyped-def]
-    tiny_spec, tmp_path: Path, executable: Path
+    tiny_spec, tmp_path: Path, fake_device
 ) -> None:
     events: list[str] = []
-    device = FakeDevice(tmp_path, executable=executable)
+    device = fake_device(tmp_path)
     device.start()
     backend = SerialBackend(
         tiny_spec, device.port, on_event=events.append, timeout_s=0.15, reconnect_interval_s=0.3
@@ -246,11 +243,11 @@ def test_board_that_crashes_behind_an_open_port_is_detected(  # type: ignore[no-
 
 
 def test_open_waits_for_a_board_that_is_still_booting(  # type: ignore[no-untyped-def]
-    tiny_spec, tmp_path: Path, executable: Path
+    tiny_spec, tmp_path: Path, fake_device
 ) -> None:
     import threading
 
-    device = FakeDevice(tmp_path, behaviour="silent", executable=executable)
+    device = fake_device(tmp_path, behaviour="silent")
     device.start()  # the port is there, the firmware is not answering yet
     boot = threading.Timer(0.3, device.become, args=("firmware",))
     boot.start()

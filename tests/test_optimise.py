@@ -20,18 +20,18 @@ from facekit.design.optimise import build_design_problem, design_robot, solve_de
 from facekit.design.options import DesignOptions
 from facekit.errors import DesignError, InvalidChoiceError
 from facekit.kinematics import skin_displacements
-from facekit.rig import load_default_face
 from facekit.tolerances import MOVED_VERTEX_THRESHOLD, RANGE_CROSSING_TIME_S
 
 
 @pytest.fixture(scope="module")
-def face():  # type: ignore[no-untyped-def]
-    return load_default_face()
+def face(default_face):  # type: ignore[no-untyped-def]
+    return default_face
 
 
 @pytest.fixture(scope="module")
-def result(face):  # type: ignore[no-untyped-def]
-    return design_robot(face, DesignOptions.draft(), name="draft")
+def result(default_draft_design):  # type: ignore[no-untyped-def]
+    """The default face's draft design (the session's, shared with other test modules)."""
+    return default_draft_design
 
 
 def test_paper_topology(result) -> None:  # type: ignore[no-untyped-def]

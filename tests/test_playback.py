@@ -300,12 +300,13 @@ def test_plays_shared_clip_with_clipping(tiny_spec, speech_dir: Path) -> None:  
 
 
 @pytest.mark.skipif(shutil.which("gcc") is None, reason="gcc is not installed")
-def test_serial_port_lost_mid_playback_playback_continues(tiny_spec, tmp_path: Path) -> None:  # type: ignore[no-untyped-def]
+def test_serial_port_lost_mid_playback_playback_continues(
+    tiny_spec, tmp_path: Path, fake_device
+) -> None:  # type: ignore[no-untyped-def]
     from facekit.io.backends import SerialBackend
-    from facekit.io.fake_device import FakeDevice
     from facekit.io.protocol import channel_limits
 
-    device = FakeDevice(tmp_path)
+    device = fake_device(tmp_path)
     device.start()
     events: list[str] = []
     backend = SerialBackend(

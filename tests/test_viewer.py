@@ -222,13 +222,9 @@ def _screenshot(browser: str, url: str, out: Path, profile: Path) -> np.ndarray:
 
 
 @pytest.fixture(scope="module")
-def quick_default_spec(tmp_path_factory):  # type: ignore[no-untyped-def]
-    """The default face designed with the fewest optimiser rounds (about 20 s)."""
-    from facekit.design.optimise import DesignOptions, design_robot
-    from facekit.rig import load_default_face
-
-    options = DesignOptions(pose_rounds=1, command_rounds=1, gauss_newton_steps=1)
-    return design_robot(load_default_face(), options, name="default_face").spec
+def quick_default_spec(default_draft_design):  # type: ignore[no-untyped-def]
+    """The default face's draft design (the session's, designed once per run)."""
+    return default_draft_design.spec
 
 
 @pytest.mark.slow
