@@ -47,25 +47,30 @@ def build_parser() -> argparse.ArgumentParser:
 
 
 def main(argv: Sequence[str] | None = None) -> int:
-    """Entry point of the ``facekit`` console script; returns the exit status."""
+    """Entry point of the ``facekit`` console script; returns the exit status.
+
+    0: done; 1: a facekit error (the message is printed, no traceback); 2: the command line is
+    wrong (unknown command, none given, or a subcommand's own argument error); 130: Ctrl-C.
+    """
     args_list = list(sys.argv[1:] if argv is None else argv)
     available = _available()
-    if not args_list or args_list[0] in ("-h", "--help") or args_list[0] not in available:
-        parser = build_parser()
-        if args_list and args_list[0] not in ("-h", "--help"):
-            parser.print_usage(sys.stderr)
-            print(
-                f"facekit: unknown command {args_list[0]!r}; valid: {', '.join(available)}",
-                file=sys.stderr,
-            )
-            return 2
-        parser.print_help()
+    if args_list[:1] in (["-h"], ["--help"]):
+        build_parser().print_help()
         return 0
+    if not args_list or args_list[0] not in available:
+        parser = build_parser()
+        parser.print_usage(sys.stderr)
+        problem = f"unknown command {args_list[0]!r}" if args_list else "no command given"
+        print(f"facekit: error: {problem}; valid: {', '.join(available)}", file=sys.stderr)
+        return 2
     name = args_list[0]
     module = importlib.import_module(available[name][0])
     parser = argparse.ArgumentParser(prog=f"facekit {name}", description=available[name][1])
     module.add_arguments(parser)
-    args = parser.parse_args(args_list[1:])
+    try:
+        args = parser.parse_args(args_list[1:])
+    except SystemExit as stop:  # argparse: --help (0) or a usage error (2, message printed)
+        return 0 if stop.code is None else stop.code if isinstance(stop.code, int) else 2
     try:
         return int(module.run(args) or 0)
     except FacekitError as error:
