@@ -41,7 +41,7 @@ def test_a_valid_actuator_normalises_its_fields() -> None:
 def test_bad_module_or_transmission_lists_valid_choices(
     field: str, value: str, valid: tuple[str, ...]
 ) -> None:
-    with pytest.raises(InvalidChoiceError) as info:
+    with pytest.raises(InvalidChoiceError, match=f"unknown {field}.*{value!r}") as info:
         actuator(**{field: value})
     assert info.value.valid == valid
     assert ", ".join(valid) in str(info.value)

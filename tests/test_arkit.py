@@ -135,7 +135,7 @@ def test_blendshape_index() -> None:
 )  # fmt: skip
 @pytest.mark.parametrize("bad", ["eyeBlinkMiddle", "", "jawopen_L", "smile"])
 def test_unknown_names_raise_invalid_choice_listing_valid_names(call, bad: str) -> None:  # type: ignore[no-untyped-def]
-    with pytest.raises(InvalidChoiceError) as info:
+    with pytest.raises(InvalidChoiceError, match="valid choices: eyeBlinkLeft, ") as info:
         call(bad)
     error = info.value
     assert isinstance(error, FacekitError) and isinstance(error, ValueError)
@@ -147,7 +147,7 @@ def test_unknown_names_raise_invalid_choice_listing_valid_names(call, bad: str) 
 
 def test_require_arkit_name_wants_the_canonical_spelling() -> None:
     assert require_arkit_name("jawOpen") == "jawOpen"
-    with pytest.raises(InvalidChoiceError):
+    with pytest.raises(InvalidChoiceError, match="unknown ARKit blendshape name 'JawOpen'"):
         require_arkit_name("JawOpen")
     assert not is_blendshape_name("jawOpenLeft")
 
@@ -156,5 +156,5 @@ def test_names_in_unknown_region() -> None:
     with pytest.raises(InvalidChoiceError, match="unknown region 'lips'") as info:
         names_in_region("lips")
     assert info.value.valid == REGIONS
-    with pytest.raises(InvalidChoiceError):
+    with pytest.raises(InvalidChoiceError, match="unknown region 'static'; valid choices: eye,"):
         names_in_region("static")  # a vertex region, not a blendshape region

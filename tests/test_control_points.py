@@ -71,7 +71,7 @@ def test_a_joint_needs_no_vertex() -> None:
 def test_bad_group_or_kind_lists_the_valid_choices(
     field: str, value: str, valid: tuple[str, ...]
 ) -> None:
-    with pytest.raises(InvalidChoiceError) as info:
+    with pytest.raises(InvalidChoiceError, match=f"unknown {field} of control point") as info:
         handle(**{field: value})
     assert info.value.valid == valid
     message = str(info.value)
@@ -120,7 +120,7 @@ def test_bounds_at_their_limits_are_accepted() -> None:
 
 def test_control_points_are_frozen() -> None:
     point = handle()
-    with pytest.raises(AttributeError):
+    with pytest.raises(AttributeError, match="cannot assign to field 'name'"):
         point.name = "other"  # type: ignore[misc]
 
 

@@ -39,7 +39,7 @@ def test_runtime_subclasses() -> None:
     assert issubclass(SafetyError, RuntimeLayerError)
     assert issubclass(ServoIOError, RuntimeLayerError)
     assert not issubclass(SafetyError, ServoIOError)
-    with pytest.raises(RuntimeLayerError):
+    with pytest.raises(RuntimeLayerError, match=r"^too fast$"):
         raise SafetyError("too fast")
 
 
@@ -75,7 +75,7 @@ def test_require_choice_returns_a_valid_value() -> None:
 
 
 def test_require_choice_rejects_and_lists_valid() -> None:
-    with pytest.raises(InvalidChoiceError) as info:
+    with pytest.raises(InvalidChoiceError, match="unknown backend 'Sim'") as info:
         require_choice("backend", "Sim", ("sim", "serial", "livelink"))
     assert info.value.valid == ("sim", "serial", "livelink")
     assert "unknown backend 'Sim'" in str(info.value)

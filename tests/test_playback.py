@@ -291,7 +291,7 @@ def test_plays_shared_clip_with_clipping(tiny_spec, speech_dir: Path) -> None:  
     sequence = read_coefficients(speech_dir / "song_1.openroboexp.txt")
     clock = FakeClock()
     backend = TimedBackend(tiny_spec, clock)
-    with pytest.raises(SafetyError):  # the paper model overshoots [0, 1]
+    with pytest.raises(SafetyError, match=r"is not in \[0, 1\]"):  # the paper model overshoots
         make_player(tiny_spec, clock, backend).play(sequence)
     guard = SafetyGuard(tiny_spec, coefficient_tolerance=float("inf"))
     report = make_player(tiny_spec, clock, backend, guard=guard, settle_s=0.0).play(sequence)

@@ -45,7 +45,7 @@ def test_check_coefficients_clips_tiny_excursions_and_refuses_the_rest() -> None
             check_coefficients(frames)
     overshoot = np.full(len(BLENDSHAPE_NAMES), 1.3)
     assert np.all(check_coefficients(overshoot, tolerance=math.inf) == 1.0)
-    with pytest.raises(SafetyError):
+    with pytest.raises(SafetyError, match="eyeBlinkLeft = nan"):  # NaN is refused even then
         check_coefficients(np.full(len(BLENDSHAPE_NAMES), np.nan), tolerance=math.inf)
     with pytest.raises(RuntimeLayerError, match="51"):
         check_coefficients(np.zeros(52))

@@ -207,5 +207,5 @@ def test_missing_files(tmp_path: Path) -> None:
 def test_unwritable_output(tiny_spec, tmp_path: Path) -> None:
     blocker = tmp_path / "file"
     blocker.write_text("x")
-    with pytest.raises(OutputError):
+    with pytest.raises(OutputError, match=r"cannot write a spec under .*file"):
         save_spec(tiny_spec, blocker / "robot")

@@ -107,8 +107,12 @@ def test_pronunciations_add_words() -> None:
     aligner = ForcedAligner({"zorblax": "Z AO1 R B L AE K S"})
     assert aligner.dictionary_words("Zorblax well-known") == ["zorblax", "well-known"]
     assert parse_pronunciation('facekit="F EY S K IH T"') == ("facekit", "F EY S K IH T")
-    for bad in ("facekit", "=AH", 'facekit="F EY Q"'):
-        with pytest.raises(SpeechError):
+    for bad, message in (
+        ("facekit", "must read WORD="),
+        ("=AH", "must read WORD="),
+        ('facekit="F EY Q"', "'Q' is not an ARPAbet phone"),
+    ):
+        with pytest.raises(SpeechError, match=message):
             parse_pronunciation(bad)
     with pytest.raises(SpeechError, match="ARPAbet"):
         ForcedAligner({"x": "XX"})

@@ -63,14 +63,14 @@ def test_empty_and_corrupt_files_raise(tmp_path: Path) -> None:
     soundfile.write(truncated, _tone(16000, 1.0), 16000)
     data = truncated.read_bytes()
     truncated.write_bytes(data[:60])
-    with pytest.raises(SpeechError):
+    with pytest.raises(SpeechError, match=r"truncated\.wav is truncated: its header declares"):
         load_audio(truncated)
 
 
 def test_as_audio_from_memory() -> None:
     audio = as_audio(_tone(48000, 1.0, channels=2), 48000)
     assert audio.rate_hz == SPEECH_RATE_HZ and abs(len(audio.samples) - 16000) <= 2
-    with pytest.raises(SpeechError):
+    with pytest.raises(SpeechError, match="audio holds no samples"):
         as_audio(np.zeros(0), 16000)
     with pytest.raises(SpeechError, match="NaN"):
         as_audio(np.r_[np.zeros(1000), np.nan, np.zeros(1000)], 16000)

@@ -72,9 +72,9 @@ def test_long_vowels_raise_brows_and_silence_rests() -> None:
 
 
 def test_bad_segments() -> None:
-    with pytest.raises(SpeechError):
+    with pytest.raises(SpeechError, match=r"segment 0 \(AA\): need 0 <= start < end"):
         articulate([PhonemeSegment("AA", 0.5, 0.4)], 10)
-    with pytest.raises(SpeechError):
+    with pytest.raises(SpeechError, match="segment 0: unknown phone 'XX'"):
         articulate([PhonemeSegment("XX", 0.0, 0.4)], 10)
-    with pytest.raises(SpeechError):
+    with pytest.raises(SpeechError, match="need decay_s > 0"):
         CoarticulationParams(decay_s=0)

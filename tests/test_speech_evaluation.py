@@ -30,7 +30,7 @@ def test_mouth_opening_through_rig() -> None:
     coef[:, BLENDSHAPE_NAMES.index("jawOpen")] = [0, 0.5, 1]
     opening = mouth_opening(coef, _rig(), upper=0, lower=1)
     assert np.allclose(opening, [0.02, 0.04, 0.06])
-    with pytest.raises(SpeechError):
+    with pytest.raises(SpeechError, match=r"lip vertex 9 outside the rig's 0\.\.3"):
         mouth_opening(coef, _rig(), upper=0, lower=9)
 
 

@@ -134,11 +134,11 @@ def test_wav2vec2_unknown_id_offline_is_clear() -> None:
 
 
 def test_unknown_frontend_and_options() -> None:
-    with pytest.raises(InvalidChoiceError):
+    with pytest.raises(InvalidChoiceError, match="'mfcc'; valid choices: wav2vec2, phonemes"):
         build_frontend("mfcc")
-    with pytest.raises(SpeechError):
+    with pytest.raises(SpeechError, match=r"n_mels must be an integer in 8\.\.128, got 3"):
         build_frontend("mel", n_mels=3)
-    with pytest.raises(SpeechError):
+    with pytest.raises(SpeechError, match=r"bad options \['bogus'\] for the mel front-end"):
         build_frontend("mel", bogus=1)
 
 
@@ -157,7 +157,7 @@ def test_feature_cache_roundtrip(tmp_path: Path) -> None:
 def test_phonemes_config_roundtrip_and_validation() -> None:
     frontend = build_frontend("phonemes", frame_step=2)
     assert frontend_from_config(frontend.config()).config() == frontend.config()
-    with pytest.raises(SpeechError):
+    with pytest.raises(SpeechError, match="frame_step must be 1, 2 or 3"):
         build_frontend("phonemes", frame_step=5)
-    with pytest.raises(SpeechError):
+    with pytest.raises(SpeechError, match=r"beam must lie in \(0, 1\)"):
         build_frontend("phonemes", beam=2.0)

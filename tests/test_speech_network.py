@@ -55,9 +55,9 @@ def test_bad_shapes_and_config() -> None:
         net(torch.zeros(2, 8, 5), torch.zeros(2, 2))
     with pytest.raises(SpeechError, match="style"):
         net.forward_sequence(torch.zeros(3, 4), 2)
-    with pytest.raises(SpeechError):
+    with pytest.raises(SpeechError, match="window must be a power of two >= 2, got 6"):
         NetworkConfig(feature_dim=4, window=6)
-    with pytest.raises(SpeechError):
+    with pytest.raises(SpeechError, match="feature_dim, num_styles and hidden must be >= 1"):
         NetworkConfig(feature_dim=0)
 
 

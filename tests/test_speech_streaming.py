@@ -44,9 +44,9 @@ def test_stream_follows_offline(speech_dir: Path) -> None:
 
 
 def test_lookahead_is_validated() -> None:
-    with pytest.raises(SpeechError):
+    with pytest.raises(SpeechError, match=r"look-ahead must lie in \[0, 1\] s, got 2.0"):
         StreamingDefault(lookahead_s=2.0)
-    with pytest.raises(SpeechError):
+    with pytest.raises(SpeechError, match=r"must be \(n,\) mono at 16 kHz, got \(10, 2\)"):
         StreamingDefault().feed(np.zeros((10, 2), np.float32))
 
 
@@ -196,7 +196,7 @@ def test_streaming_errors(tmp_path: Path) -> None:
         stream.feed(np.full(640, np.nan, np.float32))
     with pytest.raises(SpeechError, match="no audio"):
         StreamingNetwork(animator).finish()
-    with pytest.raises(SpeechError):
+    with pytest.raises(SpeechError, match="torch_threads must be >= 1 or None, got 0"):
         StreamingNetwork(animator, torch_threads=0)
 
     from facekit.speech.frontends.base import Frontend

@@ -150,5 +150,5 @@ def test_shape_mismatch_is_a_design_error(
 ) -> None:
     with pytest.raises(DesignError, match=r"must both be \(4, U, 3\)"):
         shape_errors(NAMES, np.zeros(reached_shape), np.zeros(target_shape))
-    with pytest.raises(DesignError):
+    with pytest.raises(DesignError, match=r"must both be \(4, U, 3\)"):
         motion_space_report(NAMES, np.zeros(reached_shape), np.zeros(target_shape), 1, 1, 0.0)

@@ -79,7 +79,7 @@ def test_blendshape_target_vs_reached_error(tiny_spec):
     )
     with pytest.raises(InvalidChoiceError, match="eyeBlinkLeft"):
         viewer.show_blendshape("eyeBlinkLeft")  # ARKit, but not in this spec
-    with pytest.raises(InvalidChoiceError):
+    with pytest.raises(InvalidChoiceError, match="unknown ARKit blendshape name 'smirk'"):
         viewer.show_blendshape("smirk")
 
 
