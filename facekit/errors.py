@@ -64,6 +64,10 @@ class BehaviourError(FacekitError):
     """The behaviour layer (blinks, gaze, gestures, emotion) refused its input or settings."""
 
 
+class StreamError(FacekitError):
+    """A network stream (Live Link Face over UDP) cannot be opened or sent a malformed packet."""
+
+
 class OutputError(FacekitError):
     """An output location cannot be written."""
 

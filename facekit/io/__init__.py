@@ -8,4 +8,6 @@ Coefficient files live in :mod:`facekit.coefficients`.
   (``docs/protocol.md``) and its host side.
 * :mod:`facekit.io.fake_device`: a pty running the firmware's C core, for tests.
 * :mod:`facekit.io.calibration`: one-channel-at-a-time servo calibration.
+* :mod:`facekit.io.livelink_face`: the Live Link Face app's UDP packet (encode, decode, send,
+  receive), what Unreal's ARKit face source and an iPhone running the app speak.
 """
