@@ -177,3 +177,54 @@ def test_estop_keys_on_a_terminal(robot: Path, tmp_path: Path, facekit_on_pty) -
     )
     assert len(gap) >= 5  # held neutral while e-stopped, between two stretches of motion
     assert jaw[-1] == 0.0
+
+
+def test_the_default_livelink_output_never_overwrites_its_input(  # type: ignore[no-untyped-def]
+    robot: Path, tmp_path: Path, monkeypatch, capsys
+) -> None:
+    work = tmp_path / "work"
+    work.mkdir()
+    values = np.zeros((121, 51))
+    values[:, BLENDSHAPE_NAMES.index("jawOpen")] = np.linspace(0, 0.5, 121)
+    recording = write_coefficients(
+        work / "take.livelink.csv", CoefficientSequence.from_rate(values, 60.0), format="livelink"
+    )
+    before = recording.read_bytes()
+    monkeypatch.chdir(work)
+    args = ["play", "take.livelink.csv", "--robot", str(robot), "--backend", "livelink"]
+    assert main([*args, "--quiet"]) == 1
+    err = capsys.readouterr().err
+    assert "Live Link recording (--out) take.livelink.csv is also an input" in err
+    assert recording.read_bytes() == before, "the recording was not touched"
+    assert sorted(p.name for p in work.iterdir()) == ["take.livelink.csv"], "no debris"
+    # an explicit --out that is an input, or inside the robot's folder, is refused too
+    assert main([*args, "--out", str(recording), "--quiet"]) == 1
+    assert "is also an input" in capsys.readouterr().err
+    assert main([*args, "--out", str(robot / "twin.csv"), "--quiet"]) == 1
+    assert f"is inside the input folder {robot}" in capsys.readouterr().err
+    assert main([*args, "--out", "other.csv", "--quiet"]) == 0
+    assert recording.read_bytes() == before
+    jaw = read_coefficients(work / "other.csv").channel("jawOpen")
+    assert jaw.max() == pytest.approx(0.5, abs=0.01)
+
+
+def test_sigterm_eases_to_neutral_like_ctrl_c(robot: Path, tmp_path: Path, facekit_on_pty) -> None:  # type: ignore[no-untyped-def]
+    import signal
+    import time
+
+    values = np.full((250, 51), 0.0)
+    values[:, BLENDSHAPE_NAMES.index("jawOpen")] = 0.7
+    clip = write_coefficients(tmp_path / "long.csv", CoefficientSequence.from_rate(values, 25.0))
+    out = tmp_path / "twin.csv"
+    args = ["play", clip, "--robot", robot, "--backend", "livelink", "--out", out]
+    session = facekit_on_pty(args)
+    deadline = time.monotonic() + 60
+    while not (out.exists() and ",0.7," in out.read_text()):
+        assert time.monotonic() < deadline, f"the jaw never opened; output:\n{session.text}"
+        session.read()
+    session.process.send_signal(signal.SIGTERM)
+    assert session.wait() == 143, session.text
+    assert "stopped by SIGTERM: the robot is at neutral" in session.text
+    jaw = read_coefficients(out).channel("jawOpen")
+    assert jaw.max() == pytest.approx(0.7) and len(jaw) < 250
+    assert jaw[-1] == 0.0  # eased back: the last frames are neutral

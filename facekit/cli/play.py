@@ -50,19 +50,36 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
 
 
 def run(args: argparse.Namespace) -> int:
+    import signal
     from pathlib import Path
 
+    from ..atomic import check_output
     from ..coefficients import read_coefficients
     from ..errors import ServoIOError
     from ..io.backends import create_backend
     from ..runtime.playback import Player, SoundDeviceAudio
     from ..runtime.safety import SafetyGuard
+    from ..runtime.signals import StopSignals
     from ..spec import load_spec
 
     def say(message: str) -> None:
         if not args.quiet:
             print(message, file=sys.stderr)
 
+    options: dict[str, object] = {"on_event": say}
+    if args.backend == "serial":
+        if not args.port:
+            raise ServoIOError("--backend serial needs --port (e.g. /dev/ttyUSB0)")
+        options.update(port=args.port, baudrate=args.baud)
+    elif args.backend == "livelink":
+        # default: in the current folder, never beside the input (it may be read-only)
+        default = Path(Path(args.coefficients).stem).with_suffix(".livelink.csv")
+        out = check_output(
+            Path(args.out) if args.out else default,
+            [args.coefficients, args.robot, *([args.audio] if args.audio else [])],
+            what="Live Link recording (--out)",
+        )
+        options.update(path=out, stream=args.stream)
     spec = load_spec(args.robot)
     sequence = read_coefficients(args.coefficients, format=args.format)
     layer = behaviour_from_args(args, spec)
@@ -72,16 +89,6 @@ def run(args: argparse.Namespace) -> int:
 
         samples = load_audio(args.audio).samples if args.audio else None
         sequence = behave_sequence(layer, sequence, samples)
-    options: dict[str, object] = {"on_event": say}
-    if args.backend == "serial":
-        if not args.port:
-            raise ServoIOError("--backend serial needs --port (e.g. /dev/ttyUSB0)")
-        options.update(port=args.port, baudrate=args.baud)
-    elif args.backend == "livelink":
-        # default: beside the current folder, never beside the input (it may be read-only)
-        default = Path(Path(args.coefficients).stem).with_suffix(".livelink.csv")
-        out = Path(args.out) if args.out else default
-        options.update(path=out, stream=args.stream)
     backend = create_backend(args.backend, spec, **options)
     audio = SoundDeviceAudio(args.audio) if args.audio and not args.no_audio else None
     guard = SafetyGuard(spec, coefficient_tolerance=float("inf")) if args.clip else None
@@ -90,7 +97,8 @@ def run(args: argparse.Namespace) -> int:
         f"playing {sequence.num_frames} frames ({sequence.duration_s:.1f} s at "
         f"{sequence.rate_hz:g} Hz) on {spec.name} via {args.backend} at {spec.control_rate_hz:g} Hz"
     )
-    with _EstopKeys(player, say):
+    # SIGTERM (kill, systemd) and SIGHUP (a closed terminal) ease to neutral like Ctrl-C
+    with StopSignals() as stop, _EstopKeys(player, say):
         report = player.play(sequence, audio=audio)
     status = report.backend
     say(
@@ -102,8 +110,13 @@ def run(args: argparse.Namespace) -> int:
     if args.backend == "livelink":
         say(f"wrote {options['path']}")
     if report.interrupted:
-        say("interrupted: the robot is at neutral")
-        return 130
+        how = (
+            "interrupted"
+            if stop.received is None
+            else f"stopped by {signal.Signals(stop.received).name}"
+        )
+        say(f"{how}: the robot is at neutral")
+        return stop.exit_status or 130
     return 0
 
 
