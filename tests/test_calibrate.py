@@ -141,3 +141,26 @@ def test_cli_single_keys_on_a_terminal(robot: Path, facekit_on_pty) -> None:  # 
     assert session.wait() == 0, session.text
     saved = load_spec(robot).actuators[0].calibration
     assert saved.min_pulse_us == 1400
+
+
+@pytest.mark.parametrize("bad", ["inf", "-inf", "nan", "1e400", "-Infinity"])
+def test_goto_a_non_finite_pulse_is_refused_and_the_session_goes_on(  # type: ignore[no-untyped-def]
+    tiny_spec, robot: Path, bad: str
+) -> None:
+    link = RecordingLink()
+    calibrator = Calibrator(tiny_spec, link, robot)
+    moves = len(link.moves)
+    answer = calibrator.handle(f"goto {bad}")
+    assert f"goto needs a pulse in microseconds, e.g. 'goto 1500', not {bad!r}" == answer
+    assert len(link.moves) == moves, "nothing moved"
+    assert calibrator.handle("goto 1480") == "channel 0: 1480 us"
+    assert calibrator.handle("goto 1479.6") == "channel 0: 1480 us"  # rounded, not truncated
+
+
+def test_cli_script_with_goto_inf_reports_and_goes_on(robot: Path, tmp_path: Path, capsys) -> None:  # type: ignore[no-untyped-def]
+    script = tmp_path / "session.txt"
+    script.write_text("goto inf\n+ 99999999999999999999999\ngoto 1490\nquit\n")
+    assert main(["calibrate", "--robot", str(robot), "--sim", "--script", str(script)]) == 0
+    out = capsys.readouterr().out
+    assert "goto needs a pulse in microseconds" in out
+    assert "channel 0: 1490 us" in out and "bye" in out

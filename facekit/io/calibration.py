@@ -15,6 +15,7 @@ the firmware slews at ``slew_us_per_s``, so a typo cannot slam a servo into its 
 from __future__ import annotations
 
 import dataclasses
+import math
 import os
 from collections.abc import Callable
 from typing import NamedTuple, Protocol
@@ -246,7 +247,7 @@ class Calibrator:
         verb, rest = words[0].lower(), words[1:]
         try:
             return self._dispatch(verb, rest)
-        except (ValueError, IndexError):
+        except (ValueError, IndexError, OverflowError):
             return f"cannot understand {line.strip()!r}; type 'help'"
 
     def _dispatch(self, verb: str, rest: list[str]) -> str:
@@ -257,7 +258,10 @@ class Calibrator:
         if verb[0] in "+-" and verb[1:].isdigit():
             return self._move_to(self.positions[self.current] + int(verb))
         if verb == "goto":
-            return self._move_to(int(float(rest[0])))
+            target = float(rest[0])
+            if not math.isfinite(target):
+                return f"goto needs a pulse in microseconds, e.g. 'goto 1500', not {rest[0]!r}"
+            return self._move_to(round(target))
         if verb in ("min", "max", "neutral"):
             return self._record(verb)
         if verb == "reverse":
