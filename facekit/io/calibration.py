@@ -258,10 +258,10 @@ class Calibrator:
         if verb[0] in "+-" and verb[1:].isdigit():
             return self._move_to(self.positions[self.current] + int(verb))
         if verb == "goto":
-            target = float(rest[0])
-            if not math.isfinite(target):
+            pulse = float(rest[0])
+            if not math.isfinite(pulse):
                 return f"goto needs a pulse in microseconds, e.g. 'goto 1500', not {rest[0]!r}"
-            return self._move_to(round(target))
+            return self._move_to(round(pulse))
         if verb in ("min", "max", "neutral"):
             return self._record(verb)
         if verb == "reverse":
