@@ -36,7 +36,7 @@ import sys
 import tempfile
 import threading
 import time
-from collections import Counter
+from collections import Counter, deque
 from pathlib import Path
 
 import numpy as np
@@ -54,6 +54,8 @@ from facekit.spec import RobotSpec, load_spec
 from facekit.spec.pulses import PulseMap
 
 DEFAULT_SPEC = Path(__file__).resolve().parents[1] / "designs" / "default"
+#: Frames over which the host's wall-clock rate is checked.
+WINDOW_TICKS = 10
 FAULTS = ("unplug", "garbage", "crash", "stall-host", "stall-board", "nan", "sigterm")
 
 
@@ -108,11 +110,22 @@ class Checks:
         self.board_output_out_of_limits = 0
         self.board_rate = 0
         self.worst_host_step = 0.0
+        self.host_wall_rate = 0
+        self.slew_us = self.step_us * spec.control_rate_hz  # [us/s], with the rounding slack
         self._previous: np.ndarray | None = None
+        self._window: deque[tuple[float, np.ndarray]] = deque(maxlen=WINDOW_TICKS)
 
     def host(self, pulses_us: np.ndarray) -> None:
         """A frame the host sends (called for every tick, connected or not)."""
         wire = self.pulses.to_wire(pulses_us).pulses
+        now = time.monotonic()
+        if len(self._window) == self._window.maxlen:
+            # on the wall clock: over the last WINDOW_TICKS frames, at most the servo's speed
+            # for the time they took plus two ticks of travel (scheduling jitter)
+            then, old = self._window[0]
+            allowed = self.slew_us * (now - then) + 2.0 * self.step_us
+            self.host_wall_rate += int(np.count_nonzero(np.abs(wire - old) > allowed))
+        self._window.append((now, wire))
         self.host_frames += 1
         self.host_out_of_limits += int(
             np.count_nonzero((wire < self.wire.low) | (wire > self.wire.high))
@@ -126,6 +139,7 @@ class Checks:
     def restart(self) -> None:
         """A new playback starts from the board's neutral (settle): no step to check."""
         self._previous = None
+        self._window.clear()
 
     def board_log(self, path: Path) -> None:
         """Check one board process's log: what it received and what it emitted."""
@@ -404,7 +418,11 @@ def main() -> int:
     growth = (
         (warm[-1] - warm[0]) / max((memory[-1][0] - 60.0) / 600.0, 1e-9) if len(warm) > 1 else 0.0
     )
-    print(f"ran {elapsed / 60:.1f} min, {checks.host_frames} host frames, {restarts} playbacks")
+    print(
+        f"ran {elapsed / 60:.1f} min, {checks.host_frames} host frames "
+        f"({checks.host_frames / elapsed:.1f} per s for {spec.control_rate_hz:g} Hz), "
+        f"{restarts} playbacks; load average {os.getloadavg()[0]:.1f} on {os.cpu_count()} CPUs"
+    )
     print("faults injected: " + ", ".join(f"{k} {injected[k]}" for k in FAULTS))
     print(
         f"pulses out of limits: host {checks.host_out_of_limits}, board input "
@@ -412,8 +430,10 @@ def main() -> int:
         f"{checks.board_output_out_of_limits} (of {checks.board_outputs} changes)"
     )
     print(
-        f"rate violations: host {checks.host_rate} (worst step {checks.worst_host_step:.2f} of "
-        f"one tick's servo travel), board outputs {checks.board_rate}"
+        f"rate violations: host {checks.host_rate} tick to tick (worst step "
+        f"{checks.worst_host_step:.2f} of one tick's servo travel), host "
+        f"{checks.host_wall_rate} on the wall clock ({WINDOW_TICKS}-frame windows), board "
+        f"outputs {checks.board_rate}"
     )
     print(
         f"reconnects {status.reconnects}; port lost {events['lost']}, reconnect failures "
