@@ -305,7 +305,7 @@ def main() -> int:
         f"{spec.name} ({len(spec.actuators)} actuators, {boards} boards) at "
         f"{spec.control_rate_hz:g} Hz; a fault every {args.fault_every:g} s on average"
     )
-    from facekit.io.serial_backend import SerialBackend
+    from facekit.io.backends import SerialBackend
 
     with tempfile.TemporaryDirectory(prefix="facekit-soak-") as folder:
         board = Board(Path(folder), 16 * boards, checks)
