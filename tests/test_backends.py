@@ -4,8 +4,6 @@ from __future__ import annotations
 
 import dataclasses
 import inspect
-import json
-import socket
 from pathlib import Path
 
 import numpy as np
@@ -160,48 +158,66 @@ def test_sim_steps_a_simulator(tiny_spec) -> None:  # type: ignore[no-untyped-de
     assert backend.simulated == [pytest.approx(0.25 * len(tiny_spec.actuators))]
 
 
-def test_livelink_csv_is_readable_and_flushed_per_frame(tiny_spec, tmp_path: Path) -> None:  # type: ignore[no-untyped-def]
+def test_livelink_take_replaces_the_previous_one_only_when_complete(
+    tiny_spec, tmp_path: Path
+) -> None:  # type: ignore[no-untyped-def]
     path = tmp_path / "take.csv"
+    path.write_text("the previous good take\n")
     backend = LiveLinkBackend(tiny_spec, path)
     backend.open()
     for k in range(8):
         backend.send(frame_at(tiny_spec, k))
-    # without close(): a crash now keeps all 8 frames
-    partial = read_coefficients(path)
-    assert partial.num_frames == 8
+    # while playing (or after a crash): the previous take is intact, and what was played is
+    # flushed row by row into the hidden part file beside it
+    assert path.read_text() == "the previous good take\n"
+    (part,) = tmp_path.glob(".take.csv.part.*")
+    assert read_coefficients(part, format="livelink").num_frames == 8
     backend.close()
-    np.testing.assert_allclose(partial.time, np.arange(8) / 25, atol=1e-5)
-    np.testing.assert_allclose(partial.channel("jawOpen"), np.arange(8) / 10)
-    assert partial.head_pose is not None
-    np.testing.assert_allclose(partial.head_pose[0], [0.1, 0.0, -0.1])
+    assert not list(tmp_path.glob(".take.csv.part.*")), "no debris"
+    take = read_coefficients(path)
+    np.testing.assert_allclose(take.time, np.arange(8) / 25, atol=1e-5)
+    np.testing.assert_allclose(take.channel("jawOpen"), np.arange(8) / 10)
+    assert take.head_pose is not None
+    np.testing.assert_allclose(take.head_pose[0], [0.1, 0.0, -0.1])
+    backend.close()  # twice is fine
+    assert read_coefficients(path).num_frames == 8
 
 
-def test_livelink_streams_json_over_udp(tiny_spec, tmp_path: Path) -> None:  # type: ignore[no-untyped-def]
-    receiver = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
-    receiver.bind(("127.0.0.1", 0))
-    receiver.settimeout(2.0)
-    port = receiver.getsockname()[1]
-    backend = LiveLinkBackend(tiny_spec, tmp_path / "t.csv", stream=f"127.0.0.1:{port}")
-    with backend:
-        for k in range(3):
-            backend.send(frame_at(tiny_spec, k))
-    messages = [json.loads(receiver.recv(65536)) for _ in range(3)]
-    receiver.close()
-    assert [m["frame"] for m in messages] == [0, 1, 2]
-    assert messages[2]["blendshapes"]["JawOpen"] == pytest.approx(0.2)
-    assert len(messages[0]["blendshapes"]) == 51
-    assert messages[0]["head"] == {"yaw": 0.1, "pitch": 0.0, "roll": -0.1}
-    assert messages[1]["time"] == pytest.approx(0.04)
+def test_livelink_streams_live_link_face_packets_over_udp(tiny_spec, tmp_path: Path) -> None:  # type: ignore[no-untyped-def]
+    from facekit.arkit import BLENDSHAPE_NAMES
+    from facekit.io.livelink_face import LiveLinkFaceReceiver
+
+    with LiveLinkFaceReceiver(0, host="127.0.0.1") as receiver:
+        stream = f"127.0.0.1:{receiver.port}"
+        backend = LiveLinkBackend(tiny_spec, tmp_path / "t.csv", stream=stream, subject="twin")
+        with backend:
+            for k in range(3):
+                backend.send(frame_at(tiny_spec, k))
+        frames = list(receiver.frames(timeout_s=1.0))
+    assert [f.subject for f in frames] == ["twin"] * 3
+    assert len({f.device_id for f in frames}) == 1, "one device id per stream"
+    assert [f.frame for f in frames] == [0, 2, 4]  # 0.04 s apart at 60 fps: 2.4 frames
+    assert frames[1].subframe == pytest.approx(0.4, abs=1e-6)
+    assert frames[2].coefficients[BLENDSHAPE_NAMES.index("jawOpen")] == pytest.approx(0.2)
+    np.testing.assert_allclose(frames[0].head, [0.1, 0.0, -0.1], atol=1e-7)
+    assert frames[1].time_s == pytest.approx(0.04)
+    assert backend.datagrams_failed == 0
 
 
 def test_livelink_errors(tiny_spec, tmp_path: Path) -> None:  # type: ignore[no-untyped-def]
     with pytest.raises(ServoIOError, match="HOST:PORT"):
-        LiveLinkBackend(tiny_spec, tmp_path / "t.csv", stream="localhost")
-    with pytest.raises(OutputError, match="cannot be written"):
-        LiveLinkBackend(tiny_spec, tmp_path / "missing" / "t.csv").open()
+        LiveLinkBackend(tiny_spec, tmp_path / "t.csv", stream="localhost:port")
+    (tmp_path / "file").write_text("x")
+    with pytest.raises(OutputError, match="cannot create the folder"):
+        LiveLinkBackend(tiny_spec, tmp_path / "file" / "t.csv").open()
     with pytest.raises(ServoIOError, match="before open"):
         LiveLinkBackend(tiny_spec, tmp_path / "t.csv").send(frame_at(tiny_spec, 0))
+    with pytest.raises(ServoIOError, match="subject name must not be empty"):
+        LiveLinkBackend(tiny_spec, tmp_path / "t.csv", subject="")
+    with pytest.raises(ServoIOError, match=r"timecode_fps must be in \[1, 1000\]"):
+        LiveLinkBackend(tiny_spec, tmp_path / "t.csv", timecode_fps=0.0)
     assert parse_host_port("127.0.0.1:11111") == ("127.0.0.1", 11111)
+    assert parse_host_port("11111") == ("127.0.0.1", 11111)
 
 
 def test_serial_open_on_missing_port_is_a_clear_error(tiny_spec, tmp_path: Path) -> None:  # type: ignore[no-untyped-def]

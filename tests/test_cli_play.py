@@ -104,29 +104,89 @@ def test_audio_without_sound_library(
     assert main(args) == 0
 
 
-def test_ctrl_c_in_a_real_process_ends_at_neutral(
-    robot: Path, tmp_path: Path, facekit_on_pty
-) -> None:  # type: ignore[no-untyped-def]
-    import signal
+@pytest.fixture()
+def twin():  # type: ignore[no-untyped-def]
+    """A Live Link Face receiver on a free local port (what a MetaHuman twin listens with)."""
+    from facekit.io.livelink_face import LiveLinkFaceReceiver
+
+    with LiveLinkFaceReceiver(0, host="127.0.0.1") as receiver:
+        yield receiver
+
+
+def watch(twin, session, until, timeout: float = 60.0) -> list:  # type: ignore[no-untyped-def]
+    """The frames the twin receives until ``until(frames)`` holds (reading the command's
+    output meanwhile); fails the test after ``timeout`` s."""
     import time
 
-    values = np.full((250, 51), 0.0)
-    values[:, BLENDSHAPE_NAMES.index("jawOpen")] = 0.7  # ten seconds, mouth open
-    clip = write_coefficients(tmp_path / "long.csv", CoefficientSequence.from_rate(values, 25.0))
+    frames: list = []
+    deadline = time.monotonic() + timeout
+    while not until(frames):
+        assert time.monotonic() < deadline, (
+            f"the twin saw {len(frames)} frames; output:\n{session.text}"
+        )
+        frame = twin.receive(timeout_s=0.05)
+        if frame is not None:
+            frames.append(frame)
+        session.read(0.0)
+    return frames
+
+
+JAW = BLENDSHAPE_NAMES.index("jawOpen")
+
+
+def mouth_open_clip(tmp_path: Path, frames: int) -> Path:
+    values = np.full((frames, 51), 0.0)
+    values[:, JAW] = 0.7
+    return write_coefficients(tmp_path / "long.csv", CoefficientSequence.from_rate(values, 25.0))
+
+
+@pytest.mark.parametrize(("stop", "status", "message"), [
+    ("SIGINT", 130, "interrupted: the robot is at neutral"),
+    ("SIGTERM", 143, "stopped by SIGTERM: the robot is at neutral"),
+    ("SIGHUP", 129, "stopped by SIGHUP: the robot is at neutral"),
+])  # fmt: skip
+def test_a_stopped_playback_eases_to_neutral_and_writes_a_whole_take(  # type: ignore[no-untyped-def]
+    robot: Path, tmp_path: Path, facekit_on_pty, twin, stop: str, status: int, message: str
+) -> None:
+    import signal
+
+    clip = mouth_open_clip(tmp_path, 250)  # ten seconds, mouth open
     out = tmp_path / "twin.csv"
-    args = ["play", str(clip), "--robot", str(robot), "--backend", "livelink", "--out", str(out)]
+    out.write_text("the previous take\n")
+    args = ["play", clip, "--robot", robot, "--backend", "livelink", "--out", out,
+            "--stream", f"127.0.0.1:{twin.port}"]  # fmt: skip
     session = facekit_on_pty(args)
-    deadline = time.monotonic() + 60
-    while not (out.exists() and ",0.7," in out.read_text()):  # the mouth is open on the twin
-        assert time.monotonic() < deadline, f"the jaw never opened; output:\n{session.text}"
-        session.read()
-    session.process.send_signal(signal.SIGINT)
-    assert session.wait() == 130, session.text
-    assert "interrupted: the robot is at neutral" in session.text
+    watch(twin, session, lambda f: bool(f) and f[-1].coefficients[JAW] > 0.69)  # mouth open
+    assert out.read_text() == "the previous take\n", "replaced only when the take is whole"
+    session.process.send_signal(getattr(signal, stop))
+    eased = watch(twin, session, lambda f: bool(f) and f[-1].coefficients[JAW] == 0.0)
+    assert session.wait() == status, session.text
+    assert message in session.text
     take = read_coefficients(out)
     jaw = take.channel("jawOpen")
     assert jaw.max() == pytest.approx(0.7) and len(jaw) < 250
     assert jaw[-1] == 0.0  # the last frames are neutral
+    assert eased[-1].coefficients[JAW] == 0.0, "the twin saw the neutral face too"
+    assert not list(tmp_path.glob(".twin.csv.part.*")), "no debris"
+
+
+def test_a_killed_playback_leaves_the_previous_take(  # type: ignore[no-untyped-def]
+    robot: Path, tmp_path: Path, facekit_on_pty, twin
+) -> None:
+    import signal
+
+    clip = mouth_open_clip(tmp_path, 250)
+    out = tmp_path / "twin.csv"
+    out.write_text("the previous take\n")
+    args = ["play", clip, "--robot", robot, "--backend", "livelink", "--out", out,
+            "--stream", f"127.0.0.1:{twin.port}"]  # fmt: skip
+    session = facekit_on_pty(args)
+    watch(twin, session, lambda f: bool(f) and f[-1].coefficients[JAW] > 0.69)
+    session.process.send_signal(signal.SIGKILL)
+    assert session.wait() == -signal.SIGKILL
+    assert out.read_text() == "the previous take\n"
+    (part,) = tmp_path.glob(".twin.csv.part.*")  # what was played, for the curious
+    assert read_coefficients(part, format="livelink").channel("jawOpen").max() > 0.69
 
 
 def test_livelink_default_output_goes_to_the_current_folder(  # type: ignore[no-untyped-def]
@@ -140,34 +200,22 @@ def test_livelink_default_output_goes_to_the_current_folder(  # type: ignore[no-
     assert (work / "clip.livelink.csv").exists()
 
 
-def test_estop_keys_on_a_terminal(robot: Path, tmp_path: Path, facekit_on_pty) -> None:  # type: ignore[no-untyped-def]
+def test_estop_keys_on_a_terminal(robot: Path, tmp_path: Path, facekit_on_pty, twin) -> None:  # type: ignore[no-untyped-def]
     import signal
-    import time
 
-    values = np.full((500, 51), 0.0)
-    values[:, BLENDSHAPE_NAMES.index("jawOpen")] = 0.7
-    clip = write_coefficients(tmp_path / "long.csv", CoefficientSequence.from_rate(values, 25.0))
+    clip = mouth_open_clip(tmp_path, 500)
     out = tmp_path / "twin.csv"
-    args = ["play", str(clip), "--robot", str(robot), "--backend", "livelink", "--out", str(out)]
+    args = ["play", clip, "--robot", robot, "--backend", "livelink", "--out", out,
+            "--stream", f"127.0.0.1:{twin.port}"]  # fmt: skip
     session = facekit_on_pty(args)
-
-    def rows() -> int:
-        return len(out.read_text().splitlines()) if out.exists() else 0
-
-    def wait_rows(count: int) -> None:
-        deadline = time.monotonic() + 30
-        while rows() < count:
-            assert time.monotonic() < deadline, f"fewer than {count} rows; output:\n{session.text}"
-            session.read()
-
     session.expect(b"keys: space")
-    wait_rows(rows() + 15)  # ~0.6 s into the mouth-open part
+    watch(twin, session, lambda f: len(f) >= 15 and f[-1].coefficients[JAW] > 0.5)
     session.send(b"e")
     session.expect(b"e-stop: holding neutral")
-    wait_rows(rows() + 10)
+    watch(twin, session, lambda f: len(f) >= 10)
     session.send(b"r")
     session.expect(b"e-stop released")
-    wait_rows(rows() + 20)
+    watch(twin, session, lambda f: len(f) >= 20)
     session.process.send_signal(signal.SIGINT)
     assert session.wait() == 130, session.text
     jaw = read_coefficients(out).channel("jawOpen")
@@ -206,25 +254,3 @@ def test_the_default_livelink_output_never_overwrites_its_input(  # type: ignore
     assert recording.read_bytes() == before
     jaw = read_coefficients(work / "other.csv").channel("jawOpen")
     assert jaw.max() == pytest.approx(0.5, abs=0.01)
-
-
-def test_sigterm_eases_to_neutral_like_ctrl_c(robot: Path, tmp_path: Path, facekit_on_pty) -> None:  # type: ignore[no-untyped-def]
-    import signal
-    import time
-
-    values = np.full((250, 51), 0.0)
-    values[:, BLENDSHAPE_NAMES.index("jawOpen")] = 0.7
-    clip = write_coefficients(tmp_path / "long.csv", CoefficientSequence.from_rate(values, 25.0))
-    out = tmp_path / "twin.csv"
-    args = ["play", clip, "--robot", robot, "--backend", "livelink", "--out", out]
-    session = facekit_on_pty(args)
-    deadline = time.monotonic() + 60
-    while not (out.exists() and ",0.7," in out.read_text()):
-        assert time.monotonic() < deadline, f"the jaw never opened; output:\n{session.text}"
-        session.read()
-    session.process.send_signal(signal.SIGTERM)
-    assert session.wait() == 143, session.text
-    assert "stopped by SIGTERM: the robot is at neutral" in session.text
-    jaw = read_coefficients(out).channel("jawOpen")
-    assert jaw.max() == pytest.approx(0.7) and len(jaw) < 250
-    assert jaw[-1] == 0.0  # eased back: the last frames are neutral

@@ -30,7 +30,8 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
         "--out", help="livelink: Live Link Face CSV to write (default: ./STEM.livelink.csv)"
     )
     parser.add_argument(
-        "--stream", help="livelink: also send JSON frames over UDP to HOST:PORT (a virtual twin)"
+        "--stream",
+        help="livelink: also send Live Link Face packets to HOST:PORT (Unreal listens on 11111)",
     )
     parser.add_argument("--audio", help="audio file played in sync (needs sounddevice)")
     parser.add_argument("--no-audio", action="store_true", help="ignore --audio")

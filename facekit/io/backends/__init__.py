@@ -7,9 +7,9 @@ commands, the pulses they map to and the coefficients they came from) and is cho
   simulator.
 * ``serial`` (:mod:`.serial`): the facekit binary protocol to an ESP32 with two PCA9685 boards
   (``docs/protocol.md``).
-* ``livelink`` (:mod:`.livelink`): a Live Link Face CSV of the played coefficients, appended
-  and flushed frame by frame so a crash keeps what was played, optionally streamed as JSON
-  over UDP to a virtual twin.
+* ``livelink`` (:mod:`.livelink`): a Live Link Face take (CSV) of the played coefficients,
+  replacing the destination only when complete, and optionally the Live Link Face app's own
+  UDP packets (:mod:`facekit.io.livelink_face`) to a twin in Unreal.
 
 :mod:`.protocol` is the interface (:class:`ServoBackend`, :class:`ServoFrame`,
 :class:`BackendStatus`), :mod:`.base` the shared bookkeeping: whatever a caller passes, a

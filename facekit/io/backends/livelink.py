@@ -1,26 +1,36 @@
-"""The ``livelink`` backend: a Live Link Face CSV of the played coefficients, and a UDP twin.
+"""The ``livelink`` backend: a Live Link Face take of the played coefficients, and a live twin.
 
-Every frame is appended to the CSV and flushed, so a crash keeps what was played; optionally
-each frame is also streamed as one JSON datagram over UDP to a virtual twin (format in
-``docs/protocol.md``). The pulses go through the same bookkeeping as every backend.
+The take is a Live Link Face CSV (the app's export format), written through
+:func:`facekit.atomic.atomic_write`: rows go to a temporary file beside the destination,
+flushed as they are played, and the file replaces the destination only when the playback ends
+(also when it is interrupted and has eased to neutral). A run that is killed outright leaves
+the previous take untouched; what it had played is in the hidden ``.NAME.part.*`` file beside
+it.
+
+With ``stream="HOST:PORT"`` every frame is also sent as a Live Link Face UDP packet
+(:mod:`facekit.io.livelink_face`: what the iPhone app sends and Unreal's Live Link Face source
+reads), so a MetaHuman twin in Unreal follows the robot. A twin that is not listening never
+slows or stops the robot. The pulses go through the same bookkeeping as every backend.
 """
 
 from __future__ import annotations
 
-import json
+import contextlib
 import os
-import socket
 from collections.abc import Callable
+from fractions import Fraction
 from pathlib import Path
-from typing import TextIO
+from typing import IO
 
 import numpy as np
 from numpy.typing import NDArray
 
-from ...arkit import BLENDSHAPE_NAMES, live_link_csv_name
+from ...arkit import BLENDSHAPE_NAMES
+from ...atomic import atomic_write
 from ...coefficients.livelink_csv import LIVELINK_HEADER, livelink_row
-from ...errors import OutputError, ServoIOError
+from ...errors import ServoIOError, StreamError
 from ...spec.model import RobotSpec
+from ..livelink_face import LiveLinkFaceSender, parse_address
 from .base import BaseBackend
 from .protocol import ServoFrame
 
@@ -28,28 +38,27 @@ FloatArray = NDArray[np.float64]
 
 
 def parse_host_port(text: str) -> tuple[str, int]:
-    """``"host:port"`` -> (host, port); raises ServoIOError if malformed."""
-    host, _, port_text = text.rpartition(":")
+    """``"host:port"`` (or ``"port"``: this machine) -> (host, port).
+
+    Raises:
+        ServoIOError: malformed, or a port outside 1..65535.
+    """
     try:
-        port = int(port_text)
-    except ValueError:
-        port = -1
-    if not host or not 0 < port < 65536:
-        raise ServoIOError(f"stream address {text!r} must be HOST:PORT, e.g. 127.0.0.1:11111")
-    return host, port
+        return parse_address(text)
+    except StreamError as error:
+        raise ServoIOError(f"stream {error}") from None
 
 
 class LiveLinkBackend(BaseBackend):
-    """A Live Link Face CSV of the played coefficients, optionally streamed as JSON over UDP.
-
-    Every frame is appended and flushed, so a crash keeps everything played until then.
+    """A Live Link Face take (CSV, replaced atomically) and optional Live Link Face packets.
 
     Args:
         spec: the robot (for the pulse bookkeeping shared with the other backends).
         path: the CSV to write.
-        stream: optional ``"HOST:PORT"`` to send one JSON datagram per frame to.
-        subject: subject name put in every datagram.
-        timecode_fps: the CSV timecode's frame rate [Hz].
+        stream: optional ``"HOST:PORT"`` to send one Live Link Face packet per frame to
+            (Unreal's Live Link Face source listens on port 11111).
+        subject: the Live Link subject name sent in every packet.
+        timecode_fps: the frame rate of the CSV's timecode and of the packets' frame times [Hz].
         on_event: see :class:`BaseBackend`.
     """
 
@@ -68,25 +77,45 @@ class LiveLinkBackend(BaseBackend):
         super().__init__(spec, on_event=on_event)
         self.path = Path(path)
         self.address = parse_host_port(stream) if stream else None
+        if not subject:
+            raise ServoIOError("livelink backend: the subject name must not be empty")
         self.subject = subject
+        if not (np.isfinite(timecode_fps) and 1.0 <= timecode_fps <= 1000.0):
+            raise ServoIOError(
+                f"livelink backend: timecode_fps must be in [1, 1000], got {timecode_fps}"
+            )
         self.timecode_fps = float(timecode_fps)
-        self._file: TextIO | None = None
-        self._socket: socket.socket | None = None
+        rate = Fraction(self.timecode_fps).limit_denominator(1001)
+        self.rate = (rate.numerator, rate.denominator)
+        self._take: contextlib.AbstractContextManager[IO[str]] | None = None
+        self._file: IO[str] | None = None
+        self._sender: LiveLinkFaceSender | None = None
         self._start: float | None = None
-        self._names = [live_link_csv_name(n) for n in BLENDSHAPE_NAMES]
-        self.datagrams_failed = 0
+
+    @property
+    def datagrams_failed(self) -> int:
+        """Packets that could not be sent to the twin."""
+        return 0 if self._sender is None else self._sender.failed
 
     def open(self) -> None:
+        """Start the take (a temporary file beside :attr:`path`) and the stream.
+
+        Raises:
+            OutputError: the take's folder cannot be created or written.
+        """
         if self._file is not None:
             return
-        try:
-            self._file = self.path.open("w", encoding="utf-8", newline="")
-        except OSError as error:
-            raise OutputError(f"{self.path}: cannot be written ({error.strerror})") from None
-        self._file.write(",".join(LIVELINK_HEADER) + "\n")
-        self._file.flush()
+        take = atomic_write(self.path, "w", newline="")
+        stream = take.__enter__()
+        self._take, self._file = take, stream
+        stream.write(",".join(LIVELINK_HEADER) + "\n")
+        stream.flush()
+        self._start = None
         if self.address is not None:
-            self._socket = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
+            self._sender = LiveLinkFaceSender(
+                self.address, subject=self.subject, rate=self.rate, on_event=self.report
+            )
+            self._sender.open()
 
     def send(self, frame: ServoFrame) -> None:
         if self._file is None:
@@ -110,35 +139,17 @@ class LiveLinkBackend(BaseBackend):
             if self.frames_dropped == 1:
                 self.report(f"livelink: cannot write {self.path}: {error.strerror}")
             return
-        if self._socket is not None and self.address is not None:
-            self._datagram(elapsed, values, frame.head_pose)
+        if self._sender is not None:
+            self._sender.send(values, elapsed, frame.head_pose)
         self.frames_sent += 1
 
-    def _datagram(self, elapsed: float, values: FloatArray, head: FloatArray | None) -> None:
-        assert self._socket is not None and self.address is not None
-        message = {
-            "format": "facekit-livelink",
-            "version": 1,
-            "subject": self.subject,
-            "frame": self.frames_sent,
-            "time": round(elapsed, 6),
-            "blendshapes": {n: float(v) for n, v in zip(self._names, values, strict=True)},
-            "head": None if head is None else {
-                "yaw": float(head[0]), "pitch": float(head[1]), "roll": float(head[2]),
-            },
-        }  # fmt: skip
-        try:
-            self._socket.sendto(json.dumps(message).encode(), self.address)
-        except OSError as error:
-            # a twin that is not listening must not stop the robot
-            self.datagrams_failed += 1
-            if self.datagrams_failed == 1:
-                self.report(f"livelink: cannot stream to {self.address}: {error.strerror}")
-
     def close(self) -> None:
-        if self._file is not None:
-            self._file.close()
-            self._file = None
-        if self._socket is not None:
-            self._socket.close()
-            self._socket = None
+        """Replace :attr:`path` with the take (fsynced), and stop the stream."""
+        take, self._take, self._file = self._take, None, None
+        try:
+            if take is not None:
+                take.__exit__(None, None, None)
+        finally:
+            if self._sender is not None:
+                self._sender.close()
+                self._sender = None
