@@ -44,8 +44,8 @@ import numpy as np
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 from reference import SHARED_DATA, add_data_argument
 
+from facekit.coefficients import read_coefficients, to_rate
 from facekit.errors import SafetyError
-from facekit.io.coefficients import read_coefficients, resample
 from facekit.io.fake_device import FakeDevice, build_fake_device
 from facekit.io.protocol import MAX_CHANNELS, channel_limits
 from facekit.runtime.playback import Player
@@ -67,13 +67,13 @@ def speech_frames(data: Path, rate_hz: float) -> tuple[np.ndarray, str]:
         for clip in clips:
             sequence = read_coefficients(clip)
             clipped = np.clip(sequence.values, 0.0, 1.0)  # the paper model's filter overshoot
-            parts.append(resample(dataclasses.replace(sequence, values=clipped), rate_hz).values)
+            parts.append(to_rate(dataclasses.replace(sequence, values=clipped), rate_hz).values)
         return np.concatenate(parts), f"{len(clips)} reference clips (paper model)"
     from facekit.cli.demo import EXAMPLE_AUDIO
     from facekit.speech.inference import animate_file
 
     sequence = animate_file(EXAMPLE_AUDIO)
-    return resample(sequence, rate_hz).values, f"the default model on {EXAMPLE_AUDIO.name}"
+    return to_rate(sequence, rate_hz).values, f"the default model on {EXAMPLE_AUDIO.name}"
 
 
 def rss_mb() -> float:

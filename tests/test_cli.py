@@ -177,7 +177,7 @@ def test_train_bad_mouth_vertices_file(tmp_path: Path, capsys: pytest.CaptureFix
     import soundfile
 
     from facekit.arkit import BLENDSHAPE_NAMES
-    from facekit.io.coefficients import CoefficientSequence, write_coefficients
+    from facekit.coefficients import CoefficientSequence, write_coefficients
 
     data = tmp_path / "pairs"
     data.mkdir()

@@ -17,7 +17,7 @@ byte order (big-endian)::
             (:data:`facekit.arkit.LIVE_LINK_POSE_NAMES`) [rad]
 
 Blendshape weights are ARKit's (nominally [0, 1]); angles are in radians, as in the app's CSV
-export (:mod:`facekit.io.coefficients`). :func:`encode_packet` and :func:`decode_packet` are
+export (:mod:`facekit.coefficients`). :func:`encode_packet` and :func:`decode_packet` are
 pure functions on bytes; :class:`LiveLinkFaceSender` and :class:`LiveLinkFaceReceiver` move
 them over UDP. A malformed packet is a :class:`~facekit.errors.StreamError` naming what was
 wrong; the receiver counts and reports such packets and goes on listening.
