@@ -254,3 +254,77 @@ def test_the_default_livelink_output_never_overwrites_its_input(  # type: ignore
     assert recording.read_bytes() == before
     jaw = read_coefficients(work / "other.csv").channel("jawOpen")
     assert jaw.max() == pytest.approx(0.5, abs=0.01)
+
+
+def free_udp_port() -> int:
+    import socket
+
+    with socket.socket(socket.AF_INET, socket.SOCK_DGRAM) as probe:
+        probe.bind(("127.0.0.1", 0))
+        return int(probe.getsockname()[1])
+
+
+def test_live_link_face_from_a_phone_drives_the_robot_live(  # type: ignore[no-untyped-def]
+    robot: Path, tmp_path: Path, facekit_on_pty
+) -> None:
+    import socket
+    import struct
+    import time
+
+    from facekit.io.livelink_face import LiveLinkFaceSender, build_frame, encode_packet
+
+    port = free_udp_port()
+    out = tmp_path / "live.csv"
+    args = ["play", "--input", f"livelink-udp:127.0.0.1:{port}", "--robot", robot,
+            "--backend", "livelink", "--out", out, "--seconds", "4"]  # fmt: skip
+    session = facekit_on_pty(args)
+    session.expect(b"listening for Live Link Face on 127.0.0.1:")
+    values = np.zeros(51)
+    with (
+        LiveLinkFaceSender(("127.0.0.1", port), subject="iPhone") as phone,
+        socket.socket(socket.AF_INET, socket.SOCK_DGRAM) as raw,
+    ):
+        start = time.monotonic()
+        while time.monotonic() - start < 1.5:  # the phone's 60 fps, mouth opening
+            values[JAW] = min(0.6, time.monotonic() - start)
+            phone.send(values, time.monotonic() - start)
+            session.read(1 / 60)
+        raw.sendto(b"not a live link packet", ("127.0.0.1", port))
+        nan = encode_packet(build_frame(values, 2.0, subject="iPhone")).replace(
+            struct.pack(">f", 0.6), struct.pack(">f", float("nan"))
+        )
+        raw.sendto(nan, ("127.0.0.1", port))
+        other = build_frame(np.ones(51), 2.0, subject="someone else's phone")
+        raw.sendto(encode_packet(other), ("127.0.0.1", port))
+    assert session.wait(timeout=60) == 0, session.text
+    text = session.text
+    assert "following subject 'iPhone'" in text
+    assert "rejected packet 1: Live Link Face packet version 110" in text
+    assert "rejected 2, other subjects 1" in text
+    jaw = read_coefficients(out).channel("jawOpen")
+    assert jaw.max() == pytest.approx(0.6, abs=1e-6), "the robot followed the phone"
+    assert jaw[-1] == 0.0, "eased to neutral when the phone went quiet, and at the end"
+
+
+def test_live_input_errors(robot: Path, tmp_path: Path, capsys) -> None:  # type: ignore[no-untyped-def]
+    clip = str(clip_file(tmp_path))
+    assert main(["play", "--robot", str(robot)]) == 1
+    assert "give a coefficient file or --input livelink-udp:PORT" in capsys.readouterr().err
+    assert main(["play", clip, "--input", "livelink-udp:11111", "--robot", str(robot)]) == 1
+    assert "(one of them, not both)" in capsys.readouterr().err
+    assert main(["play", "--input", "osc:9000", "--robot", str(robot)]) == 1
+    assert (
+        "unknown --input source 'osc'; valid choices: livelink-udp:PORT" in capsys.readouterr().err
+    )
+    assert main(["play", "--input", "livelink-udp:port", "--robot", str(robot)]) == 1
+    assert "must be HOST:PORT or PORT" in capsys.readouterr().err
+    assert main(["play", clip, "--seconds", "3", "--robot", str(robot)]) == 1
+    assert "--seconds goes with --input" in capsys.readouterr().err
+    import socket
+
+    with socket.socket(socket.AF_INET, socket.SOCK_DGRAM) as taken:
+        taken.bind(("127.0.0.1", 0))
+        port = taken.getsockname()[1]
+        args = ["play", "--input", f"livelink-udp:127.0.0.1:{port}", "--robot", str(robot)]
+        assert main([*args, "--seconds", "1"]) == 1
+    assert f"cannot listen for Live Link Face on 127.0.0.1:{port}" in capsys.readouterr().err

@@ -1,4 +1,5 @@
-"""``facekit play``: play a coefficient file on a robot in real time (with audio, if given)."""
+"""``facekit play``: play a coefficient file on a robot in real time (with audio, if given),
+or a live Live Link Face stream from an iPhone (``--input livelink-udp:PORT``)."""
 
 from __future__ import annotations
 
@@ -18,7 +19,21 @@ HELP = "play a coefficient file on a robot in real time"
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument(
-        "coefficients", help="coefficient file (facekit CSV, Live Link Face CSV or OpenRoboExp)"
+        "coefficients",
+        nargs="?",
+        help="coefficient file (facekit CSV, Live Link Face CSV or OpenRoboExp); or --input",
+    )
+    parser.add_argument(
+        "--input",
+        metavar="livelink-udp:[HOST:]PORT",
+        help="play live: listen for Live Link Face packets (the iPhone app; its default port "
+        "is 11111) instead of reading a file",
+    )
+    parser.add_argument(
+        "--subject", help="--input: follow this Live Link subject (default: the first one heard)"
+    )
+    parser.add_argument(
+        "--seconds", type=float, help="--input: stop after this long (default: until Ctrl-C)"
     )
     parser.add_argument("--robot", required=True, help="robot spec folder (designs/NAME)")
     parser.add_argument(
@@ -50,15 +65,33 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     add_behaviour_arguments(parser, default="none")
 
 
+#: Live sources ``--input`` accepts.
+INPUTS: tuple[str, ...] = ("livelink-udp",)
+
+
+def parse_input(text: str) -> tuple[str, str, int]:
+    """``"livelink-udp:[HOST:]PORT"`` -> (kind, host to bind, port); errors name the forms."""
+    from ..errors import InvalidChoiceError, StreamError
+    from ..io.livelink_face import parse_address
+
+    kind, _, address = text.partition(":")
+    if kind not in INPUTS:
+        raise InvalidChoiceError("--input source", kind, [f"{k}:PORT" for k in INPUTS])
+    try:
+        host, port = parse_address(address, default_host="0.0.0.0")
+    except StreamError as error:
+        raise StreamError(f"--input {text!r}: {error}") from None
+    return kind, host, port
+
+
 def run(args: argparse.Namespace) -> int:
     import signal
     from pathlib import Path
 
     from ..atomic import check_output
-    from ..coefficients import read_coefficients
-    from ..errors import ServoIOError
+    from ..errors import ServoIOError, StreamError
     from ..io.backends import create_backend
-    from ..runtime.playback import Player, SoundDeviceAudio
+    from ..runtime.playback import Player
     from ..runtime.safety import SafetyGuard
     from ..runtime.signals import StopSignals
     from ..spec import load_spec
@@ -67,6 +100,17 @@ def run(args: argparse.Namespace) -> int:
         if not args.quiet:
             print(message, file=sys.stderr)
 
+    if (args.coefficients is None) == (args.input is None):
+        raise StreamError(
+            "give a coefficient file or --input livelink-udp:PORT (one of them, not both)"
+        )
+    live = parse_input(args.input) if args.input else None
+    if args.seconds is not None and not (live and 0 < args.seconds < 1e7):
+        raise StreamError("--seconds goes with --input and must be > 0")
+    if live and (args.behaviour != "none" or args.emotion or args.emotion_timeline):
+        raise StreamError(
+            "--behaviour and --emotion apply to a file; a live face is the phone's own"
+        )
     options: dict[str, object] = {"on_event": say}
     if args.backend == "serial":
         if not args.port:
@@ -74,40 +118,48 @@ def run(args: argparse.Namespace) -> int:
         options.update(port=args.port, baudrate=args.baud)
     elif args.backend == "livelink":
         # default: in the current folder, never beside the input (it may be read-only)
-        default = Path(Path(args.coefficients).stem).with_suffix(".livelink.csv")
+        stem = Path(args.coefficients).stem if args.coefficients else "live"
+        inputs = [args.robot, *(p for p in (args.coefficients, args.audio) if p)]
         out = check_output(
-            Path(args.out) if args.out else default,
-            [args.coefficients, args.robot, *([args.audio] if args.audio else [])],
+            Path(args.out) if args.out else Path(stem).with_suffix(".livelink.csv"),
+            inputs,
             what="Live Link recording (--out)",
         )
         options.update(path=out, stream=args.stream)
     spec = load_spec(args.robot)
-    sequence = read_coefficients(args.coefficients, format=args.format)
-    layer = behaviour_from_args(args, spec)
-    if layer is not None:
-        from ..behaviour.sequence import behave_sequence
-        from ..speech.audio import load_audio
+    if live is None:
+        from ..coefficients import read_coefficients
+        from ..runtime.playback import SoundDeviceAudio
 
-        samples = load_audio(args.audio).samples if args.audio else None
-        sequence = behave_sequence(layer, sequence, samples)
+        sequence = read_coefficients(args.coefficients, format=args.format)
+        layer = behaviour_from_args(args, spec)
+        if layer is not None:
+            from ..behaviour.sequence import behave_sequence
+            from ..speech.audio import load_audio
+
+            samples = load_audio(args.audio).samples if args.audio else None
+            sequence = behave_sequence(layer, sequence, samples)
+        audio = SoundDeviceAudio(args.audio) if args.audio and not args.no_audio else None
     backend = create_backend(args.backend, spec, **options)
-    audio = SoundDeviceAudio(args.audio) if args.audio and not args.no_audio else None
     guard = SafetyGuard(spec, coefficient_tolerance=float("inf")) if args.clip else None
     player = Player(spec, backend, guard=guard, on_event=say)
-    say(
-        f"playing {sequence.num_frames} frames ({sequence.duration_s:.1f} s at "
-        f"{sequence.rate_hz:g} Hz) on {spec.name} via {args.backend} at {spec.control_rate_hz:g} Hz"
-    )
     # SIGTERM (kill, systemd) and SIGHUP (a closed terminal) ease to neutral like Ctrl-C
-    with StopSignals() as stop, _EstopKeys(player, say):
-        report = player.play(sequence, audio=audio)
-    status = report.backend
-    say(
-        f"played {report.frames} frames in {report.duration_s:.2f} s; skipped {report.skipped}, "
-        f"late {report.late_ticks} (worst {1e3 * report.max_lateness_s:.1f} ms); backend: "
-        f"{status.frames_sent} sent, {status.frames_dropped} dropped, {status.clamped} clamped, "
-        f"{status.reconnects} reconnects"
-    )
+    with StopSignals() as stop:
+        if live is None:
+            say(
+                f"playing {sequence.num_frames} frames ({sequence.duration_s:.1f} s at "
+                f"{sequence.rate_hz:g} Hz) on {spec.name} via {args.backend} at "
+                f"{spec.control_rate_hz:g} Hz"
+            )
+            with _EstopKeys(player, say):
+                report = player.play(sequence, audio=audio)
+            say(
+                f"played {report.frames} frames in {report.duration_s:.2f} s; skipped "
+                f"{report.skipped}, late {report.late_ticks} (worst "
+                f"{1e3 * report.max_lateness_s:.1f} ms); backend: {_backend_summary(report)}"
+            )
+        else:
+            report = _play_live(args, live, spec, player, say)
     if args.backend == "livelink":
         say(f"wrote {options['path']}")
     if report.interrupted:
@@ -119,6 +171,45 @@ def run(args: argparse.Namespace) -> int:
         say(f"{how}: the robot is at neutral")
         return stop.exit_status or 130
     return 0
+
+
+def _backend_summary(report: Any) -> str:
+    status = report.backend
+    return (
+        f"{status.frames_sent} sent, {status.frames_dropped} dropped, {status.clamped} clamped, "
+        f"{status.reconnects} reconnects"
+    )
+
+
+def _play_live(
+    args: argparse.Namespace,
+    live: tuple[str, str, int],
+    spec: Any,
+    player: Player,
+    say: Callable[[str], None],
+) -> Any:
+    """Play what an iPhone running Live Link Face sends, until Ctrl-C or ``--seconds``."""
+    from ..io.livelink_face import LiveLinkFaceReceiver
+
+    _kind, host, port = live
+    rate = spec.control_rate_hz
+    ticks = None if args.seconds is None else max(1, round(args.seconds * rate))
+    with LiveLinkFaceReceiver(port, host=host, subject=args.subject, on_event=say) as receiver:
+        say(
+            f"listening for Live Link Face on {host}:{receiver.port} (set the app's target to "
+            f"this machine, port {receiver.port}); driving {spec.name} via {args.backend} at "
+            f"{rate:g} Hz; Ctrl-C to stop"
+        )
+        with _EstopKeys(player, say):
+            report = player.play_stream(receiver.next_coefficients, max_ticks=ticks)
+        status = receiver.status()
+    say(
+        f"played {report.frames} ticks in {report.duration_s:.2f} s ({report.idle_ticks} "
+        f"without a new frame), late {report.late_ticks}; received {status.received} frames, "
+        f"rejected {status.rejected}, other subjects {status.ignored}; backend: "
+        f"{_backend_summary(report)}"
+    )
+    return report
 
 
 class _EstopKeys:

@@ -540,6 +540,12 @@ class LiveLinkFaceReceiver:
             if frame is not None:
                 newest = frame
 
+    def next_coefficients(self) -> FloatArray | None:
+        """The newest frame's (51,) coefficients, or None if none came since the last call:
+        the shape :meth:`facekit.runtime.playback.Player.play_stream` polls once per tick."""
+        frame = self.latest()
+        return None if frame is None else frame.coefficients
+
     def frames(self, timeout_s: float) -> Iterator[LiveLinkFaceFrame]:
         """Valid frames as they come, until none has come for ``timeout_s``."""
         while (frame := self.receive(timeout_s)) is not None:
