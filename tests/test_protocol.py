@@ -2,12 +2,15 @@
 
 from __future__ import annotations
 
+import contextlib
 import struct
 
 import numpy as np
 import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
 
-from facekit.errors import ServoIOError
+from facekit.errors import FacekitError, ServoIOError
 from facekit.io.protocol import (
     MAX_PAYLOAD,
     SYNC,
@@ -151,3 +154,49 @@ def test_channel_limits_from_spec(tiny_spec) -> None:  # type: ignore[no-untyped
         assert record.max_us - record.min_us >= high - low - 2
         # 0.12 s / 60 deg at ~11 us/deg: thousands of us/s
         assert 1000 < record.slew_us_per_s <= 0xFFFF
+
+
+# --- properties of the decoder (hypothesis) -------------------------------------------------
+
+frames_st = st.lists(
+    st.tuples(st.integers(0, 255), st.integers(0, 0xFFFF), st.binary(max_size=MAX_PAYLOAD)),
+    max_size=6,
+)
+
+
+@settings(max_examples=200, deadline=None)
+@given(st.binary(max_size=2000), st.lists(st.integers(1, 64), max_size=20))
+def test_any_bytes_in_any_chunks_give_frames_or_nothing_never_an_exception(
+    data: bytes, chunks: list[int]
+) -> None:
+    parser = FrameParser()
+    frames, position = [], 0
+    for size in [*chunks, len(data)]:
+        frames += parser.feed(data[position : position + size])
+        position += size
+    for frame in frames:  # a frame the parser accepts re-encodes to bytes found in the input
+        assert encode_frame(frame.type, frame.seq, frame.payload) in data
+    assert parser.skipped_bytes <= len(data)
+
+
+@settings(max_examples=150, deadline=None)
+@given(frames_st, st.binary(max_size=300), st.integers(1, 50))
+def test_valid_frames_survive_garbage_before_them_and_any_chunking(
+    frames: list[tuple[int, int, bytes]], garbage: bytes, chunk: int
+) -> None:
+    stream = garbage + b"".join(encode_frame(t, s, p) for t, s, p in frames)
+    parser = FrameParser()
+    got = []
+    for start in range(0, len(stream), chunk):
+        got += parser.feed(stream[start : start + chunk])
+    # garbage may hide a frame only by swallowing its start into a bogus "frame" whose CRC
+    # happens to match; the real frames come out, in order, at the end of what was decoded
+    assert [tuple(f) for f in got[len(got) - len(frames) :]] == frames
+
+
+@settings(max_examples=200, deadline=None)
+@given(st.binary(max_size=40))
+def test_payload_decoders_decode_or_raise_a_facekit_error(payload: bytes) -> None:
+    for decode in (decode_status, decode_hello):
+        with contextlib.suppress(FacekitError):
+            decode(payload)
