@@ -7,9 +7,11 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
 
 from facekit.arkit import BLENDSHAPE_NAMES, suffix_name
-from facekit.errors import InvalidChoiceError, OutputError, RigError
+from facekit.errors import FacekitError, InvalidChoiceError, OutputError, RigError
 from facekit.rig import FaceRig, load_rig, save_rig_npz, save_rig_obj_folder
 from facekit.rig.obj import read_obj
 from facekit.rig.units import detect_units
@@ -494,10 +496,13 @@ def test_glb_unknown_and_miscounted_target_names(tmp_path: Path) -> None:
 
 def test_npz_errors(tmp_path: Path) -> None:
     (tmp_path / "junk.npz").write_bytes(b"not a zip")
-    with pytest.raises(RigError, match=r"junk\.npz is not a readable npz"):
+    with pytest.raises(RigError, match=r"junk\.npz: not a readable npz archive \(an npz is a zip"):
         load_rig(tmp_path / "junk.npz")
     np.savez(tmp_path / "partial.npz", neutral=np.zeros((4, 3)))
-    with pytest.raises(RigError, match=r"partial\.npz lacks faces, blendshape_names"):
+    with pytest.raises(
+        RigError,
+        match=r"partial\.npz: missing arrays \['faces', 'blendshape_names', 'displacements'\]",
+    ):
         load_rig(tmp_path / "partial.npz")
     rig = small_rig()
     np.savez(
@@ -541,3 +546,84 @@ def test_region_override_file_missing_or_broken(rig_folder: Path) -> None:
     (rig_folder.parent / "r.txt").write_text("{}")
     with pytest.raises(RigError, match="unsupported type"):
         load_rig(rig_folder, regions=rig_folder.parent / "r.txt")
+
+
+@pytest.mark.parametrize(
+    ("key", "convert", "message"),
+    [
+        ("neutral", lambda a: (a * 1000).astype(np.int64), "'neutral' must be a floating-point"),
+        ("neutral", lambda a: a.astype(str), "'neutral' must be a floating-point array"),
+        ("neutral", lambda a: a.astype(complex), "got complex128"),
+        ("displacements", lambda a: a.astype(np.int32), "'displacements' must be a floating-point"),
+        ("faces", lambda a: a.astype(float), "'faces' must be a integer or unsigned integer"),
+        ("blendshape_names", lambda a: np.arange(len(a)), "'blendshape_names' must be a text"),
+        ("neutral", lambda a: np.array(1.0), r"got float64 with shape \(\)"),
+    ],
+)  # fmt: skip
+def test_npz_arrays_of_the_wrong_kind_are_refused_not_converted(  # type: ignore[no-untyped-def]
+    tmp_path: Path, key: str, convert, message: str
+) -> None:
+    rig = small_rig()
+    arrays = {"neutral": rig.neutral, "faces": rig.faces,
+              "blendshape_names": np.asarray(rig.blendshape_names), "displacements": rig.displacements}  # fmt: skip
+    arrays[key] = convert(arrays[key])
+    np.savez(tmp_path / "rig.npz", **arrays)
+    with pytest.raises(RigError, match=message):
+        load_rig(tmp_path / "rig.npz")
+
+
+@settings(max_examples=60, deadline=None)
+@given(st.integers(0, 10**7), st.integers(0, 255), st.sampled_from(["cut", "byte", "zero"]))
+def test_a_damaged_rig_npz_loads_or_is_a_rig_error(position: int, value: int, how: str) -> None:
+    import tempfile
+
+    with tempfile.TemporaryDirectory() as folder:
+        path = save_rig_npz(small_rig(), Path(folder) / "rig.npz")
+        data = bytearray(path.read_bytes())
+        position %= len(data)
+        if how == "cut":
+            data = data[:position]
+        elif how == "byte":
+            data[position] = value
+        else:
+            data[position : position + 64] = bytes(64)
+        path.write_bytes(bytes(data))
+        try:
+            load_rig(path)
+        except FacekitError as error:
+            assert isinstance(error, RigError), error
+
+
+@settings(max_examples=60, deadline=None)
+@given(st.binary(max_size=3000), st.sampled_from(["neutral.obj", "jawOpen.obj"]))
+def test_any_bytes_in_an_obj_load_or_are_a_rig_error(data: bytes, name: str) -> None:
+    import tempfile
+
+    with tempfile.TemporaryDirectory() as folder:
+        save_rig_obj_folder(small_rig(), Path(folder) / "rig")
+        (Path(folder) / "rig" / name).write_bytes(data)
+        try:
+            load_rig(Path(folder) / "rig")
+        except FacekitError as error:
+            assert isinstance(error, RigError), error
+
+
+@settings(max_examples=40, deadline=None)
+@given(st.integers(0, 10**7), st.integers(0, 255), st.booleans())
+def test_a_damaged_glb_loads_or_is_a_rig_error(position: int, value: int, cut: bool) -> None:
+    import tempfile
+
+    with tempfile.TemporaryDirectory() as folder:
+        path = Path(folder) / "rig.glb"
+        write_glb(small_rig(), path)
+        data = bytearray(path.read_bytes())
+        position %= len(data)
+        if cut:
+            data = data[:position]
+        else:
+            data[position] = value
+        path.write_bytes(bytes(data))
+        try:
+            load_rig(path)
+        except FacekitError as error:
+            assert isinstance(error, RigError), error

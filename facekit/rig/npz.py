@@ -15,12 +15,24 @@ import numpy as np
 from ..arkit import BLENDSHAPE_NAMES, is_blendshape_name
 from ..atomic import atomic_write
 from ..errors import OutputError, RigError
+from ..npz import ArrayRule, read_npz
 from .checks import check_degenerate_faces
 from .face_rig import FaceRig
 from .units import resolve_units
 
 #: Keys of facekit's rig npz that must be present.
 NPZ_REQUIRED_KEYS: tuple[str, ...] = ("neutral", "faces", "blendshape_names", "displacements")
+
+#: What each array of a rig npz must be (checked before anything is converted).
+NPZ_RULES: dict[str, ArrayRule] = {
+    "neutral": ArrayRule("f", 2),
+    "faces": ArrayRule("iu", 2),
+    "blendshape_names": ArrayRule("U", 1),
+    "displacements": ArrayRule("f", 3),
+    "vertex_regions": ArrayRule("U", 1, required=False),
+    "name": ArrayRule("U", 0, required=False),
+    "notes": ArrayRule("U", 1, required=False),
+}
 
 
 def load_npz(path: Path, units: str | None) -> FaceRig:
@@ -29,17 +41,7 @@ def load_npz(path: Path, units: str | None) -> FaceRig:
     Raises:
         RigError: unreadable, missing keys, bad shapes or names, NaN/inf, degenerate faces.
     """
-    try:
-        with np.load(path, allow_pickle=False) as data:
-            arrays = {key: data[key] for key in data.files}
-    except Exception as error:  # zipfile / numpy raise several types on corrupt files
-        raise RigError(f"{path.name} is not a readable npz file: {error}") from error
-    missing = [key for key in NPZ_REQUIRED_KEYS if key not in arrays]
-    if missing:
-        raise RigError(
-            f"rig npz {path.name} lacks {', '.join(missing)}; a facekit rig npz has "
-            f"{', '.join(NPZ_REQUIRED_KEYS)} and optionally vertex_regions"
-        )
+    arrays = read_npz(path, NPZ_RULES, RigError, what="rig npz")
     neutral = np.asarray(arrays["neutral"], dtype=np.float64)
     if neutral.ndim != 2 or neutral.shape[1] != 3:
         raise RigError(f"rig npz {path.name}: neutral must be (U, 3), got {neutral.shape}")
