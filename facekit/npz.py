@@ -12,6 +12,7 @@ the file and the array named.
 from __future__ import annotations
 
 import os
+import struct
 import zipfile
 import zlib
 from collections.abc import Mapping
@@ -109,7 +110,12 @@ def read_npz(
                 "and text arrays (it never unpickles a file)"
             ) from None
         raise error(f"{what} {source}: not a readable npz archive ({problem})") from None
-    except (OSError, EOFError, zipfile.BadZipFile, zlib.error, KeyError) as problem:
+    except (
+        OSError, EOFError, zipfile.BadZipFile, zlib.error, KeyError, struct.error,
+        UnicodeDecodeError, OverflowError, MemoryError,
+        NotImplementedError,  # zipfile: a member's compression method is unknown
+        RuntimeError,  # zipfile: a member is marked encrypted
+    ) as problem:  # fmt: skip
         raise error(f"{what} {source}: not a readable npz archive ({problem})") from None
     for key, value in arrays.items():
         rule = rules[key]
