@@ -37,3 +37,75 @@ COEFFICIENT_OVERSHOOT_BAND = (-0.1, 1.4)
 #: How far outside [0, 1] a coefficient may lie from floating-point rounding alone (e.g. linear
 #: interpolation of two values at 1.0); ``strict`` checks accept this much.
 COEFFICIENT_ROUNDING = 1e-9
+
+# --------------------------------------------------------------------------- float rounding
+# Each constant below guards one kind of comparison against float rounding; the value is what
+# the comparison has always used (changing one changes results).
+
+#: Added before ``floor`` (subtracted before ``ceil``) of a value that is a whole number up to
+#: float rounding: frames in a duration, ticks in an elapsed time, whole microseconds [-].
+WHOLE_NUMBER_SLACK = 1e-9
+
+#: Two frame rates closer than this are the same rate (no resampling) [Hz].
+RATE_MATCH_HZ = 1e-9
+
+#: Times (segment starts and ends, spare look-ahead) closer than this are equal [s].
+TIME_SLACK_S = 1e-9
+
+#: A servo delay within this of a whole number of control ticks is that many ticks [s].
+TICK_SLACK_S = 1e-12
+
+#: Commands (or simulated servo angles) closer than this are equal; a command this far past
+#: its limit is still inside it [command units: rad or m].
+COMMAND_SLACK = 1e-9
+
+#: A solver's command this far past a bound (a rate bound, the neutral pose) is on it
+#: [command units].
+BOUND_SLACK = 1e-12
+
+#: Floor of a divisor that may be zero (a norm, a peak, a weight total, an edge length) and of
+#: an energy used as a weight: ``x / max(d, NONZERO_FLOOR)`` stays finite [the divisor's units].
+NONZERO_FLOOR = 1e-12
+
+#: Lengths below this are zero up to rounding (a displacement peak, a mirror mismatch) [m].
+NEGLIGIBLE_LENGTH_M = 1e-9
+
+#: Angle ranges narrower than this are empty (a joint that does not rotate) [rad].
+NEGLIGIBLE_ANGLE_RAD = 1e-9
+
+#: A reach-box extent below this is no reach at all (nothing to scale by) [rad or m].
+NEGLIGIBLE_REACH = 1e-15
+
+#: Added to an RMS amplitude before taking decibels, so digital silence is finite [-].
+LOG_AMPLITUDE_FLOOR = 1e-12
+
+#: A singular value below this fraction of the largest is zero (numerical rank) [-].
+RELATIVE_RANK_TOLERANCE = 1e-9
+
+#: An objective that grew by less than this fraction of itself did not grow [-].
+RELATIVE_COST_SLACK = 1e-12
+
+#: A box narrower than this pins its variable; BVLS is given this width instead of none [-].
+PINNED_BOX_WIDTH = 1e-12
+
+#: Convergence tolerance of scipy's BVLS in the design's box least squares [-].
+BVLS_TOLERANCE = 1e-12
+
+#: Ridge added to the coupling-gain Hessians, relative to their trace [-].
+GAIN_RIDGE = 1e-9
+
+#: Ridge added to a control point's pose metric, relative to its trace [-].
+METRIC_RIDGE = 1e-12
+
+#: Absolute ridge added to the Gram matrix of a control point's pose basis [m^2].
+BASIS_RIDGE = 1e-15
+
+#: Points of the default face's (u, v) chart closer than this coincide (margins, the midline)
+#: [chart units, metres].
+UV_COINCIDENT = 1e-9
+
+#: Rounding slack of the default face's chart bounds and triangle areas [chart units].
+UV_ROUNDING = 1e-12
+
+#: Relative widening of a constant data series so that a plot's axis has a range [-].
+PLOT_SPREAD_RELATIVE = 1e-9

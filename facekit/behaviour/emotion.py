@@ -26,6 +26,7 @@ from numpy.typing import NDArray
 
 from ..arkit import BLENDSHAPE_NAMES, region_of
 from ..errors import BehaviourError, InvalidChoiceError
+from ..tolerances import TIME_SLACK_S
 from .config import EmotionConfig
 
 FloatArray = NDArray[np.float64]
@@ -262,7 +263,7 @@ class EmotionTimeline:
                     f"emotion timeline is not sorted: event {k} at {event.time_s} s follows "
                     f"event {k - 1} at {before.time_s} s; events must be in strictly increasing time"
                 )
-            if event.time_s < before.time_s + before.ramp_s - 1e-9:
+            if event.time_s < before.time_s + before.ramp_s - TIME_SLACK_S:
                 raise BehaviourError(
                     f"emotion timeline events overlap: event {k} ({event.emotion} at "
                     f"{event.time_s} s) starts before event {k - 1}'s ramp ends at "

@@ -35,6 +35,7 @@ from numpy.typing import NDArray
 from ..arkit import BLENDSHAPE_NAMES, NUM_BLENDSHAPES
 from ..errors import BehaviourError
 from ..spec.model import RobotSpec
+from ..tolerances import TIME_SLACK_S
 from .blinks import BlinkGenerator, blink_timing
 from .brows import BrowGenerator
 from .config import BehaviourConfig
@@ -342,7 +343,7 @@ class Behaviour:
         target, self._pending_target = self._pending_target, None
         if target is not None:
             self._gaze.set_target(target[0])
-        while self._events and self._events[0].time_s <= t + 1e-9:
+        while self._events and self._events[0].time_s <= t + TIME_SLACK_S:
             event = self._events.pop(0)
             self._emotion.set(t, emotion_mix(event.emotion, event.intensity), event.ramp_s)
             self._cached = None

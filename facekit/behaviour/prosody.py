@@ -33,7 +33,7 @@ from numpy.typing import NDArray
 
 from ..arkit import BLENDSHAPE_NAMES
 from ..errors import BehaviourError
-from ..tolerances import CONTROL_RATE_HZ
+from ..tolerances import CONTROL_RATE_HZ, WHOLE_NUMBER_SLACK
 
 FloatArray = NDArray[np.float64]
 
@@ -220,8 +220,8 @@ class PhraseTracker:
 
     def __init__(self, rate_hz: float = CONTROL_RATE_HZ) -> None:
         self.rate_hz = float(rate_hz)
-        self._pause_frames = max(1, math.ceil(MIN_PAUSE_S * rate_hz - 1e-9))
-        self._onset_frames = max(1, math.ceil(MIN_ONSET_S * rate_hz - 1e-9))
+        self._pause_frames = max(1, math.ceil(MIN_PAUSE_S * rate_hz - WHOLE_NUMBER_SLACK))
+        self._onset_frames = max(1, math.ceil(MIN_ONSET_S * rate_hz - WHOLE_NUMBER_SLACK))
         self._state = _PhraseState()
         self._pitch = _RunningStats(STATS_TIME_S * rate_hz)
         self._loudness = _RunningStats(STATS_TIME_S * rate_hz)
@@ -385,7 +385,7 @@ class ProsodyTracker:
 
     def __init__(self, rate_hz: float = CONTROL_RATE_HZ) -> None:
         hop = AUDIO_RATE_HZ / float(rate_hz)
-        if not (math.isfinite(hop) and hop >= 64 and abs(hop - round(hop)) < 1e-9):
+        if not (math.isfinite(hop) and hop >= 64 and abs(hop - round(hop)) < WHOLE_NUMBER_SLACK):
             raise BehaviourError(
                 f"prosody needs a control rate that divides {AUDIO_RATE_HZ} Hz into whole "
                 f"frames of >= 64 samples, got {rate_hz!r} Hz"

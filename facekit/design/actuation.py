@@ -24,7 +24,7 @@ from ..errors import DesignError
 from ..spec.actuators import Actuator, Coupling
 from ..spec.control_points import ControlPoint
 from ..spec.servo import ServoCalibration, ServoChannel
-from ..tolerances import RANGE_CROSSING_TIME_S, SERVO_SECONDS_PER_60_DEG
+from ..tolerances import BASIS_RIDGE, METRIC_RIDGE, RANGE_CROSSING_TIME_S, SERVO_SECONDS_PER_60_DEG
 from .influences import Influences, skin_jacobian_from_influences
 
 FloatArray = NDArray[np.float64]
@@ -182,7 +182,7 @@ def derive_directions(
         tuple[FloatArray, FloatArray]
     ] = []  # per point: directions (6, r), energies (r,)
     for j in range(num_points):
-        metric = metrics[j] + 1e-12 * max(np.trace(metrics[j]), 1e-30) * np.eye(6)
+        metric = metrics[j] + METRIC_RIDGE * max(np.trace(metrics[j]), 1e-30) * np.eye(6)
         bounds = points[j].pose_bounds
         pinned = bounds[:, 1] <= bounds[:, 0]
         metric[pinned] = 0.0
@@ -248,7 +248,7 @@ def derive_directions(
     mapping = np.zeros((6 * num_points, face_budget))
     for j in range(num_points):
         basis = components[j][0][:, : allocation[j]]
-        gram = basis.T @ metrics[j] @ basis + 1e-15 * np.eye(allocation[j])
+        gram = basis.T @ metrics[j] @ basis + BASIS_RIDGE * np.eye(allocation[j])
         coefficients = np.linalg.solve(gram, basis.T @ metrics[j] @ poses[:, j].T).T  # (B, r)
         for r in range(allocation[j]):
             mapping[6 * j : 6 * j + 6, len(point_index)] = basis[:, r]

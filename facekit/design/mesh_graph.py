@@ -11,6 +11,8 @@ import scipy.sparse as sp
 from numpy.typing import NDArray
 from scipy.sparse.csgraph import connected_components, dijkstra
 
+from ..tolerances import NONZERO_FLOOR
+
 
 def mesh_edges(faces: NDArray[np.int64]) -> NDArray[np.int64]:
     """Unique undirected edges (E, 2) of a triangle mesh, smaller index first."""
@@ -23,7 +25,7 @@ def edge_length_graph(vertices: NDArray[np.float64], faces: NDArray[np.int64]) -
     """Symmetric sparse (U, U) graph whose entries are edge lengths [m]."""
     edges = mesh_edges(faces)
     lengths = np.linalg.norm(vertices[edges[:, 0]] - vertices[edges[:, 1]], axis=1)
-    lengths = np.maximum(lengths, 1e-12)  # zero-length edges must still connect
+    lengths = np.maximum(lengths, NONZERO_FLOOR)  # zero-length edges must still connect
     n = len(vertices)
     graph = sp.coo_matrix((lengths, (edges[:, 0], edges[:, 1])), shape=(n, n))
     return (graph + graph.T).tocsr()

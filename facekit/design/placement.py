@@ -30,7 +30,7 @@ from ..spec.control_points import (
     ControlPoint,
     normal_aligned_frame,
 )
-from ..tolerances import MOVED_VERTEX_THRESHOLD
+from ..tolerances import MOVED_VERTEX_THRESHOLD, NEGLIGIBLE_LENGTH_M, NONZERO_FLOOR
 from .mesh_graph import connected_parts, vertex_normals
 from .rigid_fit import RigidMotion, common_pivot, fit_rigid_motion, rotation_axis
 
@@ -325,7 +325,8 @@ def place_skin_handles(
         raise DesignError(f"the rig has no {region} blendshapes to place {group} handles by")
     motion = np.concatenate(
         [
-            rig.displacement(n)[candidates] / max(float(np.abs(rig.displacement(n)).max()), 1e-9)
+            rig.displacement(n)[candidates]
+            / max(float(np.abs(rig.displacement(n)).max()), NEGLIGIBLE_LENGTH_M)
             for n in names
         ],
         axis=1,
@@ -333,7 +334,7 @@ def place_skin_handles(
     size = _face_size(rig)
     position = rig.neutral[candidates] / size * POSITION_FEATURE_WEIGHT * np.sqrt(len(names))
     features = np.concatenate([position, motion], axis=1)
-    energy = np.sum(motion**2, axis=1) + 1e-12
+    energy = np.sum(motion**2, axis=1) + NONZERO_FLOOR
     normals = vertex_normals(rig.neutral, rig.faces)
     mirror = mirror_map(rig)
     centre = float(np.median(rig.neutral[:, 0]))

@@ -23,6 +23,7 @@ from scipy.linalg import cho_factor, solve_triangular
 from scipy.optimize import lsq_linear
 
 from ..errors import DesignError
+from ..tolerances import GAIN_RIDGE, NONZERO_FLOOR
 from .influences import Influences, skin_from_influences, skin_jacobian_from_influences
 
 FloatArray = NDArray[np.float64]
@@ -311,9 +312,9 @@ def coupling_gains(
             continue
         h = hessian[j][:, rows][:, :, rows]
         g = gradient[j][:, rows]
-        h = h + 1e-9 * np.maximum(np.trace(h, axis1=1, axis2=2), 1e-30)[:, None, None] * np.eye(
-            int(rows.sum())
-        )
+        h = h + GAIN_RIDGE * np.maximum(np.trace(h, axis1=1, axis2=2), 1e-30)[
+            :, None, None
+        ] * np.eye(int(rows.sum()))
         gains[j] = 0.5 * np.einsum("ap,ap->a", g, np.linalg.solve(h, g[..., None])[..., 0])
     return gains
 
@@ -385,7 +386,9 @@ def refine_actuation(
     linear = problem.gradients - np.einsum("bpq,bq->bp", hessians, start_poses)
     rows, columns = np.nonzero(free)
     free_hessians = hessians[:, rows][:, :, rows]  # (B, n, n)
-    reference = np.maximum(np.maximum(np.abs(lower), np.abs(upper)) / COMMAND_HEADROOM, 1e-12)
+    reference = np.maximum(
+        np.maximum(np.abs(lower), np.abs(upper)) / COMMAND_HEADROOM, NONZERO_FLOOR
+    )
     new_mapping, new_commands = mapping.copy(), commands.copy()
     for _ in range(alternations):
         for b in range(len(new_commands)):

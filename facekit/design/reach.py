@@ -13,6 +13,7 @@ from ..spec.control_points import (
     ControlPoint,
     stack_control_points,
 )
+from ..tolerances import NEGLIGIBLE_REACH
 
 FloatArray = NDArray[np.float64]
 
@@ -65,7 +66,7 @@ def fit_mapping_into_bounds(
     """
     hull = reach_hull(mapping, lower, upper)
     with np.errstate(divide="ignore", invalid="ignore"):
-        ratio = np.where(np.abs(hull) > 1e-15, bounds / hull, np.inf)
+        ratio = np.where(np.abs(hull) > NEGLIGIBLE_REACH, bounds / hull, np.inf)
     factor = np.minimum(1.0, ratio.min(axis=2)).ravel()  # (6J,)
     return mapping * factor[:, None]
 

@@ -7,6 +7,8 @@ from typing import NamedTuple
 import numpy as np
 from numpy.typing import NDArray
 
+from ..tolerances import NONZERO_FLOOR
+
 FloatArray = NDArray[np.float64]
 
 
@@ -66,4 +68,4 @@ def rotation_axis(rotation: FloatArray) -> FloatArray:
         ]
     )
     norm = np.linalg.norm(vee)
-    return vee / norm if norm > 1e-12 else np.array([1.0, 0.0, 0.0])
+    return vee / norm if norm > NONZERO_FLOOR else np.array([1.0, 0.0, 0.0])

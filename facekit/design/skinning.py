@@ -19,7 +19,7 @@ from numpy.typing import NDArray
 from ..errors import DesignError, require_choice
 from ..rig.face_rig import FaceRig
 from ..spec.control_points import ControlPoint
-from ..tolerances import MOVED_VERTEX_THRESHOLD
+from ..tolerances import MOVED_VERTEX_THRESHOLD, NONZERO_FLOOR
 from .influences import Influences, slot_motion
 from .mesh_graph import edge_length_graph, geodesic_distances, mesh_edges
 
@@ -94,7 +94,7 @@ def build_influences(
         for name in names:
             moved = np.maximum(moved, np.linalg.norm(rig.displacement(name), axis=1))
         score[j] = np.where(
-            moved > MOVED_VERTEX_THRESHOLD, 0.5 + 0.5 * moved / max(moved.max(), 1e-12), 0.0
+            moved > MOVED_VERTEX_THRESHOLD, 0.5 + 0.5 * moved / max(moved.max(), NONZERO_FLOOR), 0.0
         )
     for vertices in rigid_vertices.values():
         rigid_mask[vertices] = True
@@ -236,7 +236,7 @@ def solve_weights(
     weight = influences.weight.copy()
     weight[free_positions] = solution
     totals = weight.sum(axis=1, keepdims=True)
-    weight = np.where(totals > 1.0, weight / np.maximum(totals, 1e-12), weight)
+    weight = np.where(totals > 1.0, weight / np.maximum(totals, NONZERO_FLOOR), weight)
     return influences.with_weight(weight)
 
 

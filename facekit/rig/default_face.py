@@ -44,6 +44,7 @@ from numpy.typing import NDArray
 
 from ..arkit import BLENDSHAPE_NAMES, VERTEX_REGIONS, mirror_name, side_of
 from ..errors import FacekitError
+from ..tolerances import NEGLIGIBLE_LENGTH_M, UV_COINCIDENT, UV_ROUNDING
 from .face_rig import FaceRig
 from .regions import label_vertex_regions
 
@@ -103,7 +104,9 @@ class _Opening(NamedTuple):
         f = self.profile(t)
         return self.vc + (self.upper + grow) * f, self.vc - (self.lower + grow) * f, np.abs(t) < 1
 
-    def contains(self, uv: Array, grow: float = 0.0, eps: float = 1e-9) -> NDArray[np.bool_]:
+    def contains(
+        self, uv: Array, grow: float = 0.0, eps: float = UV_COINCIDENT
+    ) -> NDArray[np.bool_]:
         top, bottom, within = self.margins(uv[:, 0], grow)
         return within & (uv[:, 1] < top - eps) & (uv[:, 1] > bottom + eps)
 
@@ -151,7 +154,7 @@ def _hex_grid(u_max: float, v_min: float, v_max: float, spacing: float) -> Array
     for k in range(math.floor((v_max - v_min) / row_height) + 1):
         v = v_min + k * row_height
         columns = spacing * (np.arange(-400, 401) + 0.5 * (k % 2))
-        columns = columns[np.abs(columns) <= u_max + 1e-12]
+        columns = columns[np.abs(columns) <= u_max + UV_ROUNDING]
         rows.append(np.stack([columns, np.full_like(columns, v)], axis=1))
     return np.concatenate(rows)
 
@@ -181,7 +184,7 @@ def _skin_parameters() -> Array:
         for grow, spacing in zip(grows, spacings, strict=True):
             points.append(opening.ring(grow, spacing))
     uv = np.concatenate(points)
-    uv[np.abs(uv[:, 0]) < 1e-9, 0] = 0.0
+    uv[np.abs(uv[:, 0]) < UV_COINCIDENT, 0] = 0.0
     half = uv[uv[:, 0] > 0.0]
     middle = uv[uv[:, 0] == 0.0]
     uv = np.concatenate([middle, half, half * [-1.0, 1.0]])
@@ -200,8 +203,10 @@ def _skin_triangles(uv: Array) -> NDArray[np.int64]:
         # an edge between two margin vertices that are not neighbours along the margin is a
         # chord across the opening (e.g. joining the upper lip to the lower lip)
         top, bottom, _ = opening.margins(uv[:, 0])
-        within = np.abs(uv[:, 0] - opening.uc) <= opening.half_width + 1e-12
-        on_margin = within & ((np.abs(uv[:, 1] - top) < 1e-9) | (np.abs(uv[:, 1] - bottom) < 1e-9))
+        within = np.abs(uv[:, 0] - opening.uc) <= opening.half_width + UV_ROUNDING
+        on_margin = within & (
+            (np.abs(uv[:, 1] - top) < UV_COINCIDENT) | (np.abs(uv[:, 1] - bottom) < UV_COINCIDENT)
+        )
         margin = np.nonzero(on_margin)[0]
         angle = np.arctan2(
             uv[margin, 1] - opening.vc, (uv[margin, 0] - opening.uc) / opening.half_width
@@ -218,7 +223,7 @@ def _skin_triangles(uv: Array) -> NDArray[np.int64]:
     edge_a = corners[:, 1] - corners[:, 0]
     edge_b = corners[:, 2] - corners[:, 0]
     signed = edge_a[:, 0] * edge_b[:, 1] - edge_a[:, 1] * edge_b[:, 0]
-    triangles = triangles[signed > 1e-12]  # drop hull slivers; keep counter-clockwise order
+    triangles = triangles[signed > UV_ROUNDING]  # drop hull slivers; keep counter-clockwise order
     used = np.zeros(len(uv), dtype=bool)
     used[triangles.ravel()] = True
     if not used.all():
@@ -630,7 +635,7 @@ def _mirror_check(rig: FaceRig) -> float:
 
     mirrored = rig.neutral * [-1.0, 1.0, 1.0]
     distance, partner = cKDTree(rig.neutral).query(mirrored)
-    if distance.max() > 1e-9:
+    if distance.max() > NEGLIGIBLE_LENGTH_M:
         raise FacekitError(f"default face is not mirror-symmetric ({distance.max():.2e} m)")
     worst = 0.0
     for name in rig.blendshape_names:

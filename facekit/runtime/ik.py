@@ -42,6 +42,7 @@ from ..kinematics import skew
 from ..spec.model import RobotSpec
 from ..spec.transmissions import Transmissions
 from ..threads import one_blas_thread
+from ..tolerances import BOUND_SLACK, COMMAND_SLACK, RELATIVE_COST_SLACK, RELATIVE_RANK_TOLERANCE
 from .decoder import coefficient_columns
 from .safety import COEFFICIENT_TOLERANCE, check_coefficients
 from .skin_model import SkinModel, remainder_gradient, rotation_terms
@@ -303,7 +304,7 @@ def _remainder_basis(
         left, singular, right = np.linalg.svd(maps[r])
         if singular[0] == 0.0:
             continue
-        if singular[1] <= 1e-9 * singular[0]:
+        if singular[1] <= RELATIVE_RANK_TOLERANCE * singular[0]:
             cross = skew(left[:, 0])
             rates.append(singular[0] * right[0])
             columns += [blocks[:, r] @ cross.ravel(), blocks[:, r] @ (cross @ cross).ravel()]
@@ -551,7 +552,7 @@ class IKSolver:
         """
         new_value, new_q = self._evaluate(v, terms)
         out = v.copy()
-        worse = np.nonzero(new_value > value + 1e-12 * np.abs(value))[0]
+        worse = np.nonzero(new_value > value + RELATIVE_COST_SLACK * np.abs(value))[0]
         step = 0.5
         while len(worse):
             sub = _Terms(*(x[worse] for x in terms))
@@ -562,7 +563,7 @@ class IKSolver:
             trial = u[worse] + step * (v[worse] - u[worse])
             trial_value, trial_q = self._evaluate(trial, sub)
             out[worse], new_value[worse], new_q[worse] = trial, trial_value, trial_q
-            worse = worse[trial_value > value[worse] + 1e-12 * np.abs(value[worse])]
+            worse = worse[trial_value > value[worse] + RELATIVE_COST_SLACK * np.abs(value[worse])]
             step *= 0.5
         return out, new_value, new_q
 
@@ -625,7 +626,8 @@ class IKSolver:
             chain = np.vstack([previous[None], out[start : stop - 1]])
             low, high = self.transmissions.rate_bounds(chain)
             fast = np.any(
-                (out[start:stop] < low - 1e-12) | (out[start:stop] > high + 1e-12), axis=1
+                (out[start:stop] < low - BOUND_SLACK) | (out[start:stop] > high + BOUND_SLACK),
+                axis=1,
             )
             if not fast.any():
                 previous, start = out[stop - 1], stop
@@ -644,7 +646,7 @@ class IKSolver:
 
     def _same_skin(self, a: FloatArray, b: FloatArray) -> bool:
         """Whether two commands (A,) give the same skin to within the solver's tolerance."""
-        if np.max(np.abs(a[self.problem.neck] - b[self.problem.neck]), initial=0.0) > 1e-9:
+        if np.max(np.abs(a[self.problem.neck] - b[self.problem.neck]), initial=0.0) > COMMAND_SLACK:
             return False
         delta = a[self.problem.face] - b[self.problem.face]
         return float(delta @ self.problem.hessian @ delta) <= 4.0 * self._change_tolerance

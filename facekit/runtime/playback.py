@@ -33,6 +33,7 @@ from ..errors import RuntimeLayerError, SpeechError
 from ..io.backends import BackendStatus, ServoBackend, ServoFrame
 from ..spec.model import RobotSpec
 from ..spec.pulses import PulseMap
+from ..tolerances import BOUND_SLACK, WHOLE_NUMBER_SLACK
 from .ik import IKSolver, build_ik
 from .safety import SafetyGuard
 
@@ -212,7 +213,7 @@ class Player:
             now = self._wait_until(target + k * self.tick_s)
             commands = self.guard.filter(neutral, now)
             self._send(play_s + (now - start), commands)
-            if np.allclose(commands, neutral, atol=1e-12):
+            if np.allclose(commands, neutral, atol=BOUND_SLACK):
                 return
         self._send(play_s, neutral)
 
@@ -266,7 +267,7 @@ class Player:
                 worst = max(worst, lateness)
                 if lateness > 0.5 * self.tick_s:
                     counters["late"] += 1
-                due = math.floor((now - start - float(times[0])) / self.tick_s + 1e-9)
+                due = math.floor((now - start - float(times[0])) / self.tick_s + WHOLE_NUMBER_SLACK)
                 if due > k:  # frames whose time has passed are skipped, not rushed
                     counters["skipped"] += min(due, len(values) - 1) - k
                     k = min(due, len(values) - 1)

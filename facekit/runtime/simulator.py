@@ -24,6 +24,7 @@ from numpy.typing import NDArray
 from ..errors import RuntimeLayerError
 from ..spec.model import RobotSpec, ServoModel
 from ..spec.transmissions import Transmissions
+from ..tolerances import COMMAND_SLACK, TICK_SLACK_S
 from .skin_model import SkinModel
 
 FloatArray = NDArray[np.float64]
@@ -89,7 +90,7 @@ class Simulator:
         self.transmissions = Transmissions.from_spec(spec)
         self.skin_model = SkinModel.from_spec(spec)
         delay_ticks, rest = divmod(self.servo_model.delay_s, self.tick_s)
-        if self.tick_s - rest < 1e-12:  # a delay of whole ticks up to rounding
+        if self.tick_s - rest < TICK_SLACK_S:  # a delay of whole ticks up to rounding
             delay_ticks, rest = delay_ticks + 1, 0.0
         self._delay_ticks = int(delay_ticks)
         self._switch_s = float(rest)  # time into a tick at which the delayed target changes
@@ -180,7 +181,8 @@ class Simulator:
             k = start + reach
             while k < stop:  # behind: move at full speed until on target again
                 angle = advance_servos(angle, delayed[k], self.tick_s, step / self.tick_s, 0.0)
-                if np.all(np.abs(angle - delayed[k]) <= 1e-9):  # on target (up to rounding)
+                # on target (up to rounding)
+                if np.all(np.abs(angle - delayed[k]) <= COMMAND_SLACK):
                     angle = delayed[k]
                 angles[k] = angle
                 k += 1

@@ -21,6 +21,7 @@ import yaml
 
 from ..arkit import REGIONS, VERTEX_REGIONS, region_of
 from ..errors import FacekitError, OutputError, SpecError
+from ..tolerances import CONTROL_RATE_HZ
 from .actuators import Actuator, Coupling
 from .control_points import ControlPoint
 from .model import SPEC_VERSION, RobotSpec
@@ -450,7 +451,7 @@ def load_spec(directory: str | os.PathLike[str]) -> RobotSpec:
                     f"counts.{key}",
                     f"says {value} but the spec has {actual[key]} ({NPZ_NAME} and lists)",
                 )
-    control_rate = fields.number(top.get("control_rate_hz", 25.0), "control_rate_hz")
+    control_rate = fields.number(top.get("control_rate_hz", CONTROL_RATE_HZ), "control_rate_hz")
     head_pivot = fields.vector(top.get("head_pivot_m", [0.0, 0.0, 0.0]), "head_pivot_m", 3)
     try:
         return RobotSpec(

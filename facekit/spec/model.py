@@ -13,7 +13,7 @@ from numpy.typing import NDArray
 
 from ..arkit import BLENDSHAPE_NAMES, VERTEX_REGIONS
 from ..errors import SpecError
-from ..tolerances import CONTROL_RATE_HZ
+from ..tolerances import COMMAND_SLACK, CONTROL_RATE_HZ
 from .actuators import Actuator
 from .control_points import ControlPoint, stack_control_points
 from .servo import ServoModel
@@ -130,7 +130,7 @@ class RobotSpec:
                     )
         lower = np.array([a.lower for a in self.actuators])
         upper = np.array([a.upper for a in self.actuators])
-        if np.any(commands < lower - 1e-9) or np.any(commands > upper + 1e-9):
+        if np.any(commands < lower - COMMAND_SLACK) or np.any(commands > upper + COMMAND_SLACK):
             raise SpecError("blendshape_commands must lie inside every actuator's command limits")
         if not (np.isfinite(self.control_rate_hz) and 1.0 <= self.control_rate_hz <= 1000.0):
             raise SpecError(f"control_rate_hz must be in [1, 1000], got {self.control_rate_hz}")

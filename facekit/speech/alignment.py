@@ -28,6 +28,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from ..errors import SpeechError
+from ..tolerances import LOG_AMPLITUDE_FLOOR, TIME_SLACK_S
 from .audio import SPEECH_RATE_HZ, Audio
 from .coarticulation import CoarticulationParams
 from .frontends.base import frame_count
@@ -221,7 +222,7 @@ class ForcedAligner:
                 "aligned in one piece; split the recording and its transcript"
             )
         rms = float(np.sqrt(np.mean(samples.astype(np.float64) ** 2)))
-        if 20 * np.log10(rms + 1e-12) < SILENCE_FLOOR_DB:
+        if 20 * np.log10(rms + LOG_AMPLITUDE_FLOOR) < SILENCE_FLOOR_DB:
             raise SpeechError(
                 f"the audio is silent (below {SILENCE_FLOOR_DB:.0f} dBFS): there is no speech "
                 "to align the transcript to"
@@ -295,14 +296,14 @@ def _fill_silence(phones: list[PhonemeSegment], duration_s: float) -> list[Phone
     out: list[PhonemeSegment] = []
     cursor = 0.0
     for seg in sorted(phones, key=lambda s: s.start):
-        if seg.start > cursor + 1e-9:
+        if seg.start > cursor + TIME_SLACK_S:
             out.append(PhonemeSegment("SIL", cursor, seg.start))
         start = max(seg.start, cursor)
         end = min(seg.end, duration_s)
         if end > start:
             out.append(PhonemeSegment(seg.phoneme, start, end))
             cursor = end
-    if duration_s > cursor + 1e-9:
+    if duration_s > cursor + TIME_SLACK_S:
         out.append(PhonemeSegment("SIL", cursor, duration_s))
     merged: list[PhonemeSegment] = []
     for seg in out:  # one SIL per pause, however the aligner split it

@@ -25,6 +25,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from ..errors import CoefficientFileError, SpeechError
+from ..tolerances import WHOLE_NUMBER_SLACK
 from .frontends.base import FEATURE_RATE_HZ, Frontend
 from .frontends.cache import cached_features
 
@@ -120,7 +121,7 @@ def resample_frames(
 ) -> NDArray[np.float64]:
     """(N, ...) frames at ``rate_in`` -> frames at ``rate_out`` by linear interpolation in time."""
     data = np.asarray(frames, np.float64)
-    count = int(np.floor((len(data) - 1) * rate_out / rate_in + 1e-9)) + 1
+    count = int(np.floor((len(data) - 1) * rate_out / rate_in + WHOLE_NUMBER_SLACK)) + 1
     t = np.arange(count) * rate_in / rate_out
     lo = np.minimum(np.floor(t).astype(int), len(data) - 1)
     hi = np.minimum(lo + 1, len(data) - 1)
@@ -191,8 +192,8 @@ def split_groups(
     order = unique[:]
     random.Random(seed).shuffle(order)
     n = len(order)
-    n_val = int(np.floor(fractions[1] * n + 1e-9))
-    n_test = int(np.floor(fractions[2] * n + 1e-9))
+    n_val = int(np.floor(fractions[1] * n + WHOLE_NUMBER_SLACK))
+    n_test = int(np.floor(fractions[2] * n + WHOLE_NUMBER_SLACK))
     while n - n_val - n_test < 1:
         n_test, n_val = (
             (n_test - 1, n_val) if n_test >= n_val and n_test > 0 else (n_test, n_val - 1)

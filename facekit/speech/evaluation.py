@@ -19,6 +19,7 @@ from numpy.typing import NDArray
 from ..arkit import BLENDSHAPE_NAMES, NUM_BLENDSHAPES
 from ..errors import SpeechError
 from ..rig.face_rig import FaceRig
+from .frontends.base import FEATURE_RATE_HZ
 
 #: Upper- and lower-lip centre vertices of the FLAME topology (ABase.obj of flame-arkit).
 FLAME_UPPER_LIP = 3546
@@ -74,7 +75,7 @@ def best_lag_correlation(
     signal: NDArray[np.floating],
     reference: NDArray[np.floating],
     max_lag: int = 5,
-    rate_hz: float = 25.0,
+    rate_hz: float = FEATURE_RATE_HZ,
 ) -> LagCorrelation:
     """Pearson correlation of ``signal`` with ``reference`` at the best lag in +-max_lag."""
     a = np.asarray(signal, np.float64)

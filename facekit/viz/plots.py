@@ -14,6 +14,7 @@ import numpy as np
 
 from ..atomic import atomic_path
 from ..errors import OutputError
+from ..tolerances import NONZERO_FLOOR, PLOT_SPREAD_RELATIVE
 
 if TYPE_CHECKING:
     from ..coefficients import CoefficientSequence
@@ -62,7 +63,12 @@ def region_violin_plot(
     figure, axes = plt.subplots(figsize=(1.2 * max(len(names), 1) + 2.0, 3.6), dpi=150)
     if names:
         # A violin needs spread; single samples are shown as points.
-        spread = [d if np.ptp(d) > 0 else np.concatenate([d, d * (1 + 1e-9) + 1e-12]) for d in data]
+        spread = [
+            d
+            if np.ptp(d) > 0
+            else np.concatenate([d, d * (1 + PLOT_SPREAD_RELATIVE) + NONZERO_FLOOR])
+            for d in data
+        ]
         parts = axes.violinplot(spread, showmedians=True, showextrema=False, widths=0.8)
         colours = plt.get_cmap("tab10")
         bodies: list[Any] = parts["bodies"]  # type: ignore[assignment]

@@ -37,6 +37,7 @@ from numpy.typing import NDArray
 from ..arkit import VERTEX_REGIONS
 from ..errors import OutputError, RuntimeLayerError, ViewerError
 from ..spec.model import RobotSpec
+from ..tolerances import CONTROL_RATE_HZ, NEGLIGIBLE_ANGLE_RAD, NONZERO_FLOOR
 
 if TYPE_CHECKING:  # the viewer's page imports stay light; playback pulls in the runtime
     from ..coefficients import CoefficientSequence
@@ -233,7 +234,9 @@ def colour_map(values: NDArray[np.floating], vmax: float, name: str = "viridis")
     """(N,) values in [0, vmax] -> (N, 3) RGB 0..1 through a matplotlib colour map."""
     from matplotlib import colormaps
 
-    scaled = np.clip(np.asarray(values, dtype=np.float64) / max(float(vmax), 1e-12), 0.0, 1.0)
+    scaled = np.clip(
+        np.asarray(values, dtype=np.float64) / max(float(vmax), NONZERO_FLOOR), 0.0, 1.0
+    )
     return np.asarray(colormaps[name](scaled))[:, :3]
 
 
@@ -359,7 +362,7 @@ class FaceViewer:
     def _rotation_arc(bounds_deg: FloatArray, axis: int, radius: float) -> FloatArray | None:
         """(3, N) points of the arc a reference vector sweeps about local ``axis`` over bounds."""
         low, high = np.radians(bounds_deg)
-        if high - low < 1e-9:
+        if high - low < NEGLIGIBLE_ANGLE_RAD:
             return None
         angles = np.linspace(low, high, 24)
         u, v = (axis + 1) % 3, (axis + 2) % 3
@@ -486,7 +489,7 @@ class FaceViewer:
         count = len(playback.time)
         step = max(1, int(np.ceil(count / max_frames)))
         rows = np.arange(0, count, step)
-        fps = float(playback.rate_hz) / step if count > 1 else 25.0
+        fps = float(playback.rate_hz) / step if count > 1 else CONTROL_RATE_HZ
         self._clear(*FACE_VIEWS)
         shift = self.width_m * (1.0 + SIDE_GAP) / 2.0 if side_by_side else 0.0
         node = self.root["playback"]

@@ -17,6 +17,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from ...errors import SpeechError
+from ...tolerances import LOG_AMPLITUDE_FLOOR
 from ..audio import SPEECH_RATE_HZ, Audio
 from .base import FEATURE_RATE_HZ, Frontend, frame_count
 
@@ -180,7 +181,7 @@ def gate_silence(
     for seg in segments:
         piece = samples[int(seg.start * SPEECH_RATE_HZ) : int(seg.end * SPEECH_RATE_HZ)]
         rms = float(np.sqrt(np.mean(piece.astype(np.float64) ** 2))) if len(piece) else 0.0
-        quiet = 20 * np.log10(rms + 1e-12) < floor_db
+        quiet = 20 * np.log10(rms + LOG_AMPLITUDE_FLOOR) < floor_db
         out.append(PhonemeSegment("SIL", seg.start, seg.end) if quiet else seg)
     return out
 

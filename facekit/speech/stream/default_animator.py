@@ -10,6 +10,7 @@ from numpy.typing import NDArray
 from ...arkit import NUM_BLENDSHAPES
 from ...coefficients.smoothing import CausalSmoother
 from ...errors import SpeechError
+from ...tolerances import WHOLE_NUMBER_SLACK
 from ..audio import SPEECH_RATE_HZ
 from ..coarticulation import CoarticulationParams, articulate
 from ..frontends.base import FEATURE_RATE_HZ, SAMPLES_PER_FRAME
@@ -64,7 +65,8 @@ class StreamingDefault:
         last = (
             round(samples / SAMPLES_PER_FRAME)
             if final
-            else int(np.floor((audio_s - self.lookahead_s) * FEATURE_RATE_HZ + 1e-9)) + 1
+            else int(np.floor((audio_s - self.lookahead_s) * FEATURE_RATE_HZ + WHOLE_NUMBER_SLACK))
+            + 1
         )
         if last <= self._next_frame:
             return []

@@ -8,6 +8,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from ...errors import SpeechError
+from ...tolerances import WHOLE_NUMBER_SLACK
 from ..audio import SPEECH_RATE_HZ, Audio
 from ..frontends.base import FEATURE_RATE_HZ, SAMPLES_PER_FRAME, Frontend, frame_count
 from ..frontends.phonemes import (
@@ -171,7 +172,9 @@ class PhoneFeatures:
         total = self.phones.samples
         if self._ended:
             return frame_count(total)
-        ready = int(np.floor((total / SPEECH_RATE_HZ - self.delay_s) * FEATURE_RATE_HZ + 1e-9))
+        ready = int(
+            np.floor((total / SPEECH_RATE_HZ - self.delay_s) * FEATURE_RATE_HZ + WHOLE_NUMBER_SLACK)
+        )
         return max(0, min(ready + 1, frame_count(total) if total else 0))
 
     def end(self) -> int:

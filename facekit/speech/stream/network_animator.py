@@ -10,6 +10,7 @@ from numpy.typing import NDArray
 from ...arkit import NUM_BLENDSHAPES
 from ...coefficients.smoothing import CausalSmoother
 from ...errors import SpeechError
+from ...tolerances import TIME_SLACK_S, WHOLE_NUMBER_SLACK
 from ..frontends.base import FEATURE_RATE_HZ
 from .features import PhoneFeatures, feature_stream
 from .protocol import Frames, check_chunk
@@ -61,13 +62,15 @@ class StreamingNetwork:
             if not 0 <= max_lookahead_s <= 1.0:
                 raise SpeechError(f"look-ahead must lie in [0, 1] s, got {max_lookahead_s}")
             spare = max_lookahead_s - self.features.delay_s
-            if spare < -1e-9:
+            if spare < -TIME_SLACK_S:
                 raise SpeechError(
                     f"a look-ahead of {max_lookahead_s * 1000:.0f} ms is below the "
                     f"{animator.frontend.name} front-end's own "
                     f"{self.features.delay_s * 1000:.1f} ms; give at least that"
                 )
-            self.future_frames = min(full, int(np.floor(spare * FEATURE_RATE_HZ + 1e-9)))
+            self.future_frames = min(
+                full, int(np.floor(spare * FEATURE_RATE_HZ + WHOLE_NUMBER_SLACK))
+            )
         self.smooth = smooth
         self._columns = animator.checkpoint.output_columns()
         self._smoother = CausalSmoother(NUM_BLENDSHAPES, FEATURE_RATE_HZ)

@@ -9,6 +9,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from ...errors import SpeechError
+from ...tolerances import LOG_AMPLITUDE_FLOOR
 
 #: Signature of the robot coupling: ``on_frame(time_s, coefficients (51,))``.
 FrameCallback = Callable[[float, NDArray[np.float64]], None]
@@ -48,4 +49,4 @@ def check_chunk(samples: NDArray[np.float32]) -> NDArray[np.float32]:
 
 def in_pause(chunk: NDArray[np.float32]) -> bool:
     rms = float(np.sqrt(np.mean(chunk.astype(np.float64) ** 2))) if len(chunk) else 0.0
-    return bool(20 * np.log10(rms + 1e-12) < -45.0)
+    return bool(20 * np.log10(rms + LOG_AMPLITUDE_FLOOR) < -45.0)
