@@ -1,5 +1,8 @@
 """Exact forward kinematics of LBS-skinned B6DOF control points, and its Jacobian.
 
+LBS here (and everywhere in facekit) is linear blend skinning; the blend of blendshapes that the
+runtime decodes coefficients with is :mod:`facekit.runtime.decoder`'s blendshape basis.
+
 A control point ``j`` has a pivot ``p_j`` (3,) metres and a local frame ``F_j`` (3, 3) whose
 columns are its local axes in the face's frame. Its pose is a 6-vector in that local frame:
 ``(rx, ry, rz)`` a rotation vector in radians, then ``(tx, ty, tz)`` a translation in metres.
@@ -7,6 +10,14 @@ A point ``x`` rigidly attached to it moves to ``p + R (x - p) + F t`` with
 ``R = exp(F [r]x F^T)``. Skin vertices follow linear blend skinning: vertex ``i`` moves by
 ``sum_j w_ij ((R_j - I)(x_i - p_j) + F_j t_j)``; the weight it lacks to 1 stays on the fixed
 skull. Shared by the design optimiser and the runtime IK, so both use the same FK.
+
+Two forms of the skinning weights, one kinematics:
+
+* dense, (U, J) weights (what the spec stores): :func:`skin_displacements`,
+  :func:`skin_jacobian`;
+* sparse, ``K`` influences per vertex as (U, K) control-point indices and weights (what the
+  design optimiser works on; see :class:`facekit.design.influences.Influences`):
+  :func:`slot_motions`, :func:`sparse_skin_displacements`, :func:`sparse_skin_jacobian`.
 """
 
 from __future__ import annotations
@@ -160,9 +171,7 @@ def skin_jacobian(
         (U, 3, J, 6): d displacement [m] / d pose [rad or m].
     """
     num_vertices, num_points = weights.shape
-    rotations = world_rotations(frames, np.asarray(poses, dtype=np.float64))  # (J, 3, 3)
-    world_vectors = np.einsum("jab,jb->ja", frames, poses[:, :3])
-    rotation_jacobians = left_jacobian_so3(world_vectors) @ frames  # (J, 3, 3)
+    rotations, rotation_jacobians = _rotation_jacobians(frames, poses)
     out = np.zeros((num_vertices, 3, num_points, 6))
     for j in range(num_points):
         rows = np.nonzero(weights[:, j])[0]
@@ -173,3 +182,89 @@ def skin_jacobian(
         out[rows, :, j, :3] = w * (-skew(rotated) @ rotation_jacobians[j])
         out[rows, :, j, 3:] = w * frames[j][None]
     return out
+
+
+def _rotation_jacobians(frames: FloatArray, poses: FloatArray) -> tuple[FloatArray, FloatArray]:
+    """World rotations (J, 3, 3) and d world rotation vector / d local rotation (J, 3, 3)."""
+    rotations = world_rotations(frames, np.asarray(poses, dtype=np.float64))
+    world_vectors = np.einsum("jab,jb->ja", frames, poses[:, :3])
+    return rotations, left_jacobian_so3(world_vectors) @ frames
+
+
+def slot_motions(
+    neutral: FloatArray,
+    index: NDArray[np.int64],
+    pivots: FloatArray,
+    frames: FloatArray,
+    poses: FloatArray,
+) -> FloatArray:
+    """Where each influence's control point alone (at weight 1) would move each vertex.
+
+    Args:
+        neutral: (U, 3) metres.
+        index: (U, K) control-point index of each vertex's influences.
+        pivots: (J, 3) metres.
+        frames: (J, 3, 3).
+        poses: (J, 6) local poses [rad, m].
+
+    Returns:
+        (U, K, 3) metres.
+    """
+    rotations, translations = pose_motions(frames, poses)  # (J, 3, 3), (J, 3)
+    local = neutral[:, None, :] - pivots[index]  # (U, K, 3)
+    return np.einsum("ukab,ukb->uka", rotations[index], local) + translations[index]
+
+
+def sparse_skin_displacements(
+    neutral: FloatArray,
+    index: NDArray[np.int64],
+    weight: FloatArray,
+    pivots: FloatArray,
+    frames: FloatArray,
+    poses: FloatArray,
+) -> FloatArray:
+    """Exact LBS displacement from sparse weights (:func:`skin_displacements` of the dense form).
+
+    Args:
+        neutral: (U, 3) metres.
+        index: (U, K) control-point index of each vertex's influences.
+        weight: (U, K) their weights, non-negative, rows summing to at most 1.
+        pivots: (J, 3) metres.
+        frames: (J, 3, 3).
+        poses: (J, 6) local poses [rad, m].
+
+    Returns:
+        (U, 3) metres.
+    """
+    motion = slot_motions(neutral, index, pivots, frames, poses)
+    return np.einsum("uk,uka->ua", weight, motion)
+
+
+def sparse_skin_jacobian(
+    neutral: FloatArray,
+    index: NDArray[np.int64],
+    weight: FloatArray,
+    pivots: FloatArray,
+    frames: FloatArray,
+    poses: FloatArray,
+) -> FloatArray:
+    """Jacobian of :func:`sparse_skin_displacements` with respect to the influences' poses.
+
+    Args:
+        neutral: (U, 3) metres.
+        index: (U, K) control-point index of each vertex's influences.
+        weight: (U, K) their weights.
+        pivots: (J, 3) metres.
+        frames: (J, 3, 3).
+        poses: (J, 6) local poses [rad, m] to linearise at.
+
+    Returns:
+        (U, 3, K, 6): d displacement [m] / d pose of each influence's control point [rad or m].
+    """
+    rotations, rotation_jacobians = _rotation_jacobians(frames, poses)
+    rotated = np.einsum("ukab,ukb->uka", rotations[index], neutral[:, None, :] - pivots[index])
+    w = weight[:, :, None, None]
+    out = np.empty((len(index), index.shape[1], 3, 6))
+    out[..., :3] = w * np.einsum("ukab,ukbc->ukac", -skew(rotated), rotation_jacobians[index])
+    out[..., 3:] = w * frames[index]
+    return out.transpose(0, 2, 1, 3)

@@ -1,4 +1,4 @@
-"""Robot LBS decoder: linear blend of the spec's reached blendshapes, mapped by name."""
+"""Robot blendshape decoder: linear blend of the spec's reached blendshapes, mapped by name."""
 
 from __future__ import annotations
 

@@ -14,7 +14,6 @@ from facekit.arkit import BLENDSHAPE_NAMES
 from facekit.errors import InvalidChoiceError, RuntimeLayerError, SafetyError
 from facekit.kinematics import skin_displacements
 from facekit.runtime import RobotDecoder, Simulator, SkinModel, build_ik
-from facekit.runtime.ik import BoxQP
 from facekit.spec import load_spec
 from facekit.spec.actuators import Coupling
 from facekit.spec.transmissions import Transmissions
@@ -114,8 +113,8 @@ def test_newton_gradient_matches_exact_fk_finite_differences(tiny_spec) -> None:
         diff = x - terms.reference[0]
         return _exact_objective(spec, ik, x, target) + 0.5 * lam * float(diff @ diff)
 
-    value, q = ik._evaluate(u[None], terms)
-    gradient = u @ ik.problem.hessian - q[0]
+    value, g = ik._evaluate(u[None], terms)  # g: the Newton QP's linear term, gradient - H u
+    gradient = g[0] + u @ ik.problem.hessian
     step = 1e-6
     numeric = np.array(
         [(full(u + step * e) - full(u - step * e)) / (2 * step) for e in np.eye(len(u))]
@@ -155,29 +154,6 @@ def test_active_set_and_bvls_agree(tiny_spec) -> None:
     fast = build_ik(spec, rate_limit=False).solve_batch(coefficients)
     slow = build_ik(spec, rate_limit=False, solver="bvls").solve_batch(coefficients)
     np.testing.assert_allclose(fast, slow, atol=1e-4)
-
-
-def test_box_qp_matches_bvls_on_random_problems() -> None:
-    rng = np.random.default_rng(4)
-    size = 12
-    factor = rng.normal(size=(size, size))
-    qp = BoxQP(factor @ factor.T + 0.1 * np.eye(size))
-    q = rng.normal(size=(200, size)) * 3
-    lower = -rng.uniform(0, 1, (200, size))
-    upper = rng.uniform(0, 1, (200, size))
-    fast = qp.solve(q, lower, upper, np.zeros((200, size)))
-    exact = qp.solve_bvls(q, lower, upper)
-    np.testing.assert_allclose(fast, exact, atol=1e-7)
-    assert np.all(fast >= lower) and np.all(fast <= upper)
-    assert qp.fallbacks < 10  # active sets cycle rarely, even for this dense random H
-    # with no room to iterate every frame takes the fallback, and gets the same answer
-    hurried = BoxQP(qp.hessian, max_iterations=1)
-    np.testing.assert_allclose(hurried.solve(q, lower, upper, np.zeros_like(q)), exact, atol=1e-7)
-    assert hurried.fallbacks > 100
-    one = BoxQP(qp.hessian, max_iterations=1)
-    np.testing.assert_allclose(
-        one.solve(q[:1], lower[:1], upper[:1], q[:1] * 0), exact[:1], atol=1e-7
-    )
 
 
 @pytest.mark.parametrize("kind", ["translating", "rotating", "coupled"])

@@ -1,16 +1,11 @@
-"""Sparse influence lists: dense weights, and FK/Jacobian equal to facekit.kinematics."""
+"""Sparse influence lists: their dense weights (their FK is tested in test_kinematics.py)."""
 
 from __future__ import annotations
 
 import numpy as np
 
-from facekit.design.influences import (
-    Influences,
-    skin_from_influences,
-    skin_jacobian_from_influences,
-    slot_motion,
-)
-from facekit.kinematics import exp_so3, skin_displacements, skin_jacobian
+from facekit.design.influences import Influences
+from facekit.kinematics import exp_so3
 
 NUM_VERTICES, NUM_POINTS, NUM_SLOTS = 40, 5, 3
 
@@ -63,71 +58,3 @@ def test_with_weight_keeps_the_lists() -> None:
     assert updated.index is influences.index and updated.free is influences.free
     np.testing.assert_allclose(updated.weight, influences.weight * 0.5)
     assert updated.weight.dtype == np.float64
-
-
-def test_skin_from_influences_equals_dense_lbs() -> None:
-    neutral, influences, pivots, frames, poses = random_influences()
-    dense = influences.dense(NUM_POINTS)
-    expected = skin_displacements(neutral, dense, pivots, frames, poses)
-    reached = skin_from_influences(neutral, influences, pivots, frames, poses)
-    assert reached.shape == (NUM_VERTICES, 3)
-    np.testing.assert_allclose(reached, expected, atol=1e-15)
-    np.testing.assert_array_equal(reached[0], 0.0)
-    zero = skin_from_influences(neutral, influences, pivots, frames, np.zeros_like(poses))
-    np.testing.assert_array_equal(zero, 0.0)
-
-
-def test_slot_motion_is_each_point_alone_at_weight_one() -> None:
-    neutral, influences, pivots, frames, poses = random_influences()
-    motion = slot_motion(neutral, influences, pivots, frames, poses)
-    assert motion.shape == (NUM_VERTICES, NUM_SLOTS, 3)
-    for j in range(NUM_POINTS):
-        alone = np.zeros((NUM_VERTICES, NUM_POINTS))
-        alone[:, j] = 1.0
-        full = skin_displacements(neutral, alone, pivots, frames, poses)
-        uses = influences.index == j
-        np.testing.assert_allclose(
-            motion[uses], np.repeat(full[:, None], NUM_SLOTS, 1)[uses], atol=1e-15
-        )
-
-
-def test_jacobian_from_influences_equals_the_scattered_dense_jacobian() -> None:
-    neutral, influences, pivots, frames, poses = random_influences()
-    dense = skin_jacobian(
-        neutral, influences.dense(NUM_POINTS), pivots, frames, poses
-    )  # (U, 3, J, 6)
-    sparse = skin_jacobian_from_influences(neutral, influences, pivots, frames, poses)
-    assert sparse.shape == (NUM_VERTICES, 3, NUM_SLOTS, 6)
-    scattered = np.zeros_like(dense)
-    for k in range(NUM_SLOTS):
-        np.add.at(
-            scattered.transpose(0, 2, 1, 3),
-            (np.arange(NUM_VERTICES), influences.index[:, k]),
-            sparse[:, :, k],
-        )
-    np.testing.assert_allclose(scattered, dense, atol=1e-15)
-    # slots with no weight have no derivative
-    unused = influences.weight == 0.0
-    assert np.all(sparse.transpose(0, 2, 1, 3)[unused] == 0.0)
-
-
-def test_jacobian_from_influences_matches_finite_differences() -> None:
-    neutral, influences, pivots, frames, poses = random_influences(41)
-    jacobian = skin_jacobian_from_influences(neutral, influences, pivots, frames, poses)
-    for u, k in ((3, 0), (7, 1), (12, 2)):
-        j = influences.index[u, k]
-        for c in range(6):
-            eps = 1e-6 if c < 3 else 1e-7
-            plus, minus = poses.copy(), poses.copy()
-            plus[j, c] += eps
-            minus[j, c] -= eps
-            # the slot's own contribution: weight times that point's motion
-            numeric = (
-                influences.weight[u, k]
-                * (
-                    slot_motion(neutral, influences, pivots, frames, plus)[u, k]
-                    - slot_motion(neutral, influences, pivots, frames, minus)[u, k]
-                )
-                / (2 * eps)
-            )
-            np.testing.assert_allclose(jacobian[u, :, k, c], numeric, atol=1e-9)

@@ -1,10 +1,12 @@
-"""SO(3) exp/log, the left Jacobian, and LBS skinning of B6DOF control points with its Jacobian."""
+"""SO(3) exp/log, the left Jacobian, and LBS skinning of B6DOF control points (dense and sparse
+weights) with its Jacobian."""
 
 from __future__ import annotations
 
 import numpy as np
 import pytest
 
+from facekit.design.influences import Influences
 from facekit.kinematics import (
     exp_so3,
     left_jacobian_so3,
@@ -12,6 +14,9 @@ from facekit.kinematics import (
     skew,
     skin_displacements,
     skin_jacobian,
+    slot_motions,
+    sparse_skin_displacements,
+    sparse_skin_jacobian,
     world_rotations,
 )
 
@@ -219,3 +224,94 @@ def test_skin_jacobian_at_zero_pose() -> None:
         np.testing.assert_allclose(
             jacobian[:, :, j, 3:], weights[:, j, None, None] * frames[j], atol=1e-15
         )
+
+
+# --- sparse weights (K influences per vertex) -----------------------------------------------
+
+SPARSE_VERTICES, SPARSE_POINTS, SPARSE_SLOTS = 40, 5, 3
+
+
+def random_sparse_rig(seed: int = 40):  # type: ignore[no-untyped-def]
+    rng = np.random.default_rng(seed)
+    neutral = rng.uniform(-0.05, 0.05, size=(SPARSE_VERTICES, 3))
+    index = np.stack(
+        [rng.choice(SPARSE_POINTS, SPARSE_SLOTS, replace=False) for _ in range(SPARSE_VERTICES)]
+    )
+    weight = rng.uniform(0.0, 1.0, size=(SPARSE_VERTICES, SPARSE_SLOTS))
+    weight /= np.maximum(1.0, 1.3 * weight.sum(axis=1, keepdims=True))
+    weight[rng.uniform(size=weight.shape) < 0.25] = 0.0
+    weight[0] = 0.0  # a vertex no control point moves
+    index[1, 2] = 0  # an unused slot: index 0, weight 0
+    weight[1, 2] = 0.0
+    pivots = rng.uniform(-0.03, 0.03, size=(SPARSE_POINTS, 3))
+    frames = exp_so3(rng.normal(size=(SPARSE_POINTS, 3)))
+    poses = rng.normal(scale=[0.4] * 3 + [0.004] * 3, size=(SPARSE_POINTS, 6))
+    return neutral, index.astype(np.int64), weight, pivots, frames, poses
+
+
+def test_sparse_skin_displacements_equal_dense_lbs() -> None:
+    neutral, index, weight, pivots, frames, poses = random_sparse_rig()
+    dense = Influences(index, weight, weight > 0).dense(SPARSE_POINTS)
+    expected = skin_displacements(neutral, dense, pivots, frames, poses)
+    reached = sparse_skin_displacements(neutral, index, weight, pivots, frames, poses)
+    assert reached.shape == (SPARSE_VERTICES, 3)
+    np.testing.assert_allclose(reached, expected, atol=1e-15)
+    np.testing.assert_array_equal(reached[0], 0.0)
+    zero = sparse_skin_displacements(neutral, index, weight, pivots, frames, np.zeros_like(poses))
+    np.testing.assert_array_equal(zero, 0.0)
+
+
+def test_slot_motions_are_each_point_alone_at_weight_one() -> None:
+    neutral, index, _weight, pivots, frames, poses = random_sparse_rig()
+    motion = slot_motions(neutral, index, pivots, frames, poses)
+    assert motion.shape == (SPARSE_VERTICES, SPARSE_SLOTS, 3)
+    for j in range(SPARSE_POINTS):
+        alone = np.zeros((SPARSE_VERTICES, SPARSE_POINTS))
+        alone[:, j] = 1.0
+        full = skin_displacements(neutral, alone, pivots, frames, poses)
+        uses = index == j
+        np.testing.assert_allclose(
+            motion[uses], np.repeat(full[:, None], SPARSE_SLOTS, 1)[uses], atol=1e-15
+        )
+
+
+def test_sparse_jacobian_equals_the_scattered_dense_jacobian() -> None:
+    neutral, index, weight, pivots, frames, poses = random_sparse_rig()
+    dense = skin_jacobian(
+        neutral, Influences(index, weight, weight > 0).dense(SPARSE_POINTS), pivots, frames, poses
+    )  # (U, 3, J, 6)
+    sparse = sparse_skin_jacobian(neutral, index, weight, pivots, frames, poses)
+    assert sparse.shape == (SPARSE_VERTICES, 3, SPARSE_SLOTS, 6)
+    scattered = np.zeros_like(dense)
+    for k in range(SPARSE_SLOTS):
+        np.add.at(
+            scattered.transpose(0, 2, 1, 3),
+            (np.arange(SPARSE_VERTICES), index[:, k]),
+            sparse[:, :, k],
+        )
+    np.testing.assert_allclose(scattered, dense, atol=1e-15)
+    # slots with no weight have no derivative
+    unused = weight == 0.0
+    assert np.all(sparse.transpose(0, 2, 1, 3)[unused] == 0.0)
+
+
+def test_sparse_jacobian_matches_finite_differences() -> None:
+    neutral, index, weight, pivots, frames, poses = random_sparse_rig(41)
+    jacobian = sparse_skin_jacobian(neutral, index, weight, pivots, frames, poses)
+    for u, k in ((3, 0), (7, 1), (12, 2)):
+        j = index[u, k]
+        for c in range(6):
+            eps = 1e-6 if c < 3 else 1e-7
+            plus, minus = poses.copy(), poses.copy()
+            plus[j, c] += eps
+            minus[j, c] -= eps
+            # the slot's own contribution: weight times that point's motion
+            numeric = (
+                weight[u, k]
+                * (
+                    slot_motions(neutral, index, pivots, frames, plus)[u, k]
+                    - slot_motions(neutral, index, pivots, frames, minus)[u, k]
+                )
+                / (2 * eps)
+            )
+            np.testing.assert_allclose(jacobian[u, :, k, c], numeric, atol=1e-9)

@@ -1,8 +1,7 @@
-"""Fitting poses and actuator commands to blendshapes (public behaviour), and the box QP."""
+"""Fitting poses and actuator commands to blendshapes (public behaviour)."""
 
 from __future__ import annotations
 
-import itertools
 from typing import NamedTuple
 
 import numpy as np
@@ -15,7 +14,6 @@ from facekit.design.pose_fit import (
     build_shape_fitter,
     coupling_gains,
     refine_actuation,
-    solve_box_least_squares,
 )
 from facekit.errors import DesignError
 from facekit.kinematics import exp_so3, skin_displacements
@@ -175,111 +173,6 @@ def test_cost_weights_the_vertices_no_control_point_moves() -> None:
                                                       np.zeros(18), iterations=20)  # fmt: skip
     expected = float(weights[0] @ np.sum((fit.reached - target) ** 2, axis=1))
     assert fit.cost == pytest.approx(expected, rel=1e-6)
-
-
-# --- the box-constrained QP -------------------------------------------------------------------
-
-
-def objective(hessian: np.ndarray, gradient: np.ndarray, step: np.ndarray) -> float:
-    return float(0.5 * step @ hessian @ step + gradient @ step)
-
-
-def brute_force(
-    hessian: np.ndarray, gradient: np.ndarray, lower: np.ndarray, upper: np.ndarray
-) -> np.ndarray:
-    """Exact minimiser by enumerating which variables sit at which bound (3^n faces)."""
-    n = len(gradient)
-    best, best_value = None, np.inf
-    for status in itertools.product((0, 1, 2), repeat=n):  # free, at lower, at upper
-        x = np.zeros(n)
-        at = np.array(status)
-        x[at == 1], x[at == 2] = lower[at == 1], upper[at == 2]
-        free = at == 0
-        if free.any():
-            rhs = -(gradient[free] + hessian[np.ix_(free, ~free)] @ x[~free])
-            x[free] = np.linalg.lstsq(hessian[np.ix_(free, free)], rhs, rcond=None)[0]
-        if np.all(x >= lower - 1e-12) and np.all(x <= upper + 1e-12):
-            value = objective(hessian, gradient, x)
-            if value < best_value:
-                best, best_value = x, value
-    assert best is not None
-    return best
-
-
-def random_problem(rng: np.random.Generator, n: int, rank: int | None = None):  # type: ignore[no-untyped-def]
-    factor = rng.normal(size=(rank or n + 2, n))
-    hessian = factor.T @ factor
-    gradient = rng.normal(size=n) * 3.0
-    lower = -rng.uniform(0.0, 1.0, n)
-    upper = rng.uniform(0.0, 1.0, n)
-    return hessian, gradient, lower, upper
-
-
-@pytest.mark.parametrize("seed", range(12))
-def test_box_least_squares_matches_brute_force(seed: int) -> None:
-    rng = np.random.default_rng(100 + seed)
-    n = 1 + seed % 5
-    hessian, gradient, lower, upper = random_problem(rng, n)
-    step = solve_box_least_squares(hessian, gradient, lower, upper)
-    exact = brute_force(hessian, gradient, lower, upper)
-    assert np.all(step >= lower - 1e-12) and np.all(step <= upper + 1e-12)
-    scale = 1.0 + abs(objective(hessian, gradient, exact))
-    assert objective(hessian, gradient, step) <= objective(hessian, gradient, exact) + 1e-8 * scale
-    np.testing.assert_allclose(step, exact, atol=1e-5)
-
-
-@pytest.mark.parametrize("seed", range(6))
-def test_box_least_squares_with_pinned_variables(seed: int) -> None:
-    rng = np.random.default_rng(200 + seed)
-    n = 5
-    hessian, gradient, lower, upper = random_problem(rng, n)
-    pinned = rng.choice(n, size=1 + seed % 3, replace=False)
-    value = rng.uniform(-0.5, 0.5, size=len(pinned))
-    lower[pinned] = upper[pinned] = value
-    step = solve_box_least_squares(hessian, gradient, lower, upper)
-    np.testing.assert_array_equal(step[pinned], value)
-    np.testing.assert_allclose(step, brute_force(hessian, gradient, lower, upper), atol=1e-5)
-
-
-def test_box_least_squares_everything_pinned_and_interior() -> None:
-    rng = np.random.default_rng(300)
-    hessian, gradient, _, _ = random_problem(rng, 4)
-    pins = np.array([0.1, -0.2, 0.0, 0.3])
-    np.testing.assert_array_equal(solve_box_least_squares(hessian, gradient, pins, pins), pins)
-    # wide bounds: the Newton step itself (to the damping's precision)
-    wide = np.full(4, 1e6)
-    newton = -np.linalg.solve(hessian, gradient)
-    np.testing.assert_allclose(
-        solve_box_least_squares(hessian, gradient, -wide, wide), newton, rtol=1e-4
-    )
-
-
-@pytest.mark.parametrize("seed", range(4))
-def test_box_least_squares_on_a_singular_hessian(seed: int) -> None:
-    # fewer residuals than variables, like a control point that no vertex constrains fully
-    rng = np.random.default_rng(400 + seed)
-    hessian, gradient, lower, upper = random_problem(rng, 4, rank=2)
-    gradient = hessian @ rng.normal(size=4)  # a consistent (bounded-below) problem
-    step = solve_box_least_squares(hessian, gradient, lower, upper)
-    assert np.all(step >= lower - 1e-12) and np.all(step <= upper + 1e-12)
-    best = objective(hessian, gradient, brute_force(hessian, gradient, lower, upper))
-    assert objective(hessian, gradient, step) <= best + 1e-6 * (1.0 + abs(best))
-
-
-def test_box_least_squares_matches_cvxpy() -> None:
-    cp = pytest.importorskip("cvxpy")
-    rng = np.random.default_rng(500)
-    for _ in range(3):
-        hessian, gradient, lower, upper = random_problem(rng, 8)
-        lower[2] = upper[2] = 0.25
-        x = cp.Variable(8)
-        problem = cp.Problem(
-            cp.Minimize(0.5 * cp.quad_form(x, cp.psd_wrap(hessian)) + gradient @ x),
-            [x >= lower, x <= upper],
-        )
-        problem.solve(solver="CLARABEL")
-        step = solve_box_least_squares(hessian, gradient, lower, upper)
-        np.testing.assert_allclose(step, x.value, atol=1e-5)
 
 
 def _coupled_problem():  # type: ignore[no-untyped-def]

@@ -1,4 +1,4 @@
-"""Articulation network: the paper's shapes, windowing, fused eval path, LBS decoder."""
+"""Articulation network: the paper's shapes, windowing, fused eval path, blendshape decoder."""
 
 from __future__ import annotations
 
@@ -8,7 +8,7 @@ import torch
 from facekit.errors import SpeechError
 from facekit.speech.network import (
     ArticulationNetwork,
-    LBSDecoder,
+    BlendshapeDecoder,
     NetworkConfig,
     window_features,
 )
@@ -61,9 +61,9 @@ def test_bad_shapes_and_config() -> None:
         NetworkConfig(feature_dim=0)
 
 
-def test_lbs_decoder_is_frozen_linear_blendshapes() -> None:
+def test_blendshape_decoder_is_frozen_linear_blendshapes() -> None:
     disp = torch.randn(51, 6, 3)
-    decoder = LBSDecoder(disp)
+    decoder = BlendshapeDecoder(disp)
     coef = torch.rand(2, 51)
     out = decoder(coef)
     assert out.shape == (2, 6, 3)

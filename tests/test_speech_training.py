@@ -84,7 +84,7 @@ def test_seeded_training_is_reproducible(tmp_path: Path) -> None:
     assert a.history[0]["train"] == pytest.approx(b.history[0]["train"], rel=1e-6)
 
 
-def test_vocaset_layout_through_lbs_decoder(tmp_path: Path) -> None:
+def test_vocaset_layout_through_blendshape_decoder(tmp_path: Path) -> None:
     import trimesh
 
     root = tmp_path / "voca"

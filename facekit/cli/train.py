@@ -39,7 +39,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument(
         "--rig",
         default=None,
-        help="ARKit face rig for the LBS decoder (required for VOCASET; optional for pairs)",
+        help="ARKit face rig for the blendshape decoder (required for VOCASET; optional for pairs)",
     )
     parser.add_argument("--mouth-vertices", default=None, help="JSON list of mouth vertex indices")
     parser.add_argument("--mouth-weight", type=float, default=1.0)

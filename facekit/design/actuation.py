@@ -21,11 +21,12 @@ import numpy as np
 from numpy.typing import NDArray
 
 from ..errors import DesignError
+from ..kinematics import sparse_skin_jacobian
 from ..spec.actuators import Actuator, Coupling
 from ..spec.control_points import ControlPoint
 from ..spec.servo import ServoCalibration, ServoChannel
 from ..tolerances import BASIS_RIDGE, METRIC_RIDGE, RANGE_CROSSING_TIME_S, SERVO_SECONDS_PER_60_DEG
-from .influences import Influences, skin_jacobian_from_influences
+from .influences import Influences
 
 FloatArray = NDArray[np.float64]
 
@@ -89,8 +90,8 @@ def skin_metrics(
     change ``dq`` of control point ``j`` alone causes.
     """
     num_points = len(pivots)
-    jacobian = skin_jacobian_from_influences(
-        neutral, influences, pivots, frames, np.zeros((num_points, 6))
+    jacobian = sparse_skin_jacobian(
+        neutral, influences.index, influences.weight, pivots, frames, np.zeros((num_points, 6))
     )
     weighted = jacobian * vertex_weights[:, None, None, None]
     metric = np.zeros((num_points, 6, 6))

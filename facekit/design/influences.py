@@ -1,8 +1,10 @@
-"""Sparse skinning weights as per-vertex influence lists, with their exact FK and Jacobian.
+"""Sparse skinning weights as per-vertex influence lists.
 
 The design optimiser works on at most ``K`` influences per vertex, so its forward kinematics
-and Jacobians are (U, K)-shaped rather than (U, J); the dense (U, J) form that the spec stores
-is :meth:`Influences.dense`. Same kinematics as :mod:`facekit.kinematics`.
+and Jacobians are (U, K)-shaped rather than (U, J): :func:`facekit.kinematics.slot_motions`,
+:func:`~facekit.kinematics.sparse_skin_displacements` and
+:func:`~facekit.kinematics.sparse_skin_jacobian` of ``influences.index`` and
+``influences.weight``. The dense (U, J) form that the spec stores is :meth:`Influences.dense`.
 """
 
 from __future__ import annotations
@@ -11,8 +13,6 @@ from dataclasses import dataclass
 
 import numpy as np
 from numpy.typing import NDArray
-
-from ..kinematics import left_jacobian_so3, pose_motions, skew, world_rotations
 
 FloatArray = NDArray[np.float64]
 
@@ -50,57 +50,3 @@ class Influences:
     def with_weight(self, weight: FloatArray) -> Influences:
         """The same influence lists with new weights."""
         return Influences(self.index, np.asarray(weight, dtype=np.float64), self.free)
-
-
-def slot_motion(
-    neutral: FloatArray,
-    influences: Influences,
-    pivots: FloatArray,
-    frames: FloatArray,
-    poses: FloatArray,
-) -> FloatArray:
-    """(U, K, 3) metres: where each slot's control point alone would move each vertex (weight 1).
-
-    Args:
-        neutral: (U, 3) metres.
-        influences: the influence lists (weights unused).
-        pivots: (J, 3) metres.
-        frames: (J, 3, 3).
-        poses: (J, 6) local poses [rad, m].
-    """
-    rotations, translations = pose_motions(frames, poses)  # (J, 3, 3), (J, 3)
-    index = influences.index
-    local = neutral[:, None, :] - pivots[index]  # (U, K, 3)
-    return np.einsum("ukab,ukb->uka", rotations[index], local) + translations[index]
-
-
-def skin_from_influences(
-    neutral: FloatArray,
-    influences: Influences,
-    pivots: FloatArray,
-    frames: FloatArray,
-    poses: FloatArray,
-) -> FloatArray:
-    """(U, 3) metres: exact LBS displacement (same as :func:`facekit.kinematics.skin_displacements`)."""
-    motion = slot_motion(neutral, influences, pivots, frames, poses)
-    return np.einsum("uk,uka->ua", influences.weight, motion)
-
-
-def skin_jacobian_from_influences(
-    neutral: FloatArray,
-    influences: Influences,
-    pivots: FloatArray,
-    frames: FloatArray,
-    poses: FloatArray,
-) -> FloatArray:
-    """(U, 3, K, 6): d displacement / d pose of each slot's control point."""
-    rotations = world_rotations(frames, poses)  # (J, 3, 3)
-    world_vectors = np.einsum("jab,jb->ja", frames, poses[:, :3])
-    rotation_jacobians = left_jacobian_so3(world_vectors) @ frames  # (J, 3, 3)
-    index = influences.index
-    rotated = np.einsum("ukab,ukb->uka", rotations[index], neutral[:, None, :] - pivots[index])
-    w = influences.weight[:, :, None, None]
-    out = np.empty((len(index), influences.num_slots, 3, 6))
-    out[..., :3] = w * np.einsum("ukab,ukbc->ukac", -skew(rotated), rotation_jacobians[index])
-    out[..., 3:] = w * frames[index]
-    return out.transpose(0, 2, 1, 3)

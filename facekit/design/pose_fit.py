@@ -19,16 +19,17 @@ from typing import NamedTuple
 import numpy as np
 import scipy.sparse as sp
 from numpy.typing import NDArray
-from scipy.linalg import cho_factor, solve_triangular
-from scipy.optimize import lsq_linear
 
+from ..boxqp import solve_box_qp
 from ..errors import DesignError
+from ..kinematics import sparse_skin_displacements, sparse_skin_jacobian
 from ..tolerances import GAIN_RIDGE, NONZERO_FLOOR
-from .influences import Influences, skin_from_influences, skin_jacobian_from_influences
+from .influences import Influences
 
 FloatArray = NDArray[np.float64]
 
-#: Relative Levenberg damping added to the Gauss-Newton Hessian's diagonal [-].
+#: Relative Levenberg damping added to the Gauss-Newton Hessian's diagonal [-] (the box QPs'
+#: ``ridge``, see :func:`facekit.boxqp.solve_box_qp`).
 DAMPING = 1e-6
 
 
@@ -38,34 +39,6 @@ class ShapeFit(NamedTuple):
     parameters: FloatArray  # (n,)
     reached: FloatArray  # (U, 3) metres, full mesh
     cost: float  # weighted sum of squared errors over all vertices [m^2]
-
-
-def solve_box_least_squares(
-    hessian: FloatArray, gradient: FloatArray, lower: FloatArray, upper: FloatArray
-) -> FloatArray:
-    """argmin ``0.5 d^T H d + g^T d`` subject to ``lower <= d <= upper`` (H symmetric PSD)."""
-    pinned = upper <= lower
-    if np.any(pinned):
-        # Parameters with no room (e.g. an eyeball's translation) are held at their bound.
-        step = np.where(pinned, np.minimum(lower, upper), 0.0)
-        movable = ~pinned
-        if np.any(movable):
-            sub_gradient = gradient[movable] + hessian[np.ix_(movable, pinned)] @ step[pinned]
-            step[movable] = solve_box_least_squares(
-                hessian[np.ix_(movable, movable)], sub_gradient, lower[movable], upper[movable]
-            )
-        return step
-    n = len(gradient)
-    scale = max(float(np.max(np.diag(hessian))), 1e-30)
-    regularised = hessian + DAMPING * scale * np.eye(n)
-    factor, _ = cho_factor(regularised, lower=True)
-    lower_factor = np.tril(factor)
-    rhs = -solve_triangular(lower_factor, gradient, lower=True)
-    unconstrained = solve_triangular(lower_factor.T, rhs, lower=False)
-    if np.all(unconstrained >= lower) and np.all(unconstrained <= upper):
-        return unconstrained
-    result = lsq_linear(lower_factor.T, rhs, bounds=(lower, upper), method="bvls", tol=1e-12)
-    return np.asarray(result.x)
 
 
 @dataclass(frozen=True)
@@ -84,6 +57,20 @@ class ShapeFitter:
     jacobian_order: NDArray[np.int64]  # entries of the (n, 3, K, 6) Jacobian in CSR order
     jacobian_indices: NDArray[np.int32]  # their CSR column indices
     jacobian_indptr: NDArray[np.int32]  # CSR row pointers of the (3n, 6J) pose Jacobian
+
+    def _skin(self, poses: FloatArray) -> FloatArray:
+        """(n, 3) metres: exact LBS displacement of the active vertices at poses (J, 6)."""
+        i = self.influences
+        return sparse_skin_displacements(
+            self.neutral, i.index, i.weight, self.pivots, self.frames, poses
+        )
+
+    def _skin_jacobian(self, poses: FloatArray) -> FloatArray:
+        """(n, 3, K, 6): its Jacobian with respect to each influence's pose."""
+        i = self.influences
+        return sparse_skin_jacobian(
+            self.neutral, i.index, i.weight, self.pivots, self.frames, poses
+        )
 
     def _normal_equations(
         self,
@@ -117,13 +104,9 @@ class ShapeFitter:
     ) -> tuple[FloatArray, FloatArray, float]:
         """Pose-space Gauss-Newton Hessian (6J, 6J), gradient (6J,) and cost at poses (J, 6)."""
         active_target = target[self.active]
-        reached = skin_from_influences(
-            self.neutral, self.influences, self.pivots, self.frames, poses
-        )
+        reached = self._skin(poses)
         residual = reached - active_target
-        jacobian = skin_jacobian_from_influences(
-            self.neutral, self.influences, self.pivots, self.frames, poses
-        )
+        jacobian = self._skin_jacobian(poses)
         hessian, gradient = self._normal_equations(
             jacobian, residual, np.zeros((0, 0)), True, shape
         )
@@ -131,9 +114,7 @@ class ShapeFitter:
 
     def cost(self, shape: int, target: FloatArray, poses: FloatArray) -> float:
         """Weighted squared error of blendshape ``shape`` at poses (J, 6)."""
-        reached = skin_from_influences(
-            self.neutral, self.influences, self.pivots, self.frames, poses
-        )
+        reached = self._skin(poses)
         return float(
             self.vertex_weights[shape] @ np.sum((reached - target[self.active]) ** 2, axis=1)
         )
@@ -141,9 +122,7 @@ class ShapeFitter:
     def reach(self, poses: FloatArray) -> FloatArray:
         """(U, 3) metres on the full mesh for local poses (J, 6)."""
         out = np.zeros((self.num_vertices, 3))
-        out[self.active] = skin_from_influences(
-            self.neutral, self.influences, self.pivots, self.frames, poses
-        )
+        out[self.active] = self._skin(poses)
         return out
 
     def fit(
@@ -178,21 +157,17 @@ class ShapeFitter:
 
         def evaluate(parameters: FloatArray) -> tuple[FloatArray, FloatArray, float]:
             poses = (mapping @ parameters).reshape(num_points, 6)
-            reached = skin_from_influences(
-                self.neutral, self.influences, self.pivots, self.frames, poses
-            )
+            reached = self._skin(poses)
             residual = reached - active_target
             return poses, reached, float(self.vertex_weights[shape] @ np.sum(residual**2, axis=1))
 
         poses, reached, cost = evaluate(x)
         for _ in range(iterations):
-            jacobian = skin_jacobian_from_influences(
-                self.neutral, self.influences, self.pivots, self.frames, poses
-            )
+            jacobian = self._skin_jacobian(poses)
             hessian, gradient = self._normal_equations(
                 jacobian, reached - active_target, mapping, identity, shape
             )
-            step = solve_box_least_squares(hessian, gradient, lower - x, upper - x)
+            step = solve_box_qp(hessian, gradient, lower - x, upper - x, ridge=DAMPING).x
             for _ in range(6):
                 candidate = np.clip(x + step, lower, upper)
                 new_poses, new_reached, new_cost = evaluate(candidate)
@@ -392,9 +367,13 @@ def refine_actuation(
     new_mapping, new_commands = mapping.copy(), commands.copy()
     for _ in range(alternations):
         for b in range(len(new_commands)):
-            new_commands[b] = solve_box_least_squares(
-                new_mapping.T @ hessians[b] @ new_mapping, new_mapping.T @ linear[b], lower, upper
-            )
+            new_commands[b] = solve_box_qp(
+                new_mapping.T @ hessians[b] @ new_mapping,
+                new_mapping.T @ linear[b],
+                lower,
+                upper,
+                ridge=DAMPING,
+            ).x
         s = new_commands[:, columns]  # (B, n)
         hessian = np.einsum("bij,bi,bj->ij", free_hessians, s, s)
         gradient = np.einsum("bi,bi->i", linear[:, rows], s)

@@ -17,10 +17,11 @@ import scipy.sparse as sp
 from numpy.typing import NDArray
 
 from ..errors import DesignError, require_choice
+from ..kinematics import slot_motions
 from ..rig.face_rig import FaceRig
 from ..spec.control_points import ControlPoint
 from ..tolerances import MOVED_VERTEX_THRESHOLD, NONZERO_FLOOR
-from .influences import Influences, slot_motion
+from .influences import Influences
 from .mesh_graph import edge_length_graph, geodesic_distances, mesh_edges
 
 FloatArray = NDArray[np.float64]
@@ -151,7 +152,10 @@ def solve_weights(
     require_choice("weight solver", solver, WEIGHT_SOLVERS)
     num_vertices, num_slots = influences.index.shape
     motion = np.stack(
-        [slot_motion(neutral, influences, pivots, frames, poses[b]) for b in range(len(poses))],
+        [
+            slot_motions(neutral, influences.index, pivots, frames, poses[b])
+            for b in range(len(poses))
+        ],
         axis=2,
     )  # (U, K, B, 3)
     scale = np.sqrt(vertex_weights).T[:, :, None] * shape_weights[None, :, None]  # (U, B, 1)

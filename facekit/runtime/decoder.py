@@ -1,4 +1,4 @@
-"""The robot LBS decoder: ARKit coefficients -> the skin the robot should show.
+"""The robot blendshape decoder: ARKit coefficients -> the skin the robot should show.
 
 The robot cannot show the rig's blendshapes exactly; the design layer stores, per blendshape,
 the displacement the robot *reaches* (``spec.blendshapes``, forward kinematics of

@@ -17,9 +17,10 @@ translations, plus the rotation remainders ``h`` of the rotating control points:
 
 The solver iterates projected Newton steps with the fixed metric ``H`` on the exact objective
 (gradient through the exact rotations, backtracking on the exact objective), each step a small
-box-constrained QP. The QPs of a batch are solved together by a primal-dual active-set method
-whose reduced inverses are cached per active set (speech revisits few sets), with a bounded
-least-squares fallback (scipy BVLS) for the rare frame where active sets cycle. Without
+box-constrained QP (:mod:`facekit.boxqp`). The QPs of a batch are solved together by its
+primal-dual active-set method whose reduced inverses are cached per active set (speech
+revisits few sets), with a bounded least-squares fallback (scipy BVLS) for the rare frame
+where active sets cycle. Without
 rotating control points one step is exact. The regulariser pulls towards ``u_ref``, the blend
 ``c @ blendshape_commands`` of the commands that reached the blendshapes, so a pure blendshape
 is reached with the very commands the design found, and combinations stay well posed.
@@ -37,6 +38,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from ..arkit import VERTEX_REGIONS
+from ..boxqp import build_box_qp
 from ..errors import RuntimeLayerError, require_choice
 from ..kinematics import skew
 from ..spec.model import RobotSpec
@@ -61,12 +63,6 @@ MAX_NEWTON_STEPS = 12
 #: A frame has converged when a Newton step moves its actuated skin by less than this RMS [m]
 #: (steps shrink ~5x each, so the frame is then within a few micrometres of its optimum).
 STEP_TOLERANCE_M = 1e-5
-
-#: Active-set iterations per QP before the BVLS fallback.
-MAX_ACTIVE_SET_ITERATIONS = 25
-
-#: Cached reduced inverses (one per active set) before the cache is emptied.
-CACHE_SIZE = 4096
 
 #: Frames per rate-limit consistency check in batch mode.
 _WINDOW = 512
@@ -98,129 +94,6 @@ class _Terms(NamedTuple):
     linear: FloatArray  # (T, A): L'W y + lambda u_ref
     rotation: FloatArray  # (T, 9R): Phi'W y
     reference: FloatArray  # (T, A): u_ref, inside the limits
-
-
-class BoxQP:
-    """Many box-constrained QPs ``min 1/2 v'Hv - q'v, lo <= v <= hi`` sharing one H.
-
-    Args:
-        hessian: (A, A) symmetric positive definite.
-        max_iterations: active-set iterations before a frame falls back to BVLS.
-    """
-
-    def __init__(
-        self, hessian: FloatArray, max_iterations: int = MAX_ACTIVE_SET_ITERATIONS
-    ) -> None:
-        self.hessian = np.ascontiguousarray(hessian)
-        self.diagonal = np.diag(self.hessian).copy()
-        self.max_iterations = max_iterations
-        self._factor = np.linalg.cholesky(self.hessian)  # H = F F'
-        self._cache: dict[bytes, FloatArray] = {}
-        self._bit_values = np.uint64(1) << np.arange(min(len(self.diagonal), 64), dtype=np.uint64)
-        self.fallbacks = 0
-
-    def _embedded_inverse(self, free: NDArray[np.bool_]) -> FloatArray:
-        """(A, A): the inverse of H restricted to ``free``, zero in the fixed rows and columns."""
-        key = np.packbits(free).tobytes()
-        inverse = self._cache.get(key)
-        if inverse is None:
-            if len(self._cache) >= CACHE_SIZE:
-                self._cache.clear()
-            index = np.nonzero(free)[0]
-            inverse = np.zeros_like(self.hessian)
-            inverse[np.ix_(index, index)] = np.linalg.inv(self.hessian[np.ix_(index, index)])
-            self._cache[key] = inverse
-        return inverse
-
-    def _solve_sets(self, q: FloatArray, bounds: FloatArray, free: NDArray[np.bool_]) -> FloatArray:
-        """Minimisers with the non-free variables fixed at ``bounds`` (0 where free): (n, A)."""
-        rhs = q - bounds @ self.hessian
-        if free.shape[1] <= 64:
-            keys = free @ self._bit_values
-        else:
-            packed = np.ascontiguousarray(np.packbits(free, axis=1))
-            keys = packed.view(np.dtype((np.void, packed.shape[1]))).ravel()
-        if np.all(keys == keys[0]):
-            return bounds + rhs @ self._embedded_inverse(free[0])
-        order = np.argsort(keys, kind="stable")
-        ordered = keys[order]
-        starts = np.flatnonzero(ordered[1:] != ordered[:-1]) + 1
-        out = bounds.copy()
-        for rows in np.split(order, starts):
-            out[rows] += rhs[rows] @ self._embedded_inverse(free[rows[0]])
-        return out
-
-    def solve(
-        self, q: FloatArray, lower: FloatArray, upper: FloatArray, warm: FloatArray
-    ) -> FloatArray:
-        """Solve n QPs.
-
-        Args:
-            q: (n, A) linear terms.
-            lower: (n, A) lower bounds.
-            upper: (n, A) upper bounds, ``>= lower``.
-            warm: (n, A) starting points (their active sets seed the iteration).
-
-        Returns:
-            (n, A) minimisers, inside the bounds.
-        """
-        if len(q) == 1:
-            return self._solve_one(q[0], lower[0], upper[0], warm[0])[None]
-        out = np.clip(warm, lower, upper)
-        rows = np.arange(len(q))
-        v, lo, hi = out, np.asarray(lower), np.asarray(upper)
-        state: NDArray[np.int8] | None = None
-        for _ in range(self.max_iterations + 1):
-            trial = v - (v @ self.hessian - q) / self.diagonal
-            sets = (trial >= hi).view(np.int8) - (trial <= lo).view(np.int8)
-            if state is not None:
-                changed = np.any(sets != state, axis=1)
-                if not changed.all():
-                    out[rows] = v
-                    rows, sets = rows[changed], sets[changed]
-                    v, q, lo, hi = v[changed], q[changed], lo[changed], hi[changed]
-                    if len(rows) == 0:
-                        return out
-            state = sets
-            bounds = np.where(sets < 0, lo, np.where(sets > 0, hi, 0.0))
-            v = self._solve_sets(q, bounds, sets == 0)
-        self.fallbacks += len(rows)
-        out[rows] = self.solve_bvls(q, lo, hi)
-        return out
-
-    def _solve_one(
-        self, q: FloatArray, lower: FloatArray, upper: FloatArray, warm: FloatArray
-    ) -> FloatArray:
-        """:meth:`solve` for one QP (A,), with less per-call overhead (streaming)."""
-        v = np.clip(warm, lower, upper)
-        state: NDArray[np.int8] | None = None
-        for _ in range(self.max_iterations + 1):
-            trial = v - (self.hessian @ v - q) / self.diagonal
-            sets = (trial >= upper).view(np.int8) - (trial <= lower).view(np.int8)
-            if state is not None and np.array_equal(sets, state):
-                return v
-            state = sets
-            bounds = np.where(sets < 0, lower, np.where(sets > 0, upper, 0.0))
-            v = bounds + self._embedded_inverse(sets == 0) @ (q - self.hessian @ bounds)
-        self.fallbacks += 1
-        return self.solve_bvls(q[None], lower[None], upper[None])[0]
-
-    def solve_bvls(self, q: FloatArray, lower: FloatArray, upper: FloatArray) -> FloatArray:
-        """Solve n QPs one by one with scipy's bounded-variable least squares (exact, slow)."""
-        from scipy.linalg import solve_triangular
-        from scipy.optimize import lsq_linear
-
-        out = np.empty_like(q)
-        matrix = self._factor.T  # H = R'R with R = F'
-        for k in range(len(q)):
-            target = solve_triangular(self._factor, q[k], lower=True)
-            lo, hi = lower[k], upper[k]
-            fixed = hi - lo <= 1e-12
-            result = lsq_linear(
-                matrix, target, bounds=(lo, np.where(fixed, lo + 1e-12, hi)), method="bvls"
-            )
-            out[k] = np.clip(result.x, lo, hi)
-        return out
 
 
 @dataclass(frozen=True)
@@ -384,7 +257,8 @@ class IKSolver:
         self.rate_limit = rate_limit
         self.solver = solver
         self.transmissions = Transmissions.from_spec(spec)
-        self._qp = BoxQP(problem.hessian)
+        self._qp = build_box_qp(problem.hessian)
+        self._qp_fallbacks = 0
         self._rotation_maps = problem.rotation_maps
         # fused products for the objective: u [H | L'W Psi] and h [Psi'W L | Psi'W Psi]
         self._command_products = np.hstack([problem.hessian, problem.rotation_coupling])
@@ -416,7 +290,7 @@ class IKSolver:
     def statistics(self) -> IKStatistics:
         """Counters since the solver was built."""
         return IKStatistics(
-            self._frames, self._newton_steps, self._qp.fallbacks, self._rate_limited
+            self._frames, self._newton_steps, self._qp_fallbacks, self._rate_limited
         )
 
     def reset(self, commands: FloatArray | None = None) -> None:
@@ -460,9 +334,9 @@ class IKSolver:
         )
 
     def _evaluate(self, u: FloatArray, terms: _Terms) -> tuple[FloatArray, FloatArray]:
-        """Exact objective (up to a per-frame constant) (n,) and ``q = H u - gradient`` (n, A).
+        """Exact objective (up to a per-frame constant) (n,) and ``g = gradient - H u`` (n, A).
 
-        ``q`` is the linear term of the Newton step's QP with metric ``H``. Frames are
+        ``g`` is the linear term of the Newton step's QP ``min 1/2 v'Hv + g'v`` (metric ``H``). Frames are
         independent here; they are evaluated :data:`EVALUATION_BLOCK_FRAMES` at a time, which
         keeps the (n, G, 3, 3) rotation terms in cache (2.5x faster on 20 000 frames).
         """
@@ -480,7 +354,7 @@ class IKSolver:
         """:meth:`_evaluate` of one block of frames."""
         if not self._num_rotating:
             hu = u @ self.problem.hessian
-            return np.einsum("ta,ta->t", 0.5 * hu - terms.linear, u), terms.linear
+            return np.einsum("ta,ta->t", 0.5 * hu - terms.linear, u), -terms.linear
         n, single, size = len(u), self._num_single, len(self.problem.face)
         products = u @ self._command_products  # (n, A + F): u H | u L'W Psi
         features = []
@@ -499,30 +373,32 @@ class IKSolver:
             "ta,ta->t", 0.5 * products[:, :size] - terms.linear + coupling, u
         ) + np.einsum("tr,tr->t", 0.5 * gram - terms.rotation, h)
         z = products[:, size:] + gram - terms.rotation  # d objective / d h
-        chain = terms.linear - coupling
+        g = coupling - terms.linear  # the QP's linear term: gradient - H u
         if single:
             pairs = z[:, : 2 * single].reshape(n, single, 2)
-            chain -= (pairs[..., 0] * (cosine - 1.0) + pairs[..., 1] * sine) @ self._axis_rates
+            g += (pairs[..., 0] * (cosine - 1.0) + pairs[..., 1] * sine) @ self._axis_rates
         if len(self._rotation_maps):
             weights = z[:, 2 * single :].reshape(n, -1, 3, 3)
             along = remainder_gradient(rotation, left, weights)  # (n, G, 3)
-            chain -= along.reshape(n, -1) @ self._general_rates.T
-        return value, chain
+            g += along.reshape(n, -1) @ self._general_rates.T
+        return value, g
 
     def _solve_face(
         self, terms: _Terms, lower: FloatArray, upper: FloatArray, warm: FloatArray
     ) -> FloatArray:
         """Face commands (n, A) minimising the exact objective in the boxes."""
         u = np.clip(warm, lower, upper)
-        value, q = self._evaluate(u, terms)
+        value, g = self._evaluate(u, terms)
         active = np.arange(len(u))
         steps = 0
         for steps in range(1, MAX_NEWTON_STEPS + 1):  # noqa: B007
             ua, lo, hi = u[active], lower[active], upper[active]
             if self.solver == "bvls":
-                v = self._qp.solve_bvls(q, lo, hi)
+                step = self._qp.solve_bvls(g, lo, hi)
             else:
-                v = self._qp.solve(q, lo, hi, ua)
+                step = self._qp.solve(g, lo, hi, ua)
+            v = step.x
+            self._qp_fallbacks += step.bvls if self.solver != "bvls" else 0
             if not self._num_rotating:
                 u[active] = v
                 break
@@ -534,10 +410,10 @@ class IKSolver:
             if not going.any():
                 break
             active, ua, v, value = active[going], ua[going], v[going], value[going]
-            v, value, q = self._backtrack(ua, v, value, _Terms(*(x[active] for x in terms)))
+            v, value, g = self._backtrack(ua, v, value, _Terms(*(x[active] for x in terms)))
             u[active] = v
             moved = np.any(v != ua, axis=1)  # no descent even on a short step: done
-            active, value, q = active[moved], value[moved], q[moved]
+            active, value, g = active[moved], value[moved], g[moved]
             if len(active) == 0:
                 break
         self._newton_steps = max(self._newton_steps, steps)
@@ -550,7 +426,7 @@ class IKSolver:
 
         Returns the accepted points with their objective values and QP terms.
         """
-        new_value, new_q = self._evaluate(v, terms)
+        new_value, new_g = self._evaluate(v, terms)
         out = v.copy()
         worse = np.nonzero(new_value > value + RELATIVE_COST_SLACK * np.abs(value))[0]
         step = 0.5
@@ -558,14 +434,14 @@ class IKSolver:
             sub = _Terms(*(x[worse] for x in terms))
             if step < 0.05:
                 out[worse] = u[worse]
-                new_value[worse], new_q[worse] = self._evaluate(u[worse], sub)
+                new_value[worse], new_g[worse] = self._evaluate(u[worse], sub)
                 break
             trial = u[worse] + step * (v[worse] - u[worse])
-            trial_value, trial_q = self._evaluate(trial, sub)
-            out[worse], new_value[worse], new_q[worse] = trial, trial_value, trial_q
+            trial_value, trial_g = self._evaluate(trial, sub)
+            out[worse], new_value[worse], new_g[worse] = trial, trial_value, trial_g
             worse = worse[trial_value > value[worse] + RELATIVE_COST_SLACK * np.abs(value[worse])]
             step *= 0.5
-        return out, new_value, new_q
+        return out, new_value, new_g
 
     def _neck(self, head_pose: FloatArray | None, frames: int) -> FloatArray:
         """Neck commands (frames, N), inside the limits (zeros without a head pose)."""

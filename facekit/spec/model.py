@@ -35,7 +35,7 @@ class RobotSpec:
         blendshape_names: (B,) ARKit names in :data:`BLENDSHAPE_NAMES` order.
         blendshapes: (B, U, 3) metres, the displacement the robot *reaches* for each
             blendshape at weight 1 (forward kinematics of :attr:`blendshape_commands`); the robot
-            LBS decoder's basis.
+            blendshape decoder's basis.
         target_blendshapes: (B, U, 3) metres, the rig's own displacements (the design target).
         blendshape_commands: (B, A) actuator commands that reach each blendshape.
         weights: (U, J) skinning weights (rows sum to <= 1; the rest stays on the skull).

@@ -2,7 +2,7 @@
 
 * :mod:`~facekit.speech.audio`: any audio file -> 16 kHz mono, in blocks.
 * :mod:`~facekit.speech.frontends`: ``wav2vec2`` / ``phonemes`` / ``mel`` features at 25 Hz.
-* :mod:`~facekit.speech.network`: the paper's articulation network and LBS decoder.
+* :mod:`~facekit.speech.network`: the paper's articulation network and blendshape decoder.
 * :mod:`~facekit.speech.openroboexp`: the paper's released checkpoint, run exactly.
 * :mod:`~facekit.speech.default_model`: the embedded phones + coarticulation model.
 * :mod:`~facekit.speech.evaluation`: lip-sync scores (mouth opening through a rig).

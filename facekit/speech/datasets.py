@@ -4,7 +4,7 @@
   (``unposedcleaneddata/<subject>/<sentence>/*.ply``, ``audio/<subject>/<sentence>.wav``),
   60 fps meshes resampled by time to 25 fps and made subject-agnostic as in the paper: each
   frame minus the subject's zero pose (``templates/<subject>.ply|obj`` when present, else the
-  subject's first frame), i.e. vertex offsets to be matched through a human LBS decoder.
+  subject's first frame), i.e. vertex offsets to be matched through a human blendshape decoder.
 * :func:`load_pairs`: ``<stem>.wav`` with ``<stem>.*.csv|txt`` in any format
   :func:`facekit.coefficients.read_coefficients` reads (facekit CSV, Live Link Face,
   OpenRoboExp), resampled to 25 Hz.

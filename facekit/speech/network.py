@@ -1,5 +1,5 @@
 """The paper's articulation network: windowed speech features + speaking style -> 51 ARKit
-coefficients in [0, 1], and the frozen human LBS decoder it is trained through.
+coefficients in [0, 1], and the frozen human blendshape decoder it is trained through.
 
 Architecture (Li, Li, Liu, IROS 2024, Sec. V):
 
@@ -9,7 +9,8 @@ Architecture (Li, Li, Liu, IROS 2024, Sec. V):
   down to one frame; the stride-2 1x1 shortcut is one module shared by every block, as in the
   released code;
 * the one-hot speaking style through FC S -> H + dropout, late-fused by addition;
-* the "LBS encoder": FC H -> 2H + ReLU + dropout, then FC 2H -> 51 + sigmoid.
+* the coefficient encoder (the paper's "LBS encoder", LBS there meaning linear blendshapes):
+  FC H -> 2H + ReLU + dropout, then FC 2H -> 51 + sigmoid.
 
 Frame ``t`` sees the window of features ``t - K/2 .. t + K/2 - 1`` (zero-padded at the ends),
 i.e. K/2 frames (160 ms for K = 8) of look-ahead.
@@ -192,10 +193,11 @@ def window_features(features: torch.Tensor, window: int) -> torch.Tensor:
     return padded.unfold(0, window, 1)[: len(features)].transpose(1, 2)
 
 
-class LBSDecoder(nn.Module):
-    """The frozen human LBS decoder: coefficients (B, 51) -> vertex offsets (B, U, 3).
+class BlendshapeDecoder(nn.Module):
+    """The frozen human blendshape decoder: coefficients (B, 51) -> vertex offsets (B, U, 3).
 
-    An FC layer with zero bias whose weights are the rig's blendshape displacements.
+    An FC layer with zero bias whose weights are the rig's blendshape displacements (the
+    paper's "LBS decoder": a linear blend of blendshapes, not linear blend skinning).
 
     Args:
         displacements: (51, U, 3) metres, in the coefficients' blendshape order.

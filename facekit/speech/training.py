@@ -1,6 +1,6 @@
 """Training of the articulation network (the paper's recipe by default).
 
-Loss through the frozen human LBS decoder: sum over vertices of squared offset errors plus
+Loss through the frozen human blendshape decoder: sum over vertices of squared offset errors plus
 ``mouth_weight`` times the same sum over the mouth vertices (VOCASET, or pairs with a rig);
 pairs without a rig train in coefficient space (sum of squared coefficient errors).
 Adam (0.9, 0.99), lr 1e-4, weight decay 1e-4, dropout 0.1, 200 epochs; seeds; CPU or CUDA
@@ -31,7 +31,7 @@ from ..atomic import atomic_write
 from ..errors import SpeechError
 from .checkpoint import SpeechCheckpoint, load_checkpoint, save_checkpoint
 from .datasets import Sequence, hold_out_spans, split_groups
-from .network import ArticulationNetwork, LBSDecoder, NetworkConfig
+from .network import ArticulationNetwork, BlendshapeDecoder, NetworkConfig
 
 
 @dataclass(frozen=True)
@@ -180,7 +180,7 @@ class _Loss(nn.Module):
 
     def __init__(
         self,
-        decoder: LBSDecoder | None,
+        decoder: BlendshapeDecoder | None,
         mouth: torch.Tensor | None,
         mouth_weight: float,
         vertex_targets: bool,
@@ -256,7 +256,7 @@ def train(
         frontend_config: the front-end's ``config()``, stored in the checkpoints.
         output: run folder (``last.pt``, ``best.pt``, ``config.json``).
         config: optimiser settings; paper defaults when None.
-        decoder_displacements: (51, U, 3) metres, the human LBS decoder (required for vertex
+        decoder_displacements: (51, U, 3) metres, the human blendshape decoder (required for vertex
             targets; optional for coefficient targets, then the loss is taken through it).
         mouth_vertices: indices of the mouth region for the weighted term.
         resume: continue from ``output/last.pt``.
@@ -286,7 +286,7 @@ def train(
         raise SpeechError(f"mixed target kinds {sorted(kinds)}; train on one data set at a time")
     vertex_targets = kinds == {"vertices"}
     if vertex_targets and decoder_displacements is None:
-        raise SpeechError("vertex targets (VOCASET) need a rig for the LBS decoder (--rig)")
+        raise SpeechError("vertex targets (VOCASET) need a rig for the blendshape decoder (--rig)")
     dims = {s.features.shape[1] for s in sequences}
     if len(dims) != 1:
         raise SpeechError(f"features of different sizes {sorted(dims)}")
@@ -371,7 +371,7 @@ def train(
             raise SpeechError(
                 f"rig has {disp.shape[1]} vertices, the meshes {sequences[0].targets.shape[1]}"
             )
-        decoder = LBSDecoder(disp).to(dev)
+        decoder = BlendshapeDecoder(disp).to(dev)
     mouth = None if mouth_vertices is None else torch.as_tensor(mouth_vertices, dtype=torch.long)
     loss_fn = _Loss(decoder, mouth, cfg.mouth_weight, vertex_targets).to(dev)
     optimiser = torch.optim.Adam(
