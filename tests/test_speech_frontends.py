@@ -15,6 +15,7 @@ from facekit.speech.frontends import (
     features_chunked,
     frame_count,
     frontend_from_config,
+    frontend_options,
 )
 from facekit.speech.frontends.cache import cached_features
 from facekit.speech.frontends.phonemes import PHONE_CLASSES, PhonemeSegment, occupancy
@@ -138,8 +139,25 @@ def test_unknown_frontend_and_options() -> None:
         build_frontend("mfcc")
     with pytest.raises(SpeechError, match=r"n_mels must be an integer in 8\.\.128, got 3"):
         build_frontend("mel", n_mels=3)
-    with pytest.raises(SpeechError, match=r"bad options \['bogus'\] for the mel front-end"):
+    with pytest.raises(SpeechError, match="no option 'bogus'; valid: n_mels"):
         build_frontend("mel", bogus=1)
+    with pytest.raises(SpeechError, match="valid: beam, language_weight, frame_step"):
+        build_frontend("phonemes", n_mels=8)
+    assert frontend_options("mel") == ("n_mels",)
+    with pytest.raises(InvalidChoiceError):
+        frontend_options("mfcc")
+
+
+def test_a_type_error_inside_a_constructor_is_not_a_user_error(monkeypatch) -> None:
+    # a bug in a front-end's constructor must surface as itself, not as "bad options"
+    from facekit.speech.frontends import mel
+
+    def broken(self, n_mels: int = 40) -> None:
+        raise TypeError("a bug")
+
+    monkeypatch.setattr(mel.MelFrontend, "__init__", broken)
+    with pytest.raises(TypeError, match="a bug"):
+        build_frontend("mel", n_mels=8)
 
 
 def test_feature_cache_roundtrip(tmp_path: Path) -> None:

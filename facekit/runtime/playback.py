@@ -23,7 +23,7 @@ import threading
 import time
 from collections.abc import Callable
 from pathlib import Path
-from typing import Any, NamedTuple, Protocol
+from typing import NamedTuple, Protocol
 
 import numpy as np
 from numpy.typing import NDArray
@@ -370,15 +370,3 @@ class Player:
                 self._send(play_s, self.guard.neutral())
         finally:
             self.backend.close()
-
-
-def play_file(
-    spec: RobotSpec,
-    sequence: CoefficientSequence,
-    backend: ServoBackend,
-    *,
-    audio: AudioOutput | None = None,
-    **options: Any,
-) -> PlaybackReport:
-    """Play a sequence on a backend in real time (a :class:`Player` for one playback)."""
-    return Player(spec, backend, **options).play(sequence, audio=audio)

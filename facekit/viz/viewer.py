@@ -27,14 +27,12 @@ from __future__ import annotations
 import base64
 import html
 import os
-from collections.abc import Mapping
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
 import numpy as np
 from numpy.typing import NDArray
 
-from ..arkit import VERTEX_REGIONS
 from ..errors import OutputError, RuntimeLayerError, ViewerError
 from ..spec.model import RobotSpec
 from ..tolerances import CONTROL_RATE_HZ, NEGLIGIBLE_ANGLE_RAD, NONZERO_FLOOR
@@ -591,8 +589,3 @@ class FaceViewer:
             self.recorder.replay(live.window)
         live.open()
         return live
-
-
-def region_legend() -> Mapping[str, tuple[float, float, float]]:
-    """Region -> RGB colour used by :meth:`FaceViewer.show_regions` (regions present in facekit)."""
-    return {r: REGION_COLOURS[r] for r in VERTEX_REGIONS if r in REGION_COLOURS}

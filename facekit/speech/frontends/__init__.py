@@ -6,6 +6,7 @@ stored ``config()`` rebuilds the same one with :func:`frontend_from_config`.
 
 from __future__ import annotations
 
+import inspect
 from typing import Any
 
 from ...errors import SpeechError, require_choice
@@ -22,25 +23,49 @@ from .base import (
 FRONTENDS: tuple[str, ...] = ("wav2vec2", "phonemes", "mel")
 
 
-def build_frontend(name: str, **options: Any) -> Frontend:
-    """A front-end by name; ``options`` go to its constructor."""
+def _frontend_class(name: str) -> type[Frontend]:
+    """The front-end class registered as ``name`` (imported only when asked for)."""
+    if name == "wav2vec2":
+        from .wav2vec2 import Wav2Vec2Frontend
+
+        return Wav2Vec2Frontend
+    if name == "phonemes":
+        from .phonemes import PhonemeFrontend
+
+        return PhonemeFrontend
+    from .mel import MelFrontend
+
+    return MelFrontend
+
+
+def frontend_options(name: str) -> tuple[str, ...]:
+    """The options (constructor keywords) a front-end takes.
+
+    Raises:
+        InvalidChoiceError: ``name`` is not one of :data:`FRONTENDS`.
+    """
     require_choice("speech front-end", name, FRONTENDS)
-    try:
-        if name == "wav2vec2":
-            from .wav2vec2 import Wav2Vec2Frontend
+    parameters = inspect.signature(_frontend_class(name)).parameters.values()
+    keywords = (inspect.Parameter.POSITIONAL_OR_KEYWORD, inspect.Parameter.KEYWORD_ONLY)
+    return tuple(p.name for p in parameters if p.kind in keywords)
 
-            return Wav2Vec2Frontend(**options)
-        if name == "phonemes":
-            from .phonemes import PhonemeFrontend
 
-            return PhonemeFrontend(**options)
-        from .mel import MelFrontend
+def build_frontend(name: str, **options: Any) -> Frontend:
+    """A front-end by name; ``options`` go to its constructor.
 
-        return MelFrontend(**options)
-    except TypeError as error:
+    Raises:
+        InvalidChoiceError: ``name`` is not one of :data:`FRONTENDS`.
+        SpeechError: an option the front-end does not take, or (from the constructor) a value
+            it refuses.
+    """
+    valid = frontend_options(name)
+    unknown = sorted(set(options) - set(valid))
+    if unknown:
         raise SpeechError(
-            f"bad options {sorted(options)} for the {name} front-end: {error}"
-        ) from error
+            f"the {name} front-end has no option {', '.join(map(repr, unknown))}; "
+            f"valid: {', '.join(valid) or 'none'}"
+        )
+    return _frontend_class(name)(**options)
 
 
 def frontend_from_config(config: dict[str, Any], **overrides: Any) -> Frontend:
@@ -60,4 +85,5 @@ __all__ = [
     "frame_count",
     "frame_times",
     "frontend_from_config",
+    "frontend_options",
 ]
