@@ -209,3 +209,29 @@ def test_unwritable_output(tiny_spec, tmp_path: Path) -> None:
     blocker.write_text("x")
     with pytest.raises(OutputError, match=r"cannot write a spec under .*file"):
         save_spec(tiny_spec, blocker / "robot")
+
+
+def test_save_is_atomic_and_takes_the_umask_mode(tiny_spec, tmp_path: Path) -> None:
+    import os
+
+    from facekit.atomic import default_file_mode
+
+    folder = save_spec(tiny_spec, tmp_path / "robot", extra_files={"note.txt": _write_note})
+    assert sorted(p.name for p in folder.iterdir()) == ["note.txt", "robot.npz", "robot.yaml"]
+    for item in folder.iterdir():
+        assert os.stat(item).st_mode & 0o777 == default_file_mode()
+    before = {p.name: p.read_bytes() for p in folder.iterdir()}
+
+    def broken(path: Path) -> None:
+        path.write_text("half")
+        raise OSError("disk full")
+
+    other = dataclasses.replace(tiny_spec, name="other")
+    with pytest.raises(OutputError, match="disk full"):
+        save_spec(other, folder, extra_files={"report.json": broken})
+    # the previous spec is intact and no temporary file is left behind
+    assert {p.name: p.read_bytes() for p in folder.iterdir()} == before
+
+
+def _write_note(path: Path) -> None:
+    path.write_text("hello\n")

@@ -9,9 +9,8 @@ path of the field that holds it, e.g. ``actuators[3].servo.max_pulse_us``.
 
 from __future__ import annotations
 
+import contextlib
 import os
-import shutil
-import tempfile
 from collections.abc import Callable, Mapping
 from pathlib import Path
 from typing import Any, TypeVar
@@ -20,6 +19,7 @@ import numpy as np
 import yaml
 
 from ..arkit import REGIONS, VERTEX_REGIONS, region_of
+from ..atomic import atomic_path
 from ..errors import FacekitError, OutputError, SpecError
 from ..tolerances import CONTROL_RATE_HZ
 from .actuators import Actuator, Coupling
@@ -154,9 +154,11 @@ def save_spec(
 ) -> Path:
     """Write ``robot.yaml`` and ``robot.npz`` into ``directory``, atomically.
 
-    Everything is written to a temporary folder beside ``directory`` first and then moved in
-    place, so an interrupted save never leaves a half-written spec. An existing spec in
-    ``directory`` is replaced; other files there are kept.
+    Every file is written through :func:`facekit.atomic.atomic_path` (a temporary file beside
+    it, fsynced, the umask's mode); only when all of them are written are they renamed in
+    place, ``robot.yaml`` last. A failed or interrupted save leaves the previous files as they
+    were and no temporary files. An existing spec in ``directory`` is replaced; other files
+    there are kept.
 
     Args:
         spec: the spec to save.
@@ -166,43 +168,40 @@ def save_spec(
 
     Returns:
         The output folder.
+
+    Raises:
+        OutputError: the folder or a file cannot be written.
     """
     target = Path(directory)
-    parent = target.parent if str(target.parent) else Path(".")
     try:
-        parent.mkdir(parents=True, exist_ok=True)
-        staging = Path(tempfile.mkdtemp(prefix=f".{target.name}.", dir=parent))
-    except OSError as error:
-        raise OutputError(f"cannot write a spec under {parent}: {error.strerror}") from error
-    try:
-        with open(staging / YAML_NAME, "w", encoding="utf-8") as stream:
-            stream.write(
-                f"# facekit robot spec, format {SPEC_VERSION}. Arrays live in {NPZ_NAME}.\n"
-            )
-            yaml.safe_dump(spec_to_yaml(spec), stream, sort_keys=False, width=100)
-        np.savez_compressed(
-            staging / NPZ_NAME,
-            neutral=spec.neutral,
-            faces=spec.faces,
-            blendshape_names=np.array(spec.blendshape_names),
-            blendshapes=spec.blendshapes,
-            target_blendshapes=spec.target_blendshapes,
-            blendshape_commands=spec.blendshape_commands,
-            weights=spec.weights,
-            vertex_regions=spec.vertex_regions,
-        )
-        for file_name, writer in (extra_files or {}).items():
-            writer(staging / file_name)
         target.mkdir(parents=True, exist_ok=True)
-        for item in staging.iterdir():
-            destination = target / item.name
-            if destination.is_dir() and not destination.is_symlink():
-                shutil.rmtree(destination)
-            os.replace(item, destination)
+    except OSError as error:
+        raise OutputError(f"cannot write a spec to {target}: {error.strerror}") from error
+    try:
+        # the stack renames in reverse order of entry: the extra files, then npz, then yaml
+        with contextlib.ExitStack() as files:
+            yaml_path = files.enter_context(atomic_path(target / YAML_NAME))
+            npz_path = files.enter_context(atomic_path(target / NPZ_NAME))
+            with open(yaml_path, "w", encoding="utf-8") as stream:
+                stream.write(
+                    f"# facekit robot spec, format {SPEC_VERSION}. Arrays live in {NPZ_NAME}.\n"
+                )
+                yaml.safe_dump(spec_to_yaml(spec), stream, sort_keys=False, width=100)
+            np.savez_compressed(
+                npz_path,
+                neutral=spec.neutral,
+                faces=spec.faces,
+                blendshape_names=np.array(spec.blendshape_names),
+                blendshapes=spec.blendshapes,
+                target_blendshapes=spec.target_blendshapes,
+                blendshape_commands=spec.blendshape_commands,
+                weights=spec.weights,
+                vertex_regions=spec.vertex_regions,
+            )
+            for file_name, writer in (extra_files or {}).items():
+                writer(files.enter_context(atomic_path(target / file_name)))
     except OSError as error:
         raise OutputError(f"cannot write the spec to {target}: {error}") from error
-    finally:
-        shutil.rmtree(staging, ignore_errors=True)
     return target
 
 

@@ -18,6 +18,7 @@ import numpy as np
 import torch
 
 from ..arkit import BLENDSHAPE_NAMES, canonical_name
+from ..atomic import atomic_path
 from ..errors import InvalidChoiceError, OutputError, SpeechError
 from .frontends.base import FEATURE_RATE_HZ
 from .network import ArticulationNetwork, NetworkConfig
@@ -105,13 +106,11 @@ class SpeechCheckpoint:
 
 
 def save_checkpoint(path: str | Path, checkpoint: SpeechCheckpoint) -> Path:
-    """Write atomically (temporary file, then rename)."""
+    """Write atomically (:func:`facekit.atomic.atomic_path`: temporary file, fsync, rename)."""
     destination = Path(path)
     try:
-        destination.parent.mkdir(parents=True, exist_ok=True)
-        partial = destination.with_name(f".{destination.name}.partial")
-        torch.save(checkpoint.to_dict(), partial)
-        partial.replace(destination)
+        with atomic_path(destination) as partial:
+            torch.save(checkpoint.to_dict(), partial)
     except OSError as error:
         raise OutputError(f"cannot write checkpoint {destination}: {error}") from error
     return destination

@@ -4,12 +4,12 @@ from __future__ import annotations
 
 import hashlib
 import json
-import os
 from pathlib import Path
 
 import numpy as np
 from numpy.typing import NDArray
 
+from ...atomic import atomic_path
 from ..audio import iter_audio_blocks
 from .base import Frontend, features_chunked
 
@@ -44,9 +44,7 @@ def cached_features(
         except (OSError, ValueError):
             file.unlink(missing_ok=True)  # a half-written cache entry: recompute it
     feats = np.concatenate(list(features_chunked(frontend, iter_audio_blocks(audio_path))))
-    folder.mkdir(parents=True, exist_ok=True)
-    # One partial file per process: DDP ranks may compute the same entry at once.
-    partial = file.with_name(f"{file.stem}.{os.getpid()}.partial.npy")
-    np.save(partial, feats)
-    partial.replace(file)
+    # A unique temporary file per writer: DDP ranks may compute the same entry at once.
+    with atomic_path(file) as partial:
+        np.save(partial, feats)
     return feats
