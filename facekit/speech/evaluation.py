@@ -133,7 +133,7 @@ def compare_lip_sync(
     values: NDArray[np.floating],
     reference: NDArray[np.floating],
     rig: FaceRig,
-    rate_hz: float = 25.0,
+    rate_hz: float = FEATURE_RATE_HZ,
     max_lag_s: float = 0.2,
     upper: int = FLAME_UPPER_LIP,
     lower: int = FLAME_LOWER_LIP,
