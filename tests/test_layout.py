@@ -18,7 +18,7 @@ from facekit.design.placement import (
     JAW_TRANSLATION_MM,
     PAPER_BUDGET,
 )
-from facekit.errors import InvalidChoiceError, LayoutError
+from facekit.errors import LayoutError
 from facekit.rig import FaceRig, load_default_face
 from facekit.spec.control_points import CONTROL_POINT_GROUPS, normal_aligned_frame
 
@@ -174,14 +174,15 @@ def test_unknown_group(face: FaceRig) -> None:
         ({"name": "c", "group": "mouth", "vertex": "12"}, "vertex index"),
         ({"name": "c", "group": "mouth", "vertex": True}, "vertex index"),
         ({"name": "c", "group": "mouth", "position": [0.0, 0.1]}, "position: must be a list of 3"),
-        ({"name": "jaw", "group": "jaw", "pivot": [0, True, 0]}, "pivot: must be a list of 3"),
+        ({"name": "jaw", "group": "jaw", "pivot": [0, True, 0]}, r"pivot\[1\]: must be a finite number"),
         ({"name": "jaw", "group": "jaw", "pivot": "origin"}, "pivot: must be a list of 3"),
         ({"name": "c", "group": "mouth", "position": [0.0, float("nan"), 0.1]},
-         "position: must be a list of 3 finite numbers"),
+         r"position\[1\]: must be a finite number, got nan"),
         ({"name": "jaw", "group": "jaw", "pivot": [0.0, float("inf"), 0.0]},
-         "pivot: must be a list of 3 finite numbers"),
-        ({"group": "mouth", "vertex": 1}, "needs a string 'name'"),
-        ({"name": "c", "group": 3, "vertex": 1}, "needs a string 'group'"),
+         r"pivot\[1\]: must be a finite number, got inf"),
+        ({"group": "mouth", "vertex": 1}, r"missing keys \['name'\]"),
+        ({"name": 7, "group": "mouth", "vertex": 1}, r"control_points\[0\]\.name: must be a string"),
+        ({"name": "c", "group": 3, "vertex": 1}, r"control_points\[0\]\.group: unknown group 3"),
         ({"name": "c", "group": "mouth", "vertex": 1, "translation_bounds_mm": {"x": [1, 5]}},
          "must contain 0"),
         ({"name": "c", "group": "mouth", "vertex": 1, "translation_bounds_mm": {"w": [-1, 1]}},
@@ -209,11 +210,11 @@ def test_unknown_group(face: FaceRig) -> None:
 def test_invalid_points(face: FaceRig, entry: dict[str, Any], match: str) -> None:
     with pytest.raises(LayoutError, match=match) as info:
         parse_layout({"control_points": [entry]}, face, source="face.yaml")
-    assert str(info.value).startswith("face.yaml: control_points[0]")
+    assert str(info.value).startswith("face.yaml: field control_points[0]")
 
 
 def test_an_unknown_kind_lists_the_valid_kinds(face: FaceRig) -> None:
-    with pytest.raises(InvalidChoiceError, match="skin, joint"):
+    with pytest.raises(LayoutError, match=r"field control_points\[0\]: .*skin, joint"):
         one_point(face, name="c", group="mouth", kind="tendon", pivot=[0, 0, 0])
 
 
@@ -231,13 +232,13 @@ def test_duplicate_names(face: FaceRig) -> None:
         ([1, 2], "a layout must be a mapping with keys budget, control_points"),
         ("text", "a layout must be a mapping"),
         (None, "a layout must be a mapping"),
-        ({"control_points": {"name": "c"}}, "control_points must be a list"),
+        ({"control_points": {"name": "c"}}, "control_points: must be a list"),
         ({"control_points": ["c"]}, r"control_points\[0\]: must be a mapping"),
-        ({"budget": {"mouth": "two"}}, "budget must map groups to integers"),
-        ({"budget": {"mouth": True}}, "budget must map groups to integers"),
-        ({"budget": [1, 2]}, "budget must map groups to integers"),
-        ({"budget": {"lips": 2}}, r"unknown control-point groups \['lips'\]"),
-        ({"budget": {"jaw": 2}}, "at most 1 jaw joint"),
+        ({"budget": {"mouth": "two"}}, "field budget: must map groups to integers"),
+        ({"budget": {"mouth": True}}, "field budget: must map groups to integers"),
+        ({"budget": [1, 2]}, "field budget: must map groups to integers"),
+        ({"budget": {"lips": 2}}, r"field budget: unknown control-point groups \['lips'\]"),
+        ({"budget": {"jaw": 2}}, "field budget: .*at most 1 jaw joint"),
     ],
 )
 def test_invalid_documents(face: FaceRig, document: Any, match: str) -> None:

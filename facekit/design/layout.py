@@ -23,11 +23,11 @@ from __future__ import annotations
 
 import os
 from dataclasses import dataclass
+from functools import partial
 from pathlib import Path
 from typing import Any
 
 import numpy as np
-import yaml
 
 from ..errors import LayoutError
 from ..rig.face_rig import FaceRig
@@ -37,6 +37,7 @@ from ..spec.control_points import (
     ControlPoint,
     normal_aligned_frame,
 )
+from ..yaml_fields import YamlFields, read_yaml
 from .mesh_graph import vertex_normals
 from .placement import (
     EYEBALL_ROTATION_DEG,
@@ -62,15 +63,16 @@ class Layout:
     budget: dict[str, int] | None = None
 
 
-def _bounds(value: Any, default: np.ndarray, where: str) -> np.ndarray:
+def _bounds(fields: YamlFields, value: Any, default: np.ndarray, where: str) -> np.ndarray:
+    """(3, 2) bounds from one number (+-) or ``{x: [lo, hi], y: .., z: ..}``."""
     if value is None:
         return default
     if isinstance(value, int | float) and not isinstance(value, bool):
         return np.array([[-abs(value), abs(value)]] * 3, dtype=np.float64)
     if isinstance(value, dict):
-        unknown = sorted(set(value) - {"x", "y", "z"})
+        unknown = sorted(set(value) - {"x", "y", "z"}, key=str)
         if unknown:
-            raise LayoutError(f"{where}: unknown axes {unknown}; valid: x, y, z")
+            raise fields.fail(where, f"unknown axes {unknown}; valid: x, y, z")
         rows = []
         for i, axis in enumerate("xyz"):
             pair = value.get(axis, default[i].tolist())
@@ -79,60 +81,34 @@ def _bounds(value: Any, default: np.ndarray, where: str) -> np.ndarray:
                 and len(pair) == 2
                 and all(isinstance(v, int | float) and not isinstance(v, bool) for v in pair)
             ):
-                raise LayoutError(f"{where}.{axis}: must be [lower, upper], got {pair!r}")
+                raise fields.fail(f"{where}.{axis}", f"must be [lower, upper], got {pair!r}")
             rows.append(pair)
         return np.array(rows, dtype=np.float64)
-    raise LayoutError(f"{where}: must be a number or {{x: [lo, hi], y: .., z: ..}}, got {value!r}")
-
-
-def _vector(value: Any, where: str) -> np.ndarray:
-    if not (
-        isinstance(value, list)
-        and len(value) == 3
-        and all(isinstance(v, int | float) and not isinstance(v, bool) for v in value)
-        and all(np.isfinite(value))
-    ):
-        raise LayoutError(f"{where}: must be a list of 3 finite numbers, got {value!r}")
-    return np.array(value, dtype=np.float64)
+    raise fields.fail(where, f"must be a number or {{x: [lo, hi], y: .., z: ..}}, got {value!r}")
 
 
 def parse_layout(document: Any, rig: FaceRig, source: str = "layout") -> Layout:
     """Build a :class:`Layout` from parsed YAML data, against the rig it will be used on."""
+    fields = YamlFields(source, LayoutError)
     if not isinstance(document, dict):
         raise LayoutError(f"{source}: a layout must be a mapping with keys {', '.join(TOP_KEYS)}")
-    unknown = sorted(set(document) - set(TOP_KEYS))
-    if unknown:
-        raise LayoutError(f"{source}: unknown keys {unknown}; valid keys: {', '.join(TOP_KEYS)}")
+    fields.mapping(document, "(top level)", (), TOP_KEYS)
     budget = None
     if "budget" in document:
         raw = document["budget"]
         if not isinstance(raw, dict) or not all(
             isinstance(v, int) and not isinstance(v, bool) for v in raw.values()
         ):
-            raise LayoutError(f"{source}: budget must map groups to integers, got {raw!r}")
-        budget = validate_budget(raw)
-    entries = document.get("control_points", [])
-    if not isinstance(entries, list):
-        raise LayoutError(f"{source}: control_points must be a list")
+            raise fields.fail("budget", f"must map groups to integers, got {raw!r}")
+        budget = fields.build("budget", lambda: validate_budget(raw))
+    entries = fields.sequence(document.get("control_points", []), "control_points")
     normals = vertex_normals(rig.neutral, rig.faces)
     points = []
-    for i, entry in enumerate(entries):
-        where = f"{source}: control_points[{i}]"
-        if not isinstance(entry, dict):
-            raise LayoutError(f"{where}: must be a mapping")
-        unknown = sorted(set(entry) - set(POINT_KEYS))
-        if unknown:
-            raise LayoutError(
-                f"{where}: unknown keys {unknown}; valid keys: {', '.join(POINT_KEYS)}"
-            )
-        for key in ("name", "group"):
-            if not isinstance(entry.get(key), str):
-                raise LayoutError(f"{where}: needs a string {key!r}")
-        group = entry["group"]
-        if group not in CONTROL_POINT_GROUPS:
-            raise LayoutError(
-                f"{where}: unknown group {group!r}; valid: {', '.join(CONTROL_POINT_GROUPS)}"
-            )
+    for i, item in enumerate(entries):
+        where = f"control_points[{i}]"
+        entry = fields.mapping(item, where, ("name", "group"), POINT_KEYS[2:])
+        name = fields.string(entry["name"], f"{where}.name")
+        group = fields.choice(entry["group"], f"{where}.group", CONTROL_POINT_GROUPS, "group")
         kind = entry.get("kind", "joint" if group in JOINT_GROUPS else "skin")
         if kind == "skin":
             if "vertex" in entry:
@@ -142,14 +118,15 @@ def parse_layout(document: Any, rig: FaceRig, source: str = "layout") -> Layout:
                     or isinstance(vertex, bool)
                     or not (0 <= vertex < rig.num_vertices)
                 ):
-                    raise LayoutError(
-                        f"{where}.vertex: must be a vertex index in 0..{rig.num_vertices - 1}, got {vertex!r}"
+                    raise fields.fail(
+                        f"{where}.vertex",
+                        f"must be a vertex index in 0..{rig.num_vertices - 1}, got {vertex!r}",
                     )
             elif "position" in entry:
-                position = _vector(entry["position"], f"{where}.position")
+                position = fields.vector(entry["position"], f"{where}.position", 3)
                 vertex = int(np.argmin(np.linalg.norm(rig.neutral - position, axis=1)))
             else:
-                raise LayoutError(f"{where}: a skin handle needs 'vertex' or 'position'")
+                raise fields.fail(where, "a skin handle needs 'vertex' or 'position'")
             pivot = rig.neutral[vertex]
             frame = normal_aligned_frame(normals[vertex])
             translation_default = np.array(
@@ -158,9 +135,9 @@ def parse_layout(document: Any, rig: FaceRig, source: str = "layout") -> Layout:
             rotation_default = np.array([[-HANDLE_ROTATION_DEG, HANDLE_ROTATION_DEG]] * 3)
         else:
             if "pivot" not in entry:
-                raise LayoutError(f"{where}: a joint needs a 'pivot' [m]")
+                raise fields.fail(where, "a joint needs a 'pivot' [m]")
             vertex = -1
-            pivot = _vector(entry["pivot"], f"{where}.pivot")
+            pivot = fields.vector(entry["pivot"], f"{where}.pivot", 3)
             frame = np.eye(3)
             if group == "jaw":
                 translation_default = np.array([[-JAW_TRANSLATION_MM, JAW_TRANSLATION_MM]] * 3)
@@ -172,52 +149,36 @@ def parse_layout(document: Any, rig: FaceRig, source: str = "layout") -> Layout:
                 )
         if "frame" in entry:
             raw = entry["frame"]
-            if not isinstance(raw, dict) or sorted(raw) != ["x_axis", "y_axis", "z_axis"]:
-                raise LayoutError(f"{where}.frame: must have exactly x_axis, y_axis, z_axis")
+            if not isinstance(raw, dict) or sorted(raw, key=str) != ["x_axis", "y_axis", "z_axis"]:
+                raise fields.fail(f"{where}.frame", "must have exactly x_axis, y_axis, z_axis")
             frame = np.column_stack(
-                [_vector(raw[f"{a}_axis"], f"{where}.frame.{a}_axis") for a in "xyz"]
+                [fields.vector(raw[f"{a}_axis"], f"{where}.frame.{a}_axis", 3) for a in "xyz"]
             )
-        try:
-            points.append(
-                ControlPoint(
-                    name=entry["name"],
-                    group=group,
-                    kind=kind,
-                    pivot=pivot,
-                    frame=frame,
-                    translation_bounds_mm=_bounds(
-                        entry.get("translation_bounds_mm"),
-                        translation_default,
-                        f"{where}.translation_bounds_mm",
-                    ),
-                    rotation_bounds_deg=_bounds(
-                        entry.get("rotation_bounds_deg"),
-                        rotation_default,
-                        f"{where}.rotation_bounds_deg",
-                    ),
-                    vertex=vertex,
-                )
-            )
-        except LayoutError as error:
-            raise LayoutError(f"{where}: {error}") from error
+        translation = _bounds(
+            fields, entry.get("translation_bounds_mm"), translation_default,
+            f"{where}.translation_bounds_mm",
+        )  # fmt: skip
+        rotation = _bounds(
+            fields,
+            entry.get("rotation_bounds_deg"),
+            rotation_default,
+            f"{where}.rotation_bounds_deg",
+        )
+        point = partial(
+            ControlPoint, name=name, group=group, kind=kind, pivot=pivot, frame=frame,
+            translation_bounds_mm=translation, rotation_bounds_deg=rotation, vertex=vertex,
+        )  # fmt: skip
+        points.append(fields.build(where, point))
     names = [p.name for p in points]
     repeated = sorted({n for n in names if names.count(n) > 1})
     if repeated:
-        raise LayoutError(f"{source}: control point names must be unique; repeated: {repeated}")
+        raise fields.fail(
+            "control_points", f"control point names must be unique; repeated: {repeated}"
+        )
     return Layout(tuple(points), budget)
 
 
 def load_layout(path: str | os.PathLike[str], rig: FaceRig) -> Layout:
     """Read a layout YAML file (safe loader) for a rig."""
     file = Path(path)
-    try:
-        document = yaml.safe_load(file.read_text(encoding="utf-8"))
-    except OSError as error:
-        raise LayoutError(f"cannot read layout {file}: {error.strerror}") from error
-    except UnicodeDecodeError as error:
-        raise LayoutError(
-            f"{file}: not UTF-8 text ({error.reason} at byte {error.start})"
-        ) from error
-    except yaml.YAMLError as error:
-        raise LayoutError(f"{file}: not valid YAML: {error}") from error
-    return parse_layout(document, rig, str(file))
+    return parse_layout(read_yaml(file, LayoutError, "layout"), rig, str(file))

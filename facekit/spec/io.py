@@ -20,15 +20,13 @@ import yaml
 
 from ..arkit import REGIONS, VERTEX_REGIONS, region_of
 from ..atomic import atomic_path
-from ..errors import FacekitError, OutputError, SpecError
+from ..errors import OutputError, SpecError
 from ..tolerances import CONTROL_RATE_HZ
+from ..yaml_fields import YamlFields, read_yaml
 from .actuators import Actuator, Coupling
 from .control_points import ControlPoint
 from .model import SPEC_VERSION, RobotSpec
 from .servo import ServoCalibration, ServoChannel, ServoModel, check_board, check_channel
-
-#: libyaml's safe loader where PyYAML was built with it (several times faster), else PyYAML's.
-_SAFE_LOADER = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
 
 YAML_NAME = "robot.yaml"
 NPZ_NAME = "robot.npz"
@@ -205,64 +203,7 @@ def save_spec(
     return target
 
 
-class _FieldError(SpecError):
-    """A spec field with a wrong value; its message already names the field."""
-
-
-class _Fields:
-    """Reads typed values out of nested YAML data, naming the field on error."""
-
-    def __init__(self, source: Path) -> None:
-        self.source = source
-
-    def fail(self, path: str, message: str) -> SpecError:
-        return _FieldError(f"{self.source}: field {path}: {message}")
-
-    def mapping(
-        self, value: Any, path: str, required: tuple[str, ...], optional: tuple[str, ...] = ()
-    ) -> dict[str, Any]:
-        if not isinstance(value, dict):
-            raise self.fail(path, f"must be a mapping, got {type(value).__name__}")
-        unknown = sorted(set(value) - set(required) - set(optional))
-        if unknown:
-            raise self.fail(
-                path, f"unknown keys {unknown}; valid keys: {', '.join(required + optional)}"
-            )
-        missing = [k for k in required if k not in value]
-        if missing:
-            raise self.fail(path, f"missing keys {missing}")
-        return value
-
-    def number(self, value: Any, path: str) -> float:
-        if isinstance(value, bool) or not isinstance(value, int | float) or not np.isfinite(value):
-            raise self.fail(path, f"must be a finite number, got {value!r}")
-        return float(value)
-
-    def integer(self, value: Any, path: str) -> int:
-        if isinstance(value, bool) or not isinstance(value, int):
-            raise self.fail(path, f"must be an integer, got {value!r}")
-        return value
-
-    def string(self, value: Any, path: str) -> str:
-        if not isinstance(value, str):
-            raise self.fail(path, f"must be a string, got {value!r}")
-        return value
-
-    def vector(self, value: Any, path: str, length: int) -> np.ndarray:
-        if not isinstance(value, list) or len(value) != length:
-            raise self.fail(path, f"must be a list of {length} numbers, got {value!r}")
-        return np.array([self.number(v, f"{path}[{i}]") for i, v in enumerate(value)])
-
-    def build(self, path: str, factory: Callable[[], T]) -> T:
-        try:
-            return factory()
-        except _FieldError:
-            raise  # a field inside the factory was wrong, and its error names that field
-        except FacekitError as error:
-            raise self.fail(path, str(error)) from error
-
-
-def _control_point_from_yaml(fields: _Fields, data: Any, path: str) -> ControlPoint:
+def _control_point_from_yaml(fields: YamlFields, data: Any, path: str) -> ControlPoint:
     d = fields.mapping(
         data, path,
         ("name", "group", "kind", "vertex", "pivot_m", "frame", "translation_bounds_mm", "rotation_bounds_deg"),
@@ -291,7 +232,7 @@ def _control_point_from_yaml(fields: _Fields, data: Any, path: str) -> ControlPo
     )
 
 
-def _actuator_from_yaml(fields: _Fields, data: Any, path: str) -> Actuator:
+def _actuator_from_yaml(fields: YamlFields, data: Any, path: str) -> Actuator:
     d = fields.mapping(
         data, path,
         ("name", "module", "control_point", "pose_per_unit", "command_limits", "transmission",
@@ -348,7 +289,7 @@ def _actuator_from_yaml(fields: _Fields, data: Any, path: str) -> Actuator:
     )
 
 
-def _coupling_from_yaml(fields: _Fields, data: Any, path: str) -> Coupling:
+def _coupling_from_yaml(fields: YamlFields, data: Any, path: str) -> Coupling:
     d = fields.mapping(data, path, ("control_point", "pose_per_unit", "lever_mm"))
     pose = _pose_from_yaml(fields, d["pose_per_unit"], f"{path}.pose_per_unit")
     return fields.build(
@@ -361,7 +302,7 @@ def _coupling_from_yaml(fields: _Fields, data: Any, path: str) -> Coupling:
     )
 
 
-def _pose_from_yaml(fields: _Fields, data: Any, path: str) -> np.ndarray:
+def _pose_from_yaml(fields: YamlFields, data: Any, path: str) -> np.ndarray:
     """(6,) a pose per unit command: ``{rotation_rad: [3], translation_m: [3]}``."""
     pose = fields.mapping(data, path, ("rotation_rad", "translation_m"))
     return np.concatenate(
@@ -384,12 +325,8 @@ def load_spec(directory: str | os.PathLike[str]) -> RobotSpec:
     for path in (yaml_path, npz_path):
         if not path.is_file():
             raise SpecError(f"{path} not found: a spec folder holds {YAML_NAME} and {NPZ_NAME}")
-    try:
-        with open(yaml_path, encoding="utf-8") as stream:
-            document = yaml.load(stream, Loader=_SAFE_LOADER)
-    except (OSError, yaml.YAMLError) as error:
-        raise SpecError(f"{yaml_path}: not valid YAML: {error}") from error
-    fields = _Fields(yaml_path)
+    document = read_yaml(yaml_path, SpecError, "spec")
+    fields = YamlFields(yaml_path, SpecError)
     top = fields.mapping(
         document, "(top level)",
         ("facekit_robot_spec", "name", "control_points", "actuators"),
