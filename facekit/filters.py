@@ -19,6 +19,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from .errors import FilterError
+from .tolerances import COMPLEX_PART_SLACK
 
 
 def butterworth_lowpass_sos(order: int, cutoff_hz: float, rate_hz: float) -> NDArray[np.float64]:
@@ -46,8 +47,8 @@ def butterworth_lowpass_sos(order: int, cutoff_hz: float, rate_hz: float) -> NDA
     warped = 4.0 * np.tan(np.pi * cutoff_hz / rate_hz)
     analog = -np.exp(1j * np.pi * np.arange(-n + 1, n, 2) / (2 * n)) * warped
     poles = (4.0 + analog) / (4.0 - analog)
-    pairs = sorted((p for p in poles if p.imag > 1e-12), key=lambda p: abs(p))
-    real = [p.real for p in poles if abs(p.imag) <= 1e-12]
+    pairs = sorted((p for p in poles if p.imag > COMPLEX_PART_SLACK), key=lambda p: abs(p))
+    real = [p.real for p in poles if abs(p.imag) <= COMPLEX_PART_SLACK]
     sections = []
     for p in real:  # first-order: (1 + z^-1) / (1 - p z^-1), DC gain 1
         gain = (1.0 - p) / 2.0

@@ -109,3 +109,6 @@ UV_ROUNDING = 1e-12
 
 #: Relative widening of a constant data series so that a plot's axis has a range [-].
 PLOT_SPREAD_RELATIVE = 1e-9
+
+#: A complex number whose imaginary part is below this is real (a filter's poles) [-].
+COMPLEX_PART_SLACK = 1e-12

@@ -43,6 +43,4 @@ def behave_sequence(
             k = round(float(t) * rate)
             prosody.append(track[k] if 0 <= k < len(track) else silent_frame(float(t)))
     result = behaviour.apply(frames.values, frames.head_pose, prosody, frames.eye_pose)
-    return CoefficientSequence(
-        frames.time, result.values, rate, result.head_pose, result.eye_pose
-    )
+    return CoefficientSequence(frames.time, result.values, rate, result.head_pose, result.eye_pose)

@@ -133,9 +133,10 @@ def _write_timed_phones(args: argparse.Namespace, raw: object, audio: object = N
 
     from ..coefficients import CoefficientSequence
     from ..coefficients.smoothing import smooth_offline
+    from ..speech.frontends.base import FEATURE_RATE_HZ
 
-    values = np.clip(smooth_offline(np.asarray(raw), 25.0), 0.0, 1.0)
-    _write(args, CoefficientSequence.from_rate(values, 25.0), audio)
+    values = np.clip(smooth_offline(np.asarray(raw), FEATURE_RATE_HZ), 0.0, 1.0)
+    _write(args, CoefficientSequence.from_rate(values, FEATURE_RATE_HZ), audio)
 
 
 def _run_aligned(args: argparse.Namespace) -> int:
@@ -222,6 +223,7 @@ def _run_stream(args: argparse.Namespace) -> int:
     from ..coefficients import CoefficientSequence
     from ..errors import SpeechError
     from ..speech.audio import load_audio
+    from ..speech.frontends.base import FEATURE_RATE_HZ
     from ..speech.stream import (
         StreamingNetwork,
         iter_stream,
@@ -301,7 +303,7 @@ def _run_stream(args: argparse.Namespace) -> int:
 
         values = np.stack([c for _, c in frames])
         head = np.stack(heads) if len(heads) == len(frames) else None
-        sequence = CoefficientSequence.from_rate(values, 25.0, head_pose=head)
+        sequence = CoefficientSequence.from_rate(values, FEATURE_RATE_HZ, head_pose=head)
         written = write_coefficients(
             args.output, sequence, format="facekit" if args.format == "csv" else "livelink"
         )

@@ -19,6 +19,7 @@ from ..coefficients import CoefficientSequence
 from ..errors import RuntimeLayerError
 from ..runtime.pipeline import PipelineOptions, SimulationResult, simulate_sequence, skin_chunks
 from ..spec.model import RobotSpec
+from ..tolerances import WHOLE_NUMBER_SLACK
 
 FloatArray = NDArray[np.float64]
 
@@ -125,4 +126,4 @@ def frame_times(duration_s: float, fps: float) -> FloatArray:
     """
     if not (math.isfinite(fps) and 0 < fps <= MAX_FPS):
         raise RuntimeLayerError(f"fps must be a number in (0, {MAX_FPS:g}] frames/s, got {fps}")
-    return np.arange(math.floor(duration_s * fps + 1e-9) + 1) / fps
+    return np.arange(math.floor(duration_s * fps + WHOLE_NUMBER_SLACK) + 1) / fps

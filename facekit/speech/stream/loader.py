@@ -5,6 +5,7 @@ from __future__ import annotations
 from typing import TYPE_CHECKING
 
 from ...errors import SpeechError
+from ...tolerances import TIME_SLACK_S
 from .network_animator import StreamingNetwork
 
 if TYPE_CHECKING:
@@ -41,7 +42,7 @@ def load_streaming_animator(
         from ..default_model import StreamingArticulator
 
         default = StreamingArticulator()
-        if lookahead_s is not None and lookahead_s + 1e-9 < default.lookahead_s:
+        if lookahead_s is not None and lookahead_s + TIME_SLACK_S < default.lookahead_s:
             raise SpeechError(
                 f"the default model needs {default.lookahead_s * 1000:.1f} ms of look-ahead "
                 f"(its network's future frames and the mel window); got {lookahead_s * 1000:g} ms"
