@@ -174,7 +174,7 @@ def save_spec(
     try:
         target.mkdir(parents=True, exist_ok=True)
     except OSError as error:
-        raise OutputError(f"cannot write a spec to {target}: {error.strerror}") from error
+        raise OutputError(f"cannot write a spec under {target.parent}: {error.strerror}") from error
     try:
         # the stack renames in reverse order of entry: the extra files, then npz, then yaml
         with contextlib.ExitStack() as files:
