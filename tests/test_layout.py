@@ -9,7 +9,6 @@ import numpy as np
 import pytest
 
 from facekit.design.layout import POINT_KEYS, TOP_KEYS, Layout, load_layout, parse_layout
-from facekit.design.mesh_graph import vertex_normals
 from facekit.design.placement import (
     EYEBALL_ROTATION_DEG,
     HANDLE_ROTATION_DEG,
@@ -20,6 +19,7 @@ from facekit.design.placement import (
 )
 from facekit.errors import LayoutError
 from facekit.rig import FaceRig, load_default_face
+from facekit.rig.mesh_graph import vertex_normals
 from facekit.spec.control_points import CONTROL_POINT_GROUPS, normal_aligned_frame
 
 

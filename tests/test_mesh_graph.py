@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from facekit.design.mesh_graph import (
+from facekit.rig.mesh_graph import (
     connected_parts,
     edge_length_graph,
     geodesic_distances,

@@ -5,7 +5,6 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from facekit.design.mesh_graph import connected_parts
 from facekit.design.placement import (
     PAPER_BUDGET,
     JointPart,
@@ -20,6 +19,7 @@ from facekit.design.placement import (
 from facekit.errors import DesignError, LayoutError
 from facekit.kinematics import exp_so3
 from facekit.rig import FaceRig, default_face, load_default_face
+from facekit.rig.mesh_graph import connected_parts
 from facekit.spec.control_points import (
     CONTROL_POINT_GROUPS,
     GROUP_REGIONS,
@@ -34,7 +34,7 @@ def face() -> FaceRig:
 
 @pytest.fixture(scope="module")
 def paper_points(face: FaceRig) -> tuple[tuple[ControlPoint, ...], dict[str, np.ndarray]]:
-    return place_control_points(face)
+    return place_control_points(face)[:2]
 
 
 def mouth_centre(face: FaceRig) -> np.ndarray:
@@ -88,7 +88,7 @@ def test_find_jaw_without_jaw_open(face: FaceRig) -> None:
     with pytest.raises(DesignError, match="no jawOpen"):
         place_control_points(rig)
     # without a jaw in the budget the rig is still usable
-    points, _ = place_control_points(rig, {**PAPER_BUDGET, "jaw": 0})
+    points, _ = place_control_points(rig, {**PAPER_BUDGET, "jaw": 0})[:2]
     assert "jaw" not in {p.group for p in points}
 
 
@@ -129,8 +129,12 @@ def test_no_eye_look_shapes_no_eyeballs(face: FaceRig) -> None:
     rig = FaceRig(face.neutral, face.faces, tuple(face.blendshape_names[b] for b in keep),
                   face.displacements[keep], face.vertex_regions)  # fmt: skip
     assert find_eyeballs(rig) == []
-    with pytest.raises(DesignError, match="eyeball budget asks for 2"):
-        place_control_points(rig)
+    # the eye budget goes to the eyelids, and the placement says so
+    placement = place_control_points(rig)
+    groups = [p.group for p in placement.points]
+    assert groups.count("eyeball") == 0 and groups.count("eyelid") == 6
+    assert len(placement.points) == 21
+    assert any("eyelid handles instead" in note for note in placement.notes)
 
 
 # --- the paper's 21 -------------------------------------------------------------------------
@@ -185,7 +189,7 @@ def test_handles_come_in_mirror_pairs_on_the_symmetric_face(paper_points, face: 
 
 
 def test_placement_is_deterministic(paper_points, face: FaceRig) -> None:  # type: ignore[no-untyped-def]
-    again, _ = place_control_points(face)
+    again, _ = place_control_points(face)[:2]
     assert [(p.name, p.vertex) for p in again] == [(p.name, p.vertex) for p in paper_points[0]]
 
 
@@ -206,7 +210,7 @@ def test_fixed_points_count_against_the_budget(paper_points, face: FaceRig) -> N
     mine = next(p for p in points if p.name == "mouth_left_0")
     fixed = ControlPoint("my_mouth", "mouth", "skin", mine.pivot, mine.frame,
                          mine.translation_bounds_mm, mine.rotation_bounds_deg, mine.vertex)  # fmt: skip
-    placed, _ = place_control_points(face, fixed=(fixed,))
+    placed, _ = place_control_points(face, fixed=(fixed,))[:2]
     assert placed[0] is fixed
     assert len(placed) == 21
     assert sum(p.group == "mouth" for p in placed) == 6
@@ -220,7 +224,7 @@ def test_fixed_points_count_against_the_budget(paper_points, face: FaceRig) -> N
 
 def test_a_smaller_budget(face: FaceRig) -> None:
     budget = scale_budget(12)
-    points, _ = place_control_points(face, budget)
+    points, _ = place_control_points(face, budget)[:2]
     assert len(points) == 12
     for group, count in budget.items():
         assert sum(p.group == group for p in points) == count
@@ -292,7 +296,7 @@ def test_a_fixed_eyeball_replaces_the_one_on_its_side(face: FaceRig, name: str) 
     left = found["eyeball_left"].control_point
     mine = ControlPoint(name, "eyeball", "joint", left.pivot + np.array([0.0, 0.0005, 0.0]), np.eye(3),
                         np.zeros((3, 2)), left.rotation_bounds_deg)  # fmt: skip
-    points, rigid = place_control_points(face, fixed=(mine,))
+    points, rigid = place_control_points(face, fixed=(mine,))[:2]
     assert points[0] is mine
     eyeballs = [p.name for p in points if p.group == "eyeball"]
     assert sorted(eyeballs) == sorted([name, "eyeball_right"])

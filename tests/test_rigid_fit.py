@@ -5,8 +5,8 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from facekit.design.rigid_fit import RigidMotion, common_pivot, fit_rigid_motion, rotation_axis
 from facekit.kinematics import exp_so3
+from facekit.rig.rigid_fit import RigidMotion, common_pivot, fit_rigid_motion, rotation_axis
 
 
 def rotate_about(points: np.ndarray, pivot: np.ndarray, vector: np.ndarray) -> np.ndarray:

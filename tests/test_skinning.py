@@ -8,12 +8,12 @@ import numpy as np
 import pytest
 
 from facekit.design.influences import Influences
-from facekit.design.mesh_graph import mesh_edges, vertex_normals
 from facekit.design.placement import place_control_points
 from facekit.design.skinning import WEIGHT_SOLVERS, build_influences, solve_weights
 from facekit.errors import DesignError, InvalidChoiceError
 from facekit.kinematics import exp_so3, skin_displacements
 from facekit.rig import FaceRig, default_face, load_default_face
+from facekit.rig.mesh_graph import mesh_edges, vertex_normals
 from facekit.spec.control_points import ControlPoint, normal_aligned_frame
 
 
@@ -27,7 +27,7 @@ class Placed(NamedTuple):
 @pytest.fixture(scope="module")
 def placed() -> Placed:
     face = load_default_face()
-    points, rigid = place_control_points(face)
+    points, rigid = place_control_points(face)[:2]
     return Placed(face, points, rigid, build_influences(face, points, rigid))
 
 

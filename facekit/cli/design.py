@@ -6,6 +6,8 @@ import argparse
 import sys
 from pathlib import Path
 
+from ..design.placement import PAPER_BUDGET
+
 HELP = "design a robot face from a face rig and export its spec"
 
 #: The paper's physical motion-space medians per region [mm], drawn for comparison.
@@ -13,6 +15,10 @@ PAPER_MEDIANS_MM = {"nose": 1.76, "jaw": 8.63}
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
+    from ..design.options import DesignOptions
+    from ..rig.orientation import AXES
+
+    defaults = DesignOptions()
     parser.add_argument(
         "rig", help="face rig: OBJ folder, .glb/.gltf with morph targets, or facekit .npz"
     )
@@ -23,32 +29,36 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument(
         "--control-points",
         type=int,
-        default=21,
-        help="total control points (default: the paper's 21)",
+        default=sum(PAPER_BUDGET.values()),
+        help="total control points (default: the paper's %(default)s)",
     )
     parser.add_argument(
-        "--max-actuators", type=int, default=31, help="servo budget including the neck (default 31)"
+        "--max-actuators",
+        type=int,
+        default=defaults.max_actuators,
+        help="servo budget including the neck (default %(default)s)",
     )
     parser.add_argument("--no-neck", action="store_true", help="leave out the 3-servo neck")
     parser.add_argument(
-        "--max-couplings", type=int, default=6,
+        "--max-couplings", type=int, default=defaults.max_couplings,
         help="further control points one servo may move (extra tendons, jaw-carried handles); "
         "0: one control point per servo, as in the paper (default %(default)s)",
     )  # fmt: skip
     parser.add_argument(
-        "--unmoved-weight", type=float, default=1.0,
+        "--unmoved-weight", type=float, default=defaults.unmoved_weight,
         help="loss weight in [0, 1] of the skin the largest blendshape leaves still (smaller "
         "shapes: less, down to --unmoved-floor): lower favours each shape's own motion "
         "(the per-region medians), higher keeps the rest of the face still (the overall "
         "error) (default %(default)s)",
     )  # fmt: skip
     parser.add_argument(
-        "--unmoved-floor", type=float, default=0.05,
+        "--unmoved-floor", type=float, default=defaults.unmoved_floor,
         help="the least such weight any blendshape gets; equal to --unmoved-weight: one weight "
         "for every shape (default %(default)s)",
     )  # fmt: skip
     parser.add_argument(
-        "--far-skin-mm", type=float, nargs=2, default=(15.0, 30.0), metavar=("START", "END"),
+        "--far-skin-mm", type=float, nargs=2, default=defaults.far_skin_mm,
+        metavar=("START", "END"),
         help="skin farther than START mm from all a blendshape moves weighs more, as much as the "
         "moving skin beyond END: keeps servos and couplings from dragging distant skin along "
         "(default %(default)s)",
@@ -59,7 +69,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
         "(brow=2, nose=1.5, cheek=1.2; 1 turns one off); repeatable",
     )  # fmt: skip
     parser.add_argument(
-        "--region-goal", type=float, default=0.2,
+        "--region-goal", type=float, default=defaults.region_goal,
         help="median relative error per region the command rounds steer toward, raising the "
         "weight of regions behind it; 0: fixed weights (default %(default)s)",
     )  # fmt: skip
@@ -69,6 +79,14 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument(
         "--regions", help="JSON/YAML {region: [vertex indices]} overriding region labels"
     )
+    parser.add_argument(
+        "--up", choices=tuple(AXES),
+        help="the face's up axis in the rig's coordinates (default: detected from the shapes)",
+    )  # fmt: skip
+    parser.add_argument(
+        "--forward", choices=tuple(AXES),
+        help="the axis the face looks along (default: detected from the shapes)",
+    )  # fmt: skip
     parser.add_argument("--name", help="the design's name (default: the output folder's name)")
     parser.add_argument(
         "--quality", choices=("standard", "draft"), default="standard",
@@ -105,6 +123,7 @@ def run(args: argparse.Namespace) -> int:
     from ..design.placement import scale_budget
     from ..errors import OutputError
     from ..rig.loading import load_rig
+    from ..rig.orientation import parse_axis
     from ..spec.io import save_spec
     from ..viz.plots import region_violin_plot
 
@@ -116,13 +135,19 @@ def run(args: argparse.Namespace) -> int:
         for note in rig.notes:
             print(f"note: {note}", file=sys.stderr)
     layout = load_layout(args.layout, rig) if args.layout else None
-    budget = None if args.control_points == 21 else scale_budget(args.control_points)
+    budget = (
+        None
+        if args.control_points == sum(PAPER_BUDGET.values())
+        else scale_budget(args.control_points)
+    )
     settings = {
         "budget": budget, "max_actuators": args.max_actuators, "neck": not args.no_neck,
         "max_couplings": args.max_couplings, "unmoved_weight": args.unmoved_weight,
         "unmoved_floor": args.unmoved_floor, "far_skin_mm": tuple(args.far_skin_mm),
         "region_emphasis": parse_region_emphasis(args.region_emphasis),
         "region_goal": args.region_goal or None,
+        "up": None if args.up is None else tuple(parse_axis(args.up)),
+        "forward": None if args.forward is None else tuple(parse_axis(args.forward)),
     }  # fmt: skip
     options = (
         DesignOptions.draft(**settings) if args.quality == "draft" else DesignOptions(**settings)
@@ -132,6 +157,9 @@ def run(args: argparse.Namespace) -> int:
     )
     result = design_robot(rig, options, layout, name=args.name or out.name, progress=progress)
     report = result.report
+    if not args.quiet:
+        for note in result.notes:
+            print(f"note: {note}", file=sys.stderr)
     save_spec(
         result.spec,
         out,

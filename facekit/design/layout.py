@@ -31,6 +31,7 @@ import numpy as np
 
 from ..errors import LayoutError
 from ..rig.face_rig import FaceRig
+from ..rig.mesh_graph import vertex_normals
 from ..spec.control_points import (
     CONTROL_POINT_GROUPS,
     JOINT_GROUPS,
@@ -38,7 +39,6 @@ from ..spec.control_points import (
     normal_aligned_frame,
 )
 from ..yaml_fields import YamlFields, read_yaml
-from .mesh_graph import vertex_normals
 from .placement import (
     EYEBALL_ROTATION_DEG,
     HANDLE_ROTATION_DEG,

@@ -30,6 +30,7 @@ from ..arkit import region_of
 from ..errors import DesignError
 from ..kinematics import skin_displacements
 from ..rig.face_rig import FaceRig
+from ..rig.orientation import DEFAULT_FRAME, FaceFrame, detect_frame
 from ..spec.control_points import ControlPoint, stack_control_points
 from ..spec.model import RobotSpec
 from ..threads import one_blas_thread
@@ -92,6 +93,8 @@ class DesignProblem:
             vertices a shape leaves still: :func:`still_skin_weights` of that near the skin
             it moves, rising to 1 far from it by :func:`far_skin_ramp`).
         shape_weights: (B,) loss weight per blendshape.
+        notes: what was assumed or changed (the frame; e.g. the eye budget spent on eyelids).
+        frame: the face's up and forward (given or detected).
     """
 
     rig: FaceRig
@@ -102,6 +105,8 @@ class DesignProblem:
     influences: Influences
     vertex_weights: FloatArray
     shape_weights: FloatArray
+    notes: tuple[str, ...] = ()
+    frame: FaceFrame = DEFAULT_FRAME
 
 
 @dataclass(frozen=True)
@@ -115,6 +120,8 @@ class DesignResult:
     history: tuple[str, ...] = field(default=())
     #: region -> what the region goal multiplied its loss weights by at the end (raised only)
     raised_emphasis: Mapping[str, float] = field(default_factory=dict)
+    #: what the design assumed or changed, for the designer (placement's notes)
+    notes: tuple[str, ...] = ()
 
 
 def build_design_problem(
@@ -134,13 +141,19 @@ def build_design_problem(
     if layout is not None and layout.budget is not None:
         budget = layout.budget
     fixed = layout.control_points if layout is not None else ()
-    points, rigid = place_control_points(rig, budget, fixed, seed=options.seed)
-    influences = build_influences(rig, points, rigid, options.max_influences)
+    frame = detect_frame(
+        rig,
+        None if options.up is None else np.asarray(options.up, dtype=np.float64),
+        None if options.forward is None else np.asarray(options.forward, dtype=np.float64),
+    )
+    placement = place_control_points(rig, budget, fixed, seed=options.seed, up=frame.up)
+    points, rigid = placement.points, placement.rigid_vertices
+    influences = build_influences(rig, points, rigid, options.max_influences, placement.attachments)
     shape_weights = blendshape_loss_weights(rig, options.shape_floor_mm, options.region_emphasis)
     vertex_weights = vertex_loss_weights(rig, shape_weights, options)
     return DesignProblem(
         rig, options, points, frozenset(p.name for p in fixed), rigid, influences,
-        vertex_weights, shape_weights,
+        vertex_weights, shape_weights, (frame.note, *placement.notes), frame,
     )  # fmt: skip
 
 
@@ -434,20 +447,30 @@ def _finish(
         blendshape_commands=all_commands,
         weights=weights,
         vertex_regions=rig.vertex_regions,
-        head_pivot=_head_pivot(rig),
+        head_pivot=_head_pivot(rig, problem.frame),
+        up=problem.frame.up,
+        forward=problem.frame.forward,
     )
     seconds = time.perf_counter() - stages.started
     report = motion_space_report(
         rig.blendshape_names, reached, rig.displacements, num_points, len(actuators), seconds
     )
-    return DesignResult(spec, report, influences, free.poses, tuple(stages.history), emphasis)
+    return DesignResult(
+        spec, report, influences, free.poses, tuple(stages.history), emphasis, problem.notes
+    )
 
 
-def _head_pivot(rig: FaceRig) -> FloatArray:
-    """The neck's rotation centre: below the face's centre, at the bottom of the mesh."""
-    low, high = rig.neutral.min(axis=0), rig.neutral.max(axis=0)
+def _head_pivot(rig: FaceRig, frame: FaceFrame) -> FloatArray:
+    """The neck's rotation centre: below the face's centre, at the bottom of the mesh.
+
+    Measured in the face's frame (left, up, forward): mid-way across, at the lowest point,
+    a quarter of the depth behind the middle.
+    """
+    basis = frame.basis()
+    local = rig.neutral @ basis
+    low, high = local.min(axis=0), local.max(axis=0)
     centre = 0.5 * (low + high)
-    return np.array([centre[0], low[1], centre[2] - 0.25 * (high[2] - low[2])])
+    return np.asarray(basis @ np.array([centre[0], low[1], centre[2] - 0.25 * (high[2] - low[2])]))
 
 
 def design_robot(

@@ -48,6 +48,9 @@ class DesignOptions:
         weight_solver: QP solver for the weights, one of :data:`WEIGHT_SOLVERS`.
         seed: placement seed.
         workers: processes fitting blendshapes in parallel (default: up to 2 on Linux).
+        up: the face's up direction in the rig's coordinates, e.g. ``(0, 0, 1)``
+            (None: detected from the shapes, see :func:`facekit.rig.orientation.detect_frame`).
+        forward: the direction the face looks (None: detected).
     """
 
     budget: Mapping[str, int] | None = None
@@ -69,6 +72,8 @@ class DesignOptions:
     weight_solver: str = "clarabel"
     seed: int = 0
     workers: int | None = None
+    up: tuple[float, float, float] | None = None
+    forward: tuple[float, float, float] | None = None
 
     def resolved_workers(self) -> int:
         """Processes for the blendshape fits: ``workers``, or up to 2 where the OS forks."""
@@ -125,6 +130,19 @@ class DesignOptions:
             "gauss_newton_steps": self.gauss_newton_steps >= 1,
             "workers": self.workers is None or self.workers >= 1,
         }
+        for axis_name in ("up", "forward"):
+            axis = getattr(self, axis_name)
+            if axis is None:
+                continue
+            try:
+                vector = tuple(float(v) for v in axis)
+            except (TypeError, ValueError):
+                vector = ()
+            if len(vector) != 3 or not np.all(np.isfinite(vector)) or not any(vector):
+                raise DesignError(
+                    f"{axis_name} must be three finite numbers, not all 0; got {axis}"
+                )
+            object.__setattr__(self, axis_name, vector)
         bad = [name for name, ok in checks.items() if not ok]
         if bad:
             raise DesignError(

@@ -1,9 +1,10 @@
 """Placing control points on a face rig: rigid joints from rigid motion, skin handles by clustering.
 
 * **Joints.** The jaw's pivot and hinge axis come from a rigid fit to ``jawOpen`` (its fixed
-  point on the hinge, in the face's mid-plane). Each eyeball is the part of the mesh that the
-  ``eyeLook*`` shapes move rigidly (its own connected part where the rig has one); its pivot is
-  the centre all those rotations share.
+  point on the hinge, in the face's mid-plane); it carries the teeth and tongue meshes that
+  move rigidly with it. Each eyeball is the separate mesh that one side's ``eyeLook*`` shapes
+  turn rigidly (:mod:`facekit.rig.components`); its pivot is the centre all those rotations
+  share. Without eyeball geometry the eye budget goes to eyelid handles.
 * **Skin handles.** The skin of a group's region is clustered (weighted k-means) on where each
   vertex is and how it moves across the region's blendshapes; a handle sits on the vertex
   nearest each cluster's centre, frame aligned to the surface normal. On a left/right
@@ -16,13 +17,17 @@ from __future__ import annotations
 
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
+from typing import NamedTuple
 
 import numpy as np
 from numpy.typing import NDArray
 
 from ..arkit import region_of
 from ..errors import DesignError, LayoutError
+from ..rig.components import RigComponents, find_components
 from ..rig.face_rig import FaceRig
+from ..rig.mesh_graph import vertex_normals
+from ..rig.rigid_fit import RigidMotion, common_pivot, fit_rigid_motion, rotation_axis
 from ..spec.control_points import (
     CONTROL_POINT_GROUPS,
     GROUP_REGIONS,
@@ -31,8 +36,6 @@ from ..spec.control_points import (
     normal_aligned_frame,
 )
 from ..tolerances import MOVED_VERTEX_THRESHOLD, NEGLIGIBLE_LENGTH_M, NONZERO_FLOOR
-from .mesh_graph import connected_parts, vertex_normals
-from .rigid_fit import RigidMotion, common_pivot, fit_rigid_motion, rotation_axis
 
 FloatArray = NDArray[np.float64]
 
@@ -168,7 +171,7 @@ def _rigid_core(
     return motion, inliers
 
 
-def find_jaw(rig: FaceRig) -> JointPart | None:
+def find_jaw(rig: FaceRig, up: FloatArray | None = None) -> JointPart | None:
     """The jaw joint from a rigid fit to ``jawOpen``; None if the rig has no ``jawOpen``."""
     if "jawOpen" not in rig.blendshape_names:
         return None
@@ -185,7 +188,7 @@ def find_jaw(rig: FaceRig) -> JointPart | None:
     reference = points.mean(axis=0)
     reference[0] = centre
     pivot = common_pivot([motion], reference)
-    up = np.array([0.0, 1.0, 0.0])
+    up = np.array([0.0, 1.0, 0.0]) if up is None else np.asarray(up, dtype=np.float64)
     y = up - (up @ axis) * axis
     y /= np.linalg.norm(y)
     frame = np.column_stack([axis, y, np.cross(axis, y)])
@@ -197,37 +200,30 @@ def find_jaw(rig: FaceRig) -> JointPart | None:
     return JointPart(jaw, np.zeros(0, dtype=np.int64))
 
 
-def find_eyeballs(rig: FaceRig) -> list[JointPart]:
-    """Eyeball joints: parts that the ``eyeLook*`` shapes of each side move rigidly."""
-    parts = connected_parts(rig.num_vertices, rig.faces)
+def find_eyeballs(rig: FaceRig, components: RigComponents | None = None) -> list[JointPart]:
+    """Eyeball joints: for each side, the separate meshes its ``eyeLook*`` shapes turn rigidly.
+
+    Only eyeball geometry carries an eyeball joint: a rig whose ``eyeLook*`` shapes move no
+    separate component (eyes not modelled, or static) gets none for that side, and its eye
+    shapes are left to the eyelid handles (see :func:`place_control_points`).
+
+    Args:
+        rig: the rig.
+        components: its components (default: :func:`facekit.rig.components.find_components`).
+    """
+    components = components or find_components(rig)
     found = []
     for side in ("Left", "Right"):
         names = [n for n in rig.blendshape_names if n.startswith("eyeLook") and n.endswith(side)]
-        if not names:
+        parts = components.eyeballs(side.lower())
+        if not names or not parts:
             continue
-        moved = _moved(rig, names)
-        if moved.sum() < 4:
-            continue
-        labels, counts = np.unique(parts[moved], return_counts=True)
-        candidates = []
-        for label, count in zip(labels, counts, strict=True):
-            members = np.nonzero(parts == label)[0]
-            if len(members) < 0.5 * rig.num_vertices and count >= 0.8 * len(members):
-                candidates.append(members)
-        if candidates:
-            vertices = max(candidates, key=len)
-        else:
-            # No separate eyeball mesh: take the rigidly moving core of the strongest look.
-            strongest = max(names, key=lambda n: float(np.linalg.norm(rig.displacement(n))))
-            index = np.nonzero(_moved(rig, [strongest]))[0]
-            _, inliers = _rigid_core(rig.neutral[index], rig.displacement(strongest)[index])
-            vertices = index[inliers]
-        if len(vertices) < 4:
-            continue
-        motions = []
-        for name in names:
-            motion = fit_rigid_motion(rig.neutral[vertices], rig.displacement(name)[vertices])
-            motions.append(motion)
+        vertices = np.concatenate([part.vertices for part in parts])
+        motions = [
+            fit_rigid_motion(rig.neutral[vertices], rig.displacement(name)[vertices])
+            for name in names
+            if any(name in part.turned_by for part in parts)
+        ]
         pivot = common_pivot(motions, rig.neutral[vertices].mean(axis=0))
         label = side.lower()
         found.append(
@@ -243,7 +239,7 @@ def find_eyeballs(rig: FaceRig) -> list[JointPart]:
                         [[-EYEBALL_ROTATION_DEG, EYEBALL_ROTATION_DEG]] * 2 + [[-5.0, 5.0]]
                     ),
                 ),
-                np.asarray(vertices, dtype=np.int64),
+                np.sort(vertices).astype(np.int64),
             )
         )
     return found
@@ -379,23 +375,49 @@ def place_skin_handles(
     return placed
 
 
+class Placement(NamedTuple):
+    """Placed control points and what the placement found on the rig.
+
+    Attributes:
+        points: the control points (fixed ones first, in their order).
+        rigid_vertices: joint name -> vertices it carries rigidly (eyeballs; teeth and a tongue
+            that move rigidly with the jaw).
+        attachments: (U,) for vertices of a separate deforming component (eyelashes), the face
+            vertex whose skinning they share; -1 elsewhere.
+        notes: what was assumed or changed, for the designer to read.
+    """
+
+    points: tuple[ControlPoint, ...]
+    rigid_vertices: dict[str, NDArray[np.int64]]
+    attachments: NDArray[np.int64]
+    notes: tuple[str, ...]
+
+
 def place_control_points(
     rig: FaceRig,
     budget: Mapping[str, int] | None = None,
     fixed: Sequence[ControlPoint] = (),
     seed: int = 0,
-) -> tuple[tuple[ControlPoint, ...], dict[str, NDArray[np.int64]]]:
+    up: FloatArray | None = None,
+) -> Placement:
     """Place a full set of control points under a per-group budget.
+
+    Skin handles sit on the face skin only, never on a separate component (eyeballs, teeth,
+    a tongue, eyelashes). An eyeball joint needs eyeball geometry that the side's ``eyeLook*``
+    shapes turn (:func:`find_eyeballs`); where the rig has none, that side's eyeball budget is
+    spent on eyelid handles, where its eye shapes move, and a note says so.
 
     Args:
         rig: a rig with vertex regions labelled.
         budget: control points per group (default: the paper's 21).
         fixed: control points the designer fixed (a layout); they count against the budget.
         seed: clustering seed.
+        up: (3,) the face's up (default +Y), for the jaw joint's frame.
 
-    Returns:
-        The control points (fixed ones first, in their order), and for each joint the vertices
-        it carries rigidly (eyeballs).
+    Raises:
+        DesignError: the jaw budget is 1 but the rig has no ``jawOpen``; a region has too few
+            skin vertices for its handles.
+        LayoutError: the layout fixes more control points of a group than the budget allows.
     """
     if not rig.vertex_regions.size:
         raise DesignError("label the rig's vertex regions first (facekit.rig.label_vertex_regions)")
@@ -409,16 +431,26 @@ def place_control_points(
                 f"the layout fixes {len(group_points)} {group} control points but the budget allows "
                 f"{full[group]}; raise the budget or remove some"
             )
+    components = find_components(rig)
+    notes: list[str] = []
     points: list[ControlPoint] = list(fixed)
     rigid: dict[str, NDArray[np.int64]] = {}
     if full["jaw"] and not fixed_by_group["jaw"]:
-        jaw = find_jaw(rig)
+        jaw = find_jaw(rig, up)
         if jaw is None:
             raise DesignError(
                 "the jaw budget is 1 but the rig has no jawOpen shape to fit the jaw to"
             )
         points.append(jaw.control_point)
-    eyeballs = find_eyeballs(rig)
+    jaw_carried = [
+        part.vertices
+        for part in components.of_kind("mouth_interior")
+        if part.motion == "rigid" and all(n.startswith("jaw") for n in part.moved_by)
+    ]
+    if jaw_carried and (full["jaw"] or fixed_by_group["jaw"]):
+        jaw_name = (fixed_by_group["jaw"][0] if fixed_by_group["jaw"] else points[-1]).name
+        rigid[jaw_name] = np.concatenate(jaw_carried)
+    eyeballs = find_eyeballs(rig, components)
     for part in eyeballs:
         rigid[part.control_point.name] = part.rigid_vertices
     wanted = full["eyeball"] - len(fixed_by_group["eyeball"])
@@ -433,9 +465,22 @@ def place_control_points(
         points.append(part.control_point)
         wanted -= 1
     if wanted > 0:
-        raise DesignError(
-            f"the eyeball budget asks for {full['eyeball']} eyeballs but the rig shows "
-            f"{len(eyeballs)} (eyeLook shapes moving a part rigidly)"
+        sides = sorted(
+            {"left", "right"} - fixed_sides - {p.control_point.name[8:] for p in eyeballs}
+        )
+        static = [c for c in components.of_kind("eyeball") if c.motion == "static"]
+        why = (
+            f"the rig's eyeball meshes ({len(static)}) are static in every shape"
+            if static
+            else "the rig has no eyeball meshes"
+        )
+        full["eyelid"] += wanted
+        notes.append(
+            f"eyeLook* turn no eyeball geometry on the {' and '.join(sides) or 'needed'} "
+            f"side(s) ({why}; the eye shapes move eyelid skin only): the {wanted} eyeball "
+            f"control point(s) of the budget are eyelid handles instead "
+            f"({full['eyelid']} in all); add eyeball meshes that rotate in eyeLook* for "
+            f"eyeball joints"
         )
     for point in fixed_by_group["eyeball"]:
         if point.name not in rigid:
@@ -443,7 +488,8 @@ def place_control_points(
             near = [v for v in rigid.values() if distance[v].mean() < 0.03]
             if near:
                 rigid[point.name] = near[0]
-    excluded = np.unique(np.concatenate([np.zeros(0, dtype=np.int64), *rigid.values()]))
+    face = components.face_mask()
+    excluded = np.nonzero(~face)[0]
     for offset, group in enumerate(g for g in CONTROL_POINT_GROUPS if g not in JOINT_GROUPS):
         count = full[group] - len(fixed_by_group[group])
         points.extend(
@@ -457,4 +503,26 @@ def place_control_points(
             )
         )
     rigid = {name: vertices for name, vertices in rigid.items() if name in {p.name for p in points}}
-    return tuple(points), rigid
+    attachments = _attachments(rig, components, rigid)
+    return Placement(tuple(points), rigid, attachments, tuple(notes))
+
+
+def _attachments(
+    rig: FaceRig, components: RigComponents, rigid: Mapping[str, NDArray[np.int64]]
+) -> NDArray[np.int64]:
+    """(U,) the nearest face vertex of each vertex of a moving separate part no joint carries."""
+    from scipy.spatial import cKDTree
+
+    attachments = -np.ones(rig.num_vertices, dtype=np.int64)
+    carried = np.zeros(rig.num_vertices, dtype=bool)
+    for vertices in rigid.values():
+        carried[vertices] = True
+    face = components.face.vertices
+    tree = cKDTree(rig.neutral[face])
+    for part in components.components[1:]:
+        loose = part.vertices[~carried[part.vertices]]
+        if part.motion == "static" or not len(loose):
+            continue
+        _, nearest = tree.query(rig.neutral[loose])
+        attachments[loose] = face[nearest]
+    return attachments

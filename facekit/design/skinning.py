@@ -19,10 +19,10 @@ from numpy.typing import NDArray
 from ..errors import DesignError, require_choice
 from ..kinematics import slot_motions
 from ..rig.face_rig import FaceRig
+from ..rig.mesh_graph import edge_length_graph, geodesic_distances, mesh_edges
 from ..spec.control_points import ControlPoint
 from ..tolerances import MOVED_VERTEX_THRESHOLD, NONZERO_FLOOR
 from .influences import Influences
-from .mesh_graph import edge_length_graph, geodesic_distances, mesh_edges
 
 FloatArray = NDArray[np.float64]
 
@@ -47,14 +47,21 @@ def build_influences(
     points: Sequence[ControlPoint],
     rigid_vertices: Mapping[str, NDArray[np.int64]],
     max_influences: int = 4,
+    attachments: NDArray[np.int64] | None = None,
 ) -> Influences:
     """Influence candidates of every vertex, with smooth initial weights.
+
+    A separate mesh is never reached from the face skin along the surface: a static one gets
+    no influence, one a joint carries rigidly only that joint, and a deforming one (eyelashes)
+    the candidates of the face vertex it is attached to.
 
     Args:
         rig: the face rig.
         points: the control points.
         rigid_vertices: joint name -> vertices it carries rigidly (weight 1, fixed).
         max_influences: K, influences per vertex (>= 1).
+        attachments: (U,) face vertex whose candidates each vertex shares, -1 for its own
+            (see :class:`facekit.design.placement.Placement`); default: none.
     """
     if max_influences < 1:
         raise DesignError(f"max_influences must be >= 1, got {max_influences}")
@@ -97,6 +104,9 @@ def build_influences(
         score[j] = np.where(
             moved > MOVED_VERTEX_THRESHOLD, 0.5 + 0.5 * moved / max(moved.max(), NONZERO_FLOOR), 0.0
         )
+    if attachments is not None:
+        attached = np.nonzero(attachments >= 0)[0]
+        score[:, attached] = score[:, attachments[attached]]
     for vertices in rigid_vertices.values():
         rigid_mask[vertices] = True
     score[:, rigid_mask] = 0.0

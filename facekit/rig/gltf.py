@@ -9,6 +9,7 @@ concatenated in mesh order.
 from __future__ import annotations
 
 import base64
+import os
 from pathlib import Path
 from typing import Any
 
@@ -16,6 +17,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from ..arkit import BLENDSHAPE_NAMES, canonical_name, is_blendshape_name
+from ..atomic import atomic_write
 from ..errors import RigError
 from .checks import assemble_rig, check_degenerate_faces
 from .face_rig import FaceRig
@@ -274,3 +276,91 @@ def _read_accessor(gltf: Any, path: Path, index: int) -> NDArray[np.float64]:
     if accessor.normalized and np.issubdtype(dtype, np.integer):
         values = np.maximum(values / np.iinfo(dtype).max, -1.0)
     return values[:, 0] if width == 1 else values
+
+
+def save_rig_glb(
+    rig: FaceRig,
+    path: str | os.PathLike[str],
+    parts: NDArray[np.int64] | None = None,
+    node: dict[str, list[float]] | None = None,
+) -> Path:
+    """Write a rig as a GLB: one mesh, one triangle primitive per part, dense morph targets.
+
+    The targets are named in ``mesh.extras.targetNames`` (as Blender writes them); vertices
+    are written in metres (float32), grouped by part, each part's vertices in rig order.
+    :func:`load_gltf` reads it back (vertex order by part).
+
+    Args:
+        rig: the rig.
+        path: the ``.glb`` to write.
+        parts: (U,) part label per vertex (default: one part); each part becomes a primitive
+            holding the triangles whose first corner is in it (a triangle must not span parts).
+        node: the mesh node's transform (``translation``, ``rotation``, ``scale``).
+
+    Raises:
+        RigError: a triangle spans two parts.
+        OutputError: the file cannot be written.
+    """
+    import pygltflib
+
+    labels = np.zeros(rig.num_vertices, dtype=np.int64) if parts is None else np.asarray(parts)
+    if np.any(labels[rig.faces] != labels[rig.faces[:, :1]]):
+        raise RigError("save_rig_glb: a triangle spans two parts; parts must be unconnected")
+    blob = bytearray()
+    views: list[Any] = []
+    accessors: list[Any] = []
+
+    def add(array: NDArray[Any], component: int, kind: str, bounds: bool) -> int:
+        data = np.ascontiguousarray(array)
+        views.append(pygltflib.BufferView(buffer=0, byteOffset=len(blob), byteLength=data.nbytes))
+        blob.extend(data.tobytes())
+        extra = (
+            {"min": data.min(axis=0).tolist(), "max": data.max(axis=0).tolist()} if bounds else {}
+        )
+        accessors.append(
+            pygltflib.Accessor(
+                bufferView=len(views) - 1, componentType=component, count=len(data), type=kind,
+                **extra,
+            )
+        )  # fmt: skip
+        return len(accessors) - 1
+
+    primitives = []
+    for label in np.unique(labels):
+        members = np.nonzero(labels == label)[0]
+        local = -np.ones(rig.num_vertices, dtype=np.int64)
+        local[members] = np.arange(len(members))
+        triangles = rig.faces[labels[rig.faces[:, 0]] == label]
+        position = add(rig.neutral[members].astype(np.float32), pygltflib.FLOAT, "VEC3", True)
+        index = add(
+            local[triangles].astype(np.uint32).ravel(), pygltflib.UNSIGNED_INT, "SCALAR", False
+        )
+        targets = [
+            {"POSITION": add(d[members].astype(np.float32), pygltflib.FLOAT, "VEC3", True)}
+            for d in rig.displacements
+        ]
+        primitives.append(
+            pygltflib.Primitive(
+                attributes=pygltflib.Attributes(POSITION=position), indices=index, targets=targets
+            )
+        )
+    mesh = pygltflib.Mesh(
+        name=rig.name,
+        primitives=primitives,
+        weights=[0.0] * len(rig.blendshape_names),
+        extras={"targetNames": list(rig.blendshape_names)},
+    )
+    gltf = pygltflib.GLTF2(
+        scene=0,
+        scenes=[pygltflib.Scene(nodes=[0])],
+        nodes=[pygltflib.Node(mesh=0, **(node or {}))],
+        meshes=[mesh],
+        accessors=accessors,
+        bufferViews=views,
+        buffers=[pygltflib.Buffer(byteLength=len(blob))],
+    )
+    gltf.set_binary_blob(bytes(blob))
+    target = Path(path)
+    with atomic_write(target, "wb") as stream:
+        stream.write(b"".join(gltf.save_to_bytes()))
+    return target

@@ -133,6 +133,7 @@ def spec_to_yaml(spec: RobotSpec) -> dict[str, Any]:
             "delay_s": float(spec.servo_model.delay_s),
         },
         "head_pivot_m": _floats(spec.head_pivot),
+        "frame": {"up": _floats(spec.up), "forward": _floats(spec.forward)},
         "counts": {
             "vertices": len(spec.neutral),
             "blendshapes": len(spec.blendshape_names),
@@ -330,7 +331,8 @@ def load_spec(directory: str | os.PathLike[str]) -> RobotSpec:
     top = fields.mapping(
         document, "(top level)",
         ("facekit_robot_spec", "name", "control_points", "actuators"),
-        ("units", "arrays", "control_rate_hz", "servo_model", "head_pivot_m", "counts", "regions"),
+        ("units", "arrays", "control_rate_hz", "servo_model", "head_pivot_m", "frame", "counts",
+         "regions"),
     )  # fmt: skip
     version = fields.integer(top["facekit_robot_spec"], "facekit_robot_spec")
     if version != SPEC_VERSION:
@@ -389,6 +391,9 @@ def load_spec(directory: str | os.PathLike[str]) -> RobotSpec:
                 )
     control_rate = fields.number(top.get("control_rate_hz", CONTROL_RATE_HZ), "control_rate_hz")
     head_pivot = fields.vector(top.get("head_pivot_m", [0.0, 0.0, 0.0]), "head_pivot_m", 3)
+    frame = fields.mapping(top.get("frame", {}), "frame", (), ("up", "forward"))
+    up = fields.vector(frame.get("up", [0.0, 1.0, 0.0]), "frame.up", 3)
+    forward = fields.vector(frame.get("forward", [0.0, 0.0, 1.0]), "frame.forward", 3)
     try:
         return RobotSpec(
             name=fields.string(top["name"], "name"),
@@ -405,6 +410,8 @@ def load_spec(directory: str | os.PathLike[str]) -> RobotSpec:
             control_rate_hz=control_rate,
             servo_model=servo_model,
             head_pivot=head_pivot,
+            up=up,
+            forward=forward,
         )
     except SpecError as error:
         raise SpecError(f"{folder}: {NPZ_NAME} does not match {YAML_NAME}: {error}") from error

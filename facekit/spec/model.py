@@ -43,6 +43,9 @@ class RobotSpec:
         control_rate_hz: the runtime's control rate [Hz].
         servo_model: servo dynamics for simulation.
         head_pivot: (3,) metres, the neck's rotation centre.
+        up: (3,) unit vector, the face's up in the rig's coordinates (views look at the face
+            from ``forward``; poses and bounds stay in the rig's frame).
+        forward: (3,) unit vector, the direction the face looks, perpendicular to ``up``.
     """
 
     name: str
@@ -59,6 +62,8 @@ class RobotSpec:
     control_rate_hz: float = CONTROL_RATE_HZ
     servo_model: ServoModel = field(default_factory=ServoModel)
     head_pivot: NDArray[np.float64] = field(default_factory=lambda: np.zeros(3))
+    up: NDArray[np.float64] = field(default_factory=lambda: np.array([0.0, 1.0, 0.0]))
+    forward: NDArray[np.float64] = field(default_factory=lambda: np.array([0.0, 0.0, 1.0]))
 
     def __post_init__(self) -> None:
         neutral = np.asarray(self.neutral, dtype=np.float64)
@@ -136,11 +141,19 @@ class RobotSpec:
             raise SpecError(f"control_rate_hz must be in [1, 1000], got {self.control_rate_hz}")
         head_pivot = np.asarray(self.head_pivot, dtype=np.float64)
         check("head_pivot", head_pivot, (3,))
+        up, forward = np.asarray(self.up, np.float64), np.asarray(self.forward, np.float64)
+        check("up", up, (3,))
+        check("forward", forward, (3,))
+        lengths = np.linalg.norm([up, forward], axis=1)
+        if not np.allclose(lengths, 1.0, atol=1e-6) or abs(float(up @ forward)) > 1e-6:
+            raise SpecError(f"up {up.tolist()} and forward {forward.tolist()} must be "
+                            "perpendicular unit vectors")  # fmt: skip
         for attribute, value in (
             ("neutral", neutral), ("faces", faces), ("blendshapes", blendshapes),
             ("target_blendshapes", targets), ("blendshape_commands", commands),
             ("weights", weights), ("vertex_regions", regions), ("blendshape_names", names),
             ("head_pivot", head_pivot), ("control_rate_hz", float(self.control_rate_hz)),
+            ("up", up), ("forward", forward),
         ):  # fmt: skip
             object.__setattr__(self, attribute, value)
 
