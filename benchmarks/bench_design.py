@@ -6,7 +6,13 @@ median error <= 1.0 mm and median relative error <= 0.2, overall relative error 
 also prints a robot that does not move at all (every blendshape's error = its own size) and the
 paper's physical medians.
 
-Usage: python benchmarks/bench_design.py [--rig PATH ...] [--out DIR] [-- extra facekit design args]
+With ``--zoo`` it designs every member of the rig zoo (``benchmarks/zoo.py``: FLAME variants
+and default-face variants built into a cache folder) and prints each member's region table,
+every blink, the time against the zoo's target (<= 120 s up to 10k vertices, <= 60 s FLAME)
+and a summary table at the end.
+
+Usage: python benchmarks/bench_design.py [--rig PATH ...] [--zoo [NAME ...]] [--out DIR]
+       [-- extra facekit design args]
 """
 
 from __future__ import annotations
@@ -87,6 +93,68 @@ def linear_capacity_bound(rig_path: Path, degrees_of_freedom: int) -> dict:
     return {"regions": report.regions, "relative_error": report.relative_error}
 
 
+def run_zoo(args: argparse.Namespace) -> int:
+    """Design every zoo member; print its region table, blinks and time, then a summary."""
+    import numpy as np
+    import zoo
+
+    names = tuple(args.zoo) or zoo.MEMBERS
+    members = zoo.build_zoo(args.cache or zoo.default_cache(), names)
+    summary = []
+    failures = 0
+    with tempfile.TemporaryDirectory() as scratch:
+        base = args.out or Path(scratch)
+        for name, rig in members.items():
+            out = base / name
+            seconds, report = run_design(rig, out, args.extra)
+            vertices = len(np.load(out / "robot.npz")["neutral"])
+            limit = 60.0 if name == "flame" else 120.0 if vertices <= 10_000 else None
+            regions = report["regions"]
+            blinks = {
+                n: row["relative"]
+                for n, row in report["blendshapes"].items()
+                if n.startswith("eyeBlink")
+            }
+            checks = [
+                all(
+                    r["median_mm"] <= 1.0 and r["median_relative"] <= 0.2 for r in regions.values()
+                ),
+                report["relative_error"] <= 0.15,
+                all(v <= 0.2 for v in blinks.values()),
+                limit is None or seconds <= limit,
+            ]
+            failures += checks.count(False)
+            print(
+                f"== {name}: {vertices} vertices; overall {report['relative_error']:.3f}; "
+                + ", ".join(f"{n} {v:.3f}" for n, v in blinks.items())
+                + f"; {seconds:.1f} s (limit {limit or 'none'} s); "
+                + ("PASS" if all(checks) else "FAIL")
+            )
+            summary.append(
+                (name, vertices, regions, report["relative_error"], blinks, seconds, all(checks))
+            )
+    print()
+    order = ("eye", "brow", "nose", "cheek", "mouth", "jaw")
+    print("| member | vertices | " + " | ".join(f"{r} mm / rel" for r in order)
+          + " | overall | worst blink | s | pass |")  # fmt: skip
+    print("|---" * (len(order) + 6) + "|")
+    for name, vertices, regions, overall, blinks, seconds, ok in summary:
+        cells = [
+            f"{regions[r]['median_mm']:.2f} / {regions[r]['median_relative']:.3f}"
+            if r in regions
+            else "-"
+            for r in order
+        ]
+        worst = max(blinks.values()) if blinks else float("nan")
+        print(f"| {name} | {vertices} | " + " | ".join(cells)
+              + f" | {overall:.3f} | {worst:.3f} | {seconds:.0f} | {'yes' if ok else 'no'} |")  # fmt: skip
+    print(
+        f"load average now: {os.getloadavg()[0]:.2f} on {os.cpu_count()} cores (timings inflate under load)"
+    )
+    print(f"{failures} target(s) missed")
+    return 0
+
+
 def main() -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument(
@@ -98,8 +166,15 @@ def main() -> int:
     parser.add_argument(
         "--out", type=Path, help="keep the designs here (default: a temporary folder)"
     )
+    parser.add_argument(
+        "--zoo", nargs="*", metavar="NAME",
+        help="design the rig zoo's members (all, or the ones named); see benchmarks/zoo.py",
+    )  # fmt: skip
+    parser.add_argument("--cache", type=Path, help="the zoo's build folder (default: zoo.py's)")
     parser.add_argument("extra", nargs="*", help="extra arguments for facekit design (after --)")
     args = parser.parse_args()
+    if args.zoo is not None:
+        return run_zoo(args)
     rigs = args.rig or ([FLAME] if (FLAME / "ABase.obj").exists() else []) + [DEFAULT_FACE]
     if not (FLAME / "ABase.obj").exists() and not args.rig:
         print(f"note: {FLAME} not found; FLAME figures skipped")

@@ -57,6 +57,9 @@ def default_cache() -> Path:
     return Path(base) / "facekit" / "zoo"
 
 
+#: The default face's OBJ folder in the repository.
+DEFAULT_FACE = Path(__file__).resolve().parents[1] / "meshes" / "default_face"
+
 #: Z-up, facing -Y: x stays, the old up (+Y) becomes +Z, the old forward (+Z) becomes -Y.
 Z_UP_FACING_MINUS_Y = np.array([[1.0, 0.0, 0.0], [0.0, 0.0, -1.0], [0.0, 1.0, 0.0]])
 
@@ -122,8 +125,8 @@ def build_zoo(
         if name.startswith("flame") and flame is None:
             print(f"skipped {name}: no FLAME rig at {flame_dir}")
             continue
-        if name == "flame":
-            found[name] = flame_dir
+        if name in ("flame", "default_face"):
+            found[name] = flame_dir if name == "flame" else DEFAULT_FACE
             continue
         out = cache / name
         existing = out.with_suffix(".glb") if name.endswith("_glb_cm") else out

@@ -19,6 +19,7 @@ from ..errors import FacekitError
 SUBCOMMANDS: dict[str, tuple[str, str]] = {
     "demo": ("facekit.cli.demo", "run the whole story offline on the embedded defaults"),
     "design": ("facekit.cli.design", "design a robot face from a face rig and export its spec"),
+    "inspect": ("facekit.cli.inspect", "show what facekit sees in a face rig before designing"),
     "simulate": ("facekit.cli.simulate", "drive a simulated robot with a coefficient file"),
     "play": ("facekit.cli.play", "play a coefficient file on a robot in real time"),
     "calibrate": ("facekit.cli.calibrate", "move one servo channel at a time to calibrate it"),

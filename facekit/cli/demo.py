@@ -62,11 +62,11 @@ def run(args: argparse.Namespace) -> int:
     from ..spec import save_spec
     from ..speech.audio import audio_info, load_audio
     from ..speech.inference import animate_file
+    from ..viz.design_report import PAPER_MEDIANS_MM
     from ..viz.playback import playback_from_result
     from ..viz.plots import actuator_trace_plot, coefficient_timeline_plot, region_violin_plot
     from ..viz.render import render_video
     from ..viz.viewer import FaceViewer
-    from .design import PAPER_MEDIANS_MM
 
     out: Path = args.out
     audio = audio_info(args.audio or EXAMPLE_AUDIO).path

@@ -3,15 +3,13 @@
 from __future__ import annotations
 
 import argparse
+import json
 import sys
 from pathlib import Path
 
 from ..design.placement import PAPER_BUDGET
 
 HELP = "design a robot face from a face rig and export its spec"
-
-#: The paper's physical motion-space medians per region [mm], drawn for comparison.
-PAPER_MEDIANS_MM = {"nose": 1.76, "jaw": 8.63}
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
@@ -92,6 +90,11 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
         "--quality", choices=("standard", "draft"), default="standard",
         help="draft: one pose round and three command rounds, for quick layout iterations",
     )  # fmt: skip
+    parser.add_argument(
+        "--report-html", action="store_true",
+        help="also write report.html: notes, worst shapes explained, and per-shape heat maps "
+        "of target, reached and error from the front",
+    )  # fmt: skip
     parser.add_argument("--quiet", action="store_true", help="no progress output")
 
 
@@ -124,8 +127,7 @@ def run(args: argparse.Namespace) -> int:
     from ..errors import OutputError
     from ..rig.loading import load_rig
     from ..rig.orientation import parse_axis
-    from ..spec.io import save_spec
-    from ..viz.plots import region_violin_plot
+    from ..viz.design_report import save_design
 
     out = Path(args.out)
     if out.exists() and not out.is_dir():
@@ -156,27 +158,13 @@ def run(args: argparse.Namespace) -> int:
         None if args.quiet else (lambda message: print(f"  {message}", file=sys.stderr, flush=True))
     )
     result = design_robot(rig, options, layout, name=args.name or out.name, progress=progress)
-    report = result.report
     if not args.quiet:
         for note in result.notes:
             print(f"note: {note}", file=sys.stderr)
-    save_spec(
-        result.spec,
-        out,
-        extra_files={
-            "report.json": report.write_json,
-            "motion_space_mm.png": lambda path: region_violin_plot(
-                report.errors_by_region(), path, "RMS error per blendshape [mm]",
-                f"{result.spec.name}: motion-space error (simulation)", PAPER_MEDIANS_MM,
-            ),
-            "motion_space_relative.png": lambda path: region_violin_plot(
-                report.errors_by_region(relative=True), path, "relative error per blendshape [-]",
-                f"{result.spec.name}: motion-space relative error",
-            ),
-        },
-    )  # fmt: skip
-    print(report.table())
-    print(
-        f"wrote {out}/robot.yaml, robot.npz, report.json, motion_space_mm.png, motion_space_relative.png"
-    )
+    files = save_design(result, out, html=args.report_html)
+    print(result.report.table())
+    document = json.loads((out / "report.json").read_text(encoding="utf-8"))
+    for worst in document["worst_shapes"][:3]:
+        print(f"worst: {worst['text']}")
+    print(f"wrote {out}/robot.yaml, robot.npz, {', '.join(files)}")
     return 0

@@ -29,7 +29,9 @@ from numpy.typing import NDArray
 from ..arkit import region_of
 from ..errors import DesignError
 from ..kinematics import skin_displacements
+from ..rig.components import find_components
 from ..rig.face_rig import FaceRig
+from ..rig.inspection import face_problems
 from ..rig.orientation import DEFAULT_FRAME, FaceFrame, detect_frame
 from ..spec.control_points import ControlPoint, stack_control_points
 from ..spec.model import RobotSpec
@@ -52,7 +54,7 @@ from .loss_weights import (
     vertex_loss_weights,
 )
 from .options import DesignOptions
-from .placement import place_control_points
+from .placement import PAPER_BUDGET, place_control_points, validate_budget
 from .pose_fit import (
     build_direction_problem,
     build_shape_fitter,
@@ -62,7 +64,7 @@ from .pose_fit import (
 from .reach import bounds_from_hull, fit_mapping_into_bounds, reach_hull, servo_bounds
 from .shape_fits import ShapeFitJob, ShapeFits, fit_shapes
 from .skinning import build_influences, solve_weights
-from .validation import MotionSpaceReport, motion_space_report
+from .validation import MotionSpaceReport, motion_space_report, shape_errors
 
 __all__ = [
     "REGION_EMPHASIS",
@@ -120,8 +122,10 @@ class DesignResult:
     history: tuple[str, ...] = field(default=())
     #: region -> what the region goal multiplied its loss weights by at the end (raised only)
     raised_emphasis: Mapping[str, float] = field(default_factory=dict)
-    #: what the design assumed or changed, for the designer (placement's notes)
+    #: what the design assumed or changed, for the designer (frame, warnings, placement)
     notes: tuple[str, ...] = ()
+    #: (B,) each blendshape's relative error with free control-point poses
+    free_pose_relative: FloatArray = field(default_factory=lambda: np.zeros(0))
 
 
 def build_design_problem(
@@ -140,12 +144,16 @@ def build_design_problem(
     budget = options.budget
     if layout is not None and layout.budget is not None:
         budget = layout.budget
+    check_actuator_budget(PAPER_BUDGET if budget is None else budget, options)
     fixed = layout.control_points if layout is not None else ()
     frame = detect_frame(
         rig,
         None if options.up is None else np.asarray(options.up, dtype=np.float64),
         None if options.forward is None else np.asarray(options.forward, dtype=np.float64),
     )
+    errors, warnings = face_problems(rig, find_components(rig), frame)
+    if errors:
+        raise DesignError(f"rig {rig.name!r} cannot be designed for: " + "; ".join(errors))
     placement = place_control_points(rig, budget, fixed, seed=options.seed, up=frame.up)
     points, rigid = placement.points, placement.rigid_vertices
     influences = build_influences(rig, points, rigid, options.max_influences, placement.attachments)
@@ -153,8 +161,27 @@ def build_design_problem(
     vertex_weights = vertex_loss_weights(rig, shape_weights, options)
     return DesignProblem(
         rig, options, points, frozenset(p.name for p in fixed), rigid, influences,
-        vertex_weights, shape_weights, (frame.note, *placement.notes), frame,
+        vertex_weights, shape_weights, (frame.note, *warnings, *placement.notes), frame,
     )  # fmt: skip
+
+
+def check_actuator_budget(budget: Mapping[str, int], options: DesignOptions) -> None:
+    """Refuse, before any fitting, a servo budget that cannot drive the control points.
+
+    Every control point needs at least one servo, and the neck takes three.
+
+    Raises:
+        DesignError: ``options.max_actuators`` is too small for the budget's control points.
+    """
+    points = sum(validate_budget(budget).values())
+    neck = len(NECK_AXES) if options.neck else 0
+    if options.max_actuators - neck < points:
+        raise DesignError(
+            f"{options.max_actuators} actuators cannot drive {points} control points"
+            f"{' and the 3-servo neck' if options.neck else ''}: each control point needs a "
+            f"servo; allow at least {points + neck} actuators (--max-actuators), or fewer "
+            f"control points (at most {options.max_actuators - neck})"
+        )
 
 
 #: Refinements of the directions that may add couplings (the first ones) [-].
@@ -169,10 +196,13 @@ class FreePoses(NamedTuple):
     Attributes:
         poses: (B, J, 6) each blendshape's local control-point poses [rad, m].
         influences: the skinning weights solved for those poses.
+        relative: (B,) each blendshape's relative error with those poses (before the last
+            weight solve) [-].
     """
 
     poses: FloatArray
     influences: Influences
+    relative: FloatArray
 
 
 class CommandRound(NamedTuple):
@@ -295,7 +325,9 @@ def _solve_free_poses(stages: _Stages) -> FreePoses:
         influences = stages.weights(
             influences, parameters.reshape(num_shapes, num_points, 6), problem.shape_weights
         )
-    return FreePoses(parameters.reshape(num_shapes, num_points, 6), influences)
+    errors = shape_errors(stages.rig.blendshape_names, reached, stages.rig.displacements)
+    relative = np.array([e.relative for e in errors])
+    return FreePoses(parameters.reshape(num_shapes, num_points, 6), influences, relative)
 
 
 def _solve_commands(
@@ -456,8 +488,9 @@ def _finish(
         rig.blendshape_names, reached, rig.displacements, num_points, len(actuators), seconds
     )
     return DesignResult(
-        spec, report, influences, free.poses, tuple(stages.history), emphasis, problem.notes
-    )
+        spec, report, influences, free.poses, tuple(stages.history), emphasis, problem.notes,
+        free.relative,
+    )  # fmt: skip
 
 
 def _head_pivot(rig: FaceRig, frame: FaceFrame) -> FloatArray:
