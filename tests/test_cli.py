@@ -54,7 +54,7 @@ def test_unknown_command_names_the_valid_ones(
     assert main([command, "clip.csv"]) == 2
     captured = capsys.readouterr()
     assert captured.out == ""
-    assert f"unknown command {command!r}; valid: demo, design, simulate, play" in captured.err
+    assert f"unknown command {command!r}; valid: {', '.join(SUBCOMMANDS)}" in captured.err
 
 
 @pytest.mark.parametrize("flag", ["-h", "--help"])
