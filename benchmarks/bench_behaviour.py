@@ -15,12 +15,14 @@ coefficients from facekit's default speech model; prosody from
 * neck (and eyeball) servo command standard deviation through the runtime IK of
   ``designs/default``, against a floor of 1 % of each servo's command range (the stillness
   criterion of the issue), and whether every command stays inside its limits and rate;
-* mouth opening (the robot's lip gap from the IK commands, forward kinematics) with emotion
-  against without (target r >= 0.95), and how many bilabial closures of the speech-only
-  output still close with emotion on;
+* mouth opening (the robot's lip gap from the IK commands, forward kinematics) with each
+  emotion against without (target r >= 0.95), how many bilabial closures of the speech-only
+  output (lips within 1 mm of rest while speaking) still close, and how much the emotion
+  widens the narrowest 10 % of speaking frames (where b, m, p are, for a model that never
+  closes fully);
 * the layer's cost per streamed frame (target <= 0.2 ms), with the machine's load.
 
-    python benchmarks/bench_behaviour.py [--seconds 60] [--emotion happy=0.6]
+    python benchmarks/bench_behaviour.py [--seconds 60] [--emotion happy=0.6] [--speech paper]
 """
 
 from __future__ import annotations
@@ -47,6 +49,9 @@ from facekit.speech.audio import load_audio
 from facekit.speech.inference import animate_file
 
 RATE = 25.0
+#: Lips within this of their rest pose count as closed (b, m, p) [mm].
+CLOSED_MM = 1.0
+
 #: A gaze (eye + head) change faster than this per frame is a saccade (50 deg/s) [deg].
 SACCADE_DEG_PER_FRAME = 2.0
 DESIGN = Path(__file__).resolve().parents[1] / "designs" / "default"
@@ -109,6 +114,11 @@ def main() -> int:
     parser.add_argument("--seconds", type=float, default=60.0)
     parser.add_argument("--emotion", default="happy=0.6")
     parser.add_argument("--seed", type=int, default=0)
+    parser.add_argument(
+        "--speech", choices=("facekit", "paper"), default="facekit",
+        help="coefficients from facekit's default speech model, or the paper model's output "
+        "shipped beside the clips (*.openroboexp.txt; its demo's random blinks removed)",
+    )  # fmt: skip
     args = parser.parse_args()
     clips = speech_clips(args.data)
     if clips is None:
@@ -117,10 +127,26 @@ def main() -> int:
     paths = [p for p in paths if p.exists()] or sorted(clips.glob("*.wav"))
     audio = np.concatenate([load_audio(p).samples for p in paths])[: int(args.seconds * 16000)]
     seconds = len(audio) / 16000
-    with tempfile.TemporaryDirectory() as tmp:
-        wav = Path(tmp) / "speech.wav"
-        soundfile.write(wav, audio, 16000, subtype="FLOAT")
-        speech = animate_file(wav).values
+    if args.speech == "paper":
+        from facekit.coefficients import read_coefficients, to_rate
+
+        takes = [to_rate(read_coefficients(p.with_suffix(".openroboexp.txt")), RATE) for p in paths]
+        lengths = [len(load_audio(p).samples) / 16000 for p in paths]
+        parts = []
+        for take, length in zip(takes, lengths, strict=True):  # each take padded to its audio
+            frames = round(length * RATE)
+            values = np.zeros((frames, 51))
+            values[: min(frames, take.num_frames)] = np.clip(take.values[:frames], 0.0, 1.0)
+            parts.append(values)
+        speech = np.concatenate(parts)[: int(seconds * RATE)]
+        for name in BLENDSHAPE_NAMES:
+            if name.startswith("eyeBlink"):
+                speech[:, BLENDSHAPE_NAMES.index(name)] = 0.0
+    else:
+        with tempfile.TemporaryDirectory() as tmp:
+            wav = Path(tmp) / "speech.wav"
+            soundfile.write(wav, audio, 16000, subtype="FLOAT")
+            speech = animate_file(wav).values
     prosody = track_prosody(audio, RATE)
     count = min(len(speech), len(prosody))
     speech, prosody = speech[:count], prosody[:count]
@@ -128,7 +154,8 @@ def main() -> int:
     config = BehaviourConfig(seed=args.seed)
     layer = Behaviour(spec, config)
     plain = layer.apply(speech, prosody=prosody)
-    print(f"speech: {seconds:.1f} s ({', '.join(p.name for p in paths)}), {count} frames at {RATE:g} Hz; "
+    print(f"speech: {seconds:.1f} s ({', '.join(p.name for p in paths)}), {count} frames at {RATE:g} Hz "
+          f"from the {args.speech} model; "
           f"design {DESIGN.name}; seed {args.seed}")  # fmt: skip
     for line in layer.notices:
         print(f"notice: {line}")
@@ -218,9 +245,14 @@ def main() -> int:
     gap_plain = lip_gap_mm(skin, commands, upper, lower)
     gap_speech = lip_gap_mm(skin, speech_commands, upper, lower)
     speaking = np.array([p.speaking for p in prosody])
-    threshold = 0.1 * float(np.percentile(gap_speech[speaking], 95))
-    closed_speech = (gap_speech <= threshold) & speaking
+    # closures: speaking frames whose lips are within CLOSED_MM of the rest pose; a model
+    # that never closes has none, so the narrowest 10 % of speaking frames are checked too
+    closed_speech = (gap_speech <= CLOSED_MM) & speaking
     closures = onsets(closed_speech.astype(float), 0.5)
+    narrow = speaking & (gap_speech <= np.percentile(gap_speech[speaking], 10))
+    print(f"speech-only lip gap while speaking: min {gap_speech[speaking].min():.2f} mm, median "
+          f"{np.median(gap_speech[speaking]):.2f} mm; {len(closures)} closures (gap <= "
+          f"{CLOSED_MM} mm from rest), {int(narrow.sum())} narrowest frames (10 %)")  # fmt: skip
     settings = [parse_emotion(args.emotion)] + [
         (name, 1.0) for name in EMOTIONS if name != "neutral"
     ]
@@ -230,28 +262,28 @@ def main() -> int:
         gap_emotion = lip_gap_mm(skin, emo_commands, upper, lower)
         r = float(np.corrcoef(gap_plain, gap_emotion)[0, 1])
         kept = 0
-        worst = 0.0
         for k in closures:
             end = k
             while end < count and closed_speech[end]:
                 end += 1
-            kept += int(np.min(gap_emotion[k:end]) <= threshold)
-            worst = max(worst, float(np.min(gap_emotion[k:end]) - np.min(gap_speech[k:end])))
-        print(f"mouth opening (robot lip gap, FK of the IK commands), {name}={intensity:g} vs no "
-              f"emotion: r = {r:.3f} (target >= 0.95); bilabial closures (gap <= {threshold:.2f} mm "
-              f"while speaking): {kept} of {len(closures)} still close, the widest {worst:+.2f} mm "
-              f"from speech only")  # fmt: skip
+            kept += int(np.min(gap_emotion[k:end]) <= CLOSED_MM)
+        widened = gap_emotion[narrow] - gap_speech[narrow]
+        print(f"{name}={intensity:g}: mouth opening (robot lip gap, FK of the IK commands) r = "
+              f"{r:.3f} vs no emotion (target >= 0.95); closures kept {kept} of {len(closures)}; "
+              f"narrowest frames widened by at most {widened.max():+.2f} mm (median "
+              f"{np.median(widened):+.2f} mm)")  # fmt: skip
 
     # ---- cost
     layer = Behaviour(spec, BehaviourConfig(seed=args.seed), emotion=parse_emotion(args.emotion))
     tracker = ProsodyTracker(RATE)
-    step_times, step_cpu, prosody_times = [], [], []
+    step_times, step_cpu, prosody_times, prosody_cpu = [], [], [], []
     hop = 640
     produced: list = []
     for k in range(count):
-        start = time.perf_counter()
+        start, cpu = time.perf_counter(), time.thread_time()
         produced += tracker.push(audio[k * hop : (k + 1) * hop])
         prosody_times.append(time.perf_counter() - start)
+        prosody_cpu.append(time.thread_time() - cpu)
         frame = produced[k] if k < len(produced) else None
         start, cpu = time.perf_counter(), time.thread_time()
         layer.step(speech[k], frame)
@@ -267,7 +299,8 @@ def main() -> int:
     print(f"cost per streamed frame: behaviour CPU time mean {cpu_ms.mean():.3f} ms, median "
           f"{np.median(cpu_ms):.3f} ms (target <= 0.2 ms); wall time mean {step_ms.mean():.3f} ms, "
           f"median {np.median(step_ms):.3f} ms, p99 {np.percentile(step_ms, 99):.3f} ms; "
-          f"prosody tracker mean {np.mean(prosody_times) * 1000:.3f} ms per 40 ms of audio; machine "
+          f"prosody tracker CPU {np.mean(prosody_cpu) * 1000:.3f} ms (wall {np.mean(prosody_times) * 1000:.3f} ms) "
+          f"per 40 ms of audio; machine "
           f"load {os.getloadavg()[0]:.1f} on {os.cpu_count()} CPUs (a 3-element numpy clamp takes "
           f"{probe_us:.2f} us here)")  # fmt: skip
     return 0

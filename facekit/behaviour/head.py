@@ -48,14 +48,22 @@ class HeadMotion:
     Args:
         config: head settings.
         step_s: control period [s].
-        rng: this generator's own random stream.
+        rng: this generator's own random stream (nod decisions).
+        sway_rng: the sway's own stream (default: one spawned from ``rng``).
     """
 
-    def __init__(self, config: HeadConfig, step_s: float, rng: np.random.Generator) -> None:
+    def __init__(
+        self,
+        config: HeadConfig,
+        step_s: float,
+        rng: np.random.Generator,
+        sway_rng: np.random.Generator | None = None,
+    ) -> None:
         self.config = config
         self.step_s = float(step_s)
         self.rng = rng
-        self._sway = OrnsteinUhlenbeck(np.array(config.sway_deg), config.sway_time_s, step_s, rng)
+        sway = sway_rng if sway_rng is not None else np.random.default_rng(rng.integers(2**63))
+        self._sway = OrnsteinUhlenbeck(np.array(config.sway_deg), config.sway_time_s, step_s, sway)
         self._nods: list[_Nod] = []
         self._roll = 0.0
         self._lean = 0.0
@@ -78,7 +86,7 @@ class HeadMotion:
         self._roll += alpha * (config.tilt_deg_per_std * prosody.f0_z - self._roll)
         lean = config.energy_pitch_deg * prosody.level if prosody.speaking else 0.0
         self._lean += alpha * (lean - self._lean)
-        sway_yaw, sway_pitch, sway_roll = (self._gain * v for v in self._sway.step().tolist())
+        sway_yaw, sway_pitch, sway_roll = (self._gain * v for v in self._sway.step())
         nod = 0.0
         if self._nods:
             nod = sum(

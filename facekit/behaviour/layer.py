@@ -220,7 +220,7 @@ class Behaviour:
         change requested but not yet applied by a frame is kept for the next one).
         """
         config = self.config
-        streams = np.random.SeedSequence(config.seed).spawn(5)
+        streams = np.random.SeedSequence(config.seed).spawn(6)
         rng = [np.random.default_rng(s) for s in streams]
         step_s = 1.0 / self.rate_hz
         self._blinks = BlinkGenerator(config.blinks, self.robot, rng[0])
@@ -229,7 +229,7 @@ class Behaviour:
         if self._target is not None:
             self._gaze.set_target(self._target)
         self._brows = BrowGenerator(config.brows, rng[2])
-        self._head = HeadMotion(config.head, step_s, rng[3])
+        self._head = HeadMotion(config.head, step_s, rng[3], rng[5])
         self._breathing = Breathing(config.idle, step_s, rng[4])
         self._mouth = MouthActivityTracker(self.rate_hz)
         self._emotion = EmotionState()

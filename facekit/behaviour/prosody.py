@@ -23,7 +23,6 @@ Veronis 2002); being causal, a pause is known only once it has lasted that long,
 from __future__ import annotations
 
 import math
-import warnings
 from collections import deque
 from dataclasses import dataclass
 from typing import NamedTuple
@@ -482,11 +481,15 @@ class ProsodyTracker:
         starts = (centres[:, None] + self._starts[None, :]).ravel()
         pitches, _ = _yin(self._gather(starts, length), self.window, self.min_lag, self.max_lag)
         pitches = pitches.reshape(len(frames), len(self._starts))
-        finite = np.isfinite(pitches)
-        with warnings.catch_warnings():
-            warnings.simplefilter("ignore", RuntimeWarning)  # all-NaN rows: unvoiced
-            f0 = np.nanmedian(pitches, axis=1)
-        f0[finite.sum(axis=1) < (F0_WINDOWS + 1) // 2] = np.nan  # voiced over half the frame
+        f0 = np.full(len(frames), np.nan)
+        needed = (F0_WINDOWS + 1) // 2  # voiced over at least half the frame
+        for row, values in enumerate(pitches.tolist()):
+            found = sorted(v for v in values if v == v)  # NaN != NaN: unvoiced windows out
+            if len(found) >= needed:
+                middle = len(found) // 2
+                f0[row] = (
+                    found[middle] if len(found) % 2 else 0.5 * (found[middle - 1] + found[middle])
+                )
         return energy, f0
 
     def _decide(self, k: int, energy_db: float, pitch: float) -> ProsodyFrame:

@@ -84,25 +84,38 @@ def nod_profile(t: float, duration_s: float) -> float:
 class OrnsteinUhlenbeck:
     """Mean-reverting noise sampled at a fixed step (exact discretisation): never drifts.
 
+    The generator should be this process's own: its normal draws are taken in blocks.
+
     Args:
-        std: stationary standard deviation, per channel.
+        std: (C,) stationary standard deviation per channel.
         time_s: correlation time [s].
         step_s: sampling step [s].
         rng: random generator.
     """
 
+    #: Steps of noise drawn at once.
+    BLOCK = 256
+
     def __init__(
         self, std: np.ndarray, time_s: float, step_s: float, rng: np.random.Generator
     ) -> None:
-        self.std = np.asarray(std, dtype=np.float64)
+        self.std = [float(v) for v in np.asarray(std, dtype=np.float64)]
         self.decay = math.exp(-step_s / time_s)
         self.gain = math.sqrt(1.0 - self.decay * self.decay)
         self.rng = rng
-        self.value = self.std * rng.standard_normal(self.std.shape)
+        self._noise: list[list[float]] = []
+        self.value = [s * n for s, n in zip(self.std, self._draw(), strict=True)]
 
-    def step(self) -> np.ndarray:
-        """The next sample."""
-        self.value = self.decay * self.value + self.gain * self.std * self.rng.standard_normal(
-            self.std.shape
-        )
+    def _draw(self) -> list[float]:
+        if not self._noise:
+            self._noise = self.rng.standard_normal((self.BLOCK, len(self.std))).tolist()[::-1]
+        return self._noise.pop()
+
+    def step(self) -> list[float]:
+        """The next sample, per channel."""
+        decay, gain = self.decay, self.gain
+        self.value = [
+            decay * v + gain * s * n
+            for v, s, n in zip(self.value, self.std, self._draw(), strict=True)
+        ]
         return self.value
