@@ -62,6 +62,13 @@ def test_demo_writes_the_report_folder(tmp_path, monkeypatch, capsys, reuse_defa
     assert len(spec.control_points) == 21
     sequence = read_coefficients(out / "speech.csv")
     assert sequence.num_frames > 50 and sequence.channel("jawOpen").max() > 0.1
+    # the behaviour layer: blinks, glances, head motion and an emotion change (happy at 40 %)
+    assert sequence.channel("eyeBlinkLeft").max() > 0.9
+    assert np.ptp(sequence.channel("eyeLookOutLeft") + sequence.channel("eyeLookInLeft")) > 0.05
+    assert sequence.head_pose is not None and np.std(sequence.head_pose, axis=0).min() > 1e-3
+    smile = sequence.channel("mouthSmileLeft")
+    change = int(0.4 * sequence.num_frames)
+    assert smile[: change - 2].max() < 0.45 < smile[-5:].min()  # happy 0.7: smile >= 0.49
     # IK and the simulator ran once over the speech: not once per product
     assert sum(solved) == sequence.num_frames
     assert sum(simulated) == sequence.num_frames

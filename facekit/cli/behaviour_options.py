@@ -8,7 +8,7 @@ import sys
 from typing import TYPE_CHECKING
 
 if TYPE_CHECKING:
-    from ..behaviour import Behaviour
+    from ..behaviour import Behaviour, EmotionTimeline
     from ..spec import RobotSpec
 
 
@@ -41,10 +41,20 @@ def add_behaviour_arguments(parser: argparse.ArgumentParser, default: str = "def
     )
 
 
-def behaviour_from_args(args: argparse.Namespace, spec: RobotSpec | None) -> Behaviour | None:
+def behaviour_from_args(
+    args: argparse.Namespace,
+    spec: RobotSpec | None,
+    default_timeline: EmotionTimeline | None = None,
+) -> Behaviour | None:
     """The layer the options ask for, or None for ``--behaviour none`` without an emotion.
 
     Degradation notices (a robot without eyeball or neck servos) are printed once to stderr.
+
+    Args:
+        args: the parsed options.
+        spec: the robot, or None for a free face.
+        default_timeline: emotion changes used when neither ``--emotion`` nor
+            ``--emotion-timeline`` is given (the demo's).
 
     Raises:
         InvalidChoiceError: an unknown preset or emotion.
@@ -58,6 +68,8 @@ def behaviour_from_args(args: argparse.Namespace, spec: RobotSpec | None) -> Beh
     config = behaviour_preset(args.behaviour, seed=args.seed)
     emotion = parse_emotion(args.emotion) if args.emotion else None
     timeline = load_emotion_timeline(args.emotion_timeline) if args.emotion_timeline else None
+    if emotion is None and timeline is None and config.active:
+        timeline = default_timeline
     if not config.active and emotion is None and timeline is None:
         return None
     if not config.emotion.enabled:  # --behaviour none --emotion X: the emotion alone

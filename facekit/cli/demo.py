@@ -1,7 +1,9 @@
 """``facekit demo [--out DIR]``: the whole story on the embedded defaults, offline.
 
 Designs a robot for facekit's own default face, animates the shipped example utterance with the
-default speech model, drives the simulated robot (IK and servo dynamics) and writes a report
+default speech model, adds the behaviour layer (blinks, glances, head motion, and an emotion
+change 40 % into the clip unless ``--emotion``/``--emotion-timeline`` say otherwise; ``--behaviour
+none`` leaves the speech as it is), drives the simulated robot (IK and servo dynamics) and writes a report
 folder: the spec, the motion-space validation (table, JSON, violin plots), tracking in
 simulation (JSON, violin plot), the coefficient timeline over the waveform, the actuator
 traces, a rendered MP4 with the audio and static viewer pages. Nothing is downloaded.
@@ -14,7 +16,21 @@ import sys
 import time
 from pathlib import Path
 
+from .behaviour_options import add_behaviour_arguments, behaviour_from_args
+
 HELP = "run the whole story offline on the embedded defaults"
+
+#: The coefficients the demo plots when the behaviour layer is on: speech, emotion, blinks,
+#: glances, brows.
+BEHAVIOUR_CHANNELS: tuple[str, ...] = (
+    "jawOpen", "mouthFunnel", "mouthSmileLeft", "eyeBlinkLeft", "eyeLookOutLeft",
+    "eyeLookInLeft", "eyeLookUpLeft", "browInnerUp",
+)  # fmt: skip
+
+#: Without --emotion or --emotion-timeline the demo changes emotion this far into the clip ...
+EMOTION_CHANGE_AT = 0.4
+#: ... to this one.
+EMOTION_CHANGE = ("happy", 0.7, 0.6)  # emotion, intensity, ramp [s]
 
 #: The example utterance shipped as package data (a copy of ``examples/speech_hello.wav``).
 EXAMPLE_AUDIO = Path(__file__).resolve().parents[1] / "data" / "speech_hello.wav"
@@ -35,6 +51,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     )
     parser.add_argument("--audio", type=Path, help="another speech file instead of the example")
     parser.add_argument("--quiet", action="store_true", help="no progress bars")
+    add_behaviour_arguments(parser)
 
 
 class _Steps:
@@ -53,6 +70,8 @@ class _Steps:
 def run(args: argparse.Namespace) -> int:
     """Run every step and print where the report is."""
     from ..atomic import atomic_write, check_output
+    from ..behaviour import EmotionEvent, EmotionTimeline
+    from ..behaviour.sequence import behave_sequence
     from ..coefficients import write_coefficients
     from ..design.optimise import DesignOptions, design_robot
     from ..errors import OutputError
@@ -112,13 +131,27 @@ def run(args: argparse.Namespace) -> int:
     print(report.table(), flush=True)
 
     sequence = animate_file(audio)
-    write_coefficients(out / "speech.csv", sequence)
     waveform = load_audio(audio)
+    emotion, intensity, ramp = EMOTION_CHANGE
+    change = EmotionTimeline(
+        (EmotionEvent(EMOTION_CHANGE_AT * sequence.duration_s, emotion, intensity, ramp),)
+    )
+    layer = behaviour_from_args(args, spec, default_timeline=change)
+    title = f"{audio.name}: default speech model"
+    if layer is not None:
+        sequence = behave_sequence(layer, sequence, waveform.samples)
+        title += f" + behaviour (seed {layer.config.seed})"
+    write_coefficients(out / "speech.csv", sequence)
     coefficient_timeline_plot(
         sequence, out / "coefficients.png", waveform=(waveform.samples, waveform.rate_hz),
-        title=f"{audio.name}: default speech model",
+        names=BEHAVIOUR_CHANNELS if layer is not None else None, title=title,
     )  # fmt: skip
-    steps.done(f"animated {audio.name}: {sequence.num_frames} frames at {sequence.rate_hz:g} Hz")
+    behaviour = (
+        "" if layer is None else f", {layer.blink_count} blinks, {layer.saccade_count} gaze moves"
+    )
+    steps.done(
+        f"animated {audio.name}: {sequence.num_frames} frames at {sequence.rate_hz:g} Hz{behaviour}"
+    )
 
     # IK and the simulator run once; the playback, the traces, the video and the tracking
     # report all read this one result
