@@ -81,15 +81,18 @@ class Wav2Vec2Frontend(Frontend):
             network, info = loaded
         except (OSError, ValueError, KeyError, TypeError) as error:
             where = "local folder" if Path(self.model_id).exists() else "model id"
+            offline = local_files_only and where == "model id"
+            detail = str(error).strip().splitlines()[0] if str(error).strip() else ""
             raise SpeechError(
                 f"cannot load wav2vec2 {where} {self.model_id!r}"
                 + (
-                    " offline (not in the local Hugging Face cache; download it once with "
-                    "local_files_only=False or pass a local folder)"
-                    if local_files_only
+                    " offline: it is not a model folder here nor in the local Hugging Face "
+                    "cache; give the folder of a saved Wav2Vec2ForCTC (--wav2vec2-model), or "
+                    "put the model in the cache once"
+                    if offline
                     else ""
                 )
-                + f": {error}"
+                + (f" ({detail})" if detail and not offline else "")
             ) from error
         finally:
             hf_logging.set_verbosity(verbosity)
