@@ -197,7 +197,7 @@ def test_animate_release_with_a_local_xlsr_model(
     out = tmp_path / "out.csv"
     style = "FaceTalk_170809_00138_TA"
     argv = ["animate", str(wav), "--model", f"openroboexp:{release}", "--wav2vec2-model",
-            str(w2v), "--style", style, "-o", str(out)]  # fmt: skip
+            str(w2v), "--style", style, "--behaviour", "none", "-o", str(out)]  # fmt: skip
     assert main(argv) == 0
     assert "the OpenRoboExp release's causal 5th-order 6.5 Hz" in capsys.readouterr().out
     written = read_coefficients(out).values
@@ -213,6 +213,7 @@ def test_animate_release_with_a_local_xlsr_model(
     np.testing.assert_allclose(written, expected, atol=1e-6)
     # facekit's zero-phase filter instead, stated.
     assert main([*argv[:-1], str(tmp_path / "zp.csv"), "--smoothing", "zero-phase"]) == 0
+    # (--behaviour none: the network's own frames, without blinks, gaze and head motion)
     assert "zero-phase 5th-order 7 Hz" in capsys.readouterr().out
     animator = load_animator(f"openroboexp:{release}", style, wav2vec2_model=str(w2v))
     assert isinstance(animator, NetworkAnimator) and animator.style == 3
