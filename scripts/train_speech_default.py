@@ -30,7 +30,7 @@ sys.path.insert(0, str(Path(__file__).resolve().parent))
 from speech_augment import Utterance, augment, load_corpus
 
 from facekit.arkit import BLENDSHAPE_NAMES
-from facekit.speech.acoustic import articulation_features
+from facekit.speech.acoustic import LOG_FLOOR, NUM_BANDS, articulation_features
 from facekit.speech.articulation_net import ArticulationNet, ConvLayer, save_net
 from facekit.speech.audio import Audio
 from facekit.speech.coarticulation import CoarticulationParams, articulate
@@ -63,7 +63,7 @@ def make_examples(
             n = len([k for k in data.files if k.startswith("f")])
             return [(data[f"f{i}"], data[f"t{i}"]) for i in range(n)]
     rng = np.random.default_rng(seed)
-    frontend = MelFrontend(40)
+    frontend = MelFrontend(NUM_BANDS, LOG_FLOOR)
     out = []
     for utterance in corpus:
         for copy in range(copies):

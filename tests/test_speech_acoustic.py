@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 
 from facekit.errors import SpeechError
-from facekit.speech.acoustic import FEATURE_DIM, LiveNormaliser, articulation_features
+from facekit.speech.acoustic import FEATURE_DIM, LOG_FLOOR, LiveNormaliser, articulation_features
 from facekit.speech.audio import Audio
 from facekit.speech.frontends.mel import MelFrontend
 
@@ -22,7 +22,7 @@ def _syllables(seconds: float = 4.0, rate: int = 16000, seed: int = 0) -> np.nda
 
 
 def _log_mel(samples: np.ndarray) -> np.ndarray:
-    return MelFrontend(40).features(Audio(samples, 16000))
+    return MelFrontend(40, LOG_FLOOR).features(Audio(samples, 16000))
 
 
 def test_shape_and_finite() -> None:
@@ -39,6 +39,20 @@ def test_chunked_equals_whole() -> None:
     live = LiveNormaliser()
     pieces = [live(log_mel[a:b]) for a, b in ((0, 7), (7, 8), (8, 60), (60, 100))]
     assert np.allclose(np.concatenate(pieces), whole, atol=1e-5)
+
+
+@pytest.mark.parametrize(("gain", "tolerance"), [(0.5, 1e-4), (0.1, 1e-3), (0.01, 1e-2)])
+def test_recording_level_cancels(gain: float, tolerance: float) -> None:
+    samples = _syllables()
+    samples[:3000] = 0.0  # digital silence first: it must not set the level
+    loud = articulation_features(_log_mel(samples))
+    quiet = articulation_features(_log_mel(samples * gain))
+    assert np.max(np.abs(loud - quiet)) < tolerance
+
+
+def test_digital_silence_reads_as_the_quietest() -> None:
+    feats = articulation_features(_log_mel(np.zeros(8000, np.float32)))
+    assert np.all(feats.reshape(len(feats), 4, 41)[:, :, 40] == -2.0)
 
 
 def test_causal_a_later_change_leaves_earlier_frames() -> None:

@@ -11,6 +11,7 @@ import pytest
 from facekit.arkit import BLENDSHAPE_NAMES
 from facekit.coefficients.smoothing import CausalSmoother, smooth_offline
 from facekit.errors import SpeechError
+from facekit.speech.acoustic import LOG_FLOOR, NUM_BANDS
 from facekit.speech.audio import Audio, iter_audio_blocks, load_audio
 from facekit.speech.default_model import (
     DefaultArticulator,
@@ -78,7 +79,7 @@ def test_chunking_and_block_sizes_do_not_change_the_result() -> None:
     pieces = model.coefficients(np.array_split(samples, [1000, 1500, 20000, 21111]))
     assert np.allclose(whole, pieces, atol=1e-6)
     # Network frames pushed a few at a time equal the whole sequence.
-    log_mel = MelFrontend(40).features(Audio(samples, 16000))
+    log_mel = MelFrontend(NUM_BANDS, LOG_FLOOR).features(Audio(samples, 16000))
     frames = NetFrames(model.net)
     parts = [frames.push(log_mel[a:b]) for a, b in ((0, 1), (1, 3), (3, 50), (50, len(log_mel)))]
     assert np.allclose(np.concatenate([*parts, frames.finish()]), whole, atol=1e-6)

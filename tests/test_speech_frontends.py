@@ -139,11 +139,13 @@ def test_unknown_frontend_and_options() -> None:
         build_frontend("mfcc")
     with pytest.raises(SpeechError, match=r"n_mels must be an integer in 8\.\.128, got 3"):
         build_frontend("mel", n_mels=3)
-    with pytest.raises(SpeechError, match="no option 'bogus'; valid: n_mels"):
+    with pytest.raises(SpeechError, match="no option 'bogus'; valid: n_mels, log_floor"):
         build_frontend("mel", bogus=1)
+    with pytest.raises(SpeechError, match=r"log_floor must lie in \(0, 1e-3\]"):
+        build_frontend("mel", log_floor=0.0)
     with pytest.raises(SpeechError, match="valid: beam, language_weight, frame_step"):
         build_frontend("phonemes", n_mels=8)
-    assert frontend_options("mel") == ("n_mels",)
+    assert frontend_options("mel") == ("n_mels", "log_floor")
     with pytest.raises(InvalidChoiceError):
         frontend_options("mfcc")
 
@@ -158,6 +160,14 @@ def test_a_type_error_inside_a_constructor_is_not_a_user_error(monkeypatch) -> N
     monkeypatch.setattr(mel.MelFrontend, "__init__", broken)
     with pytest.raises(TypeError, match="a bug"):
         build_frontend("mel", n_mels=8)
+
+
+def test_mel_log_floor_is_kept_in_the_config() -> None:
+    assert build_frontend("mel").config() == {"name": "mel", "n_mels": 40}
+    low = build_frontend("mel", log_floor=1e-12)
+    assert frontend_from_config(low.config()).config() == low.config()
+    quiet = Audio(np.full(1600, 1e-6, np.float32), 16000)
+    assert low.features(quiet).min() < build_frontend("mel").features(quiet).min() - 5
 
 
 def test_feature_cache_roundtrip(tmp_path: Path) -> None:

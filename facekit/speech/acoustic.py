@@ -1,17 +1,20 @@
 """Acoustic articulation features: live-normalised log-mel band energies at 25 Hz.
 
-The mel front-end's four 10 ms sub-frames of 40 log-mel bands (:mod:`.frontends.mel`) per
-25 Hz frame are normalised the way a listener adapts to a voice and a room, causally, so that
-a stream and a whole file give the same features:
+The mel front-end's four 10 ms sub-frames of 40 log-mel bands (:mod:`.frontends.mel`, with a
+log floor of :data:`LOG_FLOOR`, far below any recording's noise) per 25 Hz frame are
+normalised the way a listener adapts to a voice and a room, causally, so that a stream and a
+whole file give the same features. Per 10 ms sub-frame:
 
-* a *peak level* follows the loudest recent frame (instant attack, falling
-  :data:`PEAK_FALL_DB_PER_S`); a frame within :data:`ACTIVE_RANGE_DB` of it is *active*;
-* a running per-band *mean* of the active frames (cumulative at first, then exponential over
-  :data:`MEAN_TIME_S`) is subtracted from every frame (live cepstral-mean normalisation in the
-  log-mel domain: the speaker's and the channel's spectral colour cancel);
-* one more feature per frame says how far below the peak the frame is (in units of
-  :data:`ACTIVE_RANGE_DB`, clipped at -2): pauses and closures are quiet *relative to the voice*,
-  whatever the recording level.
+* sub-frames below :data:`SILENCE_LEVEL` (digital silence, the padding before the first and
+  after the last sample) adapt nothing and read as the quietest;
+* a *peak level* follows the loudest recent sub-frame (instant attack, falling
+  :data:`PEAK_FALL_DB_PER_S`); a sub-frame within :data:`ACTIVE_RANGE_DB` of it is *active*;
+* a running per-band *mean* of the active sub-frames (cumulative at first, then exponential
+  over :data:`MEAN_TIME_S`) is subtracted (live cepstral-mean normalisation in the log-mel
+  domain: the speaker's, the microphone's and the room's colour and the recording level
+  cancel: a recording 40 dB quieter gives the same features to 1e-3);
+* one more feature says how far below the peak the sub-frame is (in units of
+  :data:`ACTIVE_RANGE_DB`, clipped at -2): pauses and closures are quiet *relative to the voice*.
 
 Nothing here depends on the language, the voice or the recording level.
 """
@@ -43,6 +46,14 @@ ACTIVE_RANGE_DB = 30.0
 #: Time constant of the running band mean once it has seen this long of voice [s].
 MEAN_TIME_S = 3.0
 
+#: Floor added to the mel band power before the log: far below any recorded noise floor
+#: (white noise at -100 dBFS gives about 1e-11 per band), so the recording level cancels.
+LOG_FLOOR = 1e-12
+
+#: Sub-frame level [natural-log power] below which audio is digital silence (or padding): 20 dB
+#: above a sub-frame whose every band sits at the log floor.
+SILENCE_LEVEL = float(np.log(NUM_BANDS * LOG_FLOOR * 100.0))
+
 _FRAME_S = 0.04
 _DB = 10.0 / np.log(10.0)  # natural-log power -> dB
 
@@ -53,8 +64,8 @@ class LiveNormaliser:
 
     Attributes:
         peak: the peak level [natural-log power], None before the first frame.
-        mean: (40,) running band mean of active frames, None before the first active frame.
-        active_frames: active frames seen so far.
+        mean: (40,) running band mean of active sub-frames, None before the first one.
+        active_frames: active 10 ms sub-frames seen so far.
     """
 
     peak: float | None = None
@@ -77,27 +88,34 @@ class LiveNormaliser:
         # Sub-frame level: log of the summed band power.
         top = sub.max(axis=2, keepdims=True)
         level = (top + np.log(np.exp(sub - top).sum(axis=2, keepdims=True)))[..., 0]  # (T, 4)
-        frame_level = level.max(axis=1)
-        frame_mean = sub.mean(axis=1)  # (T, 40)
         active_range = ACTIVE_RANGE_DB / _DB
-        peaks = np.empty(len(data))
-        means = np.empty((len(data), NUM_BANDS))
+        flat_level = level.reshape(-1)
+        flat_sub = sub.reshape(-1, NUM_BANDS)
+        peaks = np.empty(len(flat_level))
+        means = np.empty((len(flat_level), NUM_BANDS))
         peak, mean, count = self.peak, self.mean, self.active_frames
-        slowest = _FRAME_S / MEAN_TIME_S
-        for t in range(len(data)):
-            value = frame_level[t]
-            peak = value if peak is None else max(value, peak - self._fall)
-            if value > peak - active_range:
-                count += 1
-                if mean is None:
-                    mean = frame_mean[t].copy()
-                else:
-                    mean += max(1.0 / count, slowest) * (frame_mean[t] - mean)
-            peaks[t] = peak
-            means[t] = frame_mean[t] if mean is None else mean
+        fall = self._fall / SUBFRAMES
+        slowest = _FRAME_S / SUBFRAMES / MEAN_TIME_S
+        for t in range(len(flat_level)):
+            value = flat_level[t]
+            if value >= SILENCE_LEVEL:  # digital silence and padding adapt nothing
+                peak = value if peak is None else max(value, peak - fall)
+                if value > peak - active_range:
+                    count += 1
+                    if mean is None:
+                        mean = flat_sub[t].copy()
+                    else:
+                        mean += max(1.0 / count, slowest) * (flat_sub[t] - mean)
+            elif peak is not None:
+                peak -= fall
+            peaks[t] = value if peak is None else peak
+            means[t] = flat_sub[t] if mean is None else mean
         self.peak, self.mean, self.active_frames = peak, mean, count
-        bands = sub - means[:, None, :]
-        relative = np.clip((level - peaks[:, None]) / active_range, -2.0, 0.0)
+        peaks = peaks.reshape(len(data), SUBFRAMES)
+        means = means.reshape(len(data), SUBFRAMES, NUM_BANDS)
+        bands = sub - means
+        relative = np.clip((level - peaks) / active_range, -2.0, 0.0)
+        relative[level < SILENCE_LEVEL] = -2.0
         out = np.concatenate([bands, relative[..., None]], axis=2)
         return np.asarray(out.reshape(len(data), FEATURE_DIM), np.float32)
 

@@ -26,7 +26,7 @@ from numpy.typing import NDArray
 
 from ..arkit import NUM_BLENDSHAPES
 from ..errors import SpeechError
-from .acoustic import NUM_BANDS, LiveNormaliser
+from .acoustic import LOG_FLOOR, NUM_BANDS, LiveNormaliser
 from .articulation_net import ArticulationNet, default_net
 from .audio import SPEECH_RATE_HZ
 from .coarticulation import CoarticulationParams, articulate
@@ -127,7 +127,7 @@ class DefaultArticulator:
     def raw_frames(self, blocks: Iterable[NDArray[np.float32]]) -> Iterator[NDArray[np.float64]]:
         """(n, 51) raw coefficient blocks of a recording given as 16 kHz blocks."""
         frames = NetFrames(self.net)
-        for chunk in features_chunked(MelFrontend(NUM_BANDS), blocks):
+        for chunk in features_chunked(MelFrontend(NUM_BANDS, LOG_FLOOR), blocks):
             out = frames.push(chunk)
             if len(out):
                 yield out
@@ -219,7 +219,7 @@ class StreamingArticulator:
         from ..coefficients.smoothing import CausalSmoother
         from .stream.features import feature_stream
 
-        self._features = feature_stream(MelFrontend(NUM_BANDS))
+        self._features = feature_stream(MelFrontend(NUM_BANDS, LOG_FLOOR))
         self._frames = NetFrames(self.net)
         self._smoother = CausalSmoother(NUM_BLENDSHAPES, FEATURE_RATE_HZ)
         self._read = 0

@@ -56,10 +56,13 @@ class MelFrontend(Frontend):
     name: ClassVar[str] = "mel"
     context_s: ClassVar[float] = 0.1
 
-    def __init__(self, n_mels: int = 40) -> None:
+    def __init__(self, n_mels: int = 40, log_floor: float = LOG_FLOOR) -> None:
         if int(n_mels) != n_mels or not 8 <= n_mels <= 128:
             raise SpeechError(f"n_mels must be an integer in 8..128, got {n_mels}")
+        if not (np.isfinite(log_floor) and 0 < log_floor <= 1e-3):
+            raise SpeechError(f"log_floor must lie in (0, 1e-3], got {log_floor}")
         self.n_mels = int(n_mels)
+        self.log_floor = float(log_floor)
         self._bank = mel_filter_bank(self.n_mels).astype(np.float32)
         self._window = np.hanning(WINDOW_SAMPLES).astype(np.float32)
 
@@ -68,7 +71,9 @@ class MelFrontend(Frontend):
         return SUBFRAMES * self.n_mels
 
     def config(self) -> dict[str, Any]:
-        return {"name": self.name, "n_mels": self.n_mels}
+        if self.log_floor == LOG_FLOOR:
+            return {"name": self.name, "n_mels": self.n_mels}
+        return {"name": self.name, "n_mels": self.n_mels, "log_floor": self.log_floor}
 
     def features(self, audio: Audio) -> NDArray[np.float32]:
         samples = self._check(audio)
@@ -84,5 +89,5 @@ class MelFrontend(Frontend):
         )
         windows = np.lib.stride_tricks.sliding_window_view(padded, WINDOW_SAMPLES)[starts]
         spectrum = np.abs(np.fft.rfft(windows * self._window, n=FFT_SIZE, axis=1)) ** 2
-        log_mel = np.log(spectrum.astype(np.float32) @ self._bank.T + LOG_FLOOR)
+        log_mel = np.log(spectrum.astype(np.float32) @ self._bank.T + self.log_floor)
         return np.asarray(log_mel.reshape(frames, self.dim), dtype=np.float32)
