@@ -79,13 +79,36 @@ def test_play_errors(robot: Path, tmp_path: Path, capsys: pytest.CaptureFixture[
     assert "error" in capsys.readouterr().err
 
 
-def test_out_of_range_needs_clip(
-    robot: Path, tmp_path: Path, capsys: pytest.CaptureFixture[str]
+def test_the_value_rule(robot: Path, tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    overshoot = str(clip_file(tmp_path, jaw_peak=1.3))  # a filter's overshoot: clipped, said once
+    assert main(["play", overshoot, "--robot", str(robot)]) == 0
+    err = capsys.readouterr().err
+    assert err.count("clipped 2 value(s) outside [0, 1]; the worst, jawOpen = 1.3 at frame 7") == 1
+    assert main(["play", overshoot, "--robot", str(robot), "--strict"]) == 1
+    assert "jawOpen = 1.114" in capsys.readouterr().err  # the first frame outside [0, 1]
+    beyond = str(clip_file(tmp_path, jaw_peak=1.8))  # beyond the band: refused unless --clip
+    assert main(["play", beyond, "--robot", str(robot)]) == 1
+    assert "jawOpen = 1.54" in capsys.readouterr().err  # the first frame beyond the band
+    assert main(["play", beyond, "--robot", str(robot), "--clip", "--quiet"]) == 0
+    assert main(["play", beyond, "--robot", str(robot), "--clip", "--strict"]) == 2
+    assert "not allowed with argument" in capsys.readouterr().err
+
+
+def test_negative_timestamps_are_refused_before_anything_moves(  # type: ignore[no-untyped-def]
+    robot: Path, tmp_path: Path, capsys
 ) -> None:
-    clip = str(clip_file(tmp_path, jaw_peak=1.3))
-    assert main(["play", clip, "--robot", str(robot)]) == 1
-    assert "jawOpen" in capsys.readouterr().err
-    assert main(["play", clip, "--robot", str(robot), "--clip", "--quiet"]) == 0
+    values = np.zeros((50, 51))
+    values[:, JAW] = 0.5
+    sequence = CoefficientSequence.from_rate(values, 25.0)
+    lines = write_coefficients(tmp_path / "c.csv", sequence).read_text().splitlines()
+    shifted = [lines[0]] + [
+        f"{float(r.split(',')[0]) - 1.0!r}," + r.split(",", 1)[1] for r in lines[1:]
+    ]
+    (tmp_path / "negative.csv").write_text("\n".join(shifted) + "\n")
+    assert main(["play", str(tmp_path / "negative.csv"), "--robot", str(robot)]) == 1
+    err = capsys.readouterr().err
+    assert "time starts at -1" in err and "times are seconds from the start of the take" in err
+    assert "playing" not in err, "nothing moved"
 
 
 def test_audio_without_sound_library(
@@ -289,9 +312,13 @@ def test_live_link_face_from_a_phone_drives_the_robot_live(  # type: ignore[no-u
             values[JAW] = min(0.6, time.monotonic() - start)
             phone.send(values, time.monotonic() - start)
             session.read(1 / 60)
+        values[JAW] = 1.2  # a little beyond [0, 1]: the value rule clips it (overshoot band)
+        phone.send(values, 1.6)
+        session.read(0.2)
         raw.sendto(b"not a live link packet", ("127.0.0.1", port))
-        nan = encode_packet(build_frame(values, 2.0, subject="iPhone")).replace(
-            struct.pack(">f", 0.6), struct.pack(">f", float("nan"))
+        quarter = np.where(np.arange(51) == JAW, 0.25, 0.0)
+        nan = encode_packet(build_frame(quarter, 2.0, subject="iPhone")).replace(
+            struct.pack(">f", 0.25), struct.pack(">f", float("nan"))
         )
         raw.sendto(nan, ("127.0.0.1", port))
         other = build_frame(np.ones(51), 2.0, subject="someone else's phone")
@@ -302,7 +329,9 @@ def test_live_link_face_from_a_phone_drives_the_robot_live(  # type: ignore[no-u
     assert "rejected packet 1: Live Link Face packet version 110" in text
     assert "rejected 2, other subjects 1" in text
     jaw = read_coefficients(out).channel("jawOpen")
-    assert jaw.max() == pytest.approx(0.6, abs=1e-6), "the robot followed the phone"
+    assert "live link: clipped 1 value(s) outside [0, 1]" in text
+    assert np.any(np.isclose(jaw, 0.6)), "the robot followed the phone"
+    assert jaw.max() == 1.0, "1.2 arrived clipped to 1"
     assert jaw[-1] == 0.0, "eased to neutral when the phone went quiet, and at the end"
 
 

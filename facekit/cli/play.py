@@ -10,6 +10,7 @@ from collections.abc import Callable
 from typing import TYPE_CHECKING, Any
 
 from .behaviour_options import add_behaviour_arguments, behaviour_from_args
+from .value_rule import add_value_rule_arguments, value_rule_options
 
 if TYPE_CHECKING:
     from ..runtime.playback import Player
@@ -50,11 +51,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     )
     parser.add_argument("--audio", help="audio file played in sync (needs sounddevice)")
     parser.add_argument("--no-audio", action="store_true", help="ignore --audio")
-    parser.add_argument(
-        "--clip",
-        action="store_true",
-        help="clip coefficients outside [0, 1] instead of refusing the file",
-    )
+    add_value_rule_arguments(parser)
     parser.add_argument(
         "--format",
         default="auto",
@@ -91,8 +88,8 @@ def run(args: argparse.Namespace) -> int:
     from ..atomic import check_output
     from ..errors import ServoIOError, StreamError
     from ..io.backends import create_backend
+    from ..runtime.pipeline import PipelineOptions, prepare_coefficients
     from ..runtime.playback import Player
-    from ..runtime.safety import SafetyGuard
     from ..runtime.signals import StopSignals
     from ..spec import load_spec
 
@@ -140,9 +137,14 @@ def run(args: argparse.Namespace) -> int:
             samples = load_audio(args.audio).samples if args.audio else None
             sequence = behave_sequence(layer, sequence, samples)
         audio = SoundDeviceAudio(args.audio) if args.audio and not args.no_audio else None
+    rule = PipelineOptions(**value_rule_options(args))
+    if live is None:
+        # the one value rule: overshoot clipped with one summary line, beyond it refused
+        sequence, check = prepare_coefficients(spec, sequence, rule, source=args.coefficients)
+        if (summary := check.summary(args.coefficients)) is not None:
+            say(summary)
     backend = create_backend(args.backend, spec, **options)
-    guard = SafetyGuard(spec, coefficient_tolerance=float("inf")) if args.clip else None
-    player = Player(spec, backend, guard=guard, on_event=say)
+    player = Player(spec, backend, on_event=say)
     # SIGTERM (kill, systemd) and SIGHUP (a closed terminal) ease to neutral like Ctrl-C
     with StopSignals() as stop:
         if live is None:
@@ -159,7 +161,7 @@ def run(args: argparse.Namespace) -> int:
                 f"{1e3 * report.max_lateness_s:.1f} ms); backend: {_backend_summary(report)}"
             )
         else:
-            report = _play_live(args, live, spec, player, say)
+            report = _play_live(args, live, spec, player, rule, say)
     if args.backend == "livelink":
         say(f"wrote {options['path']}")
     if report.interrupted:
@@ -186,10 +188,23 @@ def _play_live(
     live: tuple[str, str, int],
     spec: Any,
     player: Player,
+    rule: Any,
     say: Callable[[str], None],
 ) -> Any:
     """Play what an iPhone running Live Link Face sends, until Ctrl-C or ``--seconds``."""
+    from ..coefficients import check_values
     from ..io.livelink_face import LiveLinkFaceReceiver
+
+    clipped = {"values": 0}
+
+    def next_frame(receiver: LiveLinkFaceReceiver) -> Any:
+        values = receiver.next_coefficients()
+        if values is None:
+            return None
+        # the value rule, frame by frame: a value beyond the band ends the session at neutral
+        check = check_values(values, clip=rule.clip, strict=rule.strict, source="live link")
+        clipped["values"] += check.clipped
+        return check.values
 
     _kind, host, port = live
     rate = spec.control_rate_hz
@@ -201,8 +216,10 @@ def _play_live(
             f"{rate:g} Hz; Ctrl-C to stop"
         )
         with _EstopKeys(player, say):
-            report = player.play_stream(receiver.next_coefficients, max_ticks=ticks)
+            report = player.play_stream(lambda: next_frame(receiver), max_ticks=ticks)
         status = receiver.status()
+    if clipped["values"]:
+        say(f"live link: clipped {clipped['values']} value(s) outside [0, 1] (filter overshoot)")
     say(
         f"played {report.frames} ticks in {report.duration_s:.2f} s ({report.idle_ticks} "
         f"without a new frame), late {report.late_ticks}; received {status.received} frames, "
