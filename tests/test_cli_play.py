@@ -357,3 +357,29 @@ def test_live_input_errors(robot: Path, tmp_path: Path, capsys) -> None:  # type
         args = ["play", "--input", f"livelink-udp:127.0.0.1:{port}", "--robot", str(robot)]
         assert main([*args, "--seconds", "1"]) == 1
     assert f"cannot listen for Live Link Face on 127.0.0.1:{port}" in capsys.readouterr().err
+
+
+@pytest.mark.skipif(shutil.which("gcc") is None, reason="gcc is not installed")
+def test_a_lost_port_is_not_reported_as_neutral(  # type: ignore[no-untyped-def]
+    robot: Path, tmp_path: Path, fake_device, capsys
+) -> None:
+    import threading
+    import time
+
+    clip = mouth_open_clip(tmp_path, 25)  # one second, mouth open
+    device = fake_device(tmp_path / "dev")
+    device.start()
+    unplug = threading.Timer(0.9, device.vanish)  # unplugged during the last frames / the ease
+    unplug.start()
+    args = ["play", str(clip), "--robot", str(robot), "--backend", "serial", "--port", device.port]
+    start = time.monotonic()
+    assert main(args) == 0
+    unplug.join()
+    err = capsys.readouterr().err
+    assert time.monotonic() - start > 0.9
+    assert "the robot is at neutral" not in err
+    assert "done, but the port was lost, so neutral is not confirmed" in err
+    # with the board there to the end, the ease is confirmed
+    device.start()
+    assert main([*args, "--quiet"]) == 0
+    assert "not confirmed" not in capsys.readouterr().err

@@ -164,14 +164,24 @@ def run(args: argparse.Namespace) -> int:
             report = _play_live(args, live, spec, player, rule, say)
     if args.backend == "livelink":
         say(f"wrote {options['path']}")
+    # "at neutral" only when the ease reached a board still connected: after a lost port only
+    # the board's own watchdog (a frame-less timeout) can bring the servos back
+    where = (
+        "the robot is at neutral"
+        if report.at_neutral
+        else "the port was lost, so neutral is not confirmed: the board's watchdog eases the "
+        "servos to neutral by itself when frames stop; check the robot"
+    )
     if report.interrupted:
         how = (
             "interrupted"
             if stop.received is None
             else f"stopped by {signal.Signals(stop.received).name}"
         )
-        say(f"{how}: the robot is at neutral")
+        say(f"{how}: {where}")
         return stop.exit_status or 130
+    if not report.at_neutral:
+        say(f"done, but {where}")
     return 0
 
 

@@ -55,6 +55,9 @@ class PlaybackReport(NamedTuple):
         duration_s: wall-clock time from the first frame to the last [s].
         interrupted: True if Ctrl-C (KeyboardInterrupt) ended the playback.
         backend: the backend's status at the end.
+        at_neutral: every frame of the final ease to neutral reached a backend that is still
+            connected (False when the port was lost then: only the board's own watchdog can
+            bring the servos to neutral).
     """
 
     frames: int
@@ -65,6 +68,7 @@ class PlaybackReport(NamedTuple):
     duration_s: float
     interrupted: bool
     backend: BackendStatus
+    at_neutral: bool = True
 
 
 class AudioOutput(Protocol):
@@ -154,6 +158,7 @@ class Player:
         self.pulse_map = PulseMap.from_spec(spec)
         self._estop_request: bool | None = None
         self._lock = threading.Lock()
+        self._at_neutral = True
 
     # ------------------------------------------------------------------ e-stop
 
@@ -292,7 +297,7 @@ class Player:
             self._event(f"{counters['skipped']} frame(s) skipped to stay in time")
         return PlaybackReport(
             counters["frames"], counters["skipped"], counters["late"], worst, 0,
-            end - start, interrupted, self.backend.status(),
+            end - start, interrupted, self.backend.status(), self._at_neutral,
         )  # fmt: skip
 
     def play_stream(
@@ -358,15 +363,24 @@ class Player:
         finally:
             self._finish(start, ticks * self.tick_s)
         return PlaybackReport(
-            ticks, 0, late, worst, idle, end - start, interrupted, self.backend.status()
-        )
+            ticks, 0, late, worst, idle, end - start, interrupted, self.backend.status(),
+            self._at_neutral,
+        )  # fmt: skip
 
     def _finish(self, start: float, play_s: float) -> None:
-        """Neutral on every exit; a second Ctrl-C skips the ease but still sends neutral."""
+        """Neutral on every exit; a second Ctrl-C skips the ease but still sends neutral.
+
+        Records in ``_at_neutral`` whether the ease to neutral reached a connected backend.
+        """
+        self._at_neutral = False
         try:
+            before = self.backend.status().frames_dropped
             try:
                 self._to_neutral(start, play_s)
             except KeyboardInterrupt:
                 self._send(play_s, self.guard.neutral())
+            after = self.backend.status()
+            # conservative: every frame of the ease arrived, and the port is still there
+            self._at_neutral = after.connected and after.frames_dropped == before
         finally:
             self.backend.close()
