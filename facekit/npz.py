@@ -17,7 +17,7 @@ import zipfile
 import zlib
 from collections.abc import Mapping
 from pathlib import Path
-from typing import NamedTuple
+from typing import Any, NamedTuple
 
 import numpy as np
 from numpy.typing import NDArray
@@ -59,7 +59,7 @@ def read_npz(
     error: type[FacekitError],
     *,
     what: str = "npz",
-) -> dict[str, NDArray[np.generic]]:
+) -> dict[str, NDArray[Any]]:
     """The arrays of an ``.npz`` file, each checked against its rule (others are ignored).
 
     Args:
@@ -76,7 +76,7 @@ def read_npz(
             required array is missing, or an array has the wrong kind or dimensions.
     """
     source = Path(path)
-    arrays: dict[str, NDArray[np.generic]] = {}
+    arrays: dict[str, NDArray[Any]] = {}
     try:
         with open(source, "rb") as stream:
             magic = stream.read(4)

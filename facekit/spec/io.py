@@ -21,6 +21,7 @@ import yaml
 from ..arkit import REGIONS, VERTEX_REGIONS, region_of
 from ..atomic import atomic_path
 from ..errors import OutputError, SpecError
+from ..npz import ArrayRule, read_npz
 from ..tolerances import CONTROL_RATE_HZ
 from ..yaml_fields import YamlFields, read_yaml
 from .actuators import Actuator, Coupling
@@ -41,6 +42,19 @@ NPZ_ARRAYS: dict[str, str] = {
     "blendshape_commands": "float64",
     "weights": "float64",
     "vertex_regions": "str",
+}
+
+#: What each array of robot.npz must be on load (kind and rank), checked before any conversion:
+#: an integer ``neutral`` (a 1000x scale), text or complex values, float ``faces`` are refused.
+NPZ_RULES: dict[str, ArrayRule] = {
+    "neutral": ArrayRule("f", 2),
+    "faces": ArrayRule("iu", 2),
+    "blendshape_names": ArrayRule("U", 1),
+    "blendshapes": ArrayRule("f", 3),
+    "target_blendshapes": ArrayRule("f", 3),
+    "blendshape_commands": ArrayRule("f", 2),
+    "weights": ArrayRule("f", 2),
+    "vertex_regions": ArrayRule("U", 1),
 }
 
 T = TypeVar("T")
@@ -363,16 +377,7 @@ def load_spec(directory: str | os.PathLike[str]) -> RobotSpec:
             **{k: fields.number(v, f"servo_model.{k}") for k, v in servo_data.items()}
         ),
     )
-    try:
-        with np.load(npz_path, allow_pickle=False) as archive:
-            missing = [k for k in NPZ_ARRAYS if k not in archive.files]
-            if missing:
-                raise SpecError(
-                    f"{npz_path}: missing arrays {missing}; a spec npz holds {list(NPZ_ARRAYS)}"
-                )
-            arrays = {k: archive[k] for k in NPZ_ARRAYS}
-    except (OSError, ValueError) as error:
-        raise SpecError(f"{npz_path}: not a readable npz archive: {error}") from error
+    arrays = read_npz(npz_path, NPZ_RULES, SpecError, what="spec npz")
     if "counts" in top:
         counts = fields.mapping(
             top["counts"], "counts", (), ("vertices", "blendshapes", "control_points", "actuators")
