@@ -1,39 +1,21 @@
 """``facekit demo [--out DIR]``: the whole story on the embedded defaults, offline.
 
-Designs a robot for facekit's own default face, animates the shipped example utterance with the
-default speech model, adds the behaviour layer (blinks, glances, head motion, and an emotion
-change 40 % into the clip unless ``--emotion``/``--emotion-timeline`` say otherwise; ``--behaviour
-none`` leaves the speech as it is), drives the simulated robot (IK and servo dynamics) and writes a report
-folder: the spec, the motion-space validation (table, JSON, violin plots), tracking in
-simulation (JSON, violin plot), the coefficient timeline over the waveform, the actuator
-traces, a rendered MP4 with the audio and static viewer pages. Nothing is downloaded.
+Parses the options into :class:`facekit.demo.DemoOptions` and runs :func:`facekit.demo.run_demo`
+(design, speech, the behaviour layer, simulation, plots, video, viewer pages).
 """
 
 from __future__ import annotations
 
 import argparse
 import sys
-import time
 from pathlib import Path
 
-from .behaviour_options import add_behaviour_arguments, behaviour_from_args
+from ..demo import EXAMPLE_AUDIO
+from .behaviour_options import add_behaviour_arguments
 
 HELP = "run the whole story offline on the embedded defaults"
 
-#: The coefficients the demo plots when the behaviour layer is on: speech, emotion, blinks,
-#: glances, brows.
-BEHAVIOUR_CHANNELS: tuple[str, ...] = (
-    "jawOpen", "mouthFunnel", "mouthSmileLeft", "eyeBlinkLeft", "eyeLookOutLeft",
-    "eyeLookInLeft", "eyeLookUpLeft", "browInnerUp",
-)  # fmt: skip
-
-#: Without --emotion or --emotion-timeline the demo changes emotion this far into the clip ...
-EMOTION_CHANGE_AT = 0.4
-#: ... to this one.
-EMOTION_CHANGE = ("happy", 0.7, 0.6)  # emotion, intensity, ramp [s]
-
-#: The example utterance shipped as package data (a copy of ``examples/speech_hello.wav``).
-EXAMPLE_AUDIO = Path(__file__).resolve().parents[1] / "data" / "speech_hello.wav"
+__all__ = ["EXAMPLE_AUDIO", "HELP", "add_arguments", "run"]
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
@@ -54,141 +36,36 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     add_behaviour_arguments(parser)
 
 
-class _Steps:
-    """Prints each step with its wall time."""
-
-    def __init__(self) -> None:
-        self.started = time.perf_counter()
-        self._last = self.started
-
-    def done(self, message: str) -> None:
-        now = time.perf_counter()
-        print(f"[{now - self.started:6.1f} s] {message} ({now - self._last:.1f} s)", flush=True)
-        self._last = now
-
-
 def run(args: argparse.Namespace) -> int:
-    """Run every step and print where the report is."""
-    from ..atomic import atomic_write, check_output
-    from ..behaviour import EmotionEvent, EmotionTimeline
-    from ..behaviour.sequence import behave_sequence
-    from ..coefficients import write_coefficients
-    from ..design.optimise import DesignOptions, design_robot
-    from ..errors import OutputError
-    from ..rig import load_default_face
-    from ..runtime.pipeline import PipelineOptions, simulate_sequence
-    from ..runtime.tracking import tracking_from_results
-    from ..spec import save_spec
-    from ..speech.audio import audio_info, load_audio
-    from ..speech.inference import animate_file
-    from ..viz.design_report import PAPER_MEDIANS_MM
-    from ..viz.playback import playback_from_result
-    from ..viz.plots import actuator_trace_plot, coefficient_timeline_plot, region_violin_plot
-    from ..viz.render import render_video
-    from ..viz.viewer import FaceViewer
+    """Run the demo and print where the report is."""
+    from dataclasses import replace
 
-    out: Path = args.out
-    audio = audio_info(args.audio or EXAMPLE_AUDIO).path
-    if out.exists() and not out.is_dir():
-        raise OutputError(f"--out {out} exists and is not a folder")
-    check_output(out / "speech.csv", [audio], what="report")  # before the design starts
-    try:
-        out.mkdir(parents=True, exist_ok=True)
-    except OSError as error:
-        raise OutputError(f"--out {out}: cannot create the folder ({error.strerror})") from None
-    steps = _Steps()
+    from ..behaviour import EmotionConfig, behaviour_preset, load_emotion_timeline, parse_emotion
+    from ..demo import DemoOptions, run_demo
+    from ..errors import BehaviourError
 
-    rig = load_default_face()
-    options = DesignOptions()
-    if args.quick:
-        # The draft's rounds: about 9 s for the default face instead of 20 on an idle 2-core
-        # machine (several times both on a loaded one).
-        options = DesignOptions.draft()
-        print(
-            "design: fewer optimiser rounds than the standard optimiser (the draft's: "
-            f"pose_rounds {options.pose_rounds}, command_rounds {options.command_rounds}, "
-            f"gauss_newton_steps {options.gauss_newton_steps}); "
-            "'facekit design meshes/default_face' runs the standard one",
-            flush=True,
-        )
-    result = design_robot(rig, options, name="default_face")
-    spec, report = result.spec, result.report
-    robot = out / "robot"
-    save_spec(spec, robot, extra_files={"report.json": report.write_json})
-    with atomic_write(out / "motion_space.txt") as stream:
-        stream.write(report.table() + "\n")
-    region_violin_plot(
-        report.errors_by_region(), out / "motion_space_mm.png", "RMS error per blendshape [mm]",
-        f"{spec.name}: motion-space error (simulation)", PAPER_MEDIANS_MM,
-    )  # fmt: skip
-    region_violin_plot(
-        report.errors_by_region(relative=True), out / "motion_space_relative.png",
-        "relative error per blendshape [-]", f"{spec.name}: motion-space relative error",
-    )  # fmt: skip
-    steps.done(
-        f"designed {len(spec.control_points)} control points, {len(spec.actuators)} actuators"
-    )
-    print(report.table(), flush=True)
-
-    sequence = animate_file(audio)
-    waveform = load_audio(audio)
-    emotion, intensity, ramp = EMOTION_CHANGE
-    change = EmotionTimeline(
-        (EmotionEvent(EMOTION_CHANGE_AT * sequence.duration_s, emotion, intensity, ramp),)
-    )
-    layer = behaviour_from_args(args, spec, default_timeline=change)
-    title = f"{audio.name}: default speech model"
-    if layer is not None:
-        sequence = behave_sequence(layer, sequence, waveform.samples)
-        title += f" + behaviour (seed {layer.config.seed})"
-    write_coefficients(out / "speech.csv", sequence)
-    coefficient_timeline_plot(
-        sequence, out / "coefficients.png", waveform=(waveform.samples, waveform.rate_hz),
-        names=BEHAVIOUR_CHANNELS if layer is not None else None, title=title,
-    )  # fmt: skip
-    behaviour = (
-        "" if layer is None else f", {layer.blink_count} blinks, {layer.saccade_count} gaze moves"
-    )
-    steps.done(
-        f"animated {audio.name}: {sequence.num_frames} frames at {sequence.rate_hz:g} Hz{behaviour}"
+    if args.seed < 0:
+        raise BehaviourError(f"--seed must be an integer >= 0, got {args.seed}")
+    config = behaviour_preset(args.behaviour, seed=args.seed)
+    if not config.active and (args.emotion or args.emotion_timeline):  # the emotion alone
+        config = replace(config, emotion=EmotionConfig())
+    options = DemoOptions(
+        out=args.out,
+        quick=args.quick,
+        audio=args.audio,
+        progress=not args.quiet,
+        behaviour=config if config.active else None,
+        emotion=parse_emotion(args.emotion) if args.emotion else None,
+        timeline=load_emotion_timeline(args.emotion_timeline) if args.emotion_timeline else None,
     )
 
-    # IK and the simulator run once; the playback, the traces, the video and the tracking
-    # report all read this one result
-    simulated = simulate_sequence(spec, sequence, PipelineOptions(dynamics=True), source=audio.name)
-    for note in simulated.notes(audio.name):
-        print(f"note: {note}", flush=True)
-    playback = playback_from_result(spec, simulated)
-    tracking = tracking_from_results(spec, {audio.stem: simulated})
-    tracking.to_json(out / "tracking.json")
-    tracking.plot_violin(out / "tracking_violin.png")
-    actuator_trace_plot(
-        playback.time, playback.commands, spec, out / "actuators.png",
-        servo_commands=playback.servo_commands,
-    )  # fmt: skip
-    median = {r: s.median_mm for r, s in tracking.regions.items() if r != "static"}
-    steps.done(
-        "simulated the robot (IK + servo dynamics); tracking median [mm]: "
-        + ", ".join(f"{r} {m:.2f}" for r, m in median.items())
-    )
+    def say(line: str) -> None:
+        print(line, flush=True)
 
-    render = render_video(
-        spec, sequence, out / "speech.mp4", audio=audio, side_by_side=True,
-        progress=not args.quiet, playback=playback,
-    )  # fmt: skip
-    steps.done(f"rendered {render.frames} frames {render.width}x{render.height} with audio")
-
-    viewer = FaceViewer(spec)
-    viewer.show_control_points()
-    viewer.save_html(out / "design.html")
-    viewer.attach_audio(audio)
-    viewer.animate(sequence, playback=playback)
-    viewer.save_html(out / "viewer.html")
-    steps.done("wrote the static viewer pages")
-
-    files = sorted(p.relative_to(out).as_posix() for p in out.rglob("*") if p.is_file())
+    report = run_demo(options, say)
+    out = report.out
     print(f"demo report in {out.resolve()}:")
-    for name in files:
+    for name in report.files:
         print(f"  {name}")
     print(f"open {out / 'viewer.html'} (playback, press play on the audio) or {out / 'speech.mp4'}")
     return 0
