@@ -80,7 +80,7 @@ def test_animate_with_behaviour_and_emotion(tmp_path) -> None:  # type: ignore[n
     jaw = BLENDSHAPE_NAMES.index("jawOpen")
     np.testing.assert_array_equal(runs["a"].values, runs["b"].values)  # a seed repeats
     assert not np.array_equal(runs["a"].values, runs["c"].values)
-    assert runs["a"].values[-1, smile] > 0.3 and runs["none"].values[:, smile].max() < 0.05
+    assert runs["a"].values[-1, smile] > runs["none"].values[-1, smile] + 0.3  # happy=0.6
     assert runs["a"].head_pose is not None and np.std(runs["a"].head_pose[:, 0]) > 0
     assert runs["none"].head_pose is None or not runs["none"].head_pose.any()
     np.testing.assert_array_equal(

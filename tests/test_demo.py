@@ -21,6 +21,6 @@ def test_refusals_come_before_any_work(tmp_path) -> None:  # type: ignore[no-unt
     (tmp_path / "file").write_text("x")
     with pytest.raises(OutputError, match="is not a folder"):
         run_demo(DemoOptions(out=tmp_path / "file"), said.append)
-    with pytest.raises(FacekitError, match="no.wav does not exist"):
+    with pytest.raises(FacekitError, match=r"no\.wav does not exist"):
         run_demo(DemoOptions(out=tmp_path / "out", audio=tmp_path / "no.wav"), said.append)
     assert not (tmp_path / "out").exists() and said == []
