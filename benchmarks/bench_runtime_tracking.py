@@ -24,6 +24,7 @@ from reference import SHARED_DATA
 from facekit.coefficients import read_coefficients
 from facekit.runtime import validate_tracking
 from facekit.spec import load_spec
+from facekit.viz.plots import tracking_violin_plot
 
 SPEECH = SHARED_DATA / "speech"
 
@@ -58,7 +59,7 @@ def main() -> int:
     print(f"worst region median: {worst[0]:.3f} mm ({worst[1]}; target <= 1.5 mm)")
     args.out.mkdir(parents=True, exist_ok=True)
     report.to_json(args.out / "tracking.json")
-    report.plot_violin(args.out / "tracking.png")
+    tracking_violin_plot(report, args.out / "tracking.png")
     print(f"wrote {args.out / 'tracking.json'} and {args.out / 'tracking.png'}")
     return 0
 

@@ -109,7 +109,12 @@ def run_demo(options: DemoOptions, say: Callable[[str], None] = print) -> DemoRe
     from .speech.inference import animate_file
     from .viz.design_report import PAPER_MEDIANS_MM
     from .viz.playback import playback_from_result
-    from .viz.plots import actuator_trace_plot, coefficient_timeline_plot, region_violin_plot
+    from .viz.plots import (
+        actuator_trace_plot,
+        coefficient_timeline_plot,
+        region_violin_plot,
+        tracking_violin_plot,
+    )
     from .viz.render import render_video
     from .viz.viewer import FaceViewer
 
@@ -192,7 +197,7 @@ def run_demo(options: DemoOptions, say: Callable[[str], None] = print) -> DemoRe
     playback = playback_from_result(spec, simulated)
     tracking = tracking_from_results(spec, {audio.stem: simulated})
     tracking.to_json(out / "tracking.json")
-    tracking.plot_violin(out / "tracking_violin.png")
+    tracking_violin_plot(tracking, out / "tracking_violin.png")
     actuator_trace_plot(
         playback.time, playback.commands, spec, out / "actuators.png",
         servo_commands=playback.servo_commands,

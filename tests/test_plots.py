@@ -13,6 +13,7 @@ from facekit.viz.plots import (
     actuator_trace_plot,
     coefficient_timeline_plot,
     region_violin_plot,
+    tracking_violin_plot,
 )
 
 
@@ -111,5 +112,5 @@ def test_tracking_report_violin_uses_region_plot(tmp_path, tiny_spec):
     values = np.zeros((30, 51))
     values[:, 17] = np.linspace(0, 1, 30)  # jawOpen
     report = validate_tracking(tiny_spec, values)
-    image = _image(report.plot_violin(tmp_path / "tracking.png"))
+    image = _image(tracking_violin_plot(report, tmp_path / "tracking.png"))
     assert image.std() > 10

@@ -12,6 +12,7 @@ from facekit.arkit import BLENDSHAPE_NAMES
 from facekit.coefficients import CoefficientSequence, read_coefficients
 from facekit.errors import RuntimeLayerError, SafetyError
 from facekit.runtime import validate_tracking
+from facekit.viz.plots import tracking_violin_plot
 
 
 def _sequence(spec, frames: int, rate: float) -> CoefficientSequence:  # type: ignore[no-untyped-def]
@@ -37,7 +38,7 @@ def test_report_statistics_and_outputs(tiny_spec, tmp_path: Path) -> None:
     assert summary["regions"]["jaw"]["median_mm"] == pytest.approx(report.regions["jaw"].median_mm)
     assert summary["sequences"] == {"a": 50, "b": 45} and summary["dynamics"] is True
     assert summary["servo_model"]["seconds_per_60deg"] == tiny_spec.servo_model.seconds_per_60deg
-    png = report.plot_violin(tmp_path / "tracking.png")
+    png = tracking_violin_plot(report, tmp_path / "tracking.png")
     assert png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
 
 

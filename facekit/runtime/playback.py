@@ -30,12 +30,12 @@ from numpy.typing import NDArray
 
 from ..coefficients import CoefficientSequence, to_rate
 from ..errors import RuntimeLayerError, SpeechError
-from ..io.backends import BackendStatus, ServoBackend, ServoFrame
 from ..spec.model import RobotSpec
 from ..spec.pulses import PulseMap
 from ..tolerances import BOUND_SLACK, WHOLE_NUMBER_SLACK
 from .ik import IKSolver, build_ik
 from .safety import SafetyGuard
+from .servo_io import BackendStatus, ServoBackend, ServoFrame
 
 FloatArray = NDArray[np.float64]
 

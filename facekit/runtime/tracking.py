@@ -4,7 +4,8 @@ Each sequence goes through the one offline pipeline
 (:func:`facekit.runtime.pipeline.simulate_sequence`, the same as ``facekit simulate`` and the
 viewer; servo dynamics on by default); per frame and per vertex region the error is the mean distance [mm] between the decoder's
 reference skin (what the robot should show) and the simulated skin. The report gives each
-region's median, mean and 95th percentile over all frames, as JSON and as a violin plot.
+region's median, mean and 95th percentile over all frames, as JSON (its violin plot is
+:func:`facekit.viz.plots.tracking_violin_plot`: the runtime draws nothing).
 """
 
 from __future__ import annotations
@@ -88,18 +89,6 @@ class TrackingReport:
         except OSError as error:
             raise OutputError(f"{destination}: cannot be written ({error.strerror})") from None
         return destination
-
-    def plot_violin(self, path: str | os.PathLike[str], title: str | None = None) -> Path:
-        """Violin plot of the per-frame errors per region (Fig. 7 style) as PNG."""
-        from ..viz.plots import region_violin_plot
-
-        names = [n for n in self.regions if n != "static"] or list(self.regions)
-        return region_violin_plot(
-            {n: self.errors_mm[n] for n in names},
-            path,
-            "tracking error [mm]",
-            title or f"{self.robot}: {'servo dynamics' if self.dynamics else 'ideal servos'}",
-        )
 
 
 def _named_sequences(

@@ -18,6 +18,7 @@ from ..tolerances import NONZERO_FLOOR, PLOT_SPREAD_RELATIVE
 
 if TYPE_CHECKING:
     from ..coefficients import CoefficientSequence
+    from ..runtime.tracking import TrackingReport
     from ..spec.model import RobotSpec
 
 
@@ -107,6 +108,25 @@ def region_violin_plot(
 
 #: Channels drawn by :func:`coefficient_timeline_plot` when none are named: the most active.
 TIMELINE_CHANNELS = 8
+
+
+def tracking_violin_plot(
+    report: TrackingReport, path: str | os.PathLike[str], title: str | None = None
+) -> Path:
+    """Violin plot of a tracking report's per-frame errors per region (Fig. 7 style) as PNG.
+
+    Args:
+        report: :func:`facekit.runtime.tracking.validate_tracking`'s report.
+        path: PNG to write.
+        title: figure title; default: the robot and whether servo dynamics were on.
+    """
+    names = [n for n in report.regions if n != "static"] or list(report.regions)
+    return region_violin_plot(
+        {n: report.errors_mm[n] for n in names},
+        path,
+        "tracking error [mm]",
+        title or f"{report.robot}: {'servo dynamics' if report.dynamics else 'ideal servos'}",
+    )
 
 
 def _agg_pyplot() -> Any:

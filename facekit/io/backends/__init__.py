@@ -11,8 +11,9 @@ commands, the pulses they map to and the coefficients they came from) and is cho
   replacing the destination only when complete, and optionally the Live Link Face app's own
   UDP packets (:mod:`facekit.io.livelink_face`) to a twin in Unreal.
 
-:mod:`.protocol` is the interface (:class:`ServoBackend`, :class:`ServoFrame`,
-:class:`BackendStatus`), :mod:`.base` the shared bookkeeping: whatever a caller passes, a
+:mod:`facekit.runtime.servo_io` is the interface the runtime drives (:class:`ServoBackend`,
+:class:`ServoFrame`, :class:`BackendStatus`; re-exported here), :mod:`.base` the shared
+bookkeeping: whatever a caller passes, a
 backend never emits a pulse outside the actuator's limits
 (:meth:`facekit.spec.pulses.PulseMap.to_wire`); it clamps, counts the clamp and reports it.
 """
@@ -24,10 +25,10 @@ from collections.abc import Callable
 from typing import Any
 
 from ...errors import ServoIOError, require_choice
+from ...runtime.servo_io import BackendStatus, ServoBackend, ServoFrame
 from ...spec.model import RobotSpec
 from .base import MAX_KEPT_ERRORS, BaseBackend
 from .livelink import LiveLinkBackend, parse_host_port
-from .protocol import BackendStatus, ServoBackend, ServoFrame
 from .serial import SerialBackend
 from .sim import SimBackend, Stepper, dynamic_simulator
 

@@ -14,9 +14,9 @@ from typing import Self
 import numpy as np
 from numpy.typing import NDArray
 
+from ...runtime.servo_io import BackendStatus, ServoFrame
 from ...spec.model import RobotSpec
 from ...spec.pulses import PulseMap
-from .protocol import BackendStatus, ServoFrame
 
 #: How many reported problems a backend keeps for :meth:`BaseBackend.status`.
 MAX_KEPT_ERRORS = 20

@@ -29,10 +29,10 @@ from ...arkit import BLENDSHAPE_NAMES
 from ...atomic import atomic_write
 from ...coefficients.livelink_csv import LIVELINK_HEADER, livelink_row
 from ...errors import ServoIOError, StreamError
+from ...runtime.servo_io import ServoFrame
 from ...spec.model import RobotSpec
 from ..livelink_face import LiveLinkFaceSender, parse_address
 from .base import BaseBackend
-from .protocol import ServoFrame
 
 FloatArray = NDArray[np.float64]
 

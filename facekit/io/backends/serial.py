@@ -23,6 +23,7 @@ from collections.abc import Callable, Mapping
 from typing import Protocol
 
 from ...errors import ServoIOError
+from ...runtime.servo_io import BackendStatus, ServoFrame
 from ...spec.model import RobotSpec
 from ..protocol import (
     LIMIT_RECORD_SIZE,
@@ -45,7 +46,6 @@ from ..protocol import (
     set_pulses_payload,
 )
 from .base import BaseBackend
-from .protocol import BackendStatus, ServoFrame
 
 #: Default serial speed [baud] (the sketch's).
 BAUD_RATE = 115200

@@ -8,9 +8,9 @@ from typing import Protocol
 import numpy as np
 from numpy.typing import NDArray
 
+from ...runtime.servo_io import ServoFrame
 from ...spec.model import RobotSpec
 from .base import BaseBackend
-from .protocol import ServoFrame
 
 FloatArray = NDArray[np.float64]
 

@@ -1,10 +1,10 @@
-"""The interface every servo backend implements, and what flows through it.
+"""The interface the runtime drives servos through, and what flows through it.
 
-The runtime hands a backend one :class:`ServoFrame` per control tick and reads its health as a
-:class:`BackendStatus`; :class:`ServoBackend` is the structural interface (any object with
-these methods is a backend, :class:`facekit.io.backends.base.BaseBackend` is the shared
-implementation). This module imports nothing of facekit beyond the wire protocol's status
-record, so whoever drives a backend depends on the interface only.
+The runtime (:class:`facekit.runtime.playback.Player`) hands a backend one :class:`ServoFrame`
+per control tick and reads its health as a :class:`BackendStatus`; :class:`ServoBackend` is
+the structural interface. The runtime owns it and :mod:`facekit.io.backends` implements it
+(:class:`facekit.io.backends.base.BaseBackend` is the shared implementation), so the runtime
+never imports io. This module imports nothing of facekit.
 """
 
 from __future__ import annotations
@@ -13,8 +13,6 @@ from typing import NamedTuple, Protocol, runtime_checkable
 
 import numpy as np
 from numpy.typing import NDArray
-
-from ..protocol import DeviceStatus
 
 FloatArray = NDArray[np.float64]
 
@@ -38,6 +36,23 @@ class ServoFrame(NamedTuple):
     head_pose: FloatArray | None = None
 
 
+class DeviceReport(Protocol):
+    """What a device's own status record tells the host (the serial backend's is
+    :class:`facekit.io.protocol.DeviceStatus`)."""
+
+    @property
+    def clamped(self) -> int:
+        """Pulse values the device had to clamp to its limits (0 when the host is right)."""
+
+    @property
+    def estopped(self) -> bool:
+        """The e-stop is latched on the device."""
+
+    @property
+    def watchdog_tripped(self) -> bool:
+        """The device stopped hearing from the host and eased to neutral."""
+
+
 class BackendStatus(NamedTuple):
     """A backend's health.
 
@@ -49,7 +64,8 @@ class BackendStatus(NamedTuple):
         clamped: pulse values the backend had to clamp to the limits (0 when the guard works).
         reconnects: successful reconnections after a lost connection.
         errors: the most recent problems reported, oldest first.
-        device: the serial device's last STATUS, or None.
+        device: the device's last own status report (the serial backend's
+            :class:`facekit.io.protocol.DeviceStatus`), or None.
     """
 
     backend: str
@@ -59,7 +75,7 @@ class BackendStatus(NamedTuple):
     clamped: int
     reconnects: int
     errors: tuple[str, ...]
-    device: DeviceStatus | None = None
+    device: DeviceReport | None = None
 
 
 @runtime_checkable
