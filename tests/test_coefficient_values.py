@@ -68,3 +68,22 @@ def test_one_frame_and_bad_shapes() -> None:
         check_values(np.zeros((3, 50)))
     with pytest.raises(RuntimeLayerError, match="not both"):
         check_values(one, clip=True, strict=True)
+
+
+def test_clip_tally_gives_one_summary_of_a_stream_checked_frame_by_frame() -> None:
+    from facekit.coefficients import ClipTally
+
+    values = np.full((6, 51), 0.5)
+    values[1, 17], values[4, 3], values[5, 17] = 1.2, -0.07, 1.05
+    tally = ClipTally()
+    assert tally.summary() is None
+    for k, row in enumerate(values):
+        tally.add(check_values(row, first_frame=k))
+    whole = check_values(values)
+    assert tally.clipped == whole.clipped == 3
+    assert tally.summary("stream") == whole.summary("stream")
+    assert whole.summary("stream") == (
+        "stream: clipped 3 value(s) outside [0, 1]; the worst, jawOpen = 1.2 at frame 1"
+    )
+    with pytest.raises(SafetyError, match="at frame 9 "):
+        check_values(np.where(np.arange(51) == 2, 2.0, 0.5), first_frame=9)

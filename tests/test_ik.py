@@ -242,8 +242,8 @@ def test_bad_input_is_refused_before_solving(tiny_spec) -> None:
     frame[0] = np.nan
     with pytest.raises(SafetyError, match="eyeBlinkLeft"):
         ik.solve(frame)
-    frame[0] = 1.5
-    with pytest.raises(SafetyError, match="not in"):
+    frame[0] = 1.5  # beyond the overshoot band: refused (the one value rule)
+    with pytest.raises(SafetyError, match=r"eyeBlinkLeft = 1.5 at frame 1 .*outside \[-0.1, 1.4\]"):
         ik.solve_batch(np.vstack([np.zeros(51), frame]))
     assert ik.statistics.frames == 0 and np.all(ik.previous == 0.0)
     with pytest.raises(RuntimeLayerError, match="51"):

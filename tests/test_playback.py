@@ -48,6 +48,7 @@ class TimedBackend(SimBackend):
         self.hooks = hooks or {}
         self.opened = self.closed = 0
         self.engaged: list[bool] = []
+        self.sent: list[ServoFrame] = []
 
     def open(self) -> None:
         self.opened += 1
@@ -60,6 +61,7 @@ class TimedBackend(SimBackend):
 
     def send(self, frame: ServoFrame) -> None:
         super().send(frame)
+        self.sent.append(frame)
         self.wall.append(self.clock())
         hook = self.hooks.get(len(self.wall))
         if hook is not None:
@@ -289,14 +291,76 @@ def test_plays_shared_clip_with_clipping(tiny_spec, speech_dir: Path) -> None:  
     from facekit.runtime.safety import SafetyGuard
 
     sequence = read_coefficients(speech_dir / "song_1.openroboexp.txt")
+    assert sequence.values.max() > 1.0  # the paper model overshoots [0, 1] ...
     clock = FakeClock()
     backend = TimedBackend(tiny_spec, clock)
-    with pytest.raises(SafetyError, match=r"is not in \[0, 1\]"):  # the paper model overshoots
-        make_player(tiny_spec, clock, backend).play(sequence)
-    guard = SafetyGuard(tiny_spec, coefficient_tolerance=float("inf"))
-    report = make_player(tiny_spec, clock, backend, guard=guard, settle_s=0.0).play(sequence)
+    events: list[str] = []
+    player = make_player(tiny_spec, clock, backend, settle_s=0.0, on_event=events.append)
+    report = player.play(sequence)  # ... inside the filter band: clipped, said once
+    assert report.frames == sequence.num_frames and report.clipped > 0
+    assert sum("clipped" in e for e in events) == 1
+    assert_safe(tiny_spec, backend)
+    scaled = CoefficientSequence(sequence.time, sequence.values * 100.0, sequence.rate_hz)
+    with pytest.raises(SafetyError, match="outside"):  # another scale: refused ...
+        make_player(tiny_spec, clock, backend).play(scaled)
+    guard = SafetyGuard(tiny_spec, clip=True)  # ... unless clip
+    report = make_player(tiny_spec, clock, backend, guard=guard, settle_s=0.0).play(scaled)
     assert report.frames == sequence.num_frames
     assert_safe(tiny_spec, backend)
+
+
+def test_stream_follows_the_file_value_rule(tiny_spec) -> None:  # type: ignore[no-untyped-def]
+    """A streamed overshoot inside the band is clipped (one summary at the end), as a file's
+    is; beyond the band or NaN it is refused (after neutral), unless clip (NaN: always)."""
+    from facekit.coefficients import check_values
+    from facekit.runtime.safety import SafetyGuard
+
+    values = speech_like(20).values.copy()
+    values[5, JAW], values[9, SMILE], values[12, JAW] = 1.2, -0.05, 1.34  # filter overshoot
+    clock = FakeClock()
+    events: list[str] = []
+    streamed = TimedBackend(tiny_spec, clock)
+    frames = iter(values)
+    report = make_player(
+        tiny_spec, clock, streamed, settle_s=0.0, on_event=events.append
+    ).play_stream(lambda: next(frames))
+    assert report.frames == 20 and report.clipped == 3
+    assert [e for e in events if "clipped" in e] == [
+        "stream: clipped 3 value(s) outside [0, 1]; the worst, jawOpen = 1.34 at frame 12"
+    ]
+    assert_safe(tiny_spec, streamed)
+    played = TimedBackend(tiny_spec, clock)  # the file path plays the same commands
+    player = make_player(tiny_spec, clock, played, settle_s=0.0)
+    player.play(CoefficientSequence.from_rate(values, 25.0))
+    np.testing.assert_array_equal(streamed.commands[:21], played.commands[:21])
+    # frame 12 (after one settle tick) went out clipped by the one rule
+    np.testing.assert_array_equal(check_values(values).values[12], streamed.sent[13].coefficients)
+
+    for bad, pattern in ((1.5, r"jawOpen = 1.5 at frame 4 .*outside \[-0.1, 1.4\]"),
+                         (np.nan, r"jawOpen = nan at frame 4 .*not finite")):  # fmt: skip
+        wild = values.copy()
+        wild[4, JAW] = bad
+        backend = TimedBackend(tiny_spec, clock)
+        source = iter(wild)
+        with pytest.raises(SafetyError, match=pattern):
+            make_player(tiny_spec, clock, backend, settle_s=0.0).play_stream(source.__next__)
+        np.testing.assert_array_equal(backend.commands[-1], 0.0)  # back at neutral
+        assert_safe(tiny_spec, backend)
+    wild[4, JAW] = 1.5
+    frames = iter(wild)
+    backend = TimedBackend(tiny_spec, clock)
+    guard = SafetyGuard(tiny_spec, clip=True)
+    report = make_player(tiny_spec, clock, backend, guard=guard, settle_s=0.0).play_stream(
+        lambda: next(frames)
+    )
+    assert report.frames == 20 and report.clipped == 4
+    assert_safe(tiny_spec, backend)
+    wild[4, JAW] = np.nan
+    frames = iter(wild)
+    with pytest.raises(SafetyError, match="not finite"):  # NaN: refused even with clip
+        make_player(tiny_spec, clock, backend, guard=guard, settle_s=0.0).play_stream(
+            lambda: next(frames)
+        )
 
 
 @pytest.mark.skipif(shutil.which("gcc") is None, reason="gcc is not installed")

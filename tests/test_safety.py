@@ -2,14 +2,12 @@
 
 from __future__ import annotations
 
-import math
-
 import numpy as np
 import pytest
 
 from facekit.arkit import BLENDSHAPE_NAMES
 from facekit.errors import RuntimeLayerError, SafetyError
-from facekit.runtime import SafetyGuard, check_coefficients
+from facekit.runtime import SafetyGuard
 from facekit.spec.transmissions import Transmissions
 
 
@@ -33,22 +31,29 @@ def _assert_safe(spec, outputs, previous) -> None:  # type: ignore[no-untyped-de
         previous = out
 
 
-def test_check_coefficients_clips_tiny_excursions_and_refuses_the_rest() -> None:
+def test_guard_applies_the_one_value_rule(tiny_spec) -> None:
+    guard = SafetyGuard(tiny_spec)
     values = np.full(len(BLENDSHAPE_NAMES), 0.5)
-    values[3], values[4] = -0.005, 1.004
-    clipped = check_coefficients(values)
-    assert clipped[3] == 0.0 and clipped[4] == 1.0 and clipped[0] == 0.5
-    for bad, message in ((np.nan, "nan"), (np.inf, "inf"), (1.2, "1.2"), (-0.3, "-0.3")):
+    values[3], values[4], values[5] = -0.005, 1.004, 1.3  # rounding and filter overshoot
+    check = guard.check(values)
+    assert check.values[3] == 0.0 and check.values[4] == 1.0 and check.values[5] == 1.0
+    assert check.clipped == 3 and check.worst == 1.3
+    np.testing.assert_array_equal(guard.check_coefficients(values), check.values)
+    for bad, message in ((np.nan, "nan"), (np.inf, "inf"), (1.5, "1.5"), (-0.3, "-0.3")):
         frames = np.full((3, len(BLENDSHAPE_NAMES)), 0.5)
         frames[2, 17] = bad
-        with pytest.raises(SafetyError, match=rf"{BLENDSHAPE_NAMES[17]} = {message}.*frame 2"):
-            check_coefficients(frames)
-    overshoot = np.full(len(BLENDSHAPE_NAMES), 1.3)
-    assert np.all(check_coefficients(overshoot, tolerance=math.inf) == 1.0)
-    with pytest.raises(SafetyError, match="eyeBlinkLeft = nan"):  # NaN is refused even then
-        check_coefficients(np.full(len(BLENDSHAPE_NAMES), np.nan), tolerance=math.inf)
+        with pytest.raises(SafetyError, match=rf"{BLENDSHAPE_NAMES[17]} = {message} at frame 7"):
+            guard.check(frames, first_frame=5)
+    overshoot = np.full(len(BLENDSHAPE_NAMES), 3.0)
+    assert np.all(SafetyGuard(tiny_spec, clip=True).check_coefficients(overshoot) == 1.0)
+    with pytest.raises(SafetyError, match="not finite"):
+        SafetyGuard(tiny_spec, clip=True).check(np.full(len(BLENDSHAPE_NAMES), np.nan))
+    with pytest.raises(SafetyError, match="strict"):
+        SafetyGuard(tiny_spec, strict=True).check(values)
     with pytest.raises(RuntimeLayerError, match="51"):
-        check_coefficients(np.zeros(52))
+        guard.check(np.zeros(52))
+    with pytest.raises(RuntimeLayerError, match="must be numbers"):
+        guard.check(["a"] * 51)  # type: ignore[arg-type]
 
 
 def test_random_and_adversarial_commands_never_leave_the_limits(tiny_spec) -> None:
@@ -135,9 +140,5 @@ def test_constructor_errors(tiny_spec) -> None:
     for kwargs in ({"watchdog_s": 0.0}, {"ease_s": -1.0}, {"watchdog_s": float("nan")}):
         with pytest.raises(SafetyError, match="seconds"):
             SafetyGuard(tiny_spec, **kwargs)
-    with pytest.raises(SafetyError, match="tolerance"):
-        SafetyGuard(tiny_spec, coefficient_tolerance=-1.0)
-    assert (
-        SafetyGuard(tiny_spec, coefficient_tolerance=0.5).check_coefficients(np.full(51, 1.4)).max()
-        == 1.0
-    )
+    with pytest.raises(RuntimeLayerError, match="clip or strict"):
+        SafetyGuard(tiny_spec, clip=True, strict=True)

@@ -144,7 +144,9 @@ def run(args: argparse.Namespace) -> int:
         if (summary := check.summary(args.coefficients)) is not None:
             say(summary)
     backend = create_backend(args.backend, spec, **options)
-    player = Player(spec, backend, on_event=say)
+    # live frames meet the same rule in the player's guard (one summary when the stream ends)
+    guard = SafetyGuard(spec, clip=rule.clip, strict=rule.strict)
+    player = Player(spec, backend, guard=guard, on_event=say)
     # SIGTERM (kill, systemd) and SIGHUP (a closed terminal) ease to neutral like Ctrl-C
     with StopSignals() as stop:
         if live is None:
@@ -161,7 +163,7 @@ def run(args: argparse.Namespace) -> int:
                 f"{1e3 * report.max_lateness_s:.1f} ms); backend: {_backend_summary(report)}"
             )
         else:
-            report = _play_live(args, live, spec, player, rule, say)
+            report = _play_live(args, live, spec, player, say)
     if args.backend == "livelink":
         say(f"wrote {options['path']}")
     # "at neutral" only when the ease reached a board still connected: after a lost port only
@@ -198,23 +200,10 @@ def _play_live(
     live: tuple[str, str, int],
     spec: Any,
     player: Player,
-    rule: Any,
     say: Callable[[str], None],
 ) -> Any:
     """Play what an iPhone running Live Link Face sends, until Ctrl-C or ``--seconds``."""
-    from ..coefficients import check_values
     from ..io.livelink_face import LiveLinkFaceReceiver
-
-    clipped = {"values": 0}
-
-    def next_frame(receiver: LiveLinkFaceReceiver) -> Any:
-        values = receiver.next_coefficients()
-        if values is None:
-            return None
-        # the value rule, frame by frame: a value beyond the band ends the session at neutral
-        check = check_values(values, clip=rule.clip, strict=rule.strict, source="live link")
-        clipped["values"] += check.clipped
-        return check.values
 
     _kind, host, port = live
     rate = spec.control_rate_hz
@@ -226,10 +215,12 @@ def _play_live(
             f"{rate:g} Hz; Ctrl-C to stop"
         )
         with _EstopKeys(player, say):
-            report = player.play_stream(lambda: next_frame(receiver), max_ticks=ticks)
+            # the value rule frame by frame in the player's guard: a value beyond the band
+            # ends the session at neutral; clipped overshoot is said once at the end
+            report = player.play_stream(
+                receiver.next_coefficients, max_ticks=ticks, source="live link"
+            )
         status = receiver.status()
-    if clipped["values"]:
-        say(f"live link: clipped {clipped['values']} value(s) outside [0, 1] (filter overshoot)")
     say(
         f"played {report.frames} ticks in {report.duration_s:.2f} s ({report.idle_ticks} "
         f"without a new frame), late {report.late_ticks}; received {status.received} frames, "

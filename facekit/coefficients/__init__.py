@@ -25,7 +25,7 @@ from .sequence import (
     nominal_rate,
 )
 from .smoothing import CausalSmoother, smooth_offline
-from .values import ValueCheck, check_values
+from .values import ClipTally, ValueCheck, check_values
 
 __all__ = [
     "EYE_POSE_NAMES",
@@ -36,6 +36,7 @@ __all__ = [
     "READ_FORMATS",
     "WRITE_FORMATS",
     "CausalSmoother",
+    "ClipTally",
     "CoefficientSequence",
     "ValueCheck",
     "check_values",

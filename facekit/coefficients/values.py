@@ -11,6 +11,10 @@ So, for every command (simulate, play, view, render, animate) and every library 
   (``--clip``) clips them too;
 * ``strict`` (``--strict``) refuses any value outside [0, 1] (beyond float rounding,
   :data:`facekit.tolerances.COEFFICIENT_ROUNDING`).
+
+A live stream follows the same rule frame by frame (:class:`facekit.runtime.safety.SafetyGuard`
+checks each frame with :func:`check_values`; :class:`ClipTally` gives its one summary line
+when the stream ends).
 """
 
 from __future__ import annotations
@@ -46,19 +50,52 @@ class ValueCheck(NamedTuple):
 
     def summary(self, source: str = "coefficients") -> str | None:
         """The one line to print about what was clipped, or None when nothing was."""
-        if not self.clipped:
-            return None
-        return (
-            f"{source}: clipped {self.clipped} value(s) outside [0, 1]; the worst, "
-            f"{self.worst_channel} = {self.worst:.4g} at frame {self.worst_frame}"
-        )
+        return _summary_line(source, self.clipped, self.worst, self.worst_frame, self.worst_channel)
 
 
-def _refusal(table: FloatArray, bad: NDArray[np.bool_], rule: str, source: str) -> SafetyError:
+def _summary_line(source: str, clipped: int, worst: float, frame: int, channel: str) -> str | None:
+    if not clipped:
+        return None
+    return (
+        f"{source}: clipped {clipped} value(s) outside [0, 1]; the worst, "
+        f"{channel} = {worst:.4g} at frame {frame}"
+    )
+
+
+class ClipTally:
+    """What the checks of a stream clipped, frame after frame, for ONE summary at its end.
+
+    A live stream is checked frame by frame (:func:`check_values` with ``first_frame`` = the
+    frame's index); :meth:`add` each result and print :meth:`summary` once when the stream
+    ends, as an offline input prints its :meth:`ValueCheck.summary` once.
+    """
+
+    def __init__(self) -> None:
+        self.clipped = 0
+        self._worst: tuple[float, float, int, str] = (0.0, 0.0, -1, "")
+
+    def add(self, check: ValueCheck) -> None:
+        """Count one check's clipped values; keep the worst so far."""
+        if not check.clipped:
+            return
+        self.clipped += check.clipped
+        excess = max(-check.worst, check.worst - 1.0)
+        if excess > self._worst[0]:
+            self._worst = (excess, check.worst, check.worst_frame, check.worst_channel)
+
+    def summary(self, source: str = "stream") -> str | None:
+        """The one line about everything clipped so far, or None when nothing was."""
+        _, worst, frame, channel = self._worst
+        return _summary_line(source, self.clipped, worst, frame, channel)
+
+
+def _refusal(
+    table: FloatArray, bad: NDArray[np.bool_], rule: str, source: str, first_frame: int
+) -> SafetyError:
     frame, channel = (int(i) for i in np.argwhere(bad)[0])
     return SafetyError(
         f"{source}: {BLENDSHAPE_NAMES[channel]} = {float(table[frame, channel])!r} at frame "
-        f"{frame} ({int(bad.sum())} value(s) in all) {rule}"
+        f"{first_frame + frame} ({int(bad.sum())} value(s) in all) {rule}"
     )
 
 
@@ -68,6 +105,7 @@ def check_values(
     clip: bool = False,
     strict: bool = False,
     source: str = "coefficients",
+    first_frame: int = 0,
 ) -> ValueCheck:
     """Apply the coefficient value rule (see the module docstring).
 
@@ -76,6 +114,8 @@ def check_values(
         clip: clip every finite value to [0, 1], also beyond the overshoot band (``--clip``).
         strict: refuse any value outside [0, 1] (``--strict``); excludes ``clip``.
         source: what the values came from (a file name), for messages.
+        first_frame: the index of the first row in its sequence, for messages and
+            ``worst_frame`` (a stream checked frame by frame passes each frame's index).
 
     Returns:
         The clipped values (same shape) and what was clipped.
@@ -87,7 +127,10 @@ def check_values(
     """
     if clip and strict:
         raise RuntimeLayerError("choose clip or strict, not both")
-    array = np.asarray(values, dtype=np.float64)
+    try:
+        array = np.asarray(values, dtype=np.float64)
+    except (TypeError, ValueError) as error:
+        raise RuntimeLayerError(f"{source} must be numbers: {error}") from None
     if array.ndim not in (1, 2) or array.shape[-1] != NUM_BLENDSHAPES:
         raise RuntimeLayerError(
             f"{source} must be (51,) or (T, 51) in BLENDSHAPE_NAMES order, got shape {array.shape}"
@@ -96,13 +139,17 @@ def check_values(
     finite = np.isfinite(table)
     if not np.all(finite):
         raise _refusal(
-            table, ~finite, "is not finite; coefficients must be numbers in [0, 1]", source
+            table,
+            ~finite,
+            "is not finite; coefficients must be numbers in [0, 1]",
+            source,
+            first_frame,
         )
     low, high = COEFFICIENT_OVERSHOOT_BAND
     if strict:
         outside = (table < -COEFFICIENT_ROUNDING) | (table > 1.0 + COEFFICIENT_ROUNDING)
         if np.any(outside):
-            raise _refusal(table, outside, "is outside [0, 1] (strict)", source)
+            raise _refusal(table, outside, "is outside [0, 1] (strict)", source, first_frame)
     elif not clip:
         beyond = (table < low) | (table > high)
         if np.any(beyond):
@@ -113,6 +160,7 @@ def check_values(
                 "range [0, 1]; is the file on another scale? (--clip / clip=True clips it "
                 "anyway)",
                 source,
+                first_frame,
             )
     excess = np.maximum(-table, table - 1.0)
     clipped = excess > COEFFICIENT_ROUNDING
@@ -125,9 +173,9 @@ def check_values(
         np.clip(array, 0.0, 1.0),
         count,
         float(table[frame, channel]),
-        frame,
+        first_frame + frame,
         BLENDSHAPE_NAMES[channel],
     )
 
 
-__all__ = ["ValueCheck", "check_values"]
+__all__ = ["ClipTally", "ValueCheck", "check_values"]

@@ -3,7 +3,7 @@
 * :class:`RobotDecoder` (:mod:`.decoder`): coefficients -> the skin the robot should show.
 * :func:`build_ik` / :class:`IKSolver` (:mod:`.ik`): skin targets or coefficients -> commands.
 * :class:`Simulator` (:mod:`.simulator`): commands -> servo positions -> poses -> skin.
-* :class:`SafetyGuard`, :func:`check_coefficients` (:mod:`.safety`): limits, slew, watchdog.
+* :class:`SafetyGuard` (:mod:`.safety`): the value rule, limits, slew, watchdog.
 * :func:`validate_tracking` (:mod:`.tracking`): the paper's Fig. 7 in simulation.
 
 Names are imported on first use, so ``import facekit.runtime`` stays cheap.
@@ -17,7 +17,7 @@ from typing import TYPE_CHECKING, Any
 if TYPE_CHECKING:
     from .decoder import RobotDecoder
     from .ik import IK_SOLVERS, IKSolver, IKStatistics, build_ik
-    from .safety import COEFFICIENT_TOLERANCE, SafetyGuard, check_coefficients
+    from .safety import SafetyGuard
     from .simulator import SimState, Simulator
     from .skin_model import SkinModel
     from .tracking import TrackingReport, validate_tracking
@@ -28,9 +28,7 @@ _EXPORTS: dict[str, str] = {
     "IKSolver": "ik",
     "IKStatistics": "ik",
     "build_ik": "ik",
-    "COEFFICIENT_TOLERANCE": "safety",
     "SafetyGuard": "safety",
-    "check_coefficients": "safety",
     "SimState": "simulator",
     "Simulator": "simulator",
     "SkinModel": "skin_model",
@@ -39,7 +37,6 @@ _EXPORTS: dict[str, str] = {
 }
 
 __all__ = [
-    "COEFFICIENT_TOLERANCE",
     "IK_SOLVERS",
     "IKSolver",
     "IKStatistics",
@@ -50,7 +47,6 @@ __all__ = [
     "SkinModel",
     "TrackingReport",
     "build_ik",
-    "check_coefficients",
     "validate_tracking",
 ]
 

@@ -39,6 +39,7 @@ from numpy.typing import NDArray
 
 from ..arkit import VERTEX_REGIONS
 from ..boxqp import build_box_qp
+from ..coefficients.values import check_values
 from ..errors import RuntimeLayerError, require_choice
 from ..kinematics import skew
 from ..spec.model import RobotSpec
@@ -46,7 +47,6 @@ from ..spec.transmissions import Transmissions
 from ..threads import one_blas_thread
 from ..tolerances import BOUND_SLACK, COMMAND_SLACK, RELATIVE_COST_SLACK, RELATIVE_RANK_TOLERANCE
 from .decoder import coefficient_columns
-from .safety import COEFFICIENT_TOLERANCE, check_coefficients
 from .skin_model import SkinModel, remainder_gradient, rotation_terms
 
 FloatArray = NDArray[np.float64]
@@ -303,7 +303,8 @@ class IKSolver:
     # ------------------------------------------------------------------ objective terms
 
     def _coefficient_terms(self, coefficients: FloatArray) -> _Terms:
-        values = check_coefficients(np.atleast_2d(coefficients), tolerance=COEFFICIENT_TOLERANCE)
+        # the one value rule (a caller that checked already passes values in [0, 1])
+        values = check_values(np.atleast_2d(coefficients), source="IK coefficients").values
         c = values[:, self.problem.columns]
         face = self.problem.face
         reference = np.clip(

@@ -2,8 +2,10 @@
 
 One control tick every ``1 / spec.control_rate_hz`` seconds of wall-clock time:
 
-1. :meth:`SafetyGuard.check_coefficients` refuses NaN or out-of-range coefficients (for a
-   file: every frame, before anything moves);
+1. :meth:`SafetyGuard.check` applies the one coefficient value rule
+   (:func:`facekit.coefficients.check_values`; for a file: every frame, before anything
+   moves; for a stream: each frame as it comes, with one summary of what was clipped at the
+   end, :class:`facekit.coefficients.ClipTally`);
 2. :meth:`IKSolver.solve` turns them into actuator commands;
 3. :meth:`SafetyGuard.filter` clamps and slew-limits them (:meth:`SafetyGuard.idle` when a
    stream has no new frame: the watchdog holds, then eases to neutral);
@@ -28,7 +30,7 @@ from typing import NamedTuple, Protocol
 import numpy as np
 from numpy.typing import NDArray
 
-from ..coefficients import CoefficientSequence, to_rate
+from ..coefficients import ClipTally, CoefficientSequence, to_rate
 from ..errors import RuntimeLayerError, SpeechError
 from ..spec.model import RobotSpec
 from ..spec.pulses import PulseMap
@@ -58,6 +60,8 @@ class PlaybackReport(NamedTuple):
         at_neutral: every frame of the final ease to neutral reached a backend that is still
             connected (False when the port was lost then: only the board's own watchdog can
             bring the servos to neutral).
+        clipped: coefficient values outside [0, 1] the value rule clipped (filter overshoot;
+            told once through ``on_event``).
     """
 
     frames: int
@@ -69,6 +73,7 @@ class PlaybackReport(NamedTuple):
     interrupted: bool
     backend: BackendStatus
     at_neutral: bool = True
+    clipped: int = 0
 
 
 class AudioOutput(Protocol):
@@ -244,10 +249,15 @@ class Player:
         shown at ``sequence.time[0]`` seconds after the audio starts).
 
         Raises:
-            SafetyError: a coefficient is NaN or out of range (checked before anything moves).
+            SafetyError: a coefficient is refused by the value rule (:meth:`SafetyGuard.check`;
+                checked before anything moves).
         """
         frames = to_rate(sequence, self.spec.control_rate_hz)  # the one resampling rule
-        values = self.guard.check_coefficients(frames.values)
+        check = self.guard.check(frames.values, source="playback")  # the one value rule
+        values = check.values
+        summary = check.summary("playback")
+        if summary is not None:
+            self._event(summary)
         head = frames.head_pose
         times = frames.time
         self.ik.reset()
@@ -297,7 +307,7 @@ class Player:
             self._event(f"{counters['skipped']} frame(s) skipped to stay in time")
         return PlaybackReport(
             counters["frames"], counters["skipped"], counters["late"], worst, 0,
-            end - start, interrupted, self.backend.status(), self._at_neutral,
+            end - start, interrupted, self.backend.status(), self._at_neutral, check.clipped,
         )  # fmt: skip
 
     def play_stream(
@@ -306,6 +316,7 @@ class Player:
         *,
         stop: Callable[[], bool] | None = None,
         max_ticks: int | None = None,
+        source: str = "stream",
     ) -> PlaybackReport:
         """Play frames as they come (speech in real time, a network source).
 
@@ -318,11 +329,18 @@ class Player:
                 StopIteration ends the stream.
             stop: called once per tick; True ends the stream.
             max_ticks: end after this many ticks.
+            source: what the frames come from, for the value rule's messages.
+
+        Frames follow the same value rule as files (:meth:`SafetyGuard.check`): overshoot
+        within the band is clipped and summarised once when the stream ends (``on_event``,
+        :attr:`PlaybackReport.clipped`); a NaN, or a value beyond the band without the guard's
+        ``clip``, ends the stream.
 
         Raises:
-            SafetyError: a frame is NaN or out of range (after easing back to neutral).
+            SafetyError: a frame refused by the value rule (after easing back to neutral).
         """
         self.ik.reset()
+        tally = ClipTally()
         ticks = idle = late = 0
         worst = 0.0
         interrupted = False
@@ -348,7 +366,9 @@ class Player:
                     head = None
                     if isinstance(incoming, tuple):
                         incoming, head = incoming
-                    values = self.guard.check_coefficients(np.asarray(incoming, dtype=np.float64))
+                    check = self.guard.check(incoming, source=source, first_frame=ticks)
+                    tally.add(check)
+                    values = check.values
                     commands = self.guard.filter(self.ik.solve(values, head), now)
                     if self.guard.estopped:  # what is shown is what the robot does
                         self._send(ticks * self.tick_s, commands)
@@ -362,9 +382,12 @@ class Player:
             self._event("interrupted: easing to neutral")
         finally:
             self._finish(start, ticks * self.tick_s)
+            summary = tally.summary(source)
+            if summary is not None:
+                self._event(summary)
         return PlaybackReport(
             ticks, 0, late, worst, idle, end - start, interrupted, self.backend.status(),
-            self._at_neutral,
+            self._at_neutral, tally.clipped,
         )  # fmt: skip
 
     def _finish(self, start: float, play_s: float) -> None:

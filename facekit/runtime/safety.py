@@ -2,8 +2,11 @@
 
 Two gates:
 
-* :func:`check_coefficients` refuses NaN, infinite or out-of-range coefficients before IK
-  (ARKit coefficients live in [0, 1]; excursions within a small tolerance are clipped).
+* :meth:`SafetyGuard.check` applies the one coefficient value rule before IK
+  (:func:`facekit.coefficients.check_values`, the same for files and live streams: NaN or
+  infinite values refused; filter overshoot within
+  :data:`facekit.tolerances.COEFFICIENT_OVERSHOOT_BAND` clipped to [0, 1]; beyond it refused
+  unless ``clip``; with ``strict`` anything outside [0, 1] refused).
 * :class:`SafetyGuard` sits between IK and the servos. Every command it returns is inside
   every actuator's calibrated command limits (so inside its pulse limits) and within one tick
   of servo travel of the previous one; when frames stop coming it holds, then eases to
@@ -19,50 +22,12 @@ import math
 import numpy as np
 from numpy.typing import NDArray
 
-from ..arkit import BLENDSHAPE_NAMES
-from ..errors import SafetyError
+from ..coefficients.values import ValueCheck, check_values
+from ..errors import RuntimeLayerError, SafetyError
 from ..spec.model import RobotSpec
 from ..spec.transmissions import Transmissions
-from .decoder import as_coefficients
 
 FloatArray = NDArray[np.float64]
-
-#: Coefficients this far outside [0, 1] are clipped silently; further out they are refused.
-COEFFICIENT_TOLERANCE = 0.01
-
-
-def check_coefficients(
-    coefficients: FloatArray, *, tolerance: float = COEFFICIENT_TOLERANCE
-) -> FloatArray:
-    """Validate coefficients before IK and clip tiny excursions.
-
-    Args:
-        coefficients: (51,) or (T, 51) in :data:`facekit.arkit.BLENDSHAPE_NAMES` order.
-        tolerance: how far outside [0, 1] a value may lie and still be clipped; ``math.inf``
-            clips every finite value (an explicit user choice, e.g. ``--clip``).
-
-    Returns:
-        The coefficients clipped to [0, 1], same shape.
-
-    Raises:
-        SafetyError: a value is NaN or infinite, or lies more than ``tolerance`` outside
-            [0, 1]; the message names the first such frame and channel.
-        RuntimeLayerError: the array does not have 51 channels.
-    """
-    values = as_coefficients(coefficients)
-    table = np.atleast_2d(values)
-    finite = np.isfinite(table)
-    bad = ~finite | (np.where(finite, table, 0.0) < -tolerance) | (table > 1.0 + tolerance)
-    if np.any(bad):
-        frame, channel = (int(i) for i in np.argwhere(bad)[0])
-        where = f"frame {frame}, " if values.ndim == 2 else ""
-        raise SafetyError(
-            f"coefficient {BLENDSHAPE_NAMES[channel]} = {float(table[frame, channel])!r} ({where}"
-            f"{int(bad.sum())} value(s) in all) is not in [0, 1] (tolerance {tolerance}); "
-            "coefficients must be finite ARKit weights in [0, 1] (to accept a model's overshoot, "
-            "clip them explicitly, e.g. facekit simulate --clip)"
-        )
-    return np.clip(values, 0.0, 1.0)
 
 
 def _check_time(now_s: float) -> float:
@@ -79,10 +44,13 @@ class SafetyGuard:
         spec: the robot (its command limits, servo speed and control rate).
         watchdog_s: after this long without :meth:`filter` [s], :meth:`idle` eases to neutral.
         ease_s: duration of that ease [s].
-        coefficient_tolerance: see :func:`check_coefficients`.
+        clip: clip every finite coefficient to [0, 1], also beyond the overshoot band (the
+            value rule's ``clip``, ``--clip``).
+        strict: refuse any coefficient outside [0, 1] (the value rule's ``strict``).
 
     Raises:
         SafetyError: a duration is not a finite positive number.
+        RuntimeLayerError: both ``clip`` and ``strict``.
     """
 
     def __init__(
@@ -91,17 +59,19 @@ class SafetyGuard:
         *,
         watchdog_s: float = 0.2,
         ease_s: float = 1.0,
-        coefficient_tolerance: float = COEFFICIENT_TOLERANCE,
+        clip: bool = False,
+        strict: bool = False,
     ) -> None:
         for name, value in (("watchdog_s", watchdog_s), ("ease_s", ease_s)):
             if not (math.isfinite(value) and value > 0.0):
                 raise SafetyError(f"{name} must be a finite number of seconds > 0, got {value!r}")
-        if not (coefficient_tolerance >= 0.0):
-            raise SafetyError(f"coefficient_tolerance must be >= 0, got {coefficient_tolerance!r}")
+        if clip and strict:
+            raise RuntimeLayerError("choose clip or strict, not both")
         self.spec = spec
         self.watchdog_s = float(watchdog_s)
         self.ease_s = float(ease_s)
-        self.coefficient_tolerance = float(coefficient_tolerance)
+        self.clip = bool(clip)
+        self.strict = bool(strict)
         self._transmissions = Transmissions.from_spec(spec)
         self._last = self.neutral()
         self._last_frame_s: float | None = None
@@ -133,9 +103,37 @@ class SafetyGuard:
         """(A,) neutral commands (zeros: every actuator's neutral pulse)."""
         return np.zeros(self.num_actuators)
 
+    def check(
+        self, coefficients: FloatArray, *, source: str = "coefficients", first_frame: int = 0
+    ) -> ValueCheck:
+        """The one value rule (:func:`facekit.coefficients.check_values`) with this guard's
+        ``clip`` / ``strict``.
+
+        Args:
+            coefficients: (51,) or (T, 51) in :data:`facekit.arkit.BLENDSHAPE_NAMES` order.
+            source: what they came from, for messages.
+            first_frame: index of their first frame in the take or stream, for messages.
+
+        Returns:
+            The values clipped to [0, 1] and what was clipped (summarise it once per take or
+            stream: :meth:`ValueCheck.summary`, :class:`facekit.coefficients.ClipTally`).
+
+        Raises:
+            SafetyError: NaN or infinite; beyond the overshoot band without ``clip``; outside
+                [0, 1] with ``strict`` (the message names the frame and channel).
+            RuntimeLayerError: not 51 channels.
+        """
+        return check_values(
+            coefficients,
+            clip=self.clip,
+            strict=self.strict,
+            source=source,
+            first_frame=first_frame,
+        )
+
     def check_coefficients(self, coefficients: FloatArray) -> FloatArray:
-        """:func:`check_coefficients` with this guard's tolerance."""
-        return check_coefficients(coefficients, tolerance=self.coefficient_tolerance)
+        """:meth:`check`'s values: (51,) or (T, 51) clipped to [0, 1]."""
+        return self.check(coefficients).values
 
     def _emit(self, target: FloatArray) -> FloatArray:
         low, high = self._transmissions.rate_bounds(self._last)
