@@ -90,6 +90,7 @@ def run(args: argparse.Namespace) -> int:
     from ..io.backends import create_backend
     from ..runtime.pipeline import PipelineOptions, prepare_coefficients
     from ..runtime.playback import Player
+    from ..runtime.safety import SafetyGuard
     from ..runtime.signals import StopSignals
     from ..spec import load_spec
 
