@@ -111,10 +111,8 @@ class LiveNormaliser:
             peaks[t] = value if peak is None else peak
             means[t] = flat_sub[t] if mean is None else mean
         self.peak, self.mean, self.active_frames = peak, mean, count
-        peaks = peaks.reshape(len(data), SUBFRAMES)
-        means = means.reshape(len(data), SUBFRAMES, NUM_BANDS)
-        bands = sub - means
-        relative = np.clip((level - peaks) / active_range, -2.0, 0.0)
+        bands = sub - means.reshape(len(data), SUBFRAMES, NUM_BANDS)
+        relative = np.clip((level - peaks.reshape(len(data), SUBFRAMES)) / active_range, -2.0, 0.0)
         relative[level < SILENCE_LEVEL] = -2.0
         out = np.concatenate([bands, relative[..., None]], axis=2)
         return np.asarray(out.reshape(len(data), FEATURE_DIM), np.float32)
