@@ -83,8 +83,8 @@ def test_filter_overshoot_is_clipped_with_one_line_unless_strict(
         assert data["commands"].shape == (30, 4)
     assert main(["simulate", str(robot), str(source), "-o", str(out), "--strict"]) == 1
     assert "strict" in capsys.readouterr().err
-    with pytest.raises(SystemExit, match="2"):
-        main(["simulate", str(robot), str(source), "-o", str(out), "--strict", "--clip"])
+    assert main(["simulate", str(robot), str(source), "-o", str(out), "--strict", "--clip"]) == 2
+    assert "not allowed with argument" in capsys.readouterr().err
 
 
 def test_errors_are_reported_without_output(robot: Path, tmp_path: Path, capsys) -> None:
