@@ -23,7 +23,7 @@ from facekit.coefficients.smoothing import smooth_offline
 from facekit.rig.loading import load_rig
 from facekit.speech.audio import iter_audio_blocks, load_audio
 from facekit.speech.coarticulation import articulate
-from facekit.speech.default_model import DefaultArticulator
+from facekit.speech.default_model import PhoneArticulator
 from facekit.speech.evaluation import best_lag_correlation, mouth_opening
 
 TUNED_ON = "jobs_speech_1"
@@ -45,10 +45,10 @@ def main() -> int:
     if speech is None:
         return 0
     rig = load_rig(args.data / "flame-arkit")
-    model = DefaultArticulator()
+    model = PhoneArticulator()
     clips = sorted(p.stem.split(".")[0] for p in speech.glob("*.openroboexp.txt"))
     print(
-        f"default model vs the paper's model (mouth opening, best lag within +-200 ms); tuned on {TUNED_ON}"
+        f"previous default (pocketsphinx phones; bench_speech_default.py measures the default) vs the paper's model (mouth opening, best lag within +-200 ms); tuned on {TUNED_ON}"
     )
     print(
         f"{'clip':16s} {'default r':>9s} {'lag ms':>7s} {'energy r':>9s} {'lag ms':>7s} {'x RT':>6s}"
