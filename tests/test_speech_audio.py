@@ -108,3 +108,55 @@ def test_recording_shorter_than_one_frame_is_refused(tmp_path: Path, samples: in
     # One frame's worth is the shortest recording accepted.
     soundfile.write(path, np.full(640, 0.1, np.float32), 16000)
     assert len(load_audio(path).samples) == 640
+
+
+# --- properties (hypothesis): any damaged WAV is audio or a SpeechError ---------------------
+
+from hypothesis import HealthCheck, given, settings  # noqa: E402
+from hypothesis import strategies as st  # noqa: E402
+
+from facekit.errors import FacekitError  # noqa: E402
+
+
+@settings(max_examples=80, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(
+    st.sampled_from([8000, 16000, 44100]),
+    st.integers(0, 10**6),
+    st.binary(min_size=1, max_size=8),
+    st.sampled_from(["cut", "patch", "header"]),
+)
+def test_a_damaged_wav_loads_or_is_a_speech_error(
+    rate: int, position: int, patch: bytes, how: str
+) -> None:
+    import tempfile
+
+    with tempfile.TemporaryDirectory() as folder:
+        path = Path(folder) / "a.wav"
+        soundfile.write(path, _tone(rate, 0.2), rate)
+        data = bytearray(path.read_bytes())
+        position %= 44 if how == "header" else len(data)
+        if how == "cut":
+            data = data[:position]
+        else:
+            data[position : position + len(patch)] = patch
+        path.write_bytes(bytes(data))
+        try:
+            audio = load_audio(path)
+        except FacekitError as error:
+            assert isinstance(error, SpeechError), error
+        else:
+            assert audio.samples.dtype == np.float32 and np.all(np.isfinite(audio.samples))
+
+
+@settings(max_examples=60, deadline=None)
+@given(st.binary(max_size=200))
+def test_any_bytes_as_audio_are_audio_or_a_speech_error(data: bytes) -> None:
+    import tempfile
+
+    with tempfile.TemporaryDirectory() as folder:
+        path = Path(folder) / "a.wav"
+        path.write_bytes(data)
+        try:
+            load_audio(path)
+        except FacekitError as error:
+            assert isinstance(error, SpeechError), error

@@ -120,3 +120,59 @@ def test_a_run_folder_means_its_best_checkpoint(tmp_path: Path) -> None:
         load_checkpoint(tmp_path / "empty")
     with pytest.raises(SpeechError, match=r"model checkpoint .*nothing\.pt does not exist"):
         load_checkpoint(tmp_path / "nothing.pt")
+
+
+# --- properties (hypothesis): any damage is a checkpoint or a SpeechError ------------------
+
+from hypothesis import HealthCheck, given, settings  # noqa: E402
+from hypothesis import strategies as st  # noqa: E402
+
+from facekit.errors import FacekitError  # noqa: E402
+
+_PROPERTY_VALUES = st.none() | st.booleans() | st.integers(-(10**20), 10**20) | st.floats() | st.text(max_size=12) | st.lists(st.integers(-3, 3), max_size=4)  # fmt: skip
+
+
+@settings(max_examples=40, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(st.integers(0, 10**7), st.binary(min_size=1, max_size=8), st.booleans())
+def test_a_damaged_checkpoint_file_loads_or_is_a_speech_error(
+    position: int, patch: bytes, cut: bool
+) -> None:
+    import tempfile
+
+    with tempfile.TemporaryDirectory() as folder:
+        path = Path(folder) / "model.pt"
+        torch.save(_data(), path)
+        data = bytearray(path.read_bytes())
+        position %= len(data)
+        if cut:
+            data = data[:position]
+        else:
+            data[position : position + len(patch)] = patch
+        path.write_bytes(bytes(data))
+        try:
+            load_checkpoint(path)
+        except FacekitError as error:
+            assert isinstance(error, SpeechError), error
+            assert "weights_only=False" not in str(error), "torch's unsafe advice not passed on"
+
+
+@settings(max_examples=60, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(st.data(), _PROPERTY_VALUES)
+def test_any_checkpoint_field_replaced_loads_or_is_a_speech_error(
+    data: st.DataObject, value: object
+) -> None:
+    import tempfile
+
+    content = _data()
+    key = data.draw(st.sampled_from(sorted(content)))
+    if data.draw(st.booleans()):
+        del content[key]
+    else:
+        content[key] = value
+    with tempfile.TemporaryDirectory() as folder:
+        path = Path(folder) / "model.pt"
+        torch.save(content, path)
+        try:
+            load_checkpoint(path)
+        except FacekitError as error:
+            assert isinstance(error, SpeechError), error
