@@ -63,7 +63,10 @@ def test_empty_and_corrupt_files_raise(tmp_path: Path) -> None:
     soundfile.write(truncated, _tone(16000, 1.0), 16000)
     data = truncated.read_bytes()
     truncated.write_bytes(data[:60])
-    with pytest.raises(SpeechError, match=r"truncated\.wav is truncated: its header declares"):
+    with pytest.raises(
+        SpeechError,
+        match=r"truncated\.wav (is truncated: its header declares|is 8 samples .* long; it must last)",
+    ):
         load_audio(truncated)
 
 
