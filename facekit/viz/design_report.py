@@ -19,6 +19,7 @@ from typing import TYPE_CHECKING, Any
 import numpy as np
 
 from ..atomic import atomic_write
+from .framing import face_basis, to_view
 
 if TYPE_CHECKING:
     from ..design.optimise import DesignResult
@@ -73,10 +74,7 @@ def save_design(result: DesignResult, out: str | Path, html: bool = False) -> tu
 
 def front_view(spec: RobotSpec) -> np.ndarray:
     """(U, 3) the neutral in the face's frame: across (left), up, and toward the viewer."""
-    up = np.asarray(spec.up, dtype=np.float64)
-    forward = np.asarray(spec.forward, dtype=np.float64)
-    basis = np.column_stack([np.cross(up, forward), up, forward])
-    return np.asarray(spec.neutral @ basis)
+    return to_view(spec.neutral, face_basis(spec))
 
 
 def _heat_maps(spec: RobotSpec, b: int, view: np.ndarray, order: np.ndarray) -> str:
@@ -90,7 +88,7 @@ def _heat_maps(spec: RobotSpec, b: int, view: np.ndarray, order: np.ndarray) -> 
     top = max(float(target.max()), float(reached.max()), 1e-6)
     figure, axes = plt.subplots(1, 3, figsize=(9.0, 3.4))
     # left of the subject on the right of the picture, as a viewer facing the face sees it
-    x, y = -view[order, 0], view[order, 1]
+    x, y = view[order, 0], view[order, 1]  # view x is the subject's left (framing.face_basis)
     panels = (("target mm", target, top), ("reached mm", reached, top), ("error mm", error, None))
     for axis, (title, values, limit) in zip(axes, panels, strict=True):
         dots = axis.scatter(

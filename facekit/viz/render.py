@@ -6,8 +6,9 @@ audio (AAC). The MP4 is written under a temporary name beside the destination an
 it only when ffmpeg has finished, so an interrupted or failed render never leaves a
 half-written file under the final name.
 
-Rig convention (see :mod:`facekit.rig.default_face`): +Y up, +Z out of the face, +X the
-subject's left, which therefore appears on the image's right.
+The camera looks at the face from its front whatever the rig's frame (the spec's ``up`` and
+``forward``, :mod:`facekit.viz.framing`): the subject's left appears on the image's right. In
+facekit's own frame (+Y up, +Z out of the face, +X the subject's left) no turn is applied.
 """
 
 from __future__ import annotations
@@ -26,6 +27,7 @@ from ..atomic import atomic_path
 from ..coefficients import CoefficientSequence
 from ..errors import OutputError, RuntimeLayerError
 from ..spec.model import RobotSpec
+from .framing import face_basis, to_view
 from .playback import MAX_FPS, SimulatedPlayback, frame_times, simulate_playback
 
 FloatArray = NDArray[np.float64]
@@ -52,40 +54,55 @@ DIFFUSE = 0.72
 
 
 class Camera(NamedTuple):
-    """An orthographic front camera: image x = (X - centre x) * scale, image y flipped.
+    """An orthographic camera in front of the face (:mod:`facekit.viz.framing`).
+
+    View coordinates are ``vertices @ basis``: x the subject's left (the image's right), y the
+    face's up, z towards the viewer; image x = (view x - centre x) * scale, image y flipped.
 
     Attributes:
-        centre: (2,) metres, the rig (X, Y) at the image centre.
+        centre: (2,) metres, the view (x, y) at the image centre.
         scale: pixels per metre.
         width: image width [px].
         height: image height [px].
+        basis: (3, 3) the face's left, up, forward in rig coordinates
+            (:func:`facekit.viz.framing.face_basis`), or None for facekit's own frame.
     """
 
     centre: FloatArray
     scale: float
     width: int
     height: int
+    basis: FloatArray | None = None
 
-    def project(self, vertices: NDArray[np.floating]) -> FloatArray:
-        """(U, 3) rig metres -> (U, 2) pixel coordinates (x right, y down)."""
-        points = np.asarray(vertices, dtype=np.float64)
+    def view(self, vertices: NDArray[np.floating]) -> FloatArray:
+        """(U, 3) rig metres -> (U, 3) view coordinates [m]."""
+        return to_view(vertices, self.basis)
+
+    def project_view(self, points: NDArray[np.floating]) -> FloatArray:
+        """(U, 3) view coordinates -> (U, 2) pixel coordinates (x right, y down)."""
         x = (points[:, 0] - self.centre[0]) * self.scale + self.width / 2.0
         y = self.height / 2.0 - (points[:, 1] - self.centre[1]) * self.scale
         return np.column_stack([x, y])
 
+    def project(self, vertices: NDArray[np.floating]) -> FloatArray:
+        """(U, 3) rig metres -> (U, 2) pixel coordinates (x right, y down)."""
+        return self.project_view(self.view(vertices))
+
 
 def build_camera(
     vertices: NDArray[np.floating], width: int = DEFAULT_SIZE, height: int = DEFAULT_SIZE,
-    margin: float = 0.06,
+    margin: float = 0.06, basis: FloatArray | None = None,
 ) -> Camera:  # fmt: skip
-    """A camera that frames ``vertices`` (U, 3) with a relative ``margin`` on each side."""
+    """A camera that frames ``vertices`` (U, 3) rig metres, seen from the face's front
+    (``basis``, :func:`facekit.viz.framing.face_basis`), with a relative ``margin`` on each
+    side."""
     if width < 16 or height < 16:
         raise OutputError(f"image size must be at least 16x16 px, got {width}x{height}")
-    points = np.asarray(vertices, dtype=np.float64)
+    points = to_view(vertices, basis)
     low, high = points[:, :2].min(axis=0), points[:, :2].max(axis=0)
     extent = np.maximum(high - low, 1e-6)
     scale = float(min(width / extent[0], height / extent[1]) * (1.0 - 2.0 * margin))
-    return Camera((low + high) / 2.0, scale, int(width), int(height))
+    return Camera((low + high) / 2.0, scale, int(width), int(height), basis)
 
 
 def vertex_normals(vertices: NDArray[np.floating], faces: NDArray[np.int64]) -> FloatArray:
@@ -166,9 +183,9 @@ class Rasteriser:
             (height, width, 4) uint8, alpha 255 everywhere.
         """
         camera = self.camera
-        points = np.asarray(vertices, dtype=np.float64)
+        points = camera.view(vertices)  # shading, culling and depth in view coordinates
         faces = self.faces
-        xy = camera.project(points)
+        xy = camera.project_view(points)
         xy[:, 1] = camera.height - xy[:, 1]  # Agg's y axis points up
         corners = points[faces]
         facing = np.cross(corners[:, 1] - corners[:, 0], corners[:, 2] - corners[:, 0])[:, 2]
@@ -329,7 +346,7 @@ def playback_frames(
     neutral = spec.neutral
     reach = [neutral + frames.min(axis=0) for frames in (playback.target, playback.skin)]
     reach += [neutral + frames.max(axis=0) for frames in (playback.target, playback.skin)]
-    camera = build_camera(np.concatenate([neutral, *reach]), size, size)
+    camera = build_camera(np.concatenate([neutral, *reach]), size, size, basis=face_basis(spec))
     rasteriser = Rasteriser(spec.faces, camera)
     times = frame_times(float(playback.time[-1]), fps)
     position = np.interp(times, playback.time, np.arange(len(playback.time), dtype=np.float64))

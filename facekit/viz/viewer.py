@@ -36,6 +36,7 @@ from numpy.typing import NDArray
 from ..errors import OutputError, RuntimeLayerError, ViewerError
 from ..spec.model import RobotSpec
 from ..tolerances import CONTROL_RATE_HZ, NEGLIGIBLE_ANGLE_RAD, NONZERO_FLOOR
+from .framing import face_basis, to_view
 
 if TYPE_CHECKING:  # the viewer's page imports stay light; playback pulls in the runtime
     from ..coefficients import CoefficientSequence
@@ -263,9 +264,14 @@ class FaceViewer:
             visualizer = meshcat.Visualizer(window=self.recorder)
         self.vis = visualizer
         self.root = visualizer[ROOT]
-        extent = spec.neutral.max(axis=0) - spec.neutral.min(axis=0)
+        # the camera looks at the face from its front whatever the rig's frame (framing.py)
+        self.basis = face_basis(spec)
+        view = to_view(spec.neutral, self.basis)
+        extent = view.max(axis=0) - view.min(axis=0)
         self.width_m, self.height_m, self.depth_m = (float(e) for e in extent)
-        self.centre = (spec.neutral.max(axis=0) + spec.neutral.min(axis=0)) / 2.0
+        centre = (view.max(axis=0) + view.min(axis=0)) / 2.0
+        self.centre = centre if self.basis is None else self.basis @ centre  # rig coordinates
+
         self._setup_stage()
         self.show_regions()
 
@@ -276,9 +282,19 @@ class FaceViewer:
         self.vis["/Background"].set_property("top_color", list(BACKGROUND_TOP))
         self.vis["/Background"].set_property("bottom_color", list(BACKGROUND_BOTTOM))
         root = RIG_TO_WORLD.copy()
-        root[:3, 3] = -RIG_TO_WORLD[:3, :3] @ self.centre  # the face's centre at the origin
+        if self.basis is not None:  # rig -> the face's frame (left, up, forward) -> world
+            root[:3, :3] = RIG_TO_WORLD[:3, :3] @ self.basis.T
+        root[:3, 3] = -root[:3, :3] @ self.centre  # the face's centre at the origin
+        #: (4, 4) rig -> meshcat world: the face's centre at the origin, looking along +X.
+        self.rig_to_world = root
         self.root.set_transform(root)
         self.frame_camera(1.0)
+
+    def _beside(self, offset: float) -> FloatArray:
+        """(4, 4) a shift by ``offset`` metres along the subject's left (a side-by-side face)."""
+        if self.basis is None:
+            return _translation([offset, 0.0, 0.0])
+        return _translation(offset * self.basis[:, 0])
 
     def frame_camera(self, width_factor: float) -> None:
         """Place the camera in front of the face so ``width_factor`` face widths fit.
@@ -427,13 +443,13 @@ class FaceViewer:
         node["target"].set_object(
             _morph_mesh(target, self.spec.faces, self._material(color=SKIN_COLOUR))
         )
-        # Rig +X (the subject's left) is the viewer's right: the target goes to -X.
-        node["target"].set_transform(_translation([-shift, 0.0, 0.0]))
+        # the subject's left is the viewer's right: the target goes to the subject's right
+        node["target"].set_transform(self._beside(-shift))
         node["reached"].set_object(
             _morph_mesh(reached, self.spec.faces, self._material(vertexColors=True),
                         colours=colour_map(error_mm, top))
         )  # fmt: skip
-        node["reached"].set_transform(_translation([shift, 0.0, 0.0]))
+        node["reached"].set_transform(self._beside(shift))
         self.frame_camera(2.0 + SIDE_GAP)
         return error_mm
 
@@ -502,7 +518,7 @@ class FaceViewer:
                             self._material(color=SKIN_COLOUR, morphTargets=True),
                             morphs=frames[rows])
             )  # fmt: skip
-            node[label].set_transform(_translation([offset, 0.0, 0.0]))
+            node[label].set_transform(self._beside(offset))
             # One morph target per frame: frame k's weight rises 0 -> 1 -> 0 around key k.
             motion = AnimationClip(fps=fps)
             for k in range(len(rows)):
