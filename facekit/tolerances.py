@@ -112,3 +112,9 @@ PLOT_SPREAD_RELATIVE = 1e-9
 
 #: A complex number whose imaginary part is below this is real (a filter's poles) [-].
 COMPLEX_PART_SLACK = 1e-12
+
+#: A gain below this (output per unit input: head rotation per servo rotation) is none [-].
+NEGLIGIBLE_GAIN = 1e-9
+
+#: A direction vector shorter than this has no direction (normalised by this instead) [-].
+NEGLIGIBLE_DIRECTION = 1e-9

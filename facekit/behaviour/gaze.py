@@ -23,6 +23,7 @@ from numpy.typing import NDArray
 
 from ..arkit import BLENDSHAPE_NAMES
 from ..errors import BehaviourError
+from ..tolerances import NEGLIGIBLE_DIRECTION
 from .config import GazeConfig
 from .prosody import ProsodyFrame
 from .robot import EYE_LOOK_NAMES, RobotCapabilities
@@ -181,7 +182,7 @@ class GazeGenerator:
         direction = np.array([math.cos(angle), 0.6 * math.sin(angle)])
         if upward:
             direction[1] = -abs(direction[1])  # looking away while speaking: sideways or up
-        offset = size_deg * direction / max(float(np.hypot(*direction)), 1e-9)
+        offset = size_deg * direction / max(float(np.hypot(*direction)), NEGLIGIBLE_DIRECTION)
         return self._base + offset[None, :]
 
     def step(

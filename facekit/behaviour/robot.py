@@ -19,7 +19,7 @@ from numpy.typing import NDArray
 from ..arkit import BLENDSHAPE_NAMES
 from ..spec.model import RobotSpec
 from ..spec.transmissions import Transmissions
-from ..tolerances import CONTROL_RATE_HZ
+from ..tolerances import CONTROL_RATE_HZ, NEGLIGIBLE_GAIN
 
 FloatArray = NDArray[np.float64]
 
@@ -208,7 +208,7 @@ def robot_capabilities(spec: RobotSpec | None) -> RobotCapabilities:
             actuator.half_range_deg
         )  # rad of head per rad of servo
         for axis in range(3):
-            if per_degree[axis] > 1e-9:
+            if per_degree[axis] > NEGLIGIBLE_GAIN:
                 head_step[axis] = min(head_step[axis], step * per_degree[axis])
     blink_shapes = np.array([n in spec.blendshape_names for n in ("eyeBlinkLeft", "eyeBlinkRight")])
     channels = np.array([n in spec.blendshape_names for n in BLENDSHAPE_NAMES])
