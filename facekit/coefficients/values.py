@@ -53,6 +53,25 @@ class ValueCheck(NamedTuple):
         return _summary_line(source, self.clipped, self.worst, self.worst_frame, self.worst_channel)
 
 
+def as_coefficients(coefficients: FloatArray, what: str = "coefficients") -> FloatArray:
+    """Coefficients as a float64 array whose last axis has the 51 driven ARKit channels.
+
+    Raises:
+        RuntimeLayerError: not numbers, the last axis is not 51 wide, or the array is not
+            1-D or 2-D.
+    """
+    try:
+        values = np.asarray(coefficients, dtype=np.float64)
+    except (TypeError, ValueError) as error:
+        raise RuntimeLayerError(f"{what} must be numbers: {error}") from None
+    if values.ndim not in (1, 2) or values.shape[-1] != NUM_BLENDSHAPES:
+        raise RuntimeLayerError(
+            f"{what} must be ({NUM_BLENDSHAPES},) or (T, {NUM_BLENDSHAPES}) in "
+            f"facekit.arkit.BLENDSHAPE_NAMES order, got shape {values.shape}"
+        )
+    return values
+
+
 def _summary_line(source: str, clipped: int, worst: float, frame: int, channel: str) -> str | None:
     if not clipped:
         return None
@@ -127,14 +146,7 @@ def check_values(
     """
     if clip and strict:
         raise RuntimeLayerError("choose clip or strict, not both")
-    try:
-        array = np.asarray(values, dtype=np.float64)
-    except (TypeError, ValueError) as error:
-        raise RuntimeLayerError(f"{source} must be numbers: {error}") from None
-    if array.ndim not in (1, 2) or array.shape[-1] != NUM_BLENDSHAPES:
-        raise RuntimeLayerError(
-            f"{source} must be (51,) or (T, 51) in BLENDSHAPE_NAMES order, got shape {array.shape}"
-        )
+    array = as_coefficients(values, source)
     table = array.reshape(-1, NUM_BLENDSHAPES)
     finite = np.isfinite(table)
     if not np.all(finite):
@@ -178,4 +190,4 @@ def check_values(
     )
 
 
-__all__ = ["ClipTally", "ValueCheck", "check_values"]
+__all__ = ["ClipTally", "ValueCheck", "as_coefficients", "check_values"]

@@ -11,8 +11,8 @@ from __future__ import annotations
 import numpy as np
 from numpy.typing import NDArray
 
-from ..arkit import BLENDSHAPE_NAMES, NUM_BLENDSHAPES
-from ..errors import RuntimeLayerError
+from ..arkit import BLENDSHAPE_NAMES
+from ..coefficients.values import as_coefficients
 from ..spec.model import RobotSpec
 
 FloatArray = NDArray[np.float64]
@@ -21,24 +21,6 @@ FloatArray = NDArray[np.float64]
 def coefficient_columns(spec: RobotSpec) -> NDArray[np.int64]:
     """(B,) column of each of the spec's blendshapes in a (..., 51) coefficient array."""
     return np.array([BLENDSHAPE_NAMES.index(n) for n in spec.blendshape_names], dtype=np.int64)
-
-
-def as_coefficients(coefficients: FloatArray, what: str = "coefficients") -> FloatArray:
-    """Coefficients as a float64 array whose last axis has the 51 driven ARKit channels.
-
-    Raises:
-        RuntimeLayerError: the last axis is not 51 wide, or the array is not 1-D or 2-D.
-    """
-    try:
-        values = np.asarray(coefficients, dtype=np.float64)
-    except (TypeError, ValueError) as error:
-        raise RuntimeLayerError(f"{what} must be numbers: {error}") from None
-    if values.ndim not in (1, 2) or values.shape[-1] != NUM_BLENDSHAPES:
-        raise RuntimeLayerError(
-            f"{what} must be ({NUM_BLENDSHAPES},) or (T, {NUM_BLENDSHAPES}) in "
-            f"facekit.arkit.BLENDSHAPE_NAMES order, got shape {values.shape}"
-        )
-    return values
 
 
 class RobotDecoder:
