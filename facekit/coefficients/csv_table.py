@@ -9,15 +9,18 @@ the file, the line and what is valid.
 from __future__ import annotations
 
 import math
-from collections.abc import Iterator
+from collections.abc import Collection, Iterator, Sequence
 from pathlib import Path
 from typing import BinaryIO
 
 import numpy as np
 from numpy.typing import NDArray
 
+from ..arkit import BLENDSHAPE_NAMES, canonical_name, is_blendshape_name
 from ..errors import CoefficientFileError
 from .sequence import RATE_RANGE_HZ, CoefficientSequence, nominal_rate, timestamp_problem
+
+_INDEX = {name: i for i, name in enumerate(BLENDSHAPE_NAMES)}
 
 FloatArray = NDArray[np.float64]
 
@@ -170,6 +173,44 @@ class CsvTable:
                         f"field {position + 1}{label} is {cell!r}; {what} must be finite numbers",
                     )
         raise AssertionError("unreachable: a bad cell was detected but not found")
+
+    def blendshape_columns(
+        self, names: Sequence[str], first: int, pose_names: Collection[str], valid: str
+    ) -> tuple[dict[int, int], dict[str, int]]:
+        """Map the header's value columns (every format's one rule for column names).
+
+        Args:
+            names: the header cells after the format's leading columns.
+            first: the position ``names[0]`` has in the format's value block.
+            pose_names: the format's head/eye pose columns.
+            valid: the valid column names, for the error message.
+
+        Returns:
+            (index in :data:`facekit.arkit.BLENDSHAPE_NAMES` -> position, pose name -> position);
+            names ARKit does not drive (``tongueOut``) are accepted and ignored.
+
+        Raises:
+            CoefficientFileError: an unknown column; a blendshape twice (in any spelling); a
+                pose column twice.
+        """
+        channels: dict[int, int] = {}
+        poses: dict[str, int] = {}
+        seen: dict[str, str] = {}
+        for position, name in enumerate(names, start=first):
+            if name in pose_names:
+                if name in poses:
+                    raise self.error(0, f"column {name!r} repeats")
+                poses[name] = position
+                continue
+            if not is_blendshape_name(name):
+                raise self.error(0, f"unknown column {name!r}; valid: {valid}")
+            canonical = canonical_name(name)
+            if canonical in seen:
+                raise self.error(0, f"column {name!r} repeats {seen[canonical]!r}")
+            seen[canonical] = name
+            if canonical in _INDEX:
+                channels[_INDEX[canonical]] = position
+        return channels, poses
 
     def sequence(
         self,

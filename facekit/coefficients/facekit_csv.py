@@ -13,11 +13,9 @@ from collections.abc import Iterator
 
 import numpy as np
 
-from ..arkit import BLENDSHAPE_NAMES, NUM_BLENDSHAPES, canonical_name, is_blendshape_name
+from ..arkit import BLENDSHAPE_NAMES, NUM_BLENDSHAPES
 from .csv_table import CsvTable
 from .sequence import EYE_POSE_NAMES, HEAD_POSE_NAMES, CoefficientSequence
-
-_INDEX = {name: i for i, name in enumerate(BLENDSHAPE_NAMES)}
 
 
 def read_facekit(table: CsvTable) -> CoefficientSequence:
@@ -25,27 +23,13 @@ def read_facekit(table: CsvTable) -> CoefficientSequence:
     header = table.header
     if header[0] != "time":
         raise table.error(0, f"first column is {header[0]!r}; facekit CSV starts 'time'")
-    channels: dict[int, int] = {}  # value column -> field
-    poses: dict[str, int] = {}
-    seen: dict[str, int] = {}
-    for position, name in enumerate(header[1:], start=1):
-        if name in HEAD_POSE_NAMES or name in EYE_POSE_NAMES:
-            if name in poses:
-                raise table.error(0, f"column {name!r} repeats")
-            poses[name] = position
-            continue
-        if not is_blendshape_name(name):
-            raise table.error(
-                0,
-                f"unknown column {name!r}; valid: time, {', '.join(BLENDSHAPE_NAMES)}, "
-                f"tongueOut (ignored), {', '.join(HEAD_POSE_NAMES + EYE_POSE_NAMES)}",
-            )
-        canonical = canonical_name(name)
-        if canonical in seen:
-            raise table.error(0, f"column {name!r} repeats {header[seen[canonical]]!r}")
-        seen[canonical] = position
-        if canonical in _INDEX:
-            channels[_INDEX[canonical]] = position
+    channels, poses = table.blendshape_columns(  # value column -> field
+        header[1:],
+        1,
+        (*HEAD_POSE_NAMES, *EYE_POSE_NAMES),
+        f"time, {', '.join(BLENDSHAPE_NAMES)}, tongueOut (ignored), "
+        f"{', '.join(HEAD_POSE_NAMES + EYE_POSE_NAMES)}",
+    )
     groups = []
     for names in (HEAD_POSE_NAMES, EYE_POSE_NAMES):
         present = [n for n in names if n in poses]

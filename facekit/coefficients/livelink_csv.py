@@ -20,7 +20,6 @@ from ..arkit import (
     LIVE_LINK_POSE_NAMES,
     NUM_BLENDSHAPES,
     canonical_name,
-    is_blendshape_name,
 )
 from .csv_table import CsvTable
 from .sequence import EYE_POSE_NAMES, HEAD_POSE_NAMES, CoefficientSequence, check_rate
@@ -68,25 +67,12 @@ def read_livelink(table: CsvTable, timecode_fps: float | None = None) -> Coeffic
             raise table.error(
                 0, f"column {index + 1} is {got!r}, a Live Link Face CSV has {want!r} there"
             )
-    channels: dict[int, int] = {}  # value column -> position in the numeric block
-    poses: dict[str, int] = {}
-    seen: set[str] = set()
-    for position, name in enumerate(header[2:], start=1):
-        if name in LIVE_LINK_POSE_NAMES:
-            poses[name] = position
-            continue
-        if not is_blendshape_name(name):
-            raise table.error(
-                0,
-                f"unknown column {name!r}; valid: {', '.join(LIVE_LINK_CSV_NAMES)}, "
-                f"{', '.join(LIVE_LINK_POSE_NAMES)}",
-            )
-        canonical = canonical_name(name)
-        if canonical in seen:
-            raise table.error(0, f"column {name!r} appears twice")
-        seen.add(canonical)
-        if canonical in _INDEX:
-            channels[_INDEX[canonical]] = position
+    channels, poses = table.blendshape_columns(  # value column -> position in the numeric block
+        header[2:],
+        1,
+        LIVE_LINK_POSE_NAMES,
+        f"{', '.join(LIVE_LINK_CSV_NAMES)}, {', '.join(LIVE_LINK_POSE_NAMES)}",
+    )
     head_fields = (
         [poses[n] for n in HEAD_POSE_NAMES] if all(n in poses for n in HEAD_POSE_NAMES) else None
     )
