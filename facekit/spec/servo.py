@@ -66,28 +66,29 @@ def angle_from_pulse(
     return np.divide(np.subtract(pulse_us, neutral_us), gain_us_per_deg)
 
 
+def _index_in(value: int, what: str, count: int, why: str) -> int:
+    """``value`` if it is an integer in 0..count-1, else a SpecError naming ``what`` and ``why``."""
+    if isinstance(value, bool) or not isinstance(value, int | np.integer):
+        raise SpecError(f"{what} must be an integer, got {value!r}")
+    if not 0 <= value < count:
+        raise SpecError(f"{what} {value} is not in 0..{count - 1} ({why})")
+    return int(value)
+
+
 def check_board(board: int) -> int:
     """``board`` if it is a board index the hardware has, else a SpecError saying the range."""
-    if isinstance(board, bool) or not isinstance(board, int | np.integer):
-        raise SpecError(f"servo board must be an integer, got {board!r}")
-    if not 0 <= board < MAX_BOARDS:
-        raise SpecError(
-            f"servo board {board} is not in 0..{MAX_BOARDS - 1} (the servo protocol and firmware "
-            f"drive at most {MAX_BOARDS} PCA9685 boards of {CHANNELS_PER_BOARD} channels)"
-        )
-    return int(board)
+    return _index_in(
+        board,
+        "servo board",
+        MAX_BOARDS,
+        f"the servo protocol and firmware drive at most {MAX_BOARDS} PCA9685 boards of "
+        f"{CHANNELS_PER_BOARD} channels",
+    )
 
 
 def check_channel(channel: int) -> int:
     """``channel`` if it is a channel a PCA9685 board has, else a SpecError saying the range."""
-    if isinstance(channel, bool) or not isinstance(channel, int | np.integer):
-        raise SpecError(f"servo channel must be an integer, got {channel!r}")
-    if not 0 <= channel < CHANNELS_PER_BOARD:
-        raise SpecError(
-            f"servo channel {channel} is not in 0..{CHANNELS_PER_BOARD - 1} (channels of a "
-            "PCA9685 board)"
-        )
-    return int(channel)
+    return _index_in(channel, "servo channel", CHANNELS_PER_BOARD, "channels of a PCA9685 board")
 
 
 @dataclass(frozen=True)
