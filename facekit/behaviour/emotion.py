@@ -122,30 +122,33 @@ def emotion_index(name: str) -> int:
     return EMOTIONS.index(key)
 
 
+def _check_number(value: object, what: str, high: float, kind: str, span: str) -> float:
+    """``value`` as a finite float in ``[0, high]``; ``kind`` and ``span`` word the errors."""
+    try:
+        number = float(value)  # type: ignore[arg-type]
+    except (TypeError, ValueError):
+        raise BehaviourError(f"{what} must be {kind}, got {value!r}") from None
+    if not (math.isfinite(number) and 0.0 <= number <= high):
+        raise BehaviourError(f"{what} must lie in {span}, got {value!r}")
+    return number
+
+
 def check_intensity(value: object, what: str = "emotion intensity") -> float:
     """``value`` as a float in [0, 1].
 
     Raises:
         BehaviourError: not a number, or outside [0, 1].
     """
-    try:
-        number = float(value)  # type: ignore[arg-type]
-    except (TypeError, ValueError):
-        raise BehaviourError(f"{what} must be a number in [0, 1], got {value!r}") from None
-    if not (math.isfinite(number) and 0.0 <= number <= 1.0):
-        raise BehaviourError(f"{what} must lie in [0, 1], got {value!r}")
-    return number
+    return _check_number(value, what, 1.0, "a number in [0, 1]", "[0, 1]")
 
 
 def check_ramp(value: object, what: str = "emotion ramp") -> float:
-    """``value`` as a float number of seconds in [0, 60]."""
-    try:
-        number = float(value)  # type: ignore[arg-type]
-    except (TypeError, ValueError):
-        raise BehaviourError(f"{what} must be a number of seconds, got {value!r}") from None
-    if not (math.isfinite(number) and 0.0 <= number <= 60.0):
-        raise BehaviourError(f"{what} must lie in [0, 60] s, got {value!r}")
-    return number
+    """``value`` as a float number of seconds in [0, 60].
+
+    Raises:
+        BehaviourError: not a number, or outside [0, 60] s.
+    """
+    return _check_number(value, what, 60.0, "a number of seconds", "[0, 60] s")
 
 
 def emotion_mix(name: str, intensity: float = 1.0) -> FloatArray:

@@ -44,14 +44,7 @@ def blink_profile(t: float, close_s: float, closed_s: float, open_s: float) -> f
         closed_s: time fully closed [s].
         open_s: reopening time [s].
     """
-    if t <= 0.0:
-        return 0.0
-    if t < close_s:
-        return ramp(t / close_s)
-    t -= close_s
-    if t <= closed_s:
-        return 1.0
-    return 1.0 - ramp((t - closed_s) / open_s)
+    return envelope(t, close_s, closed_s, open_s)
 
 
 def envelope(t: float, attack_s: float, hold_s: float, release_s: float) -> float:
