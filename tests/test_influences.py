@@ -3,31 +3,18 @@
 from __future__ import annotations
 
 import numpy as np
+from test_kinematics import SPARSE_POINTS as NUM_POINTS
+from test_kinematics import SPARSE_SLOTS as NUM_SLOTS
+from test_kinematics import SPARSE_VERTICES as NUM_VERTICES
+from test_kinematics import random_sparse_rig
 
 from facekit.design.influences import Influences
-from facekit.kinematics import exp_so3
-
-NUM_VERTICES, NUM_POINTS, NUM_SLOTS = 40, 5, 3
 
 
 def random_influences(seed: int = 40):  # type: ignore[no-untyped-def]
-    rng = np.random.default_rng(seed)
-    neutral = rng.uniform(-0.05, 0.05, size=(NUM_VERTICES, 3))
-    index = np.stack(
-        [rng.choice(NUM_POINTS, NUM_SLOTS, replace=False) for _ in range(NUM_VERTICES)]
-    )
-    weight = rng.uniform(0.0, 1.0, size=(NUM_VERTICES, NUM_SLOTS))
-    weight /= np.maximum(1.0, 1.3 * weight.sum(axis=1, keepdims=True))
-    weight[rng.uniform(size=weight.shape) < 0.25] = 0.0
-    weight[0] = 0.0  # a vertex no control point moves
-    index[1, 2] = 0  # an unused slot: index 0, weight 0
-    weight[1, 2] = 0.0
-    free = weight > 0
-    influences = Influences(index.astype(np.int64), weight, free)
-    pivots = rng.uniform(-0.03, 0.03, size=(NUM_POINTS, 3))
-    frames = exp_so3(rng.normal(size=(NUM_POINTS, 3)))
-    poses = rng.normal(scale=[0.4] * 3 + [0.004] * 3, size=(NUM_POINTS, 6))
-    return neutral, influences, pivots, frames, poses
+    """test_kinematics' random sparse rig, its influence lists as :class:`Influences`."""
+    neutral, index, weight, pivots, frames, poses = random_sparse_rig(seed)
+    return neutral, Influences(index, weight, weight > 0), pivots, frames, poses
 
 
 def test_dense_weights() -> None:
