@@ -107,12 +107,11 @@ def run_demo(options: DemoOptions, say: Callable[[str], None] = print) -> DemoRe
     from .spec import save_spec
     from .speech.audio import audio_info, load_audio
     from .speech.inference import animate_file
-    from .viz.design_report import PAPER_MEDIANS_MM
+    from .viz.design_report import design_files
     from .viz.playback import playback_from_result
     from .viz.plots import (
         actuator_trace_plot,
         coefficient_timeline_plot,
-        region_violin_plot,
         tracking_violin_plot,
     )
     from .viz.render import render_video
@@ -144,17 +143,12 @@ def run_demo(options: DemoOptions, say: Callable[[str], None] = print) -> DemoRe
     result = design_robot(rig, design, name="default_face")
     spec, report = result.spec, result.report
     robot = out / "robot"
-    save_spec(spec, robot, extra_files={"report.json": report.write_json})
+    writers = design_files(result)
+    save_spec(spec, robot, extra_files={"report.json": writers.pop("report.json")})
     with atomic_write(out / "motion_space.txt") as stream:
         stream.write(report.table() + "\n")
-    region_violin_plot(
-        report.errors_by_region(), out / "motion_space_mm.png", "RMS error per blendshape [mm]",
-        f"{spec.name}: motion-space error (simulation)", PAPER_MEDIANS_MM,
-    )  # fmt: skip
-    region_violin_plot(
-        report.errors_by_region(relative=True), out / "motion_space_relative.png",
-        "relative error per blendshape [-]", f"{spec.name}: motion-space relative error",
-    )  # fmt: skip
+    for name, write in writers.items():  # the violin plots, beside the spec folder
+        write(out / name)
     steps.done(
         f"designed {len(spec.control_points)} control points, {len(spec.actuators)} actuators"
     )

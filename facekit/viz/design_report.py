@@ -29,19 +29,17 @@ if TYPE_CHECKING:
 PAPER_MEDIANS_MM = {"nose": 1.76, "jaw": 8.63}
 
 
-def save_design(result: DesignResult, out: str | Path, html: bool = False) -> tuple[str, ...]:
-    """Write the spec, ``report.json`` and the plots (and ``report.html``) into ``out``.
+def design_files(result: DesignResult, html: bool = False) -> dict[str, Any]:
+    """The writers of a design's files besides the spec, by file name.
+
+    ``report.json`` (the validation, the worst shapes explained, the notes), the two violin
+    plots and, with ``html``, ``report.html``. Each value is called with the path to write.
 
     Args:
         result: the finished design.
-        out: the output folder (created; an existing spec there is replaced).
-        html: also write ``report.html`` with per-shape heat maps.
-
-    Returns:
-        The names of the files written besides ``robot.yaml`` and ``robot.npz``.
+        html: include ``report.html`` with per-shape heat maps.
     """
     from ..design.report import design_report, explain_design
-    from ..spec.io import save_spec
     from .plots import region_violin_plot
 
     spec, report = result.spec, result.report
@@ -68,7 +66,24 @@ def save_design(result: DesignResult, out: str | Path, html: bool = False) -> tu
     }  # fmt: skip
     if html:
         files["report.html"] = lambda path: _write_html(path, spec, document)
-    save_spec(spec, out, extra_files=files)
+    return files
+
+
+def save_design(result: DesignResult, out: str | Path, html: bool = False) -> tuple[str, ...]:
+    """Write the spec and :func:`design_files` into ``out``, in one atomic transaction.
+
+    Args:
+        result: the finished design.
+        out: the output folder (created; an existing spec there is replaced).
+        html: also write ``report.html`` with per-shape heat maps.
+
+    Returns:
+        The names of the files written besides ``robot.yaml`` and ``robot.npz``.
+    """
+    from ..spec.io import save_spec
+
+    files = design_files(result, html)
+    save_spec(result.spec, out, extra_files=files)
     return tuple(files)
 
 
