@@ -10,6 +10,9 @@ Every other module takes its blendshape names and orders from here.
 
 from __future__ import annotations
 
+from collections.abc import Iterable
+from typing import NamedTuple
+
 from .errors import InvalidChoiceError
 
 ARKIT_NAMES: tuple[str, ...] = (
@@ -121,8 +124,7 @@ def canonical_name(name: str) -> str:
     Raises:
         InvalidChoiceError: ``name`` is no spelling of an ARKit blendshape.
     """
-    stripped = name.strip()
-    found = _ALIASES.get(stripped) or _ALIASES.get(stripped.lower())
+    found = _lookup(name)
     if found is None:
         raise InvalidChoiceError("ARKit blendshape name", name, ARKIT_NAMES)
     return found
@@ -130,8 +132,80 @@ def canonical_name(name: str) -> str:
 
 def is_blendshape_name(name: str) -> bool:
     """True if ``name`` is any accepted spelling of an ARKit blendshape."""
+    return _lookup(name) is not None
+
+
+def _lookup(name: str) -> str | None:
     stripped = name.strip()
-    return stripped in _ALIASES or stripped.lower() in _ALIASES
+    return _ALIASES.get(stripped) or _ALIASES.get(stripped.lower())
+
+
+#: How readers describe the spellings they accept, before the list of valid names.
+ACCEPTED_SPELLINGS = "ARKit camelCase, or Live Link EyeBlinkLeft / eyeBlink_L spellings"
+
+
+class NameMapping(NamedTuple):
+    """What a list of blendshape names in some file or model means (:func:`map_names`).
+
+    Attributes:
+        canonical: one entry per input name: its ARKit name, or None where it is no spelling
+            of an ARKit blendshape.
+        unknown: positions of the inputs that are no spelling of an ARKit blendshape.
+        repeated: (first, later) positions of inputs that name the same blendshape.
+        undriven: positions of the inputs that name an ARKit shape facekit does not drive
+            (``tongueOut``).
+
+    Every tuple of positions is in input order.
+    """
+
+    canonical: tuple[str | None, ...]
+    unknown: tuple[int, ...]
+    repeated: tuple[tuple[int, int], ...]
+    undriven: tuple[int, ...]
+
+    def driven(self) -> dict[str, int]:
+        """{ARKit name: input position} of the first spelling of every driven blendshape."""
+        found: dict[str, int] = {}
+        for position, name in enumerate(self.canonical):
+            if name is not None and name in _DRIVEN and name not in found:
+                found[name] = position
+        return found
+
+
+_DRIVEN = frozenset(BLENDSHAPE_NAMES)
+
+
+def map_names(names: Iterable[str]) -> NameMapping:
+    """Resolve names in any accepted spelling to ARKit names, with what is wrong among them.
+
+    The one name-resolution rule of every reader (rig folders, glTF morph targets, rig npz,
+    coefficient CSV headers, OpenRoboExp files, checkpoints); each raises its own error type
+    from the result.
+
+    Args:
+        names: the names as the input spells them.
+
+    Returns:
+        The mapping; inputs are never rejected here.
+    """
+    canonical: list[str | None] = []
+    unknown: list[int] = []
+    repeated: list[tuple[int, int]] = []
+    undriven: list[int] = []
+    first: dict[str, int] = {}
+    for position, name in enumerate(names):
+        found = _lookup(name)
+        canonical.append(found)
+        if found is None:
+            unknown.append(position)
+            continue
+        if found in first:
+            repeated.append((first[found], position))
+        else:
+            first[found] = position
+        if found not in _DRIVEN:
+            undriven.append(position)
+    return NameMapping(tuple(canonical), tuple(unknown), tuple(repeated), tuple(undriven))
 
 
 def region_of(name: str) -> str:

@@ -3,6 +3,8 @@
 from __future__ import annotations
 
 import pytest
+from hypothesis import given
+from hypothesis import strategies as st
 
 from facekit.arkit import (
     ARKIT_NAMES,
@@ -16,6 +18,7 @@ from facekit.arkit import (
     canonical_name,
     is_blendshape_name,
     live_link_csv_name,
+    map_names,
     mirror_name,
     names_in_region,
     region_of,
@@ -158,3 +161,44 @@ def test_names_in_unknown_region() -> None:
     assert info.value.valid == REGIONS
     with pytest.raises(InvalidChoiceError, match="unknown region 'static'; valid choices: eye,"):
         names_in_region("static")  # a vertex region, not a blendshape region
+
+
+def test_map_names_resolves_every_spelling_and_reports_problems_by_position() -> None:
+    names = ["EyeBlinkLeft", "jawOpen", "smile", "eyeBlink_L", "tongueOut", " JAWOPEN "]
+    mapping = map_names(names)
+    assert mapping.canonical == (
+        "eyeBlinkLeft", "jawOpen", None, "eyeBlinkLeft", "tongueOut", "jawOpen",
+    )  # fmt: skip
+    assert mapping.unknown == (2,)
+    assert mapping.repeated == ((0, 3), (1, 5))
+    assert mapping.undriven == (4,)
+    assert mapping.driven() == {"eyeBlinkLeft": 0, "jawOpen": 1}
+
+
+def test_map_names_of_nothing_is_empty() -> None:
+    mapping = map_names([])
+    assert mapping == ((), (), (), ())
+    assert mapping.driven() == {}
+
+
+_SPELLINGS = [
+    spelling
+    for name in BLENDSHAPE_NAMES
+    for spelling in (name, live_link_csv_name(name), suffix_name(name), name.upper())
+]
+
+
+@given(st.lists(st.one_of(st.sampled_from(_SPELLINGS), st.text(max_size=12)), max_size=20))
+def test_map_names_agrees_with_the_single_name_rule(names: list[str]) -> None:
+    mapping = map_names(names)
+    assert len(mapping.canonical) == len(names)
+    for position, (name, found) in enumerate(zip(names, mapping.canonical, strict=True)):
+        assert (found is None) == (not is_blendshape_name(name))
+        assert (position in mapping.unknown) == (found is None)
+        if found is not None:
+            assert found == canonical_name(name)
+    seen = [c for c in mapping.canonical if c is not None]
+    assert len(mapping.repeated) == len(seen) - len(set(seen))
+    for first, later in mapping.repeated:
+        assert first < later and mapping.canonical[first] == mapping.canonical[later]
+    assert set(mapping.driven()) == {c for c in seen if c in BLENDSHAPE_NAMES}

@@ -16,7 +16,7 @@ from typing import BinaryIO
 import numpy as np
 from numpy.typing import NDArray
 
-from ..arkit import BLENDSHAPE_NAMES, canonical_name, is_blendshape_name
+from ..arkit import BLENDSHAPE_NAMES, map_names
 from ..errors import CoefficientFileError
 from .sequence import RATE_RANGE_HZ, CoefficientSequence, nominal_rate, timestamp_problem
 
@@ -193,23 +193,25 @@ class CsvTable:
             CoefficientFileError: an unknown column; a blendshape twice (in any spelling); a
                 pose column twice.
         """
-        channels: dict[int, int] = {}
         poses: dict[str, int] = {}
-        seen: dict[str, str] = {}
+        shape_positions: list[int] = []
         for position, name in enumerate(names, start=first):
             if name in pose_names:
                 if name in poses:
                     raise self.error(0, f"column {name!r} repeats")
                 poses[name] = position
-                continue
-            if not is_blendshape_name(name):
-                raise self.error(0, f"unknown column {name!r}; valid: {valid}")
-            canonical = canonical_name(name)
-            if canonical in seen:
-                raise self.error(0, f"column {name!r} repeats {seen[canonical]!r}")
-            seen[canonical] = name
-            if canonical in _INDEX:
-                channels[_INDEX[canonical]] = position
+            else:
+                shape_positions.append(position)
+        shape_names = [names[p - first] for p in shape_positions]
+        mapping = map_names(shape_names)
+        if mapping.unknown:
+            raise self.error(
+                0, f"unknown column {shape_names[mapping.unknown[0]]!r}; valid: {valid}"
+            )
+        if mapping.repeated:
+            earlier, later = mapping.repeated[0]
+            raise self.error(0, f"column {shape_names[later]!r} repeats {shape_names[earlier]!r}")
+        channels = {_INDEX[name]: shape_positions[i] for name, i in mapping.driven().items()}
         return channels, poses
 
     def sequence(

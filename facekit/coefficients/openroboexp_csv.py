@@ -12,13 +12,7 @@ from collections.abc import Iterator
 
 import numpy as np
 
-from ..arkit import (
-    BLENDSHAPE_NAMES,
-    NUM_BLENDSHAPES,
-    canonical_name,
-    is_blendshape_name,
-    suffix_name,
-)
+from ..arkit import BLENDSHAPE_NAMES, NUM_BLENDSHAPES, map_names, suffix_name
 from .csv_table import CsvTable
 from .sequence import CoefficientSequence
 
@@ -48,17 +42,17 @@ def read_openroboexp(table: CsvTable) -> CoefficientSequence:
     header = table.header
     if header[0] != "bs":
         raise table.error(0, f"first field is {header[0]!r}; OpenRoboExp files start 'bs'")
-    names: list[str] = []
-    for position, name in enumerate(header[1:], start=2):
-        if not is_blendshape_name(name):
-            raise table.error(
-                0,
-                f"field {position} {name!r} is not a blendshape name; valid: "
-                f"{', '.join(suffix_name(n) for n in OPENROBOEXP_NAMES)}",
-            )
-        names.append(canonical_name(name))
-    if len(set(names)) != len(names):
+    mapping = map_names(header[1:])
+    if mapping.unknown:
+        position = mapping.unknown[0]
+        raise table.error(
+            0,
+            f"field {position + 2} {header[position + 1]!r} is not a blendshape name; valid: "
+            f"{', '.join(suffix_name(n) for n in OPENROBOEXP_NAMES)}",
+        )
+    if mapping.repeated:
         raise table.error(0, "a blendshape name repeats in the header")
+    names = [str(n) for n in mapping.canonical]
     width = 2 + OPENROBOEXP_POSE_VALUES + len(names)
     lead = 1 + OPENROBOEXP_POSE_VALUES  # first coefficient in the numeric block
     targets = [_INDEX[n] for n in names if n in _INDEX]

@@ -7,7 +7,7 @@ from dataclasses import dataclass, field
 import numpy as np
 from numpy.typing import NDArray
 
-from ..arkit import BLENDSHAPE_NAMES, VERTEX_REGIONS, canonical_name
+from ..arkit import ACCEPTED_SPELLINGS, BLENDSHAPE_NAMES, VERTEX_REGIONS, canonical_name, map_names
 from ..errors import RigError
 
 
@@ -39,7 +39,14 @@ class FaceRig:
         neutral = np.asarray(self.neutral, dtype=np.float64)
         faces = np.asarray(self.faces, dtype=np.int64)
         displacements = np.asarray(self.displacements, dtype=np.float64)
-        names = tuple(canonical_name(n) for n in self.blendshape_names)
+        given = tuple(self.blendshape_names)
+        mapping = map_names(given)
+        if mapping.unknown:
+            raise RigError(
+                f"{[given[i] for i in mapping.unknown]} are no blendshape names; valid "
+                f"({ACCEPTED_SPELLINGS}): {', '.join(BLENDSHAPE_NAMES)}"
+            )
+        names = tuple(str(n) for n in mapping.canonical)
         if neutral.ndim != 2 or neutral.shape[1] != 3 or len(neutral) < 4:
             raise RigError(f"neutral must be (U, 3) with U >= 4, got shape {neutral.shape}")
         if faces.ndim != 2 or faces.shape[1] != 3 or len(faces) == 0:
@@ -54,13 +61,17 @@ class FaceRig:
                 f"displacements must be (B, U, 3) = ({len(names)}, {len(neutral)}, 3), "
                 f"got {displacements.shape}"
             )
-        unknown = [n for n in names if n not in BLENDSHAPE_NAMES]
-        if unknown:
+        if mapping.undriven:
             raise RigError(
-                f"blendshapes {unknown} are not driven by facekit; valid: {', '.join(BLENDSHAPE_NAMES)}"
+                f"blendshapes {[names[i] for i in mapping.undriven]} are not driven by facekit; "
+                f"valid: {', '.join(BLENDSHAPE_NAMES)}"
             )
-        if len(set(names)) != len(names):
-            raise RigError(f"duplicate blendshape names in {names}")
+        if mapping.repeated:
+            first, later = mapping.repeated[0]
+            raise RigError(
+                f"duplicate blendshape names in {names}: {given[first]!r} and {given[later]!r} "
+                f"are both {names[first]}"
+            )
         if not np.all(np.isfinite(neutral)):
             raise RigError("neutral has NaN or infinite coordinates")
         if not np.all(np.isfinite(displacements)):

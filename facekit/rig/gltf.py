@@ -16,7 +16,7 @@ from typing import Any
 import numpy as np
 from numpy.typing import NDArray
 
-from ..arkit import BLENDSHAPE_NAMES, canonical_name, is_blendshape_name
+from ..arkit import ACCEPTED_SPELLINGS, BLENDSHAPE_NAMES, map_names
 from ..atomic import atomic_write
 from ..errors import RigError
 from .checks import assemble_rig, check_degenerate_faces
@@ -125,25 +125,24 @@ def load_gltf(path: Path, units: str | None) -> FaceRig:
         raise RigError(f"glTF {path.name}: vertices have NaN or infinite coordinates")
     notes: list[str] = []
     all_names = sorted({n for named in targets for n in named})
-    unknown = [n for n in all_names if not is_blendshape_name(n)]
-    if unknown:
+    mapping = map_names(all_names)
+    if mapping.unknown:
+        unknown = [all_names[i] for i in mapping.unknown]
         raise RigError(
-            f"glTF {path.name}: morph targets {unknown} are not blendshape names; valid names "
-            f"(ARKit camelCase, or Live Link EyeBlinkLeft / eyeBlink_L spellings): "
-            f"{', '.join(BLENDSHAPE_NAMES)}"
+            f"glTF {path.name}: morph targets {unknown} are not blendshape names; "
+            f"valid names ({ACCEPTED_SPELLINGS}): {', '.join(BLENDSHAPE_NAMES)}"
         )
-    by_canonical: dict[str, str] = {}
-    for n in all_names:
-        canonical = canonical_name(n)
-        if canonical not in BLENDSHAPE_NAMES:
-            notes.append(f"morph target {n} ignored: {canonical} is not driven by facekit")
-            continue
-        if canonical in by_canonical:
-            raise RigError(
-                f"glTF {path.name}: morph targets {by_canonical[canonical]!r} and {n!r} are both "
-                f"blendshape {canonical}; keep one"
-            )
-        by_canonical[canonical] = n
+    if mapping.repeated:
+        first, later = mapping.repeated[0]
+        raise RigError(
+            f"glTF {path.name}: morph targets {all_names[first]!r} and {all_names[later]!r} are "
+            f"both blendshape {mapping.canonical[first]}; keep one"
+        )
+    for i in mapping.undriven:
+        notes.append(
+            f"morph target {all_names[i]} ignored: {mapping.canonical[i]} is not driven by facekit"
+        )
+    by_canonical = {name: all_names[i] for name, i in mapping.driven().items()}
     names = [n for n in BLENDSHAPE_NAMES if n in by_canonical]
     displacements = np.zeros((len(names), len(neutral), 3))
     start = 0

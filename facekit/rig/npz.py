@@ -12,7 +12,7 @@ from typing import Any
 
 import numpy as np
 
-from ..arkit import BLENDSHAPE_NAMES, is_blendshape_name
+from ..arkit import ACCEPTED_SPELLINGS, BLENDSHAPE_NAMES, map_names
 from ..atomic import atomic_write
 from ..errors import OutputError, RigError
 from ..npz import ArrayRule, read_npz
@@ -51,11 +51,12 @@ def load_npz(path: Path, units: str | None) -> FaceRig:
     if not np.issubdtype(faces.dtype, np.integer):
         raise RigError(f"rig npz {path.name}: faces must be integers, got {faces.dtype}")
     names = [str(n) for n in np.atleast_1d(arrays["blendshape_names"])]
-    bad_names = [n for n in names if not is_blendshape_name(n)]
-    if bad_names:
+    mapping = map_names(names)
+    if mapping.unknown:
+        bad_names = [names[i] for i in mapping.unknown]
         raise RigError(
-            f"rig npz {path.name}: unknown blendshape names {bad_names}; valid: "
-            f"{', '.join(BLENDSHAPE_NAMES)}"
+            f"rig npz {path.name}: unknown blendshape names {bad_names}; valid "
+            f"({ACCEPTED_SPELLINGS}): {', '.join(BLENDSHAPE_NAMES)}"
         )
     scale = 1.0
     notes = [str(n) for n in np.atleast_1d(arrays.get("notes", np.asarray([], dtype=str)))]

@@ -17,7 +17,7 @@ from pathlib import Path
 import numpy as np
 from numpy.typing import NDArray
 
-from ..arkit import BLENDSHAPE_NAMES, canonical_name, is_blendshape_name
+from ..arkit import ACCEPTED_SPELLINGS, BLENDSHAPE_NAMES, map_names
 from ..errors import OutputError, RigError
 from .checks import assemble_rig, check_degenerate_faces
 from .face_rig import FaceRig
@@ -60,31 +60,26 @@ def load_obj_folder(folder: Path, units: str | None) -> FaceRig:
         )
     neutral_path = neutral_paths[0]
     notes: list[str] = []
-    shape_paths: dict[str, Path] = {}
-    unknown: list[str] = []
-    for p in objs:
-        if p == neutral_path:
-            continue
-        if not is_blendshape_name(p.stem):
-            unknown.append(p.name)
-            continue
-        name = canonical_name(p.stem)
-        if name not in BLENDSHAPE_NAMES:
-            notes.append(f"{p.name} ignored: {name} is not driven by facekit")
-            continue
-        if name in shape_paths:
-            raise RigError(
-                f"face rig folder {str(folder)!r}: {shape_paths[name].name} and {p.name} are "
-                f"both blendshape {name}; keep one"
-            )
-        shape_paths[name] = p
-    if unknown:
+    candidates = [p for p in objs if p != neutral_path]
+    mapping = map_names(p.stem for p in candidates)
+    if mapping.repeated:
+        first, later = mapping.repeated[0]
+        raise RigError(
+            f"face rig folder {str(folder)!r}: {candidates[first].name} and "
+            f"{candidates[later].name} are both blendshape {mapping.canonical[first]}; keep one"
+        )
+    if mapping.unknown:
+        unknown = [candidates[i].name for i in mapping.unknown]
         raise RigError(
             f"face rig folder {str(folder)!r}: {', '.join(unknown)} "
             f"{'is not a blendshape name' if len(unknown) == 1 else 'are not blendshape names'}"
-            f"; valid names (ARKit camelCase, or Live Link EyeBlinkLeft / eyeBlink_L "
-            f"spellings): {', '.join(BLENDSHAPE_NAMES)}"
+            f"; valid names ({ACCEPTED_SPELLINGS}): {', '.join(BLENDSHAPE_NAMES)}"
         )
+    for i in mapping.undriven:
+        notes.append(
+            f"{candidates[i].name} ignored: {mapping.canonical[i]} is not driven by facekit"
+        )
+    shape_paths = {name: candidates[i] for name, i in mapping.driven().items()}
     neutral, faces = read_obj(neutral_path)
     names: list[str] = []
     shapes: list[NDArray[np.float64]] = []

@@ -17,7 +17,7 @@ from typing import Any
 import numpy as np
 import torch
 
-from ..arkit import BLENDSHAPE_NAMES, canonical_name
+from ..arkit import BLENDSHAPE_NAMES, map_names
 from ..atomic import atomic_path
 from ..errors import InvalidChoiceError, OutputError, SpeechError
 from .frontends.base import FEATURE_RATE_HZ
@@ -75,18 +75,19 @@ class SpeechCheckpoint:
 
     def output_columns(self) -> np.ndarray:
         """(len(blendshape_names),) column of each output in :data:`BLENDSHAPE_NAMES`."""
-        columns = []
-        for name in self.blendshape_names:
-            try:
-                canonical = canonical_name(name)
-            except InvalidChoiceError as error:
-                raise SpeechError(f"checkpoint output {name!r} is no ARKit blendshape") from error
-            if canonical not in BLENDSHAPE_NAMES:
-                raise SpeechError(f"checkpoint output {name!r} is not driven by facekit")
-            columns.append(BLENDSHAPE_NAMES.index(canonical))
-        if len(set(columns)) != len(columns):
+        names = self.blendshape_names
+        mapping = map_names(names)
+        if mapping.unknown:
+            raise SpeechError(
+                f"checkpoint output {names[mapping.unknown[0]]!r} is no ARKit blendshape"
+            )
+        if mapping.undriven:
+            raise SpeechError(
+                f"checkpoint output {names[mapping.undriven[0]]!r} is not driven by facekit"
+            )
+        if mapping.repeated:
             raise SpeechError("checkpoint lists a blendshape twice in its output order")
-        return np.asarray(columns)
+        return np.asarray([BLENDSHAPE_NAMES.index(str(n)) for n in mapping.canonical])
 
     def to_dict(self) -> dict[str, Any]:
         return {
