@@ -16,13 +16,25 @@ coefficients from facekit's default speech model; prosody from
   ``designs/default``, against a floor of 1 % of each servo's command range (the stillness
   criterion of the issue), and whether every command stays inside its limits and rate;
 * mouth opening (the robot's lip gap from the IK commands, forward kinematics) with each
-  emotion against without (target r >= 0.95), how many bilabial closures of the speech-only
-  output (lips within 1 mm of rest while speaking) still close, and how much the emotion
-  widens the narrowest 10 % of speaking frames (where b, m, p are, for a model that never
-  closes fully);
-* the layer's cost per streamed frame (target <= 0.2 ms), with the machine's load.
+  emotion against without (target r >= 0.95); bilabial closures of the speech-only output and
+  how many still close with each emotion. A closure is a run of speaking frames whose lip gap
+  (change from the rig's neutral, closed lips) is within :data:`CLOSED_FRACTION` of the
+  rig's own jawOpen lip travel (a rule from the rig, the same for any face and any speech
+  model); also how much each emotion widens the narrowest 10 % of speaking frames;
+* the per-frame cost in streaming (target <= 0.2 ms): the layer's step, the prosody tracker
+  and both together (CPU and wall time: mean, median, p99), the idle path (no input), with
+  the load average and a fixed calibration workload timed in the same run;
+* streaming latency (target <= 200 ms, no frame late) of the default speech model paced in
+  real time, behaviour off and on in the same run.
 
-    python benchmarks/bench_behaviour.py [--seconds 60] [--emotion happy=0.6] [--speech paper]
+Speech sources (``--speech``, several with commas): ``facekit`` (the default model on 60 s of
+the shared clips), ``text`` (the articulator driven by a transcript, forced-aligned to
+``jobs_speech_1.wav``; the transcript is read from ``--transcript PATH``, not shipped) and
+``paper`` (the paper model's output shipped beside the clips, its demo's random blinks
+removed).
+
+    python benchmarks/bench_behaviour.py [--seconds 60] [--emotion happy=0.6]
+        [--speech facekit,text,paper --transcript jobs.txt] [--latency-seconds 60]
 """
 
 from __future__ import annotations
@@ -38,8 +50,14 @@ import soundfile
 from reference import add_data_argument, speech_clips
 
 from facekit.arkit import BLENDSHAPE_NAMES
-from facekit.behaviour import EMOTIONS, Behaviour, BehaviourConfig, parse_emotion, track_prosody
-from facekit.behaviour.prosody import ProsodyTracker
+from facekit.behaviour import (
+    EMOTIONS,
+    Behaviour,
+    BehaviourConfig,
+    BehaviourStream,
+    parse_emotion,
+    track_prosody,
+)
 from facekit.behaviour.robot import EYE_LOOK_NAMES
 from facekit.runtime import build_ik
 from facekit.runtime.skin_model import SkinModel
@@ -49,8 +67,13 @@ from facekit.speech.audio import load_audio
 from facekit.speech.inference import animate_file
 
 RATE = 25.0
-#: Lips within this of their rest pose count as closed (b, m, p) [mm].
-CLOSED_MM = 1.0
+#: Lips count as closed (b, m, p) within this fraction of the rig's jawOpen lip travel of
+#: their neutral (closed) gap [-] (1 mm on a mouth whose jaw opens the lips by 33 mm).
+CLOSED_FRACTION = 0.03
+
+#: Streaming latency budget [ms] and the chunk the audio arrives in [s].
+LATENCY_BUDGET_MS = 200.0
+CHUNK_S = 0.04
 
 #: A gaze (eye + head) change faster than this per frame is a saccade (50 deg/s) [deg].
 SACCADE_DEG_PER_FRAME = 2.0
@@ -108,26 +131,31 @@ def lip_gap_mm(skin: SkinModel, commands: np.ndarray, upper: int, lower: int) ->
     return (flat[:, 0] - flat[:, 1]) * 1000.0
 
 
-def main() -> int:
-    parser = argparse.ArgumentParser(description=__doc__)
-    add_data_argument(parser)
-    parser.add_argument("--seconds", type=float, default=60.0)
-    parser.add_argument("--emotion", default="happy=0.6")
-    parser.add_argument("--seed", type=int, default=0)
-    parser.add_argument(
-        "--speech", choices=("facekit", "paper"), default="facekit",
-        help="coefficients from facekit's default speech model, or the paper model's output "
-        "shipped beside the clips (*.openroboexp.txt; its demo's random blinks removed)",
-    )  # fmt: skip
-    args = parser.parse_args()
-    clips = speech_clips(args.data)
-    if clips is None:
-        return 0
+def load_source(name: str, clips: Path, seconds: float, transcript: Path | None):  # type: ignore[no-untyped-def]
+    """(label, audio (n,) 16 kHz, speech-only coefficients (T, 51)) of one speech source."""
     paths = [clips / "jobs_speech_1.wav", clips / "mawanglang.wav"]
     paths = [p for p in paths if p.exists()] or sorted(clips.glob("*.wav"))
-    audio = np.concatenate([load_audio(p).samples for p in paths])[: int(args.seconds * 16000)]
-    seconds = len(audio) / 16000
-    if args.speech == "paper":
+    if name == "text":
+        from facekit.coefficients.smoothing import smooth_offline
+        from facekit.speech.alignment import (
+            ForcedAligner,
+            alignment_coefficients,
+            load_transcript,
+        )
+
+        if transcript is None:
+            print("text: skipped (give --transcript, the text of jobs_speech_1.wav)")
+            return None
+        clip = load_audio(clips / "jobs_speech_1.wav")
+        alignment = ForcedAligner().align(clip, load_transcript(transcript))
+        raw = np.asarray(alignment_coefficients(alignment))
+        speech = np.clip(smooth_offline(raw, RATE), 0.0, 1.0)  # as `facekit animate --text`
+        label = (f"the transcript-driven articulator ({len(alignment.words)} words of "
+                 f"{transcript.name} aligned to jobs_speech_1.wav)")  # fmt: skip
+        return label, clip.samples[: int(seconds * 16000)], speech[: int(seconds * RATE)]
+    audio = np.concatenate([load_audio(p).samples for p in paths])[: int(seconds * 16000)]
+    names = ", ".join(p.name for p in paths)
+    if name == "paper":
         from facekit.coefficients import read_coefficients, to_rate
 
         takes = [to_rate(read_coefficients(p.with_suffix(".openroboexp.txt")), RATE) for p in paths]
@@ -138,28 +166,85 @@ def main() -> int:
             values = np.zeros((frames, 51))
             values[: min(frames, take.num_frames)] = np.clip(take.values[:frames], 0.0, 1.0)
             parts.append(values)
-        speech = np.concatenate(parts)[: int(seconds * RATE)]
-        for name in BLENDSHAPE_NAMES:
-            if name.startswith("eyeBlink"):
-                speech[:, BLENDSHAPE_NAMES.index(name)] = 0.0
-    else:
-        with tempfile.TemporaryDirectory() as tmp:
-            wav = Path(tmp) / "speech.wav"
-            soundfile.write(wav, audio, 16000, subtype="FLOAT")
-            speech = animate_file(wav).values
+        speech = np.concatenate(parts)[: int(len(audio) / 16000 * RATE)]
+        for shape in BLENDSHAPE_NAMES:
+            if shape.startswith("eyeBlink"):
+                speech[:, BLENDSHAPE_NAMES.index(shape)] = 0.0
+        return f"the paper model's output ({names})", audio, speech
+    with tempfile.TemporaryDirectory() as tmp:
+        wav = Path(tmp) / "speech.wav"
+        soundfile.write(wav, audio, 16000, subtype="FLOAT")
+        speech = animate_file(wav).values
+    return f"facekit's default speech model ({names})", audio, speech
+
+
+def runs(mask: np.ndarray) -> list[tuple[int, int]]:
+    """(start, end) frame ranges where ``mask`` is True."""
+    edges = np.diff(np.concatenate([[0], mask.astype(np.int8), [0]]))
+    return list(
+        zip(np.nonzero(edges == 1)[0].tolist(), np.nonzero(edges == -1)[0].tolist(), strict=True)
+    )
+
+
+def report(label: str, audio: np.ndarray, speech: np.ndarray, spec, args, full: bool) -> None:  # type: ignore[no-untyped-def]
+    """Every figure of the behaviour layer on one speech source (``full``: also blinks,
+    gaze and servos; else the emotion and closure figures only)."""
+    seconds = len(audio) / 16000
     prosody = track_prosody(audio, RATE)
     count = min(len(speech), len(prosody))
     speech, prosody = speech[:count], prosody[:count]
-    spec = load_spec(DESIGN)
     config = BehaviourConfig(seed=args.seed)
     layer = Behaviour(spec, config)
     plain = layer.apply(speech, prosody=prosody)
-    print(f"speech: {seconds:.1f} s ({', '.join(p.name for p in paths)}), {count} frames at {RATE:g} Hz "
-          f"from the {args.speech} model; "
+    print(f"\n== speech: {seconds:.1f} s, {count} frames at {RATE:g} Hz from {label}; "
           f"design {DESIGN.name}; seed {args.seed}")  # fmt: skip
-    for line in layer.notices:
-        print(f"notice: {line}")
+    ik = build_ik(spec)
+    commands = ik.solve_batch(plain.values, plain.head_pose)
+    speech_commands = build_ik(spec).solve_batch(speech)
+    if full:
+        for line in layer.notices:
+            print(f"notice: {line}")
+        figures(layer, plain, audio, commands, speech_commands, spec, count, seconds)
 
+    # ---- emotion and the mouth
+    skin = SkinModel.from_spec(spec)
+    upper, lower = lip_vertices(spec)
+    gap_plain = lip_gap_mm(skin, commands, upper, lower)
+    gap_speech = lip_gap_mm(skin, speech_commands, upper, lower)
+    jaw = np.zeros((1, 51))
+    jaw[0, BLENDSHAPE_NAMES.index("jawOpen")] = 1.0
+    travel = float(lip_gap_mm(skin, build_ik(spec).solve_batch(jaw), upper, lower)[0])
+    closed_mm = CLOSED_FRACTION * travel
+    speaking = np.array([p.speaking for p in prosody])
+    closures = runs((gap_speech <= closed_mm) & speaking)
+    narrow = speaking & (gap_speech <= np.percentile(gap_speech[speaking], 10))
+    print(f"speech-only lip gap while speaking (change from the neutral, closed lips): min "
+          f"{gap_speech[speaking].min():.2f} mm, median {np.median(gap_speech[speaking]):.2f} mm; "
+          f"closure rule: gap <= {CLOSED_FRACTION * 100:.0f} % of the rig's jawOpen lip travel "
+          f"({travel:.1f} mm) = {closed_mm:.2f} mm; {len(closures)} closures "
+          f"({sum(b - a for a, b in closures)} frames) in the speech-only output; "
+          f"{int(narrow.sum())} narrowest frames (10 %)")  # fmt: skip
+    settings = [parse_emotion(args.emotion)] + [
+        (name, 1.0) for name in EMOTIONS if name != "neutral"
+    ]
+    for name, intensity in dict.fromkeys(settings):
+        table = Behaviour(spec, config, emotion=(name, intensity)).apply(speech, prosody=prosody)
+        emo_commands = build_ik(spec).solve_batch(table.values, table.head_pose)
+        gap_emotion = lip_gap_mm(skin, emo_commands, upper, lower)
+        r = float(np.corrcoef(gap_plain, gap_emotion)[0, 1])
+        lost = [(a, b) for a, b in closures if gap_emotion[a:b].min() > closed_mm]
+        widened = gap_emotion[narrow] - gap_speech[narrow]
+        worst = max((gap_emotion[a:b].min() for a, b in closures), default=float("nan"))
+        print(f"{name}={intensity:g}: mouth opening (robot lip gap, FK of the IK commands) r = "
+              f"{r:.3f} vs no emotion (target >= 0.95); closures kept {len(closures) - len(lost)} "
+              f"of {len(closures)} (worst closure's narrowest gap {worst:.2f} mm"
+              + (f"; lost at {', '.join(f'{a / RATE:.2f} s' for a, _ in lost[:5])}" if lost else "")
+              + f"); narrowest frames widened by at most {widened.max():+.2f} mm (median "
+              f"{np.median(widened):+.2f} mm)")  # fmt: skip
+
+
+def figures(layer, plain, audio, commands, speech_commands, spec, count, seconds) -> None:  # type: ignore[no-untyped-def]
+    """Blinks, gaze and servo figures of one run."""
     # ---- blinks
     blink = plain.values[:, BLENDSHAPE_NAMES.index("eyeBlinkLeft")]
     starts = onsets(blink, 0.05) / RATE
@@ -172,22 +257,11 @@ def main() -> int:
     timing = layer._blinks.timing
     servo = float(layer.robot.blink_close_min_s.max())
     closed = blink >= 0.95
-    runs = onsets(blink, 0.5)
-    durations = []
-    for k in runs:
-        end = k
-        while end < count and blink[end] >= 0.5:
-            end += 1
-        durations.append((end - k) / RATE)
+    durations = [(b - a) / RATE for a, b in runs(blink >= 0.5)]
     print(f"blink timing: close {timing.close_s * 1000:.0f} ms, closed {timing.closed_s * 1000:.0f} ms, "
           f"open {timing.open_s * 1000:.0f} ms; eyelid servo needs >= {servo * 1000:.0f} ms to close "
           f"(stretched: {timing.stretched}); shortest blink above half closure "
           f"{min(durations, default=0) * 1000:.0f} ms; {int(closed.sum())} fully closed frames")  # fmt: skip
-
-    # ---- IK
-    ik = build_ik(spec)
-    commands = ik.solve_batch(plain.values, plain.head_pose)
-    speech_commands = build_ik(spec).solve_batch(speech)
     names = [a.name for a in spec.actuators]
     blink_row = spec.blendshape_commands[spec.blendshape_names.index("eyeBlinkLeft")]
     lid = int(np.argmax(np.abs(blink_row)))
@@ -239,70 +313,152 @@ def main() -> int:
           f"yaw/pitch/roll std {', '.join(f'{v:.2f}' for v in head_deg.std(0))} deg, max |.| "
           f"{', '.join(f'{v:.1f}' for v in np.abs(head_deg).max(0))} deg")  # fmt: skip
 
-    # ---- emotion and the mouth
-    skin = SkinModel.from_spec(spec)
-    upper, lower = lip_vertices(spec)
-    gap_plain = lip_gap_mm(skin, commands, upper, lower)
-    gap_speech = lip_gap_mm(skin, speech_commands, upper, lower)
-    speaking = np.array([p.speaking for p in prosody])
-    # closures: speaking frames whose lips are within CLOSED_MM of the rest pose; a model
-    # that never closes has none, so the narrowest 10 % of speaking frames are checked too
-    closed_speech = (gap_speech <= CLOSED_MM) & speaking
-    closures = onsets(closed_speech.astype(float), 0.5)
-    narrow = speaking & (gap_speech <= np.percentile(gap_speech[speaking], 10))
-    print(f"speech-only lip gap while speaking: min {gap_speech[speaking].min():.2f} mm, median "
-          f"{np.median(gap_speech[speaking]):.2f} mm; {len(closures)} closures (gap <= "
-          f"{CLOSED_MM} mm from rest), {int(narrow.sum())} narrowest frames (10 %)")  # fmt: skip
-    settings = [parse_emotion(args.emotion)] + [
-        (name, 1.0) for name in EMOTIONS if name != "neutral"
-    ]
-    for name, intensity in dict.fromkeys(settings):
-        table = Behaviour(spec, config, emotion=(name, intensity)).apply(speech, prosody=prosody)
-        emo_commands = build_ik(spec).solve_batch(table.values, table.head_pose)
-        gap_emotion = lip_gap_mm(skin, emo_commands, upper, lower)
-        r = float(np.corrcoef(gap_plain, gap_emotion)[0, 1])
-        kept = 0
-        for k in closures:
-            end = k
-            while end < count and closed_speech[end]:
-                end += 1
-            kept += int(np.min(gap_emotion[k:end]) <= CLOSED_MM)
-        widened = gap_emotion[narrow] - gap_speech[narrow]
-        print(f"{name}={intensity:g}: mouth opening (robot lip gap, FK of the IK commands) r = "
-              f"{r:.3f} vs no emotion (target >= 0.95); closures kept {kept} of {len(closures)}; "
-              f"narrowest frames widened by at most {widened.max():+.2f} mm (median "
-              f"{np.median(widened):+.2f} mm)")  # fmt: skip
 
-    # ---- cost
-    layer = Behaviour(spec, BehaviourConfig(seed=args.seed), emotion=parse_emotion(args.emotion))
-    tracker = ProsodyTracker(RATE)
-    step_times, step_cpu, prosody_times, prosody_cpu = [], [], [], []
-    hop = 640
-    produced: list = []
+def calibration_us() -> float:
+    """CPU time of a fixed workload [us]: a (2, 1024) real FFT and a 51-float Python clamp
+    loop, the two kinds of work a behaviour frame does (median of 200 repetitions)."""
+    x = np.random.default_rng(0).standard_normal((2, 1024))
+    values = x[0, :51].tolist()
+    times = []
+    for _ in range(200):
+        start = time.thread_time()
+        np.fft.rfft(x)
+        _ = [min(max(v, 0.0), 1.0) for v in values]
+        times.append(time.thread_time() - start)
+    return float(np.median(times)) * 1e6
+
+
+def stats(values_s: list[float]) -> str:
+    ms = np.array(values_s) * 1000
+    return (f"mean {ms.mean():.3f} ms, median {np.median(ms):.3f} ms, "
+            f"p99 {np.percentile(ms, 99):.3f} ms")  # fmt: skip
+
+
+def cost(spec, audio: np.ndarray, speech: np.ndarray, args) -> None:  # type: ignore[no-untyped-def]
+    """Per-frame cost of the streaming path: BehaviourStream (prosody tracker + layer) fed
+    40 ms chunks, and the idle path (no input: zero coefficients, no audio)."""
+    load_before = os.getloadavg()
+    calibration = [calibration_us()]
+    stream = BehaviourStream(
+        Behaviour(spec, BehaviourConfig(seed=args.seed), emotion=parse_emotion(args.emotion))
+    )
+    hop = round(16000 / RATE)
+    count = min(len(speech), len(audio) // hop)
+    track_cpu, track_wall, step_cpu, step_wall, total_cpu = [], [], [], [], []
     for k in range(count):
-        start, cpu = time.perf_counter(), time.thread_time()
-        produced += tracker.push(audio[k * hop : (k + 1) * hop])
-        prosody_times.append(time.perf_counter() - start)
-        prosody_cpu.append(time.thread_time() - cpu)
-        frame = produced[k] if k < len(produced) else None
-        start, cpu = time.perf_counter(), time.thread_time()
-        layer.step(speech[k], frame)
-        step_times.append(time.perf_counter() - start)
-        step_cpu.append(time.thread_time() - cpu)
-    reference = time.perf_counter()
-    probe = np.zeros(3)
-    for _ in range(10000):
-        np.minimum(np.maximum(probe, 0.0), 1.0)
-    probe_us = (time.perf_counter() - reference) / 10000 * 1e6
-    step_ms = np.array(step_times) * 1000
-    cpu_ms = np.array(step_cpu) * 1000
-    print(f"cost per streamed frame: behaviour CPU time mean {cpu_ms.mean():.3f} ms, median "
-          f"{np.median(cpu_ms):.3f} ms (target <= 0.2 ms); wall time mean {step_ms.mean():.3f} ms, "
-          f"median {np.median(step_ms):.3f} ms, p99 {np.percentile(step_ms, 99):.3f} ms; "
-          f"prosody tracker CPU {np.mean(prosody_cpu) * 1000:.3f} ms (wall {np.mean(prosody_times) * 1000:.3f} ms) "
-          f"per 40 ms of audio; machine "
-          f"load {os.getloadavg()[0]:.1f} on {os.cpu_count()} CPUs (a 3-element numpy clamp takes "
-          f"{probe_us:.2f} us here)")  # fmt: skip
+        wall, cpu = time.perf_counter(), time.thread_time()
+        stream.push_audio(audio[k * hop : (k + 1) * hop])
+        mid_wall, mid_cpu = time.perf_counter(), time.thread_time()
+        stream.frame(k / RATE, speech[k])
+        end_wall, end_cpu = time.perf_counter(), time.thread_time()
+        track_cpu.append(mid_cpu - cpu)
+        track_wall.append(mid_wall - wall)
+        step_cpu.append(end_cpu - mid_cpu)
+        step_wall.append(end_wall - mid_wall)
+        total_cpu.append(end_cpu - cpu)
+    calibration.append(calibration_us())
+    idle = Behaviour(spec, BehaviourConfig(seed=args.seed))
+    rest = np.zeros(51)
+    idle_cpu, idle_wall = [], []
+    for _ in range(count):
+        wall, cpu = time.perf_counter(), time.thread_time()
+        idle.step(rest)
+        idle_cpu.append(time.thread_time() - cpu)
+        idle_wall.append(time.perf_counter() - wall)
+    calibration.append(calibration_us())
+    load_after = os.getloadavg()
+    print(
+        f"\n== cost per streamed frame ({count} frames, emotion {args.emotion}; target <= 0.2 ms)"
+    )
+    print(f"layer step: CPU {stats(step_cpu)}; wall {stats(step_wall)}")
+    print(f"prosody tracker (40 ms of audio): CPU {stats(track_cpu)}; wall {stats(track_wall)}")
+    print(f"both (what behaviour adds to a streamed frame): CPU {stats(total_cpu)}")
+    print(f"idle (no input, no audio): CPU {stats(idle_cpu)}; wall {stats(idle_wall)}")
+    print(f"machine: load average {load_before[0]:.2f} before, {load_after[0]:.2f} after, on "
+          f"{os.cpu_count()} CPUs; calibration workload (a (2, 1024) rfft + a 51-float clamp "
+          f"loop) {', '.join(f'{c:.1f}' for c in calibration)} us CPU (before, between, after)")  # fmt: skip
+
+
+def _stamped(source, start: list[float]):  # type: ignore[no-untyped-def]
+    """Pass timed chunks through, noting in ``start[0]`` when the audio began [s]."""
+    for arrival, chunk in source:
+        if not start[0]:
+            start[0] = arrival - len(chunk) / 16000
+        yield arrival, chunk
+
+
+def latency(spec, audio: np.ndarray, seconds: float, args) -> None:  # type: ignore[no-untyped-def]
+    """Streaming latency of the default model paced in real time, behaviour off then on.
+
+    A frame's latency: the wall time it leaves (after the behaviour layer, when on) minus
+    the wall time its audio sample arrived.
+    """
+    from facekit.speech.default_model import StreamingArticulator
+    from facekit.speech.stream import iter_stream, paced_blocks
+
+    samples = np.tile(audio, int(seconds * 16000) // len(audio) + 1)[: int(seconds * 16000)]
+    print(
+        f"\n== streaming latency: {seconds:.0f} s of speech in {CHUNK_S * 1000:.0f} ms chunks, "
+        f"paced in real time, default model (target <= {LATENCY_BUDGET_MS:.0f} ms, none late)"
+    )
+    for on in (False, True):
+        animator = StreamingArticulator()
+        live = BehaviourStream(Behaviour(spec, BehaviourConfig(seed=args.seed),
+                                         emotion=parse_emotion(args.emotion))) if on else None  # fmt: skip
+        blocks = paced_blocks(samples, chunk_s=CHUNK_S, realtime=True)
+        start = [0.0]
+        blocks = _stamped(blocks, start)
+        if live is not None:
+            blocks = live.tap(blocks)
+        delays = []
+        for t, values in iter_stream(animator, blocks):
+            if live is not None:
+                live.frame(t, values)
+            delays.append(time.perf_counter() - (start[0] + t))
+        ms = np.array(delays[: int(seconds * RATE) - 10]) * 1000  # the flushed tail never "arrives"
+        print(f"behaviour {'on ' if on else 'off'}: {len(ms)} frames, look-ahead "
+              f"{animator.lookahead_s * 1000:.0f} ms; latency median {np.median(ms):.0f} ms, p99 "
+              f"{np.percentile(ms, 99):.0f} ms, max {ms.max():.0f} ms; over {LATENCY_BUDGET_MS:.0f} ms: "
+              f"{int(np.sum(ms > LATENCY_BUDGET_MS))}; load average {os.getloadavg()[0]:.2f}")  # fmt: skip
+
+
+def main() -> int:
+    parser = argparse.ArgumentParser(description=__doc__)
+    add_data_argument(parser)
+    parser.add_argument("--seconds", type=float, default=60.0)
+    parser.add_argument("--emotion", default="happy=0.6")
+    parser.add_argument("--seed", type=int, default=0)
+    parser.add_argument(
+        "--speech", default="facekit",
+        help="speech sources, comma-separated: facekit (the default model), text (the "
+        "transcript-driven articulator; needs --transcript), paper (the paper model's output)",
+    )  # fmt: skip
+    parser.add_argument("--transcript", type=Path, help="text of jobs_speech_1.wav (for text)")
+    parser.add_argument("--latency-seconds", type=float, default=60.0, help="0: skip")
+    parser.add_argument("--no-cost", action="store_true", help="skip the per-frame cost")
+    args = parser.parse_args()
+    sources = [s.strip() for s in args.speech.split(",") if s.strip()]
+    unknown = [s for s in sources if s not in ("facekit", "text", "paper")]
+    if unknown or not sources:
+        parser.error(f"--speech takes facekit, text, paper (comma-separated), got {args.speech!r}")
+    clips = speech_clips(args.data)
+    if clips is None:
+        return 0
+    spec = load_spec(DESIGN)
+    first = None
+    for name in sources:
+        loaded = load_source(name, clips, args.seconds, args.transcript)
+        if loaded is None:
+            continue
+        label, audio, speech = loaded
+        report(label, audio, speech, spec, args, full=first is None)
+        first = first or (audio, speech)
+    if first is None:
+        return 0
+    if not args.no_cost:
+        cost(spec, *first, args)
+    if args.latency_seconds > 0:
+        latency(spec, first[0], args.latency_seconds, args)
     return 0
 
 

@@ -106,7 +106,7 @@ class BlinkGenerator:
 
     def step(
         self, t: float, prosody: ProsodyFrame, rate_scale: float = 1.0, gaze_shift_deg: float = 0.0
-    ) -> FloatArray:
+    ) -> tuple[float, float]:
         """Eyelid closure (left, right) in [0, 1] at time ``t``.
 
         Args:
@@ -124,7 +124,9 @@ class BlinkGenerator:
         elif mean != self._mean:  # the rate changed: the remaining wait scales with it
             self._due = t + max(0.0, self._due - t) * mean / self._mean
         self._mean = mean
-        busy = any(t < b.onset_s[0] + self.timing.duration_s for b in self._active)
+        busy = bool(self._active) and any(
+            t < b.onset_s[0] + self.timing.duration_s for b in self._active
+        )
         if not busy and t - self._last_onset >= config.min_interval_s:
             wait = self._due - t
             fire = (
@@ -147,13 +149,14 @@ class BlinkGenerator:
                         t + self.timing.close_s + self.timing.closed_s + 0.5 * self.timing.open_s
                     )
                     self._start(second)
-        out = np.zeros(2)
+        if not self._active:
+            return (0.0, 0.0)
         timing = self.timing
+        left = right = 0.0
         for blink in self._active:
-            for eye in range(2):
-                value = blink.amplitude[eye] * blink_profile(
-                    t - blink.onset_s[eye], timing.close_s, timing.closed_s, timing.open_s
-                )
-                out[eye] = max(out[eye], value)
+            (onset_left, onset_right), (amp_left, amp_right) = blink.onset_s, blink.amplitude
+            profile = (timing.close_s, timing.closed_s, timing.open_s)
+            left = max(left, amp_left * blink_profile(t - onset_left, *profile))
+            right = max(right, amp_right * blink_profile(t - onset_right, *profile))
         self._active = [b for b in self._active if t < max(b.onset_s) + timing.duration_s]
-        return out
+        return (left, right)

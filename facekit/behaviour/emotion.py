@@ -385,7 +385,7 @@ class EmotionState:
         self._start, self._ramp = float(t), float(ramp_s)
 
 
-def lip_opening(values: FloatArray) -> float:
+def lip_opening(values: FloatArray | list[float]) -> float:
     """How far a frame's lips are apart, in coefficient units (0: closed).
 
     The jaw's opening less what ``mouthClose`` takes back, plus the lips' own parting.
@@ -393,6 +393,70 @@ def lip_opening(values: FloatArray) -> float:
     jaw = max(0.0, float(values[_JAW]) - float(values[_CLOSE]))
     a, b, c, d = _LIPS[:4]
     return jaw + 0.25 * (float(values[a]) + float(values[b]) + float(values[c]) + float(values[d]))
+
+
+def _lip_gates(
+    lips: float, speech_weight: float, config: EmotionConfig, widest_opening: float
+) -> tuple[float, float]:
+    """(opener, speech): how far lip openers may act (1 where the speech lips are apart, or
+    speech has let go) and how much speech owns the mouth, both in [0, 1]."""
+    closed = max(config.lip_closed_below, config.closed_fraction * widest_opening)
+    opened = max(config.lip_open_above, config.open_fraction * widest_opening)
+    gate = (lips - closed) / (opened - closed)
+    speech = min(1.0, max(0.0, float(speech_weight)))
+    return max(1.0 - speech, min(1.0, max(0.0, gate))), speech
+
+
+class ExpressionBlend:
+    """An expression prepared for blending frame after frame (:func:`blend_emotion`'s rule).
+
+    Holds the channels the expression touches with their weight and role, so a frame costs a
+    few float operations per touched channel and no array.
+
+    Args:
+        expression: (51,) the emotion's weights in [0, 1].
+    """
+
+    def __init__(self, expression: FloatArray) -> None:
+        weights = np.asarray(expression, dtype=np.float64)
+        columns = np.nonzero(weights > 0)[0]
+        #: the touched channels, in order
+        self.columns: tuple[int, ...] = tuple(int(c) for c in columns)
+        self._rows = [
+            (c, float(weights[c]), float(_FREE_WEIGHT[c]), float(_OPENER_WEIGHT[c]),
+             float(_SPEECH_WEIGHT[c]))
+            for c in self.columns
+        ]  # fmt: skip
+
+    def apply(
+        self,
+        values: list[float],
+        out: FloatArray,
+        speech_weight: float,
+        config: EmotionConfig,
+        widest_opening: float,
+        opening: float,
+    ) -> None:
+        """Blend into one frame in place: ``values`` (51 floats, read and updated) and ``out``
+        ((51,) array, updated), the touched channels clamped to [0, 1] first.
+
+        Args:
+            values: the frame as a list (speech and the other gestures).
+            out: the same frame as an array.
+            speech_weight: 1 while speech owns the mouth, 0 in silence (ramps between).
+            config: the lip-closure thresholds.
+            widest_opening: the speech's recent widest :func:`lip_opening`.
+            opening: the speech frame's own :func:`lip_opening`.
+        """
+        opener, speech = _lip_gates(opening, speech_weight, config, widest_opening)
+        release = 1.0 - speech
+        for column, weight, free, openers, owned in self._rows:
+            value = min(max(values[column], 0.0), 1.0)
+            added = weight * (free + opener * openers + release * owned)
+            if added > 0.0:
+                value = 1.0 - (1.0 - value) * (1.0 - added)
+            values[column] = value
+            out[column] = value
 
 
 def blend_emotion(
@@ -403,7 +467,6 @@ def blend_emotion(
     widest_opening: float = 0.0,
     *,
     opening: float | None = None,
-    columns: NDArray[np.int64] | None = None,
 ) -> FloatArray:
     """Coefficients (51,) with an expression (51,) blended in, keeping speech readable.
 
@@ -414,27 +477,20 @@ def blend_emotion(
         config: the lip-closure thresholds.
         widest_opening: the speech's recent widest :func:`lip_opening`; the closure
             thresholds scale with it (``config.closed_fraction``, ``open_fraction``).
-        opening: the speech frame's :func:`lip_opening` when ``values`` is not the whole frame.
-        columns: the channels ``values`` and ``expression`` hold (default all 51, in order).
+        opening: the speech frame's :func:`lip_opening` (default: that of ``values``).
 
     Returns:
         (51,) blended: a soft maximum ``1 - (1 - a)(1 - b)`` of input and emotion on the
         upper face and the rest of the mouth; the jaw and closures take the emotion only as
         far as speech does not own them; lip openers only where the speech lips are apart.
+        The channels the expression touches come out clamped to [0, 1]; the others as they
+        are.
     """
-    closed = max(config.lip_closed_below, config.closed_fraction * widest_opening)
-    opened = max(config.lip_open_above, config.open_fraction * widest_opening)
-    lips = lip_opening(values) if opening is None else opening
-    gate = (lips - closed) / (opened - closed)
-    speech = min(1.0, max(0.0, float(speech_weight)))
-    opener = max(1.0 - speech, min(1.0, max(0.0, gate)))
-    free, openers, owned = (
-        (_FREE_WEIGHT, _OPENER_WEIGHT, _SPEECH_WEIGHT)
-        if columns is None
-        else (_FREE_WEIGHT[columns], _OPENER_WEIGHT[columns], _SPEECH_WEIGHT[columns])
-    )
-    added = expression * (free + opener * openers + (1.0 - speech) * owned)
-    return np.where(added > 0.0, 1.0 - (1.0 - values) * (1.0 - added), values)
+    out = np.array(values, dtype=np.float64)
+    work = out.tolist()
+    lips = lip_opening(work) if opening is None else opening
+    ExpressionBlend(expression).apply(work, out, speech_weight, config, widest_opening, lips)
+    return out
 
 
 def upper_face_channels() -> tuple[str, ...]:

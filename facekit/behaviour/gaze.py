@@ -49,23 +49,48 @@ MAX_MICROSACCADE_DEG = 1.0
 _LOOK_FLAT = np.array([BLENDSHAPE_NAMES.index(n) for eye in EYE_LOOK_NAMES for n in eye])
 
 
+class EyeLook:
+    """The eyeLook* coefficients of a robot as eye angles and back, on floats.
+
+    Args:
+        robot: the robot's eye rotation at eyeLook weight 1.
+    """
+
+    def __init__(self, robot: RobotCapabilities) -> None:
+        self._columns = [int(c) for c in _LOOK_FLAT]
+        self._deg = [float(v) for v in robot.eye_deg.ravel()]
+
+    def angles(self, values: list[float]) -> list[list[float]]:
+        """Eye-in-head angles, per eye ``[yaw, pitch]`` [deg], that 51 coefficients show."""
+        looks = [
+            min(max(values[c], 0.0), 1.0) * d for c, d in zip(self._columns, self._deg, strict=True)
+        ]
+        return [
+            [looks[4 * e] - looks[4 * e + 1], looks[4 * e + 3] - looks[4 * e + 2]] for e in (0, 1)
+        ]
+
+    def write(self, values: list[float], out: FloatArray | None, angles: list[list[float]]) -> None:
+        """Set the eyeLook* coefficients of ``values`` (and of ``out`` (51,), if given) in
+        place to show per-eye ``[yaw, pitch]`` angles [deg]."""
+        columns, deg = self._columns, self._deg
+        for e, (yaw, pitch) in enumerate(angles):
+            # per eye: toward +x, toward -x, up, down
+            for j, signed in enumerate((yaw, -yaw, -pitch, pitch)):
+                i = 4 * e + j
+                value = min(max(signed, 0.0) / deg[i], 1.0)
+                values[columns[i]] = value
+                if out is not None:
+                    out[columns[i]] = value
+
+
 def eye_look_angles(values: FloatArray, robot: RobotCapabilities) -> FloatArray:
     """Eye-in-head angles (2 eyes, yaw/pitch) [deg] that (51,) coefficients' eyeLook* show."""
-    looks = np.minimum(np.maximum(values[_LOOK_FLAT], 0.0), 1.0) * robot.eye_deg.ravel()
-    angles = np.empty((2, 2))
-    angles[:, 0] = looks[0::4] - looks[1::4]
-    angles[:, 1] = looks[3::4] - looks[2::4]
-    return angles
+    return np.array(EyeLook(robot).angles(np.asarray(values, dtype=np.float64).tolist()))
 
 
 def write_eye_look(values: FloatArray, angles: FloatArray, robot: RobotCapabilities) -> None:
     """Set the eyeLook* coefficients of ``values`` (51,) in place to show ``angles`` (2, 2)."""
-    signed = np.empty(8)  # per eye: toward +x, toward -x, up, down
-    signed[0::4] = angles[:, 0]
-    signed[1::4] = -angles[:, 0]
-    signed[2::4] = -angles[:, 1]
-    signed[3::4] = angles[:, 1]
-    values[_LOOK_FLAT] = np.minimum(np.maximum(signed, 0.0) / robot.eye_deg.ravel(), 1.0)
+    EyeLook(robot).write(values.tolist(), values, np.asarray(angles, dtype=np.float64).tolist())
 
 
 def target_angles(point: object, robot: RobotCapabilities) -> FloatArray:
@@ -131,9 +156,11 @@ class GazeGenerator:
         self._next: float | None = None
         self._micro: float | None = None
         self._retarget = False
-        self._head = np.zeros(2)
-        self._head_velocity = np.zeros(2)
-        self._head_goal: FloatArray | None = None
+        self._to_list = [[0.0, 0.0], [0.0, 0.0]]  # self._to as floats (the per-frame path)
+        self._end = self._start + self._duration
+        self._head = [0.0, 0.0]  # the head's gaze-following (yaw, pitch) [deg] and its speed
+        self._head_velocity = [0.0, 0.0]
+        self._head_goal: list[float] | None = None
         self._zero = np.zeros((2, 2))
         self.saccades = 0
         #: largest saccade started by the last :meth:`step` [deg] (0 if none)
@@ -145,6 +172,10 @@ class GazeGenerator:
         self._eye_high = (
             np.stack([robot.eye_deg[:, 0], robot.eye_deg[:, 3]], axis=1) * EYE_RANGE_MARGIN
         )
+        self._eye_bounds = [
+            [(float(a), float(b)) for a, b in zip(low, high, strict=True)]
+            for low, high in zip(self._eye_low, self._eye_high, strict=True)
+        ]
         self._comfort = np.minimum(config.eye_comfort_deg, limit)
 
     @property
@@ -167,7 +198,9 @@ class GazeGenerator:
         duration = MAIN_SEQUENCE_S[0] + MAIN_SEQUENCE_S[1] * amplitude
         servo = MINIMUM_JERK_PEAK_SLOPE * amplitude * self.robot.eye_seconds_per_deg
         self._from, self._to = current, to
+        self._to_list = to.tolist()
         self._start, self._duration = t, max(duration, servo, 1e-3)
+        self._end = self._start + self._duration
         self.saccades += 1
         self.shift_deg = max(self.shift_deg, amplitude)
 
@@ -197,13 +230,36 @@ class GazeGenerator:
                 the eyes compensate.
             bias_deg: (2,) offset of the listener direction (an emotion looking down) [deg].
         """
+        eyes, head = self.advance(
+            t, prosody, float(head_deg[0]), float(head_deg[1]),
+            float(bias_deg[0]), float(bias_deg[1]),
+        )  # fmt: skip
+        return np.array(eyes), np.array(head)
+
+    def advance(
+        self,
+        t: float,
+        prosody: ProsodyFrame,
+        head_yaw: float,
+        head_pitch: float,
+        bias_yaw: float = 0.0,
+        bias_pitch: float = 0.0,
+    ) -> tuple[list[list[float]], tuple[float, float]]:
+        """:meth:`step` on floats (the layer's per-frame path: no array is made per frame).
+
+        Returns:
+            eyes: per eye (left, right) ``[yaw, pitch]`` eye-in-head angles [deg].
+            head: the head's gaze-following (yaw, pitch) [deg].
+        """
         config = self.config
         self.shift_deg = 0.0
-        self._base = (self._zero if self._target is None else self._target) + bias_deg
         rng = self.rng
         new: FloatArray | None = None
         if self._next is None:
             self._next = t + float(rng.uniform(0.0, 1.0)) * self._fixation_s(prosody.speaking)
+        if self._retarget or prosody.phrase_start or prosody.phrase_end or t >= self._next:
+            bias = np.array([bias_yaw, bias_pitch])
+            self._base = (self._zero if self._target is None else self._target) + bias
         if self._retarget:
             new, self._retarget = self._base.copy(), False
         elif prosody.phrase_start and rng.random() < config.aversion_probability:
@@ -235,18 +291,29 @@ class GazeGenerator:
             jump = size * np.array([math.cos(angle), math.sin(angle)])
             self._saccade(t, self._goal + jump[None, :])
             self._micro = t + max(0.25, float(rng.exponential(config.microsaccade_interval_s)))
-        gaze = self._to if t >= self._start + self._duration else self._gaze(t)
+        gaze = self._to_list if t >= self._end else self._gaze(t).tolist()
         if self._head_goal is None:
             goal = 0.5 * (self._goal[0] + self._goal[1])
             if self.robot.has_eyes:
                 comfortable = clamp(goal, -self._comfort, self._comfort)
                 goal = goal - comfortable + config.head_fraction * comfortable
-            self._head_goal = clamp(goal, self.head_range_deg[:, 0], self.head_range_deg[:, 1])
+            self._head_goal = clamp(
+                goal, self.head_range_deg[:, 0], self.head_range_deg[:, 1]
+            ).tolist()
         omega = 1.0 / config.head_follow_s
-        acceleration = (
-            omega * omega * (self._head_goal - self._head) - (2.0 * omega) * self._head_velocity
-        )
-        self._head_velocity = self._head_velocity + self.dt * acceleration
-        self._head = self._head + self.dt * self._head_velocity
-        eyes = clamp(gaze - (self._head + head_deg), self._eye_low, self._eye_high)
-        return eyes, self._head
+        stiffness, damping, dt = omega * omega, 2.0 * omega, self.dt
+        head, velocity, goal_list = self._head, self._head_velocity, self._head_goal
+        for axis in (0, 1):  # a critically damped follower per axis
+            acceleration = stiffness * (goal_list[axis] - head[axis]) - damping * velocity[axis]
+            velocity[axis] = velocity[axis] + dt * acceleration
+            head[axis] = head[axis] + dt * velocity[axis]
+        own_yaw, own_pitch = head[0] + head_yaw, head[1] + head_pitch
+        eyes = []
+        for (yaw, pitch), ((yaw_low, yaw_high), (pitch_low, pitch_high)) in zip(
+            gaze, self._eye_bounds, strict=True
+        ):
+            eyes.append([
+                min(max(yaw - own_yaw, yaw_low), yaw_high),
+                min(max(pitch - own_pitch, pitch_low), pitch_high),
+            ])  # fmt: skip
+        return eyes, (head[0], head[1])

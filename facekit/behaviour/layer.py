@@ -44,14 +44,14 @@ from .emotion import (
     EXPRESSION_MATRIX,
     EmotionState,
     EmotionTimeline,
-    blend_emotion,
+    ExpressionBlend,
     check_ramp,
     emotion_mix,
     lip_opening,
     mix_valence_arousal,
     valence_arousal_mix,
 )
-from .gaze import GazeGenerator, eye_look_angles, target_angles, write_eye_look
+from .gaze import EyeLook, GazeGenerator, target_angles
 from .head import HeadMotion
 from .idle import Breathing
 from .prosody import (
@@ -62,7 +62,6 @@ from .prosody import (
     silent_frame,
 )
 from .robot import RobotCapabilities, robot_capabilities
-from .shapes import clamp
 
 FloatArray = NDArray[np.float64]
 
@@ -118,26 +117,42 @@ class BehaviourTrack(NamedTuple):
 
 def _frame_arrays(
     values: object, head_pose: object, eye_pose: object
-) -> tuple[FloatArray, FloatArray, FloatArray | None]:
-    try:
-        coefficients = np.array(values, dtype=np.float64)
-    except (TypeError, ValueError):
-        raise BehaviourError(f"a frame's coefficients must be {NUM_BLENDSHAPES} numbers") from None
-    if coefficients.shape != (NUM_BLENDSHAPES,) or not np.isfinite(coefficients).all():
+) -> tuple[FloatArray, list[float], list[float], FloatArray | None]:
+    """A frame's inputs checked: (51,) coefficients as an array and as floats, the head pose
+    as 3 floats, the eye pose (6,) or None."""
+    if (
+        type(values) is np.ndarray
+        and values.dtype == np.float64
+        and values.shape == (NUM_BLENDSHAPES,)
+    ):
+        coefficients = values  # read only: the output is a copy
+    else:
+        try:
+            coefficients = np.array(values, dtype=np.float64)
+        except (TypeError, ValueError):
+            raise BehaviourError(
+                f"a frame's coefficients must be {NUM_BLENDSHAPES} numbers"
+            ) from None
+    listed: list[float] = coefficients.tolist() if coefficients.ndim == 1 else []
+    if coefficients.shape != (NUM_BLENDSHAPES,) or not all(map(math.isfinite, listed)):
         raise BehaviourError(
             f"a frame is ({NUM_BLENDSHAPES},) finite coefficients in facekit.arkit.BLENDSHAPE_NAMES "
             f"order, got shape {coefficients.shape}"
             + ("" if coefficients.shape != (NUM_BLENDSHAPES,) else " with NaN or infinite values")
         )
-    head = np.zeros(3) if head_pose is None else np.array(head_pose, dtype=np.float64)
-    if head.shape != (3,) or not np.isfinite(head).all():
-        raise BehaviourError(
-            f"head_pose must be 3 finite angles (yaw, pitch, roll) [rad], got {head_pose!r}"
-        )
+    if head_pose is None:
+        head = [0.0, 0.0, 0.0]
+    else:
+        array = np.array(head_pose, dtype=np.float64)
+        head = array.tolist() if array.shape == (3,) else []
+        if not (len(head) == 3 and all(map(math.isfinite, head))):
+            raise BehaviourError(
+                f"head_pose must be 3 finite angles (yaw, pitch, roll) [rad], got {head_pose!r}"
+            )
     eyes = None if eye_pose is None else np.array(eye_pose, dtype=np.float64)
     if eyes is not None and (eyes.shape != (6,) or not np.all(np.isfinite(eyes))):
         raise BehaviourError(f"eye_pose must be 6 finite angles [rad], got {eye_pose!r}")
-    return coefficients, head, eyes
+    return coefficients, listed, head, eyes
 
 
 class Behaviour:
@@ -209,6 +224,8 @@ class Behaviour:
         self._head_bounds = [(float(a), float(b)) for a, b in robot.head_range_rad]
         self._no_bias = np.zeros(2)
         self._lacking = [int(i) for i in np.nonzero(~robot.channels)[0]]
+        self._look = EyeLook(robot)
+        self._has_neck = robot.has_neck
         self.reset()
 
     # ------------------------------------------------------------------ control
@@ -239,7 +256,7 @@ class Behaviour:
         self._widest = SlidingExtremes(max(1, round(LEVEL_WINDOW_S * self.rate_hz)))
         self._silence_s = math.inf
         self._added = [0.0, 0.0, 0.0]
-        self._cached: tuple[FloatArray, FloatArray, NDArray[np.int64], float] | None = None
+        self._cached: tuple[FloatArray, ExpressionBlend, float, float] | None = None
         self._cached_ramping = False
         self._frame = 0
 
@@ -320,9 +337,11 @@ class Behaviour:
             BehaviourError: a frame that is not 51 finite numbers, bad poses.
         """
         if isinstance(frame, BehaviourFrame):
-            values, head_in, eyes_in = _frame_arrays(frame.values, frame.head_pose, frame.eye_pose)
+            values, vals, head_in, eyes_in = _frame_arrays(
+                frame.values, frame.head_pose, frame.eye_pose
+            )
         else:
-            values, head_in, eyes_in = _frame_arrays(frame, head_pose, eye_pose)
+            values, vals, head_in, eyes_in = _frame_arrays(frame, head_pose, eye_pose)
         if prosody is not None and not isinstance(prosody, ProsodyFrame):
             raise BehaviourError(
                 f"prosody must be a ProsodyFrame or None, got {type(prosody).__name__}"
@@ -332,10 +351,10 @@ class Behaviour:
         t = k / self.rate_hz
         config = self.config
         if prosody is None:
-            prosody = self._mouth.push(values)
+            prosody = self._mouth.push(vals)
             mouth_moving = prosody.voice
         else:
-            mouth_moving = self._mouth.moving(values)
+            mouth_moving = self._mouth.moving(vals)
         requested, self._pending_emotion = self._pending_emotion, None
         if requested is not None:
             self._emotion.set(t, requested[0], requested[1])
@@ -350,10 +369,9 @@ class Behaviour:
         if self._cached is None or self._cached_ramping:
             self._cached_ramping = self._emotion.ramping(t)
             mix = self._emotion.mix(t) if config.emotion.enabled else np.zeros(len(EMOTIONS))
-            expression = np.minimum(mix @ EXPRESSION_MATRIX, 1.0)
-            touched = np.nonzero(expression > 0)[0]
-            self._cached = (mix, expression, touched, mix_valence_arousal(mix)[1])
-        mix, expression, touched, arousal = self._cached
+            blend = ExpressionBlend(np.minimum(mix @ EXPRESSION_MATRIX, 1.0))
+            self._cached = (mix, blend, mix_valence_arousal(mix)[1], float(mix[_SAD]))
+        mix, blend, arousal, sad = self._cached
         gain = 1.0 + AROUSAL_GAIN * arousal
         if prosody.speaking or mouth_moving:
             self._silence_s = 0.0
@@ -365,10 +383,12 @@ class Behaviour:
             1.0 if over <= 0 else max(0.0, 1.0 - over / max(emotion_config.speech_release_s, 1e-3))
         )
 
-        opening = lip_opening(values)
+        # the frame is read from ``vals`` (the input), built in ``work`` (floats) and written
+        # channel by channel into ``out`` (the one array this frame makes)
+        opening = lip_opening(vals)
         self._widest.push(opening)
+        work = vals.copy()
         out = values.copy()
-        sad = float(mix[_SAD])
         yaw = pitch = roll = 0.0  # the layer's own head motion [deg]
         if config.head.enabled:
             yaw, pitch, roll = self._head.step(t, prosody, gain)
@@ -379,45 +399,44 @@ class Behaviour:
         pitch += SAD_HEAD_DOWN_DEG * sad
         limit = self._head_limits
         follow = (0.0, 0.0)
-        eye_angles: FloatArray | None = None
+        eye_angles: list[list[float]] | None = None
         if config.gaze.enabled:
-            bias = self._no_bias if sad == 0.0 else np.array([0.0, SAD_GAZE_DOWN_DEG * sad])
-            own = np.array([_soft(yaw, limit[0]), _soft(pitch, limit[1])])
-            eyes, head_follow = self._gaze.step(t, prosody, own, bias)
-            follow = (float(head_follow[0]), float(head_follow[1]))
+            eyes, follow = self._gaze.advance(
+                t, prosody, _soft(yaw, limit[0]), _soft(pitch, limit[1]),
+                0.0, 0.0 if sad == 0.0 else SAD_GAZE_DOWN_DEG * sad,
+            )  # fmt: skip
             if self.robot.has_eyes:
-                eye_angles = eye_look_angles(values, self.robot) + eyes
-                write_eye_look(out, eye_angles, self.robot)
+                shown = self._look.angles(vals)
+                eye_angles = [[shown[e][0] + eyes[e][0], shown[e][1] + eyes[e][1]] for e in (0, 1)]
+                self._look.write(work, out, eye_angles)
         if config.blinks.enabled:
             shift = self._gaze.shift_deg if config.gaze.enabled else 0.0
             closure = self._blinks.step(t, prosody, gain, shift)
             squint = config.blinks.squint
             for eye in (0, 1):
                 b, q = _BLINK[eye], _SQUINT[eye]
-                out[b] = max(min(max(float(values[b]), 0.0), 1.0), closure[eye])
-                out[q] = max(min(max(float(values[q]), 0.0), 1.0), squint * closure[eye])
+                lid = max(min(max(vals[b], 0.0), 1.0), closure[eye])
+                narrowed = max(min(max(vals[q], 0.0), 1.0), squint * closure[eye])
+                work[b] = out[b] = lid
+                work[q] = out[q] = narrowed
         if config.brows.enabled:
             raised, narrowed = self._brows.step(t, prosody, gain)
             if raised > 0.0:
                 for column, share in zip(_BROWS, _BROW_SHARE, strict=True):
-                    base = min(max(float(out[column]), 0.0), 1.0)
-                    out[column] = 1.0 - (1.0 - base) * (1.0 - share * raised)
+                    base = min(max(work[column], 0.0), 1.0)
+                    work[column] = out[column] = 1.0 - (1.0 - base) * (1.0 - share * raised)
             if narrowed > 0.0:
                 for column in _SQUINT:
-                    out[column] = max(min(max(float(out[column]), 0.0), 1.0), narrowed)
+                    work[column] = out[column] = max(min(max(work[column], 0.0), 1.0), narrowed)
         if nostril > 0.0:
             for column in _NOSE:
-                base = min(max(float(out[column]), 0.0), 1.0)
-                out[column] = 1.0 - (1.0 - base) * (1.0 - nostril)
-        if config.emotion.enabled and len(touched):
-            blended = blend_emotion(
-                clamp(out[touched], 0.0, 1.0), expression[touched], self._speech, config.emotion,
-                self._widest.high, opening=opening, columns=touched,
-            )  # fmt: skip
-            out[touched] = blended
+                base = min(max(work[column], 0.0), 1.0)
+                work[column] = out[column] = 1.0 - (1.0 - base) * (1.0 - nostril)
+        if config.emotion.enabled and blend.columns:
+            blend.apply(work, out, self._speech, emotion_config, self._widest.high, opening)
         head = head_in
         moving = config.head.enabled or config.idle.enabled or config.gaze.enabled or sad > 0
-        if moving and self.robot.has_neck:
+        if moving and self._has_neck:
             wanted = (yaw + follow[0], pitch + follow[1], roll)
             axes, step, bounds = self._neck_axes, self._head_step, self._head_bounds
             head = head_in.copy()
@@ -429,14 +448,17 @@ class Behaviour:
                 added = min(max(added, previous - step[axis]), previous + step[axis])  # neck speed
                 self._added[axis] = added
                 low, high = bounds[axis]
-                head[axis] = min(max(float(head_in[axis]) + added, low), high)
+                head[axis] = min(max(head_in[axis] + added, low), high)
         if self._lacking:
             out[self._lacking] = values[self._lacking]  # shapes the robot does not have
         eye_out = eyes_in
         if eye_angles is not None:
-            rad = np.radians(eye_angles)
-            eye_out = np.array([rad[0, 0], rad[0, 1], 0.0, rad[1, 0], rad[1, 1], 0.0])
-        return BehaviourFrame(out, head, eye_out)
+            (left_yaw, left_pitch), (right_yaw, right_pitch) = eye_angles
+            eye_out = np.array([
+                math.radians(left_yaw), math.radians(left_pitch), 0.0,
+                math.radians(right_yaw), math.radians(right_pitch), 0.0,
+            ])  # fmt: skip
+        return BehaviourFrame(out, np.array(head), eye_out)
 
     def apply(
         self,

@@ -331,10 +331,13 @@ class PhraseTracker:
         return bool(rise / self._pitch.spread(MIN_PITCH_SPREAD_ST) >= QUESTION_RISE_Z)
 
 
-def _yin(
-    segments: FloatArray, window: int, min_lag: int, max_lag: int
-) -> tuple[FloatArray, FloatArray]:
-    """YIN on S segments of ``window + max_lag`` samples: (S,) F0 [Hz] (NaN unvoiced), (S,) dip."""
+def _yin(segments: FloatArray, window: int, min_lag: int, max_lag: int) -> list[float]:
+    """YIN on S segments of ``window + max_lag`` samples: S F0 values [Hz] (NaN unvoiced).
+
+    The difference function and its cumulative-mean normalisation are vectorised over the
+    segments; the dip search (the first lag under :data:`YIN_THRESHOLD`, down to the bottom
+    of that dip, then a parabola through its neighbours) walks each row's lags in order.
+    """
     count, length = segments.shape
     size = 1 << (window + length - 1).bit_length()
     head = np.fft.rfft(segments[:, :window], size)
@@ -349,27 +352,22 @@ def _yin(
     normalised = np.ones_like(diff)
     with np.errstate(divide="ignore", invalid="ignore"):
         normalised[:, 1:] = np.where(cumulative > 0, diff[:, 1:] * lags[1:] / cumulative, 1.0)
-    band = normalised[:, min_lag : max_lag + 1]
-    below = band < YIN_THRESHOLD
-    found = below.any(axis=1)
-    # the first dip under the threshold, then down to the bottom of that dip
-    first = np.argmax(below, axis=1)
-    rising = np.ones_like(band, dtype=bool)
-    rising[:, :-1] = band[:, 1:] >= band[:, :-1]
-    columns = np.arange(band.shape[1])
-    bottom = np.argmax(rising & (columns[None, :] >= first[:, None]), axis=1)
-    tau = bottom + min_lag
-    rows = np.arange(count)
-    dips = np.where(found, normalised[rows, tau], band.min(axis=1))
-    inner = (tau >= 1) & (tau < max_lag)
-    left = normalised[rows, np.maximum(tau - 1, 0)]
-    right = normalised[rows, np.minimum(tau + 1, max_lag)]
-    centre = normalised[rows, tau]
-    denominator = left - 2.0 * centre + right
-    with np.errstate(divide="ignore", invalid="ignore"):
-        shift = np.where(inner & (denominator > 0), 0.5 * (left - right) / denominator, 0.0)
-    f0 = np.where(found, AUDIO_RATE_HZ / (tau + np.clip(shift, -1.0, 1.0)), np.nan)
-    return f0, dips
+    f0 = []
+    for row in normalised.tolist():
+        tau = next((t for t in range(min_lag, max_lag + 1) if row[t] < YIN_THRESHOLD), -1)
+        if tau < 0:
+            f0.append(math.nan)
+            continue
+        while tau < max_lag and row[tau + 1] < row[tau]:  # down to the bottom of the dip
+            tau += 1
+        shift = 0.0
+        if 1 <= tau < max_lag:
+            left, centre, right = row[tau - 1], row[tau], row[tau + 1]
+            denominator = left - 2.0 * centre + right
+            if denominator > 0:
+                shift = min(max(0.5 * (left - right) / denominator, -1.0), 1.0)
+        f0.append(AUDIO_RATE_HZ / (tau + shift))
+    return f0
 
 
 class ProsodyTracker:
@@ -451,10 +449,16 @@ class ProsodyTracker:
         first = self._frame
         for block in range(first, last + 1, _BLOCK_FRAMES):
             frames = np.arange(block, min(block + _BLOCK_FRAMES, last + 1))
-            energy, f0 = self._measure(frames)
-            out.extend(
-                self._decide(int(k), e, f) for k, e, f in zip(frames, energy, f0, strict=True)
-            )
+            energies = self._energy(frames)
+            states = [self._activity(e) for e in energies]
+            # F0 only where there is voice (the phrase logic reads it nowhere else)
+            voiced = [k for k, (voice, _) in zip(frames.tolist(), states, strict=True) if voice]
+            pitch = dict(zip(voiced, self._f0(np.array(voiced, dtype=np.int64)), strict=True))
+            for k, energy_db, (voice, level) in zip(frames.tolist(), energies, states, strict=True):
+                f0 = pitch[k] if voice else math.nan
+                out.append(
+                    self._phrases.push(k / self.rate_hz, voice, f0, energy_db, level, energy_db)
+                )
         self._frame = max(first, last + 1)
         keep_from = self._frame * self.hop + min(-(self.hop // 2), int(self._starts.min()))
         drop = keep_from - self._offset
@@ -471,29 +475,36 @@ class ProsodyTracker:
         index = (starts - self._offset + pad)[:, None] + np.arange(length)[None, :]
         return data[index]
 
-    def _measure(self, frames: NDArray[np.int64]) -> tuple[FloatArray, FloatArray]:
-        """Energy [dB] and F0 [Hz, NaN unvoiced] of frames, vectorised."""
-        centres = frames * self.hop
-        windows = self._gather(centres - self.hop // 2, self.hop)
+    def _energy(self, frames: NDArray[np.int64]) -> list[float]:
+        """Energy [dB] of frames (a frame-long window centred on each)."""
+        windows = self._gather(frames * self.hop - self.hop // 2, self.hop)
         rms = np.sqrt(np.mean(windows * windows, axis=1))
-        energy = 20.0 * np.log10(np.maximum(rms, 1e-10))
+        energy: list[float] = (20.0 * np.log10(np.maximum(rms, 1e-10))).tolist()
+        return energy
+
+    def _f0(self, frames: NDArray[np.int64]) -> list[float]:
+        """F0 [Hz, NaN unvoiced] of frames: the median over the frame's YIN windows."""
+        if not len(frames):
+            return []
         length = self.window + self.max_lag
-        starts = (centres[:, None] + self._starts[None, :]).ravel()
-        pitches, _ = _yin(self._gather(starts, length), self.window, self.min_lag, self.max_lag)
-        pitches = pitches.reshape(len(frames), len(self._starts))
-        f0 = np.full(len(frames), np.nan)
+        starts = (frames[:, None] * self.hop + self._starts[None, :]).ravel()
+        pitches = _yin(self._gather(starts, length), self.window, self.min_lag, self.max_lag)
+        windows = len(self._starts)
         needed = (F0_WINDOWS + 1) // 2  # voiced over at least half the frame
-        for row, values in enumerate(pitches.tolist()):
-            found = sorted(v for v in values if v == v)  # NaN != NaN: unvoiced windows out
-            if len(found) >= needed:
-                middle = len(found) // 2
-                f0[row] = (
+        f0 = []
+        for row in range(len(frames)):
+            found = sorted(v for v in pitches[row * windows : (row + 1) * windows] if v == v)
+            middle = len(found) // 2
+            if len(found) < needed:
+                f0.append(math.nan)
+            else:
+                f0.append(
                     found[middle] if len(found) % 2 else 0.5 * (found[middle - 1] + found[middle])
                 )
-        return energy, f0
+        return f0
 
-    def _decide(self, k: int, energy_db: float, pitch: float) -> ProsodyFrame:
-        energy_db = float(energy_db)
+    def _activity(self, energy_db: float) -> tuple[bool, float]:
+        """Voice activity (with hysteresis) and loudness in [0, 1] of the next frame."""
         self._floor.push(energy_db)
         self._level.push(energy_db)
         floor, top = self._floor.low, self._level.high
@@ -502,8 +513,7 @@ class ProsodyTracker:
         off = floor + 0.7 * (on - floor)  # hysteresis: once speaking, a dip must go deeper
         self._voice = energy_db > (off if self._voice else on)
         level = 0.0 if span <= 0 else min(1.0, max(0.0, (energy_db - floor) / span))
-        f0 = float(pitch) if self._voice else math.nan
-        return self._phrases.push(k / self.rate_hz, self._voice, f0, energy_db, level, energy_db)
+        return self._voice, level
 
 
 def track_prosody(
@@ -555,6 +565,9 @@ class MouthActivityTracker:
         self.rate_hz = float(rate_hz)
         self._columns = np.array([BLENDSHAPE_NAMES.index(n) for n in MOUTH_ACTIVITY_WEIGHTS])
         self._weights = np.array(list(MOUTH_ACTIVITY_WEIGHTS.values()))
+        self._pairs = [
+            (int(c), float(w)) for c, w in zip(self._columns, self._weights, strict=True)
+        ]
         self._motion: deque[float] = deque(maxlen=max(1, round(MOTION_WINDOW_S * rate_hz)))
         self._peak = SlidingExtremes(max(1, round(LEVEL_WINDOW_S * rate_hz)))
         self._previous: float | None = None
@@ -563,14 +576,17 @@ class MouthActivityTracker:
         self._voice = False
         self._opening = 0.0
 
-    def moving(self, coefficients: FloatArray) -> bool:
+    def moving(self, coefficients: FloatArray | list[float]) -> bool:
         """Advance the motion detector by one frame; True while the mouth moves like speech.
 
         (Use either this alone, where another source gives the prosody, or :meth:`push`.)
         """
-        opening = float(
-            np.minimum(np.maximum(coefficients[self._columns], 0.0), 1.0) @ self._weights
+        values = (
+            coefficients if isinstance(coefficients, list) else np.asarray(coefficients).tolist()
         )
+        opening = 0.0
+        for column, weight in self._pairs:
+            opening += min(max(values[column], 0.0), 1.0) * weight
         change = 0.0 if self._previous is None else abs(opening - self._previous)
         self._previous = opening
         self._opening = opening
@@ -581,8 +597,8 @@ class MouthActivityTracker:
         self._voice = motion > (0.7 * threshold if self._voice else threshold)
         return self._voice
 
-    def push(self, coefficients: FloatArray) -> ProsodyFrame:
-        """The prosody of the next frame from its (51,) coefficients."""
+    def push(self, coefficients: FloatArray | list[float]) -> ProsodyFrame:
+        """The prosody of the next frame from its (51,) coefficients (array or list)."""
         voice = self.moving(coefficients)
         opening = self._opening
         level = min(1.0, max(0.0, opening))
@@ -591,4 +607,8 @@ class MouthActivityTracker:
         k = self._frame
         self._frame += 1
         frame = self._phrases.push(k / self.rate_hz, voice, pseudo_f0, opening, level, math.nan)
-        return frame._replace(f0_hz=math.nan, voiced=False, question=False, f0_z=0.0)
+        f = frame  # without F0: no voicing, no questions, no F0 z-score
+        return ProsodyFrame(
+            f.time_s, f.energy_db, f.level, f.voice, False, math.nan, f.speaking,
+            f.phrase_start, f.phrase_end, False, f.accent, f.emphasis, 0.0,
+        )  # fmt: skip
