@@ -173,6 +173,31 @@ def test_late_ticks_skip_frames_to_stay_in_sync(tiny_spec) -> None:  # type: ign
         assert wall - (start + t) < 0.04  # and, after the skip, never a tick behind
 
 
+def test_stream_skips_ticks_after_a_stall_instead_of_bursting(tiny_spec) -> None:  # type: ignore[no-untyped-def]
+    clock = FakeClock()
+
+    def stall() -> None:
+        clock.now += 0.25  # the source or the machine hangs: ticks 0.04 .. 0.20 s later are due
+
+    backend = TimedBackend(tiny_spec, clock, hooks={10: stall})
+    frames = iter(speech_like(60).values)
+    events: list[str] = []
+    player = make_player(tiny_spec, clock, backend, settle_s=0.0, on_event=events.append)
+    report = player.play_stream(lambda: next(frames), max_ticks=40)
+    assert report.skipped == 5 and report.frames == 35
+    assert report.late_ticks == 1 and report.max_lateness_s == pytest.approx(0.25 - 0.04)
+    assert "5 tick(s) skipped to stay in time" in events
+    start = backend.wall[1]  # after the one neutral frame
+    stream = slice(1, 1 + report.frames)
+    for wall, t in zip(backend.wall[stream], backend.times[stream], strict=True):
+        assert wall >= start + t - 1e-9  # never ahead of its time
+        assert wall - (start + t) < 0.04  # and, after the skip, never a tick behind
+    gaps = np.diff(backend.wall[stream])
+    assert gaps.min() > 0.5 * 0.04  # no burst of back-to-back ticks after the stall
+    assert backend.times[report.frames] == pytest.approx(39 * 0.04)  # max_ticks is stream time
+    assert_safe(tiny_spec, backend)
+
+
 def test_estop_holds_neutral_until_released(tiny_spec) -> None:  # type: ignore[no-untyped-def]
     clock = FakeClock()
     player_box: list[Player] = []

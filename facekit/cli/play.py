@@ -224,7 +224,8 @@ def _play_live(
         status = receiver.status()
     say(
         f"played {report.frames} ticks in {report.duration_s:.2f} s ({report.idle_ticks} "
-        f"without a new frame), late {report.late_ticks}; received {status.received} frames, "
+        f"without a new frame), skipped {report.skipped}, late {report.late_ticks}; received "
+        f"{status.received} frames, "
         f"rejected {status.rejected}, other subjects {status.ignored}; backend: "
         f"{_backend_summary(report)}"
     )

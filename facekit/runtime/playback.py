@@ -50,7 +50,8 @@ class PlaybackReport(NamedTuple):
 
     Attributes:
         frames: coefficient frames sent (file) or ticks run (stream).
-        skipped: frames skipped because their time had passed (the loop was late).
+        skipped: frames (file) or ticks (stream) skipped because their time had passed (the
+            loop was late).
         late_ticks: ticks that started more than half a tick late.
         max_lateness_s: worst start delay of a tick [s].
         idle_ticks: stream ticks without a new frame (watchdog ticks).
@@ -331,6 +332,11 @@ class Player:
             max_ticks: end after this many ticks.
             source: what the frames come from, for the value rule's messages.
 
+        Ticks keep to the wall clock as in :meth:`play`: after a stall (a slow source, a
+        busy machine) the ticks whose time has passed are skipped, not rushed out back to
+        back (:attr:`PlaybackReport.skipped`; ``next_frame`` gives the newest frame, so no
+        frame is lost by it), and ``max_ticks`` counts ticks of stream time.
+
         Frames follow the same value rule as files (:meth:`SafetyGuard.check`): overshoot
         within the band is clipped and summarised once when the stream ends (``on_event``,
         :attr:`PlaybackReport.clipped`); a NaN, or a value beyond the band without the guard's
@@ -341,7 +347,7 @@ class Player:
         """
         self.ik.reset()
         tally = ClipTally()
-        ticks = idle = late = 0
+        ticks = sent = skipped = idle = late = 0
         worst = 0.0
         interrupted = False
         self.backend.open()
@@ -354,6 +360,12 @@ class Player:
                 now = self._wait_until(target)
                 worst = max(worst, now - target)
                 late += int(now - target > 0.5 * self.tick_s)
+                due = math.floor((now - start) / self.tick_s + WHOLE_NUMBER_SLACK)
+                if max_ticks is not None:
+                    due = min(due, max_ticks - 1)
+                if due > ticks:  # ticks whose time has passed are skipped, not rushed
+                    skipped += due - ticks
+                    ticks = due
                 try:
                     incoming = next_frame()
                 except StopIteration:
@@ -375,6 +387,7 @@ class Player:
                     else:
                         self._send(ticks * self.tick_s, commands, values, head)
                 ticks += 1
+                sent += 1
             end = self.clock()
         except KeyboardInterrupt:
             interrupted = True
@@ -385,8 +398,10 @@ class Player:
             summary = tally.summary(source)
             if summary is not None:
                 self._event(summary)
+        if skipped:
+            self._event(f"{skipped} tick(s) skipped to stay in time")
         return PlaybackReport(
-            ticks, 0, late, worst, idle, end - start, interrupted, self.backend.status(),
+            sent, skipped, late, worst, idle, end - start, interrupted, self.backend.status(),
             self._at_neutral, tally.clipped,
         )  # fmt: skip
 
