@@ -4,6 +4,7 @@ bad input or a failed render never leaves a half-written MP4 under the final nam
 from __future__ import annotations
 
 import subprocess
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -211,3 +212,96 @@ def test_side_by_side_labels_are_drawn(tiny_spec):
     for left in (0, 128):  # "rig target" over the left face, "robot (simulated)" over the right
         corner = first[2:16, left + 2 : left + 60, :3]
         assert (corner.min(axis=2) > 200).sum() > 10
+
+
+# --- the head turns the displayed face --------------------------------------------------------
+
+DESIGN = Path(__file__).resolve().parents[1] / "designs" / "default"
+
+
+@pytest.fixture(scope="module")
+def design_spec():  # type: ignore[no-untyped-def]
+    if not (DESIGN / "robot.yaml").exists():
+        pytest.skip("designs/default not present")
+    from facekit.spec import load_spec
+
+    return load_spec(DESIGN)
+
+
+def _yaw_sequence(degrees: float, frames: int = 10) -> CoefficientSequence:
+    head = np.zeros((frames, 3))
+    head[:, 0] = np.radians(np.linspace(0.0, degrees, frames))
+    return CoefficientSequence.from_rate(np.zeros((frames, 51)), 25.0, head_pose=head)
+
+
+def _face_column(image: np.ndarray) -> float:
+    return float(np.nonzero(~_background_mask(image[..., :3]))[1].mean())
+
+
+@pytest.mark.parametrize("degrees", [12.0, -12.0])
+def test_a_head_yaw_turns_the_rendered_face(design_spec, degrees):  # type: ignore[no-untyped-def]
+    from facekit.kinematics import exp_so3
+    from facekit.viz.render import playback_frames
+
+    playback = simulate_playback(design_spec, _yaw_sequence(degrees), dynamics=False)
+    assert playback.head_rotation is not None
+    # the neck's reached rotation is the commanded yaw, about the spec's y axis
+    np.testing.assert_allclose(playback.head_rotation[-1], [0, np.radians(degrees), 0], atol=1e-9)
+    nose = int(np.argmax(design_spec.neutral[:, 2]))  # the most forward vertex
+    shown = playback.shown(playback.skin, -1)
+    about = design_spec.neutral[nose] - design_spec.head_pivot
+    expected = exp_so3(np.array([0.0, np.radians(degrees), 0.0])) @ about - about
+    np.testing.assert_allclose(shown[nose], expected + playback.skin[-1, nose], atol=1e-6)
+    # yaw toward the subject's left (+x) moves the nose tip to +x by |r| sin(yaw), 3 cm here
+    assert np.sign(shown[nose, 0]) == np.sign(degrees)
+    assert abs(shown[nose, 0]) == pytest.approx(
+        np.hypot(about[0], about[2]) * np.sin(np.radians(abs(degrees))), rel=0.02
+    )
+    assert np.allclose(playback.shown(playback.skin, 0), playback.skin[0])  # no turn yet
+    frames, _, _ = playback_frames(design_spec, playback, fps=25.0, size=128)
+    images = [image.copy() for image in frames]  # the rasteriser reuses its buffer
+    # the subject's left is the image's right: the face moves right for a positive yaw
+    shift = _face_column(images[-1]) - _face_column(images[0])
+    assert np.sign(shift) == np.sign(degrees) and abs(shift) > 1.0  # the silhouette: ~1.7 px
+
+
+def test_without_neck_motion_the_render_is_the_skin_bit_for_bit(design_spec):  # type: ignore[no-untyped-def]
+    from facekit.viz.render import playback_frames
+
+    values = np.zeros((6, 51))
+    values[:, JAW] = np.linspace(0.0, 0.8, 6)
+    playback = simulate_playback(design_spec, values, dynamics=False)
+    assert playback.head_rotation is None
+    np.testing.assert_array_equal(playback.shown(playback.skin, slice(None)), playback.skin)
+    neutral = design_spec.neutral
+    reach = [neutral + f.min(axis=0) for f in (playback.target, playback.skin)]
+    reach += [neutral + f.max(axis=0) for f in (playback.target, playback.skin)]
+    from facekit.viz.framing import face_basis
+
+    camera = build_camera(np.concatenate([neutral, *reach]), 96, 96, basis=face_basis(design_spec))
+    rasteriser = Rasteriser(design_spec.faces, camera)
+    frames, _, _ = playback_frames(design_spec, playback, fps=25.0, size=96)
+    for k, image in enumerate(frames):
+        np.testing.assert_array_equal(image, rasteriser.draw_rgba(neutral + playback.skin[k]))
+
+
+def test_turn_head_rotates_about_the_pivot_and_keeps_still_frames(tiny_spec):
+    from facekit.viz.playback import head_rotations, turn_head
+
+    commands = np.zeros((3, 4))
+    commands[1, 3] = 0.5  # neck.yaw: 15 deg
+    rotation = head_rotations(tiny_spec, commands)
+    assert rotation is not None
+    np.testing.assert_allclose(rotation[1], [0, np.radians(15.0), 0])
+    assert head_rotations(tiny_spec, np.zeros((3, 4))) is None
+    displacement = np.zeros((3, 100, 3), np.float32)
+    displacement[:, :, 1] = 0.001
+    pivot = np.array([0.0, 0.0, -0.1])
+    turned = turn_head(displacement, rotation, tiny_spec.neutral, pivot)
+    np.testing.assert_array_equal(turned[0], displacement[0])  # no rotation: bit for bit
+    moved = tiny_spec.neutral + turned[1].astype(np.float64) - pivot
+    before = tiny_spec.neutral + displacement[1].astype(np.float64) - pivot
+    np.testing.assert_allclose(
+        np.linalg.norm(moved, axis=1), np.linalg.norm(before, axis=1), atol=1e-6
+    )  # fmt: skip  (a rigid turn about the pivot)
+    assert np.all(moved[:, 0] - before[:, 0] > 0)  # the plane in front of the pivot turns to +x

@@ -248,3 +248,37 @@ def test_static_page_in_headless_chromium_shows_the_moving_face(tmp_path, quick_
     # The mouth and jaw: the lower part of the face, around its vertical centre line.
     assert np.median(change_rows) > top + 0.55 * (bottom - top)
     assert abs(np.median(change_columns) - np.median(columns)) < 0.15 * np.ptp(columns)
+
+
+def test_the_viewer_turns_the_face_with_the_neck(tiny_spec, monkeypatch):  # type: ignore[no-untyped-def]
+    import facekit.viz.viewer as viewer_module
+    from facekit.viz.playback import simulate_playback
+
+    morphs: list[np.ndarray] = []
+    original = viewer_module._morph_mesh
+
+    def capture(*args, morphs_out=morphs, **kwargs):  # type: ignore[no-untyped-def]
+        if kwargs.get("morphs") is not None:
+            morphs_out.append(np.asarray(kwargs["morphs"]))
+        return original(*args, **kwargs)
+
+    monkeypatch.setattr(viewer_module, "_morph_mesh", capture)
+    head = np.zeros((6, 3))
+    head[:, 0] = np.radians(np.linspace(0.0, 15.0, 6))  # the tiny robot's neck turns 30 deg/unit
+    sequence = CoefficientSequence.from_rate(np.zeros((6, 51)), 25.0, head_pose=head)
+    playback = simulate_playback(tiny_spec, sequence, dynamics=False)
+    FaceViewer(tiny_spec).animate(None, playback=playback, side_by_side=False)
+    (shown,) = morphs
+    np.testing.assert_array_equal(shown, playback.shown(playback.skin, np.arange(6)))
+    assert np.all(shown[0] == playback.skin[0])  # frame 0: no turn
+    # the face turned rigidly about the pivot (the origin here) by the yaw, about +y
+    angle = np.radians(15.0)
+    turn = np.array(
+        [[np.cos(angle), 0, np.sin(angle)], [0, 1, 0], [-np.sin(angle), 0, np.cos(angle)]]
+    )
+    face = tiny_spec.neutral + playback.skin[-1]
+    np.testing.assert_allclose(shown[-1], face @ turn.T - tiny_spec.neutral, atol=1e-6)
+    still = simulate_playback(tiny_spec, _jaw_steps(3, 3), dynamics=False)
+    morphs.clear()
+    FaceViewer(tiny_spec).animate(None, playback=still, side_by_side=False)
+    np.testing.assert_array_equal(morphs[0], still.skin)  # no neck motion: the skin as it is

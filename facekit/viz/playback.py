@@ -4,6 +4,12 @@ The viewer, the renderer and the demo all show the same thing: the coefficients 
 one offline pipeline (:func:`facekit.runtime.pipeline.simulate_sequence`, the one ``facekit
 simulate`` and the tracking report run) and the skin the simulated robot reaches is compared
 with the rig's own target face for the same coefficients.
+
+The neck turns the whole face: the displayed faces (:meth:`SimulatedPlayback.shown`) are
+rotated about the spec's ``head_pivot`` by the rotation the simulated neck servos reach
+(:func:`head_rotations`, the inverse of the IK's head pose -> neck mapping). This is for
+display only: the skin displacements, poses, commands and exports stay in the head's frame.
+A playback without neck motion is shown exactly as its skin.
 """
 
 from __future__ import annotations
@@ -17,6 +23,7 @@ from numpy.typing import NDArray
 from ..arkit import BLENDSHAPE_NAMES
 from ..coefficients import CoefficientSequence
 from ..errors import RuntimeLayerError
+from ..kinematics import exp_so3
 from ..runtime.pipeline import PipelineOptions, SimulationResult, simulate_sequence, skin_chunks
 from ..spec.model import RobotSpec
 from ..tolerances import WHOLE_NUMBER_SLACK
@@ -30,13 +37,41 @@ class SimulatedPlayback:
 
     Attributes:
         result: the pipeline's result (commands, servo commands, what was clipped).
-        skin: (T, U, 3) float32 metres, the simulated robot's skin displacement from neutral.
+        skin: (T, U, 3) float32 metres, the simulated robot's skin displacement from neutral
+            (in the head's frame).
         target: (T, U, 3) float32 metres, the rig's own displacement for the same coefficients.
+        head_rotation: (T, 3) the neck's reached rotation vectors [rad] (spec frame), or None
+            when the neck does not move; both faces are shown turned by it (:meth:`shown`).
+        pivot: (3,) the head's rotation centre [m] (with ``head_rotation``).
+        neutral: (U, 3) the neutral face [m] (with ``head_rotation``).
     """
 
     result: SimulationResult
     skin: NDArray[np.float32]
     target: NDArray[np.float32]
+    head_rotation: FloatArray | None = None
+    pivot: FloatArray | None = None
+    neutral: FloatArray | None = None
+
+    def shown(
+        self, frames: NDArray[np.float32], rows: NDArray[np.int64] | slice | int
+    ) -> NDArray[np.float32]:
+        """Displacements from neutral of ``frames[rows]`` as displayed, the face turned
+        with the head.
+
+        Args:
+            frames: :attr:`skin` or :attr:`target` (T, U, 3).
+            rows: which frames.
+
+        Returns:
+            (n, U, 3) float32 metres (U, 3 for an int ``rows``); ``frames[rows]`` itself
+            where the neck does not turn.
+        """
+        picked = frames[rows]
+        if self.head_rotation is None or self.pivot is None or self.neutral is None:
+            return picked
+        rotation = self.head_rotation[rows]
+        return turn_head(picked, rotation, self.neutral, self.pivot)
 
     @property
     def time(self) -> FloatArray:
@@ -64,6 +99,74 @@ class SimulatedPlayback:
         return self.result.sequence.rate_hz if len(self.result.time) > 1 else math.inf
 
 
+def head_rotations(spec: RobotSpec, servo_commands: FloatArray) -> FloatArray | None:
+    """The head rotation the neck servos reach, per frame: (T, 3) rotation vectors [rad] in
+    the spec's frame, about :attr:`RobotSpec.head_pivot`; None without neck motion.
+
+    ``sum over neck servos of command * pose_per_unit[:3]``: the IK commands the neck with
+    ``pinv(neck_rotation.T)`` of the head's rotation vector, so this is the rotation it
+    reaches (exactly, within the servos' range).
+
+    Args:
+        spec: the robot.
+        servo_commands: (T, A) where the simulated servos were [-].
+    """
+    neck = spec.neck_actuator_indices
+    if len(neck) == 0:
+        return None
+    axes = np.array([spec.actuators[int(i)].pose_per_unit[:3] for i in neck], dtype=np.float64)
+    rotation = np.asarray(servo_commands, dtype=np.float64)[:, neck] @ axes
+    return rotation if np.any(rotation) else None
+
+
+def turn_head(
+    displacement: NDArray[np.float32],
+    rotation: FloatArray,
+    neutral: FloatArray,
+    pivot: FloatArray,
+) -> NDArray[np.float32]:
+    """Displacements of a face turned rigidly about a pivot (display only).
+
+    Args:
+        displacement: (T, U, 3) or (U, 3) skin displacement from neutral [m].
+        rotation: (T, 3) or (3,) rotation vectors [rad] (frames without rotation are
+            returned as they are, bit for bit).
+        neutral: (U, 3) the neutral face [m].
+        pivot: (3,) the rotation centre [m].
+
+    Returns:
+        Displacement from neutral of ``pivot + R (neutral + displacement - pivot)``, float32,
+        the shape of ``displacement``.
+    """
+    single = displacement.ndim == 2
+    moved = np.array(displacement[None] if single else displacement, dtype=np.float32)
+    vectors = np.asarray(rotation, dtype=np.float64).reshape(-1, 3)
+    turning = np.nonzero(np.any(vectors != 0.0, axis=1))[0]
+    if len(turning):
+        matrices = exp_so3(vectors[turning])  # (n, 3, 3)
+        about = neutral - pivot  # (U, 3)
+        points = about[None] + moved[turning].astype(np.float64)
+        turned = points @ matrices.transpose(0, 2, 1) - about[None]
+        moved[turning] = turned.astype(np.float32)
+    return moved[0] if single else moved
+
+
+def shown_extremes(
+    playback: SimulatedPlayback, frames: NDArray[np.float32], chunk: int = 256
+) -> tuple[NDArray[np.float32], NDArray[np.float32]]:
+    """Per-vertex (U, 3) minimum and maximum over time of ``frames`` as displayed
+    (:meth:`SimulatedPlayback.shown`), e.g. to frame a camera on the turning head."""
+    if playback.head_rotation is None:
+        return frames.min(axis=0), frames.max(axis=0)
+    low, high = None, None
+    for start in range(0, len(frames), chunk):
+        part = playback.shown(frames, slice(start, start + chunk))
+        low = part.min(axis=0) if low is None else np.minimum(low, part.min(axis=0))
+        high = part.max(axis=0) if high is None else np.maximum(high, part.max(axis=0))
+    assert low is not None and high is not None
+    return low, high
+
+
 def playback_from_result(spec: RobotSpec, result: SimulationResult) -> SimulatedPlayback:
     """The skin and the rig's target face of an already simulated sequence.
 
@@ -82,7 +185,11 @@ def playback_from_result(spec: RobotSpec, result: SimulationResult) -> Simulated
         target[part] = (values[part][:, columns].astype(np.float32) @ targets).reshape(
             -1, vertices, 3
         )
-    return SimulatedPlayback(result, skin, target)
+    rotation = head_rotations(spec, result.servo_commands)
+    if rotation is None:
+        return SimulatedPlayback(result, skin, target)
+    pivot = np.asarray(spec.head_pivot, dtype=np.float64)
+    return SimulatedPlayback(result, skin, target, rotation, pivot, spec.neutral)
 
 
 def simulate_playback(

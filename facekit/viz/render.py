@@ -28,7 +28,13 @@ from ..coefficients import CoefficientSequence
 from ..errors import OutputError, RuntimeLayerError
 from ..spec.model import RobotSpec
 from .framing import face_basis, to_view
-from .playback import MAX_FPS, SimulatedPlayback, frame_times, simulate_playback
+from .playback import (
+    MAX_FPS,
+    SimulatedPlayback,
+    frame_times,
+    shown_extremes,
+    simulate_playback,
+)
 
 FloatArray = NDArray[np.float64]
 
@@ -344,8 +350,10 @@ def playback_frames(
         (frames, frame count, (width, height)).
     """
     neutral = spec.neutral
-    reach = [neutral + frames.min(axis=0) for frames in (playback.target, playback.skin)]
-    reach += [neutral + frames.max(axis=0) for frames in (playback.target, playback.skin)]
+    reach = []
+    for frames in (playback.target, playback.skin):
+        low, high = shown_extremes(playback, frames)
+        reach += [neutral + low, neutral + high]
     camera = build_camera(np.concatenate([neutral, *reach]), size, size, basis=face_basis(spec))
     rasteriser = Rasteriser(spec.faces, camera)
     times = frame_times(float(playback.time[-1]), fps)
@@ -362,7 +370,8 @@ def playback_frames(
 
             def blend(frames: NDArray[np.float32], lower: int = lower, upper: int = upper,
                       fraction: np.float32 = fraction) -> NDArray[np.float32]:  # fmt: skip
-                return frames[lower] * (1 - fraction) + frames[upper] * fraction
+                pair = playback.shown(frames, np.array([lower, upper]))  # turned with the head
+                return pair[0] * (1 - fraction) + pair[1] * fraction
 
             if side_by_side:
                 target = rasteriser.draw_rgba(neutral + blend(playback.target)).copy()

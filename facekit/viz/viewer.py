@@ -516,7 +516,7 @@ class FaceViewer:
             node[label].set_object(
                 _morph_mesh(self.spec.neutral, self.spec.faces,
                             self._material(color=SKIN_COLOUR, morphTargets=True),
-                            morphs=frames[rows])
+                            morphs=playback.shown(frames, rows))  # turned with the head
             )  # fmt: skip
             node[label].set_transform(self._beside(offset))
             # One morph target per frame: frame k's weight rises 0 -> 1 -> 0 around key k.
