@@ -60,6 +60,10 @@ class SpeechError(FacekitError):
     """Audio, a speech front-end or a speech model could not be used."""
 
 
+class AlignmentError(SpeechError):
+    """A transcript could not be aligned to its recording (the words do not fit the sound)."""
+
+
 class BehaviourError(FacekitError):
     """The behaviour layer (blinks, gaze, gestures, emotion) refused its input or settings."""
 

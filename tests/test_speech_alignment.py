@@ -8,11 +8,14 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from facekit.errors import SpeechError
+from facekit.errors import AlignmentError, SpeechError
 from facekit.speech.alignment import (
     ForcedAligner,
     align_transcript,
     alignment_coefficients,
+    alignment_summary,
+    blend_with_acoustic,
+    confidence_track,
     load_transcript,
     parse_pronunciation,
     transcript_words,
@@ -20,12 +23,15 @@ from facekit.speech.alignment import (
 from facekit.speech.audio import Audio, load_audio
 from facekit.speech.frontends.phonemes import PHONE_CLASSES
 
-#: The first sentences of jobs_speech_1 as pocketsphinx's own recogniser hears them (its
-#: hypothesis, not a human transcript; benchmarks/bench_speech_alignment.py makes it).
+#: The first sentences of jobs_speech_1 (from the public text of the 2005 Stanford address;
+#: benchmarks/jobs_speech_1.txt is the whole clip).
 JOBS_OPENING = (
-    "i can visit the only thing that kept me going with that i love what i did you've got "
-    "to find what you love and that is true for work as it is for your lover's"
+    "I'm convinced that the only thing that kept me going was that I loved what I did. "
+    "You've got to find what you love. And that is as true for your work as it is for your "
+    "lovers."
 )
+#: Words that are not said in that audio (the opening of the same speech).
+NOT_SAID = "Thank you. I am honored to be with you today for your commencement."
 JOBS_OPENING_S = 10.0
 
 
@@ -80,7 +86,7 @@ def test_alignment_coefficients_follow_the_phones(speech_dir: Path, aligner: For
     values = alignment_coefficients(result)
     assert values.shape == (250, 51)
     jaw = values[:, BLENDSHAPE_NAMES.index("jawOpen")]
-    open_vowel = next(p for p in result.phones if p.phoneme == "AY" and p.end - p.start > 0.1)
+    open_vowel = max((p for p in result.phones if p.phoneme == "AY"), key=lambda p: p.end - p.start)
     silence = result.phones[0]  # the leading pause
     mid_vowel = round((open_vowel.start + open_vowel.end) / 2 * 25)
     mid_silence = round((silence.start + silence.end) / 2 * 25)
@@ -97,10 +103,47 @@ def test_empty_transcript_is_refused(aligner: ForcedAligner) -> None:
         aligner.align(_buzz(1.0), "  ... ")
 
 
-def test_unknown_words_are_all_named(aligner: ForcedAligner) -> None:
-    with pytest.raises(SpeechError, match=r"'zorblax'.*'42'") as info:
-        aligner.align(_buzz(2.0), "hello zorblax world 42 zorblax")
-    assert "--pronounce" in str(info.value)
+def test_unknown_words_get_guessed_pronunciations() -> None:
+    aligner = ForcedAligner()
+    assert aligner.dictionary_words("hello zorblax world 42 zorblax") == [
+        "hello", "zorblax", "world", "42", "zorblax"
+    ]  # fmt: skip
+    assert aligner._guessed == {"zorblax": "Z AO R B L AE K S", "42": "F AO R T IY T UW"}
+    assert aligner.dictionary_words("hello ... & world") == ["hello", "world"]
+
+
+def test_confidence_tells_a_transcript_from_words_not_said(
+    speech_dir: Path, aligner: ForcedAligner
+) -> None:
+    audio = load_audio(speech_dir / "jobs_speech_1.wav")
+    clip = Audio(audio.samples[: int(JOBS_OPENING_S * 16000)], 16000)
+    right = aligner.align(clip, JOBS_OPENING)
+    wrong = aligner.align(clip, NOT_SAID)
+    assert right.confidence > 0.8 > 0.4 > wrong.confidence
+    assert "warning" not in alignment_summary(right).lower()
+    summary = alignment_summary(wrong)
+    assert "do not fit the audio" in summary and "acoustic default model" in summary
+    # Where the words do not fit, the acoustic model's frames take over.
+    frames = len(alignment_coefficients(wrong))
+    acoustic = np.full((frames, 51), 0.5)
+    blended = blend_with_acoustic(alignment_coefficients(wrong), acoustic, wrong)
+    trust = confidence_track(wrong, frames)
+    assert np.all((trust >= 0) & (trust <= 1)) and trust.mean() < 0.4
+    low = trust < 0.05
+    assert low.sum() > frames // 4
+    assert np.allclose(blended[low], 0.5, atol=0.03)
+    with pytest.raises(SpeechError, match=r"\(T, 51\)"):
+        blend_with_acoustic(np.zeros((5, 51)), np.zeros((5, 3)), wrong)
+
+
+def test_a_misspelt_word_is_guessed_and_aligned(speech_dir: Path) -> None:
+    audio = load_audio(speech_dir / "jobs_speech_1.wav")
+    clip = Audio(audio.samples[: int(JOBS_OPENING_S * 16000)], 16000)
+    result = ForcedAligner().align(clip, JOBS_OPENING.replace("convinced", "konvinsed"))
+    assert result.guessed == ["konvinsed"]
+    word = next(w for w in result.words if w.word == "konvinsed")
+    assert word.guessed and 0.5 < word.start < 1.0 and word.end - word.start > 0.25
+    assert "konvinsed" in alignment_summary(result)
 
 
 def test_pronunciations_add_words() -> None:
@@ -128,11 +171,11 @@ def test_audio_too_short_for_the_transcript(aligner: ForcedAligner) -> None:
         aligner.align(_buzz(0.2), "hello world this is a sentence with many words in it")
 
 
-def test_failed_alignment_is_a_speech_error(aligner: ForcedAligner) -> None:
+def test_failed_alignment_is_an_alignment_error(aligner: ForcedAligner) -> None:
     # White noise holds no speech for the words' phones to follow: the grammar's end is
-    # never reached and pocketsphinx gives up.
+    # never reached at either frame rate and pocketsphinx gives up.
     noise = np.random.default_rng(0).standard_normal(16000).astype(np.float32) * 0.1
-    with pytest.raises(SpeechError, match="could not align"):
+    with pytest.raises(AlignmentError, match="could not align"):
         aligner.align(Audio(noise, 16000), "hello world this is a long sentence with words")
 
 

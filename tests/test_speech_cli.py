@@ -131,8 +131,6 @@ def test_animate_text_alignment_errors_are_clean(
 ) -> None:
     wav = _wav(tmp_path / "a.wav", rate=16000)
     out = str(tmp_path / "o.csv")
-    assert main(["animate", str(wav), "--text", "hello zorblax", "-o", out]) == 1
-    assert "zorblax" in capsys.readouterr().err
     assert main(["animate", str(wav), "--text", "  ", "-o", out]) == 1
     assert "no words" in capsys.readouterr().err
     silence = tmp_path / "silence.wav"
@@ -149,6 +147,21 @@ def test_animate_text_alignment_errors_are_clean(
     assert not Path(out).exists()
 
 
+def test_animate_text_that_cannot_be_aligned_falls_back_and_says_so(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    # White noise holds none of the transcript's words: the output is the acoustic default
+    # model's, with a warning, not an error and not word salad.
+    noise = tmp_path / "noise.wav"
+    soundfile.write(noise, np.random.default_rng(0).standard_normal(16000) * 0.1, 16000)
+    out = tmp_path / "o.csv"
+    text = ["--text", "hello zorblax world this is a long sentence", "-o", str(out)]
+    assert main(["animate", str(noise), *text, "--behaviour", "none"]) == 0
+    printed = capsys.readouterr().out
+    assert "could not align" in printed and "acoustic default model instead" in printed
+    assert read_coefficients(out).num_frames == 25
+
+
 def test_animate_text_file_on_real_speech(tmp_path: Path, speech_dir: Path) -> None:
     from facekit.arkit import BLENDSHAPE_NAMES
     from facekit.speech.audio import load_audio
@@ -157,7 +170,7 @@ def test_animate_text_file_on_real_speech(tmp_path: Path, speech_dir: Path) -> N
     soundfile.write(clip, load_audio(speech_dir / "jobs_speech_1.wav").samples[: 16000 * 7], 16000)
     text = tmp_path / "clip.txt"
     text.write_text(
-        "I can visit. The only thing that kept me going with that, I love what I did. "
+        "I'm convinced that the only thing that kept me going was that I loved what I did. "
         "You've got to find what you love."
     )
     out = tmp_path / "aligned.csv"
@@ -170,16 +183,18 @@ def test_animate_text_file_on_real_speech(tmp_path: Path, speech_dir: Path) -> N
     jaw = values[:, BLENDSHAPE_NAMES.index("jawOpen")]
     assert jaw[:10].max() < jaw.max() - 0.1  # the leading pause is still, the speech moves
     # One path for timed phones: the aligned phones written as TTS timings give the same
-    # coefficients through --phonemes (that output runs 0.3 s past the last phone; the
-    # zero-phase filter's start at the end reaches back about a second).
-    from facekit.speech.alignment import align_transcript
+    # coefficients through --phonemes wherever the transcript is trusted (elsewhere --text
+    # hands over to the acoustic model).
+    from facekit.speech.alignment import align_transcript, confidence_track
 
     alignment = align_transcript(load_audio(clip), text.read_text())
     timings = tmp_path / "aligned.json"
     timings.write_text(json.dumps([p._asdict() for p in alignment.phones]))
     assert main(["animate", "--phonemes", str(timings), "-o", str(tmp_path / "p.csv"), *plain]) == 0
     via_timings = read_coefficients(tmp_path / "p.csv").values
-    assert np.allclose(via_timings[:140], values[:140], atol=1e-6)
+    trusted = confidence_track(alignment, 175) == 1.0
+    assert trusted.sum() > 50
+    assert np.allclose(via_timings[:175][trusted], values[trusted], atol=1e-6)
 
 
 def test_stream_a_checkpoint(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:

@@ -7,7 +7,9 @@ import pytest
 
 from facekit.arkit import BLENDSHAPE_NAMES
 from facekit.errors import SpeechError
+from facekit.rig.face_rig import FaceRig
 from facekit.speech.coarticulation import CoarticulationParams, articulate
+from facekit.speech.evaluation import check_closures, mouth_opening
 from facekit.speech.frontends.phonemes import PhonemeSegment
 from facekit.speech.visemes import arpabet, phone_target, target_table
 
@@ -78,3 +80,47 @@ def test_bad_segments() -> None:
         articulate([PhonemeSegment("XX", 0.0, 0.4)], 10)
     with pytest.raises(SpeechError, match="need decay_s > 0"):
         CoarticulationParams(decay_s=0)
+
+
+def _lip_rig() -> FaceRig:
+    """Two lip vertices 2 mm apart; the jaw and lip shapes part them as a human face's do."""
+    neutral = np.array([[0, 0.001, 0], [0, -0.001, 0], [1, 0, 0], [0, 0, 1.0]])
+    moves = {"jawOpen": (1, -0.04), "mouthLowerDownLeft": (1, -0.005),
+             "mouthLowerDownRight": (1, -0.005), "mouthUpperUpLeft": (0, 0.003),
+             "mouthUpperUpRight": (0, 0.003), "mouthPressLeft": (1, 0.0005),
+             "mouthPressRight": (1, 0.0005)}  # fmt: skip
+    disp = np.zeros((len(moves), 4, 3))
+    for i, (vertex, dy) in enumerate(moves.values()):
+        disp[i, vertex, 1] = dy
+    return FaceRig(neutral, np.array([[0, 1, 2], [0, 2, 3]]), tuple(moves), disp)
+
+
+def _open_close(closure_s: float) -> list[PhonemeSegment]:
+    """SIL, then AA b AA m AA p AA with bilabials of ``closure_s``, then SIL."""
+    out, t = [PhonemeSegment("SIL", 0.0, 0.3)], 0.3
+    for phone in ("AA", "B", "AA", "M", "AA", "P", "AA"):
+        length = closure_s if phone in ("B", "M", "P") else 0.15
+        out.append(PhonemeSegment(phone, t, t + length))
+        t += length
+    return [*out, PhonemeSegment("SIL", t, t + 0.3)]
+
+
+def test_closures_close_even_when_short() -> None:
+    rig = _lip_rig()
+    for closure_s in (0.03, 0.05, 0.08, 0.15):
+        segments = _open_close(closure_s)
+        values = articulate(segments, int(segments[-1].end * 25) + 1)
+        check = check_closures(values, segments, rig, upper=0, lower=1)
+        assert check.closures == 3
+        assert check.recall == 1.0, (closure_s, check.excess_mm, check.limit_mm)
+        assert check.neutral_mm == pytest.approx(2.0)
+        # ... and the open vowels between them open far past the closed gap
+        assert mouth_opening(values, rig, 0, 1).max() * 1e3 > check.limit_mm + 10
+    # The check can fail: without the minimum closure a 30 ms /p/ between open vowels,
+    # averaged into 40 ms frames, stays open.
+    segments = _open_close(0.03)
+    loose = articulate(segments, int(segments[-1].end * 25) + 1,
+                       CoarticulationParams(min_closure_s=0.0))  # fmt: skip
+    assert check_closures(loose, segments, rig, upper=0, lower=1).recall < 1.0
+    with pytest.raises(SpeechError, match="min_closure_s"):
+        CoarticulationParams(min_closure_s=-0.01)

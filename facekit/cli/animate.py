@@ -125,29 +125,36 @@ def _robot_player(args: argparse.Namespace) -> object:
 
 
 def _write_timed_phones(args: argparse.Namespace, raw: object, audio: object = None) -> None:
-    """Raw coefficients of timed phones -> zero-phase 7 Hz filter -> the output file.
+    """Coefficients of timed phones -> the output file (the one path of ``--phonemes`` and
+    ``--text``).
 
-    The one path of ``--phonemes`` and ``--text``.
+    The articulator's tracks are already smooth (dominance-weighted targets integrated over
+    each frame); the 7 Hz filter of the network models is not applied, since it would round
+    off the short lip closures of b, m, p.
     """
     import numpy as np
 
     from ..coefficients import CoefficientSequence
-    from ..coefficients.smoothing import smooth_offline
     from ..speech.frontends.base import FEATURE_RATE_HZ
 
-    values = np.clip(smooth_offline(np.asarray(raw), FEATURE_RATE_HZ), 0.0, 1.0)
+    values = np.clip(np.asarray(raw), 0.0, 1.0)
     _write(args, CoefficientSequence.from_rate(values, FEATURE_RATE_HZ), audio)
 
 
 def _run_aligned(args: argparse.Namespace) -> int:
-    from ..errors import SpeechError
+    from ..coefficients.smoothing import smooth_offline
+    from ..errors import AlignmentError, SpeechError
     from ..speech.alignment import (
         ForcedAligner,
         alignment_coefficients,
+        alignment_summary,
+        blend_with_acoustic,
         load_transcript,
         parse_pronunciation,
     )
     from ..speech.audio import load_audio
+    from ..speech.default_model import DefaultArticulator
+    from ..speech.frontends.base import FEATURE_RATE_HZ
 
     if args.text is not None and args.text_file:
         raise SpeechError("give the transcript once: --text or --text-file, not both")
@@ -163,11 +170,20 @@ def _run_aligned(args: argparse.Namespace) -> int:
         raise SpeechError("give -o/--output for the coefficient file")
     text = load_transcript(args.text_file) if args.text_file else args.text
     aligner = ForcedAligner(dict(parse_pronunciation(p) for p in args.pronounce))
-    alignment = aligner.align(load_audio(args.audio), text)
-    covered = sum(w.end - w.start for w in alignment.words)
-    print(f"aligned {len(alignment.words)} words, {len(alignment.phones)} phones "
-          f"({covered:.1f} of {alignment.duration_s:.1f} s is speech)")  # fmt: skip
-    _write_timed_phones(args, alignment_coefficients(alignment), args.audio)
+    audio = load_audio(args.audio)
+    try:
+        alignment = aligner.align(audio, text)
+    except AlignmentError as error:
+        print(f"warning: {error}; animated by the acoustic default model instead "
+              "(transcript confidence 0)")  # fmt: skip
+        raw = smooth_offline(DefaultArticulator().coefficients([audio.samples]), FEATURE_RATE_HZ)
+    else:
+        print(alignment_summary(alignment))
+        acoustic = smooth_offline(
+            DefaultArticulator().coefficients([audio.samples]), FEATURE_RATE_HZ
+        )
+        raw = blend_with_acoustic(alignment_coefficients(alignment), acoustic, alignment)
+    _write_timed_phones(args, raw, args.audio)
     return 0
 
 

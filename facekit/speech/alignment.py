@@ -27,11 +27,11 @@ from typing import Any, NamedTuple
 import numpy as np
 from numpy.typing import NDArray
 
-from ..errors import SpeechError
+from ..errors import AlignmentError, SpeechError
 from ..tolerances import LOG_AMPLITUDE_FLOOR, TIME_SLACK_S
 from .audio import SPEECH_RATE_HZ, Audio
 from .coarticulation import CoarticulationParams
-from .frontends.base import frame_count
+from .frontends.base import FEATURE_RATE_HZ, frame_count
 from .frontends.phonemes import (
     ARPABET_PHONES,
     SILENCE_FLOOR_DB,
@@ -58,11 +58,21 @@ class AlignedWord(NamedTuple):
         word: the word as aligned (dictionary spelling, lower case).
         start: onset [s].
         end: offset [s], > start.
+        score: goodness of fit, the aligned path's mean acoustic log-likelihood per 10 ms
+            below the best-scoring model state of each frame (pocketsphinx's per-frame
+            normalisation) [nats per 10 ms]; small where the audio says this word.
+        confidence: 0..1 from ``score`` (:func:`word_confidence`): 1 fits as well as correctly
+            transcribed speech does, 0 as badly as a word that is not said.
+        guessed: the pronunciation came from :func:`~facekit.speech.pronunciation.guess_pronunciation`,
+            not the dictionary.
     """
 
     word: str
     start: float
     end: float
+    score: float = 0.0
+    confidence: float = 1.0
+    guessed: bool = False
 
 
 class TranscriptAlignment(NamedTuple):
@@ -73,11 +83,27 @@ class TranscriptAlignment(NamedTuple):
         phones: consecutive timed phones covering the whole recording, ``SIL`` between words
             (:data:`~facekit.speech.frontends.phonemes.PHONE_CLASSES` labels).
         duration_s: length of the recording [s].
+        frame_rate_hz: analysis rate the alignment succeeded at (100, or 200 for speech too
+            fast for three 10 ms frames per phone) [Hz].
     """
 
     words: list[AlignedWord]
     phones: list[PhonemeSegment]
     duration_s: float
+    frame_rate_hz: float = 100.0
+
+    @property
+    def confidence(self) -> float:
+        """Duration-weighted mean word confidence (0 with no words)."""
+        total = sum(w.end - w.start for w in self.words)
+        if total <= 0:
+            return 0.0
+        return sum(w.confidence * (w.end - w.start) for w in self.words) / total
+
+    @property
+    def guessed(self) -> list[str]:
+        """Words whose pronunciation was guessed (not in the dictionary), once each."""
+        return list(dict.fromkeys(w.word for w in self.words if w.guessed))
 
 
 def load_transcript(path: str | Path) -> str:
@@ -131,13 +157,40 @@ def _check_phones(word: str, phones: str) -> str:
     return " ".join(out)
 
 
+#: Per-frame fit (:attr:`AlignedWord.score`) at which a word's confidence is 1 and 0, per
+#: analysis rate [nats per 10 ms]. Pocketsphinx normalises each frame by its best state, so a
+#: word the audio says costs little below that best, a word forced onto other sounds several
+#: times more. The first value is the 90th percentile of correctly transcribed words of
+#: held-out synthetic English (``benchmarks/bench_speech_alignment.py``); the second where
+#: substituted words lie. At 200 Hz the acoustic model is off its training rate and every
+#: score is higher, and the separation weaker.
+SCORE_LIMITS: dict[float, tuple[float, float]] = {100.0: (2.5, 6.0), 200.0: (13.5, 20.0)}
+
+#: Pocketsphinx's log base and the shift of its acoustic scores: score units -> nats.
+_LOG_BASE = 1.0001
+_SCORE_SHIFT = 10
+
+
+def word_confidence(score: float, frame_rate_hz: float = 100.0) -> float:
+    """0..1 confidence of a word's per-frame fit (:data:`SCORE_LIMITS`)."""
+    good, bad = SCORE_LIMITS[frame_rate_hz]
+    return float(np.clip((bad - score) / (bad - good), 0.0, 1.0))
+
+
+#: Decoding attempts in order: (frame rate [Hz], beam). The en-us HMMs have three emitting
+#: states without skips, so a phone needs three frames: 30 ms at 100 Hz. Fast speech (and
+#: fast TTS) has shorter phones; the second attempt analyses at 200 Hz (15 ms per phone,
+#: same 25.6 ms window) with a wider beam.
+DECODE_PLANS: tuple[tuple[float, float], ...] = ((100.0, 1e-48), (200.0, 1e-80))
+
+
 class ForcedAligner:
     """Pocketsphinx forced alignment with the bundled en-us model and dictionary.
 
     Args:
         pronunciations: extra or replacement dictionary entries, word -> ARPAbet phones.
-        beam: pruning beam of both passes; wider (smaller) keeps hard audio aligned at some
-            cost in speed.
+        beam: pruning beam of the first attempt (see :data:`DECODE_PLANS`); wider (smaller)
+            keeps hard audio aligned at some cost in speed.
     """
 
     def __init__(self, pronunciations: Mapping[str, str] | None = None, beam: float = 1e-48):
@@ -147,10 +200,14 @@ class ForcedAligner:
         self.pronunciations = {
             w.lower(): _check_phones(w, p) for w, p in (pronunciations or {}).items()
         }
-        self._decoder: Any = None
+        self._decoders: dict[float, Any] = {}
+        self._guessed: dict[str, str] = {}
 
-    def _get_decoder(self) -> Any:
-        if self._decoder is None:
+    def _plans(self) -> tuple[tuple[float, float], ...]:
+        return ((DECODE_PLANS[0][0], self.beam), *DECODE_PLANS[1:])
+
+    def _get_decoder(self, frame_rate_hz: float = 100.0) -> Any:
+        if frame_rate_hz not in self._decoders:
             import pocketsphinx
 
             root = pocketsphinx.get_model_path()
@@ -158,25 +215,33 @@ class ForcedAligner:
             dictionary = os.path.join(root, "en-us", "cmudict-en-us.dict")
             if not (os.path.isdir(hmm) and os.path.isfile(dictionary)):
                 raise SpeechError(f"pocketsphinx's bundled en-us model is missing under {root}")
+            beam = dict(self._plans())[frame_rate_hz]
             # bestpath off: a lattice best path can give a phone fewer frames than its HMM
             # has states, which makes the second (phone) pass fail (pocketsphinx #339, #500).
-            self._decoder = pocketsphinx.Decoder(
-                hmm=hmm, dict=dictionary, lm=None, bestpath=False, beam=self.beam,
-                wbeam=self.beam, pbeam=self.beam, loglevel="FATAL",
+            decoder = pocketsphinx.Decoder(
+                hmm=hmm, dict=dictionary, lm=None, bestpath=False, beam=beam,
+                wbeam=beam, pbeam=beam, loglevel="FATAL", frate=int(frame_rate_hz),
             )  # fmt: skip
-            for word, phones in self.pronunciations.items():
-                self._decoder.add_word(word, phones, True)
-        return self._decoder
+            for word, phones in {**self._guessed, **self.pronunciations}.items():
+                decoder.add_word(word, phones, True)
+            self._decoders[frame_rate_hz] = decoder
+        return self._decoders[frame_rate_hz]
 
     def dictionary_words(self, text: str) -> list[str]:
-        """The transcript as dictionary words.
+        """The transcript as dictionary words; missing ones get a guessed pronunciation.
+
+        A word the dictionary lacks is first split at hyphens when every part is known, then
+        given :func:`~facekit.speech.pronunciation.guess_pronunciation` (numbers read out,
+        acronyms spelt, compounds cut into dictionary words, letter-to-sound rules);
+        :attr:`TranscriptAlignment.guessed` lists them.
 
         Raises:
-            SpeechError: an empty transcript, or words the dictionary lacks (all named).
+            SpeechError: an empty transcript.
         """
+        from .pronunciation import guess_pronunciation
+
         decoder = self._get_decoder()
         words: list[str] = []
-        missing: list[str] = []
         for word in transcript_words(text):
             if decoder.lookup_word(word) is not None:
                 words.append(word)
@@ -184,14 +249,15 @@ class ForcedAligner:
             parts = [p for p in re.split(r"[-_]", word) if p]
             if len(parts) > 1 and all(decoder.lookup_word(p) is not None for p in parts):
                 words.extend(parts)
-            elif word not in missing:
-                missing.append(word)
-        if missing:
-            raise SpeechError(
-                "not in the pronunciation dictionary: " + ", ".join(repr(w) for w in missing)
-                + "; spell them as words (numbers too) or give their ARPAbet, e.g. --pronounce "
-                f"{missing[0]}=\"HH AH L OW\""
-            )  # fmt: skip
+                continue
+            try:
+                phones = guess_pronunciation(word, decoder.lookup_word)
+            except SpeechError:
+                continue  # nothing to say in it (a lone symbol): not a word to align
+            self._guessed[word] = phones
+            for other in self._decoders.values():
+                other.add_word(word, phones, True)
+            words.append(word)
         if not words:
             raise SpeechError("the transcript holds no words to align")
         return words
@@ -204,11 +270,12 @@ class ForcedAligner:
             text: what is said in it.
 
         Returns:
-            The timed words and phones.
+            The timed words (with their fit and confidence) and phones.
 
         Raises:
             SpeechError: wrong rate, empty, silent or too long audio; a transcript that is
-                empty, has unknown words or is too long for the audio; alignment failure.
+                empty or too long for the audio.
+            AlignmentError: alignment failure at every frame rate (the words do not fit).
         """
         if audio.rate_hz != SPEECH_RATE_HZ:
             raise SpeechError(f"alignment needs {SPEECH_RATE_HZ} Hz audio, got {audio.rate_hz}")
@@ -229,33 +296,41 @@ class ForcedAligner:
             )
         decoder = self._get_decoder()
         num_phones = sum(len(decoder.lookup_word(w).split()) for w in words)
-        frames = len(samples) / SPEECH_RATE_HZ / SPHINX_FRAME_S
+        fastest = max(rate for rate, _ in self._plans())
+        frames = audio.duration_s * fastest
         if num_phones * MIN_PHONE_FRAMES > frames:
             raise SpeechError(
                 f"{audio.duration_s:.2f} s of audio is too short for {len(words)} words "
-                f"({num_phones} phones need at least {num_phones * MIN_PHONE_FRAMES * 10} ms); "
+                f"({num_phones} phones need at least "
+                f"{num_phones * MIN_PHONE_FRAMES * 1000 / fastest:.0f} ms); "
                 "does the transcript belong to this recording?"
             )
         pcm = (np.clip(samples, -1.0, 1.0) * 32767.0).astype(np.int16).tobytes()
-        try:
-            decoder.set_align_text(" ".join(words))
-            _decode(decoder, pcm)
-            if decoder.hyp() is None:
-                raise RuntimeError("no word alignment")
-            decoder.set_alignment()
-            _decode(decoder, pcm)
-            alignment = decoder.get_alignment()
-            phones = _phones(alignment)
-            aligned = _words(alignment)
-        except (RuntimeError, TypeError) as error:  # pocketsphinx signals failure with these
-            raise SpeechError(
-                f"could not align the {len(words)}-word transcript to {audio.duration_s:.1f} s "
-                f"of audio ({error}); check that the transcript is what is said, in English"
-            ) from error
-        if not phones:
-            raise SpeechError("alignment produced no phones")
-        return TranscriptAlignment(aligned, _fill_silence(phones, audio.duration_s),
-                                   audio.duration_s)  # fmt: skip
+        failure = ""
+        for rate, _ in self._plans():
+            decoder = self._get_decoder(rate)
+            try:
+                decoder.set_align_text(" ".join(words))
+                _decode(decoder, pcm)
+                if decoder.hyp() is None:
+                    raise RuntimeError("no word alignment")
+                decoder.set_alignment()
+                _decode(decoder, pcm)
+                alignment = decoder.get_alignment()
+                phones = _phones(alignment, rate)
+                aligned = _words(alignment, rate, set(self._guessed))
+            except (RuntimeError, TypeError) as error:  # pocketsphinx signals failure so
+                failure = str(error)
+                continue
+            if phones:
+                return TranscriptAlignment(
+                    aligned, _fill_silence(phones, audio.duration_s), audio.duration_s, rate
+                )
+            failure = "alignment produced no phones"
+        raise AlignmentError(
+            f"could not align the {len(words)}-word transcript to {audio.duration_s:.1f} s "
+            f"of audio ({failure}); check that the transcript is what is said, in English"
+        )
 
 
 def _decode(decoder: Any, pcm: bytes) -> None:
@@ -264,30 +339,37 @@ def _decode(decoder: Any, pcm: bytes) -> None:
     decoder.end_utt()
 
 
-def _span(entry: Any) -> tuple[float, float]:
-    # Frame counts times 10 ms, rounded so that times print as the milliseconds they are.
-    return round(entry.start * SPHINX_FRAME_S, 3), round(
-        (entry.start + entry.duration) * SPHINX_FRAME_S, 3
-    )
+def _span(entry: Any, rate_hz: float) -> tuple[float, float]:
+    # Frame counts over the frame rate, rounded so that times print as the milliseconds
+    # they are.
+    return round(entry.start / rate_hz, 4), round((entry.start + entry.duration) / rate_hz, 4)
 
 
-def _phones(alignment: Any) -> list[PhonemeSegment]:
+def _phones(alignment: Any, rate_hz: float) -> list[PhonemeSegment]:
     out = []
     for phone in alignment.phones():
-        start, end = _span(phone)
+        start, end = _span(phone, rate_hz)
         if end > start:
             out.append(PhonemeSegment(phone_class(phone.name), start, end))
     return out
 
 
-def _words(alignment: Any) -> list[AlignedWord]:
+def _fit(entry: Any, rate_hz: float) -> float:
+    """Per-10-ms acoustic cost of an aligned entry below each frame's best state [nats]."""
+    nats = -entry.score * (1 << _SCORE_SHIFT) * np.log(_LOG_BASE)
+    return float(nats / max(entry.duration, 1) * rate_hz * SPHINX_FRAME_S)
+
+
+def _words(alignment: Any, rate_hz: float, guessed: set[str]) -> list[AlignedWord]:
     out = []
     for word in alignment.words():
         name = re.sub(r"\(\d+\)$", "", word.name)
-        start, end = _span(word)
+        start, end = _span(word, rate_hz)
         filler = name.startswith(("<", "[")) or (name.startswith("+") and name.endswith("+"))
         if end > start and not filler:
-            out.append(AlignedWord(name, start, end))
+            score = _fit(word, rate_hz)
+            confidence = word_confidence(score, rate_hz)
+            out.append(AlignedWord(name, start, end, score, confidence, name in guessed))
     return out
 
 
@@ -327,6 +409,92 @@ def alignment_coefficients(
     if len(raw) < frames:  # the timings end before the audio: rest until it does
         raw = np.concatenate([raw, np.repeat(raw[-1:], frames - len(raw), axis=0)])
     return raw[:frames]
+
+
+def confidence_track(alignment: TranscriptAlignment, num_frames: int) -> NDArray[np.float64]:
+    """(T,) 0..1 trust in the alignment at each 25 Hz frame.
+
+    A frame inside a word takes the word's confidence; a pause takes the lower confidence of
+    the words either side (a pause is only where the aligner put it if its neighbours are
+    right). The track is smoothed over 120 ms so that a hand-over is not a jump.
+    """
+    times = np.arange(num_frames) / FEATURE_RATE_HZ
+    track = np.full(num_frames, np.nan)
+    words = alignment.words
+    for word in words:
+        track[(times >= word.start) & (times < word.end)] = word.confidence
+    if not words:
+        return np.zeros(num_frames)
+    starts = np.array([w.start for w in words])
+    gaps = np.flatnonzero(np.isnan(track))
+    after = np.searchsorted(starts, times[gaps])
+    before_conf = np.array([words[max(i - 1, 0)].confidence for i in after])
+    after_conf = np.array([words[min(i, len(words) - 1)].confidence for i in after])
+    track[gaps] = np.minimum(before_conf, after_conf)
+    width = max(1, round(0.12 * FEATURE_RATE_HZ))
+    kernel = np.ones(width) / width
+    padded = np.pad(track, (width // 2, width - 1 - width // 2), mode="edge")
+    return np.asarray(np.convolve(padded, kernel, mode="valid"))
+
+
+def blend_with_acoustic(
+    aligned: NDArray[np.floating],
+    acoustic: NDArray[np.floating],
+    alignment: TranscriptAlignment,
+) -> NDArray[np.float64]:
+    """(T, 51) the aligned articulation where the transcript fits, the acoustic model elsewhere.
+
+    Args:
+        aligned: (T, 51) raw coefficients of the alignment (:func:`alignment_coefficients`).
+        acoustic: (T', 51) raw coefficients of the same audio from a model that listens
+            (the default model); the two are made one length (the last frame repeated).
+        alignment: the alignment whose word confidences weigh the two.
+
+    Returns:
+        (T, 51) raw coefficients: ``w * aligned + (1 - w) * acoustic`` with ``w`` the
+        :func:`confidence_track`.
+    """
+    a = np.asarray(aligned, np.float64)
+    b = np.asarray(acoustic, np.float64)
+    if a.ndim != 2 or b.ndim != 2 or a.shape[1] != b.shape[1]:
+        raise SpeechError(f"need two (T, 51) coefficient arrays, got {a.shape} and {b.shape}")
+    if len(b) < len(a):
+        b = np.concatenate([b, np.repeat(b[-1:], len(a) - len(b), axis=0)])
+    weight = confidence_track(alignment, len(a))[:, None]
+    return np.asarray(weight * a + (1.0 - weight) * b[: len(a)])
+
+
+#: Word confidence below which a word is counted as not fitting the audio.
+LOW_CONFIDENCE = 0.5
+
+#: Share of the speech time in such words from which the summary warns (a few short
+#: function words fit loosely in any correct transcript).
+WARN_SHARE = 0.1
+
+
+def alignment_summary(alignment: TranscriptAlignment) -> str:
+    """What the alignment found, for the user: words, speech time, confidence, guesses."""
+    covered = sum(w.end - w.start for w in alignment.words)
+    lines = [
+        f"aligned {len(alignment.words)} words, {len(alignment.phones)} phones "
+        f"({covered:.1f} of {alignment.duration_s:.1f} s is speech, analysed at "
+        f"{alignment.frame_rate_hz:.0f} Hz); confidence {alignment.confidence:.2f}"
+    ]
+    if alignment.guessed:
+        lines.append(
+            'pronunciation guessed (not in the dictionary; --pronounce WORD="PH ON ES" sets '
+            "one): " + ", ".join(alignment.guessed)
+        )
+    low = [w for w in alignment.words if w.confidence < LOW_CONFIDENCE]
+    share = sum(w.end - w.start for w in low) / max(covered, 1e-9)
+    if share >= WARN_SHARE:
+        shown = " ".join(w.word for w in low[:12]) + (" ..." if len(low) > 12 else "")
+        lines.append(
+            f"warning: {len(low)} words ({share:.0%} of the speech) do not fit the audio well "
+            f"({shown}); there the acoustic default model animates instead. Check that the "
+            "transcript is what is said."
+        )
+    return "\n".join(lines)
 
 
 def align_transcript(

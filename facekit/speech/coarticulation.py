@@ -22,6 +22,9 @@ from .frontends.base import FEATURE_RATE_HZ
 from .frontends.phonemes import PHONE_CLASSES, PhonemeSegment
 from .visemes import OPENNESS, REST_OPENNESS, phone_dominance, target_table
 
+#: Phones whose lips close (bilabials).
+CLOSURES = ("B", "M", "P")
+
 #: Internal evaluation rate before integrating onto the 25 Hz frames [Hz].
 FINE_RATE_HZ = 100.0
 
@@ -39,6 +42,12 @@ class CoarticulationParams:
         rest_openness: openness of silence (0..1).
         brow_gain: brow raise per unit of emphasis.
         brow_time_s: time constant of the brow envelope [s].
+        min_closure_s: a bilabial (b, m, p) holds its closure at least this long, centred on
+            its segment, at full dominance throughout (a closure is a held posture): the
+            lips must meet however short the acoustic segment of the stop is. Two output
+            frames (80 ms), so that at least one whole 40 ms frame lies inside; lip
+            closures of fluent English bilabials last about 70-100 ms (0: the segment as
+            given) [s].
     """
 
     decay_s: float = 0.02
@@ -48,6 +57,7 @@ class CoarticulationParams:
     rest_openness: float = REST_OPENNESS
     brow_gain: float = 0.35
     brow_time_s: float = 0.25
+    min_closure_s: float = 2.0 / FEATURE_RATE_HZ
 
     def __post_init__(self) -> None:
         if not (self.decay_s > 0 and 0 <= self.core <= 1 and self.reach_s > self.decay_s):
@@ -55,6 +65,8 @@ class CoarticulationParams:
                 f"need decay_s > 0, 0 <= core <= 1, reach_s > decay_s; got {self.decay_s}, "
                 f"{self.core}, {self.reach_s}"
             )
+        if not 0 <= self.min_closure_s <= self.reach_s:
+            raise SpeechError(f"min_closure_s must lie in [0, reach_s], got {self.min_closure_s}")
         if not 0 <= self.rest_openness <= 1:
             raise SpeechError(f"rest_openness must lie in [0, 1], got {self.rest_openness}")
 
@@ -101,13 +113,19 @@ def articulate(
     denominator += 0.05
     for seg in segments:
         start, end = seg.start - p.anticipation_s, seg.end - p.anticipation_s
+        core = p.core
+        if seg.phoneme in CLOSURES and p.min_closure_s > 0:
+            core = 1.0
+            if end - start < p.min_closure_s:
+                middle = (start + end) / 2
+                start, end = middle - p.min_closure_s / 2, middle + p.min_closure_s / 2
         lo = np.searchsorted(fine_t, start - p.reach_s)
         hi = np.searchsorted(fine_t, end + p.reach_s)
         if lo >= hi:
             continue
         t = fine_t[lo:hi]
         centre, half = (start + end) / 2, (end - start) / 2
-        distance = np.maximum(np.abs(t - centre) - p.core * half, 0.0)
+        distance = np.maximum(np.abs(t - centre) - core * half, 0.0)
         dominance = phone_dominance(seg.phoneme) * np.exp(-distance / p.decay_s)
         row = table[PHONE_CLASSES.index(seg.phoneme)]
         numerator[lo:hi] += dominance[:, None] * row

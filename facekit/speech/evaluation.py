@@ -4,13 +4,15 @@ Mouth opening is the distance between an upper- and a lower-lip vertex of a face
 by the coefficients (neutral + sum_b c_b * displacement_b); two animations of the same audio
 are compared by the Pearson correlation of their mouth openings at the lag that maximises it.
 
-:func:`compare_lip_sync` is the one score every speech benchmark prints against a reference
+:func:`check_closures` says whether the b, m, p of timed phones close the lips of an
+animation of them. :func:`compare_lip_sync` is the one score every speech benchmark prints against a reference
 animation of the same audio (the paper model's ``*.openroboexp.txt``): mouth-opening r at
 zero lag and at the best lag, jawOpen r, and the median / 95th percentile opening of both.
 """
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from typing import NamedTuple
 
 import numpy as np
@@ -20,6 +22,7 @@ from ..arkit import BLENDSHAPE_NAMES, NUM_BLENDSHAPES
 from ..errors import SpeechError
 from ..rig.face_rig import FaceRig
 from .frontends.base import FEATURE_RATE_HZ
+from .frontends.phonemes import PhonemeSegment
 
 #: Upper- and lower-lip centre vertices of the FLAME topology (ABase.obj of flame-arkit).
 FLAME_UPPER_LIP = 3546
@@ -181,3 +184,83 @@ def compare_lip_sync(
         reference_p95_mm=float(np.percentile(theirs, 95)) * 1e3,
         rest_mm=rest * 1e3,
     )
+
+
+#: Bilabial phones: the lips must meet.
+CLOSURE_PHONES = ("B", "M", "P")
+
+#: A lip gap counts as closed within this fraction of the rig's full jaw opening (the lip
+#: distance at ``jawOpen`` = 1 minus the neutral one) above the rig's neutral lip gap.
+CLOSURE_TOLERANCE = 0.03
+
+
+class ClosureCheck(NamedTuple):
+    """Whether the bilabials of an animation close the lips (:func:`check_closures`).
+
+    Attributes:
+        closures: bilabial segments checked.
+        closed: how many reached the closed gap.
+        neutral_mm: the rig's neutral lip gap (all coefficients 0) [mm].
+        limit_mm: the largest gap that counts as closed [mm].
+        excess_mm: (closures,) smallest gap in each segment minus the neutral gap [mm].
+    """
+
+    closures: int
+    closed: int
+    neutral_mm: float
+    limit_mm: float
+    excess_mm: tuple[float, ...]
+
+    @property
+    def recall(self) -> float:
+        """Fraction of bilabials that close (1 with none to check)."""
+        return self.closed / self.closures if self.closures else 1.0
+
+
+def check_closures(
+    values: NDArray[np.floating],
+    segments: Sequence[PhonemeSegment],
+    rig: FaceRig,
+    rate_hz: float = FEATURE_RATE_HZ,
+    lead_s: float = 0.04,
+    slack_s: float = 0.02,
+    upper: int = FLAME_UPPER_LIP,
+    lower: int = FLAME_LOWER_LIP,
+) -> ClosureCheck:
+    """Do the b, m, p of timed phones close the lips of an animation of them?
+
+    A bilabial closes when the lip gap of the rig driven by ``values`` somewhere in the
+    segment (moved ``lead_s`` earlier, as lips lead the sound, and widened by ``slack_s`` on
+    each side) is at most the rig's neutral gap plus :data:`CLOSURE_TOLERANCE` of its full
+    jaw opening.
+
+    Args:
+        values: (T, 51) coefficients; frame k at ``k / rate_hz`` s.
+        segments: the timed phones the animation says (ARPAbet classes).
+        rig: the face rig.
+        rate_hz: frame rate [Hz].
+        lead_s: how far the lips lead the sound [s].
+        slack_s: timing slack either side of a segment [s].
+        upper: upper-lip vertex.
+        lower: lower-lip vertex.
+
+    Raises:
+        SpeechError: wrong shapes or lip vertices outside the rig.
+    """
+    gap = mouth_opening(values, rig, upper, lower)
+    probe = np.zeros((2, NUM_BLENDSHAPES))
+    probe[1, BLENDSHAPE_NAMES.index("jawOpen")] = 1.0
+    neutral, wide = mouth_opening(probe, rig, upper, lower)
+    limit = neutral + CLOSURE_TOLERANCE * abs(wide - neutral)
+    times = np.arange(len(gap)) / rate_hz
+    excess = []
+    for seg in segments:
+        if seg.phoneme not in CLOSURE_PHONES:
+            continue
+        lo, hi = seg.start - lead_s - slack_s, seg.end - lead_s + slack_s
+        inside = (times >= lo) & (times <= hi)
+        if not inside.any():  # a segment shorter than a frame: its nearest frame
+            inside[np.argmin(np.abs(times - (lo + hi) / 2))] = True
+        excess.append(float(gap[inside].min() - neutral) * 1e3)
+    closed = sum(e <= (limit - neutral) * 1e3 for e in excess)
+    return ClosureCheck(len(excess), closed, neutral * 1e3, limit * 1e3, tuple(excess))
