@@ -341,3 +341,36 @@ def test_a_sender_that_cannot_send_reports_once_and_goes_on() -> None:
             assert not sender.send(np.zeros(51), k / 60)
     assert sender.failed == 3 and sender.sent == 0
     assert len(events) == 1 and "cannot send to no-such-host.invalid:11111" in events[0]
+
+
+def test_next_frame_gives_the_head_pose_for_the_neck(tiny_spec) -> None:  # type: ignore[no-untyped-def]
+    import time
+
+    from facekit.io.backends import SimBackend
+    from facekit.runtime.playback import Player
+
+    head = np.array([0.2, -0.05, 0.03])
+    with (
+        LiveLinkFaceReceiver(0, host="127.0.0.1", subject="robot") as receiver,
+        LiveLinkFaceSender(("127.0.0.1", receiver.port), subject="robot") as sender,
+    ):
+        assert receiver.next_frame() is None
+        sender.send(np.full(51, 0.1), 0.0, head_pose=head)
+        deadline = time.monotonic() + 2.0
+        polled = None
+        while polled is None and time.monotonic() < deadline:
+            polled = receiver.next_frame()
+            time.sleep(0.01)
+    assert polled is not None
+    coefficients, pose = polled
+    np.testing.assert_allclose(coefficients, 0.1, atol=1e-6)
+    np.testing.assert_allclose(pose, head, atol=1e-6)  # float32 on the wire
+    # the player takes the pair: the neck servo follows the phone's head yaw
+    backend = SimBackend(tiny_spec)
+    frames = iter([polled] * 5)
+    Player(tiny_spec, backend, settle_s=0.0).play_stream(
+        lambda: next(frames, None), max_ticks=5
+    )  # fmt: skip
+    neck = tiny_spec.neck_actuator_indices[0]
+    reached = float(np.abs(backend.commands[:, neck]).max())
+    assert reached == pytest.approx(0.2 / np.radians(30.0), rel=1e-3)  # 30 deg per unit

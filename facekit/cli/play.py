@@ -218,9 +218,7 @@ def _play_live(
         with _EstopKeys(player, say):
             # the value rule frame by frame in the player's guard: a value beyond the band
             # ends the session at neutral; clipped overshoot is said once at the end
-            report = player.play_stream(
-                receiver.next_coefficients, max_ticks=ticks, source="live link"
-            )
+            report = player.play_stream(receiver.next_frame, max_ticks=ticks, source="live link")
         status = receiver.status()
     say(
         f"played {report.frames} ticks in {report.duration_s:.2f} s ({report.idle_ticks} "

@@ -546,6 +546,13 @@ class LiveLinkFaceReceiver:
         frame = self.latest()
         return None if frame is None else frame.coefficients
 
+    def next_frame(self) -> tuple[FloatArray, FloatArray] | None:
+        """The newest frame's (51,) coefficients and (3,) head yaw, pitch, roll [rad], or None
+        if none came since the last call: :meth:`facekit.runtime.playback.Player.play_stream`
+        polls it once per tick, and the head pose drives the neck."""
+        frame = self.latest()
+        return None if frame is None else (frame.coefficients, frame.head_pose)
+
     def frames(self, timeout_s: float) -> Iterator[LiveLinkFaceFrame]:
         """Valid frames as they come, until none has come for ``timeout_s``."""
         while (frame := self.receive(timeout_s)) is not None:
