@@ -331,6 +331,17 @@ class PhraseTracker:
         return bool(rise / self._pitch.spread(MIN_PITCH_SPREAD_ST) >= QUESTION_RISE_Z)
 
 
+_LAG_WEIGHTS: dict[tuple[int, int], FloatArray] = {}
+
+
+def _lag_weights(low: int, high: int) -> FloatArray:
+    """The lags ``low .. high`` as floats (cached: the same every frame)."""
+    weights = _LAG_WEIGHTS.get((low, high))
+    if weights is None:
+        weights = _LAG_WEIGHTS[(low, high)] = np.arange(low, high + 1, dtype=np.float64)
+    return weights
+
+
 def _yin(segments: FloatArray, window: int, min_lag: int, max_lag: int) -> list[float]:
     """YIN on S segments of ``window + max_lag`` samples: S F0 values [Hz] (NaN unvoiced).
 
@@ -340,33 +351,41 @@ def _yin(segments: FloatArray, window: int, min_lag: int, max_lag: int) -> list[
     """
     count, length = segments.shape
     size = 1 << (window + length - 1).bit_length()
-    head = np.fft.rfft(segments[:, :window], size)
-    full = np.fft.rfft(segments, size)
-    corr = np.fft.irfft(np.conj(head) * full, size)[:, : max_lag + 1]
-    squares = np.concatenate([np.zeros((count, 1)), np.cumsum(segments**2, axis=1)], axis=1)
-    lags = np.arange(max_lag + 1)
-    energy0 = squares[:, window][:, None]
-    energy_lag = squares[:, lags + window] - squares[:, lags]
-    diff = np.maximum(energy0 + energy_lag - 2.0 * corr, 0.0)
+    spectrum = np.conj(np.fft.rfft(segments[:, :window], size))
+    spectrum *= np.fft.rfft(segments, size)
+    corr = np.fft.irfft(spectrum, size)[:, : max_lag + 1]
+    squares = np.empty((count, length + 1))
+    squares[:, 0] = 0.0
+    np.cumsum(segments * segments, axis=1, out=squares[:, 1:])
+    # the window's energy at each lag (slices of the running sum of squares)
+    diff = squares[:, window : window + max_lag + 1] - squares[:, : max_lag + 1]
+    diff += squares[:, window : window + 1]
+    corr *= 2.0
+    diff -= corr
+    np.maximum(diff, 0.0, out=diff)
     cumulative = np.cumsum(diff[:, 1:], axis=1)
-    normalised = np.ones_like(diff)
-    with np.errstate(divide="ignore", invalid="ignore"):
-        normalised[:, 1:] = np.where(cumulative > 0, diff[:, 1:] * lags[1:] / cumulative, 1.0)
+    # the cumulative-mean-normalised difference over the lags the dip search reads
+    # (min_lag - 1 .. max_lag); 1 where nothing has accumulated yet
+    low = min_lag - 1
+    band = cumulative[:, low - 1 :]
+    normalised = np.ones_like(band)
+    np.divide(diff[:, low:] * _lag_weights(low, max_lag), band, out=normalised, where=band > 0)
     f0 = []
-    for row in normalised.tolist():
-        tau = next((t for t in range(min_lag, max_lag + 1) if row[t] < YIN_THRESHOLD), -1)
-        if tau < 0:
+    first, last = min_lag - low, max_lag - low  # the search range, as indices of a row
+    for row in normalised.tolist():  # row[i] is lag low + i
+        i = next((i for i in range(first, last + 1) if row[i] < YIN_THRESHOLD), -1)
+        if i < 0:
             f0.append(math.nan)
             continue
-        while tau < max_lag and row[tau + 1] < row[tau]:  # down to the bottom of the dip
-            tau += 1
+        while i < last and row[i + 1] < row[i]:  # down to the bottom of the dip
+            i += 1
         shift = 0.0
-        if 1 <= tau < max_lag:
-            left, centre, right = row[tau - 1], row[tau], row[tau + 1]
+        if i < last:  # a parabola through the bottom and its neighbours (lag >= min_lag - 1)
+            left, centre, right = row[i - 1], row[i], row[i + 1]
             denominator = left - 2.0 * centre + right
             if denominator > 0:
                 shift = min(max(0.5 * (left - right) / denominator, -1.0), 1.0)
-        f0.append(AUDIO_RATE_HZ / (tau + shift))
+        f0.append(AUDIO_RATE_HZ / (i + low + shift))
     return f0
 
 
