@@ -374,9 +374,13 @@ def cost(spec, audio: np.ndarray, speech: np.ndarray, args) -> None:  # type: ig
     print(f"prosody tracker (40 ms of audio): CPU {stats(track_cpu)}; wall {stats(track_wall)}")
     print(f"both (what behaviour adds to a streamed frame): CPU {stats(total_cpu)}")
     print(f"idle (no input, no audio): CPU {stats(idle_cpu)}; wall {stats(idle_wall)}")
+    unit = float(np.median(calibration)) / 1000  # [ms]
     print(f"machine: load average {load_before[0]:.2f} before, {load_after[0]:.2f} after, on "
           f"{os.cpu_count()} CPUs; calibration workload (a (2, 1024) rfft + a 51-float clamp "
-          f"loop) {', '.join(f'{c:.1f}' for c in calibration)} us CPU (before, between, after)")  # fmt: skip
+          f"loop) {', '.join(f'{c:.1f}' for c in calibration)} us CPU (before, between, after); "
+          f"in calibration units: layer step {np.mean(step_cpu) * 1000 / unit:.1f}, tracker "
+          f"{np.mean(track_cpu) * 1000 / unit:.1f}, both {np.mean(total_cpu) * 1000 / unit:.1f}, "
+          f"idle {np.mean(idle_cpu) * 1000 / unit:.1f}")  # fmt: skip
 
 
 def _stamped(source, start: list[float]):  # type: ignore[no-untyped-def]

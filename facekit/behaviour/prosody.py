@@ -351,8 +351,12 @@ def _yin(segments: FloatArray, window: int, min_lag: int, max_lag: int) -> list[
     """
     count, length = segments.shape
     size = 1 << (window + length - 1).bit_length()
-    spectrum = np.conj(np.fft.rfft(segments[:, :window], size))
-    spectrum *= np.fft.rfft(segments, size)
+    padded = np.zeros((2 * count, length))  # the windows, then the whole segments: one FFT
+    padded[:count, :window] = segments[:, :window]
+    padded[count:] = segments
+    spectra = np.fft.rfft(padded, size)
+    spectrum = np.conj(spectra[:count])
+    spectrum *= spectra[count:]
     corr = np.fft.irfft(spectrum, size)[:, : max_lag + 1]
     squares = np.empty((count, length + 1))
     squares[:, 0] = 0.0
