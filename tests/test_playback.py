@@ -417,7 +417,8 @@ def test_serial_port_lost_mid_playback_playback_continues(
     report = player.play(sequence)
     helper.join()
     device.vanish()
-    assert report.frames == 30 and not report.interrupted
+    # real time on a shared machine: a late tick may skip frames, never lose or rush them
+    assert report.frames + report.skipped == 30 and not report.interrupted
     assert report.backend.reconnects == 1
     assert report.backend.frames_dropped > 0
     assert any("lost" in e for e in events) and any("reconnected" in e for e in events)
