@@ -6,7 +6,13 @@ import numpy as np
 import pytest
 
 from facekit.kinematics import exp_so3
-from facekit.rig.rigid_fit import RigidMotion, common_pivot, fit_rigid_motion, rotation_axis
+from facekit.rig.rigid_fit import (
+    RigidMotion,
+    common_pivot,
+    fit_rigid_motion,
+    follow_fraction,
+    rotation_axis,
+)
 
 
 def rotate_about(points: np.ndarray, pivot: np.ndarray, vector: np.ndarray) -> np.ndarray:
@@ -113,3 +119,60 @@ def test_rotation_axis(vector: list[float]) -> None:
 
 def test_rotation_axis_of_the_identity_is_plus_x() -> None:
     np.testing.assert_array_equal(rotation_axis(np.eye(3)), [1.0, 0.0, 0.0])
+
+
+def gaze_and_lids() -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """A ball of 60 points turned by two gaze shapes, 10 lid points that follow the gaze by a
+    third, and 10 that move 8 mm in a blink (shape 2) but not with the gaze."""
+    rng = np.random.default_rng(40)
+    direction = rng.normal(size=(60, 3))
+    ball = 0.012 * direction / np.linalg.norm(direction, axis=1, keepdims=True)
+    following = np.column_stack(
+        [np.linspace(-0.01, 0.01, 10), np.full(10, 0.008), np.full(10, 0.012)]
+    )
+    blinking = following + np.array([0.0, 0.004, 0.001])
+    neutral = np.vstack([ball, following, blinking])
+    displacements = np.zeros((3, len(neutral), 3))
+    for b, vector in enumerate(([0.3, 0.0, 0.0], [0.0, 0.35, 0.0])):
+        turned = rotate_about(neutral, np.zeros(3), np.array(vector))
+        displacements[b, :60] = turned[:60]
+        displacements[b, 60:70] = turned[60:70] / 3.0
+    displacements[2, 70:, 1] = -0.008  # the blink moves only the second lid row
+    return neutral, displacements, np.arange(60)
+
+
+def test_follow_fraction_measures_how_much_skin_follows_a_rigid_part() -> None:
+    neutral, displacements, ball = gaze_and_lids()
+    fraction = follow_fraction(neutral, displacements, ball, 5e-4)
+    np.testing.assert_allclose(fraction[ball], 1.0)
+    np.testing.assert_allclose(fraction[60:70], 1.0 / 3.0, atol=1e-9)
+    # lid skin that moves 8 mm in the blink but not with the gaze follows it not at all
+    np.testing.assert_array_equal(fraction[70:], 0.0)
+
+
+def test_follow_fraction_ignores_motion_below_the_threshold() -> None:
+    neutral, displacements, ball = gaze_and_lids()
+    small = displacements.copy()
+    small[:2, 60:70] *= 0.01  # a hundredth of a third: well under 0.5 mm
+    assert np.linalg.norm(small[:2, 60:70], axis=2).max() < 5e-4
+    fraction = follow_fraction(neutral, small, ball, 5e-4)
+    np.testing.assert_array_equal(fraction[60:], 0.0)
+
+
+def test_follow_fraction_of_a_part_nothing_moves() -> None:
+    neutral, displacements, ball = gaze_and_lids()
+    still = displacements.copy()
+    still[:2] = 0.0
+    fraction = follow_fraction(neutral, still, ball, 5e-4)
+    np.testing.assert_array_equal(fraction[ball], 1.0)
+    np.testing.assert_array_equal(fraction[60:], 0.0)
+
+
+def test_follow_fraction_never_exceeds_one_or_goes_negative() -> None:
+    neutral, displacements, ball = gaze_and_lids()
+    against = displacements.copy()
+    against[:2, 60:65] *= -3.0  # against the gaze
+    against[:2, 65:70] *= 9.0  # three times the ball's own motion
+    fraction = follow_fraction(neutral, against, ball, 5e-4)
+    np.testing.assert_array_equal(fraction[60:65], 0.0)
+    np.testing.assert_allclose(fraction[65:70], 1.0)

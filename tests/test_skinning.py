@@ -347,3 +347,91 @@ def test_unknown_solver_lists_the_valid_ones() -> None:
     with pytest.raises(InvalidChoiceError, match="unknown weight solver 'gurobi'") as info:
         solve(problem, all_slots(problem, problem.truth), solver="gurobi")
     assert info.value.valid == WEIGHT_SOLVERS
+
+
+# --- eyeball joints carry lid skin only as far as it follows the gaze -------------------------
+
+
+def lids_against_and_with_the_gaze(
+    face: FaceRig, rigid: dict[str, np.ndarray]
+) -> tuple[FaceRig, np.ndarray, np.ndarray]:
+    """The default face whose left ``eyeLook*`` shapes push half the left blink's lid skin
+    against the gaze (0.5 of the eyeball's motion there) and drag the other half with it
+    (0.3); returns the rig and the two halves."""
+    from facekit.rig.rigid_fit import fit_rigid_motion
+
+    ball = rigid["eyeball_left"]
+    lid = np.nonzero(np.linalg.norm(face.displacement("eyeBlinkLeft"), axis=1) > 5e-4)[0]
+    lid = np.setdiff1d(lid, ball)
+    against, along = lid[::2], lid[1::2]
+    displacements = face.displacements.copy()
+    for b, name in enumerate(face.blendshape_names):
+        if name.startswith("eyeLook") and name.endswith("Left"):
+            motion = fit_rigid_motion(face.neutral[ball], displacements[b, ball])
+            field = face.neutral @ motion.rotation.T + motion.translation - face.neutral
+            displacements[b, against] = -0.5 * field[against]
+            displacements[b, along] = 0.3 * field[along]
+    rig = FaceRig(
+        face.neutral, face.faces, face.blendshape_names, displacements, face.vertex_regions
+    )
+    return rig, against, along
+
+
+def test_lid_skin_that_moves_against_the_gaze_is_not_bound_to_the_eyeball(placed: Placed) -> None:
+    rig, against, along = lids_against_and_with_the_gaze(placed.face, placed.rigid)
+    j = [p.name for p in placed.points].index("eyeball_left")
+    influences = build_influences(rig, placed.points, placed.rigid, 6)
+    # the blink moves it, the gaze pushes it the other way: no eyeball slot at all
+    assert not ((influences.index[against] == j) & influences.free[against]).any()
+    assert not influences.dense(len(placed.points))[against, j].any()
+    # skin that follows the gaze by 0.3 may carry at most 0.3 of the eyeball
+    slot = (influences.index[along] == j) & influences.free[along]
+    assert slot.any(axis=1).all()
+    assert influences.upper is not None
+    np.testing.assert_allclose(influences.upper[along][slot], 0.3, atol=1e-9)
+    assert np.all(influences.weight[along][slot] <= 0.3 + 1e-12)
+
+
+def test_weight_solve_keeps_eyeball_weights_under_the_gaze_share(placed: Placed) -> None:
+    rig, _, along = lids_against_and_with_the_gaze(placed.face, placed.rigid)
+    j = [p.name for p in placed.points].index("eyeball_left")
+    influences = build_influences(rig, placed.points, placed.rigid, 6)
+    pivots = np.array([p.pivot for p in placed.points])
+    frames = np.array([p.frame for p in placed.points])
+    # poses in which the eyeball turns as in the shapes and nothing else moves: the weight
+    # solve would like the lid skin to follow fully, and must stop at its share
+    poses = np.zeros((2, len(placed.points), 6))
+    poses[0, j, :3] = [0.3, 0.0, 0.0]
+    poses[1, j, :3] = [0.0, 0.3, 0.0]
+    targets = skin_displacements(
+        rig.neutral, np.eye(len(placed.points))[np.full(rig.num_vertices, j)], pivots, frames, poses
+    )
+    solved = solve_weights(
+        rig.neutral, rig.faces, influences, pivots, frames, poses, targets,
+        np.ones((2, rig.num_vertices)), np.ones(2), smoothness=0.0,
+    )  # fmt: skip
+    dense = solved.dense(len(placed.points))
+    assert np.all(dense[along, j] <= 0.3 + 1e-9)
+    assert np.median(dense[along, j]) > 0.29  # it goes as far as allowed
+
+
+@pytest.mark.parametrize("solver", WEIGHT_SOLVERS)
+def test_solve_weights_respects_upper_bounds(solver: str) -> None:
+    problem = synthetic_problem()
+    upper = np.ones_like(problem.truth)
+    capped = problem.truth[:, 0] > 0.3
+    upper[capped, 0] = 0.3
+    start = all_slots(problem, np.minimum(perturbed(problem), upper))
+    bounded = Influences(start.index, start.weight, start.free, upper)
+    solved = solve(problem, bounded, smoothness=0.0, solver=solver)
+    assert np.all(solved.weight[:, 0] <= upper[:, 0] + 1e-9)
+    assert np.any(solved.weight[capped, 0] > 0.3 - 1e-3)
+    np.testing.assert_array_equal(solved.upper, upper)
+
+
+def test_influences_refuse_mismatched_shapes() -> None:
+    index = np.zeros((4, 2), dtype=np.int64)
+    with pytest.raises(DesignError, match=r"share one \(U, K\) shape"):
+        Influences(index, np.zeros((4, 3)), np.zeros((4, 2), bool))
+    with pytest.raises(DesignError, match=r"upper bounds must be \(U, K\) = \(4, 2\)"):
+        Influences(index, np.zeros((4, 2)), np.zeros((4, 2), bool), np.ones(4))

@@ -14,6 +14,8 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import NDArray
 
+from ..errors import DesignError
+
 FloatArray = NDArray[np.float64]
 
 
@@ -26,11 +28,26 @@ class Influences:
         weight: (U, K) non-negative weights, rows summing to at most 1.
         free: (U, K) True where the optimiser may change the weight (False: fixed, e.g. an
             eyeball's rigid 1, or an unused slot).
+        upper: (U, K) the most weight each slot may take (e.g. an eyeball joint's on eyelid
+            skin: how much that skin follows the gaze), or None: 1 everywhere.
     """
 
     index: NDArray[np.int64]
     weight: FloatArray
     free: NDArray[np.bool_]
+    upper: FloatArray | None = None
+
+    def __post_init__(self) -> None:
+        shape = self.index.shape
+        if self.weight.shape != shape or self.free.shape != shape:
+            raise DesignError(
+                f"influence index, weight and free must share one (U, K) shape; got "
+                f"{shape}, {self.weight.shape}, {self.free.shape}"
+            )
+        if self.upper is not None and self.upper.shape != shape:
+            raise DesignError(
+                f"influence upper bounds must be (U, K) = {shape}, got {self.upper.shape}"
+            )
 
     @property
     def num_slots(self) -> int:
@@ -49,4 +66,4 @@ class Influences:
 
     def with_weight(self, weight: FloatArray) -> Influences:
         """The same influence lists with new weights."""
-        return Influences(self.index, np.asarray(weight, dtype=np.float64), self.free)
+        return Influences(self.index, np.asarray(weight, dtype=np.float64), self.free, self.upper)

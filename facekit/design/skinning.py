@@ -4,8 +4,9 @@ Weights are non-negative, at most ``K`` per vertex, summing to at most 1 (the re
 vertex stays on the skull), smooth along the surface, and respect the mesh's topology: a skin
 handle may only influence skin within a geodesic radius of it, measured along the surface, so
 the upper and lower lip never share a handle across the mouth opening. Eyeballs carry their
-own vertices rigidly. Given the control-point poses of every blendshape the weights solve one
-convex QP (cvxpy; the solver is a string argument).
+own vertices rigidly, and face skin only as far as it follows the gaze. Given the
+control-point poses of every blendshape the weights solve one convex QP (Clarabel, or cvxpy;
+the solver is a string argument).
 """
 
 from __future__ import annotations
@@ -20,6 +21,7 @@ from ..errors import DesignError, require_choice
 from ..kinematics import slot_motions
 from ..rig.face_rig import FaceRig
 from ..rig.mesh_graph import edge_length_graph, geodesic_distances, mesh_edges
+from ..rig.rigid_fit import follow_fraction
 from ..spec.control_points import ControlPoint
 from ..tolerances import MOVED_VERTEX_THRESHOLD, NONZERO_FLOOR
 from .influences import Influences
@@ -53,7 +55,11 @@ def build_influences(
 
     A separate mesh is never reached from the face skin along the surface: a static one gets
     no influence, one a joint carries rigidly only that joint, and a deforming one (eyelashes)
-    the candidates of the face vertex it is attached to.
+    the candidates of the face vertex it is attached to. A joint that carries such a part (an
+    eyeball, teeth) may move face skin only as far as the skin follows the part in the shapes
+    that move it (:func:`facekit.rig.rigid_fit.follow_fraction`, also the slot's upper bound
+    in :func:`solve_weights`): eyelid skin by the share of the gaze it follows, and lid skin
+    that moves in a blink but not with the gaze not at all.
 
     Args:
         rig: the face rig.
@@ -85,19 +91,23 @@ def build_influences(
             straight = np.linalg.norm(rig.neutral - rig.neutral[anchors[row]], axis=1)
             score[j, distance[row] > DETOUR_RATIO * straight + DETOUR_SLACK * size] = 0.0
     rigid_mask = np.zeros(num_vertices, dtype=bool)
+    upper = np.ones((len(points), num_vertices))
     for j, point in enumerate(points):
         if point.kind != "joint":
             continue
-        # A joint may also drag the skin its own shapes move: the jaw the chin and cheeks, an
-        # eyeball the lids that follow the gaze.
         carried = rigid_vertices.get(point.name, np.zeros(0, dtype=np.int64))
-        if carried.size:
-            names = [
-                n for n in rig.blendshape_names
-                if np.linalg.norm(rig.displacement(n)[carried], axis=1).max() > MOVED_VERTEX_THRESHOLD
-            ]  # fmt: skip
-        else:
-            names = [n for n in rig.blendshape_names if n.startswith(point.group)]
+        if carried.size >= 3:
+            # A joint that carries geometry (an eyeball, teeth) carries skin only as far as
+            # that skin follows the geometry in the shapes that move it: lids by the share of
+            # the gaze they follow, never lid skin that moves in a blink but not with the gaze.
+            follow = follow_fraction(
+                rig.neutral, rig.displacements, carried, MOVED_VERTEX_THRESHOLD
+            )
+            score[j] = follow
+            upper[j] = follow
+            continue
+        # Otherwise a joint may drag the skin its own shapes move: the jaw the chin and cheeks.
+        names = [n for n in rig.blendshape_names if n.startswith(point.group)]
         moved = np.zeros(num_vertices)
         for name in names:
             moved = np.maximum(moved, np.linalg.norm(rig.displacement(name), axis=1))
@@ -116,6 +126,7 @@ def build_influences(
     index = np.where(free, order, 0)
     weight = np.where(free, top, 0.0)
     weight /= np.maximum(1.0, weight.sum(axis=1, keepdims=True))
+    slot_upper = np.where(free, np.take_along_axis(upper.T, order, axis=1), 1.0)
     name_to_index = {p.name: j for j, p in enumerate(points)}
     for name, vertices in rigid_vertices.items():
         j = name_to_index[name]
@@ -124,7 +135,8 @@ def build_influences(
         weight[vertices] = 0.0
         weight[vertices, 0] = 1.0
         free[vertices] = False
-    return Influences(index.astype(np.int64), weight, free)
+        slot_upper[vertices] = 1.0
+    return Influences(index.astype(np.int64), weight, free, slot_upper)
 
 
 def solve_weights(
@@ -242,10 +254,11 @@ def solve_weights(
     )
     capacity = 1.0 - fixed_weight.sum(axis=1)
     has_free = free.any(axis=1)
+    most = np.ones(num_variables) if influences.upper is None else influences.upper[free_positions]
     solution = _solve_weight_qp(
-        quadratic, linear_term, sum_matrix[has_free], capacity[has_free], solver
+        quadratic, linear_term, sum_matrix[has_free], capacity[has_free], most, solver
     )
-    solution = np.clip(solution, 0.0, None)
+    solution = np.clip(solution, 0.0, most)
     solution[solution < WEIGHT_EPSILON] = 0.0
     weight = influences.weight.copy()
     weight[free_positions] = solution
@@ -259,22 +272,30 @@ def _solve_weight_qp(
     linear: FloatArray,
     sums: sp.csr_matrix,
     capacity: FloatArray,
+    most: FloatArray,
     solver: str,
 ) -> FloatArray:
-    """argmin ``0.5 x^T P x + q^T x`` subject to ``x >= 0`` and ``sums @ x <= capacity``."""
+    """argmin ``0.5 x^T P x + q^T x`` subject to ``0 <= x``, ``sums @ x <= capacity`` and
+    ``x <= most`` (only the variables with ``most < 1`` get that row)."""
     num_variables = len(linear)
+    capped = np.nonzero(most < 1.0)[0]
+    caps = sp.csr_matrix(
+        (np.ones(len(capped)), (np.arange(len(capped)), capped)), shape=(len(capped), num_variables)
+    )
+    rows = sp.vstack([sums, caps]).tocsr()
+    limits = np.concatenate([capacity, most[capped]])
     if solver == "clarabel":
         import clarabel
 
-        constraints = sp.vstack([-sp.eye(num_variables, format="csr"), sums]).tocsc()
-        bounds = np.concatenate([np.zeros(num_variables), capacity])
+        constraints = sp.vstack([-sp.eye(num_variables, format="csr"), rows]).tocsc()
+        bounds = np.concatenate([np.zeros(num_variables), limits])
         settings = clarabel.DefaultSettings()
         settings.verbose = False
         # Weights to 1e-7 are far finer than any servo can tell apart; fewer iterations.
         settings.tol_gap_abs = settings.tol_gap_rel = settings.tol_feas = 1e-7
         result = clarabel.DefaultSolver(
             sp.triu(quadratic).tocsc(), linear, constraints, bounds,
-            [clarabel.NonnegativeConeT(num_variables), clarabel.NonnegativeConeT(len(capacity))], settings,
+            [clarabel.NonnegativeConeT(num_variables), clarabel.NonnegativeConeT(len(limits))], settings,
         )  # fmt: skip
         solution = result.solve()
         status = str(solution.status)
@@ -286,7 +307,7 @@ def _solve_weight_qp(
     x = cp.Variable(num_variables)
     problem = cp.Problem(
         cp.Minimize(0.5 * cp.quad_form(x, cp.psd_wrap(quadratic)) + linear @ x),
-        [x >= 0, sums @ x <= capacity],
+        [x >= 0, rows @ x <= limits],
     )
     backend = {"cvxpy-clarabel": "CLARABEL", "cvxpy-scs": "SCS"}[solver]
     try:

@@ -69,3 +69,45 @@ def rotation_axis(rotation: FloatArray) -> FloatArray:
     )
     norm = np.linalg.norm(vee)
     return vee / norm if norm > NONZERO_FLOOR else np.array([1.0, 0.0, 0.0])
+
+
+def follow_fraction(
+    neutral: FloatArray, displacements: FloatArray, part: NDArray[np.int64], threshold: float
+) -> FloatArray:
+    """(U,) how much each vertex follows a rigid part's motion, 0 (not at all) to 1 (fully).
+
+    For every shape that moves the part (by more than ``threshold`` somewhere on it), the
+    part's rigid motion (a Kabsch fit to its vertices) is evaluated at every vertex: the motion
+    ``e_b`` the vertex would have if it were carried rigidly. A vertex's fraction is the least-
+    squares factor of its own displacements ``d_b`` on those, ``sum <d_b, e_b> / sum |e_b|^2``,
+    clipped to [0, 1]: eyelid skin that follows an eyeball's gaze by a third of the eyeball's
+    own surface motion gets 1/3, lid skin the gaze leaves still (however far it moves in a
+    blink) 0. Vertices whose projected motion ``fraction * |e_b|`` stays under ``threshold``
+    in every such shape get 0; the part's own vertices get 1.
+
+    Args:
+        neutral: (U, 3) metres.
+        displacements: (B, U, 3) metres.
+        part: indices of the part's vertices (at least 3).
+        threshold: motion below this is none [m].
+    """
+    part = np.asarray(part, dtype=np.int64)
+    numerator = np.zeros(len(neutral))
+    denominator = np.zeros(len(neutral))
+    carried = []
+    for displacement in displacements:
+        if not np.any(np.linalg.norm(displacement[part], axis=1) > threshold):
+            continue
+        motion = fit_rigid_motion(neutral[part], displacement[part])
+        field = neutral @ motion.rotation.T + motion.translation - neutral  # (U, 3)
+        numerator += np.sum(displacement * field, axis=1)
+        denominator += np.sum(field**2, axis=1)
+        carried.append(np.linalg.norm(field, axis=1))
+    fraction = np.clip(numerator / np.maximum(denominator, NONZERO_FLOOR), 0.0, 1.0)
+    if carried:
+        reach = fraction * np.max(carried, axis=0)
+        fraction[reach <= threshold] = 0.0
+    else:
+        fraction[:] = 0.0
+    fraction[part] = 1.0
+    return fraction
