@@ -166,3 +166,36 @@ def _matrix() -> np.ndarray:
     from facekit.behaviour.emotion import EXPRESSION_MATRIX
 
     return EXPRESSION_MATRIX
+
+
+@given(
+    st.integers(0, 2**32 - 1),
+    st.floats(0.0, 1.0),
+    st.floats(0.0, 0.6),
+)
+def test_blend_is_the_channel_rule_on_every_channel(
+    seed: int, speech: float, widest: float
+) -> None:
+    """The per-frame blend (floats, touched channels only) is the array rule: a soft maximum
+    weighted by each channel's role (free, lip opener gated by the speech lips, speech-owned
+    released in silence); untouched channels pass through."""
+    from facekit.behaviour.emotion import LIP_OPENERS
+
+    rng = np.random.default_rng(seed)
+    values = rng.uniform(-0.2, 1.2, 51)
+    expression = np.where(rng.random(51) < 0.4, rng.uniform(0.0, 1.0, 51), 0.0)
+    config = EmotionConfig()
+    out = blend_emotion(values, expression, speech, config, widest)
+    closed = max(config.lip_closed_below, config.closed_fraction * widest)
+    opened = max(config.lip_open_above, config.open_fraction * widest)
+    gate = min(1.0, max(0.0, (lip_opening(values) - closed) / (opened - closed)))
+    opener = max(1.0 - speech, gate)
+    owned = np.array([n in SPEECH_CHANNELS for n in BLENDSHAPE_NAMES])
+    lips = np.array([n in LIP_OPENERS for n in BLENDSHAPE_NAMES])
+    role = np.where(owned, 1.0 - speech, np.where(lips, opener, 1.0))
+    added = expression * role
+    clamped = np.clip(values, 0.0, 1.0)
+    expected = np.where(
+        expression > 0, np.where(added > 0, 1 - (1 - clamped) * (1 - added), clamped), values
+    )
+    np.testing.assert_allclose(out, expected, rtol=0, atol=1e-12)

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import argparse
 import sys
+import time
 
 from .behaviour_options import add_behaviour_arguments, behaviour_from_args
 
@@ -278,9 +279,13 @@ def _run_stream(args: argparse.Namespace) -> int:
     ) -> Iterator[tuple[float, NDArray[np.float64]]]:
         for time_s, values in stream:
             if live is not None:
+                began = time.perf_counter()
                 frame = live.frame(time_s, values)
                 values = frame.values
                 heads.append(frame.head_pose)
+                if timings and timings[-1].time_s == time_s:  # the latency includes behaviour
+                    spent = time.perf_counter() - began
+                    timings[-1] = FrameTiming(time_s, timings[-1].latency_s + spent)
             yield time_s, values
 
     def with_heads(
