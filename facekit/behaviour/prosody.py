@@ -345,19 +345,16 @@ def _lag_weights(low: int, high: int) -> FloatArray:
 def _yin(segments: FloatArray, window: int, min_lag: int, max_lag: int) -> list[float]:
     """YIN on S segments of ``window + max_lag`` samples: S F0 values [Hz] (NaN unvoiced).
 
-    The difference function and its cumulative-mean normalisation are vectorised over the
-    segments; the dip search (the first lag under :data:`YIN_THRESHOLD`, down to the bottom
-    of that dip, then a parabola through its neighbours) walks each row's lags in order.
+    The autocorrelation is direct (``np.correlate`` per segment: the band of lags is short,
+    so this is cheaper than FFTs and does not depend on how segments are batched); the
+    difference function and its cumulative-mean normalisation are vectorised over the
+    segments; the dip search finds the first lag under :data:`YIN_THRESHOLD`, walks down to
+    the bottom of that dip and fits a parabola through its neighbours.
     """
     count, length = segments.shape
-    size = 1 << (window + length - 1).bit_length()
-    padded = np.zeros((2 * count, length))  # the windows, then the whole segments: one FFT
-    padded[:count, :window] = segments[:, :window]
-    padded[count:] = segments
-    spectra = np.fft.rfft(padded, size)
-    spectrum = np.conj(spectra[:count])
-    spectrum *= spectra[count:]
-    corr = np.fft.irfft(spectrum, size)[:, : max_lag + 1]
+    corr = np.empty((count, max_lag + 1))
+    for row, segment in enumerate(segments):  # the window against each lag of its segment
+        corr[row] = np.correlate(segment, segment[:window], "valid")
     squares = np.empty((count, length + 1))
     squares[:, 0] = 0.0
     np.cumsum(segments * segments, axis=1, out=squares[:, 1:])
@@ -376,9 +373,10 @@ def _yin(segments: FloatArray, window: int, min_lag: int, max_lag: int) -> list[
     np.divide(diff[:, low:] * _lag_weights(low, max_lag), band, out=normalised, where=band > 0)
     f0 = []
     first, last = min_lag - low, max_lag - low  # the search range, as indices of a row
-    for row in normalised.tolist():  # row[i] is lag low + i
-        i = next((i for i in range(first, last + 1) if row[i] < YIN_THRESHOLD), -1)
-        if i < 0:
+    below = normalised[:, first:] < YIN_THRESHOLD
+    dips = np.where(below.any(axis=1), below.argmax(axis=1) + first, -1).tolist()
+    for i, row in zip(dips, normalised.tolist(), strict=True):  # row[i] is lag low + i
+        if i < 0:  # never under the threshold: unvoiced
             f0.append(math.nan)
             continue
         while i < last and row[i + 1] < row[i]:  # down to the bottom of the dip
@@ -419,8 +417,10 @@ class ProsodyTracker:
         offsets = (np.arange(F0_WINDOWS) - (F0_WINDOWS - 1) / 2) * self.sub  # their centres
         self._starts = np.round(offsets - self.window / 2).astype(np.int64)
         self._reach = int(self._starts.max()) + self.window + self.max_lag
-        self._buffer = np.zeros(0, dtype=np.float64)
-        self._offset = 0  # absolute sample index of _buffer[0]; samples before 0 are zeros
+        # the audio a frame reads before its time; the buffer starts with that much silence
+        self._lead = max(self.hop // 2, -int(self._starts.min()))
+        self._buffer = np.zeros(self._lead, dtype=np.float64)
+        self._offset = -self._lead  # absolute sample index of _buffer[0]
         self._received = 0
         self._frame = 0
         self._phrases = PhraseTracker(rate_hz)
@@ -471,47 +471,46 @@ class ProsodyTracker:
         out: list[ProsodyFrame] = []
         first = self._frame
         for block in range(first, last + 1, _BLOCK_FRAMES):
-            frames = np.arange(block, min(block + _BLOCK_FRAMES, last + 1))
-            energies = self._energy(frames)
+            frames = range(block, min(block + _BLOCK_FRAMES, last + 1))
+            energies = self._energy(block, len(frames))
             states = [self._activity(e) for e in energies]
             # F0 only where there is voice (the phrase logic reads it nowhere else)
-            voiced = [k for k, (voice, _) in zip(frames.tolist(), states, strict=True) if voice]
-            pitch = dict(zip(voiced, self._f0(np.array(voiced, dtype=np.int64)), strict=True))
-            for k, energy_db, (voice, level) in zip(frames.tolist(), energies, states, strict=True):
+            voiced = [k for k, (voice, _) in zip(frames, states, strict=True) if voice]
+            pitch = dict(zip(voiced, self._f0(voiced), strict=True))
+            for k, energy_db, (voice, level) in zip(frames, energies, states, strict=True):
                 f0 = pitch[k] if voice else math.nan
                 out.append(
                     self._phrases.push(k / self.rate_hz, voice, f0, energy_db, level, energy_db)
                 )
         self._frame = max(first, last + 1)
-        keep_from = self._frame * self.hop + min(-(self.hop // 2), int(self._starts.min()))
-        drop = keep_from - self._offset
+        drop = self._frame * self.hop - self._lead - self._offset
         if drop > 0:
             self._buffer = self._buffer[drop:]
             self._offset += drop
         return out
 
-    def _gather(self, starts: NDArray[np.int64], length: int) -> FloatArray:
-        """(N, length) windows of the signal from absolute sample ``starts`` (zeros before 0)."""
-        low = int(starts.min()) - self._offset
-        pad = max(0, -low)
-        data = np.concatenate([np.zeros(pad), self._buffer]) if pad else self._buffer
-        index = (starts - self._offset + pad)[:, None] + np.arange(length)[None, :]
-        return data[index]
-
-    def _energy(self, frames: NDArray[np.int64]) -> list[float]:
-        """Energy [dB] of frames (a frame-long window centred on each)."""
-        windows = self._gather(frames * self.hop - self.hop // 2, self.hop)
+    def _energy(self, first: int, count: int) -> list[float]:
+        """Energy [dB] of ``count`` frames from ``first`` (a frame-long window centred on
+        each: consecutive windows tile the buffer)."""
+        start = first * self.hop - self.hop // 2 - self._offset
+        windows = self._buffer[start : start + count * self.hop].reshape(count, self.hop)
         rms = np.sqrt(np.mean(windows * windows, axis=1))
         energy: list[float] = (20.0 * np.log10(np.maximum(rms, 1e-10))).tolist()
         return energy
 
-    def _f0(self, frames: NDArray[np.int64]) -> list[float]:
+    def _f0(self, frames: list[int]) -> list[float]:
         """F0 [Hz, NaN unvoiced] of frames: the median over the frame's YIN windows."""
-        if not len(frames):
+        if not frames:
             return []
         length = self.window + self.max_lag
-        starts = (frames[:, None] * self.hop + self._starts[None, :]).ravel()
-        pitches = _yin(self._gather(starts, length), self.window, self.min_lag, self.max_lag)
+        buffer = self._buffer  # contiguous: every window of it, as a read-only view
+        step = buffer.itemsize
+        every = np.ndarray(
+            (len(buffer) - length + 1, length), buffer.dtype, buffer, 0, (step, step)
+        )
+        every.flags.writeable = False
+        starts = [k * self.hop + s - self._offset for k in frames for s in self._starts.tolist()]
+        pitches = _yin(every[starts], self.window, self.min_lag, self.max_lag)
         windows = len(self._starts)
         needed = (F0_WINDOWS + 1) // 2  # voiced over at least half the frame
         f0 = []
