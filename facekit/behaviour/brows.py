@@ -59,6 +59,8 @@ class BrowGenerator:
             hold = QUESTION_HOLD_FACTOR * config.hold_s
             self._raises.append(_Gesture(t, config.question_raise, hold))
             self.raises += 1
+        if not self._raises and not self._squints:
+            return 0.0, 0.0
         values = []
         for gestures in (self._raises, self._squints):
             value = 0.0

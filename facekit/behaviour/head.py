@@ -86,7 +86,12 @@ class HeadMotion:
         self._roll += alpha * (config.tilt_deg_per_std * prosody.f0_z - self._roll)
         lean = config.energy_pitch_deg * prosody.level if prosody.speaking else 0.0
         self._lean += alpha * (lean - self._lean)
-        sway_yaw, sway_pitch, sway_roll = (self._gain * v for v in self._sway.step())
+        sway = self._sway.step()
+        sway_yaw, sway_pitch, sway_roll = (
+            self._gain * sway[0],
+            self._gain * sway[1],
+            self._gain * sway[2],
+        )
         nod = 0.0
         if self._nods:
             nod = sum(
