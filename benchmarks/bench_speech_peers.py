@@ -13,8 +13,9 @@ Systems (each as its user runs it, in this process, after one warm-up run of eve
 start-up, imports or numba's first-call compilation):
 
 * ``facekit``: ``facekit animate speech.wav -o out.csv`` (the embedded default model);
-* ``facekit --text``: ``facekit animate --text-file`` where a transcript ``<stem>.txt`` is
-  given (``--transcripts DIR``, default: beside the clips);
+* ``facekit --text``: ``facekit animate --text-file`` where a transcript is given
+  (``--transcript STEM=FILE``, repeatable; else ``<stem>.txt`` in ``--transcripts DIR``,
+  default: the transcripts committed beside this script, written from public knowledge);
 * ``facekit release``: ``facekit animate --model openroboexp:best.pth`` where
   ``--wav2vec2-model`` names a local (or cached) XLSR CTC model;
 * ``openfacefx``: openfacefx 0.24 ``energy --retarget arkit`` (its loudness envelope), and
@@ -32,7 +33,8 @@ peers that sees the project's other packages, e.g.
     echo "$VIRTUAL_ENV/lib/python3.11/site-packages" \
         > /work/benchvenv/lib/python3.11/site-packages/zz-project.pth   # torch, soxr, ...
     PYTHONPATH=. /work/benchvenv/bin/python benchmarks/bench_speech_peers.py \
-        [--data ../shared/data] [--transcripts DIR] [--wav2vec2-model PATH_OR_ID] [--clips ...]
+        [--data ../shared/data] [--transcript STEM=FILE] [--transcripts DIR]
+        [--wav2vec2-model PATH_OR_ID] [--clips ...]
 """
 
 from __future__ import annotations
@@ -199,8 +201,12 @@ def main() -> int:
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     add_data_argument(parser)
     parser.add_argument(
-        "--transcripts", type=Path, default=None,
-        help="folder of <stem>.txt transcripts (default: beside the clips)",
+        "--transcripts", type=Path, default=Path(__file__).resolve().parent,
+        help="folder of <stem>.txt transcripts (default: benchmarks/, beside this script)",
+    )  # fmt: skip
+    parser.add_argument(
+        "--transcript", action="append", default=[], metavar="STEM=FILE",
+        help="the transcript of one clip (repeatable; before --transcripts)",
     )  # fmt: skip
     parser.add_argument(
         "--wav2vec2-model", default=None,
@@ -213,7 +219,12 @@ def main() -> int:
     if speech is None:
         return 0
     rig = load_rig(args.data / "flame-arkit")
-    transcripts = args.transcripts or speech
+    named = {}
+    for item in args.transcript:
+        stem, sep, file = item.partition("=")
+        if not sep or not stem or not file:
+            parser.error(f"--transcript {item!r}: give STEM=FILE")
+        named[stem] = Path(file)
     release = args.data / "openroboexp" / "best.pth"
     options = _Options(
         release, args.wav2vec2_model, _available("openfacefx"), _available("pylipsync")
@@ -235,7 +246,7 @@ def main() -> int:
             if not wav.is_file():
                 continue
             paper = _coefficients_file(speech / f"{clip}.openroboexp.txt")
-            text_file = transcripts / f"{clip}.txt"
+            text_file = named.get(clip, args.transcripts / f"{clip}.txt")
             text = text_file.read_text(encoding="utf-8").strip() if text_file.is_file() else None
             duration = len(load_audio(wav).samples) / 16000.0
             print(f"{clip} ({duration:.1f} s{', transcript given' if text else ', no transcript'})")

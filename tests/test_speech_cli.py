@@ -182,19 +182,23 @@ def test_animate_text_file_on_real_speech(tmp_path: Path, speech_dir: Path) -> N
     assert values.shape == (175, 51)
     jaw = values[:, BLENDSHAPE_NAMES.index("jawOpen")]
     assert jaw[:10].max() < jaw.max() - 0.1  # the leading pause is still, the speech moves
-    # One path for timed phones: the aligned phones written as TTS timings give the same
-    # coefficients through --phonemes wherever the transcript is trusted (elsewhere --text
-    # hands over to the acoustic model).
-    from facekit.speech.alignment import align_transcript, confidence_track
+    # One path: the CLI writes what the library's --text pipeline gives ...
+    from facekit.speech.alignment import alignment_coefficients, animate_transcript
+    from facekit.speech.phoneme_timings import finished_values, timings_coefficients
 
-    alignment = align_transcript(load_audio(clip), text.read_text())
+    result = animate_transcript(load_audio(clip), text.read_text())
+    assert result.alignment is not None
+    assert np.allclose(result.values, values, atol=1e-6)
+    # ... and the aligned phones written as TTS timings go through --phonemes' articulator:
+    # the same raw frames (that output runs 0.3 s past the last phone).
+    alignment = result.alignment
     timings = tmp_path / "aligned.json"
     timings.write_text(json.dumps([p._asdict() for p in alignment.phones]))
     assert main(["animate", "--phonemes", str(timings), "-o", str(tmp_path / "p.csv"), *plain]) == 0
     via_timings = read_coefficients(tmp_path / "p.csv").values
-    trusted = confidence_track(alignment, 175) == 1.0
-    assert trusted.sum() > 50
-    assert np.allclose(via_timings[:175][trusted], values[trusted], atol=1e-6)
+    raw = timings_coefficients(alignment.phones)
+    assert np.allclose(via_timings, finished_values(raw), atol=1e-6)
+    assert np.allclose(raw[:175], alignment_coefficients(alignment), atol=1e-12)
 
 
 def test_stream_a_checkpoint(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:

@@ -11,6 +11,7 @@ from facekit.rig.face_rig import FaceRig
 from facekit.speech.coarticulation import CoarticulationParams, articulate
 from facekit.speech.evaluation import check_closures, mouth_opening
 from facekit.speech.frontends.phonemes import PhonemeSegment
+from facekit.speech.phoneme_timings import finished_values
 from facekit.speech.visemes import arpabet, phone_target, target_table
 
 JAW = BLENDSHAPE_NAMES.index("jawOpen")
@@ -109,7 +110,7 @@ def test_closures_close_even_when_short() -> None:
     rig = _lip_rig()
     for closure_s in (0.03, 0.05, 0.08, 0.15):
         segments = _open_close(closure_s)
-        values = articulate(segments, int(segments[-1].end * 25) + 1)
+        values = finished_values(articulate(segments, int(segments[-1].end * 25) + 1))
         check = check_closures(values, segments, rig, upper=0, lower=1)
         assert check.closures == 3
         assert check.recall == 1.0, (closure_s, check.excess_mm, check.limit_mm)
@@ -117,10 +118,10 @@ def test_closures_close_even_when_short() -> None:
         # ... and the open vowels between them open far past the closed gap
         assert mouth_opening(values, rig, 0, 1).max() * 1e3 > check.limit_mm + 10
     # The check can fail: without the minimum closure a 30 ms /p/ between open vowels,
-    # averaged into 40 ms frames, stays open.
+    # averaged into 40 ms frames and filtered at 7 Hz, stays open.
     segments = _open_close(0.03)
-    loose = articulate(segments, int(segments[-1].end * 25) + 1,
-                       CoarticulationParams(min_closure_s=0.0))  # fmt: skip
+    frames = int(segments[-1].end * 25) + 1
+    loose = finished_values(articulate(segments, frames, CoarticulationParams(min_closure_s=0)))
     assert check_closures(loose, segments, rig, upper=0, lower=1).recall < 1.0
     with pytest.raises(SpeechError, match="min_closure_s"):
         CoarticulationParams(min_closure_s=-0.01)

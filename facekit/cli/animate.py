@@ -125,37 +125,26 @@ def _robot_player(args: argparse.Namespace) -> object:
     return Player(spec, create_backend(args.backend, spec, **options))
 
 
-def _write_timed_phones(args: argparse.Namespace, raw: object, audio: object = None) -> None:
+def _write_timed_phones(args: argparse.Namespace, values: object, audio: object = None) -> None:
     """Coefficients of timed phones -> the output file (the one path of ``--phonemes`` and
-    ``--text``).
-
-    The articulator's tracks are already smooth (dominance-weighted targets integrated over
-    each frame); the 7 Hz filter of the network models is not applied, since it would round
-    off the short lip closures of b, m, p.
-    """
+    ``--text``; both give final, filtered values)."""
     import numpy as np
 
     from ..coefficients import CoefficientSequence
     from ..speech.frontends.base import FEATURE_RATE_HZ
 
-    values = np.clip(np.asarray(raw), 0.0, 1.0)
-    _write(args, CoefficientSequence.from_rate(values, FEATURE_RATE_HZ), audio)
+    _write(args, CoefficientSequence.from_rate(np.asarray(values), FEATURE_RATE_HZ), audio)
 
 
 def _run_aligned(args: argparse.Namespace) -> int:
-    from ..coefficients.smoothing import smooth_offline
-    from ..errors import AlignmentError, SpeechError
+    from ..errors import SpeechError
     from ..speech.alignment import (
         ForcedAligner,
-        alignment_coefficients,
-        alignment_summary,
-        blend_with_acoustic,
+        animate_transcript,
         load_transcript,
         parse_pronunciation,
     )
     from ..speech.audio import load_audio
-    from ..speech.default_model import DefaultArticulator
-    from ..speech.frontends.base import FEATURE_RATE_HZ
 
     if args.text is not None and args.text_file:
         raise SpeechError("give the transcript once: --text or --text-file, not both")
@@ -171,20 +160,9 @@ def _run_aligned(args: argparse.Namespace) -> int:
         raise SpeechError("give -o/--output for the coefficient file")
     text = load_transcript(args.text_file) if args.text_file else args.text
     aligner = ForcedAligner(dict(parse_pronunciation(p) for p in args.pronounce))
-    audio = load_audio(args.audio)
-    try:
-        alignment = aligner.align(audio, text)
-    except AlignmentError as error:
-        print(f"warning: {error}; animated by the acoustic default model instead "
-              "(transcript confidence 0)")  # fmt: skip
-        raw = smooth_offline(DefaultArticulator().coefficients([audio.samples]), FEATURE_RATE_HZ)
-    else:
-        print(alignment_summary(alignment))
-        acoustic = smooth_offline(
-            DefaultArticulator().coefficients([audio.samples]), FEATURE_RATE_HZ
-        )
-        raw = blend_with_acoustic(alignment_coefficients(alignment), acoustic, alignment)
-    _write_timed_phones(args, raw, args.audio)
+    result = animate_transcript(load_audio(args.audio), text, aligner)
+    print(result.message)
+    _write_timed_phones(args, result.values, args.audio)
     return 0
 
 
@@ -211,11 +189,12 @@ def run(args: argparse.Namespace) -> int:
     if args.stream:
         return _run_stream(args)
     if args.phonemes:
-        from ..speech.phoneme_timings import load_timings, timings_coefficients
+        from ..speech.phoneme_timings import finished_values, load_timings, timings_coefficients
 
         if not args.output:
             raise SpeechError("give -o/--output for the coefficient file")
-        _write_timed_phones(args, timings_coefficients(load_timings(args.phonemes)))
+        raw = timings_coefficients(load_timings(args.phonemes))
+        _write_timed_phones(args, finished_values(raw))
         return 0
     if not args.audio:
         raise SpeechError("give a speech file (or --phonemes timings.json, or --stream)")

@@ -20,7 +20,7 @@ from __future__ import annotations
 
 import os
 import re
-from collections.abc import Mapping
+from collections.abc import Mapping, Sequence
 from pathlib import Path
 from typing import Any, NamedTuple
 
@@ -61,8 +61,8 @@ class AlignedWord(NamedTuple):
         score: goodness of fit, the aligned path's mean acoustic log-likelihood per 10 ms
             below the best-scoring model state of each frame (pocketsphinx's per-frame
             normalisation) [nats per 10 ms]; small where the audio says this word.
-        confidence: 0..1 from ``score`` (:func:`word_confidence`): 1 fits as well as correctly
-            transcribed speech does, 0 as badly as a word that is not said.
+        confidence: 0..1 from ``score`` (:func:`word_confidences`): 1 fits as well as
+            correctly transcribed speech does, 0 as badly as a word that is not said.
         guessed: the pronunciation came from :func:`~facekit.speech.pronunciation.guess_pronunciation`,
             not the dictionary.
     """
@@ -94,11 +94,13 @@ class TranscriptAlignment(NamedTuple):
 
     @property
     def confidence(self) -> float:
-        """Duration-weighted mean word confidence (0 with no words)."""
-        total = sum(w.end - w.start for w in self.words)
-        if total <= 0:
+        """Mean word confidence (0 with no words): about the share of words that fit.
+
+        Not weighted by duration: a word that is not said is squeezed into a few frames.
+        """
+        if not self.words:
             return 0.0
-        return sum(w.confidence * (w.end - w.start) for w in self.words) / total
+        return float(np.mean([w.confidence for w in self.words]))
 
     @property
     def guessed(self) -> list[str]:
@@ -157,31 +159,51 @@ def _check_phones(word: str, phones: str) -> str:
     return " ".join(out)
 
 
-#: Per-frame fit (:attr:`AlignedWord.score`) at which a word's confidence is 1 and 0, per
-#: analysis rate [nats per 10 ms]. Pocketsphinx normalises each frame by its best state, so a
-#: word the audio says costs little below that best, a word forced onto other sounds several
-#: times more. The first value is the 90th percentile of correctly transcribed words of
-#: held-out synthetic English (``benchmarks/bench_speech_alignment.py``); the second where
-#: substituted words lie. At 200 Hz the acoustic model is off its training rate and every
-#: score is higher, and the separation weaker.
+#: Per-frame fit (:attr:`AlignedWord.score`) at which a word's confidence is 1 and 0 on its
+#: own, per analysis rate [nats per 10 ms]. Pocketsphinx normalises each frame by its best
+#: state, so a word the audio says costs little below that best (about 2 for human speech at
+#: 100 Hz), a word forced onto other sounds several times more. The first value is the 90th
+#: percentile of the words of correct transcripts of held-out synthetic English
+#: (``benchmarks/bench_speech_alignment.py``), the second where substituted words lie. At
+#: 200 Hz the acoustic model is off its training rate and every score is higher.
 SCORE_LIMITS: dict[float, tuple[float, float]] = {100.0: (2.5, 6.0), 200.0: (13.5, 20.0)}
+
+#: A word's fit relative to the utterance's typical fit at which its confidence is 1 and 0
+#: (:func:`word_confidences`). The first is the 90th percentile of that ratio for the words of
+#: correct held-out transcripts; a word that is not said costs two to ten times the typical.
+RATIO_LIMITS = (1.75, 3.0)
 
 #: Pocketsphinx's log base and the shift of its acoustic scores: score units -> nats.
 _LOG_BASE = 1.0001
 _SCORE_SHIFT = 10
 
 
-def word_confidence(score: float, frame_rate_hz: float = 100.0) -> float:
-    """0..1 confidence of a word's per-frame fit (:data:`SCORE_LIMITS`)."""
+def word_confidences(scores: Sequence[float], frame_rate_hz: float = 100.0) -> list[float]:
+    """0..1 confidence of each word of an utterance from its per-frame fit.
+
+    The lower of two judgements: the fit itself against :data:`SCORE_LIMITS` (a transcript
+    that is wrong throughout fits badly everywhere), and the fit against the utterance's own
+    median fit (:data:`RATIO_LIMITS`; speakers, voices and recordings differ in how well any
+    word fits, and a word that is not said stands out from its neighbours).
+    """
+    if not scores:
+        return []
+    fit = np.asarray(scores, np.float64)
     good, bad = SCORE_LIMITS[frame_rate_hz]
-    return float(np.clip((bad - score) / (bad - good), 0.0, 1.0))
+    absolute = np.clip((bad - fit) / (bad - good), 0.0, 1.0)
+    low, high = RATIO_LIMITS
+    ratio = fit / max(float(np.median(fit)), 1e-9)
+    relative = np.clip((high - ratio) / (high - low), 0.0, 1.0)
+    return [float(c) for c in np.minimum(absolute, relative)]
 
 
-#: Decoding attempts in order: (frame rate [Hz], beam). The en-us HMMs have three emitting
-#: states without skips, so a phone needs three frames: 30 ms at 100 Hz. Fast speech (and
-#: fast TTS) has shorter phones; the second attempt analyses at 200 Hz (15 ms per phone,
-#: same 25.6 ms window) with a wider beam.
-DECODE_PLANS: tuple[tuple[float, float], ...] = ((100.0, 1e-48), (200.0, 1e-80))
+#: Decoding attempts in order: (frame rate [Hz], beam). The first uses the aligner's beam;
+#: the second keeps every path (a narrow beam loses the grammar's end on unusual voices,
+#: fast speech and TTS); the last analyses at 200 Hz: the en-us HMMs have three emitting
+#: states without skips, so a phone needs three frames, 30 ms at 100 Hz and 15 ms at 200 Hz
+#: (same 25.6 ms window). At 200 Hz the model is off its training rate and less precise
+#: (``benchmarks/bench_speech_alignment.py`` prints the boundary error per rate).
+DECODE_PLANS: tuple[tuple[float, float], ...] = ((100.0, 1e-48), (100.0, 1e-300), (200.0, 1e-80))
 
 
 class ForcedAligner:
@@ -200,14 +222,15 @@ class ForcedAligner:
         self.pronunciations = {
             w.lower(): _check_phones(w, p) for w, p in (pronunciations or {}).items()
         }
-        self._decoders: dict[float, Any] = {}
+        self._decoders: dict[tuple[float, float], Any] = {}
         self._guessed: dict[str, str] = {}
 
     def _plans(self) -> tuple[tuple[float, float], ...]:
         return ((DECODE_PLANS[0][0], self.beam), *DECODE_PLANS[1:])
 
-    def _get_decoder(self, frame_rate_hz: float = 100.0) -> Any:
-        if frame_rate_hz not in self._decoders:
+    def _get_decoder(self, frame_rate_hz: float = 100.0, beam: float | None = None) -> Any:
+        beam = self.beam if beam is None else beam
+        if (frame_rate_hz, beam) not in self._decoders:
             import pocketsphinx
 
             root = pocketsphinx.get_model_path()
@@ -215,7 +238,6 @@ class ForcedAligner:
             dictionary = os.path.join(root, "en-us", "cmudict-en-us.dict")
             if not (os.path.isdir(hmm) and os.path.isfile(dictionary)):
                 raise SpeechError(f"pocketsphinx's bundled en-us model is missing under {root}")
-            beam = dict(self._plans())[frame_rate_hz]
             # bestpath off: a lattice best path can give a phone fewer frames than its HMM
             # has states, which makes the second (phone) pass fail (pocketsphinx #339, #500).
             decoder = pocketsphinx.Decoder(
@@ -224,8 +246,8 @@ class ForcedAligner:
             )  # fmt: skip
             for word, phones in {**self._guessed, **self.pronunciations}.items():
                 decoder.add_word(word, phones, True)
-            self._decoders[frame_rate_hz] = decoder
-        return self._decoders[frame_rate_hz]
+            self._decoders[frame_rate_hz, beam] = decoder
+        return self._decoders[frame_rate_hz, beam]
 
     def dictionary_words(self, text: str) -> list[str]:
         """The transcript as dictionary words; missing ones get a guessed pronunciation.
@@ -307,8 +329,8 @@ class ForcedAligner:
             )
         pcm = (np.clip(samples, -1.0, 1.0) * 32767.0).astype(np.int16).tobytes()
         failure = ""
-        for rate, _ in self._plans():
-            decoder = self._get_decoder(rate)
+        for rate, beam in self._plans():
+            decoder = self._get_decoder(rate, beam)
             try:
                 decoder.set_align_text(" ".join(words))
                 _decode(decoder, pcm)
@@ -367,10 +389,9 @@ def _words(alignment: Any, rate_hz: float, guessed: set[str]) -> list[AlignedWor
         start, end = _span(word, rate_hz)
         filler = name.startswith(("<", "[")) or (name.startswith("+") and name.endswith("+"))
         if end > start and not filler:
-            score = _fit(word, rate_hz)
-            confidence = word_confidence(score, rate_hz)
-            out.append(AlignedWord(name, start, end, score, confidence, name in guessed))
-    return out
+            out.append(AlignedWord(name, start, end, _fit(word, rate_hz), 1.0, name in guessed))
+    confidences = word_confidences([w.score for w in out], rate_hz)
+    return [w._replace(confidence=c) for w, c in zip(out, confidences, strict=True)]
 
 
 def _fill_silence(phones: list[PhonemeSegment], duration_s: float) -> list[PhonemeSegment]:
@@ -495,6 +516,51 @@ def alignment_summary(alignment: TranscriptAlignment) -> str:
             "transcript is what is said."
         )
     return "\n".join(lines)
+
+
+class TranscriptAnimation(NamedTuple):
+    """Result of :func:`animate_transcript`.
+
+    Attributes:
+        values: (T, 51) coefficients in [0, 1] at 25 Hz, T frames of the recording.
+        alignment: the alignment, or None where none could be made (then ``values`` are the
+            acoustic model's alone).
+        message: what to tell the user (:func:`alignment_summary`, or why the transcript
+            was not used).
+    """
+
+    values: NDArray[np.float64]
+    alignment: TranscriptAlignment | None
+    message: str
+
+
+def animate_transcript(
+    audio: Audio, text: str, aligner: ForcedAligner | None = None
+) -> TranscriptAnimation:
+    """The ``--text`` pipeline: align, articulate, hand poorly fitting spans to the default model.
+
+    The aligned phones drive the articulator (:func:`alignment_coefficients`); the default
+    model takes over where the words do not fit (:func:`blend_with_acoustic`), or everywhere
+    when nothing aligns; the result gets the 7 Hz zero-phase filter of every facekit model
+    (:func:`~facekit.speech.phoneme_timings.finished_values`).
+
+    Raises:
+        SpeechError: bad audio or an empty transcript (see :meth:`ForcedAligner.align`).
+    """
+    from .default_model import DefaultArticulator
+    from .phoneme_timings import finished_values
+
+    aligner = aligner or ForcedAligner()
+    try:
+        alignment = aligner.align(audio, text)
+    except AlignmentError as error:
+        message = (f"warning: {error}; animated by the acoustic default model instead "
+                   "(transcript confidence 0)")  # fmt: skip
+        acoustic = DefaultArticulator().coefficients([audio.samples])
+        return TranscriptAnimation(finished_values(acoustic), None, message)
+    acoustic = DefaultArticulator().coefficients([audio.samples])
+    raw = blend_with_acoustic(alignment_coefficients(alignment), acoustic, alignment)
+    return TranscriptAnimation(finished_values(raw), alignment, alignment_summary(alignment))
 
 
 def align_transcript(

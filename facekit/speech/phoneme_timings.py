@@ -71,3 +71,12 @@ def timings_coefficients(
     """(T, 51) raw coefficients at 25 Hz covering the timings plus ``tail_s`` of rest."""
     end = max(s.end for s in segments) + tail_s
     return articulate(segments, int(np.ceil(end * FEATURE_RATE_HZ)) + 1, params)
+
+
+def finished_values(raw: NDArray[np.floating]) -> NDArray[np.float64]:
+    """(T, 51) raw articulator frames -> output values: the 7 Hz zero-phase filter of every
+    facekit model, clipped to [0, 1] (b, m, p still close: their closures last two frames,
+    :attr:`~facekit.speech.coarticulation.CoarticulationParams.min_closure_s`)."""
+    from ..coefficients.smoothing import smooth_offline
+
+    return np.clip(smooth_offline(np.asarray(raw, np.float64), FEATURE_RATE_HZ), 0.0, 1.0)
