@@ -8,7 +8,7 @@ import pytest
 from facekit.arkit import BLENDSHAPE_NAMES
 from facekit.errors import SpeechError
 from facekit.rig.face_rig import FaceRig
-from facekit.speech.coarticulation import CoarticulationParams, articulate
+from facekit.speech.coarticulation import CoarticulationParams, articulate, closure_fraction
 from facekit.speech.evaluation import check_closures, mouth_opening
 from facekit.speech.frontends.phonemes import PhonemeSegment
 from facekit.speech.phoneme_timings import finished_values
@@ -125,3 +125,17 @@ def test_closures_close_even_when_short() -> None:
     assert check_closures(loose, segments, rig, upper=0, lower=1).recall < 1.0
     with pytest.raises(SpeechError, match="min_closure_s"):
         CoarticulationParams(min_closure_s=-0.01)
+
+
+def test_closure_fraction_marks_the_held_closures() -> None:
+    segments = _open_close(0.03)
+    frames = int(segments[-1].end * 25) + 1
+    fraction = closure_fraction(segments, frames)
+    assert fraction.shape == (frames,) and np.all((fraction >= 0) & (fraction <= 1))
+    # three closures of 80 ms (the minimum): 0.24 s of closed lips, moved 40 ms earlier
+    assert fraction.sum() / 25 == pytest.approx(0.24, abs=0.011)
+    p = next(s for s in segments if s.phoneme == "P")
+    centre = round(((p.start + p.end) / 2 - 0.04) * 25)
+    assert fraction[centre] == 1.0 and fraction[:5].max() == 0.0
+    unwidened = closure_fraction(segments, frames, CoarticulationParams(min_closure_s=0))
+    assert unwidened.sum() / 25 == pytest.approx(0.09, abs=0.011)

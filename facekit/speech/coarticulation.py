@@ -102,7 +102,7 @@ def articulate(
     p = params or CoarticulationParams()
     check_segments(segments)
     sub = int(FINE_RATE_HZ / FEATURE_RATE_HZ)
-    fine_t = start_s + (np.arange(num_frames * sub) - (sub - 1) / 2) / FINE_RATE_HZ
+    fine_t = _fine_times(num_frames, start_s)
     table = target_table(p.rest_openness)
     silence = table[PHONE_CLASSES.index("SIL")]
     numerator = np.zeros((len(fine_t), NUM_BLENDSHAPES))
@@ -112,13 +112,7 @@ def articulate(
     numerator += 0.05 * silence
     denominator += 0.05
     for seg in segments:
-        start, end = seg.start - p.anticipation_s, seg.end - p.anticipation_s
-        core = p.core
-        if seg.phoneme in CLOSURES and p.min_closure_s > 0:
-            core = 1.0
-            if end - start < p.min_closure_s:
-                middle = (start + end) / 2
-                start, end = middle - p.min_closure_s / 2, middle + p.min_closure_s / 2
+        start, end, core = _span(seg, p)
         lo = np.searchsorted(fine_t, start - p.reach_s)
         hi = np.searchsorted(fine_t, end + p.reach_s)
         if lo >= hi:
@@ -140,6 +134,51 @@ def articulate(
         col = BLENDSHAPE_NAMES.index(name)
         fine[:, col] = np.clip(fine[:, col] + gain * p.brow_gain * brows, 0.0, 1.0)
     return np.asarray(fine.reshape(num_frames, sub, NUM_BLENDSHAPES).mean(axis=1))
+
+
+def _span(seg: PhonemeSegment, p: CoarticulationParams) -> tuple[float, float, float]:
+    """(start [s], end [s], core fraction) of a segment's articulation: moved
+    ``anticipation_s`` earlier; a bilabial widened to ``min_closure_s`` and held throughout."""
+    start, end = seg.start - p.anticipation_s, seg.end - p.anticipation_s
+    if seg.phoneme not in CLOSURES or p.min_closure_s <= 0:
+        return start, end, p.core
+    if end - start < p.min_closure_s:
+        middle = (start + end) / 2
+        start, end = middle - p.min_closure_s / 2, middle + p.min_closure_s / 2
+    return start, end, 1.0
+
+
+def _fine_times(num_frames: int, start_s: float) -> NDArray[np.float64]:
+    sub = int(FINE_RATE_HZ / FEATURE_RATE_HZ)
+    return start_s + (np.arange(num_frames * sub) - (sub - 1) / 2) / FINE_RATE_HZ
+
+
+def closure_fraction(
+    segments: Sequence[PhonemeSegment],
+    num_frames: int,
+    params: CoarticulationParams | None = None,
+    start_s: float = 0.0,
+) -> NDArray[np.float64]:
+    """(T,) fraction of each 25 Hz frame during which the lips are closed for a b, m or p.
+
+    The closures are the spans :func:`articulate` holds them for (moved ``anticipation_s``
+    earlier, at least ``min_closure_s`` long), on the same 10 ms grid.
+
+    Args:
+        segments: timed phones.
+        num_frames: T, frames to produce; frame k is at ``start_s + k / 25`` s.
+        params: timing; defaults to :class:`CoarticulationParams`.
+        start_s: time of frame 0 [s].
+    """
+    p = params or CoarticulationParams()
+    check_segments(segments)
+    fine_t = _fine_times(num_frames, start_s)
+    closed = np.zeros(len(fine_t), bool)
+    for seg in segments:
+        if seg.phoneme in CLOSURES:
+            start, end, _ = _span(seg, p)
+            closed |= (fine_t >= start) & (fine_t < end)
+    return np.asarray(closed.reshape(num_frames, -1).mean(axis=1))
 
 
 def _brow_envelope(emphasis: NDArray[np.float64], p: CoarticulationParams) -> NDArray[np.float64]:
