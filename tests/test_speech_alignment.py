@@ -7,6 +7,8 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
 
 from facekit.errors import AlignmentError, SpeechError
 from facekit.speech.alignment import (
@@ -193,3 +195,27 @@ def test_transcript_file_errors(tmp_path: Path) -> None:
     bad.write_bytes(b"\xff\xfe\xfa")
     with pytest.raises(SpeechError, match="UTF-8"):
         load_transcript(bad)
+
+
+@settings(max_examples=150, deadline=None)
+@given(st.text(max_size=60))
+def test_any_transcript_gives_pronounceable_words_or_a_clear_error(text: str) -> None:
+    aligner = _shared_aligner()
+    try:
+        words = aligner.dictionary_words(text)
+    except SpeechError as error:
+        assert "no words to align" in str(error)
+        return
+    decoder = aligner._get_decoder()
+    for word in words:
+        phones = decoder.lookup_word(word)
+        assert phones and all(p in PHONE_CLASSES for p in phones.split())
+
+
+_ALIGNER: list[ForcedAligner] = []
+
+
+def _shared_aligner() -> ForcedAligner:
+    if not _ALIGNER:
+        _ALIGNER.append(ForcedAligner())
+    return _ALIGNER[0]

@@ -10,10 +10,15 @@ they drive the articulator exactly as ``--phonemes`` does
 
 Text normalisation is deliberately small: case is folded, punctuation around words is dropped,
 hyphenated words are split when the joined form is not in the dictionary. Pocketsphinx has no
-grapheme-to-phoneme model, so a word missing from the dictionary (names, numbers written as
-digits, typos) is refused with a :class:`SpeechError` naming every such word; give their
-pronunciations in ARPAbet (``pronunciations={"facekit": "F EY S K IH T"}``, on the command line
-``--pronounce facekit="F EY S K IH T"``) or spell them as dictionary words.
+grapheme-to-phoneme model: a word missing from the dictionary (names, numbers written as
+digits, typos) gets a guessed pronunciation (:mod:`facekit.speech.pronunciation`), listed in
+:attr:`TranscriptAlignment.guessed`; ``pronunciations={"facekit": "F EY S K IH T"}`` (on the
+command line ``--pronounce facekit="F EY S K IH T"``) gives one instead.
+
+Every word carries its acoustic fit and a confidence (:func:`word_confidences`), and
+:func:`animate_transcript` (the ``--text`` pipeline) hands the spans whose words do not fit
+the audio to the acoustic default model, so that a transcript that does not match the speech
+degrades to the default model and says so, instead of moving the lips to words not said.
 """
 
 from __future__ import annotations
@@ -161,11 +166,14 @@ def _check_phones(word: str, phones: str) -> str:
 
 #: Per-frame fit (:attr:`AlignedWord.score`) at which a word's confidence is 1 and 0 on its
 #: own, per analysis rate [nats per 10 ms]. Pocketsphinx normalises each frame by its best
-#: state, so a word the audio says costs little below that best (about 2 for human speech at
-#: 100 Hz), a word forced onto other sounds several times more. The first value is the 90th
-#: percentile of the words of correct transcripts of held-out synthetic English
-#: (``benchmarks/bench_speech_alignment.py``), the second where substituted words lie. At
-#: 200 Hz the acoustic model is off its training rate and every score is higher.
+#: state, so a word the audio says costs little below that best, a word forced onto other
+#: sounds several times more. On held-out synthetic English aligned in the first attempt
+#: (100 Hz, 1e-48 beam) correct words have a 90th percentile of 2.5 and words substituted
+#: into the transcript a median of 2.6 and a 90th percentile of 10 (the words around them
+#: included); at 200 Hz, 13.4 for correct words. Voices that only the later attempts align
+#: (fast or unusual, TTS) fit worse throughout: there most words fall below 1 and the
+#: default model takes a larger share, which is the behaviour wanted where the aligner
+#: is unsure (``benchmarks/bench_speech_alignment.py`` prints the shares).
 SCORE_LIMITS: dict[float, tuple[float, float]] = {100.0: (2.5, 6.0), 200.0: (13.5, 20.0)}
 
 #: A word's fit relative to the utterance's typical fit at which its confidence is 1 and 0

@@ -150,7 +150,9 @@ def _span(seg: PhonemeSegment, p: CoarticulationParams) -> tuple[float, float, f
 
 def _fine_times(num_frames: int, start_s: float) -> NDArray[np.float64]:
     sub = int(FINE_RATE_HZ / FEATURE_RATE_HZ)
-    return start_s + (np.arange(num_frames * sub) - (sub - 1) / 2) / FINE_RATE_HZ
+    return np.asarray(
+        start_s + (np.arange(num_frames * sub) - (sub - 1) / 2) / FINE_RATE_HZ, np.float64
+    )
 
 
 def closure_fraction(
