@@ -435,3 +435,30 @@ def test_influences_refuse_mismatched_shapes() -> None:
         Influences(index, np.zeros((4, 3)), np.zeros((4, 2), bool))
     with pytest.raises(DesignError, match=r"upper bounds must be \(U, K\) = \(4, 2\)"):
         Influences(index, np.zeros((4, 2)), np.zeros((4, 2), bool), np.ones(4))
+
+
+def test_a_handle_reaches_skin_two_edges_round_a_fold() -> None:
+    # a corrugated sheet, 3 mm edges folded 60 degrees: the vertex 3 mm from the handle is two
+    # edges (6 mm) round the fold, a detour of 2x that the edges make, not an opening
+    columns, rows = 41, 21  # 60 x 60 mm: the handle's radius (a share of the size) spans 6 mm
+    x = np.arange(columns) * 0.0015
+    z = np.where(np.arange(columns) % 2 == 1, 0.0026, 0.0)
+    y = np.arange(rows) * 0.003
+    neutral = np.array([[x[c], y[r], z[c]] for r in range(rows) for c in range(columns)])
+    faces = []
+    for r in range(rows - 1):
+        for c in range(columns - 1):
+            i = r * columns + c
+            faces += [[i, i + 1, i + columns], [i + 1, i + columns + 1, i + columns]]
+    displacements = np.zeros((1, len(neutral), 3))
+    displacements[0, :, 2] = 0.002
+    rig = FaceRig(neutral, np.array(faces), ("browInnerUp",), displacements)
+    anchor = 10 * columns + 20
+    normals = vertex_normals(neutral, rig.faces)
+    handle = ControlPoint("brow_0", "brow", "skin", neutral[anchor], normal_aligned_frame(normals[anchor]),
+                          np.full((3, 2), [-5.0, 5.0]), np.full((3, 2), [-30.0, 30.0]), anchor)  # fmt: skip
+    influences = build_influences(rig, (handle,), {})
+    across_the_fold = anchor + 2
+    straight = np.linalg.norm(neutral[across_the_fold] - neutral[anchor])
+    assert straight == pytest.approx(0.003)
+    assert influences.weight[across_the_fold].sum() > 0.0

@@ -20,7 +20,12 @@ from numpy.typing import NDArray
 from ..errors import DesignError, require_choice
 from ..kinematics import slot_motions
 from ..rig.face_rig import FaceRig
-from ..rig.mesh_graph import edge_length_graph, geodesic_distances, mesh_edges
+from ..rig.mesh_graph import (
+    edge_length_graph,
+    geodesic_distances,
+    mean_edge_lengths,
+    mesh_edges,
+)
 from ..rig.rigid_fit import follow_fraction
 from ..spec.control_points import ControlPoint
 from ..tolerances import MOVED_VERTEX_THRESHOLD, NONZERO_FLOOR
@@ -38,8 +43,13 @@ RADIUS_FACTOR = 2.5
 RADIUS_RANGE = (0.05, 0.15)
 #: A vertex whose geodesic distance from a handle exceeds this multiple of the straight-line
 #: distance (plus a slack, as a fraction of the face's size) is across an opening from it [-].
+#: Within :data:`DETOUR_NEAR_EDGES` edge lengths of the handle the slack also has one edge
+#: length: a path along mesh edges overshoots a short surface distance by up to that much
+#: (two edges round a fold where the surface crosses one), while the skin across an opening a
+#: few millimetres wide is tens of millimetres away along the surface.
 DETOUR_RATIO = 1.8
 DETOUR_SLACK = 0.003
+DETOUR_NEAR_EDGES = 2.0
 #: Weights below this are dropped after each solve [-].
 WEIGHT_EPSILON = 1e-4
 
@@ -81,6 +91,7 @@ def build_influences(
         anchors = np.array([points[j].vertex for j in handles])
         limit = RADIUS_RANGE[1] * size
         distance = geodesic_distances(graph, anchors, limit=limit * 1.01)
+        edge_length = mean_edge_lengths(rig.neutral, rig.faces)
         for row, j in enumerate(handles):
             others = np.delete(distance[row, anchors], row)
             nearest = float(np.min(others)) if others.size and np.isfinite(others).any() else limit
@@ -89,7 +100,9 @@ def build_influences(
             # Skin whose path along the surface is a long detour round its straight-line
             # distance lies across an opening (the other lip, the other lid): never shared.
             straight = np.linalg.norm(rig.neutral - rig.neutral[anchors[row]], axis=1)
-            score[j, distance[row] > DETOUR_RATIO * straight + DETOUR_SLACK * size] = 0.0
+            edge = edge_length[anchors[row]]
+            slack = DETOUR_SLACK * size + np.where(straight < DETOUR_NEAR_EDGES * edge, edge, 0.0)
+            score[j, distance[row] > DETOUR_RATIO * straight + slack] = 0.0
     rigid_mask = np.zeros(num_vertices, dtype=bool)
     upper = np.ones((len(points), num_vertices))
     for j, point in enumerate(points):

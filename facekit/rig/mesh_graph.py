@@ -31,6 +31,17 @@ def edge_length_graph(vertices: NDArray[np.float64], faces: NDArray[np.int64]) -
     return (graph + graph.T).tocsr()
 
 
+def mean_edge_lengths(
+    vertices: NDArray[np.float64], faces: NDArray[np.int64]
+) -> NDArray[np.float64]:
+    """(U,) the mean length of each vertex's mesh edges [m]; 0 for a vertex in no face."""
+    edges = mesh_edges(faces)
+    lengths = np.linalg.norm(vertices[edges[:, 0]] - vertices[edges[:, 1]], axis=1)
+    total = np.bincount(edges.ravel(), np.repeat(lengths, 2), minlength=len(vertices))
+    count = np.bincount(edges.ravel(), minlength=len(vertices))
+    return np.asarray(total / np.maximum(count, 1))
+
+
 def connected_parts(num_vertices: int, faces: NDArray[np.int64]) -> NDArray[np.int64]:
     """Connected-component label (U,) of every vertex."""
     edges = mesh_edges(faces)
