@@ -106,7 +106,9 @@ def run_zoo(args: argparse.Namespace) -> int:
         base = args.out or Path(scratch)
         for name, rig in members.items():
             out = base / name
+            load_before = os.getloadavg()[0]
             seconds, report = run_design(rig, out, args.extra)
+            load = (load_before + os.getloadavg()[0]) / 2
             vertices = len(np.load(out / "robot.npz")["neutral"])
             limit = 60.0 if name == "flame" else 120.0 if vertices <= 10_000 else None
             regions = report["regions"]
@@ -127,18 +129,18 @@ def run_zoo(args: argparse.Namespace) -> int:
             print(
                 f"== {name}: {vertices} vertices; overall {report['relative_error']:.3f}; "
                 + ", ".join(f"{n} {v:.3f}" for n, v in blinks.items())
-                + f"; {seconds:.1f} s (limit {limit or 'none'} s); "
+                + f"; {seconds:.1f} s at load {load:.1f} (limit {limit or 'none'} s); "
                 + ("PASS" if all(checks) else "FAIL")
             )
             summary.append(
-                (name, vertices, regions, report["relative_error"], blinks, seconds, all(checks))
+                (name, vertices, regions, report["relative_error"], blinks, seconds, load, all(checks))
             )
     print()
     order = ("eye", "brow", "nose", "cheek", "mouth", "jaw")
     print("| member | vertices | " + " | ".join(f"{r} mm / rel" for r in order)
-          + " | overall | worst blink | s | pass |")  # fmt: skip
-    print("|---" * (len(order) + 6) + "|")
-    for name, vertices, regions, overall, blinks, seconds, ok in summary:
+          + " | overall | worst blink | s | load | pass |")  # fmt: skip
+    print("|---" * (len(order) + 7) + "|")
+    for name, vertices, regions, overall, blinks, seconds, load, ok in summary:
         cells = [
             f"{regions[r]['median_mm']:.2f} / {regions[r]['median_relative']:.3f}"
             if r in regions
@@ -147,7 +149,7 @@ def run_zoo(args: argparse.Namespace) -> int:
         ]
         worst = max(blinks.values()) if blinks else float("nan")
         print(f"| {name} | {vertices} | " + " | ".join(cells)
-              + f" | {overall:.3f} | {worst:.3f} | {seconds:.0f} | {'yes' if ok else 'no'} |")  # fmt: skip
+              + f" | {overall:.3f} | {worst:.3f} | {seconds:.0f} | {load:.1f} | {'yes' if ok else 'no'} |")  # fmt: skip
     print(
         f"load average now: {os.getloadavg()[0]:.2f} on {os.cpu_count()} cores (timings inflate under load)"
     )
