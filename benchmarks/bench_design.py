@@ -133,7 +133,16 @@ def run_zoo(args: argparse.Namespace) -> int:
                 + ("PASS" if all(checks) else "FAIL")
             )
             summary.append(
-                (name, vertices, regions, report["relative_error"], blinks, seconds, load, all(checks))
+                (
+                    name,
+                    vertices,
+                    regions,
+                    report["relative_error"],
+                    blinks,
+                    seconds,
+                    load,
+                    all(checks),
+                )
             )
     print()
     order = ("eye", "brow", "nose", "cheek", "mouth", "jaw")
