@@ -219,3 +219,31 @@ def _shared_aligner() -> ForcedAligner:
     if not _ALIGNER:
         _ALIGNER.append(ForcedAligner())
     return _ALIGNER[0]
+
+
+def test_long_recordings_are_aligned_in_pieces_cut_in_pauses() -> None:
+    from facekit.speech import alignment
+
+    segments = [("<sil>", 0, 50), ("a", 50, 900), ("<sil>", 900, 960), ("b(2)", 960, 1500),
+                ("<sil>", 1500, 1510), ("c", 1510, 4000), ("<sil>", 4000, 4100)]  # fmt: skip
+    pieces = alignment._chunks(segments, 100.0)  # 30 s pieces at 100 frames per second
+    assert pieces == [(0, 930, ["a"]), (930, None, ["b", "c"])]  # the 10-frame pause is short
+    assert alignment._chunks([("<sil>", 0, 10)], 100.0) == [(0, None, [])]
+
+
+def test_pieces_give_the_alignment_of_the_whole(
+    speech_dir: Path, aligner: ForcedAligner, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    from facekit.speech import alignment
+
+    audio = load_audio(speech_dir / "jobs_speech_1.wav")
+    clip = Audio(audio.samples[: int(JOBS_OPENING_S * 16000)], 16000)
+    whole = aligner.align(clip, JOBS_OPENING)
+    monkeypatch.setattr(alignment, "PIECE_S", 2.0)
+    pieces = ForcedAligner().align(clip, JOBS_OPENING)
+    assert [w.word for w in pieces.words] == [w.word for w in whole.words]
+    starts = np.array([w.start for w in pieces.words]) - [w.start for w in whole.words]
+    assert np.median(np.abs(starts)) < 0.02
+    for before, after in itertools.pairwise(pieces.phones):
+        assert before.end <= after.start + 1e-9
+    assert abs(pieces.phones[-1].end - clip.duration_s) < 1e-6

@@ -344,15 +344,31 @@ class ForcedAligner:
                 _decode(decoder, pcm)
                 if decoder.hyp() is None:
                     raise RuntimeError("no word alignment")
-                decoder.set_alignment()
-                _decode(decoder, pcm)
-                alignment = decoder.get_alignment()
-                phones = _phones(alignment, rate)
-                aligned = _words(alignment, rate, set(self._guessed))
+                spans = _chunks([(seg.word, seg.start_frame, seg.end_frame + 1)
+                                 for seg in decoder.seg()], rate)  # fmt: skip
+                phones: list[PhonemeSegment] = []
+                aligned: list[AlignedWord] = []
+                for first, stop, chunk_words in spans:
+                    size = _frame_bytes(rate)
+                    piece = pcm[first * size : None if stop is None else stop * size]
+                    if len(spans) > 1:  # each piece its own utterance: bounded memory
+                        decoder.set_align_text(" ".join(chunk_words))
+                        _decode(decoder, piece)
+                        if decoder.hyp() is None:
+                            raise RuntimeError("no word alignment of a piece")
+                    decoder.set_alignment()
+                    _decode(decoder, piece)
+                    alignment = decoder.get_alignment()
+                    phones += _phones(alignment, rate, first)
+                    aligned += _words(alignment, rate, set(self._guessed), first)
             except (RuntimeError, TypeError) as error:  # pocketsphinx signals failure so
                 failure = str(error)
                 continue
             if phones:
+                confidences = word_confidences([w.score for w in aligned], rate)
+                aligned = [
+                    w._replace(confidence=c) for w, c in zip(aligned, confidences, strict=True)
+                ]
                 return TranscriptAlignment(
                     aligned, _fill_silence(phones, audio.duration_s), audio.duration_s, rate
                 )
@@ -369,16 +385,61 @@ def _decode(decoder: Any, pcm: bytes) -> None:
     decoder.end_utt()
 
 
-def _span(entry: Any, rate_hz: float) -> tuple[float, float]:
+#: Longest piece of a recording given to the phone/state pass at once [s]: that pass keeps a
+#: backtrace of every state for every frame (about 5 MB per second of audio), so a long
+#: recording is cut in the middle of its pauses, found by the word pass, into pieces of at
+#: most this much (a piece without a pause inside stays whole).
+PIECE_S = 30.0
+
+#: A pause at least this long may cut a recording into pieces [s].
+CUT_PAUSE_S = 0.2
+
+
+def _frame_bytes(rate_hz: float) -> int:
+    """Bytes of 16-bit audio per analysis frame."""
+    return 2 * round(SPEECH_RATE_HZ / rate_hz)
+
+
+def _chunks(
+    segments: list[tuple[str, int, int]], rate_hz: float
+) -> list[tuple[int, int | None, list[str]]]:
+    """(first frame, stop frame or None for the end, words) of the pieces of a recording.
+
+    Args:
+        segments: the word pass's (word, first frame, stop frame), silences and fillers too.
+        rate_hz: frames per second.
+    """
+    limit, pause = PIECE_S * rate_hz, CUT_PAUSE_S * rate_hz
+    pieces: list[tuple[int, int | None, list[str]]] = []
+    first = 0
+    current: list[str] = []
+    last_cut: tuple[int, int] | None = None  # (frame, words before it) of the latest pause
+    for name, a, b in segments:
+        word = re.sub(r"\(\d+\)$", "", name)
+        if word.startswith(("<", "[")) or (word.startswith("+") and word.endswith("+")):
+            if b - a >= pause and current:
+                last_cut = ((a + b) // 2, len(current))
+            continue
+        if b - first > limit and last_cut is not None:  # this word would overfill the piece
+            cut, count = last_cut
+            pieces.append((first, cut, current[:count]))
+            first, current, last_cut = cut, current[count:], None
+        current.append(word)
+    pieces.append((first, None, current))
+    return pieces
+
+
+def _span(entry: Any, rate_hz: float, offset: int = 0) -> tuple[float, float]:
     # Frame counts over the frame rate, rounded so that times print as the milliseconds
     # they are.
-    return round(entry.start / rate_hz, 4), round((entry.start + entry.duration) / rate_hz, 4)
+    start = entry.start + offset
+    return round(start / rate_hz, 4), round((start + entry.duration) / rate_hz, 4)
 
 
-def _phones(alignment: Any, rate_hz: float) -> list[PhonemeSegment]:
+def _phones(alignment: Any, rate_hz: float, offset: int = 0) -> list[PhonemeSegment]:
     out = []
     for phone in alignment.phones():
-        start, end = _span(phone, rate_hz)
+        start, end = _span(phone, rate_hz, offset)
         if end > start:
             out.append(PhonemeSegment(phone_class(phone.name), start, end))
     return out
@@ -390,16 +451,16 @@ def _fit(entry: Any, rate_hz: float) -> float:
     return float(nats / max(entry.duration, 1) * rate_hz * SPHINX_FRAME_S)
 
 
-def _words(alignment: Any, rate_hz: float, guessed: set[str]) -> list[AlignedWord]:
+def _words(alignment: Any, rate_hz: float, guessed: set[str], offset: int = 0) -> list[AlignedWord]:
+    """The aligned words (confidence still 1: :func:`word_confidences` sets it)."""
     out = []
     for word in alignment.words():
         name = re.sub(r"\(\d+\)$", "", word.name)
-        start, end = _span(word, rate_hz)
+        start, end = _span(word, rate_hz, offset)
         filler = name.startswith(("<", "[")) or (name.startswith("+") and name.endswith("+"))
         if end > start and not filler:
             out.append(AlignedWord(name, start, end, _fit(word, rate_hz), 1.0, name in guessed))
-    confidences = word_confidences([w.score for w in out], rate_hz)
-    return [w._replace(confidence=c) for w, c in zip(out, confidences, strict=True)]
+    return out
 
 
 def _fill_silence(phones: list[PhonemeSegment], duration_s: float) -> list[PhonemeSegment]:
