@@ -51,12 +51,14 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
         "--phonemes", help="JSON phoneme timings [{phoneme, start, end}] instead of audio"
     )
     parser.add_argument(
-        "--text", help="transcript of the speech file: forced alignment instead of recognition"
+        "--text",
+        help="transcript of the speech file (English): forced alignment; where the "
+        "words do not fit the audio the default model animates, and the command says so",
     )
     parser.add_argument("--text-file", help="the transcript as a UTF-8 text file")
     parser.add_argument("--pronounce", action="append", default=[], metavar='WORD="PH ON ES"',
-                        help="--text: ARPAbet pronunciation of a word the dictionary lacks "
-                        "(repeatable)")  # fmt: skip
+                        help="--text: ARPAbet pronunciation of a word, instead of the "
+                        "dictionary's or the guess for a word it lacks (repeatable)")  # fmt: skip
     parser.add_argument(
         "--stream", action="store_true", help="causal streaming, paced in real time"
     )
