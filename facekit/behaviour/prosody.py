@@ -61,9 +61,6 @@ FLOOR_WINDOW_S = 3.0
 #: ... and the speech level (highest frame energy) [s].
 LEVEL_WINDOW_S = 6.0
 
-#: Frames analysed together (vectorised) when several are ready at once.
-_BLOCK_FRAMES = 64
-
 #: Voice activity: the energy must exceed the floor by this fraction of the floor-to-level
 #: range, and by at least :data:`MIN_SNR_DB`.
 ACTIVITY_FRACTION = 0.3
@@ -331,68 +328,53 @@ class PhraseTracker:
         return bool(rise / self._pitch.spread(MIN_PITCH_SPREAD_ST) >= QUESTION_RISE_Z)
 
 
-_LAG_WEIGHTS: dict[tuple[int, int], FloatArray] = {}
+#: F0 is measured on the audio decimated by 2 (16 -> 8 kHz, :func:`halfband_taps`): speech F0
+#: stays under 500 Hz and its periodicity shows in the harmonics under 3 kHz, so YIN loses
+#: nothing there, and each frame's lag search costs a quarter of the full-rate one.
+F0_AUDIO_RATE_HZ = AUDIO_RATE_HZ // 2
+
+#: Half-length M of the anti-alias low-pass before decimating (2 M + 1 taps, M odd)
+#: [16 kHz samples], and its Kaiser window's beta: flat to about 3 kHz, about 60 dB down
+#: from 5 kHz (what folds into 3-4 kHz is above any F0 and its strong harmonics).
+HALFBAND_HALF_TAPS = 15
+HALFBAND_KAISER_BETA = 6.0
 
 
-def _lag_weights(low: int, high: int) -> FloatArray:
-    """The lags ``low .. high`` as floats (cached: the same every frame)."""
-    weights = _LAG_WEIGHTS.get((low, high))
-    if weights is None:
-        weights = _LAG_WEIGHTS[(low, high)] = np.arange(low, high + 1, dtype=np.float64)
-    return weights
+def halfband_taps(half: int = HALFBAND_HALF_TAPS, beta: float = HALFBAND_KAISER_BETA) -> FloatArray:
+    """The taps of a half-band low-pass (cut-off at a quarter of the sample rate) at odd offsets.
 
+    A half-band filter's taps at even offsets are 0 except the centre one (1/2), so
+    decimating by 2 needs only the ``half + 1`` taps at offsets ``-half, -half + 2, ..., half``
+    (a Kaiser-windowed sinc, scaled to sum to 1/2: unit gain at 0 Hz).
 
-def _yin(segments: FloatArray, window: int, min_lag: int, max_lag: int) -> list[float]:
-    """YIN on S segments of ``window + max_lag`` samples: S F0 values [Hz] (NaN unvoiced).
+    Args:
+        half: M, odd: the filter spans ``2 M + 1`` samples.
+        beta: Kaiser window parameter (stop-band attenuation).
 
-    The autocorrelation is direct (``np.correlate`` per segment: the band of lags is short,
-    so this is cheaper than FFTs and does not depend on how segments are batched); the
-    difference function and its cumulative-mean normalisation are vectorised over the
-    segments; the dip search finds the first lag under :data:`YIN_THRESHOLD`, walks down to
-    the bottom of that dip and fits a parabola through its neighbours.
+    Returns:
+        (M + 1,) taps, symmetric.
     """
-    count, length = segments.shape
-    corr = np.empty((count, max_lag + 1))
-    for row, segment in enumerate(segments):  # the window against each lag of its segment
-        corr[row] = np.correlate(segment, segment[:window], "valid")
-    squares = np.empty((count, length + 1))
-    squares[:, 0] = 0.0
-    np.cumsum(segments * segments, axis=1, out=squares[:, 1:])
-    # the window's energy at each lag (slices of the running sum of squares)
-    diff = squares[:, window : window + max_lag + 1] - squares[:, : max_lag + 1]
-    diff += squares[:, window : window + 1]
-    corr *= 2.0
-    diff -= corr
-    np.maximum(diff, 0.0, out=diff)
-    cumulative = np.cumsum(diff[:, 1:], axis=1)
-    # the cumulative-mean-normalised difference over the lags the dip search reads
-    # (min_lag - 1 .. max_lag); 1 where nothing has accumulated yet
-    low = min_lag - 1
-    band = cumulative[:, low - 1 :]
-    normalised = np.ones_like(band)
-    np.divide(diff[:, low:] * _lag_weights(low, max_lag), band, out=normalised, where=band > 0)
-    f0 = []
-    first, last = min_lag - low, max_lag - low  # the search range, as indices of a row
-    below = normalised[:, first:] < YIN_THRESHOLD
-    dips = np.where(below.any(axis=1), below.argmax(axis=1) + first, -1).tolist()
-    for i, row in zip(dips, normalised.tolist(), strict=True):  # row[i] is lag low + i
-        if i < 0:  # never under the threshold: unvoiced
-            f0.append(math.nan)
-            continue
-        while i < last and row[i + 1] < row[i]:  # down to the bottom of the dip
-            i += 1
-        shift = 0.0
-        if i < last:  # a parabola through the bottom and its neighbours (lag >= min_lag - 1)
-            left, centre, right = row[i - 1], row[i], row[i + 1]
-            denominator = left - 2.0 * centre + right
-            if denominator > 0:
-                shift = min(max(0.5 * (left - right) / denominator, -1.0), 1.0)
-        f0.append(AUDIO_RATE_HZ / (i + low + shift))
-    return f0
+    if half < 1 or half % 2 == 0:
+        raise BehaviourError(f"a half-band filter needs an odd half-length >= 1, got {half}")
+    offsets = np.arange(-half, half + 1, 2, dtype=np.float64)
+    window = np.kaiser(2 * half + 1, beta)[::2]
+    taps = np.sinc(offsets / 2.0) * window
+    return np.asarray(0.5 * taps / taps.sum(), dtype=np.float64)
+
+
+def _normalised(diff: FloatArray, cumulative: FloatArray, lag: int) -> float:
+    """YIN's cumulative-mean-normalised difference at ``lag`` (1 where nothing accumulated)."""
+    total = cumulative.item(lag - 1)
+    return float(diff.item(lag)) * lag / total if total > 0 else 1.0
 
 
 class ProsodyTracker:
     """Causal prosody from 16 kHz mono audio, one :class:`ProsodyFrame` per control frame.
+
+    Each pushed chunk is low-passed and decimated to 8 kHz once (:func:`halfband_taps`); a
+    frame's energy comes from the 16 kHz audio (a frame-long window centred on it), its F0 from
+    YIN on :data:`F0_WINDOWS` 20 ms windows of the 8 kHz audio (median over the voiced ones).
+    Every value a frame reads depends only on the audio, never on how it was chunked.
 
     Args:
         rate_hz: control rate [Hz]; 16000 / rate_hz must be a whole number of samples.
@@ -410,18 +392,55 @@ class ProsodyTracker:
             )
         self.rate_hz = float(rate_hz)
         self.hop = round(hop)
-        self.sub = self.hop // F0_WINDOWS  # the F0 windows tile the frame
-        self.window = round(0.02 * AUDIO_RATE_HZ)  # YIN integration window (20 ms)
-        self.min_lag = math.floor(AUDIO_RATE_HZ / F0_RANGE_HZ[1])
-        self.max_lag = math.ceil(AUDIO_RATE_HZ / F0_RANGE_HZ[0])
-        offsets = (np.arange(F0_WINDOWS) - (F0_WINDOWS - 1) / 2) * self.sub  # their centres
-        self._starts = np.round(offsets - self.window / 2).astype(np.int64)
-        self._reach = int(self._starts.max()) + self.window + self.max_lag
-        # the audio a frame reads before its time; the buffer starts with that much silence
-        self._lead = max(self.hop // 2, -int(self._starts.min()))
-        self._buffer = np.zeros(self._lead, dtype=np.float64)
-        self._offset = -self._lead  # absolute sample index of _buffer[0]
+        low_rate = F0_AUDIO_RATE_HZ
+        self.window = round(0.02 * low_rate)  # YIN integration window (20 ms) [8 kHz samples]
+        self.min_lag = math.floor(low_rate / F0_RANGE_HZ[1])
+        self.max_lag = math.ceil(low_rate / F0_RANGE_HZ[0])
+        sub = self.hop / 2 / F0_WINDOWS  # the F0 windows tile the frame [8 kHz samples]
+        offsets = (np.arange(F0_WINDOWS) - (F0_WINDOWS - 1) / 2) * sub  # their centres
+        starts = np.round(offsets - self.window / 2).astype(np.int64)
+        self._first = int(starts.min())  # a frame's F0 span, from its centre [8 kHz samples]
+        self._reach_low = int(starts.max()) + self.window + self.max_lag
+        self._span = self._reach_low - self._first
+        self._starts = (starts - self._first).tolist()  # the windows in the span
+        # work arrays, made once (a frame's F0 allocates nothing but the correlations)
+        lags, count = self.max_lag + 1, len(self._starts)
+        self._squares = np.empty(self._span)
+        self._sums = np.zeros(self._span + 1)  # running sum of squares over a span, [0] = 0
+        gaps = set(np.diff(self._starts).tolist()) or {0}
+        if len(gaps) == 1:  # evenly spaced windows: views of the running sum, made once
+            item = self._sums.itemsize
+            step = gaps.pop() * item
+            self._sums_low = np.ndarray((count, lags), np.float64, self._sums, 0, (step, item))
+            self._sums_high = np.ndarray(
+                (count, lags), np.float64, self._sums, self.window * item, (step, item)
+            )
+        else:
+            rows = np.array(self._starts)[:, None]
+            self._lag_low, self._lag_high = (
+                rows + np.arange(lags),
+                rows + self.window + np.arange(lags),
+            )
+            self._sums_low = self._sums_high = None
+        self._energies = np.empty((count, lags))
+        self._diff = np.empty((count, lags))
+        self._cumulative = np.empty((count, lags - 1))
+        # d(t) t / threshold < sum(d(1..t)): YIN's test without a division
+        self._scaled = np.empty((count, lags - self.min_lag))
+        self._below = np.empty((count, lags - self.min_lag), dtype=bool)
+        self._lag_weights = np.arange(self.min_lag, lags, dtype=np.float64) / YIN_THRESHOLD
+        self._taps = halfband_taps()
+        self._half = HALFBAND_HALF_TAPS
+        # 16 kHz audio: from the next frame's energy window or the next decimated sample's
+        # filter input, whichever is earlier; starts with the silence before 0
+        lead = max(self.hop // 2, self._half)
+        self._buffer = np.zeros(lead, dtype=np.float64)
+        self._offset = -lead  # absolute sample index of _buffer[0]
         self._received = 0
+        # 8 kHz audio, from the next frame's F0 span (silence before 0)
+        self._low = np.zeros(-min(self._first, 0), dtype=np.float64)
+        self._low_offset = -len(self._low)  # absolute 8 kHz index of _low[0]
+        self._low_end = 0  # next 8 kHz sample to make
         self._frame = 0
         self._phrases = PhraseTracker(rate_hz)
         self._floor = SlidingExtremes(max(1, round(FLOOR_WINDOW_S * rate_hz)))
@@ -430,9 +449,14 @@ class ProsodyTracker:
         self._finished = False
 
     @property
+    def _reach(self) -> int:
+        """16 kHz samples past a frame's time it reads (energy window, F0 span + filter)."""
+        return max(self.hop - self.hop // 2, 2 * (self._reach_low - 1) + self._half + 1)
+
+    @property
     def latency_s(self) -> float:
         """Audio past a frame's time needed before it is emitted [s]."""
-        return max(self._reach, self.hop) / AUDIO_RATE_HZ
+        return self._reach / AUDIO_RATE_HZ
 
     def push(self, samples: NDArray[np.floating]) -> list[ProsodyFrame]:
         """Add audio; returns the frames that became final.
@@ -447,10 +471,13 @@ class ProsodyTracker:
             raise BehaviourError(
                 f"audio must be (n,) mono samples at 16 kHz, got shape {data.shape}"
             )
-        if not np.all(np.isfinite(data)):
+        # one reduction: a NaN or infinity makes it non-finite (an overflow of huge finite
+        # samples is told apart by the full test)
+        if not math.isfinite(float(np.dot(data, data))) and not np.isfinite(data).all():
             raise BehaviourError("audio holds NaN or infinite samples")
         self._buffer = np.concatenate([self._buffer, data])
         self._received += len(data)
+        self._decimate(self._received)
         return self._emit(self._received)
 
     def finish(self) -> list[ProsodyFrame]:
@@ -459,71 +486,114 @@ class ProsodyTracker:
             return []
         self._finished = True
         frames = math.ceil(self._received / self.hop)
-        pad = max(0, frames * self.hop + max(self._reach, self.hop) - self._received)
+        pad = max(0, frames * self.hop + self._reach - self._received)
         self._buffer = np.concatenate([self._buffer, np.zeros(pad)])
+        self._decimate(self._received + pad)
         return self._emit(self._received + pad, limit=frames)
 
+    def _decimate(self, available: int) -> None:
+        """Low-pass and decimate the new audio: every 8 kHz sample whose filter input
+        (16 kHz samples ``2 j - M .. 2 j + M``) has arrived, in one pass over the new samples."""
+        half = self._half
+        start, end = self._low_end, (available - 1 - half) // 2 + 1
+        if end <= start:
+            return
+        buffer, offset = self._buffer, self._offset
+        odd = buffer[2 * start - half - offset : 2 * end - 1 + half - offset : 2]
+        low = np.correlate(odd, self._taps, "valid")  # the taps at odd offsets (symmetric)
+        low += 0.5 * buffer[2 * start - offset : 2 * end - offset : 2]  # the centre tap
+        self._low = np.concatenate([self._low, low])
+        self._low_end = end
+
     def _emit(self, available: int, limit: int | None = None) -> list[ProsodyFrame]:
-        reach = max(self._reach, self.hop)
-        last = (available - reach) // self.hop  # the last frame whose audio has all arrived
-        if limit is not None:
-            last = min(last, limit - 1)
+        hop = self.hop
         out: list[ProsodyFrame] = []
-        first = self._frame
-        for block in range(first, last + 1, _BLOCK_FRAMES):
-            frames = range(block, min(block + _BLOCK_FRAMES, last + 1))
-            energies = self._energy(block, len(frames))
-            states = [self._activity(e) for e in energies]
+        k = self._frame
+        while limit is None or k < limit:
+            centre = k * hop // 2  # the frame's time [8 kHz samples]
+            if available < k * hop + hop - hop // 2 or self._low_end < centre + self._reach_low:
+                break  # its audio has not all arrived
+            start = k * hop - hop // 2 - self._offset  # a frame-long window centred on it
+            window = self._buffer[start : start + hop]
+            power = float(np.dot(window, window)) / hop
+            energy_db = 10.0 * math.log10(power) if power > 1e-20 else -200.0
+            voice, level = self._activity(energy_db)
             # F0 only where there is voice (the phrase logic reads it nowhere else)
-            voiced = [k for k, (voice, _) in zip(frames, states, strict=True) if voice]
-            pitch = dict(zip(voiced, self._f0(voiced), strict=True))
-            for k, energy_db, (voice, level) in zip(frames, energies, states, strict=True):
-                f0 = pitch[k] if voice else math.nan
-                out.append(
-                    self._phrases.push(k / self.rate_hz, voice, f0, energy_db, level, energy_db)
-                )
-        self._frame = max(first, last + 1)
-        drop = self._frame * self.hop - self._lead - self._offset
-        if drop > 0:
-            self._buffer = self._buffer[drop:]
-            self._offset += drop
+            f0 = self._f0(centre) if voice else math.nan
+            out.append(self._phrases.push(k / self.rate_hz, voice, f0, energy_db, level, energy_db))
+            k += 1
+        self._frame = k
+        keep = min(k * hop - hop // 2, 2 * self._low_end - self._half)
+        if keep > self._offset:
+            self._buffer = self._buffer[keep - self._offset :]
+            self._offset = keep
+        keep_low = k * hop // 2 + self._first
+        if keep_low > self._low_offset:
+            self._low = self._low[keep_low - self._low_offset :]
+            self._low_offset = keep_low
         return out
 
-    def _energy(self, first: int, count: int) -> list[float]:
-        """Energy [dB] of ``count`` frames from ``first`` (a frame-long window centred on
-        each: consecutive windows tile the buffer)."""
-        start = first * self.hop - self.hop // 2 - self._offset
-        windows = self._buffer[start : start + count * self.hop].reshape(count, self.hop)
-        rms = np.sqrt(np.mean(windows * windows, axis=1))
-        energy: list[float] = (20.0 * np.log10(np.maximum(rms, 1e-10))).tolist()
-        return energy
+    def _f0(self, centre: int) -> float:
+        """F0 [Hz, NaN unvoiced] of the frame at 8 kHz sample ``centre``: the median over its
+        YIN windows, voiced over at least half of them.
 
-    def _f0(self, frames: list[int]) -> list[float]:
-        """F0 [Hz, NaN unvoiced] of frames: the median over the frame's YIN windows."""
-        if not frames:
-            return []
-        length = self.window + self.max_lag
-        buffer = self._buffer  # contiguous: every window of it, as a read-only view
-        step = buffer.itemsize
-        every = np.ndarray(
-            (len(buffer) - length + 1, length), buffer.dtype, buffer, 0, (step, step)
+        YIN (de Cheveigne & Kawahara 2002) on each window: the difference function from the
+        window's energy at each lag (a running sum of squares) and its direct autocorrelation
+        (``np.correlate``: the band of lags is short); the first lag whose
+        cumulative-mean-normalised difference is under :data:`YIN_THRESHOLD` (tested as
+        ``d(t) t < threshold * sum(d(1..t))``, no division), then down to the bottom of that
+        dip and a parabola through its neighbours.
+        """
+        begin = centre + self._first - self._low_offset
+        span = self._low[begin : begin + self._span]
+        sums, energies, diff = self._sums, self._energies, self._diff
+        np.multiply(span, span, out=self._squares)
+        np.cumsum(self._squares, out=sums[1:])
+        if self._sums_low is None or self._sums_high is None:
+            np.subtract(sums[self._lag_high], sums[self._lag_low], out=energies)
+        else:  # each window's energy at each lag
+            np.subtract(self._sums_high, self._sums_low, out=energies)
+        window, max_lag, min_lag = self.window, self.max_lag, self.min_lag
+        for row, first in enumerate(self._starts):  # each window against each of its lags
+            diff[row] = np.correlate(
+                span[first : first + window + max_lag], span[first : first + window], "valid"
+            )
+        diff *= -2.0
+        diff += energies
+        diff += energies[:, :1]
+        np.maximum(diff, 0.0, out=diff)
+        cumulative = self._cumulative  # [:, t - 1]: the sum of d(1..t)
+        np.add.accumulate(diff[:, 1:], axis=1, out=cumulative)
+        below = self._below
+        np.multiply(diff[:, min_lag:], self._lag_weights, out=self._scaled)
+        np.less(self._scaled, cumulative[:, min_lag - 1 :], out=below)
+        dips = below.argmax(axis=1).tolist()
+        pitches = []
+        for row, index in enumerate(dips):
+            if not below.item(row, index):  # never under the threshold: unvoiced
+                continue
+            d, c = diff[row], cumulative[row]
+            lag = min_lag + index
+            value = _normalised(d, c, lag)
+            while lag < max_lag:  # down to the bottom of the dip
+                after = _normalised(d, c, lag + 1)
+                if after >= value:
+                    break
+                lag, value = lag + 1, after
+            shift = 0.0
+            if lag < max_lag:  # a parabola through the bottom and its neighbours
+                left, right = _normalised(d, c, lag - 1), _normalised(d, c, lag + 1)
+                denominator = left - 2.0 * value + right
+                if denominator > 0:
+                    shift = min(max(0.5 * (left - right) / denominator, -1.0), 1.0)
+            pitches.append(F0_AUDIO_RATE_HZ / (lag + shift))
+        if len(pitches) < (F0_WINDOWS + 1) // 2:
+            return math.nan
+        pitches.sort()
+        middle = len(pitches) // 2
+        return (
+            pitches[middle] if len(pitches) % 2 else 0.5 * (pitches[middle - 1] + pitches[middle])
         )
-        every.flags.writeable = False
-        starts = [k * self.hop + s - self._offset for k in frames for s in self._starts.tolist()]
-        pitches = _yin(every[starts], self.window, self.min_lag, self.max_lag)
-        windows = len(self._starts)
-        needed = (F0_WINDOWS + 1) // 2  # voiced over at least half the frame
-        f0 = []
-        for row in range(len(frames)):
-            found = sorted(v for v in pitches[row * windows : (row + 1) * windows] if v == v)
-            middle = len(found) // 2
-            if len(found) < needed:
-                f0.append(math.nan)
-            else:
-                f0.append(
-                    found[middle] if len(found) % 2 else 0.5 * (found[middle - 1] + found[middle])
-                )
-        return f0
 
     def _activity(self, energy_db: float) -> tuple[bool, float]:
         """Voice activity (with hysteresis) and loudness in [0, 1] of the next frame."""
