@@ -575,6 +575,17 @@ class ProsodyTracker:
             d, c = diff[row], cumulative[row]
             lag = min_lag + index
             value = _normalised(d, c, lag)
+            if index == 0 and _normalised(d, c, lag - 1) < value:
+                # the dip's bottom lies below the range (an F0 above it): the next dip
+                flags = below[row]
+                rise = int(flags.argmin())  # the first lag back over the threshold
+                if not flags.item(rise):
+                    index = rise + int(flags[rise:].argmax())
+                if not flags.item(rise) and flags.item(index):
+                    lag = min_lag + index
+                    value = _normalised(d, c, lag)
+                else:  # no dip inside the range
+                    continue
             while lag < max_lag:  # down to the bottom of the dip
                 after = _normalised(d, c, lag + 1)
                 if after >= value:
