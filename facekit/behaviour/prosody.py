@@ -3,10 +3,12 @@
 Two sources, one output (:class:`ProsodyFrame`, one per control frame):
 
 * :class:`ProsodyTracker`: 16 kHz mono float audio, pushed in chunks of any size. Frame ``k``
-  (time ``k / rate``) is analysed from a 2-frame window centred on it; F0 by YIN
-  (de Cheveigne & Kawahara 2002) on two half-frame windows, so a frame is final once about
-  45 ms of audio past it have arrived. The output does not depend on how the audio was
-  chunked, and :func:`track_prosody` (offline) is the same tracker over the whole signal.
+  (time ``k / rate``): its energy from a frame-long window of the 16 kHz audio centred on
+  it; its F0 by YIN (de Cheveigne & Kawahara 2002) on two half-frame windows of the audio
+  low-passed and decimated to 8 kHz as it arrives (speech F0 is under 500 Hz), so a frame is
+  final once about 38 ms of audio past it have arrived. The output does not depend on how the
+  audio was chunked, and :func:`track_prosody` (offline) is the same tracker over the whole
+  signal.
 * :class:`MouthActivityTracker`: when there is no audio, speaking is inferred from the jaw and
   mouth coefficients themselves (their motion), with the same phrase logic.
 
