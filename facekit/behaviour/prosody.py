@@ -398,9 +398,9 @@ class ProsodyTracker:
         self.window = round(0.02 * low_rate)  # YIN integration window (20 ms) [8 kHz samples]
         self.min_lag = math.floor(low_rate / F0_RANGE_HZ[1])
         self.max_lag = math.ceil(low_rate / F0_RANGE_HZ[0])
-        sub = self.hop / 2 / F0_WINDOWS  # the F0 windows tile the frame [8 kHz samples]
-        offsets = (np.arange(F0_WINDOWS) - (F0_WINDOWS - 1) / 2) * sub  # their centres
-        starts = np.round(offsets - self.window / 2).astype(np.int64)
+        # the F0 windows tile the frame, evenly spaced by a whole number of samples
+        gap = round(self.hop / 2 / F0_WINDOWS)  # [8 kHz samples]
+        starts = np.arange(F0_WINDOWS) * gap - ((F0_WINDOWS - 1) * gap + self.window) // 2
         self._first = int(starts.min())  # a frame's F0 span, from its centre [8 kHz samples]
         self._reach_low = int(starts.max()) + self.window + self.max_lag
         self._span = self._reach_low - self._first
@@ -409,21 +409,12 @@ class ProsodyTracker:
         lags, count = self.max_lag + 1, len(self._starts)
         self._squares = np.empty(self._span)
         self._sums = np.zeros(self._span + 1)  # running sum of squares over a span, [0] = 0
-        gaps = set(np.diff(self._starts).tolist()) or {0}
-        if len(gaps) == 1:  # evenly spaced windows: views of the running sum, made once
-            item = self._sums.itemsize
-            step = gaps.pop() * item
-            self._sums_low = np.ndarray((count, lags), np.float64, self._sums, 0, (step, item))
-            self._sums_high = np.ndarray(
-                (count, lags), np.float64, self._sums, self.window * item, (step, item)
-            )
-        else:
-            rows = np.array(self._starts)[:, None]
-            self._lag_low, self._lag_high = (
-                rows + np.arange(lags),
-                rows + self.window + np.arange(lags),
-            )
-            self._sums_low = self._sums_high = None
+        # each window's running sum of squares at each lag: strided views, made once
+        item = self._sums.itemsize
+        self._sums_low = np.ndarray((count, lags), np.float64, self._sums, 0, (gap * item, item))
+        self._sums_high = np.ndarray(
+            (count, lags), np.float64, self._sums, self.window * item, (gap * item, item)
+        )
         self._energies = np.empty((count, lags))
         self._diff = np.empty((count, lags))
         self._cumulative = np.empty((count, lags - 1))
@@ -551,10 +542,7 @@ class ProsodyTracker:
         sums, energies, diff = self._sums, self._energies, self._diff
         np.multiply(span, span, out=self._squares)
         np.cumsum(self._squares, out=sums[1:])
-        if self._sums_low is None or self._sums_high is None:
-            np.subtract(sums[self._lag_high], sums[self._lag_low], out=energies)
-        else:  # each window's energy at each lag
-            np.subtract(self._sums_high, self._sums_low, out=energies)
+        np.subtract(self._sums_high, self._sums_low, out=energies)  # energy at each lag
         window, max_lag, min_lag = self.window, self.max_lag, self.min_lag
         for row, first in enumerate(self._starts):  # each window against each of its lags
             diff[row] = np.correlate(
