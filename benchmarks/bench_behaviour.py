@@ -35,6 +35,11 @@ removed).
 
     python benchmarks/bench_behaviour.py [--seconds 60] [--emotion happy=0.6]
         [--speech facekit,text,paper --transcript jobs.txt] [--latency-seconds 60]
+        [--reference-tracker OLD_PROSODY.py]
+
+``--reference-tracker`` compares the prosody tracker with another version of its module
+(``git show REV:facekit/behaviour/prosody.py > old.py``) on every shared clip: voicing
+agreement, event counts and times, F0 difference.
 """
 
 from __future__ import annotations
@@ -314,6 +319,52 @@ def figures(layer, plain, audio, commands, speech_commands, spec, count, seconds
           f"{', '.join(f'{v:.1f}' for v in np.abs(head_deg).max(0))} deg")  # fmt: skip
 
 
+def load_tracker_module(path: Path):  # type: ignore[no-untyped-def]
+    """Another version of ``facekit/behaviour/prosody.py`` (e.g. ``git show REV:...``),
+    imported as a module of the package (its relative imports resolve)."""
+    import importlib.util
+    import sys
+
+    name = "facekit.behaviour._reference_prosody"
+    spec = importlib.util.spec_from_file_location(name, path)
+    if spec is None or spec.loader is None:
+        raise SystemExit(f"--reference-tracker: cannot import {path}")
+    module = importlib.util.module_from_spec(spec)
+    sys.modules[name] = module  # dataclasses look their module up
+    spec.loader.exec_module(module)
+    return module
+
+
+def compare_trackers(reference: Path, clips: Path) -> None:
+    """This tracker against another version of it on every shared clip: per-frame voicing
+    agreement, event counts and how many lie within one frame of the other's, and the F0
+    difference on frames both call voiced [semitones]."""
+    import math
+
+    other = load_tracker_module(reference)
+    print(f"\n== prosody tracker against {reference} (offline, every clip)")
+    for clip in sorted(clips.glob("*.wav")):
+        samples = load_audio(clip).samples
+        old, new = other.track_prosody(samples, RATE), track_prosody(samples, RATE)
+        parts = [f"{clip.name} ({len(new)} frames):"]
+        for field in ("voice", "voiced", "speaking"):
+            agree = np.mean([bool(getattr(a, field)) == bool(getattr(b, field))
+                             for a, b in zip(old, new, strict=True)])  # fmt: skip
+            parts.append(f"{field} agrees on {agree * 100:.1f} %;")
+        for field in ("phrase_start", "phrase_end", "question", "accent", "emphasis"):
+            a = np.array([round(f.time_s * RATE) for f in old if getattr(f, field)])
+            b = np.array([round(f.time_s * RATE) for f in new if getattr(f, field)])
+            near = sum(1 for t in a if len(b) and np.abs(b - t).min() <= 1)
+            parts.append(f"{field} {len(a)} -> {len(b)} ({near} within a frame);")
+        both = [12 * math.log2(b.f0_hz / a.f0_hz) for a, b in zip(old, new, strict=True)
+                if a.voiced and b.voiced]  # fmt: skip
+        st = np.abs(np.array(both))
+        parts.append(f"F0 on {len(st)} frames voiced in both: median |difference| "
+                     f"{np.median(st):.3f} semitones, 90th percentile {np.percentile(st, 90):.3f}, "
+                     f"over 1 semitone {np.mean(st > 1) * 100:.1f} %")  # fmt: skip
+        print(" ".join(parts))
+
+
 def calibration_us() -> float:
     """CPU time of a fixed workload [us]: a (2, 1024) real FFT and a 51-float Python clamp
     loop, the two kinds of work a behaviour frame does (median of 200 repetitions)."""
@@ -440,6 +491,10 @@ def main() -> int:
     parser.add_argument("--transcript", type=Path, help="text of jobs_speech_1.wav (for text)")
     parser.add_argument("--latency-seconds", type=float, default=60.0, help="0: skip")
     parser.add_argument("--no-cost", action="store_true", help="skip the per-frame cost")
+    parser.add_argument(
+        "--reference-tracker", type=Path,
+        help="another version of facekit/behaviour/prosody.py to compare the tracker with",
+    )  # fmt: skip
     args = parser.parse_args()
     sources = [s.strip() for s in args.speech.split(",") if s.strip()]
     unknown = [s for s in sources if s not in ("facekit", "text", "paper")]
@@ -448,6 +503,8 @@ def main() -> int:
     clips = speech_clips(args.data)
     if clips is None:
         return 0
+    if args.reference_tracker is not None:
+        compare_trackers(args.reference_tracker, clips)
     spec = load_spec(DESIGN)
     first = None
     for name in sources:
