@@ -9,15 +9,26 @@
    ``scripts/speech_tts_corpus.py --split heldout``), clean and augmented (noise, rooms,
    telephone, level, speed): the reference is the articulator driven by the synthesiser's exact
    phone timings, the best any phone-based animation of that speech can do; r per utterance
-   (median, 10th percentile) and pooled, English and other languages apart.
+   (median, 10th percentile) and pooled, English and other languages apart. Closures: for every
+   bilabial (b, m, p; IPA spellings map to them) whether the mouth opening reaches within
+   :data:`CLOSED_MM` of the neutral face's lip gap somewhere in the phone's span widened by
+   :data:`WINDOW_S` each side (the articulator's lip lead, and as much after): the closure
+   recall, and the median narrowest gap; open vowels (openness >= 0.7 in ``visemes.py``): the
+   median widest opening above the neutral gap. Printed for the default (as ``facekit animate``
+   runs it), for the articulator on the exact phones through the 7 Hz smoothing (the reference
+   of the r columns) and for the same with the exact closures (``train_speech_default.
+   closure_target``) blended in before and after the smoothing, as the default does
+   (``default_model.close_lips``): the ceilings.
 3. Speed of ``python -m facekit.cli animate`` as a user runs it (start-up included): a 5-minute
    file (x real time), a 10-second clip (wall), and start-up (a 0.2 s clip).
 
-    python benchmarks/bench_speech_default.py [--data ../shared/data] [--tts DIR]
-        [--tts-minutes 6] [--previous] [--no-speed]
+    python benchmarks/bench_speech_default.py [--data ../shared/data] [--tts DIR [DIR ...]]
+        [--tts-minutes 6] [--net WEIGHTS.npz] [--previous] [--no-speed]
 
-``--tts DIR`` reads a held-out corpus already written; otherwise one is synthesised into a
-temporary folder when eSpeak NG (and, for its voices, Festival) is installed.
+``--tts DIR`` reads held-out corpora already written; otherwise one is synthesised into a
+temporary folder when eSpeak NG (and, for their voices, Festival and Flite) is installed.
+``--net`` scores a candidate network (``scripts/train_speech_default.py -o``) instead of the
+shipped one.
 """
 
 from __future__ import annotations
@@ -43,12 +54,51 @@ sys.path.insert(0, str(ROOT / "scripts"))
 from facekit.coefficients import read_coefficients  # noqa: E402
 from facekit.coefficients.smoothing import smooth_offline  # noqa: E402
 from facekit.rig.loading import load_rig  # noqa: E402
+from facekit.speech.articulation_net import load_net  # noqa: E402
 from facekit.speech.audio import load_audio  # noqa: E402
 from facekit.speech.coarticulation import CoarticulationParams, articulate  # noqa: E402
-from facekit.speech.default_model import DefaultArticulator, PhoneArticulator  # noqa: E402
+from facekit.speech.default_model import (  # noqa: E402
+    DefaultArticulator,
+    PhoneArticulator,
+    close_lips,
+)
 from facekit.speech.evaluation import best_lag_correlation, mouth_opening, pearson  # noqa: E402
 from facekit.speech.frontends.base import frame_count  # noqa: E402
 from facekit.speech.inference import animate_file  # noqa: E402
+from facekit.speech.visemes import OPENNESS  # noqa: E402
+
+#: A bilabial counts as closed when the lips come within this of the neutral face's gap [mm]
+#: (as benchmarks/bench_behaviour.py counts closures).
+CLOSED_MM = 1.0
+
+#: A phone's span is widened by this each side when looking for its closure or opening [s].
+WINDOW_S = 0.04
+
+#: Vowels at least this open (``visemes.OPENNESS``) are the open vowels.
+OPEN_VOWEL = 0.7
+
+
+def phone_extremes(
+    opening_mm: np.ndarray, phones: list, closed_mm: float
+) -> tuple[list[float], list[float]]:
+    """Narrowest gap above ``closed_mm`` per bilabial, widest opening per open vowel [mm].
+
+    Args:
+        opening_mm: (T,) mouth opening at 25 Hz [mm].
+        phones: the timed phones (``PhonemeSegment``) of the recording.
+        closed_mm: the neutral face's lip gap [mm].
+    """
+    closures, vowels = [], []
+    for p in phones:
+        lo = max(0, int(np.floor((p.start - WINDOW_S) * 25)))
+        hi = min(len(opening_mm), int(np.ceil((p.end + WINDOW_S) * 25)) + 1)
+        if hi <= lo:
+            continue
+        if p.phoneme in ("B", "M", "P"):
+            closures.append(float(opening_mm[lo:hi].min() - closed_mm))
+        elif OPENNESS.get(p.phoneme, 0.0) >= OPEN_VOWEL:
+            vowels.append(float(opening_mm[lo:hi].max() - closed_mm))
+    return closures, vowels
 
 
 def loudness_envelope(samples: np.ndarray, frames: int, db: bool = False) -> np.ndarray:
@@ -63,17 +113,22 @@ def smoothed(raw: np.ndarray) -> np.ndarray:
     return np.clip(smooth_offline(raw, 25.0), 0.0, 1.0)
 
 
-def shared_clips(data: Path, rig: object, previous: bool) -> None:
+def shared_clips(data: Path, rig: object, previous: bool, model: DefaultArticulator) -> None:
     speech = data / "speech"
     clips = sorted(p.name.split(".")[0] for p in speech.glob("*.openroboexp.txt"))
-    print("\n1. shared clips vs the paper model (mouth opening r at lag 0; best r @ lag ms)")
+    print(
+        "\n1. shared clips vs the paper model (mouth opening r at lag 0; best r @ lag ms; "
+        "median opening above the neutral lip gap, ours and the paper model's)"
+    )
+    closed = float(mouth_opening(np.zeros((1, 51)), rig)[0])  # type: ignore[arg-type]
     header = f"{'clip':15s} {'default':>8s} {'best@lag':>13s} {'RMS env':>8s} {'best@lag':>13s}"
-    header += f" {'dB env':>7s} {'margin':>7s}" + (f" {'previous':>8s}" if previous else "")
+    header += f" {'dB env':>7s} {'margin':>7s} {'median mm':>9s} {'paper mm':>8s}"
+    header += f" {'previous':>8s}" if previous else ""
     print(header)
     for clip in clips:
         paper = read_coefficients(speech / f"{clip}.openroboexp.txt")
         reference = mouth_opening(paper.values, rig)  # type: ignore[arg-type]
-        ours_seq = animate_file(speech / f"{clip}.wav")
+        ours_seq = animate_file(speech / f"{clip}.wav", animator=model)
         n = min(len(reference), ours_seq.num_frames)
         ours = mouth_opening(ours_seq.values[:n], rig)  # type: ignore[arg-type]
         samples = load_audio(speech / f"{clip}.wav").samples
@@ -84,7 +139,8 @@ def shared_clips(data: Path, rig: object, previous: bool) -> None:
         d = pearson(db, reference[:n])
         line = (
             f"{clip:15s} {r:8.3f} {b.correlation:7.3f}@{b.lag_s * 1000:+4.0f} {e:8.3f} "
-            f"{eb.correlation:7.3f}@{eb.lag_s * 1000:+4.0f} {d:7.3f} {r - max(e, d):+7.3f}"
+            f"{eb.correlation:7.3f}@{eb.lag_s * 1000:+4.0f} {d:7.3f} {r - max(e, d):+7.3f} "
+            f"{(np.median(ours) - closed) * 1000:9.2f} {(np.median(reference) - closed) * 1000:8.2f}"
         )
         if previous:
             old = smoothed(PhoneArticulator().coefficients([samples]))[:n]
@@ -92,49 +148,66 @@ def shared_clips(data: Path, rig: object, previous: bool) -> None:
         print(line)
 
 
-def tts_corpus(folder: Path | None, minutes: float, work: Path) -> Path | None:
-    if folder is not None:
-        return folder
+def tts_corpus(folders: list[Path] | None, minutes: float, work: Path) -> list[Path]:
+    if folders:
+        return folders
     if shutil.which("espeak-ng") is None:
         print("\n2. held-out synthetic speech: skipped (eSpeak NG not installed; or pass --tts)")
-        return None
+        return []
     out = work / "heldout"
     subprocess.run(
         [sys.executable, str(ROOT / "scripts" / "speech_tts_corpus.py"), str(out), "--minutes",
          str(minutes), "--seed", "7", "--split", "heldout",
-         "--festival", "0.25" if shutil.which("festival") else "0"],
+         "--festival", "0.25" if shutil.which("festival") else "0",
+         "--flite", "0.25" if shutil.which("flite") else "0"],
         check=True, capture_output=True,
     )  # fmt: skip
-    return out
+    return [out]
 
 
-def held_out(folder: Path, rig: object) -> list[tuple[str, float]]:
+def held_out(folder: Path, rig: object, model: DefaultArticulator) -> list[tuple[str, float]]:
     from speech_augment import augment, load_corpus
+    from train_speech_default import closure_target
 
     corpus = load_corpus(folder)
-    model = DefaultArticulator()
     rest = float(model.net.meta.get("rest_openness", CoarticulationParams().rest_openness))  # type: ignore[arg-type]
     params = CoarticulationParams(rest_openness=rest)
+    closed_mm = float(mouth_opening(np.zeros((1, 51)), rig)[0]) * 1000  # type: ignore[arg-type]
     rng = np.random.default_rng(11)
-    print(f"\n2. held-out synthetic speech ({len(corpus)} utterances, "
+    print(f"\n2. held-out synthetic speech {folder} ({len(corpus)} utterances, "
           f"{sum(len(u.samples) for u in corpus) / 16000 / 60:.1f} min; voices, variants and "
           "sentences not in training)")  # fmt: skip
     print("   reference: the articulator on the synthesiser's exact phones; r of mouth opening")
     print(f"   {'set':26s} {'n':>4s} {'median r':>8s} {'p10 r':>6s} {'pooled':>7s} "
           f"{'lag ms':>6s} {'env med':>7s} {'env pooled':>10s}")  # fmt: skip
     summary = []
+    closure_rows = []
     for condition, strength in (("clean", 0.0), ("augmented", 1.0)):
         rows: dict[str, list[tuple[float, float, int, np.ndarray, np.ndarray, np.ndarray]]] = {}
+        extremes: dict[str, dict[str, tuple[list[float], list[float]]]] = {}
         for utterance in corpus:
             samples, phones = augment(utterance, rng, babble=corpus, strength=strength)
             frames = frame_count(len(samples))
-            reference = mouth_opening(smoothed(articulate(phones, frames, params)), rig)  # type: ignore[arg-type]
-            ours = mouth_opening(smoothed(model.coefficients([samples]))[:frames], rig)  # type: ignore[arg-type]
+            raw_reference = articulate(phones, frames, params)
+            reference = mouth_opening(smoothed(raw_reference), rig)  # type: ignore[arg-type]
+            closure = closure_target(phones, frames, params)
+            closed = np.clip(
+                close_lips(smooth_offline(close_lips(raw_reference, closure), 25.0), closure), 0, 1
+            )
+            ours = mouth_opening(model.animate([samples], "zero-phase")[:frames], rig)  # type: ignore[arg-type]
             env = loudness_envelope(samples, frames)
+            group = "English" if utterance.language.startswith("en") else "other languages"
+            sets = extremes.setdefault(group, {})
+            for label, opening in (("default", ours), ("exact phones", reference),
+                                   ("exact phones + closures",
+                                    mouth_opening(closed, rig))):  # type: ignore[arg-type]  # fmt: skip
+                c, v = phone_extremes(opening * 1000, phones, closed_mm)
+                kept = sets.setdefault(label, ([], []))
+                kept[0].extend(c)
+                kept[1].extend(v)
             if np.std(reference) == 0:
                 continue
             lag = best_lag_correlation(ours, reference).lag_frames
-            group = "English" if utterance.language.startswith("en") else "other languages"
             rows.setdefault(group, []).append(
                 (pearson(ours, reference), pearson(env, reference), lag, ours, reference, env)
             )
@@ -150,6 +223,22 @@ def held_out(folder: Path, rig: object) -> list[tuple[str, float]]:
             print(f"   {name:26s} {len(items):4d} {np.median(r):8.3f} {np.percentile(r, 10):6.3f} "
                   f"{pooled:7.3f} {np.median(lags):+6.0f} {np.median(e):7.3f} {env_pooled:10.3f}")  # fmt: skip
             summary.append((name, float(np.median(r))))
+        for group, sets in sorted(extremes.items()):
+            for label, (c, v) in sets.items():
+                gaps = np.array(c)
+                closure_rows.append(
+                    f"   {condition + ', ' + group:26s} {label:24s} {len(gaps):5d} "
+                    f"{np.mean(gaps <= CLOSED_MM):8.1%} {np.median(gaps):10.2f} "
+                    f"{len(v):5d} {np.median(v):10.2f}"
+                )
+    print(
+        f"\n   closures: bilabials whose lips come within {CLOSED_MM:g} mm of the neutral gap "
+        f"({closed_mm:.2f} mm); open vowels' widest opening above it"
+    )
+    print(f"   {'set':26s} {'animation':24s} {'b/m/p':>5s} {'recall':>8s} {'median mm':>10s} "
+          f"{'vowels':>5s} {'median mm':>10s}")  # fmt: skip
+    for line in closure_rows:
+        print(line)
     return summary
 
 
@@ -185,7 +274,11 @@ def speed(work: Path, source: Path) -> None:
 def main() -> int:
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     add_data_argument(parser)
-    parser.add_argument("--tts", type=Path, default=None, help="a held-out corpus folder")
+    parser.add_argument("--tts", type=Path, nargs="+", default=None,
+                        help="held-out corpus folders")  # fmt: skip
+    parser.add_argument("--net", type=Path, default=None,
+                        help="score these network weights instead of the shipped ones "
+                             "(sections 1 and 2)")  # fmt: skip
     parser.add_argument("--tts-minutes", type=float, default=6.0)
     parser.add_argument("--previous", action="store_true",
                         help="also score the previous default (pocketsphinx phones)")  # fmt: skip
@@ -195,20 +288,20 @@ def main() -> int:
         print(f"skipped: no FLAME rig at {args.data / 'flame-arkit'} to measure mouth opening")
         return 0
     rig = load_rig(args.data / "flame-arkit")
-    net = DefaultArticulator().net
-    print(f"default model: {json.dumps(net.meta)}")
-    print(f"look-ahead {DefaultArticulator().lookahead_s * 1000:.1f} ms")
+    model = DefaultArticulator() if args.net is None else DefaultArticulator(load_net(args.net))
+    print(f"default model: {json.dumps(model.net.meta)}")
+    print(f"look-ahead {model.lookahead_s * 1000:.1f} ms")
     with tempfile.TemporaryDirectory() as tmp:
         work = Path(tmp)
         if (args.data / "speech").is_dir():
-            shared_clips(args.data, rig, args.previous)
-        folder = tts_corpus(args.tts, args.tts_minutes, work)
-        if folder is not None:
-            held_out(folder, rig)
+            shared_clips(args.data, rig, args.previous, model)
+        folders = tts_corpus(args.tts, args.tts_minutes, work)
+        for folder in folders:
+            held_out(folder, rig, model)
         if not args.no_speed:
             source = args.data / "speech" / "jobs_speech_1.wav"
-            if not source.is_file() and folder is not None:
-                source = next(folder.glob("*.wav"))
+            if not source.is_file() and folders:
+                source = next(folders[0].glob("*.wav"))
             if source.is_file():
                 speed(work, source)
     return 0

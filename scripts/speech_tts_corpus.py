@@ -1,6 +1,6 @@
 """Generate speech with exact phone timings: training and held-out material for the default model.
 
-Two offline synthesisers (Debian packages, never needed by facekit itself):
+Three offline synthesisers (Debian packages, never needed by facekit itself):
 
 * eSpeak NG (``apt-get install espeak-ng``) through its C library: phone events carry the exact
   sample at which each phone starts; 20+ languages, 100+ voice variants, random rate, pitch and
@@ -8,6 +8,11 @@ Two offline synthesisers (Debian packages, never needed by facekit itself):
 * Festival (``apt-get install festival festvox-kallpc16k festvox-kdlpc16k festvox-us-slt-hts``):
   two diphone voices made of recorded human speech and one HTS voice; its segment relation gives
   each phone's end time.
+* Flite 2.2 (``apt-get install flite``): its clustergen voices built from CMU ARCTIC recordings of
+  real speakers (awb, Scottish English, and rms, American English, train; slt, American English,
+  is held out, as is Festival's HTS voice of the same speaker); ``-psdur`` prints each phone's end
+  time, the wave is made from exactly those durations. Human voices narrow the gap between
+  synthetic and recorded speech.
 
 Text comes from what the machine has: English and translated gettext catalogues
 (``/usr/share/locale/*/LC_MESSAGES/*.mo``) and the docstrings of Python's standard library; no
@@ -16,6 +21,11 @@ download. Each utterance is written as ``<id>.wav`` (16 kHz mono) and ``<id>.pho
 engine, voice, language and text.
 
     python scripts/speech_tts_corpus.py OUT --minutes 60 --seed 0 [--split train|heldout]
+        [--english 0.6] [--festival 0.25] [--flite 0.0] [--languages cmn,yue,...]
+        [--rate 120,230] [--stretch 0.8,1.3]
+
+``--festival`` and ``--flite`` are the fractions of the English audio that those engines speak
+(the rest is eSpeak NG's); ``--english 1 --festival 0 --flite 1`` gives a Flite-only corpus.
 
 The ``heldout`` split uses voices, variants and texts that ``train`` never uses (listed below), so
 a model trained on one is measured on speakers and sentences it has not heard.
@@ -48,6 +58,10 @@ ESPEAK_LANGUAGES: dict[str, str] = {
     "ja": "ja", "ko": "ko", "vi": "vi", "el": "el", "uk": "uk", "da": "da", "hu": "hu",
 }  # fmt: skip
 
+#: More eSpeak NG languages, used only when ``--languages`` names them: tonal languages beside
+#: Mandarin (Cantonese, Thai).
+ESPEAK_EXTRA_LANGUAGES: dict[str, str] = {"yue": "zh_HK", "th": "th"}
+
 #: Variants (``!v`` files) kept out of training: the held-out split's voices.
 HELDOUT_VARIANTS = ("f4", "m3", "Andrea", "john", "steph2", "quincy", "Mario", "linda")
 TRAIN_VARIANTS = (
@@ -61,6 +75,12 @@ TRAIN_VARIANTS = (
 #: Festival voices: the HTS voice (slt) is held out, the two diphone voices train.
 FESTIVAL_TRAIN = ("voice_kal_diphone", "voice_ked_diphone")
 FESTIVAL_HELDOUT = ("voice_cmu_us_slt_arctic_hts",)
+#: Flite clustergen voices (CMU ARCTIC speakers): slt is held out, awb and rms train.
+FLITE_TRAIN = ("awb", "rms")
+FLITE_HELDOUT = ("slt",)
+
+#: Festival's and Flite's (radio) phone names that are not ARPAbet as facekit spells it.
+_RADIO_PHONES = {"pau": "SIL", "ax": "AH", "axr": "ER", "h#": "SIL"}
 
 _WORD = re.compile(r"^[^\W\d_][^\W\d_'’-]*[.,;:!?]?$")
 
@@ -223,13 +243,35 @@ def festival_batch(
             if len(parts) != 3 or parts[0] == "#":
                 continue
             end, label = float(parts[0]), parts[2]
-            label = {"pau": "SIL", "ax": "AH", "axr": "ER", "h#": "SIL"}.get(label, label.upper())
+            label = _RADIO_PHONES.get(label, label.upper())
             if end > start:
                 phones.append({"phoneme": label, "start": start, "end": end})
             start = end
         audio = np.asarray(soxr.resample(wav, rate, RATE), np.float32)
         out.append((audio, _merge(phones)))
     return out
+
+
+def flite_say(voice: str, text: str, stretch: float) -> tuple[np.ndarray, list[dict[str, object]]]:
+    """(N,) float32 at 16 kHz and the timed phones of ``text`` in a Flite voice."""
+    with tempfile.TemporaryDirectory() as tmp:
+        wav = Path(tmp) / "f.wav"
+        run = subprocess.run(
+            ["flite", "-voice", voice, "--setf", f"duration_stretch={stretch:.3f}", "-psdur",
+             "-o", str(wav), "-t", text], check=True, capture_output=True, text=True,
+        )  # fmt: skip
+        samples, rate = soundfile.read(wav, dtype="float32")
+    phones: list[dict[str, object]] = []
+    start = 0.0
+    for item in run.stdout.split():
+        label, _, end_text = item.rpartition(":")
+        end = float(end_text)
+        if label and end > start:
+            phones.append({"phoneme": _RADIO_PHONES.get(label, label.upper()), "start": start,
+                           "end": min(end, len(samples) / rate)})  # fmt: skip
+            start = end
+    phones = [p for p in phones if float(p["end"]) > float(p["start"])]  # type: ignore[arg-type]
+    return np.asarray(soxr.resample(samples, rate, RATE), np.float32), _merge(phones)
 
 
 def main() -> int:
@@ -242,7 +284,24 @@ def main() -> int:
                         help="fraction of the audio in English")  # fmt: skip
     parser.add_argument("--festival", type=float, default=0.25,
                         help="fraction of the English audio from Festival")  # fmt: skip
+    parser.add_argument("--flite", type=float, default=0.0,
+                        help="fraction of the English audio from Flite")  # fmt: skip
+    parser.add_argument("--languages", default=None,
+                        help="comma-separated eSpeak NG languages (default: every one of "
+                             "ESPEAK_LANGUAGES; ESPEAK_EXTRA_LANGUAGES only when named)")  # fmt: skip
+    parser.add_argument("--rate", default="120,230",
+                        help="eSpeak NG speaking rate range, words per minute")  # fmt: skip
+    parser.add_argument("--stretch", default="0.8,1.3",
+                        help="Festival and Flite duration stretch range")  # fmt: skip
     args = parser.parse_args()
+    known = {**ESPEAK_LANGUAGES, **ESPEAK_EXTRA_LANGUAGES}
+    names = args.languages.split(",") if args.languages else list(ESPEAK_LANGUAGES)
+    unknown = [n for n in names if n not in known]
+    if unknown:
+        parser.error(f"unknown eSpeak NG languages {unknown}; known: {', '.join(known)}")
+    languages = {n: known[n] for n in names}
+    rate_lo, rate_hi = (int(v) for v in args.rate.split(","))
+    stretch_lo, stretch_hi = (float(v) for v in args.stretch.split(","))
     rng = random.Random(args.seed)
     args.out.mkdir(parents=True, exist_ok=True)
     english = catalogue_texts("de", english=True) + docstring_texts()
@@ -254,9 +313,10 @@ def main() -> int:
 
     english = split_of(sorted(set(english)))
     foreign = {lang: split_of(catalogue_texts(lang, english=False))
-               for lang in set(ESPEAK_LANGUAGES.values()) if lang != "en"}  # fmt: skip
+               for lang in set(languages.values()) if lang != "en"}  # fmt: skip
     variants = HELDOUT_VARIANTS if held else TRAIN_VARIANTS
     festival_voices = FESTIVAL_HELDOUT if held else FESTIVAL_TRAIN
+    flite_voices = FLITE_HELDOUT if held else FLITE_TRAIN
     espeak = Espeak()
     manifest: list[dict[str, object]] = []
     total_s = 0.0
@@ -280,19 +340,29 @@ def main() -> int:
 
     while total_s < target_s:
         if rng.random() < args.english:
-            if rng.random() < args.festival:
+            engine = rng.random()
+            if engine < args.flite:
+                voice, stretch = rng.choice(flite_voices), rng.uniform(stretch_lo, stretch_hi)
+                text = text_for(english)
+                audio, phones = flite_say(voice, text, stretch)
+                save(audio, phones, {"engine": "flite", "voice": voice, "language": "en-us",
+                                     "stretch": stretch, "text": text})  # fmt: skip
+                continue
+            if engine < args.flite + args.festival:
                 voice = rng.choice(festival_voices)
-                festival_jobs.append((voice, text_for(english), rng.uniform(0.8, 1.3)))
+                festival_jobs.append(
+                    (voice, text_for(english), rng.uniform(stretch_lo, stretch_hi))
+                )
                 total_s += 3.0  # estimate; corrected when the batch is written
                 continue
-            language = rng.choice([k for k, v in ESPEAK_LANGUAGES.items() if v == "en"])
+            language = rng.choice([k for k, v in languages.items() if v == "en"])
             text = text_for(english)
         else:
-            language = rng.choice([k for k, v in ESPEAK_LANGUAGES.items() if v != "en"])
-            pool = foreign.get(ESPEAK_LANGUAGES[language]) or english
+            language = rng.choice([k for k, v in languages.items() if v != "en"])
+            pool = foreign.get(languages[language]) or english
             text = text_for(pool)
         variant = rng.choice(variants)
-        rate_wpm = rng.randint(120, 230)
+        rate_wpm = rng.randint(rate_lo, rate_hi)
         pitch, pitch_range = rng.randint(20, 80), rng.randint(20, 90)
         try:
             audio, phones = espeak.say(text, f"{language}+{variant}", rate_wpm, pitch, pitch_range)

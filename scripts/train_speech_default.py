@@ -6,12 +6,17 @@ copies; the features are :func:`facekit.speech.acoustic.articulation_features` o
 front-end, exactly what the default model computes at run time; the target is what the
 embedded articulator (:func:`facekit.speech.coarticulation.articulate`) makes of the exact
 phones, so the network learns to hear the articulation the phones would drive, in any voice.
-The weights are written as the ``.npz`` of :mod:`facekit.speech.articulation_net`.
+A 52nd output, trained with cross-entropy, gives the probability that the lips are closed for a
+bilabial (:func:`closure_target`); at run time it closes the lips through the smoothing
+(:func:`facekit.speech.default_model.close_lips`). The weights are written as the ``.npz`` of
+:mod:`facekit.speech.articulation_net`.
 
     python scripts/speech_tts_corpus.py /tmp/tts/train --minutes 45 --seed 1 --split train
     python scripts/speech_tts_corpus.py /tmp/tts/heldout --minutes 12 --seed 2 --split heldout
-    python scripts/train_speech_default.py /tmp/tts/train --heldout /tmp/tts/heldout \\
-        -o facekit/data/speech_articulation.npz
+    python scripts/speech_tts_corpus.py /tmp/tts/flite --minutes 20 --seed 3 --split train \\
+        --english 1 --festival 0 --flite 1
+    python scripts/train_speech_default.py /tmp/tts/train /tmp/tts/flite \\
+        --heldout /tmp/tts/heldout -o facekit/data/speech_articulation.npz
 
 Needs torch (training only; the shipped network runs in numpy).
 """
@@ -33,9 +38,11 @@ from facekit.arkit import BLENDSHAPE_NAMES
 from facekit.speech.acoustic import LOG_FLOOR, NUM_BANDS, articulation_features
 from facekit.speech.articulation_net import ArticulationNet, ConvLayer, save_net
 from facekit.speech.audio import Audio
-from facekit.speech.coarticulation import CoarticulationParams, articulate
-from facekit.speech.frontends.base import frame_count
+from facekit.speech.coarticulation import FINE_RATE_HZ, CoarticulationParams, articulate
+from facekit.speech.frontends.base import FEATURE_RATE_HZ, frame_count
 from facekit.speech.frontends.mel import MelFrontend
+from facekit.speech.frontends.phonemes import PhonemeSegment
+from facekit.speech.visemes import REST_OPENNESS
 
 #: Channels the loss weighs more: the opening and the lip closures the eye reads first.
 HEAVY = {
@@ -50,18 +57,42 @@ def target_params(rest_openness: float) -> CoarticulationParams:
     return dataclasses.replace(CoarticulationParams(), rest_openness=rest_openness)
 
 
+#: Phones whose lips close.
+BILABIALS = ("B", "M", "P")
+
+Example = tuple[np.ndarray, np.ndarray, np.ndarray]
+
+
+def closure_target(
+    phones: list[PhonemeSegment], frames: int, params: CoarticulationParams
+) -> np.ndarray:
+    """(T,) fraction of each 25 Hz frame during which the lips are closed for a bilabial.
+
+    A bilabial's closure spans the phone, moved earlier by the articulator's lip lead
+    (``params.anticipation_s``), on the articulator's 10 ms grid (the frame's four sub-steps).
+    """
+    sub = int(FINE_RATE_HZ / FEATURE_RATE_HZ)
+    fine_t = (np.arange(frames * sub) - (sub - 1) / 2) / FINE_RATE_HZ
+    closed = np.zeros(len(fine_t))
+    for p in phones:
+        if p.phoneme in BILABIALS:
+            lead = params.anticipation_s
+            closed[(fine_t >= p.start - lead) & (fine_t < p.end - lead)] = 1.0
+    return closed.reshape(frames, sub).mean(axis=1)
+
+
 def make_examples(
     corpus: list[Utterance], copies: int, seed: int, params: CoarticulationParams,
     strength: float = 1.0, cache: Path | None = None,
-) -> list[tuple[np.ndarray, np.ndarray]]:  # fmt: skip
-    """(features (T, D), target (T, 51)) per augmented copy of every utterance.
+) -> list[Example]:  # fmt: skip
+    """(features (T, D), target (T, 51), closure (T,)) per augmented copy of every utterance.
 
     With ``cache``, the examples are kept in (and read back from) that ``.npz``.
     """
     if cache is not None and cache.is_file():
         with np.load(cache) as data:
             n = len([k for k in data.files if k.startswith("f")])
-            return [(data[f"f{i}"], data[f"t{i}"]) for i in range(n)]
+            return [(data[f"f{i}"], data[f"t{i}"], data[f"c{i}"]) for i in range(n)]
     rng = np.random.default_rng(seed)
     frontend = MelFrontend(NUM_BANDS, LOG_FLOOR)
     out = []
@@ -73,23 +104,27 @@ def make_examples(
             frames = frame_count(len(samples))
             feats = articulation_features(frontend.features(Audio(samples, 16000)))
             target = articulate(phones, frames, params)
-            out.append((feats, target.astype(np.float32)))
+            closure = closure_target(phones, frames, params)
+            out.append((feats, target.astype(np.float32), closure.astype(np.float32)))
     if cache is not None:
-        arrays = {f"f{i}": f for i, (f, _) in enumerate(out)}
-        arrays.update({f"t{i}": t for i, (_, t) in enumerate(out)})
+        arrays = {f"f{i}": f for i, (f, _, _) in enumerate(out)}
+        arrays.update({f"t{i}": t for i, (_, t, _) in enumerate(out)})
+        arrays.update({f"c{i}": c for i, (_, _, c) in enumerate(out)})
         np.savez(cache, **arrays)  # type: ignore[arg-type]
     return out
 
 
-def build_torch(dim: int, hidden: int, layout: list[list[int]]):  # type: ignore[no-untyped-def]
-    """The torch twin of an ArticulationNet: pointwise in, temporal layers, pointwise out."""
+def build_torch(dim: int, hidden: int, layout: list[list[int]], outputs: int):  # type: ignore[no-untyped-def]
+    """The torch twin of an ArticulationNet: pointwise in, temporal layers, pointwise out.
+
+    Its forward gives the logits (the sigmoid's input)."""
     import torch
 
     class Net(torch.nn.Module):
         def __init__(self) -> None:
             super().__init__()
             self.offsets = [[0], *layout, [0]]
-            sizes = [dim] + [hidden] * (len(layout) + 1) + [len(BLENDSHAPE_NAMES)]
+            sizes = [dim] + [hidden] * (len(layout) + 1) + [outputs]
             self.weights = torch.nn.ParameterList()
             self.biases = torch.nn.ParameterList()
             for i, offs in enumerate(self.offsets):
@@ -106,7 +141,7 @@ def build_torch(dim: int, hidden: int, layout: list[list[int]]):  # type: ignore
         def future(self) -> int:
             return sum(max(0, o[-1]) for o in self.offsets)
 
-        def forward(self, x: torch.Tensor) -> torch.Tensor:  # (B, T_in, D) -> (B, T, 51)
+        def forward(self, x: torch.Tensor) -> torch.Tensor:  # (B, T_in, D) -> (B, T, outputs)
             last = len(self.offsets) - 1
             for i, offs in enumerate(self.offsets):
                 past, future = max(0, -offs[0]), max(0, offs[-1])
@@ -119,7 +154,7 @@ def build_torch(dim: int, hidden: int, layout: list[list[int]]):  # type: ignore
                     if self.weights[i].shape[1] == self.weights[i].shape[2]:
                         y = y + x[:, past : past + n]
                 x = y
-            return torch.sigmoid(x)
+            return x
 
     return Net()
 
@@ -153,10 +188,15 @@ def main() -> int:
     parser.add_argument("--batch", type=int, default=32)
     parser.add_argument("--crop", type=int, default=150, help="frames per training crop")
     parser.add_argument("--lr", type=float, default=2e-3)
-    parser.add_argument("--rest-openness", type=float, default=0.1)
+    parser.add_argument("--rest-openness", type=float, default=REST_OPENNESS,
+                        help="openness of silence in the targets (the shipped networks: "
+                             "the articulator's own, visemes.REST_OPENNESS)")  # fmt: skip
     parser.add_argument("--seed", type=int, default=0)
     parser.add_argument("--threads", type=int, default=2)
     parser.add_argument("--limit", type=int, default=None, help="utterances per corpus (tests)")
+    parser.add_argument("--closure-weight", type=float, default=0.05,
+                        help="weight of the lip-closure output's cross-entropy against the "
+                             "coefficients' squared error; 0: no closure output")  # fmt: skip
     parser.add_argument("--cache", type=Path, default=None,
                         help="folder that keeps the augmented examples between runs")  # fmt: skip
     args = parser.parse_args()
@@ -169,32 +209,45 @@ def main() -> int:
     start = time.perf_counter()
     corpus = [u for folder in args.train for u in load_corpus(folder, args.limit)]
 
-    def cache_file(tag: str) -> Path | None:
+    def cache_file(tag: str, folders: list[Path]) -> Path | None:
         if args.cache is None:
             return None
+        import zlib
+
         args.cache.mkdir(parents=True, exist_ok=True)
-        return (
-            args.cache
-            / f"{tag}_c{args.copies}_s{args.seed}_r{args.rest_openness}_n{args.limit}.npz"
+        key = zlib.crc32(" ".join(str(f.resolve()) for f in folders).encode())
+        return args.cache / (
+            f"{tag}_{key:08x}_c{args.copies}_s{args.seed}_r{args.rest_openness}_n{args.limit}"
+            "_closure.npz"
         )
 
-    examples = make_examples(corpus, args.copies, args.seed, params, cache=cache_file("train"))
-    frames = sum(len(f) for f, _ in examples)
+    examples = make_examples(
+        corpus, args.copies, args.seed, params, cache=cache_file("train", args.train)
+    )
+    frames = sum(len(f) for f, _, _ in examples)
+    closure_frames = sum(float(c.sum()) for _, _, c in examples)
     print(f"{len(corpus)} utterances x {args.copies} copies: {frames} frames "
-          f"({frames / 25 / 60:.1f} min) in {time.perf_counter() - start:.0f} s")  # fmt: skip
+          f"({frames / 25 / 60:.1f} min, {closure_frames / frames:.1%} lip closure) in "
+          f"{time.perf_counter() - start:.0f} s")  # fmt: skip
     heldout = []
     if args.heldout:
         held = load_corpus(args.heldout, args.limit)
-        heldout = make_examples(held, 2, args.seed + 1, params, cache=cache_file("heldout"))
-    stacked = np.concatenate([f for f, _ in examples])
+        heldout = make_examples(
+            held, 2, args.seed + 1, params, cache=cache_file("heldout", [args.heldout])
+        )
+    stacked = np.concatenate([f for f, _, _ in examples])
     mean, std = stacked.mean(axis=0), stacked.std(axis=0) + 1e-3
-    net = build_torch(stacked.shape[1], args.hidden, layout)
+    closure = args.closure_weight > 0
+    net = build_torch(stacked.shape[1], args.hidden, layout, len(BLENDSHAPE_NAMES) + closure)
     past, future = net.past, net.future
     weights = np.ones(len(BLENDSHAPE_NAMES), np.float32)
     for name, w in HEAVY.items():
         weights[BLENDSHAPE_NAMES.index(name)] = w
     channel_w = torch.from_numpy(weights)
-    data = [(padded((f - mean) / std, past, future).astype(np.float32), t) for f, t in examples]
+    data = [
+        (padded((f - mean) / std, past, future).astype(np.float32), np.column_stack([t, c]))
+        for f, t, c in examples
+    ]
     lengths = np.array([len(t) for _, t in data])
     chance = lengths / lengths.sum()
     optimiser = torch.optim.AdamW(net.parameters(), lr=args.lr, weight_decay=1e-4)
@@ -216,25 +269,40 @@ def main() -> int:
             ys.append(y)
         return torch.from_numpy(np.stack(xs)), torch.from_numpy(np.stack(ys))
 
-    def evaluate(sets: list[tuple[np.ndarray, np.ndarray]]) -> tuple[float, float]:
+    def evaluate(sets: list[Example]) -> tuple[float, float, float]:
+        """Held-out weighted squared error, median jawOpen r, closure cross-entropy."""
         net.eval()
-        errors, rs = [], []
+        errors, rs, entropies = [], [], []
         jaw = BLENDSHAPE_NAMES.index("jawOpen")
         with torch.no_grad():
-            for f, t in sets:
+            for f, t, c in sets:
                 x = torch.from_numpy(padded((f - mean) / std, past, future).astype(np.float32))
-                y = net(x[None])[0].numpy()
+                logits = net(x[None])[0]
+                y = torch.sigmoid(logits[:, : len(weights)]).numpy()
                 errors.append(float(np.mean((y - t) ** 2 * weights)))
                 if np.std(t[:, jaw]) > 0:
                     rs.append(float(np.corrcoef(y[:, jaw], t[:, jaw])[0, 1]))
+                if closure:
+                    entropies.append(float(torch.nn.functional.binary_cross_entropy_with_logits(
+                        logits[:, -1], torch.from_numpy(c)
+                    )))  # fmt: skip
         net.train()
-        return float(np.mean(errors)), float(np.median(rs))
+        return float(np.mean(errors)), float(np.median(rs)), float(np.mean(entropies or [0.0]))
 
+    coefficients = len(BLENDSHAPE_NAMES)
     for step in range(1, args.steps + 1):
         x, y = batch()
-        out = net(x)
-        mask = ~torch.isnan(y)
-        loss = (((out - torch.nan_to_num(y)) ** 2) * channel_w * mask).sum() / mask.sum()
+        logits = net(x)
+        target = torch.nan_to_num(y)
+        mask = ~torch.isnan(y[..., :coefficients])
+        out = torch.sigmoid(logits[..., :coefficients])
+        loss = (((out - target[..., :coefficients]) ** 2) * channel_w * mask).sum() / mask.sum()
+        if closure:
+            frame_mask = mask[..., 0].float()
+            entropy = torch.nn.functional.binary_cross_entropy_with_logits(
+                logits[..., -1], target[..., -1], reduction="none"
+            )
+            loss = loss + args.closure_weight * (entropy * frame_mask).sum() / frame_mask.sum()
         optimiser.zero_grad()
         loss.backward()
         optimiser.step()
@@ -247,14 +315,17 @@ def main() -> int:
         if step % 500 == 0 or step == args.steps:
             line = f"step {step}: train loss {loss.item():.5f}"
             if heldout:
-                err, r = evaluate(heldout)
+                err, r, entropy = evaluate(heldout)
                 line += f", held-out loss {err:.5f}, median jawOpen r {r:.3f}"
+                if closure:
+                    line += f", closure cross-entropy {entropy:.4f}"
             print(line, f"({time.perf_counter() - start:.0f} s)", flush=True)
     meta = {
         "trained_by": "scripts/train_speech_default.py", "corpora": [str(p) for p in args.train],
         "utterances": len(corpus), "copies": args.copies, "frames": int(frames),
         "hidden": args.hidden, "layout": layout, "steps": args.steps,
         "rest_openness": args.rest_openness, "seed": args.seed,
+        "closure_weight": args.closure_weight,
     }  # fmt: skip
     save_net(args.output, to_numpy(net, mean, std, meta))
     print(f"wrote {args.output} ({args.output.stat().st_size / 1024:.0f} KiB)")

@@ -10,6 +10,7 @@ import pytest
 from facekit.arkit import NUM_BLENDSHAPES
 from facekit.errors import SpeechError
 from facekit.speech.articulation_net import (
+    CLOSURE_OUTPUT,
     ArticulationNet,
     ConvLayer,
     default_net,
@@ -18,7 +19,9 @@ from facekit.speech.articulation_net import (
 )
 
 
-def _net(seed: int = 0, dim: int = 6, hidden: int = 5) -> ArticulationNet:
+def _net(
+    seed: int = 0, dim: int = 6, hidden: int = 5, outputs: int = NUM_BLENDSHAPES
+) -> ArticulationNet:
     rng = np.random.default_rng(seed)
 
     def layer(k: int, a: int, b: int, offsets: list[int]) -> ConvLayer:
@@ -29,7 +32,7 @@ def _net(seed: int = 0, dim: int = 6, hidden: int = 5) -> ArticulationNet:
 
     layers = (
         layer(1, dim, hidden, [0]), layer(3, hidden, hidden, [-2, -1, 1]),
-        layer(2, hidden, hidden, [-3, 2]), layer(1, hidden, NUM_BLENDSHAPES, [0]),
+        layer(2, hidden, hidden, [-3, 2]), layer(1, hidden, outputs, [0]),
     )  # fmt: skip
     return ArticulationNet(np.zeros(dim, np.float32), np.ones(dim, np.float32), layers, {"x": 1})
 
@@ -55,6 +58,30 @@ def test_save_load_roundtrip(tmp_path: Path) -> None:
     x = np.random.default_rng(2).normal(size=(12, 6))
     assert np.allclose(back.forward(x), net.forward(x), atol=1e-6)
     assert back.meta == {"x": 1}
+
+
+def test_closure_output_roundtrip_and_checks(tmp_path: Path) -> None:
+    net = _net(outputs=NUM_BLENDSHAPES + 1)
+    assert net.has_closure and net.output_names[-1] == CLOSURE_OUTPUT
+    assert not _net().has_closure and len(_net().output_names) == NUM_BLENDSHAPES
+    x = np.random.default_rng(3).normal(size=(9, 6))
+    assert net.forward(x).shape == (9, NUM_BLENDSHAPES + 1)
+    save_net(tmp_path / "c.npz", net)
+    back = load_net(tmp_path / "c.npz")
+    assert back.has_closure and np.allclose(back.forward(x), net.forward(x), atol=1e-6)
+    with np.load(tmp_path / "c.npz") as data:
+        arrays = {k: data[k] for k in data.files}
+    # Names for 52 outputs on a 51-output layer, and the other way round.
+    np.savez(tmp_path / "few.npz", **{**arrays, "w3": arrays["w3"][:, :, :NUM_BLENDSHAPES],
+                                      "b3": arrays["b3"][:NUM_BLENDSHAPES]})  # fmt: skip
+    with pytest.raises(SpeechError, match="names 52 outputs, its last layer gives 51"):
+        load_net(tmp_path / "few.npz")
+    np.savez(tmp_path / "other.npz", **{**arrays, "output_names": np.array(
+        [*arrays["output_names"][:-1], "lipsShut"])})  # fmt: skip
+    with pytest.raises(SpeechError, match="optionally followed by lipClosure"):
+        load_net(tmp_path / "other.npz")
+    with pytest.raises(SpeechError, match=r"51 outputs .* or 52"):
+        _net(outputs=50)
 
 
 def test_bad_files_are_refused(tmp_path: Path) -> None:
@@ -85,5 +112,5 @@ def test_layer_and_input_validation() -> None:
 
 def test_shipped_network_loads() -> None:
     net = default_net()
-    assert net.input_dim == 164 and net.future_frames <= 3
+    assert net.input_dim == 164 and net.future_frames <= 3 and net.has_closure
     assert net.meta["trained_by"] == "scripts/train_speech_default.py"

@@ -10,7 +10,7 @@ import pytest
 
 from facekit.arkit import BLENDSHAPE_NAMES
 from facekit.coefficients.smoothing import CausalSmoother, smooth_offline
-from facekit.errors import SpeechError
+from facekit.errors import InvalidChoiceError, SpeechError
 from facekit.speech.acoustic import LOG_FLOOR, NUM_BANDS
 from facekit.speech.audio import Audio, iter_audio_blocks, load_audio
 from facekit.speech.default_model import (
@@ -18,6 +18,10 @@ from facekit.speech.default_model import (
     NetFrames,
     PhoneArticulator,
     StreamingArticulator,
+    close_lips,
+    closure_posture,
+    closure_weight,
+    split_outputs,
 )
 from facekit.speech.evaluation import best_lag_correlation
 from facekit.speech.frontends.mel import MelFrontend
@@ -53,7 +57,7 @@ def test_silence_gives_a_still_rest_face() -> None:
 
 
 def test_every_syllable_opens_and_every_bilabial_closes() -> None:
-    out = smooth_offline(DefaultArticulator().coefficients([_hello()]), 25.0)
+    out = DefaultArticulator().animate([_hello()], "zero-phase")
     opening = _opening(out)
 
     def at(span: tuple[float, float]) -> float:
@@ -70,6 +74,11 @@ def test_every_syllable_opens_and_every_bilabial_closes() -> None:
         [press[round((a + b) * 12.5)] for a, b in HELLO_OPEN_VOWELS]
     )
     assert at((0.52, 0.70)) < np.mean(vowels)  # the pause after "hello" rests
+    # Through the 7 Hz smoothing, most closures shut the jaw and lips completely (the closure
+    # posture), and no open vowel is pulled shut.
+    assert sum(c < 0.01 for c in closures) >= 4, closures
+    weight = DefaultArticulator().articulation([_hello()]).closure
+    assert max(weight[round(a * 25) : round(b * 25) + 1].max() for a, b in HELLO_OPEN_VOWELS) < 0.5
 
 
 def test_chunking_and_block_sizes_do_not_change_the_result() -> None:
@@ -82,7 +91,8 @@ def test_chunking_and_block_sizes_do_not_change_the_result() -> None:
     log_mel = MelFrontend(NUM_BANDS, LOG_FLOOR).features(Audio(samples, 16000))
     frames = NetFrames(model.net)
     parts = [frames.push(log_mel[a:b]) for a, b in ((0, 1), (1, 3), (3, 50), (50, len(log_mel)))]
-    assert np.allclose(np.concatenate([*parts, frames.finish()]), whole, atol=1e-6)
+    joined = split_outputs(model.net, np.concatenate([*parts, frames.finish()]))
+    assert np.allclose(joined.values, whole, atol=1e-6)
 
 
 def test_long_recording_in_blocks_matches_whole(speech_dir: Path) -> None:
@@ -104,10 +114,34 @@ def test_stream_gives_the_offline_frames_causally_smoothed() -> None:
     for chunk in np.array_split(samples, np.arange(640, len(samples), 640)):
         frames += model.feed(chunk)
     frames += model.finish()
-    raw = DefaultArticulator().coefficients([samples])
-    expected = np.clip(CausalSmoother(51, 25.0).process(raw), 0, 1)
+    raw, closure = DefaultArticulator().articulation([samples])
+    expected = np.clip(close_lips(CausalSmoother(51, 25.0).process(raw), closure), 0, 1)
     assert np.allclose([t for t, _ in frames], np.arange(len(raw)) / 25)
     assert np.allclose(np.stack([c for _, c in frames]), expected, atol=1e-6)
+
+
+def test_close_lips_blends_the_bilabial_posture() -> None:
+    posture = closure_posture()
+    assert posture[JAW] == 0 and posture[PRESS].min() > 0  # jaw shut, lips pressed
+    values = np.random.default_rng(0).uniform(size=(3, 51))
+    out = close_lips(values, np.array([0.0, 0.5, 1.0]))
+    assert np.allclose(out[0], values[0]) and np.allclose(out[2], posture)
+    assert np.allclose(out[1], (values[1] + posture) / 2)
+    # Small probabilities (noise) leave the lips alone; confident ones close them fully.
+    assert np.allclose(closure_weight(np.array([0.0, 0.2, 0.4, 0.6, 0.9])), [0, 0, 0.5, 1, 1])
+
+
+def test_closures_survive_the_smoothing() -> None:
+    model = DefaultArticulator()
+    assert model.net.has_closure
+    raw, closure = model.articulation([_hello()])
+    assert np.allclose(model.animate([_hello()], "none"), np.clip(raw, 0, 1))
+    smoothed = model.animate([_hello()], "zero-phase")
+    # After the filter the closure posture is blended in again, by the same probability.
+    expected = np.clip(close_lips(smooth_offline(raw, 25.0), closure), 0, 1)
+    assert np.allclose(smoothed, expected)
+    with pytest.raises(InvalidChoiceError, match="smoothing"):
+        model.animate([_hello()], "gaussian")
 
 
 def test_stream_refuses_bad_chunks() -> None:

@@ -10,7 +10,10 @@ ship as ``facekit/data/speech_articulation.npz`` and run without torch:
   ``offsets{i}`` (K,): output frame t is ``sum_k x[t + offsets[k]] @ w[k] + b``; every layer
   but the last is followed by a ReLU, and a hidden layer whose input and output sizes match
   adds its input (residual);
-* a sigmoid on the last layer's (T, 51) output, in ARKit order (``output_names``).
+* a sigmoid on the last layer's output: the 51 coefficients in ARKit order (``output_names``),
+  optionally followed by :data:`CLOSURE_OUTPUT`, the probability that the lips are closed for a
+  bilabial (b, m, p) in that frame, which the default model uses to close them
+  (:func:`facekit.speech.default_model.close_lips`).
 
 The sequence is padded by repeating its first and last frames, so output frame t depends on
 input frames ``t - past .. t + future`` only (:attr:`ArticulationNet.past_frames`,
@@ -34,6 +37,9 @@ from ..errors import SpeechError
 
 #: The shipped weights, in facekit's package data.
 DEFAULT_WEIGHTS = "speech_articulation.npz"
+
+#: Name of the optional output after the 51 coefficients: P(lips closed for a bilabial).
+CLOSURE_OUTPUT = "lipClosure"
 
 
 @dataclass(frozen=True)
@@ -102,10 +108,22 @@ class ArticulationNet:
                     f"layer {i} takes {layer.weight.shape[1]} inputs, the one before gives "
                     f"{sizes[i]}"
                 )
-        if sizes[-1] != NUM_BLENDSHAPES:
+        if sizes[-1] not in (NUM_BLENDSHAPES, NUM_BLENDSHAPES + 1):
             raise SpeechError(
-                f"the last layer must give {NUM_BLENDSHAPES} outputs, not {sizes[-1]}"
+                f"the last layer must give {NUM_BLENDSHAPES} outputs (the coefficients) or "
+                f"{NUM_BLENDSHAPES + 1} (and {CLOSURE_OUTPUT}), not {sizes[-1]}"
             )
+
+    @property
+    def output_names(self) -> tuple[str, ...]:
+        """The outputs in order: the ARKit coefficients, then :data:`CLOSURE_OUTPUT` if given."""
+        extra = (CLOSURE_OUTPUT,) if self.has_closure else ()
+        return (*BLENDSHAPE_NAMES, *extra)
+
+    @property
+    def has_closure(self) -> bool:
+        """Whether the network gives the lip-closure probability after the coefficients."""
+        return int(self.layers[-1].weight.shape[2]) == NUM_BLENDSHAPES + 1
 
     @property
     def input_dim(self) -> int:
@@ -123,7 +141,8 @@ class ArticulationNet:
         return sum(layer.future for layer in self.layers)
 
     def forward(self, features: NDArray[np.floating], pad: bool = True) -> NDArray[np.float64]:
-        """(T, 51) coefficients in (0, 1) for (T, D) features.
+        """(T, outputs) in (0, 1) for (T, D) features: the 51 coefficients, then the closure
+        probability if the network has it (:attr:`output_names`).
 
         Args:
             features: (T, D) frames.
@@ -142,7 +161,7 @@ class ArticulationNet:
         for i, layer in enumerate(self.layers):
             n = len(x) - layer.past - layer.future
             if n <= 0:
-                return np.zeros((0, NUM_BLENDSHAPES))
+                return np.zeros((0, len(self.output_names)))
             y = np.broadcast_to(layer.bias, (n, len(layer.bias))).copy()
             for k, offset in enumerate(layer.offsets):
                 start = layer.past + int(offset)
@@ -161,7 +180,7 @@ def save_net(path: str | Path, net: ArticulationNet) -> None:
 
     arrays: dict[str, NDArray[np.generic]] = {
         "input_mean": net.input_mean, "input_std": net.input_std,
-        "output_names": np.array(BLENDSHAPE_NAMES),
+        "output_names": np.array(net.output_names),
         "meta": np.array(json.dumps(net.meta)),
     }  # fmt: skip
     for i, layer in enumerate(net.layers):
@@ -187,8 +206,11 @@ def load_net(path: str | Path) -> ArticulationNet:
         raise SpeechError(f"{path} is not an articulation network file ({error})") from error
     try:
         names = [str(n) for n in arrays["output_names"]]
-        if names != list(BLENDSHAPE_NAMES):
-            raise SpeechError(f"{path}: outputs are not the 51 ARKit blendshapes in order")
+        if names not in (list(BLENDSHAPE_NAMES), [*BLENDSHAPE_NAMES, CLOSURE_OUTPUT]):
+            raise SpeechError(
+                f"{path}: outputs are not the 51 ARKit blendshapes in order (optionally followed "
+                f"by {CLOSURE_OUTPUT})"
+            )
         count = sum(1 for key in arrays if key.startswith("w") and key[1:].isdigit())
         layers = tuple(
             ConvLayer(
@@ -199,12 +221,16 @@ def load_net(path: str | Path) -> ArticulationNet:
             for i in range(count)
         )
         meta = json.loads(str(arrays["meta"])) if "meta" in arrays else {}
-        return ArticulationNet(
+        net = ArticulationNet(
             arrays["input_mean"].astype(np.float32), arrays["input_std"].astype(np.float32),
             layers, meta if isinstance(meta, dict) else {},
         )  # fmt: skip
     except KeyError as error:
         raise SpeechError(f"{path} lacks the array {error}") from error
+    if list(net.output_names) != names:
+        raise SpeechError(f"{path}: names {len(names)} outputs, its last layer gives "
+                          f"{len(net.output_names)}")  # fmt: skip
+    return net
 
 
 @cache

@@ -4,7 +4,9 @@ Speech goes through the mel front-end (:mod:`.frontends.mel`, 40 bands, four 10 
 per 25 Hz frame), the causal live normalisation of :mod:`.acoustic` (the voice's and the room's
 colour and level cancel), and a small temporal convolution network
 (:mod:`.articulation_net`, numpy, ``facekit/data/speech_articulation.npz``) that gives the 51
-coefficients directly. The network was trained (``scripts/train_speech_default.py``) on speech
+coefficients directly, and the probability that the lips are closed for a bilabial (b, m, p),
+which blends in the articulator's closure posture before and again after the 7 Hz smoothing
+(:func:`close_lips`), so that closures of 40-120 ms are not washed out. The network was trained (``scripts/train_speech_default.py``) on speech
 the project synthesises itself: eSpeak NG voices in 25 languages and Festival's recorded-diphone
 and HTS voices, with exact phone timings, augmented with speed, level, tilt, rooms, telephone
 band, noise and babble. Its targets are what the embedded viseme articulator
@@ -20,6 +22,7 @@ from __future__ import annotations
 
 from collections.abc import Iterable, Iterator
 from dataclasses import dataclass, field
+from typing import NamedTuple
 
 import numpy as np
 from numpy.typing import NDArray
@@ -33,12 +36,63 @@ from .coarticulation import CoarticulationParams, articulate
 from .frontends.base import FEATURE_RATE_HZ, features_chunked, frame_count
 from .frontends.mel import HOP_SAMPLES, SUBFRAMES, WINDOW_SAMPLES, MelFrontend
 from .frontends.phonemes import PhonemeFrontend, PhonemeSegment, segments_chunked
+from .visemes import phone_target
 
 #: Name of the embedded model on the command line (``--model default``).
 DEFAULT_MODEL_NAME = "default"
 
 #: Audio past a frame's time that its mel features need: the last sub-frame's window [s].
 MEL_DELAY_S = ((SUBFRAMES - 1) * HOP_SAMPLES // 2 + WINDOW_SAMPLES // 2) / SPEECH_RATE_HZ
+
+
+class Articulation(NamedTuple):
+    """The default model's raw (unsmoothed) 25 Hz frames.
+
+    Attributes:
+        values: (T, 51) coefficients in [0, 1], the closure posture blended in
+            (:func:`close_lips`).
+        closure: (T,) weight of the closure posture in [0, 1] (:func:`closure_weight` of the
+            network's probability that the lips are closed for a bilabial); zeros for a network
+            without the closure output.
+    """
+
+    values: NDArray[np.float64]
+    closure: NDArray[np.float64]
+
+
+#: Closure probability below which the lips are left alone, and from which they close fully:
+#: the network's probability is mapped linearly between the two (clipped), so that the small
+#: probabilities it gives in noise do not pull every frame a little shut. Chosen on held-out
+#: synthetic speech (``benchmarks/bench_speech_default.py``), never on the reference clips.
+CLOSURE_FLOOR, CLOSURE_FULL = 0.2, 0.6
+
+
+def closure_weight(probability: NDArray[np.floating]) -> NDArray[np.float64]:
+    """(T,) blend weight of the closure posture for (T,) closure probabilities."""
+    p = np.asarray(probability, np.float64)
+    return np.clip((p - CLOSURE_FLOOR) / (CLOSURE_FULL - CLOSURE_FLOOR), 0.0, 1.0)
+
+
+def closure_posture() -> NDArray[np.float64]:
+    """(51,) the articulator's bilabial target (jaw shut, lips pressed: :mod:`.visemes`)."""
+    return phone_target("M")
+
+
+def close_lips(values: NDArray[np.floating], closure: NDArray[np.floating]) -> NDArray[np.float64]:
+    """(T, 51) frames moved towards :func:`closure_posture` by the closure weight.
+
+    Args:
+        values: (T, 51) coefficients.
+        closure: (T,) weight in [0, 1] (:attr:`Articulation.closure`).
+    """
+    p = np.asarray(closure, np.float64)[:, None]
+    return np.asarray(values, np.float64) * (1.0 - p) + p * closure_posture()
+
+
+def split_outputs(net: ArticulationNet, out: NDArray[np.float64]) -> Articulation:
+    """The network's (T, outputs) frames as an :class:`Articulation`."""
+    closure = closure_weight(out[:, NUM_BLENDSHAPES]) if net.has_closure else np.zeros(len(out))
+    return Articulation(close_lips(out[:, :NUM_BLENDSHAPES], closure), closure)
 
 
 def default_workers() -> int:
@@ -69,9 +123,9 @@ class NetFrames:
         self._emitted = 0
 
     def push(self, log_mel: NDArray[np.floating]) -> NDArray[np.float64]:
-        """(n, 51) frames made ready by (m, 160) more log-mel frames."""
+        """(n, outputs) network frames made ready by (m, 160) more log-mel frames."""
         if len(log_mel) == 0:
-            return np.zeros((0, NUM_BLENDSHAPES))
+            return np.zeros((0, len(self.net.output_names)))
         feats = self._normalise(log_mel)
         if len(self._buffer) == 0:  # the first frames: repeat the first as the past
             feats = np.concatenate([np.repeat(feats[:1], self.net.past_frames, 0), feats])
@@ -81,7 +135,7 @@ class NetFrames:
     def finish(self) -> NDArray[np.float64]:
         """The frames left, the last input frame repeated as the future."""
         if len(self._buffer) == 0:
-            return np.zeros((0, NUM_BLENDSHAPES))
+            return np.zeros((0, len(self.net.output_names)))
         stop = self._buffer_start + len(self._buffer)
         self._buffer = np.concatenate(
             [self._buffer, np.repeat(self._buffer[-1:], self.net.future_frames, 0)]
@@ -90,7 +144,7 @@ class NetFrames:
 
     def _run(self, stop: int) -> NDArray[np.float64]:
         if stop <= self._emitted:
-            return np.zeros((0, NUM_BLENDSHAPES))
+            return np.zeros((0, len(self.net.output_names)))
         lo = self._emitted - self.net.past_frames - self._buffer_start
         hi = stop + self.net.future_frames - self._buffer_start
         out = self.net.forward(self._buffer[lo:hi], pad=False)
@@ -125,7 +179,8 @@ class DefaultArticulator:
         return self.net.future_frames / FEATURE_RATE_HZ + MEL_DELAY_S
 
     def raw_frames(self, blocks: Iterable[NDArray[np.float32]]) -> Iterator[NDArray[np.float64]]:
-        """(n, 51) raw coefficient blocks of a recording given as 16 kHz blocks."""
+        """(n, outputs) network frames (:attr:`ArticulationNet.output_names`) of a recording
+        given as 16 kHz blocks."""
         frames = NetFrames(self.net)
         for chunk in features_chunked(MelFrontend(NUM_BANDS, LOG_FLOOR), blocks):
             out = frames.push(chunk)
@@ -135,10 +190,32 @@ class DefaultArticulator:
         if len(out):
             yield out
 
+    def articulation(self, blocks: Iterable[NDArray[np.float32]]) -> Articulation:
+        """The raw frames and closure probabilities of a recording given as 16 kHz blocks."""
+        parts = list(self.raw_frames(blocks))
+        out = np.concatenate(parts) if parts else np.zeros((0, len(self.net.output_names)))
+        return split_outputs(self.net, out)
+
     def coefficients(self, blocks: Iterable[NDArray[np.float32]]) -> NDArray[np.float64]:
         """(T, 51) raw coefficients for a whole recording given as 16 kHz blocks."""
-        parts = list(self.raw_frames(blocks))
-        return np.concatenate(parts) if parts else np.zeros((0, NUM_BLENDSHAPES))
+        return self.articulation(blocks).values
+
+    def animate(self, blocks: Iterable[NDArray[np.float32]], smoothing: str) -> NDArray[np.float64]:
+        """(T, 51) coefficients in [0, 1]: the raw frames smoothed, then the lips closed again.
+
+        Args:
+            blocks: 16 kHz mono blocks.
+            smoothing: one of :data:`facekit.speech.openroboexp.SMOOTHING`; after any smoothing
+                the closure posture is blended in once more (:func:`close_lips`), so that the
+                filter does not open a closure of two or three frames.
+        """
+        from .openroboexp import smooth
+
+        raw = self.articulation(blocks)
+        smoothed = smooth(raw.values, smoothing, FEATURE_RATE_HZ)
+        if smoothing == "none":
+            return np.clip(smoothed, 0.0, 1.0)
+        return np.clip(close_lips(smoothed, raw.closure), 0.0, 1.0)
 
 
 @dataclass
@@ -203,7 +280,8 @@ class PhoneArticulator:
 
 @dataclass
 class StreamingArticulator:
-    """The default model, incremental: the same frames as offline, then the causal 7 Hz filter.
+    """The default model, incremental: the same frames as offline, then the causal 7 Hz filter
+    and the closures (:func:`close_lips`).
 
     A frame is emitted once the audio up to its time plus :attr:`lookahead_s` has arrived (the
     network's future frames and the mel window); the raw frames equal the offline ones
@@ -255,10 +333,11 @@ class StreamingArticulator:
         self._read = stop
         return feats
 
-    def _emit(self, raw: NDArray[np.float64]) -> list[tuple[float, NDArray[np.float64]]]:
-        if len(raw) == 0:
+    def _emit(self, out: NDArray[np.float64]) -> list[tuple[float, NDArray[np.float64]]]:
+        if len(out) == 0:
             return []
-        smoothed = np.clip(self._smoother.process(raw), 0.0, 1.0)
+        raw = split_outputs(self.net, out)
+        smoothed = np.clip(close_lips(self._smoother.process(raw.values), raw.closure), 0.0, 1.0)
         first = self._next_frame
-        self._next_frame += len(raw)
-        return [((first + i) / FEATURE_RATE_HZ, smoothed[i]) for i in range(len(raw))]
+        self._next_frame += len(out)
+        return [((first + i) / FEATURE_RATE_HZ, smoothed[i]) for i in range(len(out))]

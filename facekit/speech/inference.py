@@ -99,6 +99,13 @@ class NetworkAnimator:
         parts = list(self.raw_frames(features_chunked(self.frontend, blocks)))
         return np.concatenate(parts) if parts else np.zeros((0, NUM_BLENDSHAPES))
 
+    def animate(self, blocks: Iterable[NDArray[np.float32]], smoothing: str) -> NDArray[np.float64]:
+        """(T, 51) coefficients in [0, 1]: :meth:`coefficients` smoothed (see :func:`animate_file`)."""
+        from .openroboexp import smooth
+
+        raw = self.coefficients(blocks)
+        return np.clip(smooth(raw, smoothing, FEATURE_RATE_HZ), 0.0, 1.0)
+
 
 def load_animator(
     model: str = "default",
@@ -175,12 +182,10 @@ def animate_file(
         smoothing: ``"zero-phase"`` (5th-order 7 Hz Butterworth forwards and backwards),
             ``"release"`` (the OpenRoboExp release's causal 6.5 Hz ``lfilter``) or ``"none"``;
             None: the animator's own (``release`` for the release, else ``zero-phase``).
-            The smoothed values are clipped to [0, 1].
+            The smoothed values are clipped to [0, 1]. The default model closes the lips
+            for bilabials again after the smoothing (:meth:`DefaultArticulator.animate`).
     """
-    from .openroboexp import smooth
-
     engine = animator if animator is not None else load_animator(model, style)
     method = str(smoothing or getattr(engine, "smoothing", "zero-phase"))
-    raw = engine.coefficients(iter_audio_blocks(path))
-    smoothed = np.clip(smooth(raw, method, FEATURE_RATE_HZ), 0.0, 1.0)
-    return CoefficientSequence.from_rate(smoothed, FEATURE_RATE_HZ)
+    values = engine.animate(iter_audio_blocks(path), method)
+    return CoefficientSequence.from_rate(values, FEATURE_RATE_HZ)
