@@ -13,20 +13,41 @@ zero lag and at the best lag, jawOpen r, and the median / 95th percentile openin
 from __future__ import annotations
 
 from collections.abc import Sequence
-from typing import NamedTuple
+from typing import NamedTuple, Protocol
 
 import numpy as np
 from numpy.typing import NDArray
 
 from ..arkit import BLENDSHAPE_NAMES, NUM_BLENDSHAPES
 from ..errors import SpeechError
-from ..rig.face_rig import FaceRig
 from .frontends.base import FEATURE_RATE_HZ
 from .frontends.phonemes import PhonemeSegment
 
 #: Upper- and lower-lip centre vertices of the FLAME topology (ABase.obj of flame-arkit).
 FLAME_UPPER_LIP = 3546
 FLAME_LOWER_LIP = 3504
+
+
+class BlendshapeRig(Protocol):
+    """What the measures read of a face rig (:class:`facekit.rig.FaceRig` is one).
+
+    The speech layer scores animations through any linear blendshape rig without depending
+    on the rig package (the robot side never reads rigs; see the layering contracts).
+    """
+
+    @property
+    def neutral(self) -> NDArray[np.float64]:
+        """(U, 3) metres, the neutral vertex positions."""
+        ...
+
+    @property
+    def num_vertices(self) -> int:
+        """U."""
+        ...
+
+    def full_displacements(self) -> NDArray[np.float64]:
+        """(51, U, 3) metres, every driven blendshape's displacement in ARKit order."""
+        ...
 
 
 class LagCorrelation(NamedTuple):
@@ -45,7 +66,7 @@ class LagCorrelation(NamedTuple):
 
 def mouth_opening(
     values: NDArray[np.floating],
-    rig: FaceRig,
+    rig: BlendshapeRig,
     upper: int = FLAME_UPPER_LIP,
     lower: int = FLAME_LOWER_LIP,
 ) -> NDArray[np.float64]:
@@ -135,7 +156,7 @@ class LipSyncScore(NamedTuple):
 def compare_lip_sync(
     values: NDArray[np.floating],
     reference: NDArray[np.floating],
-    rig: FaceRig,
+    rig: BlendshapeRig,
     rate_hz: float = FEATURE_RATE_HZ,
     max_lag_s: float = 0.2,
     upper: int = FLAME_UPPER_LIP,
@@ -220,7 +241,7 @@ class ClosureCheck(NamedTuple):
 def check_closures(
     values: NDArray[np.floating],
     segments: Sequence[PhonemeSegment],
-    rig: FaceRig,
+    rig: BlendshapeRig,
     rate_hz: float = FEATURE_RATE_HZ,
     lead_s: float = 0.04,
     slack_s: float = 0.02,
