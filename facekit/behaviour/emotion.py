@@ -431,7 +431,7 @@ class ExpressionBlend:
     def apply(
         self,
         values: list[float],
-        out: FloatArray,
+        out: FloatArray | None,
         speech_weight: float,
         config: EmotionConfig,
         widest_opening: float,
@@ -442,7 +442,7 @@ class ExpressionBlend:
 
         Args:
             values: the frame as a list (speech and the other gestures).
-            out: the same frame as an array.
+            out: the same frame as an array, or None (only ``values`` is updated).
             speech_weight: 1 while speech owns the mouth, 0 in silence (ramps between).
             config: the lip-closure thresholds.
             widest_opening: the speech's recent widest :func:`lip_opening`.
@@ -456,7 +456,8 @@ class ExpressionBlend:
             if added > 0.0:
                 value = 1.0 - (1.0 - value) * (1.0 - added)
             values[column] = value
-            out[column] = value
+            if out is not None:
+                out[column] = value
 
 
 def blend_emotion(

@@ -62,11 +62,15 @@ class EyeLook:
 
     def angles(self, values: list[float]) -> list[list[float]]:
         """Eye-in-head angles, per eye ``[yaw, pitch]`` [deg], that 51 coefficients show."""
-        looks = [
-            min(max(values[c], 0.0), 1.0) * d for c, d in zip(self._columns, self._deg, strict=True)
-        ]
+        c, d = self._columns, self._deg  # per eye: toward +x, toward -x, up, down
         return [
-            [looks[4 * e] - looks[4 * e + 1], looks[4 * e + 3] - looks[4 * e + 2]] for e in (0, 1)
+            [
+                min(max(values[c[i]], 0.0), 1.0) * d[i]
+                - min(max(values[c[i + 1]], 0.0), 1.0) * d[i + 1],
+                min(max(values[c[i + 3]], 0.0), 1.0) * d[i + 3]
+                - min(max(values[c[i + 2]], 0.0), 1.0) * d[i + 2],
+            ]
+            for i in (0, 4)
         ]
 
     def write(self, values: list[float], out: FloatArray | None, angles: list[list[float]]) -> None:

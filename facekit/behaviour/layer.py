@@ -383,12 +383,11 @@ class Behaviour:
             1.0 if over <= 0 else max(0.0, 1.0 - over / max(emotion_config.speech_release_s, 1e-3))
         )
 
-        # the frame is read from ``vals`` (the input), built in ``work`` (floats) and written
-        # channel by channel into ``out`` (the one array this frame makes)
+        # the frame is read from ``vals`` (the input) and built in ``work`` (floats), which
+        # becomes the one array this frame makes (``out``) at the end
         opening = lip_opening(vals)
         self._widest.push(opening)
         work = vals.copy()
-        out = values.copy()
         yaw = pitch = roll = 0.0  # the layer's own head motion [deg]
         if config.head.enabled:
             yaw, pitch, roll = self._head.step(t, prosody, gain)
@@ -408,7 +407,7 @@ class Behaviour:
             if self.robot.has_eyes:
                 shown = self._look.angles(vals)
                 eye_angles = [[shown[e][0] + eyes[e][0], shown[e][1] + eyes[e][1]] for e in (0, 1)]
-                self._look.write(work, out, eye_angles)
+                self._look.write(work, None, eye_angles)
         if config.blinks.enabled:
             shift = self._gaze.shift_deg if config.gaze.enabled else 0.0
             closure = self._blinks.step(t, prosody, gain, shift)
@@ -417,23 +416,23 @@ class Behaviour:
                 b, q = _BLINK[eye], _SQUINT[eye]
                 lid = max(min(max(vals[b], 0.0), 1.0), closure[eye])
                 narrowed = max(min(max(vals[q], 0.0), 1.0), squint * closure[eye])
-                work[b] = out[b] = lid
-                work[q] = out[q] = narrowed
+                work[b] = lid
+                work[q] = narrowed
         if config.brows.enabled:
             raised, narrowed = self._brows.step(t, prosody, gain)
             if raised > 0.0:
                 for column, share in zip(_BROWS, _BROW_SHARE, strict=True):
                     base = min(max(work[column], 0.0), 1.0)
-                    work[column] = out[column] = 1.0 - (1.0 - base) * (1.0 - share * raised)
+                    work[column] = 1.0 - (1.0 - base) * (1.0 - share * raised)
             if narrowed > 0.0:
                 for column in _SQUINT:
-                    work[column] = out[column] = max(min(max(work[column], 0.0), 1.0), narrowed)
+                    work[column] = max(min(max(work[column], 0.0), 1.0), narrowed)
         if nostril > 0.0:
             for column in _NOSE:
                 base = min(max(work[column], 0.0), 1.0)
-                work[column] = out[column] = 1.0 - (1.0 - base) * (1.0 - nostril)
+                work[column] = 1.0 - (1.0 - base) * (1.0 - nostril)
         if config.emotion.enabled and blend.columns:
-            blend.apply(work, out, self._speech, emotion_config, self._widest.high, opening)
+            blend.apply(work, None, self._speech, emotion_config, self._widest.high, opening)
         head = head_in
         moving = config.head.enabled or config.idle.enabled or config.gaze.enabled or sad > 0
         if moving and self._has_neck:
@@ -449,6 +448,7 @@ class Behaviour:
                 self._added[axis] = added
                 low, high = bounds[axis]
                 head[axis] = min(max(head_in[axis] + added, low), high)
+        out = np.array(work)  # the frame's one array
         if self._lacking:
             out[self._lacking] = values[self._lacking]  # shapes the robot does not have
         eye_out = eyes_in
