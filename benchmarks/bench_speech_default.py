@@ -16,8 +16,8 @@
    recall, and the median narrowest gap; open vowels (openness >= 0.7 in ``visemes.py``): the
    median widest opening above the neutral gap. Printed for the default (as ``facekit animate``
    runs it), for the articulator on the exact phones through the 7 Hz smoothing (the reference
-   of the r columns) and for the same with the exact closures (``train_speech_default.
-   closure_target``) blended in before and after the smoothing, as the default does
+   of the r columns) and for the same with the exact closures (``coarticulation.
+   closure_fraction``) blended in before and after the smoothing, as the default does
    (``default_model.close_lips``): the ceilings.
 3. Speed of ``python -m facekit.cli animate`` as a user runs it (start-up included): a 5-minute
    file (x real time), a 10-second clip (wall), and start-up (a 0.2 s clip).
@@ -56,7 +56,11 @@ from facekit.coefficients.smoothing import smooth_offline  # noqa: E402
 from facekit.rig.loading import load_rig  # noqa: E402
 from facekit.speech.articulation_net import load_net  # noqa: E402
 from facekit.speech.audio import load_audio  # noqa: E402
-from facekit.speech.coarticulation import CoarticulationParams, articulate  # noqa: E402
+from facekit.speech.coarticulation import (  # noqa: E402
+    CoarticulationParams,
+    articulate,
+    closure_fraction,
+)
 from facekit.speech.default_model import (  # noqa: E402
     DefaultArticulator,
     PhoneArticulator,
@@ -167,7 +171,6 @@ def tts_corpus(folders: list[Path] | None, minutes: float, work: Path) -> list[P
 
 def held_out(folder: Path, rig: object, model: DefaultArticulator) -> list[tuple[str, float]]:
     from speech_augment import augment, load_corpus
-    from train_speech_default import closure_target
 
     corpus = load_corpus(folder)
     rest = float(model.net.meta.get("rest_openness", CoarticulationParams().rest_openness))  # type: ignore[arg-type]
@@ -190,7 +193,7 @@ def held_out(folder: Path, rig: object, model: DefaultArticulator) -> list[tuple
             frames = frame_count(len(samples))
             raw_reference = articulate(phones, frames, params)
             reference = mouth_opening(smoothed(raw_reference), rig)  # type: ignore[arg-type]
-            closure = closure_target(phones, frames, params)
+            closure = closure_fraction(phones, frames, params)
             closed = np.clip(
                 close_lips(smooth_offline(close_lips(raw_reference, closure), 25.0), closure), 0, 1
             )

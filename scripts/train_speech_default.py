@@ -7,7 +7,7 @@ front-end, exactly what the default model computes at run time; the target is wh
 embedded articulator (:func:`facekit.speech.coarticulation.articulate`) makes of the exact
 phones, so the network learns to hear the articulation the phones would drive, in any voice.
 A 52nd output, trained with cross-entropy, gives the probability that the lips are closed for a
-bilabial (:func:`closure_target`); at run time it closes the lips through the smoothing
+bilabial (:func:`facekit.speech.coarticulation.closure_fraction`); at run time it closes the lips through the smoothing
 (:func:`facekit.speech.default_model.close_lips`). The weights are written as the ``.npz`` of
 :mod:`facekit.speech.articulation_net`.
 
@@ -38,10 +38,9 @@ from facekit.arkit import BLENDSHAPE_NAMES
 from facekit.speech.acoustic import LOG_FLOOR, NUM_BANDS, articulation_features
 from facekit.speech.articulation_net import ArticulationNet, ConvLayer, save_net
 from facekit.speech.audio import Audio
-from facekit.speech.coarticulation import FINE_RATE_HZ, CoarticulationParams, articulate
-from facekit.speech.frontends.base import FEATURE_RATE_HZ, frame_count
+from facekit.speech.coarticulation import CoarticulationParams, articulate, closure_fraction
+from facekit.speech.frontends.base import frame_count
 from facekit.speech.frontends.mel import MelFrontend
-from facekit.speech.frontends.phonemes import PhonemeSegment
 from facekit.speech.visemes import REST_OPENNESS
 
 #: Channels the loss weighs more: the opening and the lip closures the eye reads first.
@@ -57,28 +56,7 @@ def target_params(rest_openness: float) -> CoarticulationParams:
     return dataclasses.replace(CoarticulationParams(), rest_openness=rest_openness)
 
 
-#: Phones whose lips close.
-BILABIALS = ("B", "M", "P")
-
 Example = tuple[np.ndarray, np.ndarray, np.ndarray]
-
-
-def closure_target(
-    phones: list[PhonemeSegment], frames: int, params: CoarticulationParams
-) -> np.ndarray:
-    """(T,) fraction of each 25 Hz frame during which the lips are closed for a bilabial.
-
-    A bilabial's closure spans the phone, moved earlier by the articulator's lip lead
-    (``params.anticipation_s``), on the articulator's 10 ms grid (the frame's four sub-steps).
-    """
-    sub = int(FINE_RATE_HZ / FEATURE_RATE_HZ)
-    fine_t = (np.arange(frames * sub) - (sub - 1) / 2) / FINE_RATE_HZ
-    closed = np.zeros(len(fine_t))
-    for p in phones:
-        if p.phoneme in BILABIALS:
-            lead = params.anticipation_s
-            closed[(fine_t >= p.start - lead) & (fine_t < p.end - lead)] = 1.0
-    return closed.reshape(frames, sub).mean(axis=1)
 
 
 def make_examples(
@@ -104,7 +82,7 @@ def make_examples(
             frames = frame_count(len(samples))
             feats = articulation_features(frontend.features(Audio(samples, 16000)))
             target = articulate(phones, frames, params)
-            closure = closure_target(phones, frames, params)
+            closure = closure_fraction(phones, frames, params)
             out.append((feats, target.astype(np.float32), closure.astype(np.float32)))
     if cache is not None:
         arrays = {f"f{i}": f for i, (f, _, _) in enumerate(out)}
@@ -215,7 +193,12 @@ def main() -> int:
         import zlib
 
         args.cache.mkdir(parents=True, exist_ok=True)
-        key = zlib.crc32(" ".join(str(f.resolve()) for f in folders).encode())
+        import facekit.speech.coarticulation as coarticulation
+        import facekit.speech.visemes as visemes
+
+        # The targets depend on the articulator: its source is part of the key.
+        sources = [Path(m.__file__).read_text() for m in (coarticulation, visemes)]  # type: ignore[arg-type]
+        key = zlib.crc32(" ".join([*(str(f.resolve()) for f in folders), *sources]).encode())
         return args.cache / (
             f"{tag}_{key:08x}_c{args.copies}_s{args.seed}_r{args.rest_openness}_n{args.limit}"
             "_closure.npz"
