@@ -448,8 +448,8 @@ def latency(spec, audio: np.ndarray, seconds: float, args) -> None:  # type: ign
     A frame's latency: the wall time it leaves (after the behaviour layer, when on) minus
     the wall time its audio sample arrived.
     """
-    from facekit.speech.default_model import StreamingArticulator
     from facekit.speech.stream import iter_stream, paced_blocks
+    from facekit.speech.stream.articulator import StreamingArticulator
 
     samples = np.tile(audio, int(seconds * 16000) // len(audio) + 1)[: int(seconds * 16000)]
     print(

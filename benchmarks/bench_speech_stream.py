@@ -88,7 +88,7 @@ def main() -> int:
     samples = np.tile(samples, need // len(samples) + 1)[:need]
     print("40 ms input chunks, paced in real time")
     if not args.no_default:
-        from facekit.speech.default_model import StreamingArticulator
+        from facekit.speech.stream.articulator import StreamingArticulator
 
         measure("default model", StreamingArticulator(), samples, args.budget_ms)
         measure("previous default (phones)", StreamingDefault(args.lookahead_ms / 1000), samples,

@@ -17,7 +17,6 @@ from facekit.speech.default_model import (
     DefaultArticulator,
     NetFrames,
     PhoneArticulator,
-    StreamingArticulator,
     close_lips,
     closure_posture,
     closure_weight,
@@ -25,6 +24,7 @@ from facekit.speech.default_model import (
 )
 from facekit.speech.evaluation import best_lag_correlation
 from facekit.speech.frontends.mel import MelFrontend
+from facekit.speech.stream.articulator import StreamingArticulator
 
 JAW = BLENDSHAPE_NAMES.index("jawOpen")
 OPENING = [

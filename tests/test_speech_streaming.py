@@ -219,8 +219,8 @@ def test_streaming_errors(tmp_path: Path) -> None:
 
 
 def test_default_model_streams_the_listening_network() -> None:
-    from facekit.speech.default_model import StreamingArticulator
     from facekit.speech.stream import load_streaming_animator
+    from facekit.speech.stream.articulator import StreamingArticulator
 
     animator = load_streaming_animator("default")
     assert isinstance(animator, StreamingArticulator)

@@ -9,7 +9,7 @@ from ...tolerances import TIME_SLACK_S
 from .network_animator import StreamingNetwork
 
 if TYPE_CHECKING:
-    from ..default_model import StreamingArticulator
+    from .articulator import StreamingArticulator
 
 
 def load_streaming_animator(
@@ -39,7 +39,7 @@ def load_streaming_animator(
             raise SpeechError(
                 "the default model has one speaking style (0); --style applies to checkpoints"
             )
-        from ..default_model import StreamingArticulator
+        from .articulator import StreamingArticulator
 
         default = StreamingArticulator()
         if lookahead_s is not None and lookahead_s + TIME_SLACK_S < default.lookahead_s:
