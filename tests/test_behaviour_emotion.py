@@ -179,7 +179,7 @@ def test_blend_is_the_channel_rule_on_every_channel(
     """The per-frame blend (floats, touched channels only) is the array rule: a soft maximum
     weighted by each channel's role (free, lip opener gated by the speech lips, speech-owned
     released in silence); untouched channels pass through."""
-    from facekit.behaviour.emotion import LIP_OPENERS
+    from facekit.behaviour.emotion import LIP_OPENERS, MOUTH_BIAS
 
     rng = np.random.default_rng(seed)
     values = rng.uniform(-0.2, 1.2, 51)
@@ -190,9 +190,11 @@ def test_blend_is_the_channel_rule_on_every_channel(
     opened = max(config.lip_open_above, config.open_fraction * widest)
     gate = min(1.0, max(0.0, (lip_opening(values) - closed) / (opened - closed)))
     opener = max(1.0 - speech, gate)
+    bias = max(1.0 - speech, min(1.0, max(0.0, lip_opening(values) / closed)))
     owned = np.array([n in SPEECH_CHANNELS for n in BLENDSHAPE_NAMES])
     lips = np.array([n in LIP_OPENERS for n in BLENDSHAPE_NAMES])
-    role = np.where(owned, 1.0 - speech, np.where(lips, opener, 1.0))
+    rest = np.array([n in MOUTH_BIAS for n in BLENDSHAPE_NAMES])
+    role = np.where(owned, 1.0 - speech, np.where(lips, opener, np.where(rest, bias, 1.0)))
     added = expression * role
     clamped = np.clip(values, 0.0, 1.0)
     expected = np.where(

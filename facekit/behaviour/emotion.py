@@ -10,7 +10,8 @@ Russell's (1980) circumplex, so an emotion can be set by valence and arousal too
 Blending keeps speech readable (:func:`blend_emotion`): emotion owns the upper face (eyes,
 brows, cheeks, nose; combined with the input by a soft maximum), biases the rest of the mouth
 (smile, frown, dimple, stretch, shrug), never touches the jaw and the lip closures while speech
-owns them, and never parts lips that the speech holds closed (b, m, p).
+owns them, and never parts lips that the speech holds closed (b, m, p): the lip openers act
+only where the speech lips are apart, and the rest of the mouth fades out as they close.
 """
 
 from __future__ import annotations
@@ -99,10 +100,21 @@ LIP_OPENERS: tuple[str, ...] = (
     "mouthShrugUpper",
 )  # fmt: skip
 
+#: The rest of the mouth (smile, frown, dimple, stretch, lower shrug): emotion biases them
+#: fully while the speech lips are apart and fades them out as the lips close (below the
+#: closed threshold): on a real rig each of them parts the lips a little (angry's frown and
+#: afraid's stretch left 1 mm gaps at 2 of 13 bilabials of a transcript-driven clip).
+MOUTH_BIAS: tuple[str, ...] = tuple(
+    n for n in BLENDSHAPE_NAMES
+    if region_of(n) == "mouth" and n not in SPEECH_CHANNELS and n not in LIP_OPENERS
+)  # fmt: skip
+
 _SPEECH = np.array([n in SPEECH_CHANNELS for n in BLENDSHAPE_NAMES])
 _OPENERS = np.array([n in LIP_OPENERS for n in BLENDSHAPE_NAMES])
-_FREE = ~(_SPEECH | _OPENERS)  # upper face and the rest of the mouth: a soft maximum
+_BIAS = np.array([n in MOUTH_BIAS for n in BLENDSHAPE_NAMES])
+_FREE = ~(_SPEECH | _OPENERS | _BIAS)  # the upper face: a soft maximum
 _FREE_WEIGHT = _FREE.astype(np.float64)
+_BIAS_WEIGHT = _BIAS.astype(np.float64)
 _OPENER_WEIGHT = _OPENERS.astype(np.float64)
 _SPEECH_WEIGHT = _SPEECH.astype(np.float64)
 _JAW = BLENDSHAPE_NAMES.index("jawOpen")
@@ -397,14 +409,18 @@ def lip_opening(values: FloatArray | list[float]) -> float:
 
 def _lip_gates(
     lips: float, speech_weight: float, config: EmotionConfig, widest_opening: float
-) -> tuple[float, float]:
-    """(opener, speech): how far lip openers may act (1 where the speech lips are apart, or
-    speech has let go) and how much speech owns the mouth, both in [0, 1]."""
+) -> tuple[float, float, float]:
+    """(opener, bias, speech): how far lip openers may act (1 where the speech lips are
+    apart, or speech has let go), how far the rest of the mouth may (1 unless the speech
+    lips are closing: 0 when shut, rising to 1 at the closed threshold), and how much speech
+    owns the mouth, all in [0, 1]."""
     closed = max(config.lip_closed_below, config.closed_fraction * widest_opening)
     opened = max(config.lip_open_above, config.open_fraction * widest_opening)
     gate = (lips - closed) / (opened - closed)
     speech = min(1.0, max(0.0, float(speech_weight)))
-    return max(1.0 - speech, min(1.0, max(0.0, gate))), speech
+    release = 1.0 - speech
+    bias = max(release, min(1.0, max(0.0, lips / closed)))
+    return max(release, min(1.0, max(0.0, gate))), bias, speech
 
 
 class ExpressionBlend:
@@ -424,7 +440,7 @@ class ExpressionBlend:
         self.columns: tuple[int, ...] = tuple(int(c) for c in columns)
         self._rows = [
             (c, float(weights[c]), float(_FREE_WEIGHT[c]), float(_OPENER_WEIGHT[c]),
-             float(_SPEECH_WEIGHT[c]))
+             float(_BIAS_WEIGHT[c]), float(_SPEECH_WEIGHT[c]))
             for c in self.columns
         ]  # fmt: skip
 
@@ -448,11 +464,11 @@ class ExpressionBlend:
             widest_opening: the speech's recent widest :func:`lip_opening`.
             opening: the speech frame's own :func:`lip_opening`.
         """
-        opener, speech = _lip_gates(opening, speech_weight, config, widest_opening)
+        opener, bias, speech = _lip_gates(opening, speech_weight, config, widest_opening)
         release = 1.0 - speech
-        for column, weight, free, openers, owned in self._rows:
+        for column, weight, free, openers, biased, owned in self._rows:
             value = min(max(values[column], 0.0), 1.0)
-            added = weight * (free + opener * openers + release * owned)
+            added = weight * (free + opener * openers + bias * biased + release * owned)
             if added > 0.0:
                 value = 1.0 - (1.0 - value) * (1.0 - added)
             values[column] = value
@@ -482,8 +498,9 @@ def blend_emotion(
 
     Returns:
         (51,) blended: a soft maximum ``1 - (1 - a)(1 - b)`` of input and emotion on the
-        upper face and the rest of the mouth; the jaw and closures take the emotion only as
-        far as speech does not own them; lip openers only where the speech lips are apart.
+        upper face and the rest of the mouth (:data:`MOUTH_BIAS`, fading out as the speech
+        lips shut); the jaw and closures take the emotion only as far as speech does not own
+        them; lip openers only where the speech lips are apart.
         The channels the expression touches come out clamped to [0, 1]; the others as they
         are.
     """
