@@ -487,7 +487,7 @@ def test_malformed_glb(tmp_path: Path) -> None:
 def test_glb_unknown_and_miscounted_target_names(tmp_path: Path) -> None:
     rig = small_rig()
     write_glb(rig, tmp_path / "a.glb", ["eyeBlinkLeft", "smirk", "jawOpen"])
-    with pytest.raises(RigError, match=r"morph targets \['smirk'\] are not blendshape names"):
+    with pytest.raises(RigError, match=r"morph target 'smirk' is not a blendshape name"):
         load_rig(tmp_path / "a.glb")
     write_glb(rig, tmp_path / "b.glb", ["eyeBlinkLeft"])
     with pytest.raises(RigError, match="3 morph targets but 1 target names"):

@@ -7,7 +7,7 @@ from collections.abc import Sequence
 import numpy as np
 from numpy.typing import NDArray
 
-from ..arkit import BLENDSHAPE_NAMES
+from ..arkit import ACCEPTED_SPELLINGS, BLENDSHAPE_NAMES, map_names
 from ..errors import RigError
 from ..tolerances import DEGENERATE_FACE_AREA
 from .face_rig import FaceRig
@@ -15,6 +15,46 @@ from .face_rig import FaceRig
 #: Degenerate (zero-area) triangles tolerated in a neutral mesh, as a fraction of all
 #: triangles; a handful is common in scanned and sculpted meshes and harmless to skinning.
 MAX_DEGENERATE_FACE_FRACTION = 0.01
+
+
+def resolve_shape_names(
+    names: Sequence[str], labels: Sequence[str], where: str, what: str
+) -> tuple[dict[str, int], list[str]]:
+    """The driven blendshapes a rig file names, by the one name rule (:func:`~facekit.arkit.map_names`).
+
+    Args:
+        names: the shape names as the file spells them (file stems, morph target names).
+        labels: what to call each in messages (the file name, the target name), same length.
+        where: the file or folder, for messages.
+        what: what each name is, for messages (``"file"``, ``"morph target"``).
+
+    Returns:
+        ({ARKit name: index into ``names``} of the driven shapes, notes on the names ignored
+        because facekit does not drive them).
+
+    Raises:
+        RigError: a name that is no blendshape (the valid ones listed), or two that name the
+            same blendshape.
+    """
+    mapping = map_names(names)
+    if mapping.unknown:
+        unknown = [labels[i] for i in mapping.unknown]
+        raise RigError(
+            f"{where}: {what} {', '.join(unknown)} "
+            f"{'is not a blendshape name' if len(unknown) == 1 else 'are not blendshape names'}"
+            f"; valid names ({ACCEPTED_SPELLINGS}): {', '.join(BLENDSHAPE_NAMES)}"
+        )
+    if mapping.repeated:
+        first, later = mapping.repeated[0]
+        raise RigError(
+            f"{where}: {what} {labels[first]} and {labels[later]} are both blendshape "
+            f"{mapping.canonical[first]}; keep one"
+        )
+    notes = [
+        f"{what} {labels[i]} ignored: {mapping.canonical[i]} is not driven by facekit"
+        for i in mapping.undriven
+    ]
+    return mapping.driven(), notes
 
 
 def check_degenerate_faces(

@@ -16,10 +16,10 @@ from typing import Any
 import numpy as np
 from numpy.typing import NDArray
 
-from ..arkit import ACCEPTED_SPELLINGS, BLENDSHAPE_NAMES, map_names
+from ..arkit import BLENDSHAPE_NAMES
 from ..atomic import atomic_write
 from ..errors import RigError
-from .checks import assemble_rig, check_degenerate_faces
+from .checks import assemble_rig, check_degenerate_faces, resolve_shape_names
 from .face_rig import FaceRig
 from .units import resolve_units
 
@@ -125,24 +125,11 @@ def load_gltf(path: Path, units: str | None) -> FaceRig:
         raise RigError(f"glTF {path.name}: vertices have NaN or infinite coordinates")
     notes: list[str] = []
     all_names = sorted({n for named in targets for n in named})
-    mapping = map_names(all_names)
-    if mapping.unknown:
-        unknown = [all_names[i] for i in mapping.unknown]
-        raise RigError(
-            f"glTF {path.name}: morph targets {unknown} are not blendshape names; "
-            f"valid names ({ACCEPTED_SPELLINGS}): {', '.join(BLENDSHAPE_NAMES)}"
-        )
-    if mapping.repeated:
-        first, later = mapping.repeated[0]
-        raise RigError(
-            f"glTF {path.name}: morph targets {all_names[first]!r} and {all_names[later]!r} are "
-            f"both blendshape {mapping.canonical[first]}; keep one"
-        )
-    for i in mapping.undriven:
-        notes.append(
-            f"morph target {all_names[i]} ignored: {mapping.canonical[i]} is not driven by facekit"
-        )
-    by_canonical = {name: all_names[i] for name, i in mapping.driven().items()}
+    driven, ignored = resolve_shape_names(
+        all_names, [repr(n) for n in all_names], f"glTF {path.name}", "morph target"
+    )
+    notes.extend(ignored)
+    by_canonical = {name: all_names[i] for name, i in driven.items()}
     names = [n for n in BLENDSHAPE_NAMES if n in by_canonical]
     displacements = np.zeros((len(names), len(neutral), 3))
     start = 0

@@ -17,9 +17,9 @@ from pathlib import Path
 import numpy as np
 from numpy.typing import NDArray
 
-from ..arkit import ACCEPTED_SPELLINGS, BLENDSHAPE_NAMES, map_names
+from ..arkit import BLENDSHAPE_NAMES
 from ..errors import OutputError, RigError
-from .checks import assemble_rig, check_degenerate_faces
+from .checks import assemble_rig, check_degenerate_faces, resolve_shape_names
 from .face_rig import FaceRig
 from .units import bounding_diagonal, resolve_units
 
@@ -61,25 +61,12 @@ def load_obj_folder(folder: Path, units: str | None) -> FaceRig:
     neutral_path = neutral_paths[0]
     notes: list[str] = []
     candidates = [p for p in objs if p != neutral_path]
-    mapping = map_names(p.stem for p in candidates)
-    if mapping.repeated:
-        first, later = mapping.repeated[0]
-        raise RigError(
-            f"face rig folder {str(folder)!r}: {candidates[first].name} and "
-            f"{candidates[later].name} are both blendshape {mapping.canonical[first]}; keep one"
-        )
-    if mapping.unknown:
-        unknown = [candidates[i].name for i in mapping.unknown]
-        raise RigError(
-            f"face rig folder {str(folder)!r}: {', '.join(unknown)} "
-            f"{'is not a blendshape name' if len(unknown) == 1 else 'are not blendshape names'}"
-            f"; valid names ({ACCEPTED_SPELLINGS}): {', '.join(BLENDSHAPE_NAMES)}"
-        )
-    for i in mapping.undriven:
-        notes.append(
-            f"{candidates[i].name} ignored: {mapping.canonical[i]} is not driven by facekit"
-        )
-    shape_paths = {name: candidates[i] for name, i in mapping.driven().items()}
+    driven, ignored = resolve_shape_names(
+        [p.stem for p in candidates], [p.name for p in candidates],
+        f"face rig folder {str(folder)!r}", "file",
+    )  # fmt: skip
+    notes.extend(ignored)
+    shape_paths = {name: candidates[i] for name, i in driven.items()}
     neutral, faces = read_obj(neutral_path)
     names: list[str] = []
     shapes: list[NDArray[np.float64]] = []
