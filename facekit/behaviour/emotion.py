@@ -467,7 +467,8 @@ class ExpressionBlend:
         opener, bias, speech = _lip_gates(opening, speech_weight, config, widest_opening)
         release = 1.0 - speech
         for column, weight, free, openers, biased, owned in self._rows:
-            value = min(max(values[column], 0.0), 1.0)
+            value = values[column]
+            value = 1.0 if value > 1.0 else (0.0 if value < 0.0 else value)  # min(max(, 0), 1)
             added = weight * (free + opener * openers + bias * biased + release * owned)
             if added > 0.0:
                 value = 1.0 - (1.0 - value) * (1.0 - added)

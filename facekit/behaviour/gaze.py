@@ -62,14 +62,14 @@ class EyeLook:
 
     def angles(self, values: list[float]) -> list[list[float]]:
         """Eye-in-head angles, per eye ``[yaw, pitch]`` [deg], that 51 coefficients show."""
-        c, d = self._columns, self._deg  # per eye: toward +x, toward -x, up, down
+        d = self._deg  # per eye: toward +x, toward -x, up, down
+        # each eyeLook weight clamped to [0, 1] (the same floats as min(max(v, 0), 1))
+        w = [
+            1.0 if v > 1.0 else (0.0 if v < 0.0 else v)
+            for v in map(values.__getitem__, self._columns)
+        ]
         return [
-            [
-                min(max(values[c[i]], 0.0), 1.0) * d[i]
-                - min(max(values[c[i + 1]], 0.0), 1.0) * d[i + 1],
-                min(max(values[c[i + 3]], 0.0), 1.0) * d[i + 3]
-                - min(max(values[c[i + 2]], 0.0), 1.0) * d[i + 2],
-            ]
+            [w[i] * d[i] - w[i + 1] * d[i + 1], w[i + 3] * d[i + 3] - w[i + 2] * d[i + 2]]
             for i in (0, 4)
         ]
 
@@ -81,7 +81,8 @@ class EyeLook:
             # per eye: toward +x, toward -x, up, down
             for j, signed in enumerate((yaw, -yaw, -pitch, pitch)):
                 i = 4 * e + j
-                value = min(max(signed, 0.0) / deg[i], 1.0)
+                value = (0.0 if signed < 0.0 else signed) / deg[i]  # min(max(s, 0) / d, 1)
+                value = 1.0 if value > 1.0 else value
                 values[columns[i]] = value
                 if out is not None:
                     out[columns[i]] = value
@@ -316,8 +317,12 @@ class GazeGenerator:
         for (yaw, pitch), ((yaw_low, yaw_high), (pitch_low, pitch_high)) in zip(
             gaze, self._eye_bounds, strict=True
         ):
+            # min(max(x, low), high) as conditionals (the same floats, any bounds)
+            yaw -= own_yaw
+            yaw = yaw_low if yaw_low > yaw else yaw
+            pitch -= own_pitch
+            pitch = pitch_low if pitch_low > pitch else pitch
             eyes.append([
-                min(max(yaw - own_yaw, yaw_low), yaw_high),
-                min(max(pitch - own_pitch, pitch_low), pitch_high),
+                yaw_high if yaw_high < yaw else yaw, pitch_high if pitch_high < pitch else pitch
             ])  # fmt: skip
         return eyes, (head[0], head[1])

@@ -412,24 +412,32 @@ class Behaviour:
             shift = self._gaze.shift_deg if config.gaze.enabled else 0.0
             closure = self._blinks.step(t, prosody, gain, shift)
             squint = config.blinks.squint
-            for eye in (0, 1):
+            for eye in (0, 1):  # max(min(max(v, 0), 1), closing) as conditionals
                 b, q = _BLINK[eye], _SQUINT[eye]
-                lid = max(min(max(vals[b], 0.0), 1.0), closure[eye])
-                narrowed = max(min(max(vals[q], 0.0), 1.0), squint * closure[eye])
-                work[b] = lid
-                work[q] = narrowed
+                closing = closure[eye]
+                lid = vals[b]
+                lid = 1.0 if lid > 1.0 else (0.0 if lid < 0.0 else lid)
+                work[b] = closing if closing > lid else lid
+                narrowed = vals[q]
+                narrowed = 1.0 if narrowed > 1.0 else (0.0 if narrowed < 0.0 else narrowed)
+                closing = squint * closing
+                work[q] = closing if closing > narrowed else narrowed
         if config.brows.enabled:
             raised, narrowed = self._brows.step(t, prosody, gain)
             if raised > 0.0:
                 for column, share in zip(_BROWS, _BROW_SHARE, strict=True):
-                    base = min(max(work[column], 0.0), 1.0)
+                    base = work[column]
+                    base = 1.0 if base > 1.0 else (0.0 if base < 0.0 else base)
                     work[column] = 1.0 - (1.0 - base) * (1.0 - share * raised)
             if narrowed > 0.0:
                 for column in _SQUINT:
-                    work[column] = max(min(max(work[column], 0.0), 1.0), narrowed)
+                    base = work[column]
+                    base = 1.0 if base > 1.0 else (0.0 if base < 0.0 else base)
+                    work[column] = narrowed if narrowed > base else base
         if nostril > 0.0:
             for column in _NOSE:
-                base = min(max(work[column], 0.0), 1.0)
+                base = work[column]
+                base = 1.0 if base > 1.0 else (0.0 if base < 0.0 else base)
                 work[column] = 1.0 - (1.0 - base) * (1.0 - nostril)
         if config.emotion.enabled and blend.columns:
             blend.apply(work, None, self._speech, emotion_config, self._widest.high, opening)
@@ -444,10 +452,16 @@ class Behaviour:
                     continue
                 added = math.radians(_soft(wanted[axis], limit[axis]))
                 previous = self._added[axis]
-                added = min(max(added, previous - step[axis]), previous + step[axis])  # neck speed
+                # min(max(x, low), high) as conditionals (the same floats, any bounds)
+                slowest = previous - step[axis]
+                added = slowest if slowest > added else added
+                fastest = previous + step[axis]
+                added = fastest if fastest < added else added  # neck speed
                 self._added[axis] = added
                 low, high = bounds[axis]
-                head[axis] = min(max(head_in[axis] + added, low), high)
+                moved = head_in[axis] + added
+                moved = low if low > moved else moved
+                head[axis] = high if high < moved else moved
         out = np.array(work)  # the frame's one array
         if self._lacking:
             out[self._lacking] = values[self._lacking]  # shapes the robot does not have

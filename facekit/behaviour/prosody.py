@@ -679,7 +679,8 @@ class MouthActivityTracker:
         )
         opening = 0.0
         for column, weight in self._pairs:
-            opening += min(max(values[column], 0.0), 1.0) * weight
+            value = values[column]
+            opening += (1.0 if value > 1.0 else (0.0 if value < 0.0 else value)) * weight
         change = 0.0 if self._previous is None else abs(opening - self._previous)
         self._previous = opening
         self._opening = opening
