@@ -134,7 +134,11 @@ def _frame_arrays(
                 f"a frame's coefficients must be {NUM_BLENDSHAPES} numbers"
             ) from None
     listed: list[float] = coefficients.tolist() if coefficients.ndim == 1 else []
-    if coefficients.shape != (NUM_BLENDSHAPES,) or not all(map(math.isfinite, listed)):
+    # a finite sum means every value is finite (a NaN or infinity makes it non-finite; an
+    # overflow of huge finite values falls to the full test)
+    if coefficients.shape != (NUM_BLENDSHAPES,) or not (
+        math.isfinite(sum(listed)) or all(map(math.isfinite, listed))
+    ):
         raise BehaviourError(
             f"a frame is ({NUM_BLENDSHAPES},) finite coefficients in facekit.arkit.BLENDSHAPE_NAMES "
             f"order, got shape {coefficients.shape}"

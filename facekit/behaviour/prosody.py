@@ -179,17 +179,20 @@ class SlidingExtremes:
 
     def push(self, value: float) -> None:
         i = self.index
-        self.index += 1
-        while self._low and self._low[-1][1] >= value:
-            self._low.pop()
-        self._low.append((i, value))
-        while self._high and self._high[-1][1] <= value:
-            self._high.pop()
-        self._high.append((i, value))
-        while self._low[0][0] <= i - self.size:
-            self._low.popleft()
-        while self._high[0][0] <= i - self.size:
-            self._high.popleft()
+        self.index = i + 1
+        low, high, entry = self._low, self._high, (i, value)
+        while low and low[-1][1] >= value:
+            low.pop()
+        low.append(entry)
+        while high and high[-1][1] <= value:
+            high.pop()
+        high.append(entry)
+        # every kept index is > i - 1 - size after the previous push: at most the front expires
+        old = i - self.size
+        if low[0][0] <= old:
+            low.popleft()
+        if high[0][0] <= old:
+            high.popleft()
 
     @property
     def low(self) -> float:
@@ -541,7 +544,7 @@ class ProsodyTracker:
         span = self._low[begin : begin + self._span]
         sums, energies, diff = self._sums, self._energies, self._diff
         np.multiply(span, span, out=self._squares)
-        np.cumsum(self._squares, out=sums[1:])
+        np.add.accumulate(self._squares, out=sums[1:])  # cumsum without its wrappers
         np.subtract(self._sums_high, self._sums_low, out=energies)  # energy at each lag
         window, max_lag, min_lag = self.window, self.max_lag, self.min_lag
         for row, first in enumerate(self._starts):  # each window against each of its lags
