@@ -425,6 +425,13 @@ class ProsodyTracker:
         self._scaled = np.empty((count, lags - self.min_lag))
         self._below = np.empty((count, lags - self.min_lag), dtype=bool)
         self._lag_weights = np.arange(self.min_lag, lags, dtype=np.float64) / YIN_THRESHOLD
+        # the views a frame's F0 reads, made once: each work array's tested lags and its rows
+        self._sums_tail = self._sums[1:]
+        self._energy_zero = self._energies[:, :1]
+        self._diff_lags = self._diff[:, 1:]
+        self._diff_tested = self._diff[:, self.min_lag :]
+        self._cumulative_tested = self._cumulative[:, self.min_lag - 1 :]
+        self._rows = list(zip(self._diff, self._cumulative, self._below, strict=True))
         self._taps = halfband_taps()
         self._half = HALFBAND_HALF_TAPS
         # 16 kHz audio: from the next frame's energy window or the next decimated sample's
@@ -542,9 +549,9 @@ class ProsodyTracker:
         """
         begin = centre + self._first - self._low_offset
         span = self._low[begin : begin + self._span]
-        sums, energies, diff = self._sums, self._energies, self._diff
+        energies, diff = self._energies, self._diff
         np.multiply(span, span, out=self._squares)
-        np.add.accumulate(self._squares, out=sums[1:])  # cumsum without its wrappers
+        np.add.accumulate(self._squares, out=self._sums_tail)  # cumsum without its wrappers
         np.subtract(self._sums_high, self._sums_low, out=energies)  # energy at each lag
         window, max_lag, min_lag = self.window, self.max_lag, self.min_lag
         for row, first in enumerate(self._starts):  # each window against each of its lags
@@ -553,24 +560,22 @@ class ProsodyTracker:
             )
         diff *= -2.0
         diff += energies
-        diff += energies[:, :1]
+        diff += self._energy_zero
         np.maximum(diff, 0.0, out=diff)
-        cumulative = self._cumulative  # [:, t - 1]: the sum of d(1..t)
-        np.add.accumulate(diff[:, 1:], axis=1, out=cumulative)
+        # [:, t - 1]: the sum of d(1..t)
+        np.add.accumulate(self._diff_lags, axis=1, out=self._cumulative)
         below = self._below
-        np.multiply(diff[:, min_lag:], self._lag_weights, out=self._scaled)
-        np.less(self._scaled, cumulative[:, min_lag - 1 :], out=below)
+        np.multiply(self._diff_tested, self._lag_weights, out=self._scaled)
+        np.less(self._scaled, self._cumulative_tested, out=below)
         dips = below.argmax(axis=1).tolist()
         pitches = []
-        for row, index in enumerate(dips):
-            if not below.item(row, index):  # never under the threshold: unvoiced
+        for (d, c, flags), index in zip(self._rows, dips, strict=True):
+            if not flags.item(index):  # never under the threshold: unvoiced
                 continue
-            d, c = diff[row], cumulative[row]
             lag = min_lag + index
             value = _normalised(d, c, lag)
             if index == 0 and _normalised(d, c, lag - 1) < value:
                 # the dip's bottom lies below the range (an F0 above it): the next dip
-                flags = below[row]
                 rise = int(flags.argmin())  # the first lag back over the threshold
                 if not flags.item(rise):
                     index = rise + int(flags[rise:].argmax())
