@@ -402,7 +402,8 @@ def lip_opening(values: FloatArray | list[float]) -> float:
 
     The jaw's opening less what ``mouthClose`` takes back, plus the lips' own parting.
     """
-    jaw = max(0.0, float(values[_JAW]) - float(values[_CLOSE]))
+    jaw = float(values[_JAW]) - float(values[_CLOSE])
+    jaw = jaw if jaw > 0.0 else 0.0  # max(0.0, jaw)
     a, b, c, d = _LIPS[:4]
     return jaw + 0.25 * (float(values[a]) + float(values[b]) + float(values[c]) + float(values[d]))
 
@@ -414,13 +415,25 @@ def _lip_gates(
     apart, or speech has let go), how far the rest of the mouth may (1 unless the speech
     lips are closing: 0 when shut, rising to 1 at the closed threshold), and how much speech
     owns the mouth, all in [0, 1]."""
-    closed = max(config.lip_closed_below, config.closed_fraction * widest_opening)
-    opened = max(config.lip_open_above, config.open_fraction * widest_opening)
+    # per-frame: CPython's max(a, b) is ``b if b > a else a`` and min(a, b) ``b if b < a
+    # else a``, written out (the same floats, a fraction of the calls' cost)
+    low, scaled = config.lip_closed_below, config.closed_fraction * widest_opening
+    closed = scaled if scaled > low else low
+    low, scaled = config.lip_open_above, config.open_fraction * widest_opening
+    opened = scaled if scaled > low else low
     gate = (lips - closed) / (opened - closed)
-    speech = min(1.0, max(0.0, float(speech_weight)))
+    speech = float(speech_weight)
+    speech = speech if speech > 0.0 else 0.0
+    speech = speech if speech < 1.0 else 1.0  # min(1.0, max(0.0, speech_weight))
     release = 1.0 - speech
-    bias = max(release, min(1.0, max(0.0, lips / closed)))
-    return max(release, min(1.0, max(0.0, gate))), bias, speech
+    bias = lips / closed
+    bias = bias if bias > 0.0 else 0.0
+    bias = bias if bias < 1.0 else 1.0
+    bias = bias if bias > release else release  # max(release, min(1.0, max(0.0, .)))
+    gate = gate if gate > 0.0 else 0.0
+    gate = gate if gate < 1.0 else 1.0
+    opener = gate if gate > release else release
+    return opener, bias, speech
 
 
 class ExpressionBlend:
