@@ -10,7 +10,7 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from facekit.arkit import BLENDSHAPE_NAMES, suffix_name
+from facekit.arkit import BLENDSHAPE_NAMES, live_link_csv_name, suffix_name
 from facekit.errors import FacekitError, InvalidChoiceError, OutputError, RigError
 from facekit.rig import FaceRig, load_rig, save_rig_npz, save_rig_obj_folder
 from facekit.rig.obj import read_obj
@@ -511,6 +511,35 @@ def test_npz_errors(tmp_path: Path) -> None:
     )  # fmt: skip
     with pytest.raises(RigError, match=r"bad\.npz: displacements must be \(B, U, 3\)"):
         load_rig(tmp_path / "bad.npz")
+
+
+def test_npz_names_follow_the_readers_one_rule(tmp_path: Path) -> None:
+    """As in rig folders and glTF: an undriven shape is noted and dropped, an unknown name
+    lists the valid ones, two spellings of one shape are refused."""
+    rig = small_rig()
+    extra = np.concatenate([rig.displacements, rig.displacements[:1]])
+    names = [*rig.blendshape_names, "tongueOut"]
+    np.savez(
+        tmp_path / "tongue.npz", neutral=rig.neutral, faces=rig.faces,
+        blendshape_names=np.asarray(names), displacements=extra,
+    )  # fmt: skip
+    loaded = load_rig(tmp_path / "tongue.npz")
+    assert loaded.blendshape_names == rig.blendshape_names
+    np.testing.assert_array_equal(loaded.displacements, rig.displacements)
+    assert any("'tongueOut' ignored: tongueOut is not driven" in n for n in loaded.notes)
+    for bad, pattern in [
+        ("smirk", r"tongue2\.npz: blendshape name 'smirk' is not a blendshape name; valid"),
+        (
+            live_link_csv_name(rig.blendshape_names[0]),
+            rf"are both blendshape {rig.blendshape_names[0]}; keep one",
+        ),
+    ]:
+        np.savez(
+            tmp_path / "tongue2.npz", neutral=rig.neutral, faces=rig.faces,
+            blendshape_names=np.asarray([*rig.blendshape_names, bad]), displacements=extra,
+        )  # fmt: skip
+        with pytest.raises(RigError, match=pattern):
+            load_rig(tmp_path / "tongue2.npz")
 
 
 def test_save_npz_to_missing_folder(tmp_path: Path) -> None:

@@ -12,11 +12,10 @@ from typing import Any
 
 import numpy as np
 
-from ..arkit import ACCEPTED_SPELLINGS, BLENDSHAPE_NAMES, map_names
 from ..atomic import atomic_write
 from ..errors import OutputError, RigError
 from ..npz import ArrayRule, read_npz
-from .checks import check_degenerate_faces
+from .checks import check_degenerate_faces, resolve_shape_names
 from .face_rig import FaceRig
 from .units import resolve_units
 
@@ -51,27 +50,30 @@ def load_npz(path: Path, units: str | None) -> FaceRig:
     if not np.issubdtype(faces.dtype, np.integer):
         raise RigError(f"rig npz {path.name}: faces must be integers, got {faces.dtype}")
     names = [str(n) for n in np.atleast_1d(arrays["blendshape_names"])]
-    mapping = map_names(names)
-    if mapping.unknown:
-        bad_names = [names[i] for i in mapping.unknown]
+    driven, ignored = resolve_shape_names(
+        names, [repr(n) for n in names], f"rig npz {path.name}", "blendshape name"
+    )
+    displacements = np.asarray(arrays["displacements"], dtype=np.float64)
+    if displacements.shape[0] != len(names):
         raise RigError(
-            f"rig npz {path.name}: unknown blendshape names {bad_names}; valid "
-            f"({ACCEPTED_SPELLINGS}): {', '.join(BLENDSHAPE_NAMES)}"
+            f"rig npz {path.name}: displacements must be (B, U, 3) with B = {len(names)} "
+            f"blendshape names, got {displacements.shape}"
         )
+    keep = list(driven.values())  # the driven shapes, in the file's order
     scale = 1.0
     notes = [str(n) for n in np.atleast_1d(arrays.get("notes", np.asarray([], dtype=str)))]
+    notes.extend(ignored)
     if units is not None and units != "m":
         scale, unit_note = resolve_units(neutral, units, path.name)
         notes.append(unit_note)
     regions = arrays.get("vertex_regions")
     name = str(arrays["name"]) if "name" in arrays else path.stem
-    displacements = np.asarray(arrays["displacements"], dtype=np.float64)
     try:
         rig = FaceRig(
             neutral * scale,
             faces.astype(np.int64),
-            tuple(names),
-            displacements * scale,
+            tuple(names[i] for i in keep),
+            displacements[keep] * scale,
             np.asarray(regions) if regions is not None else np.empty(0, dtype="<U6"),
             name,
             tuple(notes),
