@@ -7,6 +7,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from file_damage import damaged
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
@@ -123,17 +124,12 @@ def test_any_damaged_archive_is_arrays_or_a_facekit_error(
     buffer = io.BytesIO()
     np.savez(buffer, points=np.arange(12.0).reshape(4, 3), faces=np.zeros((2, 3), int),
              names=np.array(["a", "b"]))  # fmt: skip
-    data = bytearray(buffer.getvalue())
-    position %= len(data)
-    if cut:
-        data = data[:position]
-    else:
-        data[position] = value
+    data = damaged(buffer.getvalue(), position, bytes([value]), cut=cut)
     import tempfile
 
     with tempfile.TemporaryDirectory() as folder:
         path = Path(folder) / "x.npz"
-        path.write_bytes(bytes(data))
+        path.write_bytes(data)
         try:
             arrays = read_npz(path, RULES, SpecError)
         except SpecError:

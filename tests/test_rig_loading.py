@@ -7,6 +7,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from file_damage import damage_file
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
@@ -608,15 +609,8 @@ def test_a_damaged_rig_npz_loads_or_is_a_rig_error(position: int, value: int, ho
 
     with tempfile.TemporaryDirectory() as folder:
         path = save_rig_npz(small_rig(), Path(folder) / "rig.npz")
-        data = bytearray(path.read_bytes())
-        position %= len(data)
-        if how == "cut":
-            data = data[:position]
-        elif how == "byte":
-            data[position] = value
-        else:
-            data[position : position + 64] = bytes(64)
-        path.write_bytes(bytes(data))
+        patch = bytes([value]) if how == "byte" else bytes(64)
+        damage_file(path, position, patch, cut=how == "cut")
         try:
             load_rig(path)
         except FacekitError as error:
@@ -645,13 +639,7 @@ def test_a_damaged_glb_loads_or_is_a_rig_error(position: int, value: int, cut: b
     with tempfile.TemporaryDirectory() as folder:
         path = Path(folder) / "rig.glb"
         write_glb(small_rig(), path)
-        data = bytearray(path.read_bytes())
-        position %= len(data)
-        if cut:
-            data = data[:position]
-        else:
-            data[position] = value
-        path.write_bytes(bytes(data))
+        damage_file(path, position, bytes([value]), cut=cut)
         try:
             load_rig(path)
         except FacekitError as error:

@@ -17,6 +17,7 @@ import numpy as np
 import pytest
 import yaml
 from conftest import build_tiny_spec
+from file_damage import damage_file
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 from hypothesis.extra import numpy as hnp
@@ -204,12 +205,5 @@ def test_any_damage_to_robot_npz_bytes_gives_a_spec_or_a_spec_error(
     position: int, patch: bytes, cut: bool
 ) -> None:
     with spec_copy() as folder:
-        path = folder / "robot.npz"
-        data = bytearray(path.read_bytes())
-        position %= len(data)
-        if cut:
-            data = data[:position]
-        else:
-            data[position : position + len(patch)] = patch
-        path.write_bytes(bytes(data))
+        damage_file(folder / "robot.npz", position, patch, cut=cut)
         loads_or_spec_error(folder)

@@ -7,6 +7,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 import soundfile
+from file_damage import damage_file
 
 from facekit.errors import SpeechError
 from facekit.speech.audio import (
@@ -136,13 +137,7 @@ def test_a_damaged_wav_loads_or_is_a_speech_error(
     with tempfile.TemporaryDirectory() as folder:
         path = Path(folder) / "a.wav"
         soundfile.write(path, _tone(rate, 0.2), rate)
-        data = bytearray(path.read_bytes())
-        position %= 44 if how == "header" else len(data)
-        if how == "cut":
-            data = data[:position]
-        else:
-            data[position : position + len(patch)] = patch
-        path.write_bytes(bytes(data))
+        damage_file(path, position, patch, cut=how == "cut", span=44 if how == "header" else None)
         try:
             audio = load_audio(path)
         except FacekitError as error:

@@ -7,6 +7,7 @@ from typing import Any
 
 import pytest
 import torch
+from file_damage import damage_file
 
 from facekit.arkit import BLENDSHAPE_NAMES
 from facekit.errors import SpeechError
@@ -142,13 +143,7 @@ def test_a_damaged_checkpoint_file_loads_or_is_a_speech_error(
     with tempfile.TemporaryDirectory() as folder:
         path = Path(folder) / "model.pt"
         torch.save(_data(), path)
-        data = bytearray(path.read_bytes())
-        position %= len(data)
-        if cut:
-            data = data[:position]
-        else:
-            data[position : position + len(patch)] = patch
-        path.write_bytes(bytes(data))
+        damage_file(path, position, patch, cut=cut)
         try:
             load_checkpoint(path)
         except FacekitError as error:
