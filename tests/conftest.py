@@ -106,6 +106,15 @@ def tiny_spec():  # type: ignore[no-untyped-def]
 # --- the default face, designed once per run ------------------------------------------------
 
 
+@pytest.fixture(scope="module")
+def face():  # type: ignore[no-untyped-def]
+    """The default face rig, loaded afresh for each test module (a module may change its
+    arrays; :func:`default_face` is the one shared by the whole run)."""
+    from facekit.rig import load_default_face
+
+    return load_default_face()
+
+
 @pytest.fixture(scope="session")
 def default_face():  # type: ignore[no-untyped-def]
     """The default face rig (:func:`facekit.rig.load_default_face`), loaded once per run."""

@@ -7,7 +7,7 @@ import pytest
 
 from facekit.design.placement import find_eyeballs, place_control_points
 from facekit.design.skinning import build_influences
-from facekit.rig import FaceRig, load_default_face
+from facekit.rig import FaceRig
 from facekit.rig.components import find_components, welded_parts
 from facekit.rig.edit import (
     freeze_components,
@@ -16,11 +16,6 @@ from facekit.rig.edit import (
     with_teeth_and_tongue,
 )
 from facekit.rig.regions import label_vertex_regions
-
-
-@pytest.fixture(scope="module")
-def face() -> FaceRig:
-    return load_default_face()
 
 
 @pytest.fixture(scope="module")

@@ -7,7 +7,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from facekit.rig import FaceRig, load_default_face, load_rig
+from facekit.rig import FaceRig, load_rig
 from facekit.rig.components import find_components
 from facekit.rig.edit import (
     add_mesh,
@@ -18,11 +18,6 @@ from facekit.rig.edit import (
     uv_sphere,
 )
 from facekit.rig.gltf import save_rig_glb
-
-
-@pytest.fixture(scope="module")
-def face() -> FaceRig:
-    return load_default_face()
 
 
 def test_move_rig_turns_shapes_with_the_mesh(face: FaceRig) -> None:

@@ -15,17 +15,12 @@ from facekit.design.optimise import build_design_problem
 from facekit.design.options import DesignOptions
 from facekit.design.placement import scale_budget
 from facekit.errors import DesignError
-from facekit.rig import FaceRig, load_default_face, save_rig_obj_folder
+from facekit.rig import FaceRig, save_rig_obj_folder
 from facekit.rig.edit import freeze_components, remove_components, swap_sides
 from facekit.rig.inspection import inspect_rig
 from facekit.rig.regions import label_vertex_regions
 
 FACE = Path(__file__).resolve().parents[1] / "meshes" / "default_face"
-
-
-@pytest.fixture(scope="module")
-def face() -> FaceRig:
-    return load_default_face()
 
 
 def labelled(rig: FaceRig) -> FaceRig:

@@ -18,14 +18,9 @@ from facekit.design.placement import (
     PAPER_BUDGET,
 )
 from facekit.errors import LayoutError
-from facekit.rig import FaceRig, load_default_face
+from facekit.rig import FaceRig
 from facekit.rig.mesh_graph import vertex_normals
 from facekit.spec.control_points import CONTROL_POINT_GROUPS, normal_aligned_frame
-
-
-@pytest.fixture(scope="module")
-def face() -> FaceRig:
-    return load_default_face()
 
 
 def mouth_vertex(face: FaceRig) -> int:

@@ -6,17 +6,12 @@ import numpy as np
 import pytest
 
 from facekit.errors import RigError
-from facekit.rig import FaceRig, load_default_face
+from facekit.rig import FaceRig
 from facekit.rig.edit import move_rig, swap_sides
 from facekit.rig.orientation import DEFAULT_FRAME, FaceFrame, detect_frame, parse_axis
 
 #: Z-up, facing -Y (a Blender OBJ export).
 Z_UP = np.array([[1.0, 0.0, 0.0], [0.0, 0.0, -1.0], [0.0, 1.0, 0.0]])
-
-
-@pytest.fixture(scope="module")
-def face() -> FaceRig:
-    return load_default_face()
 
 
 def test_default_face_is_y_up_facing_z(face: FaceRig) -> None:

@@ -18,18 +18,13 @@ from facekit.design.placement import (
 )
 from facekit.errors import DesignError, LayoutError
 from facekit.kinematics import exp_so3
-from facekit.rig import FaceRig, default_face, load_default_face
+from facekit.rig import FaceRig, default_face
 from facekit.rig.mesh_graph import connected_parts
 from facekit.spec.control_points import (
     CONTROL_POINT_GROUPS,
     GROUP_REGIONS,
     ControlPoint,
 )
-
-
-@pytest.fixture(scope="module")
-def face() -> FaceRig:
-    return load_default_face()
 
 
 @pytest.fixture(scope="module")
