@@ -207,3 +207,28 @@ def sosfiltfilt(
     backward, _ = sosfilt(data, forward[::-1], zi * forward[-1])
     out = backward[::-1]
     return np.ascontiguousarray(out[pad : len(out) - pad] if pad > 0 else out)
+
+
+def halfband_taps(half: int, beta: float) -> NDArray[np.float64]:
+    """The taps of a half-band low-pass (cut-off at a quarter of the sample rate) at odd offsets.
+
+    A half-band filter's taps at even offsets are 0 except the centre one (1/2), so
+    decimating by 2 needs only the ``half + 1`` taps at offsets ``-half, -half + 2, ..., half``
+    (a Kaiser-windowed sinc, scaled to sum to 1/2: unit gain at 0 Hz).
+
+    Args:
+        half: M, odd: the filter spans ``2 M + 1`` samples.
+        beta: Kaiser window parameter (stop-band attenuation).
+
+    Returns:
+        (M + 1,) taps, symmetric.
+
+    Raises:
+        FilterError: ``half`` not an odd number >= 1.
+    """
+    if half < 1 or half % 2 == 0:
+        raise FilterError(f"a half-band filter needs an odd half-length >= 1, got {half}")
+    offsets = np.arange(-half, half + 1, 2, dtype=np.float64)
+    window = np.kaiser(2 * half + 1, beta)[::2]
+    taps = np.sinc(offsets / 2.0) * window
+    return np.asarray(0.5 * taps / taps.sum(), dtype=np.float64)

@@ -10,12 +10,10 @@ import pytest
 from behaviour_signals import mouth_motion, speechlike
 
 from facekit.behaviour.prosody import (
-    HALFBAND_HALF_TAPS,
     MIN_PAUSE_S,
     MouthActivityTracker,
     ProsodyTracker,
     SlidingExtremes,
-    halfband_taps,
     track_prosody,
 )
 from facekit.errors import BehaviourError
@@ -63,22 +61,6 @@ def test_an_f0_above_the_range_is_never_read_at_its_edge() -> None:
     measured = np.array([f.f0_hz for f in frames if f.voiced and 0.6 < f.time_s < 1.8])
     assert len(measured) > 20
     np.testing.assert_allclose(measured, 270.0, rtol=0.01)
-
-
-def test_halfband_low_pass() -> None:
-    taps = halfband_taps()
-    assert len(taps) == HALFBAND_HALF_TAPS + 1
-    np.testing.assert_allclose(taps, taps[::-1], rtol=0, atol=1e-15)  # symmetric: linear phase
-    kernel = np.zeros(2 * HALFBAND_HALF_TAPS + 1)  # the whole filter: 0 at even offsets but 0
-    kernel[::2] = taps
-    kernel[HALFBAND_HALF_TAPS] = 0.5
-    freqs = np.fft.rfftfreq(8192, 1 / 16000)
-    gain = np.abs(np.fft.rfft(kernel, 8192))
-    assert abs(gain[0] - 1.0) < 1e-12
-    assert np.all(np.abs(gain[freqs <= 2500] - 1.0) < 0.01)  # flat over any F0's harmonics
-    assert 20 * np.log10(gain[freqs >= 5000].max()) < -55  # what would fold under 3 kHz
-    with pytest.raises(BehaviourError, match="odd half-length"):
-        halfband_taps(4)
 
 
 def test_accents_at_f0_peaks_and_a_rising_end_is_a_question() -> None:

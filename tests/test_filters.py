@@ -7,10 +7,12 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
+from facekit.behaviour.prosody import HALFBAND_HALF_TAPS, HALFBAND_KAISER_BETA
 from facekit.errors import FilterError
 from facekit.filters import (
     butterworth_lowpass_sos,
     default_padlen,
+    halfband_taps,
     sosfilt,
     sosfilt_zi,
     sosfiltfilt,
@@ -94,3 +96,19 @@ def test_bad_designs_and_inputs_are_refused() -> None:
         sosfiltfilt(sos, np.zeros(10), padlen=10)
     with pytest.raises(FilterError, match="padlen must lie"):
         sosfiltfilt(sos, np.zeros(10))  # the default padlen (15) needs more samples
+
+
+def test_halfband_low_pass() -> None:
+    taps = halfband_taps(HALFBAND_HALF_TAPS, HALFBAND_KAISER_BETA)
+    assert len(taps) == HALFBAND_HALF_TAPS + 1
+    np.testing.assert_allclose(taps, taps[::-1], rtol=0, atol=1e-15)  # symmetric: linear phase
+    kernel = np.zeros(2 * HALFBAND_HALF_TAPS + 1)  # the whole filter: 0 at even offsets but 0
+    kernel[::2] = taps
+    kernel[HALFBAND_HALF_TAPS] = 0.5
+    freqs = np.fft.rfftfreq(8192, 1 / 16000)
+    gain = np.abs(np.fft.rfft(kernel, 8192))
+    assert abs(gain[0] - 1.0) < 1e-12
+    assert np.all(np.abs(gain[freqs <= 2500] - 1.0) < 0.01)  # flat over any F0's harmonics
+    assert 20 * np.log10(gain[freqs >= 5000].max()) < -55  # what would fold under 3 kHz
+    with pytest.raises(FilterError, match="odd half-length"):
+        halfband_taps(4, HALFBAND_KAISER_BETA)

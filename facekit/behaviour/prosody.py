@@ -34,6 +34,7 @@ from numpy.typing import NDArray
 
 from ..arkit import BLENDSHAPE_NAMES
 from ..errors import BehaviourError
+from ..filters import halfband_taps
 from ..tolerances import CONTROL_RATE_HZ, WHOLE_NUMBER_SLACK
 
 FloatArray = NDArray[np.float64]
@@ -333,7 +334,7 @@ class PhraseTracker:
         return bool(rise / self._pitch.spread(MIN_PITCH_SPREAD_ST) >= QUESTION_RISE_Z)
 
 
-#: F0 is measured on the audio decimated by 2 (16 -> 8 kHz, :func:`halfband_taps`): speech F0
+#: F0 is measured on the audio decimated by 2 (16 -> 8 kHz, :func:`facekit.filters.halfband_taps`): speech F0
 #: stays under 500 Hz and its periodicity shows in the harmonics under 3 kHz, so YIN loses
 #: nothing there, and each frame's lag search costs a quarter of the full-rate one.
 F0_AUDIO_RATE_HZ = AUDIO_RATE_HZ // 2
@@ -345,28 +346,6 @@ HALFBAND_HALF_TAPS = 15
 HALFBAND_KAISER_BETA = 6.0
 
 
-def halfband_taps(half: int = HALFBAND_HALF_TAPS, beta: float = HALFBAND_KAISER_BETA) -> FloatArray:
-    """The taps of a half-band low-pass (cut-off at a quarter of the sample rate) at odd offsets.
-
-    A half-band filter's taps at even offsets are 0 except the centre one (1/2), so
-    decimating by 2 needs only the ``half + 1`` taps at offsets ``-half, -half + 2, ..., half``
-    (a Kaiser-windowed sinc, scaled to sum to 1/2: unit gain at 0 Hz).
-
-    Args:
-        half: M, odd: the filter spans ``2 M + 1`` samples.
-        beta: Kaiser window parameter (stop-band attenuation).
-
-    Returns:
-        (M + 1,) taps, symmetric.
-    """
-    if half < 1 or half % 2 == 0:
-        raise BehaviourError(f"a half-band filter needs an odd half-length >= 1, got {half}")
-    offsets = np.arange(-half, half + 1, 2, dtype=np.float64)
-    window = np.kaiser(2 * half + 1, beta)[::2]
-    taps = np.sinc(offsets / 2.0) * window
-    return np.asarray(0.5 * taps / taps.sum(), dtype=np.float64)
-
-
 def _normalised(diff: FloatArray, cumulative: FloatArray, lag: int) -> float:
     """YIN's cumulative-mean-normalised difference at ``lag`` (1 where nothing accumulated)."""
     total = cumulative.item(lag - 1)
@@ -376,7 +355,7 @@ def _normalised(diff: FloatArray, cumulative: FloatArray, lag: int) -> float:
 class ProsodyTracker:
     """Causal prosody from 16 kHz mono audio, one :class:`ProsodyFrame` per control frame.
 
-    Each pushed chunk is low-passed and decimated to 8 kHz once (:func:`halfband_taps`); a
+    Each pushed chunk is low-passed and decimated to 8 kHz once (:func:`facekit.filters.halfband_taps`); a
     frame's energy comes from the 16 kHz audio (a frame-long window centred on it), its F0 from
     YIN on :data:`F0_WINDOWS` 20 ms windows of the 8 kHz audio (median over the voiced ones).
     Every value a frame reads depends only on the audio, never on how it was chunked.
@@ -432,7 +411,7 @@ class ProsodyTracker:
         self._diff_tested = self._diff[:, self.min_lag :]
         self._cumulative_tested = self._cumulative[:, self.min_lag - 1 :]
         self._rows = list(zip(self._diff, self._cumulative, self._below, strict=True))
-        self._taps = halfband_taps()
+        self._taps = halfband_taps(HALFBAND_HALF_TAPS, HALFBAND_KAISER_BETA)
         self._half = HALFBAND_HALF_TAPS
         # 16 kHz audio: from the next frame's energy window or the next decimated sample's
         # filter input, whichever is earlier; starts with the silence before 0
