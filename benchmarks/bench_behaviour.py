@@ -69,12 +69,14 @@ from facekit.runtime.skin_model import SkinModel
 from facekit.spec import load_spec
 from facekit.spec.transmissions import Transmissions
 from facekit.speech.audio import load_audio
+from facekit.speech.evaluation import CLOSURE_TOLERANCE
 from facekit.speech.inference import animate_file
 
 RATE = 25.0
 #: Lips count as closed (b, m, p) within this fraction of the rig's jawOpen lip travel of
-#: their neutral (closed) gap [-] (1 mm on a mouth whose jaw opens the lips by 33 mm).
-CLOSED_FRACTION = 0.03
+#: their neutral (closed) gap [-] (1 mm on a mouth whose jaw opens the lips by 33 mm): the
+#: speech evaluation's one closure rule.
+CLOSED_FRACTION = CLOSURE_TOLERANCE
 
 #: Streaming latency budget [ms] and the chunk the audio arrives in [s].
 LATENCY_BUDGET_MS = 200.0

@@ -20,6 +20,7 @@ from numpy.typing import NDArray
 
 from ..arkit import BLENDSHAPE_NAMES, NUM_BLENDSHAPES
 from ..errors import SpeechError
+from .coarticulation import CLOSURES
 from .frontends.base import FEATURE_RATE_HZ
 from .frontends.phonemes import PhonemeSegment
 
@@ -208,7 +209,7 @@ def compare_lip_sync(
 
 
 #: Bilabial phones: the lips must meet.
-CLOSURE_PHONES = ("B", "M", "P")
+CLOSURE_PHONES = CLOSURES
 
 #: A lip gap counts as closed within this fraction of the rig's full jaw opening (the lip
 #: distance at ``jawOpen`` = 1 minus the neutral one) above the rig's neutral lip gap.
