@@ -16,7 +16,14 @@ from facekit.design.loss_weights import (
     raise_region_emphasis,
     still_skin_weights,
 )
-from facekit.design.optimise import build_design_problem, design_robot, solve_design
+from facekit.design.optimise import (
+    OWN_GOAL_SHAPES,
+    Emphasis,
+    build_design_problem,
+    design_robot,
+    raise_emphasis,
+    solve_design,
+)
 from facekit.design.options import DesignOptions
 from facekit.errors import DesignError, InvalidChoiceError
 from facekit.kinematics import skin_displacements
@@ -241,6 +248,47 @@ def test_regions_behind_the_goal_weigh_more_in_later_rounds(face) -> None:  # ty
     result = design_robot(face, options)
     raised = [line for line in result.history if line.startswith("emphasis:")]
     assert len(raised) == 1, result.history
-    assert raised[0].count(f"x{REGION_EMPHASIS_STEP:.2f}") == 6, "every region is behind 0.001"
+    # every region is behind 0.001, and so is each blink on its own
+    assert raised[0].count(f"x{REGION_EMPHASIS_STEP:.2f}") == 6 + len(OWN_GOAL_SHAPES)
     assert set(result.raised_emphasis.values()) == {REGION_EMPHASIS_STEP}
     assert len(result.raised_emphasis) == 6
+    assert result.raised_shape_emphasis == dict.fromkeys(OWN_GOAL_SHAPES, REGION_EMPHASIS_STEP)
+
+
+def _shapes_reached(errors: dict[str, float]) -> tuple[tuple[str, ...], np.ndarray, np.ndarray]:
+    """Names, reached and targets (B, 2, 3) whose relative errors are ``errors``."""
+    names = tuple(errors)
+    targets = np.zeros((len(names), 2, 3))
+    targets[:, :, 0] = 0.004
+    reached = targets * (1.0 - np.array(list(errors.values())))[:, None, None]
+    return names, reached, targets
+
+
+def test_shapes_with_a_goal_of_their_own_are_raised_one_by_one() -> None:
+    aim = 0.2 * REGION_GOAL_MARGIN
+    # The eye region's median (three shapes) meets the goal; the left blink alone does not.
+    errors = {"eyeBlinkLeft": aim * 1.2, "eyeBlinkRight": aim * 0.5, "eyeWideLeft": aim * 0.5,
+              "eyeSquintLeft": aim * 3.0, "jawOpen": aim * 0.1}  # fmt: skip
+    names, reached, targets = _shapes_reached(errors)
+    raised = raise_emphasis(Emphasis({}, {}), names, reached, targets, 0.2)
+    assert raised.regions == {"eye": 1.0, "jaw": 1.0}, "the eye median (0.5 aim) meets it"
+    assert raised.shapes["eyeBlinkLeft"] == pytest.approx(1.44)
+    assert raised.shapes["eyeBlinkRight"] == 1.0
+    assert "eyeSquintLeft" not in raised.shapes, "only the shapes with a goal of their own"
+    again = raise_emphasis(raised, names, reached, targets, 0.2)
+    assert again.shapes["eyeBlinkLeft"] == pytest.approx(1.44**2), "raised again while behind"
+    np.testing.assert_allclose(
+        Emphasis({"eye": 2.0}, {"eyeBlinkLeft": 1.5}).factors(names), [3.0, 2.0, 2.0, 2.0, 1.0]
+    )
+
+
+def test_a_rig_without_blinks_has_no_shape_emphasis() -> None:
+    names, reached, targets = _shapes_reached({"jawOpen": 0.9, "mouthClose": 0.9})
+    raised = raise_emphasis(Emphasis({}, {}), names, reached, targets, 0.2)
+    assert raised.shapes == {} and raised.regions == {"jaw": 2.0, "mouth": 2.0}
+
+
+def test_shape_emphasis_refuses_mismatched_shapes() -> None:
+    names, reached, targets = _shapes_reached({"eyeBlinkLeft": 0.5})
+    with pytest.raises(DesignError, match=r"must both be \(1, U, 3\)"):
+        raise_emphasis(Emphasis({}, {}), names, reached[:, :1], targets, 0.2)

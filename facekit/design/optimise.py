@@ -7,7 +7,8 @@ Alternating convex blocks, as skinning-decomposition methods (SSDR, Dem Bones) d
    Gauss-Newton on exact FK), then solve the skinning weights (one convex QP); repeat,
 3. derive the actuation topology from those poses (:mod:`facekit.design.actuation`),
 4. fit every blendshape's actuator commands inside their limits, then refine the servos'
-   directions and the weights; repeat, regions behind their goal weighing more each round,
+   directions and the weights; repeat, regions behind their goal weighing more each round
+   (and the shapes with a goal of their own, :data:`OWN_GOAL_SHAPES`, each on its own),
 5. the reached blendshapes are the exact FK of the final commands.
 
 The settings are :class:`~facekit.design.options.DesignOptions`, the loss weights
@@ -126,6 +127,9 @@ class DesignResult:
     notes: tuple[str, ...] = ()
     #: (B,) each blendshape's relative error with free control-point poses
     free_pose_relative: FloatArray = field(default_factory=lambda: np.zeros(0))
+    #: blendshape -> what the goal multiplied its own loss weight by, on top of its region's
+    #: (:data:`OWN_GOAL_SHAPES`; raised only)
+    raised_shape_emphasis: Mapping[str, float] = field(default_factory=dict)
 
 
 def build_design_problem(
@@ -184,6 +188,13 @@ def check_actuator_budget(budget: Mapping[str, int], options: DesignOptions) -> 
         )
 
 
+#: Shapes the command rounds hold to the region goal one by one, not only through their
+#: region's median: a robot face that cannot close its eyes fails however good the eye
+#: region's median is, and one blink is one of 14 eye shapes, so the median never sees it.
+#: Each is raised by :func:`raise_region_emphasis`'s rule on its own relative error, on top
+#: of its region's emphasis (measured on FLAME, whose eye median is 0.134 while its right
+#: blink ended at 0.329: docs/design.md, "Blinks").
+OWN_GOAL_SHAPES: tuple[str, ...] = ("eyeBlinkLeft", "eyeBlinkRight")
 #: Refinements of the directions that may add couplings (the first ones) [-].
 COUPLING_ROUNDS = 2
 #: Couplings must promise at least this fraction of the current cost in first-order gain [-].
@@ -203,6 +214,46 @@ class FreePoses(NamedTuple):
     poses: FloatArray
     influences: Influences
     relative: FloatArray
+
+
+class Emphasis(NamedTuple):
+    """What the region goal raised so far, by region and by shape (:data:`OWN_GOAL_SHAPES`).
+
+    Attributes:
+        regions: region -> multiplier of its blendshapes' loss weights (missing: 1).
+        shapes: blendshape name -> further multiplier of its own loss weight (missing: 1).
+    """
+
+    regions: dict[str, float]
+    shapes: dict[str, float]
+
+    def factors(self, names: tuple[str, ...]) -> FloatArray:
+        """(B,) the product of each blendshape's region and own multipliers."""
+        return np.array(
+            [self.regions.get(region_of(n), 1.0) * self.shapes.get(n, 1.0) for n in names]
+        )
+
+
+def raise_emphasis(
+    emphasis: Emphasis, names: tuple[str, ...], reached: FloatArray, targets: FloatArray,
+    goal: float,
+) -> Emphasis:  # fmt: skip
+    """The next round's emphasis: regions by their median relative error, and each of
+    :data:`OWN_GOAL_SHAPES` the rig has by its own (:func:`raise_region_emphasis`'s rule).
+
+    Args:
+        emphasis: the emphasis so far.
+        names: (B,) blendshape names.
+        reached, targets: (B, U, 3) displacements [m].
+        goal: the relative error each region's median, and each such shape, should stay under.
+    """
+    report = motion_space_report(names, reached, targets, 0, 0, 0.0)
+    medians = {region: row["median_relative"] for region, row in report.regions.items()}
+    own = {s.name: s.relative for s in report.shapes if s.name in OWN_GOAL_SHAPES}
+    return Emphasis(
+        raise_region_emphasis(medians, emphasis.regions, goal),
+        raise_region_emphasis(own, emphasis.shapes, goal),
+    )
 
 
 class CommandRound(NamedTuple):
@@ -330,13 +381,11 @@ def _solve_free_poses(stages: _Stages) -> FreePoses:
     return FreePoses(parameters.reshape(num_shapes, num_points, 6), influences, relative)
 
 
-def _solve_commands(
-    stages: _Stages, free_poses: FreePoses
-) -> tuple[CommandRound, dict[str, float]]:
+def _solve_commands(stages: _Stages, free_poses: FreePoses) -> tuple[CommandRound, Emphasis]:
     """Derive the actuators from the free poses and alternate command fits and refinements.
 
     Returns:
-        The best round (the last that lowered the loss) and the region emphasis raised so far.
+        The best round (the last that lowered the loss) and the emphasis raised so far.
     """
     rig, options, problem = stages.rig, stages.options, stages.problem
     points = problem.control_points
@@ -367,8 +416,7 @@ def _solve_commands(
     stages.say(f"actuation: {len(directions.point_index)} face/jaw actuators")
     commands = directions.commands
     coupled = np.zeros((num_points, len(directions.point_index)), dtype=bool)
-    regions = np.array([region_of(n) for n in rig.blendshape_names])
-    emphasis: dict[str, float] = {}
+    emphasis = Emphasis({}, {})
     shape_weights = problem.shape_weights
     # The blocks alternate, but shrinking the mapping into the bounds can cost more than a
     # round gains: the alternation stops at the first round that does not lower the loss (both
@@ -389,22 +437,18 @@ def _solve_commands(
             break
         if options.region_goal is not None and round_index >= 1:
             # From the second fit on (the first is before any refinement), regions behind
-            # their goal weigh more in the refinement, the weights and the next comparison.
-            medians = {
-                region: row["median_relative"]
-                for region, row in motion_space_report(
-                    rig.blendshape_names, reached, rig.displacements, num_points, 0, 0.0
-                ).regions.items()
-            }
-            raised = raise_region_emphasis(medians, emphasis, options.region_goal)
+            # their goal, and shapes with a goal of their own, weigh more in the refinement,
+            # the weights and the next comparison.
+            raised = raise_emphasis(
+                emphasis, rig.blendshape_names, reached, rig.displacements, options.region_goal
+            )
             if raised != emphasis:
                 emphasis = raised
-                shape_weights = problem.shape_weights * np.array(
-                    [emphasis.get(r, 1.0) for r in regions]
-                )
+                shape_weights = problem.shape_weights * emphasis.factors(rig.blendshape_names)
+                raised_now = {**emphasis.regions, **emphasis.shapes}
                 stages.tell(
                     "emphasis: "
-                    + ", ".join(f"{r} x{e:.2f}" for r, e in sorted(emphasis.items()) if e > 1)
+                    + ", ".join(f"{r} x{e:.2f}" for r, e in sorted(raised_now.items()) if e > 1)
                 )
         fitter = build_shape_fitter(
             rig.neutral, influences, stages.pivots, stages.frames, problem.vertex_weights
@@ -440,9 +484,8 @@ def _solve_commands(
 
 
 def _finish(
-    stages: _Stages, free: FreePoses, best: CommandRound, emphasis: dict[str, float],
-    name: str | None,
-) -> DesignResult:  # fmt: skip
+    stages: _Stages, free: FreePoses, best: CommandRound, emphasis: Emphasis, name: str | None
+) -> DesignResult:
     """The spec and its validation from the best command round."""
     rig, problem = stages.rig, stages.problem
     directions, influences = best.directions, best.influences
@@ -488,8 +531,8 @@ def _finish(
         rig.blendshape_names, reached, rig.displacements, num_points, len(actuators), seconds
     )
     return DesignResult(
-        spec, report, influences, free.poses, tuple(stages.history), emphasis, problem.notes,
-        free.relative,
+        spec, report, influences, free.poses, tuple(stages.history), emphasis.regions,
+        problem.notes, free.relative, emphasis.shapes,
     )  # fmt: skip
 
 
