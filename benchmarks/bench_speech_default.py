@@ -11,8 +11,9 @@
    phone timings, the best any phone-based animation of that speech can do; r per utterance
    (median, 10th percentile) and pooled, English and other languages apart. Closures: for every
    bilabial (b, m, p; IPA spellings map to them) whether the mouth opening reaches within
-   :data:`CLOSED_MM` of the neutral face's lip gap somewhere in the phone's span widened by
-   :data:`WINDOW_S` each side (the articulator's lip lead, and as much after): the closure
+   ``speech.evaluation.CLOSURE_TOLERANCE`` (3 %) of the rig's own lip travel at ``jawOpen`` = 1
+   above the neutral face's lip gap (1.37 mm on FLAME; the rule every closure check uses)
+   somewhere in the phone's span widened by :data:`WINDOW_S` each side (the articulator's lip lead, and as much after): the closure
    recall, and the median narrowest gap; open vowels (openness >= 0.7 in ``visemes.py``): the
    median widest opening above the neutral gap. Printed for the default (as ``facekit animate``
    runs it), for the articulator on the exact phones through the 7 Hz smoothing (the reference
@@ -23,7 +24,10 @@
    file (x real time), a 10-second clip (wall), and start-up (a 0.2 s clip).
 
     python benchmarks/bench_speech_default.py [--data ../shared/data] [--tts DIR [DIR ...]]
-        [--tts-minutes 6] [--net WEIGHTS.npz] [--previous] [--no-speed]
+        [--tts-minutes 6] [--net WEIGHTS.npz] [--no-cues] [--previous] [--no-speed]
+
+Section 1 also prints the network alone (without the acoustic opening cues of
+``speech.opening_cues``); ``--no-cues`` scores the network alone in section 2.
 
 ``--tts DIR`` reads held-out corpora already written; otherwise one is synthesised into a
 temporary folder when eSpeak NG (and, for their voices, Festival and Flite) is installed.
@@ -42,6 +46,7 @@ import subprocess
 import sys
 import tempfile
 import time
+from dataclasses import replace
 from pathlib import Path
 
 import numpy as np
@@ -51,6 +56,7 @@ from reference import add_data_argument
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT / "scripts"))
 
+from facekit.arkit import BLENDSHAPE_NAMES  # noqa: E402
 from facekit.coefficients import read_coefficients  # noqa: E402
 from facekit.coefficients.smoothing import smooth_offline  # noqa: E402
 from facekit.rig.loading import load_rig  # noqa: E402
@@ -66,14 +72,15 @@ from facekit.speech.default_model import (  # noqa: E402
     PhoneArticulator,
     close_lips,
 )
-from facekit.speech.evaluation import best_lag_correlation, mouth_opening, pearson  # noqa: E402
+from facekit.speech.evaluation import (  # noqa: E402
+    CLOSURE_TOLERANCE,
+    best_lag_correlation,
+    mouth_opening,
+    pearson,
+)
 from facekit.speech.frontends.base import frame_count  # noqa: E402
 from facekit.speech.inference import animate_file  # noqa: E402
 from facekit.speech.visemes import OPENNESS  # noqa: E402
-
-#: A bilabial counts as closed when the lips come within this of the neutral face's gap [mm]
-#: (as benchmarks/bench_behaviour.py counts closures).
-CLOSED_MM = 1.0
 
 #: A phone's span is widened by this each side when looking for its closure or opening [s].
 WINDOW_S = 0.04
@@ -113,6 +120,15 @@ def loudness_envelope(samples: np.ndarray, frames: int, db: bool = False) -> np.
     return smooth_offline(level[:, None], 25.0)[:, 0]
 
 
+def closed_limit_mm(rig: object) -> float:
+    """Largest gap above the neutral one that counts as closed: :data:`CLOSURE_TOLERANCE` of
+    the rig's lip travel at ``jawOpen`` = 1 (as ``speech.evaluation.check_closures``) [mm]."""
+    probe = np.zeros((2, 51))
+    probe[1, BLENDSHAPE_NAMES.index("jawOpen")] = 1.0
+    neutral, wide = mouth_opening(probe, rig)  # type: ignore[arg-type]
+    return float(CLOSURE_TOLERANCE * abs(wide - neutral) * 1000)
+
+
 def smoothed(raw: np.ndarray) -> np.ndarray:
     return np.clip(smooth_offline(raw, 25.0), 0.0, 1.0)
 
@@ -127,6 +143,7 @@ def shared_clips(data: Path, rig: object, previous: bool, model: DefaultArticula
     closed = float(mouth_opening(np.zeros((1, 51)), rig)[0])  # type: ignore[arg-type]
     header = f"{'clip':15s} {'default':>8s} {'best@lag':>13s} {'RMS env':>8s} {'best@lag':>13s}"
     header += f" {'dB env':>7s} {'margin':>7s} {'median mm':>9s} {'paper mm':>8s}"
+    header += f" {'net alone':>9s} {'best@lag':>13s}"
     header += f" {'previous':>8s}" if previous else ""
     print(header)
     for clip in clips:
@@ -145,6 +162,12 @@ def shared_clips(data: Path, rig: object, previous: bool, model: DefaultArticula
             f"{clip:15s} {r:8.3f} {b.correlation:7.3f}@{b.lag_s * 1000:+4.0f} {e:8.3f} "
             f"{eb.correlation:7.3f}@{eb.lag_s * 1000:+4.0f} {d:7.3f} {r - max(e, d):+7.3f} "
             f"{(np.median(ours) - closed) * 1000:9.2f} {(np.median(reference) - closed) * 1000:8.2f}"
+        )
+        alone_seq = animate_file(speech / f"{clip}.wav", animator=replace(model, cues=None))
+        alone = mouth_opening(alone_seq.values[:n], rig)  # type: ignore[arg-type]
+        ab = best_lag_correlation(alone, reference[:n])
+        line += (
+            f" {pearson(alone, reference[:n]):9.3f} {ab.correlation:7.3f}@{ab.lag_s * 1000:+4.0f}"
         )
         if previous:
             old = smoothed(PhoneArticulator().coefficients([samples]))[:n]
@@ -176,6 +199,7 @@ def held_out(folder: Path, rig: object, model: DefaultArticulator) -> list[tuple
     rest = float(model.net.meta.get("rest_openness", CoarticulationParams().rest_openness))  # type: ignore[arg-type]
     params = CoarticulationParams(rest_openness=rest)
     closed_mm = float(mouth_opening(np.zeros((1, 51)), rig)[0]) * 1000  # type: ignore[arg-type]
+    limit_mm = closed_limit_mm(rig)
     rng = np.random.default_rng(11)
     print(f"\n2. held-out synthetic speech {folder} ({len(corpus)} utterances, "
           f"{sum(len(u.samples) for u in corpus) / 16000 / 60:.1f} min; voices, variants and "
@@ -231,11 +255,12 @@ def held_out(folder: Path, rig: object, model: DefaultArticulator) -> list[tuple
                 gaps = np.array(c)
                 closure_rows.append(
                     f"   {condition + ', ' + group:26s} {label:24s} {len(gaps):5d} "
-                    f"{np.mean(gaps <= CLOSED_MM):8.1%} {np.median(gaps):10.2f} "
+                    f"{np.mean(gaps <= limit_mm):8.1%} {np.median(gaps):10.2f} "
                     f"{len(v):5d} {np.median(v):10.2f}"
                 )
     print(
-        f"\n   closures: bilabials whose lips come within {CLOSED_MM:g} mm of the neutral gap "
+        f"\n   closures: bilabials whose lips come within {limit_mm:.2f} mm "
+        f"({CLOSURE_TOLERANCE:.0%} of the rig's jawOpen lip travel) of the neutral gap "
         f"({closed_mm:.2f} mm); open vowels' widest opening above it"
     )
     print(f"   {'set':26s} {'animation':24s} {'b/m/p':>5s} {'recall':>8s} {'median mm':>10s} "
@@ -282,6 +307,8 @@ def main() -> int:
     parser.add_argument("--net", type=Path, default=None,
                         help="score these network weights instead of the shipped ones "
                              "(sections 1 and 2)")  # fmt: skip
+    parser.add_argument("--no-cues", action="store_true",
+                        help="score the network alone, without the acoustic opening cues")  # fmt: skip
     parser.add_argument("--tts-minutes", type=float, default=6.0)
     parser.add_argument("--previous", action="store_true",
                         help="also score the previous default (pocketsphinx phones)")  # fmt: skip
@@ -292,7 +319,9 @@ def main() -> int:
         return 0
     rig = load_rig(args.data / "flame-arkit")
     model = DefaultArticulator() if args.net is None else DefaultArticulator(load_net(args.net))
-    print(f"default model: {json.dumps(model.net.meta)}")
+    if args.no_cues:
+        model = replace(model, cues=None)
+    print(f"default model: {json.dumps(model.net.meta)}; acoustic opening cues: {model.cues}")
     print(f"look-ahead {model.lookahead_s * 1000:.1f} ms")
     with tempfile.TemporaryDirectory() as tmp:
         work = Path(tmp)

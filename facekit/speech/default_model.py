@@ -36,6 +36,7 @@ from .coarticulation import CoarticulationParams, articulate
 from .frontends.base import FEATURE_RATE_HZ, features_chunked, frame_count
 from .frontends.mel import HOP_SAMPLES, SUBFRAMES, WINDOW_SAMPLES, MelFrontend
 from .frontends.phonemes import PhonemeFrontend, PhonemeSegment, segments_chunked
+from .opening_cues import OpeningCueParams, OpeningCues
 from .visemes import phone_target
 
 #: Name of the embedded model on the command line (``--model default``).
@@ -112,11 +113,14 @@ class NetFrames:
     Frame t is emitted once the features of frame ``t + future_frames`` are known; before the
     first and after the last frame the features are repeated, as
     :meth:`ArticulationNet.forward` pads a whole sequence, so the output does not depend on
-    how the input was chunked.
+    how the input was chunked. With ``cues`` the 51 coefficients of each emitted frame are
+    opened by the acoustic cues of its audio (:mod:`.opening_cues`, causal, so the stream and
+    the whole file still give the same frames).
     """
 
-    def __init__(self, net: ArticulationNet) -> None:
+    def __init__(self, net: ArticulationNet, cues: OpeningCues | None = None) -> None:
         self.net = net
+        self.cues = cues
         self._normalise = LiveNormaliser()
         self._buffer = np.zeros((0, net.input_dim), np.float32)
         self._buffer_start = -net.past_frames  # frame index of _buffer[0]
@@ -126,6 +130,8 @@ class NetFrames:
         """(n, outputs) network frames made ready by (m, 160) more log-mel frames."""
         if len(log_mel) == 0:
             return np.zeros((0, len(self.net.output_names)))
+        if self.cues is not None:
+            self.cues.push(log_mel)
         feats = self._normalise(log_mel)
         if len(self._buffer) == 0:  # the first frames: repeat the first as the past
             feats = np.concatenate([np.repeat(feats[:1], self.net.past_frames, 0), feats])
@@ -148,6 +154,8 @@ class NetFrames:
         lo = self._emitted - self.net.past_frames - self._buffer_start
         hi = stop + self.net.future_frames - self._buffer_start
         out = self.net.forward(self._buffer[lo:hi], pad=False)
+        if self.cues is not None:
+            out[:, :NUM_BLENDSHAPES] = self.cues.apply(out[:, :NUM_BLENDSHAPES])
         self._emitted = stop
         keep = self._emitted - self.net.past_frames - self._buffer_start
         if keep > 0:
@@ -162,9 +170,12 @@ class DefaultArticulator:
 
     Attributes:
         net: the network; the shipped one by default.
+        cues: how the acoustic cues open the network's frames (:mod:`.opening_cues`); None
+            leaves the network's frames as they are.
     """
 
     net: ArticulationNet = field(default_factory=default_net)
+    cues: OpeningCueParams | None = field(default_factory=OpeningCueParams)
 
     def __post_init__(self) -> None:
         if self.net.input_dim != SUBFRAMES * (NUM_BANDS + 1):
@@ -181,7 +192,7 @@ class DefaultArticulator:
     def raw_frames(self, blocks: Iterable[NDArray[np.float32]]) -> Iterator[NDArray[np.float64]]:
         """(n, outputs) network frames (:attr:`ArticulationNet.output_names`) of a recording
         given as 16 kHz blocks."""
-        frames = NetFrames(self.net)
+        frames = NetFrames(self.net, None if self.cues is None else OpeningCues(self.cues))
         for chunk in features_chunked(MelFrontend(NUM_BANDS, LOG_FLOOR), blocks):
             out = frames.push(chunk)
             if len(out):

@@ -15,6 +15,7 @@ from ..articulation_net import ArticulationNet, default_net
 from ..default_model import MEL_DELAY_S, NetFrames, close_lips, split_outputs
 from ..frontends.base import FEATURE_RATE_HZ
 from ..frontends.mel import MelFrontend
+from ..opening_cues import OpeningCueParams, OpeningCues
 from .features import feature_stream
 
 
@@ -29,13 +30,16 @@ class StreamingArticulator:
 
     Attributes:
         net: the network; the shipped one by default.
+        cues: how the acoustic cues open the network's frames (:mod:`..opening_cues`, causal);
+            None leaves them as they are.
     """
 
     net: ArticulationNet = field(default_factory=default_net)
+    cues: OpeningCueParams | None = field(default_factory=OpeningCueParams)
 
     def __post_init__(self) -> None:
         self._features = feature_stream(MelFrontend(NUM_BANDS, LOG_FLOOR))
-        self._frames = NetFrames(self.net)
+        self._frames = NetFrames(self.net, None if self.cues is None else OpeningCues(self.cues))
         self._smoother = CausalSmoother(NUM_BLENDSHAPES, FEATURE_RATE_HZ)
         self._read = 0
         self._next_frame = 0
