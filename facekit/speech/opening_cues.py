@@ -66,7 +66,9 @@ class OpeningCueParams:
         time_s: time constant of the running statistics (cues, network openness and motion) [s].
         noise_window_s: the noise floor is the band power's minimum over this long [s].
         confident_motion: the network's mean frame-to-frame openness change on speech it
-            follows (clean held-out synthetic speech: 0.10-0.12 per frame) [openness / frame].
+            follows: the median over clean held-out synthetic utterances (eSpeak NG and
+            Festival 0.120, Flite slt 0.118; in noise and rooms 0.067-0.080, jobs_speech_1
+            0.078, mawanglang 0.078, song_1 0.051) [openness / frame].
         min_confidence: lower bound of the confidence (the acoustic term grows by at most its
             inverse).
     """
@@ -77,7 +79,7 @@ class OpeningCueParams:
     formant_band_hz: tuple[float, float] = (250.0, 1100.0)
     time_s: float = 10.0
     noise_window_s: float = 2.0
-    confident_motion: float = 0.10
+    confident_motion: float = 0.12
     min_confidence: float = 0.4
 
     def __post_init__(self) -> None:
