@@ -4,7 +4,9 @@ Speech goes through the mel front-end (:mod:`.frontends.mel`, 40 bands, four 10 
 per 25 Hz frame), the causal live normalisation of :mod:`.acoustic` (the voice's and the room's
 colour and level cancel), and a small temporal convolution network
 (:mod:`.articulation_net`, numpy, ``facekit/data/speech_articulation.npz``) that gives the 51
-coefficients directly, and the probability that the lips are closed for a bilabial (b, m, p),
+coefficients directly (opened or closed further by the acoustic cues of :mod:`.opening_cues`:
+first formant and loudness above the noise floor, weighted by their reliability and by the
+network's own confidence), and the probability that the lips are closed for a bilabial (b, m, p),
 which blends in the articulator's closure posture before and again after the 7 Hz smoothing
 (:func:`close_lips`), so that closures of 40-120 ms are not washed out. The network was trained (``scripts/train_speech_default.py``) on speech
 the project synthesises itself: eSpeak NG voices in 25 languages and Festival's recorded-diphone
