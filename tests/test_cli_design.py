@@ -115,6 +115,8 @@ def test_unmoved_weight_reaches_the_optimiser(tmp_path: Path, seen) -> None:  # 
     arguments = ["--unmoved-weight", "0.3", "--unmoved-floor", "0.3", "--quiet"]
     assert main(["design", str(FACE), "--out", str(out), *arguments]) == 1
     assert (seen[1].unmoved_weight, seen[1].unmoved_floor) == (0.3, 0.3)
+    assert main(["design", str(FACE), "--out", str(out), "--shape-floor-mm", "6", "--quiet"]) == 1
+    assert seen[2].shape_floor_mm == 6.0
 
 
 def test_region_options_reach_the_optimiser(tmp_path: Path, seen) -> None:  # type: ignore[no-untyped-def]
@@ -124,7 +126,7 @@ def test_region_options_reach_the_optimiser(tmp_path: Path, seen) -> None:  # ty
     arguments = ["--region-emphasis", "brow=3", "--region-emphasis", "nose=1", "--quiet"]
     assert main(["design", str(FACE), "--out", str(out), *arguments]) == 1
     assert seen[0].region_emphasis == {**optimise.REGION_EMPHASIS, "brow": 3.0, "nose": 1.0}
-    assert seen[0].region_goal == 0.2 and seen[0].far_skin_mm == (15.0, 30.0)
+    assert seen[0].region_goal == 0.2 and seen[0].far_skin_mm is None, "derived from the rig"
     arguments = ["--region-goal", "0", "--far-skin-mm", "10", "40", "--quiet"]
     assert main(["design", str(FACE), "--out", str(out), *arguments]) == 1
     assert seen[1].region_goal is None and seen[1].far_skin_mm == (10.0, 40.0)
@@ -150,4 +152,14 @@ def test_far_skin_distances_out_of_order(
         main(["design", str(FACE), "--out", str(out), "--far-skin-mm", "30", "15", "--quiet"]) == 1
     )
     assert "far_skin_mm" in capsys.readouterr().err
+    assert not out.exists()
+
+
+@pytest.mark.parametrize("floor", ["0", "-2"])
+def test_shape_floor_must_be_positive(
+    floor: str, tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    out = tmp_path / "o"
+    assert main(["design", str(FACE), "--out", str(out), "--shape-floor-mm", floor, "--quiet"]) == 1
+    assert "shape_floor_mm > 0 or None" in capsys.readouterr().err
     assert not out.exists()

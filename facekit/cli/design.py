@@ -55,11 +55,15 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
         "for every shape (default %(default)s)",
     )  # fmt: skip
     parser.add_argument(
-        "--far-skin-mm", type=float, nargs=2, default=defaults.far_skin_mm,
-        metavar=("START", "END"),
+        "--far-skin-mm", type=float, nargs=2, default=None, metavar=("START", "END"),
         help="skin farther than START mm from all a blendshape moves weighs more, as much as the "
         "moving skin beyond END: keeps servos and couplings from dragging distant skin along "
-        "(default %(default)s)",
+        "(default: 6%% and 12%% of the size of the skin the shapes move, 15 and 30 mm on FLAME)",
+    )  # fmt: skip
+    parser.add_argument(
+        "--shape-floor-mm", type=float, default=None,
+        help="blendshapes smaller than this count as this size in the loss (default: 3.3%% of "
+        "the size of the skin the shapes move, 8 mm on FLAME)",
     )  # fmt: skip
     parser.add_argument(
         "--region-emphasis", action="append", default=[], metavar="REGION=FACTOR",
@@ -145,7 +149,9 @@ def run(args: argparse.Namespace) -> int:
     settings = {
         "budget": budget, "max_actuators": args.max_actuators, "neck": not args.no_neck,
         "max_couplings": args.max_couplings, "unmoved_weight": args.unmoved_weight,
-        "unmoved_floor": args.unmoved_floor, "far_skin_mm": tuple(args.far_skin_mm),
+        "unmoved_floor": args.unmoved_floor,
+        "far_skin_mm": None if args.far_skin_mm is None else tuple(args.far_skin_mm),
+        "shape_floor_mm": args.shape_floor_mm,
         "region_emphasis": parse_region_emphasis(args.region_emphasis),
         "region_goal": args.region_goal or None,
         "up": None if args.up is None else tuple(parse_axis(args.up)),

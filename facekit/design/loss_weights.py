@@ -10,11 +10,13 @@ as much far from it. The command rounds raise the emphasis of regions behind the
 from __future__ import annotations
 
 from collections.abc import Mapping
+from dataclasses import replace
 
 import numpy as np
 from numpy.typing import NDArray
 
 from ..arkit import region_of
+from ..errors import DesignError
 from ..rig.face_rig import FaceRig
 from ..tolerances import MOVED_VERTEX_THRESHOLD
 from .options import DesignOptions
@@ -31,9 +33,20 @@ REGION_BALANCE_EXPONENT = 0.25
 #: (docs/design.md, "Skin far from a shape") [-].
 REGION_EMPHASIS: dict[str, float] = {"brow": 2.0, "nose": 1.5, "cheek": 1.2}
 
+#: Shapes smaller than this fraction of :func:`face_scale` count as that size
+#: (:func:`derived_shape_floor`): 8 mm on FLAME and on the default face, whose moving skin
+#: spans 243 mm [-].
+SHAPE_FLOOR_FRACTION = 0.0329
+#: The far-skin ramp, as fractions of :func:`face_scale` (:func:`derived_far_skin`): 15-30 mm
+#: on FLAME and on the default face, whose moving skin spans 243 mm [-].
+FAR_SKIN_FRACTIONS = (0.0617, 0.1234)
+#: :func:`face_scale` measures the moving skin between these quantiles per axis, so a few
+#: stray vertices that a shape barely moves do not set it [-].
+FACE_SCALE_QUANTILES = (0.01, 0.99)
+
 
 def blendshape_loss_weights(
-    rig: FaceRig, floor_mm: float, emphasis: Mapping[str, float] | None = None
+    rig: FaceRig, floor_mm: float | None = None, emphasis: Mapping[str, float] | None = None
 ) -> FloatArray:
     """Per-blendshape loss weights: 1 / size (floored), balanced across regions.
 
@@ -44,12 +57,13 @@ def blendshape_loss_weights(
 
     Args:
         rig: the face rig.
-        floor_mm: sizes below this count as this [mm].
+        floor_mm: sizes below this count as this (default :func:`derived_shape_floor`) [mm].
         emphasis: region -> extra weight.
 
     Returns:
         (B,) weights, the largest 1.
     """
+    floor_mm = derived_shape_floor(rig) if floor_mm is None else floor_mm
     emphasis = REGION_EMPHASIS if emphasis is None else emphasis
     regions = [region_of(n) for n in rig.blendshape_names]
     weights = []
@@ -61,6 +75,55 @@ def blendshape_loss_weights(
         weights.append(emphasis.get(region, 1.0) / max(rms, floor_mm * 1e-3) / balance)
     array = np.array(weights)
     return array / array.max()
+
+
+def face_scale(rig: FaceRig) -> float:
+    """The size of the skin the rig's blendshapes move: its bounding box's diagonal [m].
+
+    Measured between :data:`FACE_SCALE_QUANTILES` per axis, over the vertices any shape moves
+    by more than :data:`~facekit.tolerances.MOVED_VERTEX_THRESHOLD`: the back of a head, a
+    neck or a scalp that no shape moves do not count, so a face cut out of a full head has
+    about the same scale, and the quantiles make it independent of the mesh's resolution.
+
+    Raises:
+        DesignError: no blendshape moves any vertex.
+    """
+    moved = np.any(np.linalg.norm(rig.displacements, axis=2) > MOVED_VERTEX_THRESHOLD, axis=0)
+    if not moved.any():
+        raise DesignError(
+            f"no blendshape of rig {rig.name!r} moves any vertex by more than "
+            f"{MOVED_VERTEX_THRESHOLD * 1e3:g} mm: nothing to design for"
+        )
+    low, high = np.quantile(rig.neutral[moved], FACE_SCALE_QUANTILES, axis=0)
+    return float(np.linalg.norm(high - low))
+
+
+def derived_shape_floor(rig: FaceRig) -> float:
+    """The size below which a blendshape's loss weight stops growing: :data:`SHAPE_FLOOR_FRACTION`
+    of :func:`face_scale` [mm].
+
+    It follows the face's size, not its units or resolution: the same face in centimetres, cut
+    out of its head, or meshed finer gets the same floor.
+    """
+    return float(SHAPE_FLOOR_FRACTION * face_scale(rig) * 1e3)
+
+
+def derived_far_skin(rig: FaceRig) -> tuple[float, float]:
+    """(start, end) of the far-skin ramp (:func:`far_skin_ramp`): :data:`FAR_SKIN_FRACTIONS`
+    of :func:`face_scale` [mm]."""
+    scale = face_scale(rig) * 1e3
+    return (FAR_SKIN_FRACTIONS[0] * scale, FAR_SKIN_FRACTIONS[1] * scale)
+
+
+def resolved_options(rig: FaceRig, options: DesignOptions) -> DesignOptions:
+    """``options`` with the loss settings derived from the rig filled in.
+
+    ``shape_floor_mm`` and ``far_skin_mm`` left at None take :func:`derived_shape_floor` and
+    :func:`derived_far_skin`; given ones are kept.
+    """
+    floor = derived_shape_floor(rig) if options.shape_floor_mm is None else options.shape_floor_mm
+    far = derived_far_skin(rig) if options.far_skin_mm is None else options.far_skin_mm
+    return replace(options, shape_floor_mm=floor, far_skin_mm=far)
 
 
 def still_skin_weights(shape_weights: FloatArray, largest: float, floor: float) -> FloatArray:
@@ -146,7 +209,7 @@ def vertex_loss_weights(
 
     Mouth vertices weigh ``1 + options.mouth_weight``; the vertices a blendshape leaves still
     weigh :func:`still_skin_weights` of that near the skin it moves, rising to 1 far from it by
-    :func:`far_skin_ramp` over ``options.far_skin_mm``.
+    :func:`far_skin_ramp` over ``options.far_skin_mm`` (None: :func:`derived_far_skin`).
 
     Args:
         rig: the face rig (regions labelled).
@@ -156,7 +219,8 @@ def vertex_loss_weights(
     mouth = np.where(rig.vertex_regions == "mouth", 1.0 + options.mouth_weight, 1.0)
     moved = np.linalg.norm(rig.displacements, axis=2) > MOVED_VERTEX_THRESHOLD
     near = still_skin_weights(shape_weights, options.unmoved_weight, options.unmoved_floor)
-    start, end = (distance * 1e-3 for distance in options.far_skin_mm)
+    far_mm = derived_far_skin(rig) if options.far_skin_mm is None else options.far_skin_mm
+    start, end = (distance * 1e-3 for distance in far_mm)
     far = far_skin_ramp(rig.neutral, moved, start, end)
     still = near[:, None] + (1.0 - near[:, None]) * far
     return mouth[None, :] * np.where(moved, 1.0, still)

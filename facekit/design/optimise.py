@@ -52,6 +52,7 @@ from .loss_weights import (
     REGION_EMPHASIS,
     blendshape_loss_weights,
     raise_region_emphasis,
+    resolved_options,
     vertex_loss_weights,
 )
 from .options import DesignOptions
@@ -161,12 +162,24 @@ def build_design_problem(
     placement = place_control_points(rig, budget, fixed, seed=options.seed, up=frame.up)
     points, rigid = placement.points, placement.rigid_vertices
     influences = build_influences(rig, points, rigid, options.max_influences, placement.attachments)
-    shape_weights = blendshape_loss_weights(rig, options.shape_floor_mm, options.region_emphasis)
-    vertex_weights = vertex_loss_weights(rig, shape_weights, options)
+    resolved = resolved_options(rig, options)
+    shape_weights = blendshape_loss_weights(rig, resolved.shape_floor_mm, resolved.region_emphasis)
+    vertex_weights = vertex_loss_weights(rig, shape_weights, resolved)
+    notes = (frame.note, *warnings, *placement.notes, *_derived_notes(options, resolved))
     return DesignProblem(
-        rig, options, points, frozenset(p.name for p in fixed), rigid, influences,
-        vertex_weights, shape_weights, (frame.note, *warnings, *placement.notes), frame,
+        rig, resolved, points, frozenset(p.name for p in fixed), rigid, influences,
+        vertex_weights, shape_weights, notes, frame,
     )  # fmt: skip
+
+
+def _derived_notes(given: DesignOptions, resolved: DesignOptions) -> tuple[str, ...]:
+    """A note of the loss settings that were derived from the rig (those ``given`` left None)."""
+    parts = []
+    if given.shape_floor_mm is None:
+        parts.append(f"shape-size floor {resolved.shape_floor_mm:.2f} mm")
+    if given.far_skin_mm is None and resolved.far_skin_mm is not None:
+        parts.append("far-skin ramp {:.1f}-{:.1f} mm".format(*resolved.far_skin_mm))
+    return (f"loss derived from the rig: {'; '.join(parts)}",) if parts else ()
 
 
 def check_actuator_budget(budget: Mapping[str, int], options: DesignOptions) -> None:

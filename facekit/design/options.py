@@ -29,16 +29,20 @@ class DesignOptions:
         max_influences: K, control points per vertex.
         smoothness: weight smoothness relative to the data term.
         mouth_weight: w_m, extra weight of mouth vertices (paper: 1).
-        shape_floor_mm: blendshapes are weighted by 1 / max(their RMS, this) [mm].
+        shape_floor_mm: blendshapes are weighted by 1 / max(their RMS, this); None: derived
+            from how much the rig moves (:func:`facekit.design.loss_weights.derived_shape_floor`)
+            [mm].
         unmoved_weight: weight of the vertices a blendshape moves by less than
             :data:`facekit.tolerances.MOVED_VERTEX_THRESHOLD` in that blendshape's loss, for the blendshape of
             least loss weight (the largest); see :func:`facekit.design.loss_weights.still_skin_weights` [-].
         unmoved_floor: the least such weight any blendshape gets (at most ``unmoved_weight``) [-].
         far_skin_mm: (start, end) distances from the nearest vertex a blendshape moves over which
             the weight of the skin it leaves still rises from the weights above to 1, the moving
-            skin's; see :func:`facekit.design.loss_weights.far_skin_ramp` [mm].
+            skin's; see :func:`facekit.design.loss_weights.far_skin_ramp`; None: derived from
+            the size of the face (:func:`facekit.design.loss_weights.derived_far_skin`) [mm].
         region_emphasis: region -> extra loss weight of its blendshapes (regions not named: 1;
-            None: :data:`REGION_EMPHASIS`); see :func:`blendshape_loss_weights` [-].
+            None: :data:`facekit.design.loss_weights.REGION_EMPHASIS`); see
+            :func:`facekit.design.loss_weights.blendshape_loss_weights` [-].
         region_goal: median relative error per region that the command rounds steer toward:
             a region above it gets more loss weight for the next round (see
             :func:`facekit.design.loss_weights.raise_region_emphasis`); None keeps the weights fixed [-].
@@ -60,10 +64,10 @@ class DesignOptions:
     max_influences: int = 6
     smoothness: float = 0.005
     mouth_weight: float = 1.0
-    shape_floor_mm: float = 8.0
+    shape_floor_mm: float | None = None
     unmoved_weight: float = 1.0
     unmoved_floor: float = 0.05
-    far_skin_mm: tuple[float, float] = (15.0, 30.0)
+    far_skin_mm: tuple[float, float] | None = None
     region_emphasis: Mapping[str, float] | None = None
     region_goal: float | None = 0.2
     pose_rounds: int = 3
@@ -108,22 +112,24 @@ class DesignOptions:
             require_choice("region_emphasis region", region, REGIONS)
             if not (isinstance(factor, int | float) and np.isfinite(factor) and factor > 0):
                 raise DesignError(f"region_emphasis[{region!r}] must be > 0, got {factor}")
-        try:
-            far = tuple(float(distance) for distance in self.far_skin_mm)
-        except (TypeError, ValueError):
-            far = ()
-        if len(far) == 2:
-            object.__setattr__(self, "far_skin_mm", far)
+        far: tuple[float, ...] = ()
+        if self.far_skin_mm is not None:
+            try:
+                far = tuple(float(distance) for distance in self.far_skin_mm)
+            except (TypeError, ValueError):
+                far = ()
+            if len(far) == 2:
+                object.__setattr__(self, "far_skin_mm", far)
         checks = {
             "max_actuators": self.max_actuators >= 1,
             "max_couplings": self.max_couplings >= 0,
             "max_influences": self.max_influences >= 1,
             "smoothness": self.smoothness >= 0,
             "mouth_weight": self.mouth_weight >= 0,
-            "shape_floor_mm": self.shape_floor_mm > 0,
+            "shape_floor_mm": self.shape_floor_mm is None or self.shape_floor_mm > 0,
             "unmoved_weight": 0 <= self.unmoved_weight <= 1,
             "unmoved_floor": 0 <= self.unmoved_floor <= 1,
-            "far_skin_mm": len(far) == 2 and 0 <= far[0] < far[1],
+            "far_skin_mm": self.far_skin_mm is None or (len(far) == 2 and 0 <= far[0] < far[1]),
             "region_goal": self.region_goal is None or self.region_goal > 0,
             "pose_rounds": self.pose_rounds >= 1,
             "command_rounds": self.command_rounds >= 1,
@@ -147,7 +153,7 @@ class DesignOptions:
         if bad:
             raise DesignError(
                 f"invalid design options {bad}: actuators/influences/rounds/steps must be >= 1, "
-                "smoothness, mouth_weight and max_couplings >= 0, shape_floor_mm > 0, "
+                "smoothness, mouth_weight and max_couplings >= 0, shape_floor_mm > 0 or None, "
                 "unmoved_weight and unmoved_floor in [0, 1], far_skin_mm two distances "
-                "0 <= start < end, region_goal > 0 or None"
+                "0 <= start < end or None, region_goal > 0 or None"
             )
