@@ -54,6 +54,8 @@ def test_params_are_checked() -> None:
         OpeningCueParams(time_s=0)
     with pytest.raises(SpeechError, match=r"min_confidence must lie in \(0, 1\]"):
         OpeningCueParams(min_confidence=0)
+    with pytest.raises(SpeechError, match="snr_range_db must be"):
+        OpeningCueParams(snr_range_db=(30.0, 30.0))
 
 
 def test_bad_frames_are_refused() -> None:
@@ -77,8 +79,12 @@ def test_direction_and_bands() -> None:
 
 def test_a_higher_first_formant_opens_the_mouth_at_equal_loudness() -> None:
     rng = np.random.default_rng(0)
-    # Alternating closed-ish (F1 300 Hz) and open (F1 750 Hz) vowels, equally loud, 0.4 s each.
-    pieces = [_vowel(300.0 if i % 2 else 750.0, 0.4, rng) for i in range(20)]
+    # Alternating closed-ish (F1 300 Hz) and open (F1 750 Hz) vowels, equally loud, 0.3 s each
+    # and 0.1 s apart (a quiet room between them: 60 dB below the voice).
+    pieces = [
+        np.concatenate([_vowel(300.0 if i % 2 else 750.0, 0.3, rng), rng.normal(0, 1e-4, 1600)])
+        for i in range(20)
+    ]
     log_mel = _log_mel(np.concatenate(pieces))
     # The network's frames: some openness that moves (its spread scales the cue), unrelated to
     # the vowels.
@@ -89,7 +95,7 @@ def test_a_higher_first_formant_opens_the_mouth_at_equal_loudness() -> None:
     out = cues.apply(values)
     term = (out - values) @ opening_direction()
     frame = np.arange(len(log_mel)) / 25.0
-    middle = (frame % 0.4 > 0.1) & (frame % 0.4 < 0.3) & (frame > 2.0)  # after the first 2 s
+    middle = (frame % 0.4 > 0.08) & (frame % 0.4 < 0.24) & (frame > 2.0)  # after the first 2 s
     is_open = (frame // 0.4) % 2 == 0
     assert term[middle & is_open].mean() > 0 > term[middle & ~is_open].mean()
     assert np.all((out >= 0) & (out <= 1))
@@ -109,6 +115,20 @@ def test_steady_noise_is_not_speech() -> None:
     assert np.median(loudness[pause]) < 0.2 * np.median(loudness[speech])
     assert np.median(snr[pause]) < 1.0 < np.median(snr[speech])
     assert active.all()
+
+
+def test_a_noisy_recording_leaves_the_network_alone() -> None:
+    rng = np.random.default_rng(3)
+    clean = _hello()
+    values = DefaultArticulator(cues=None).coefficients([clean])
+    moved = []
+    for noise in (0.0, 0.3, 2.0):  # white noise at 0.3 and 2 times the voice's RMS
+        audio = clean + rng.normal(0, noise * np.std(clean), len(clean)).astype(np.float32)
+        cues = OpeningCues()
+        cues.push(_log_mel(audio))
+        moved.append(np.abs(cues.apply(values) - values).max())
+    # The cues' term shrinks with the recording's SNR and is gone when noise buries the voice.
+    assert moved[0] > moved[1] > 0 and moved[0] > 0.05 and moved[2] == 0
 
 
 def test_a_network_that_barely_moves_gets_more_of_the_cues() -> None:

@@ -19,6 +19,10 @@ that a stream and a whole file give the same frames:
   snr)``: a formant in a pause or under noise is noise;
 * each cue is standardised by its running mean and spread over the recording's non-silent
   frames (cumulative at first, then exponential over :attr:`OpeningCueParams.time_s`);
+* the **recording's SNR**: the formant band's peak signal-to-noise ratio (following the best
+  recent frame, falling 3 dB/s) scales the whole term, from nothing at
+  ``snr_range_db[0]`` to fully at ``snr_range_db[1]``: in a noisy recording both cues are
+  mostly noise, and the network, trained on noisy speech, is the better judge;
 * the **network's confidence**: how much its openness moves from frame to frame (running mean
   of the absolute change, over the same time) relative to how much it moves on speech it follows
   (:attr:`OpeningCueParams.confident_motion`, measured on held-out synthetic speech); where it
@@ -42,7 +46,7 @@ from numpy.typing import NDArray
 
 from ..arkit import BLENDSHAPE_NAMES, NUM_BLENDSHAPES
 from ..errors import SpeechError
-from .acoustic import NUM_BANDS, SILENCE_LEVEL, SUBFRAMES
+from .acoustic import NUM_BANDS, PEAK_FALL_DB_PER_S, SILENCE_LEVEL, SUBFRAMES
 from .audio import SPEECH_RATE_HZ
 from .frontends.base import FEATURE_RATE_HZ
 from .frontends.mel import FFT_SIZE, mel_filter_bank
@@ -71,6 +75,9 @@ class OpeningCueParams:
             0.078, mawanglang 0.078, song_1 0.051) [openness / frame].
         min_confidence: lower bound of the confidence (the acoustic term grows by at most its
             inverse).
+        snr_range_db: (none, full) recording SNR [dB] over which the cues' term rises from
+            nothing to its full weight (chosen on held-out augmented speech: the 10th
+            percentile of r in noise, 0.21 without it, 0.26 with it).
     """
 
     loudness_weight: float = 0.25
@@ -81,6 +88,7 @@ class OpeningCueParams:
     noise_window_s: float = 2.0
     confident_motion: float = 0.12
     min_confidence: float = 0.4
+    snr_range_db: tuple[float, float] = (20.0, 40.0)
 
     def __post_init__(self) -> None:
         for name in ("loudness_weight", "formant_weight"):
@@ -100,6 +108,11 @@ class OpeningCueParams:
             value = getattr(self, name)
             if not (np.isfinite(value) and value > 0):
                 raise SpeechError(f"{name} must be a finite number > 0, got {value}")
+        low, high = self.snr_range_db
+        if not (np.isfinite(low) and np.isfinite(high) and low < high):
+            raise SpeechError(
+                f"snr_range_db must be (none, full) dB with none < full, got {self.snr_range_db}"
+            )
         if not 0 < self.min_confidence <= 1:
             raise SpeechError(f"min_confidence must lie in (0, 1], got {self.min_confidence}")
 
@@ -209,6 +222,7 @@ class OpeningCues:
         self._openness = _Running(frames)
         self._motion = _Running(frames)
         self._last_openness: float | None = None
+        self._peak_snr_db: float | None = None
         self._direction = opening_direction()
         self._direction_norm = float(self._direction @ self._direction)
 
@@ -282,6 +296,10 @@ class OpeningCues:
                     self._motion.update(abs(float(openness[t]) - self._last_openness))
                 if np.isfinite(formant[t]):
                     self._formant.update(float(formant[t]))
+                snr_db = 10.0 * float(np.log10(max(float(snr[t]), 1e-10)))
+                previous = self._peak_snr_db
+                fall = PEAK_FALL_DB_PER_S / FEATURE_RATE_HZ  # as the live normaliser's peak
+                self._peak_snr_db = snr_db if previous is None else max(snr_db, previous - fall)
             self._last_openness = float(openness[t])
             cue = p.loudness_weight * self._loudness.z(float(loudness[t]))
             if active[t] and np.isfinite(formant[t]):
@@ -290,5 +308,9 @@ class OpeningCues:
             motion = self._motion.mean
             confidence = 1.0 if motion is None else motion / p.confident_motion
             confidence = min(1.0, max(p.min_confidence, confidence))
-            term[t] = float(np.sqrt(self._openness.var)) * cue / confidence
+            low, high = p.snr_range_db
+            clean = 0.0 if self._peak_snr_db is None else (self._peak_snr_db - low) / (high - low)
+            term[t] = (
+                float(np.sqrt(self._openness.var)) * cue / confidence * min(1.0, max(0.0, clean))
+            )
         return np.clip(v + term[:, None] * self._direction[None, :], 0.0, 1.0)
