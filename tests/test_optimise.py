@@ -280,6 +280,8 @@ def test_shapes_with_a_goal_of_their_own_are_raised_one_by_one() -> None:
     np.testing.assert_allclose(
         Emphasis({"eye": 2.0}, {"eyeBlinkLeft": 1.5}).factors(names), [3.0, 2.0, 2.0, 2.0, 1.0]
     )
+    capped = Emphasis({"eye": REGION_EMPHASIS_MAX}, {"eyeBlinkLeft": 2.0}).factors(names)
+    assert capped[0] == REGION_EMPHASIS_MAX, "region and own together stay under the cap"
 
 
 def test_a_rig_without_blinks_has_no_shape_emphasis() -> None:

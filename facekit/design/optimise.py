@@ -50,6 +50,7 @@ from .influences import Influences
 from .layout import Layout
 from .loss_weights import (
     REGION_EMPHASIS,
+    REGION_EMPHASIS_MAX,
     blendshape_loss_weights,
     raise_region_emphasis,
     resolved_options,
@@ -241,9 +242,13 @@ class Emphasis(NamedTuple):
     shapes: dict[str, float]
 
     def factors(self, names: tuple[str, ...]) -> FloatArray:
-        """(B,) the product of each blendshape's region and own multipliers."""
-        return np.array(
-            [self.regions.get(region_of(n), 1.0) * self.shapes.get(n, 1.0) for n in names]
+        """(B,) each blendshape's region and own multipliers together, at most
+        :data:`REGION_EMPHASIS_MAX`: a blink whose eye region is already raised to the cap
+        weighs no more than the region's other shapes (x16 would let a blink that no servo
+        can reach take over the weights and the directions)."""
+        return np.minimum(
+            REGION_EMPHASIS_MAX,
+            [self.regions.get(region_of(n), 1.0) * self.shapes.get(n, 1.0) for n in names],
         )
 
 
