@@ -4,7 +4,10 @@
 * :mod:`~facekit.speech.frontends`: ``wav2vec2`` / ``phonemes`` / ``mel`` features at 25 Hz.
 * :mod:`~facekit.speech.network`: the paper's articulation network and blendshape decoder.
 * :mod:`~facekit.speech.openroboexp`: the paper's released checkpoint, run exactly.
-* :mod:`~facekit.speech.default_model`: the embedded phones + coarticulation model.
+* :mod:`~facekit.speech.default_model`: the embedded listening network (mel features ->
+  coefficients and lip closures; the previous phones + coarticulation model beside it).
+* :mod:`~facekit.speech.opening_cues`: acoustic cues of mouth opening (first formant,
+  loudness above the noise floor), weighted by reliability, that the default model adds.
 * :mod:`~facekit.speech.evaluation`: lip-sync scores (mouth opening through a rig).
 * :mod:`~facekit.speech.inference`: files -> smoothed coefficients (default or checkpoint).
 * :mod:`~facekit.speech.stream`: causal real-time streaming with a stated look-ahead (one module per concept).
