@@ -211,7 +211,6 @@ class OpeningCues:
         self._loud_band = _band_mask(p.loudness_band_hz)
         self._formant_band = _band_mask(p.formant_band_hz)
         self._formant_hz = band_centres_hz()[self._formant_band]
-        self._used = self._loud_band | self._formant_band
         self._window = max(1, round(p.noise_window_s * FEATURE_RATE_HZ))
         self._history = np.zeros((0, NUM_BANDS))  # smoothed power of the last window - 1 frames
         self._smoothed: NDArray[np.float64] | None = None
