@@ -120,17 +120,21 @@ def test_unmoved_weight_reaches_the_optimiser(tmp_path: Path, seen) -> None:  # 
 
 
 def test_region_options_reach_the_optimiser(tmp_path: Path, seen) -> None:  # type: ignore[no-untyped-def]
-    import facekit.design.optimise as optimise
 
     out = tmp_path / "o"
     arguments = ["--region-emphasis", "brow=3", "--region-emphasis", "nose=1", "--quiet"]
     assert main(["design", str(FACE), "--out", str(out), *arguments]) == 1
-    assert seen[0].region_emphasis == {**optimise.REGION_EMPHASIS, "brow": 3.0, "nose": 1.0}
+    from facekit.design.loss_weights import derived_region_emphasis, derived_shape_floor
+    from facekit.rig.loading import load_rig
+
+    rig = load_rig(FACE)
+    derived = derived_region_emphasis(rig, derived_shape_floor(rig))
+    assert seen[0].region_emphasis == {**derived, "brow": 3.0, "nose": 1.0}
     assert seen[0].region_goal == 0.2 and seen[0].far_skin_mm is None, "derived from the rig"
     arguments = ["--region-goal", "0", "--far-skin-mm", "10", "40", "--quiet"]
     assert main(["design", str(FACE), "--out", str(out), *arguments]) == 1
     assert seen[1].region_goal is None and seen[1].far_skin_mm == (10.0, 40.0)
-    assert seen[1].region_emphasis == optimise.REGION_EMPHASIS
+    assert seen[1].region_emphasis is None, "derived from the rig by the optimiser"
 
 
 @pytest.mark.parametrize("item", ["forehead=2", "brow=0", "brow", "brow=much"])

@@ -5,19 +5,32 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
+from facekit.arkit import region_of
 from facekit.design.loss_weights import (
+    DERIVED_EMPHASIS_MAX,
     FAR_SKIN_FRACTIONS,
+    REGION_EMPHASIS,
+    REGION_EMPHASIS_MAX,
+    REGION_GOAL_MARGIN,
     SHAPE_FLOOR_FRACTION,
     blendshape_loss_weights,
     derived_far_skin,
+    derived_region_emphasis,
     derived_shape_floor,
     face_scale,
+    raise_region_emphasis,
     resolved_options,
     vertex_loss_weights,
 )
 from facekit.design.optimise import DesignOptions, build_design_problem
 from facekit.errors import DesignError
-from facekit.rig.edit import add_mesh, move_rig, subdivide_rig
+from facekit.rig.edit import (
+    add_mesh,
+    freeze_components,
+    move_rig,
+    remove_components,
+    subdivide_rig,
+)
 from facekit.rig.face_rig import FaceRig
 from facekit.tolerances import MOVED_VERTEX_THRESHOLD
 
@@ -60,11 +73,43 @@ def test_shape_floor_is_a_fraction_of_the_face(face) -> None:  # type: ignore[no
     assert not np.allclose(weights, blendshape_loss_weights(face, floor / 4))
 
 
+def test_a_region_that_counts_less_in_the_loss_is_lifted(face) -> None:  # type: ignore[no-untyped-def]
+    floor = derived_shape_floor(face)
+    emphasis = derived_region_emphasis(face, floor)
+    assert set(emphasis) == {region_of(n) for n in face.blendshape_names}
+    assert emphasis["mouth"] == 1.0, "the region with the most shapes is the reference"
+    for region, factor in emphasis.items():
+        assert factor >= REGION_EMPHASIS.get(region, 1.0)
+    # Without eyeball geometry (removed, or left still) the gaze shapes move only lid skin:
+    # they count less, and the eye region is lifted; the other regions keep theirs.
+    for eyeless in (remove_components(face, "eyeball"), freeze_components(face, "eyeball")):
+        lifted = derived_region_emphasis(eyeless, derived_shape_floor(eyeless))
+        assert lifted["eye"] > 1.5 and emphasis["eye"] == 1.0
+        assert {r: e for r, e in lifted.items() if r != "eye"} == pytest.approx(
+            {r: e for r, e in emphasis.items() if r != "eye"}
+        )
+    # Smaller eye shapes count less and are lifted more, up to the cap.
+    eye = np.array([region_of(n) == "eye" for n in face.blendshape_names])
+    lifts = []
+    for factor in (0.5, 0.2, 0.1):
+        displacements = face.displacements.copy()
+        displacements[eye] *= factor
+        lifts.append(derived_region_emphasis(_with_displacements(face, displacements), floor))
+    eye_lifts = [lift["eye"] for lift in lifts]
+    assert eye_lifts == sorted(eye_lifts) and eye_lifts[-1] > 1.0
+    assert eye_lifts[-1] == DERIVED_EMPHASIS_MAX, "a tenth the size: the cap"
+    # The loss weights' default emphasis is this one.
+    np.testing.assert_allclose(
+        blendshape_loss_weights(face), blendshape_loss_weights(face, floor, emphasis)
+    )
+
+
 def test_design_problem_uses_and_notes_the_derived_settings(face) -> None:  # type: ignore[no-untyped-def]
     problem = build_design_problem(face, DesignOptions.draft())
     floor = derived_shape_floor(face)
     assert problem.options.shape_floor_mm == pytest.approx(floor)
     assert problem.options.far_skin_mm == pytest.approx(derived_far_skin(face))
+    assert problem.options.region_emphasis == derived_region_emphasis(face, floor)
     derived = [n for n in problem.notes if n.startswith("loss derived from the rig")]
     assert len(derived) == 1 and f"{floor:.2f} mm" in derived[0]
     np.testing.assert_allclose(
@@ -72,10 +117,11 @@ def test_design_problem_uses_and_notes_the_derived_settings(face) -> None:  # ty
     )
     assert resolved_options(face, DesignOptions.draft()) == problem.options
     # Given settings are kept and not noted.
-    given = DesignOptions.draft(shape_floor_mm=5.0, far_skin_mm=(10.0, 20.0))
+    given = DesignOptions.draft(shape_floor_mm=5.0, far_skin_mm=(10.0, 20.0), region_emphasis={})
     problem = build_design_problem(face, given)
     assert (problem.options.shape_floor_mm, problem.options.far_skin_mm) == (5.0, (10.0, 20.0))
-    np.testing.assert_allclose(problem.shape_weights, blendshape_loss_weights(face, 5.0))
+    assert problem.options.region_emphasis == {}
+    np.testing.assert_allclose(problem.shape_weights, blendshape_loss_weights(face, 5.0, {}))
     assert not [n for n in problem.notes if n.startswith("loss derived")]
 
 
@@ -85,6 +131,8 @@ def test_a_rig_that_moves_nothing_is_refused(face) -> None:  # type: ignore[no-u
         face_scale(still)
     with pytest.raises(DesignError, match="moves any vertex"):
         derived_shape_floor(still)
+    with pytest.raises(DesignError, match="moves any vertex"):
+        derived_region_emphasis(still, 8.0)
 
 
 def test_derived_settings_validate() -> None:
@@ -92,3 +140,25 @@ def test_derived_settings_validate() -> None:
     with pytest.raises(DesignError, match="shape_floor_mm"):
         DesignOptions(shape_floor_mm=0.0)
     assert DesignOptions(shape_floor_mm=6).shape_floor_mm == 6
+
+
+def test_the_rounds_raise_a_lifted_region_only_up_to_the_cap_in_all() -> None:
+    behind = {"eye": 10.0, "brow": 10.0, "jaw": 0.0}
+    raised = raise_region_emphasis(behind, {}, goal=0.2, base={"eye": 2.0, "brow": 8.0})
+    assert raised["eye"] == pytest.approx(REGION_EMPHASIS_MAX / 2.0), "2 x 2 = the cap"
+    assert raised["brow"] == 1.0, "a base above the cap gets no raise"
+    assert raised["jaw"] == 1.0, "a region that meets its goal keeps its emphasis"
+    # Emphasis only grows, even where a raise would pass the cap.
+    assert raise_region_emphasis(behind, {"eye": 3.0}, goal=0.2, base={"eye": 2.0})["eye"] == 3.0
+    # Without a base the cap is on the multiplier alone, as before.
+    aim = 0.2 * REGION_GOAL_MARGIN
+    assert raise_region_emphasis({"nose": aim * 1.2}, {}, goal=0.2)["nose"] == pytest.approx(1.44)
+
+
+def test_an_eyeless_rig_is_told_its_eye_region_was_lifted(face) -> None:  # type: ignore[no-untyped-def]
+    eyeless = remove_components(face, "eyeball")
+    notes = build_design_problem(eyeless, DesignOptions.draft()).notes
+    derived = [n for n in notes if n.startswith("loss derived from the rig")]
+    assert len(derived) == 1 and "lifted where the shapes count less" in derived[0]
+    assert "eye x1.9" in derived[0] or "eye x2" in derived[0], derived[0]
+    assert any("eyelid handles instead" in n for n in notes), "the eye budget goes to the lids"

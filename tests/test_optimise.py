@@ -7,11 +7,11 @@ import pytest
 
 from facekit.design.layout import parse_layout
 from facekit.design.loss_weights import (
-    REGION_EMPHASIS,
     REGION_EMPHASIS_MAX,
     REGION_EMPHASIS_STEP,
     REGION_GOAL_MARGIN,
     blendshape_loss_weights,
+    derived_region_emphasis,
     far_skin_ramp,
     raise_region_emphasis,
     still_skin_weights,
@@ -219,7 +219,8 @@ def test_region_emphasis_weighs_a_region_more(face) -> None:  # type: ignore[no-
     )
     assert heavier.max() == 1.0
     np.testing.assert_allclose(
-        blendshape_loss_weights(face, 8.0), blendshape_loss_weights(face, 8.0, REGION_EMPHASIS)
+        blendshape_loss_weights(face, 8.0),
+        blendshape_loss_weights(face, 8.0, derived_region_emphasis(face, 8.0)),
     )
 
 

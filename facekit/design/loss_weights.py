@@ -40,6 +40,9 @@ SHAPE_FLOOR_FRACTION = 0.0329
 #: The far-skin ramp, as fractions of :func:`face_scale` (:func:`derived_far_skin`): 15-30 mm
 #: on FLAME and on the default face, whose moving skin spans 243 mm [-].
 FAR_SKIN_FRACTIONS = (0.0617, 0.1234)
+#: Most a derived region emphasis may be (:func:`derived_region_emphasis`): as much as the
+#: command rounds may raise it in all [-].
+DERIVED_EMPHASIS_MAX = 4.0
 #: :func:`face_scale` measures the moving skin between these quantiles per axis, so a few
 #: stray vertices that a shape barely moves do not set it [-].
 FACE_SCALE_QUANTILES = (0.01, 0.99)
@@ -64,7 +67,7 @@ def blendshape_loss_weights(
         (B,) weights, the largest 1.
     """
     floor_mm = derived_shape_floor(rig) if floor_mm is None else floor_mm
-    emphasis = REGION_EMPHASIS if emphasis is None else emphasis
+    emphasis = derived_region_emphasis(rig, floor_mm) if emphasis is None else emphasis
     regions = [region_of(n) for n in rig.blendshape_names]
     weights = []
     for displacement, region in zip(rig.displacements, regions, strict=True):
@@ -115,6 +118,54 @@ def derived_far_skin(rig: FaceRig) -> tuple[float, float]:
     return (FAR_SKIN_FRACTIONS[0] * scale, FAR_SKIN_FRACTIONS[1] * scale)
 
 
+def derived_region_emphasis(rig: FaceRig, floor_mm: float) -> dict[str, float]:
+    """Region emphasis: at least :data:`REGION_EMPHASIS`, more for a region that counts less.
+
+    The per-region medians of relative error are what the design is judged by, but a
+    blendshape's share of the loss for a given relative error is ``s_b^2 |d_b|^2`` (its loss
+    weight squared times its squared size over the vertices it moves): a region whose shapes
+    are smaller than the floor, or move fewer vertices (an eye region whose gaze shapes move
+    only eyelid skin, no eyeball; a brow), counts less. The reference is the median shape of
+    the region with the most blendshapes (the mouth's 23 on an ARKit rig), which neither a
+    region of small shapes nor a missing eyeball moves. Each region whose median shape has a
+    smaller share is lifted by the square root of the ratio, so its median shape counts as
+    much (at most :data:`DERIVED_EMPHASIS_MAX`). The hand-tuned :data:`REGION_EMPHASIS` stays
+    as the least emphasis: the lift alone gives FLAME brow 1.8, nose 1.2, cheek 1.05 and cost
+    it 0.0023 in overall error (0.1450 -> 0.1473). What the lift adds: eye 2.8 on FLAME's face
+    without eyeballs or with static ones (their gaze shapes move only lid skin: a ninth of
+    the mouth's share, against 1.2 times with FLAME's turning eyeballs), nose 1.8 on the
+    default face; FLAME, its decimated, subdivided, Z-up and asymmetric members get exactly
+    :data:`REGION_EMPHASIS`.
+
+    Args:
+        rig: the face rig.
+        floor_mm: the shape-size floor of :func:`blendshape_loss_weights` [mm].
+
+    Returns:
+        region -> factor (>= 1), for the regions of the rig's blendshapes.
+    """
+    weights = blendshape_loss_weights(rig, floor_mm, {})
+    magnitude = np.linalg.norm(rig.displacements, axis=2)
+    moved = magnitude > MOVED_VERTEX_THRESHOLD
+    share = weights**2 * np.where(moved, magnitude**2, 0.0).sum(axis=1)
+    regions = np.array([region_of(n) for n in rig.blendshape_names])
+    moving = share > 0
+    if not moving.any():
+        raise DesignError(f"no blendshape of rig {rig.name!r} moves any vertex")
+    # The reference: the median shape of the region with the most blendshapes (the mouth on
+    # an ARKit rig), which neither a region of small shapes nor a missing eyeball moves.
+    names, counts = np.unique(regions[moving], return_counts=True)
+    largest = names[np.argmax(counts)]
+    reference = float(np.median(share[(regions == largest) & moving]))
+    emphasis = {}
+    for region in dict.fromkeys(regions.tolist()):
+        members = (regions == region) & moving
+        factor = np.sqrt(reference / np.median(share[members])) if members.any() else 1.0
+        hand = REGION_EMPHASIS.get(str(region), 1.0)
+        emphasis[region] = float(max(hand, min(factor, DERIVED_EMPHASIS_MAX)))
+    return emphasis
+
+
 def resolved_options(rig: FaceRig, options: DesignOptions) -> DesignOptions:
     """``options`` with the loss settings derived from the rig filled in.
 
@@ -123,7 +174,12 @@ def resolved_options(rig: FaceRig, options: DesignOptions) -> DesignOptions:
     """
     floor = derived_shape_floor(rig) if options.shape_floor_mm is None else options.shape_floor_mm
     far = derived_far_skin(rig) if options.far_skin_mm is None else options.far_skin_mm
-    return replace(options, shape_floor_mm=floor, far_skin_mm=far)
+    emphasis = (
+        derived_region_emphasis(rig, floor)
+        if options.region_emphasis is None
+        else dict(options.region_emphasis)
+    )
+    return replace(options, shape_floor_mm=floor, far_skin_mm=far, region_emphasis=emphasis)
 
 
 def still_skin_weights(shape_weights: FloatArray, largest: float, floor: float) -> FloatArray:
@@ -178,7 +234,10 @@ REGION_EMPHASIS_MAX = 4.0
 
 
 def raise_region_emphasis(
-    medians: Mapping[str, float], emphasis: Mapping[str, float], goal: float
+    medians: Mapping[str, float],
+    emphasis: Mapping[str, float],
+    goal: float,
+    base: Mapping[str, float] | None = None,
 ) -> dict[str, float]:
     """Per-region multipliers of the blendshapes' loss weights for the next round.
 
@@ -188,17 +247,27 @@ def raise_region_emphasis(
     :data:`REGION_EMPHASIS_MAX` in all; the others keep theirs. Emphasis only grows: lowering
     a region that meets its goal would give its share to regions that already fail.
 
+    The cap holds for a region's whole emphasis: with a ``base`` (the emphasis its loss
+    weights already carry, :func:`derived_region_emphasis`), the multiplier stops where base
+    times multiplier reaches :data:`REGION_EMPHASIS_MAX` (1 where the base is already above
+    it), so a region the rig already lifted (the eyes of a rig without eyeballs) does not
+    also take the rounds' full raise from the regions that meet their goal (FLAME's face
+    without eyeballs, eye lifted x2.83: 0.1626 overall and jaw 0.114 with the cap, 0.1674
+    and 0.127 without).
+
     Args:
         medians: region -> median relative error now [-].
         emphasis: region -> current multiplier (missing: 1).
         goal: the median relative error each region should stay under [-].
+        base: region -> the emphasis already in the loss weights (missing: 1).
     """
     aim = goal * REGION_GOAL_MARGIN
     out = dict(emphasis)
     for region, median in medians.items():
         current = out.get(region, 1.0)
         growth = min(REGION_EMPHASIS_STEP, max(1.0, (median / aim) ** 2))
-        out[region] = min(REGION_EMPHASIS_MAX, current * growth)
+        most = max(1.0, REGION_EMPHASIS_MAX / (base or {}).get(region, 1.0))
+        out[region] = max(current, min(most, current * growth))
     return out
 
 

@@ -180,6 +180,14 @@ def _derived_notes(given: DesignOptions, resolved: DesignOptions) -> tuple[str, 
         parts.append(f"shape-size floor {resolved.shape_floor_mm:.2f} mm")
     if given.far_skin_mm is None and resolved.far_skin_mm is not None:
         parts.append("far-skin ramp {:.1f}-{:.1f} mm".format(*resolved.far_skin_mm))
+    if given.region_emphasis is None and resolved.region_emphasis is not None:
+        lifted = [
+            f"{region} x{factor:.2f}"
+            for region, factor in sorted(resolved.region_emphasis.items())
+            if factor > REGION_EMPHASIS.get(region, 1.0)
+        ]
+        if lifted:
+            parts.append(f"region emphasis lifted where the shapes count less: {', '.join(lifted)}")
     return (f"loss derived from the rig: {'; '.join(parts)}",) if parts else ()
 
 
@@ -254,7 +262,7 @@ class Emphasis(NamedTuple):
 
 def raise_emphasis(
     emphasis: Emphasis, names: tuple[str, ...], reached: FloatArray, targets: FloatArray,
-    goal: float,
+    goal: float, base: Mapping[str, float] | None = None,
 ) -> Emphasis:  # fmt: skip
     """The next round's emphasis: regions by their median relative error, and each of
     :data:`OWN_GOAL_SHAPES` the rig has by its own (:func:`raise_region_emphasis`'s rule).
@@ -264,12 +272,14 @@ def raise_emphasis(
         names: (B,) blendshape names.
         reached, targets: (B, U, 3) displacements [m].
         goal: the relative error each region's median, and each such shape, should stay under.
+        base: region -> the emphasis the loss weights already carry (see
+            :func:`raise_region_emphasis`).
     """
     report = motion_space_report(names, reached, targets, 0, 0, 0.0)
     medians = {region: row["median_relative"] for region, row in report.regions.items()}
     own = {s.name: s.relative for s in report.shapes if s.name in OWN_GOAL_SHAPES}
     return Emphasis(
-        raise_region_emphasis(medians, emphasis.regions, goal),
+        raise_region_emphasis(medians, emphasis.regions, goal, base),
         raise_region_emphasis(own, emphasis.shapes, goal),
     )
 
@@ -458,7 +468,12 @@ def _solve_commands(stages: _Stages, free_poses: FreePoses) -> tuple[CommandRoun
             # their goal, and shapes with a goal of their own, weigh more in the refinement,
             # the weights and the next comparison.
             raised = raise_emphasis(
-                emphasis, rig.blendshape_names, reached, rig.displacements, options.region_goal
+                emphasis,
+                rig.blendshape_names,
+                reached,
+                rig.displacements,
+                options.region_goal,
+                options.region_emphasis,
             )
             if raised != emphasis:
                 emphasis = raised
