@@ -162,6 +162,30 @@ def test_blend_keeps_speech_closures_and_owns_the_upper_face() -> None:
     assert silent[C["jawOpen"]] == pytest.approx(0.25)  # surprise may drop the jaw in silence
 
 
+def test_the_rest_of_the_mouth_returns_once_no_closure_is_held() -> None:
+    """While speaking, shut lips fade the smile (a closure must close); once the speech has
+    been silent for longer than any stop's closure, the lips at rest hold no closure and the
+    smile is full again although speech still owns the jaw (the hold between phrases)."""
+    config = EmotionConfig()
+    expression = np.clip(emotion_mix("happy", 1.0) @ _matrix(), 0, 1)
+    rest = np.zeros(51)
+    rest[C["jawOpen"]] = 0.02  # lips nearly shut, below the closed threshold
+    speaking = blend_emotion(rest, expression, 1.0, config, widest_opening=0.5)
+    early = blend_emotion(
+        rest, expression, 1.0, config, widest_opening=0.5, silence_s=0.5 * config.closure_silence_s
+    )
+    later = blend_emotion(
+        rest, expression, 1.0, config, widest_opening=0.5, silence_s=2 * config.closure_silence_s
+    )
+    smile = C["mouthSmileLeft"]
+    assert expression[smile] > 0.4
+    assert speaking[smile] == early[smile] < 0.5 * expression[smile]
+    assert later[smile] == pytest.approx(expression[smile])
+    assert later[C["jawOpen"]] == rest[C["jawOpen"]]  # speech still owns the jaw
+    with pytest.raises(BehaviourError, match="closure_silence_s"):
+        EmotionConfig(closure_silence_s=-1.0)
+
+
 def _matrix() -> np.ndarray:
     from facekit.behaviour.emotion import EXPRESSION_MATRIX
 

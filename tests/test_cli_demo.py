@@ -66,9 +66,13 @@ def test_demo_writes_the_report_folder(tmp_path, monkeypatch, capsys, reuse_defa
     assert sequence.channel("eyeBlinkLeft").max() > 0.9
     assert np.ptp(sequence.channel("eyeLookOutLeft") + sequence.channel("eyeLookInLeft")) > 0.05
     assert sequence.head_pose is not None and np.std(sequence.head_pose, axis=0).min() > 1e-3
-    smile = sequence.channel("mouthSmileLeft")
+    # happy 0.7 from 40 % (0.6 s ramp): the upper face it owns (cheek squint 0.35) shows at
+    # once; the smile (0.49) shows through the speech mouth, fading where the speech lips shut
+    cheek, smile = sequence.channel("cheekSquintLeft"), sequence.channel("mouthSmileLeft")
     change = int(0.4 * sequence.num_frames)
-    assert smile[: change - 2].max() < 0.45 < smile[-5:].min()  # happy 0.7: smile >= 0.49
+    settled = change + round(0.6 * sequence.rate_hz)
+    assert cheek[: change - 2].max() < 0.25 < cheek[settled:].min()
+    assert smile[settled:].mean() > 0.2 > 4 * smile[: change - 2].mean()
     # IK and the simulator ran once over the speech: not once per product
     assert sum(solved) == sequence.num_frames
     assert sum(simulated) == sequence.num_frames

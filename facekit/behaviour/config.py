@@ -269,6 +269,10 @@ class EmotionConfig:
         speech_hold_s: silence after speech during which speech still owns the jaw and the
             closures (pauses between phrases stay speech's) [s].
         speech_release_s: then the hand-over to the emotion takes this long [s].
+        closure_silence_s: silence after which the speech lips hold no closure, so the rest of
+            the mouth (smile, frown, ...) is biased fully again however shut the lips are (a
+            stop's closure is shorter; without this a face that stops speaking with its lips
+            at rest would not smile until the hand-over) [s].
     """
 
     enabled: bool = True
@@ -279,6 +283,7 @@ class EmotionConfig:
     open_fraction: float = 0.75
     speech_hold_s: float = 1.0
     speech_release_s: float = 0.5
+    closure_silence_s: float = 0.2
 
     def __post_init__(self) -> None:
         _check_section(self)

@@ -409,12 +409,17 @@ def lip_opening(values: FloatArray | list[float]) -> float:
 
 
 def _lip_gates(
-    lips: float, speech_weight: float, config: EmotionConfig, widest_opening: float
+    lips: float,
+    speech_weight: float,
+    config: EmotionConfig,
+    widest_opening: float,
+    silence_s: float = 0.0,
 ) -> tuple[float, float, float]:
     """(opener, bias, speech): how far lip openers may act (1 where the speech lips are
     apart, or speech has let go), how far the rest of the mouth may (1 unless the speech
-    lips are closing: 0 when shut, rising to 1 at the closed threshold), and how much speech
-    owns the mouth, all in [0, 1]."""
+    lips are closing: 0 when shut, rising to 1 at the closed threshold; 1 again after
+    ``config.closure_silence_s`` of silence, when no closure is being held), and how much
+    speech owns the mouth, all in [0, 1]."""
     # per-frame: CPython's max(a, b) is ``b if b > a else a`` and min(a, b) ``b if b < a
     # else a``, written out (the same floats, a fraction of the calls' cost)
     low, scaled = config.lip_closed_below, config.closed_fraction * widest_opening
@@ -430,6 +435,8 @@ def _lip_gates(
     bias = bias if bias > 0.0 else 0.0
     bias = bias if bias < 1.0 else 1.0
     bias = bias if bias > release else release  # max(release, min(1.0, max(0.0, .)))
+    if silence_s > config.closure_silence_s:
+        bias = 1.0
     gate = gate if gate > 0.0 else 0.0
     gate = gate if gate < 1.0 else 1.0
     opener = gate if gate > release else release
@@ -465,6 +472,7 @@ class ExpressionBlend:
         config: EmotionConfig,
         widest_opening: float,
         opening: float,
+        silence_s: float = 0.0,
     ) -> None:
         """Blend into one frame in place: ``values`` (51 floats, read and updated) and ``out``
         ((51,) array, updated), the touched channels clamped to [0, 1] first.
@@ -476,8 +484,9 @@ class ExpressionBlend:
             config: the lip-closure thresholds.
             widest_opening: the speech's recent widest :func:`lip_opening`.
             opening: the speech frame's own :func:`lip_opening`.
+            silence_s: how long the speech has been silent (0 while speaking) [s].
         """
-        opener, bias, speech = _lip_gates(opening, speech_weight, config, widest_opening)
+        opener, bias, speech = _lip_gates(opening, speech_weight, config, widest_opening, silence_s)
         release = 1.0 - speech
         for column, weight, free, openers, biased, owned in self._rows:
             value = values[column]
@@ -498,6 +507,7 @@ def blend_emotion(
     widest_opening: float = 0.0,
     *,
     opening: float | None = None,
+    silence_s: float = 0.0,
 ) -> FloatArray:
     """Coefficients (51,) with an expression (51,) blended in, keeping speech readable.
 
@@ -509,6 +519,8 @@ def blend_emotion(
         widest_opening: the speech's recent widest :func:`lip_opening`; the closure
             thresholds scale with it (``config.closed_fraction``, ``open_fraction``).
         opening: the speech frame's :func:`lip_opening` (default: that of ``values``).
+        silence_s: how long the speech has been silent (0 while speaking); after
+            ``config.closure_silence_s`` the rest of the mouth is biased fully [s].
 
     Returns:
         (51,) blended: a soft maximum ``1 - (1 - a)(1 - b)`` of input and emotion on the
@@ -521,7 +533,9 @@ def blend_emotion(
     out = np.array(values, dtype=np.float64)
     work = out.tolist()
     lips = lip_opening(work) if opening is None else opening
-    ExpressionBlend(expression).apply(work, out, speech_weight, config, widest_opening, lips)
+    ExpressionBlend(expression).apply(
+        work, out, speech_weight, config, widest_opening, lips, silence_s
+    )
     return out
 
 

@@ -444,7 +444,15 @@ class Behaviour:
                 base = 1.0 if base > 1.0 else (0.0 if base < 0.0 else base)
                 work[column] = 1.0 - (1.0 - base) * (1.0 - nostril)
         if config.emotion.enabled and blend.columns:
-            blend.apply(work, None, self._speech, emotion_config, self._widest.high, opening)
+            blend.apply(
+                work,
+                None,
+                self._speech,
+                emotion_config,
+                self._widest.high,
+                opening,
+                self._silence_s,
+            )
         head = head_in
         moving = config.head.enabled or config.idle.enabled or config.gaze.enabled or sad > 0
         if moving and self._has_neck:
