@@ -58,6 +58,33 @@ _FRAME_S = 0.04
 _DB = 10.0 / np.log(10.0)  # natural-log power -> dB
 
 
+def subframe_levels(
+    log_mel: NDArray[np.floating], what: str = "T"
+) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
+    """Split stacked log-mel frames into sub-frames and give each sub-frame's level.
+
+    Args:
+        log_mel: (T, 160) frames: 4 sub-frames x 40 bands of natural-log power.
+        what: the name of the frame count in the error message.
+
+    Returns:
+        (T, 4, 40) the sub-frames' bands, and (T, 4) each sub-frame's level: the log of its
+        summed band power.
+
+    Raises:
+        SpeechError: frames of another shape.
+    """
+    data = np.asarray(log_mel, np.float64)
+    if data.ndim != 2 or data.shape[1] != SUBFRAMES * NUM_BANDS:
+        raise SpeechError(
+            f"log-mel frames must be ({what}, {SUBFRAMES * NUM_BANDS}), got {data.shape}"
+        )
+    sub = data.reshape(len(data), SUBFRAMES, NUM_BANDS)
+    top = sub.max(axis=2, keepdims=True)
+    level = (top + np.log(np.exp(sub - top).sum(axis=2, keepdims=True)))[..., 0]
+    return sub, level
+
+
 @dataclass
 class LiveNormaliser:
     """Causal normalisation of (T, 160) stacked log-mel frames; state carries across chunks.
@@ -79,15 +106,7 @@ class LiveNormaliser:
         Raises:
             SpeechError: frames of another shape.
         """
-        data = np.asarray(log_mel, np.float64)
-        if data.ndim != 2 or data.shape[1] != SUBFRAMES * NUM_BANDS:
-            raise SpeechError(
-                f"log-mel frames must be (T, {SUBFRAMES * NUM_BANDS}), got {data.shape}"
-            )
-        sub = data.reshape(len(data), SUBFRAMES, NUM_BANDS)
-        # Sub-frame level: log of the summed band power.
-        top = sub.max(axis=2, keepdims=True)
-        level = (top + np.log(np.exp(sub - top).sum(axis=2, keepdims=True)))[..., 0]  # (T, 4)
+        sub, level = subframe_levels(log_mel)  # (T, 4, 40), (T, 4)
         active_range = ACTIVE_RANGE_DB / _DB
         flat_level = level.reshape(-1)
         flat_sub = sub.reshape(-1, NUM_BANDS)
@@ -111,11 +130,11 @@ class LiveNormaliser:
             peaks[t] = value if peak is None else peak
             means[t] = flat_sub[t] if mean is None else mean
         self.peak, self.mean, self.active_frames = peak, mean, count
-        bands = sub - means.reshape(len(data), SUBFRAMES, NUM_BANDS)
-        relative = np.clip((level - peaks.reshape(len(data), SUBFRAMES)) / active_range, -2.0, 0.0)
+        bands = sub - means.reshape(len(sub), SUBFRAMES, NUM_BANDS)
+        relative = np.clip((level - peaks.reshape(len(sub), SUBFRAMES)) / active_range, -2.0, 0.0)
         relative[level < SILENCE_LEVEL] = -2.0
         out = np.concatenate([bands, relative[..., None]], axis=2)
-        return np.asarray(out.reshape(len(data), FEATURE_DIM), np.float32)
+        return np.asarray(out.reshape(len(sub), FEATURE_DIM), np.float32)
 
 
 def articulation_features(log_mel: NDArray[np.floating]) -> NDArray[np.float32]:

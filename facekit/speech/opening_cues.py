@@ -46,7 +46,7 @@ from numpy.typing import NDArray
 
 from ..arkit import BLENDSHAPE_NAMES, NUM_BLENDSHAPES
 from ..errors import SpeechError
-from .acoustic import NUM_BANDS, PEAK_FALL_DB_PER_S, SILENCE_LEVEL, SUBFRAMES
+from .acoustic import NUM_BANDS, PEAK_FALL_DB_PER_S, SILENCE_LEVEL, subframe_levels
 from .audio import SPEECH_RATE_HZ
 from .frontends.base import FEATURE_RATE_HZ
 from .frontends.mel import FFT_SIZE, mel_filter_bank
@@ -236,16 +236,10 @@ class OpeningCues:
         Raises:
             SpeechError: frames of another shape.
         """
-        data = np.asarray(log_mel, np.float64)
-        if data.ndim != 2 or data.shape[1] != SUBFRAMES * NUM_BANDS:
-            raise SpeechError(
-                f"log-mel frames must be (n, {SUBFRAMES * NUM_BANDS}), got {data.shape}"
-            )
-        if len(data) == 0:
+        sub, levels = subframe_levels(log_mel, "n")
+        if len(sub) == 0:
             return
-        sub = data.reshape(len(data), SUBFRAMES, NUM_BANDS)
-        top = sub.max(axis=2, keepdims=True)
-        level = (top + np.log(np.exp(sub - top).sum(axis=2, keepdims=True)))[..., 0].max(axis=1)
+        level = levels.max(axis=1)
         power = np.exp(sub).mean(axis=1)  # (n, 40)
         smoothed = np.empty_like(power)
         acc = power[0].copy() if self._smoothed is None else self._smoothed
