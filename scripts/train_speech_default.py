@@ -33,8 +33,17 @@ import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 from speech_augment import Utterance, augment, load_corpus
+from speech_teacher import (
+    AMPLITUDES,
+    TeacherTargets,
+    build_teacher_targets,
+    check_mix,
+    load_teacher,
+)
 
 from facekit.arkit import BLENDSHAPE_NAMES
+from facekit.atomic import check_output
+from facekit.errors import FacekitError, SpeechError
 from facekit.speech.acoustic import LOG_FLOOR, NUM_BANDS, articulation_features
 from facekit.speech.articulation_net import ArticulationNet, ConvLayer, save_net
 from facekit.speech.audio import Audio
@@ -61,11 +70,14 @@ Example = tuple[np.ndarray, np.ndarray, np.ndarray]
 
 def make_examples(
     corpus: list[Utterance], copies: int, seed: int, params: CoarticulationParams,
-    strength: float = 1.0, cache: Path | None = None,
+    strength: float = 1.0, cache: Path | None = None, teacher: TeacherTargets | None = None,
 ) -> list[Example]:  # fmt: skip
     """(features (T, D), target (T, 51), closure (T,)) per augmented copy of every utterance.
 
-    With ``cache``, the examples are kept in (and read back from) that ``.npz``.
+    With ``cache``, the examples are kept in (and read back from) that ``.npz``. With
+    ``teacher``, the targets are the teacher's on the clean utterance, moved to the copy's time
+    and mixed with the exact phones (:meth:`speech_teacher.TeacherTargets.targets`); the
+    closure output stays the exact phones'.
     """
     if cache is not None and cache.is_file():
         with np.load(cache) as data:
@@ -81,8 +93,12 @@ def make_examples(
             )
             frames = frame_count(len(samples))
             feats = articulation_features(frontend.features(Audio(samples, 16000)))
-            target = articulate(phones, frames, params)
+            target: np.ndarray = articulate(phones, frames, params)
             closure = closure_fraction(phones, frames, params)
+            if teacher is not None:
+                target = teacher.targets(
+                    utterance.samples, utterance.phones, phones, target, closure
+                )
             out.append((feats, target.astype(np.float32), closure.astype(np.float32)))
     if cache is not None:
         arrays = {f"f{i}": f for i, (f, _, _) in enumerate(out)}
@@ -153,7 +169,15 @@ def padded(feats: np.ndarray, past: int, future: int) -> np.ndarray:
     return np.concatenate([np.repeat(feats[:1], past, 0), feats, np.repeat(feats[-1:], future, 0)])
 
 
-def main() -> int:
+def main(argv: list[str] | None = None) -> int:
+    try:
+        return train(argv)
+    except FacekitError as error:
+        print(f"error: {error}", file=sys.stderr)
+        return 1
+
+
+def train(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("train", type=Path, nargs="+", help="corpus folders")
     parser.add_argument("--heldout", type=Path, help="a held-out corpus folder for validation")
@@ -176,8 +200,33 @@ def main() -> int:
                         help="weight of the lip-closure output's cross-entropy against the "
                              "coefficients' squared error; 0: no closure output")  # fmt: skip
     parser.add_argument("--cache", type=Path, default=None,
-                        help="folder that keeps the augmented examples between runs")  # fmt: skip
-    args = parser.parse_args()
+                        help="folder that keeps the augmented examples (and the teacher's "
+                             "frames) between runs; with --teacher, default OUTPUT.cache")  # fmt: skip
+    parser.add_argument("--teacher", default=None,
+                        help="targets from this model's output on each utterance: "
+                             "openroboexp:PATH/best.pth (the paper's released model) or a "
+                             "checkpoint of 'facekit train' (see scripts/speech_teacher.py)")  # fmt: skip
+    parser.add_argument("--wav2vec2-model", default=None,
+                        help="the teacher's XLSR CTC model: local folder or cached hub id")  # fmt: skip
+    parser.add_argument("--teacher-style", default=None,
+                        help="the teacher's speaking style, name or index (default: its first)")  # fmt: skip
+    parser.add_argument("--teacher-mix", type=float, default=1.0,
+                        help="the teacher's weight against the exact-phone targets, in [0, 1]; "
+                             "b/m/p closures always keep the exact phones' targets")  # fmt: skip
+    parser.add_argument("--teacher-amplitude", default="exact", choices=AMPLITUDES,
+                        help="'exact': each teacher channel given the exact targets' mean and "
+                             "spread over the clean corpus (its timing, not its amplitude); "
+                             "'teacher': its own values")  # fmt: skip
+    args = parser.parse_args(argv)
+    if args.teacher is None and (args.wav2vec2_model or args.teacher_style is not None):
+        raise SpeechError("--wav2vec2-model and --teacher-style apply to --teacher")
+    check_mix(args.teacher_mix)
+    inputs = [*args.train, *([args.heldout] if args.heldout else [])]
+    if args.teacher:
+        inputs.append(args.teacher.removeprefix("openroboexp:"))
+        if args.cache is None:
+            args.cache = args.output.with_name(args.output.name + ".cache")
+    check_output(args.output, inputs, what="network weights")
     import torch
 
     torch.manual_seed(args.seed)
@@ -186,6 +235,17 @@ def main() -> int:
     layout = [[int(v) for v in layer.split(",")] for layer in args.layout.split(";") if layer]
     start = time.perf_counter()
     corpus = [u for folder in args.train for u in load_corpus(folder, args.limit)]
+    teacher = None
+    if args.teacher:
+        loaded = load_teacher(args.teacher, args.wav2vec2_model, args.teacher_style)
+        frames_cache = args.cache / "teacher"
+        teacher = build_teacher_targets(
+            loaded, [(u.samples, u.phones) for u in corpus], params, args.teacher_mix,
+            args.teacher_amplitude, frames_cache,
+        )  # fmt: skip
+        print(f"teacher {args.teacher} (key {loaded.key[:16]}, {loaded.smoothing} smoothing, "
+              f"mix {args.teacher_mix}, amplitude {args.teacher_amplitude}): frames cached in "
+              f"{frames_cache} ({time.perf_counter() - start:.0f} s)")  # fmt: skip
 
     def cache_file(tag: str, folders: list[Path]) -> Path | None:
         if args.cache is None:
@@ -198,6 +258,11 @@ def main() -> int:
 
         # The targets depend on the articulator: its source is part of the key.
         sources = [Path(m.__file__).read_text() for m in (coarticulation, visemes)]  # type: ignore[arg-type]
+        if teacher is not None:  # and on the teacher, its mix and its amplitude
+            import speech_teacher
+
+            sources += [Path(speech_teacher.__file__).read_text(), teacher.teacher.key,
+                        f"{teacher.mix} {teacher.amplitude.scale} {teacher.amplitude.offset}"]  # fmt: skip
         key = zlib.crc32(" ".join([*(str(f.resolve()) for f in folders), *sources]).encode())
         return args.cache / (
             f"{tag}_{key:08x}_c{args.copies}_s{args.seed}_r{args.rest_openness}_n{args.limit}"
@@ -205,8 +270,9 @@ def main() -> int:
         )
 
     examples = make_examples(
-        corpus, args.copies, args.seed, params, cache=cache_file("train", args.train)
-    )
+        corpus, args.copies, args.seed, params, cache=cache_file("train", args.train),
+        teacher=teacher,
+    )  # fmt: skip
     frames = sum(len(f) for f, _, _ in examples)
     closure_frames = sum(float(c.sum()) for _, _, c in examples)
     print(f"{len(corpus)} utterances x {args.copies} copies: {frames} frames "
@@ -216,8 +282,9 @@ def main() -> int:
     if args.heldout:
         held = load_corpus(args.heldout, args.limit)
         heldout = make_examples(
-            held, 2, args.seed + 1, params, cache=cache_file("heldout", [args.heldout])
-        )
+            held, 2, args.seed + 1, params, cache=cache_file("heldout", [args.heldout]),
+            teacher=teacher,
+        )  # fmt: skip
     stacked = np.concatenate([f for f, _, _ in examples])
     mean, std = stacked.mean(axis=0), stacked.std(axis=0) + 1e-3
     closure = args.closure_weight > 0
@@ -310,6 +377,10 @@ def main() -> int:
         "rest_openness": args.rest_openness, "seed": args.seed,
         "closure_weight": args.closure_weight,
     }  # fmt: skip
+    if teacher is not None:
+        meta.update(teacher=args.teacher, teacher_style=args.teacher_style,
+                    teacher_mix=args.teacher_mix, teacher_amplitude=args.teacher_amplitude,
+                    teacher_key=teacher.teacher.key)  # fmt: skip
     save_net(args.output, to_numpy(net, mean, std, meta))
     print(f"wrote {args.output} ({args.output.stat().st_size / 1024:.0f} KiB)")
     return 0

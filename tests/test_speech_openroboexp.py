@@ -8,6 +8,10 @@ import numpy as np
 import pytest
 import soundfile
 import torch
+from speech_release import release_network as _release_network
+from speech_release import release_state as _release_state
+from speech_release import save_release as _save_release
+from speech_release import tiny_wav2vec2 as _tiny_wav2vec2
 
 from facekit.arkit import BLENDSHAPE_NAMES
 from facekit.cli import main
@@ -15,7 +19,6 @@ from facekit.coefficients import read_coefficients
 from facekit.errors import InvalidChoiceError, SpeechError
 from facekit.speech.frontends import build_frontend
 from facekit.speech.inference import NetworkAnimator, animate_file, load_animator
-from facekit.speech.network import ArticulationNetwork, NetworkConfig
 from facekit.speech.openroboexp import (
     RELEASE_OUTPUT_NAMES,
     RELEASE_STYLES,
@@ -30,9 +33,6 @@ from facekit.speech.openroboexp import (
 #: Column of each ARKit name in the release's output order.
 RELEASE_COLUMNS = [RELEASE_OUTPUT_NAMES.index(n) for n in BLENDSHAPE_NAMES]
 
-_TO_RELEASE = {"speech_fc.": "fc_speech.", "style_fc.": "fc_subj.", "encoder.0.": "fc1.0.",
-               "encoder.3.": "fc2.0."}  # fmt: skip
-
 
 @pytest.fixture(scope="module")
 def release_dir(shared_data: Path) -> Path:
@@ -42,38 +42,8 @@ def release_dir(shared_data: Path) -> Path:
     return folder
 
 
-def _release_network(seed: int = 0, window: int = 8) -> ArticulationNetwork:
-    """A random network of the release's shape, outputs in the release's order."""
-    torch.manual_seed(seed)
-    net = ArticulationNetwork(NetworkConfig(392, 12, window, 64))
-    with torch.no_grad():
-        for module in net.modules():
-            if isinstance(module, torch.nn.BatchNorm1d):
-                module.running_mean.uniform_(-0.5, 0.5)
-                module.running_var.uniform_(0.5, 2.0)
-                module.weight.uniform_(0.5, 1.5)
-    return net.eval()
-
-
-def _release_state(net: ArticulationNetwork) -> dict[str, torch.Tensor]:
-    """``net``'s weights laid out as the release's ``state_dict``."""
-    state = {}
-    for key, value in net.state_dict().items():
-        for ours, theirs in _TO_RELEASE.items():
-            if key.startswith(ours):
-                key = theirs + key[len(ours) :]
-        state[f"window_speech_encoder.{key}"] = value[:, :, None, :] if value.dim() == 3 else value
-    state["vert_offset_decoder.fc.weight"] = torch.zeros(3 * 5, 51)
-    return state
-
-
 class _Payload:
     """A pickled Python object, which weights_only=True refuses."""
-
-
-def _save_release(path: Path, state: dict[str, torch.Tensor]) -> Path:
-    torch.save({"epoch": 197, "state_dict": state}, path)
-    return path
 
 
 def test_reference_pair_reproduced_for_every_style(release_dir: Path) -> None:
@@ -165,19 +135,6 @@ def test_style_names_and_smoothing_choices() -> None:
         smooth(values, "causal", 25.0)
     with pytest.raises(SpeechError, match="frame rate above 13"):
         release_lowpass(values, 10.0)
-
-
-def _tiny_wav2vec2(folder: Path, vocab: int = 392, ctc: bool = True) -> Path:
-    from transformers import Wav2Vec2Config, Wav2Vec2ForCTC, Wav2Vec2Model
-
-    torch.manual_seed(0)
-    config = Wav2Vec2Config(
-        vocab_size=vocab, hidden_size=16, num_hidden_layers=1, num_attention_heads=2,
-        intermediate_size=32, conv_dim=(8,) * 7, num_conv_pos_embeddings=16,
-        num_conv_pos_embedding_groups=2, do_stable_layer_norm=True, feat_extract_norm="layer",
-    )  # fmt: skip
-    (Wav2Vec2ForCTC if ctc else Wav2Vec2Model)(config).save_pretrained(folder)
-    return folder
 
 
 def _wav(path: Path, seconds: float = 3.0, rate: int = 22050) -> Path:
