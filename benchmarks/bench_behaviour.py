@@ -113,7 +113,7 @@ def onsets(signal: np.ndarray, threshold: float) -> np.ndarray:
     return np.nonzero(above[1:] & ~above[:-1])[0] + 1
 
 
-def lip_vertices(spec) -> tuple[int, int]:  # type: ignore[no-untyped-def]
+def lip_vertices(spec) -> tuple[int, int]:
     """(upper, lower) lip vertices of a spec: the mouth vertex jawOpen lowers most, and the
     nearest vertex above it that jawOpen hardly moves."""
     jaw = spec.blendshapes[spec.blendshape_names.index("jawOpen")]
@@ -138,7 +138,7 @@ def lip_gap_mm(skin: SkinModel, commands: np.ndarray, upper: int, lower: int) ->
     return (flat[:, 0] - flat[:, 1]) * 1000.0
 
 
-def load_source(name: str, clips: Path, seconds: float, transcript: Path | None):  # type: ignore[no-untyped-def]
+def load_source(name: str, clips: Path, seconds: float, transcript: Path | None):
     """(label, audio (n,) 16 kHz, speech-only coefficients (T, 51)) of one speech source."""
     paths = [clips / "jobs_speech_1.wav", clips / "mawanglang.wav"]
     paths = [p for p in paths if p.exists()] or sorted(clips.glob("*.wav"))
@@ -193,7 +193,7 @@ def runs(mask: np.ndarray) -> list[tuple[int, int]]:
     )
 
 
-def report(label: str, audio: np.ndarray, speech: np.ndarray, spec, args, full: bool) -> None:  # type: ignore[no-untyped-def]
+def report(label: str, audio: np.ndarray, speech: np.ndarray, spec, args, full: bool) -> None:
     """Every figure of the behaviour layer on one speech source (``full``: also blinks,
     gaze and servos; else the emotion and closure figures only)."""
     seconds = len(audio) / 16000
@@ -250,7 +250,7 @@ def report(label: str, audio: np.ndarray, speech: np.ndarray, spec, args, full: 
               f"{np.median(widened):+.2f} mm)")  # fmt: skip
 
 
-def figures(layer, plain, audio, commands, speech_commands, spec, count, seconds) -> None:  # type: ignore[no-untyped-def]
+def figures(layer, plain, audio, commands, speech_commands, spec, count, seconds) -> None:
     """Blinks, gaze and servo figures of one run."""
     # ---- blinks
     blink = plain.values[:, BLENDSHAPE_NAMES.index("eyeBlinkLeft")]
@@ -310,18 +310,18 @@ def figures(layer, plain, audio, commands, speech_commands, spec, count, seconds
         print(f"{label}: neck servo std {', '.join(f'{names[i]} {std[i] * 100:.1f} %' for i in neck)} "
               f"of range (floor 1 %); eyeball servos {', '.join(f'{std[i] * 100:.1f}' for i in eyes)} %; "
               f"{still} of {len(names)} servos below the floor")  # fmt: skip
-    inside = bool(
+    within = bool(
         np.all(commands >= limits[:, 0] - 1e-12) and np.all(commands <= limits[:, 1] + 1e-12)
     )
     low, high = transmissions.rate_bounds(np.vstack([np.zeros(len(names)), commands[:-1]]))
     rated = bool(np.all(commands >= low - 1e-9) and np.all(commands <= high + 1e-9))
     head_deg = np.degrees(plain.head_pose)
-    print(f"commands inside limits: {inside}; within one tick of servo travel: {rated}; head "
+    print(f"commands inside limits: {within}; within one tick of servo travel: {rated}; head "
           f"yaw/pitch/roll std {', '.join(f'{v:.2f}' for v in head_deg.std(0))} deg, max |.| "
           f"{', '.join(f'{v:.1f}' for v in np.abs(head_deg).max(0))} deg")  # fmt: skip
 
 
-def load_tracker_module(path: Path):  # type: ignore[no-untyped-def]
+def load_tracker_module(path: Path):
     """Another version of ``facekit/behaviour/prosody.py`` (e.g. ``git show REV:...``),
     imported as a module of the package (its relative imports resolve)."""
     import importlib.util
@@ -387,7 +387,7 @@ def stats(values_s: list[float]) -> str:
             f"p99 {np.percentile(ms, 99):.3f} ms")  # fmt: skip
 
 
-def cost(spec, audio: np.ndarray, speech: np.ndarray, args) -> None:  # type: ignore[no-untyped-def]
+def cost(spec, audio: np.ndarray, speech: np.ndarray, args) -> None:
     """Per-frame cost of the streaming path: BehaviourStream (prosody tracker + layer) fed
     40 ms chunks, and the idle path (no input: zero coefficients, no audio)."""
     load_before = os.getloadavg()
@@ -436,7 +436,7 @@ def cost(spec, audio: np.ndarray, speech: np.ndarray, args) -> None:  # type: ig
           f"idle {np.mean(idle_cpu) * 1000 / unit:.1f}")  # fmt: skip
 
 
-def _stamped(source, start: list[float]):  # type: ignore[no-untyped-def]
+def _stamped(source, start: list[float]):
     """Pass timed chunks through, noting in ``start[0]`` when the audio began [s]."""
     for arrival, chunk in source:
         if not start[0]:
@@ -444,7 +444,7 @@ def _stamped(source, start: list[float]):  # type: ignore[no-untyped-def]
         yield arrival, chunk
 
 
-def latency(spec, audio: np.ndarray, seconds: float, args) -> None:  # type: ignore[no-untyped-def]
+def latency(spec, audio: np.ndarray, seconds: float, args) -> None:
     """Streaming latency of the default model paced in real time, behaviour off then on.
 
     A frame's latency: the wall time it leaves (after the behaviour layer, when on) minus

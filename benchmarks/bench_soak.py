@@ -190,7 +190,7 @@ class Checks:
 class Recorder:
     """The serial backend, with every frame checked before it is sent."""
 
-    def __init__(self, backend, checks: Checks) -> None:  # type: ignore[no-untyped-def]
+    def __init__(self, backend, checks: Checks) -> None:
         self.backend = backend
         self.checks = checks
         self.name = backend.name
@@ -199,7 +199,7 @@ class Recorder:
     def open(self) -> None:
         self.backend.open()
 
-    def send(self, frame) -> None:  # type: ignore[no-untyped-def]
+    def send(self, frame) -> None:
         self.checks.host(frame.pulses_us)
         self.last = frame
         self.backend.send(frame)
@@ -207,7 +207,7 @@ class Recorder:
     def estop(self, engaged: bool) -> None:
         self.backend.estop(engaged)
 
-    def status(self):  # type: ignore[no-untyped-def]
+    def status(self):
         return self.backend.status()
 
     def close(self) -> None:
@@ -372,7 +372,7 @@ def main() -> int:
             if state["sigterm"]:
                 state["sigterm"] = False
                 os.kill(os.getpid(), signal.SIGTERM)
-            values = frames[state["tick"] % len(frames)]
+            values = frames[int(state["tick"]) % len(frames)]
             state["tick"] += 1
             if state["nan"]:
                 state["nan"] -= 1

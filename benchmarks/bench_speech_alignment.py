@@ -336,8 +336,10 @@ def main() -> int:
         with tempfile.TemporaryDirectory() as scratch:
             from bench_speech_default import tts_corpus
 
-            folder = tts_corpus(args.tts, args.tts_minutes, Path(scratch))
-            if folder is not None:
+            # tts_corpus gives back the folders it was given, or the one it made (none
+            # without eSpeak NG)
+            given = [args.tts] if args.tts is not None else None
+            for folder in tts_corpus(given, args.tts_minutes, Path(scratch)):
                 held_out(folder, args.data)
     pronunciation_error()
     return 0

@@ -71,7 +71,7 @@ def merge(coefficients: ArticulationNet, closure: ArticulationNet) -> Articulati
             w[:, rows_b, oa:] = y.weight
             bias = np.concatenate([x.bias, y.bias])
         layers.append(ConvLayer(w, bias.astype(np.float32), x.offsets.copy()))
-    meta = {"coefficients": coefficients.meta, "closure": closure.meta,
+    meta: dict[str, object] = {"coefficients": coefficients.meta, "closure": closure.meta,
             "merged_by": "scripts/merge_speech_closure.py"}  # fmt: skip
     for key in ("trained_by", "rest_openness"):
         if key in coefficients.meta:

@@ -166,7 +166,7 @@ class Espeak:
         self._chunks: list[np.ndarray] = []
         self._events: list[tuple[int, str]] = []
 
-        def on_audio(wav, count, events):  # type: ignore[no-untyped-def]
+        def on_audio(wav, count, events):
             if count > 0:
                 self._chunks.append(np.ctypeslib.as_array(wav, (count,)).copy())
             i = 0

@@ -108,7 +108,7 @@ def make_examples(
     return out
 
 
-def build_torch(dim: int, hidden: int, layout: list[list[int]], outputs: int):  # type: ignore[no-untyped-def]
+def build_torch(dim: int, hidden: int, layout: list[list[int]], outputs: int):
     """The torch twin of an ArticulationNet: pointwise in, temporal layers, pointwise out.
 
     Its forward gives the logits (the sigmoid's input)."""
@@ -153,7 +153,7 @@ def build_torch(dim: int, hidden: int, layout: list[list[int]], outputs: int):  
     return Net()
 
 
-def to_numpy(net, mean: np.ndarray, std: np.ndarray, meta: dict) -> ArticulationNet:  # type: ignore[no-untyped-def,type-arg]
+def to_numpy(net, mean: np.ndarray, std: np.ndarray, meta: dict) -> ArticulationNet:
     layers = tuple(
         ConvLayer(
             w.detach().numpy().astype(np.float32),
@@ -365,10 +365,10 @@ def train(argv: list[str] | None = None) -> int:
         if step % 500 == 0 or step == args.steps:
             line = f"step {step}: train loss {loss.item():.5f}"
             if heldout:
-                err, r, entropy = evaluate(heldout)
+                err, r, heldout_entropy = evaluate(heldout)
                 line += f", held-out loss {err:.5f}, median jawOpen r {r:.3f}"
                 if closure:
-                    line += f", closure cross-entropy {entropy:.4f}"
+                    line += f", closure cross-entropy {heldout_entropy:.4f}"
             print(line, f"({time.perf_counter() - start:.0f} s)", flush=True)
     meta = {
         "trained_by": "scripts/train_speech_default.py", "corpora": [str(p) for p in args.train],
