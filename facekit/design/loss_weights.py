@@ -238,6 +238,7 @@ def raise_region_emphasis(
     emphasis: Mapping[str, float],
     goal: float,
     base: Mapping[str, float] | None = None,
+    lowest: Mapping[str, float] | None = None,
 ) -> dict[str, float]:
     """Per-region multipliers of the blendshapes' loss weights for the next round.
 
@@ -255,17 +256,43 @@ def raise_region_emphasis(
     without eyeballs, eye lifted x2.83: 0.1626 overall and jaw 0.114 with the cap, 0.1674
     and 0.127 without).
 
+    A region also slips behind when the others' raises take its share: with ``lowest`` (the
+    least median each region reached in the earlier rounds), a region now above its own
+    lowest median is raised by the same rule with that level as its aim, ``(median /
+    lowest)^2`` (the larger of the two growths), so the raises of the regions behind their
+    goal do not buy their gain from a region that already met it (flame_static_eyes: the jaw
+    met its goal at 0.110 and, never raised, slipped to 0.168 while the others rose x2-2.7;
+    held to its level it ends at 0.113, overall 0.1675 -> 0.1619).
+
     Args:
         medians: region -> median relative error now [-].
         emphasis: region -> current multiplier (missing: 1).
         goal: the median relative error each region should stay under [-].
         base: region -> the emphasis already in the loss weights (missing: 1).
+        lowest: region -> the least median relative error it reached in earlier rounds
+            (missing: not held to an earlier level) [-].
+
+    Raises:
+        DesignError: ``goal`` is not positive, or a median or lowest level is negative or
+            not finite.
     """
+    if not goal > 0:
+        raise DesignError(f"region goal must be > 0, got {goal!r}")
+    levels = {**medians, **(lowest or {})}
+    bad = {r: v for r, v in levels.items() if not (np.isfinite(v) and v >= 0)}
+    if bad:
+        raise DesignError(
+            f"median relative errors must be finite and >= 0, got {bad} (region -> value)"
+        )
     aim = goal * REGION_GOAL_MARGIN
     out = dict(emphasis)
     for region, median in medians.items():
         current = out.get(region, 1.0)
-        growth = min(REGION_EMPHASIS_STEP, max(1.0, (median / aim) ** 2))
+        ratio = median / aim
+        held = (lowest or {}).get(region)
+        if held is not None and median > held:
+            ratio = max(ratio, median / held) if held > 0 else np.inf
+        growth = min(REGION_EMPHASIS_STEP, max(1.0, ratio**2))
         most = max(1.0, REGION_EMPHASIS_MAX / (base or {}).get(region, 1.0))
         out[region] = max(current, min(most, current * growth))
     return out

@@ -22,6 +22,7 @@ from __future__ import annotations
 import time
 from collections.abc import Callable, Mapping
 from dataclasses import dataclass, field
+from types import MappingProxyType
 from typing import NamedTuple
 
 import numpy as np
@@ -244,10 +245,13 @@ class Emphasis(NamedTuple):
     Attributes:
         regions: region -> multiplier of its blendshapes' loss weights (missing: 1).
         shapes: blendshape name -> further multiplier of its own loss weight (missing: 1).
+        lowest: region -> the least median relative error it reached in the rounds measured
+            so far (a region is held to it: :func:`raise_region_emphasis`) [-].
     """
 
     regions: dict[str, float]
     shapes: dict[str, float]
+    lowest: Mapping[str, float] = MappingProxyType({})
 
     def factors(self, names: tuple[str, ...]) -> FloatArray:
         """(B,) each blendshape's region and own multipliers together, at most
@@ -264,7 +268,8 @@ def raise_emphasis(
     emphasis: Emphasis, names: tuple[str, ...], reached: FloatArray, targets: FloatArray,
     goal: float, base: Mapping[str, float] | None = None,
 ) -> Emphasis:  # fmt: skip
-    """The next round's emphasis: regions by their median relative error, and each of
+    """The next round's emphasis: regions by their median relative error (against the goal
+    and against the least median each reached in the earlier rounds), and each of
     :data:`OWN_GOAL_SHAPES` the rig has by its own (:func:`raise_region_emphasis`'s rule).
 
     Args:
@@ -278,9 +283,13 @@ def raise_emphasis(
     report = motion_space_report(names, reached, targets, 0, 0, 0.0)
     medians = {region: row["median_relative"] for region, row in report.regions.items()}
     own = {s.name: s.relative for s in report.shapes if s.name in OWN_GOAL_SHAPES}
+    lowest = dict(emphasis.lowest)
+    for region, median in medians.items():
+        lowest[region] = min(median, lowest.get(region, median))
     return Emphasis(
-        raise_region_emphasis(medians, emphasis.regions, goal, base),
+        raise_region_emphasis(medians, emphasis.regions, goal, base, emphasis.lowest),
         raise_region_emphasis(own, emphasis.shapes, goal),
+        MappingProxyType(lowest),
     )
 
 
@@ -475,8 +484,9 @@ def _solve_commands(stages: _Stages, free_poses: FreePoses) -> tuple[CommandRoun
                 options.region_goal,
                 options.region_emphasis,
             )
-            if raised != emphasis:
-                emphasis = raised
+            changed = raised[:2] != emphasis[:2]
+            emphasis = raised  # the lowest medians, whether or not a weight changed
+            if changed:
                 shape_weights = problem.shape_weights * emphasis.factors(rig.blendshape_names)
                 raised_now = {**emphasis.regions, **emphasis.shapes}
                 stages.tell(
