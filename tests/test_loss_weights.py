@@ -11,6 +11,7 @@ from facekit.design.loss_weights import (
     FAR_SKIN_FRACTIONS,
     REGION_EMPHASIS,
     REGION_EMPHASIS_MAX,
+    REGION_EMPHASIS_STEP,
     REGION_GOAL_MARGIN,
     SHAPE_FLOOR_FRACTION,
     blendshape_loss_weights,
@@ -153,6 +154,32 @@ def test_the_rounds_raise_a_lifted_region_only_up_to_the_cap_in_all() -> None:
     # Without a base the cap is on the multiplier alone, as before.
     aim = 0.2 * REGION_GOAL_MARGIN
     assert raise_region_emphasis({"nose": aim * 1.2}, {}, goal=0.2)["nose"] == pytest.approx(1.44)
+
+
+def test_a_region_that_slips_above_its_own_lowest_median_is_raised() -> None:
+    aim = 0.2 * REGION_GOAL_MARGIN
+    medians = {"jaw": aim * 0.7, "eye": aim * 0.5, "nose": aim * 1.1}
+    lowest = {"jaw": aim * 0.5, "eye": aim * 0.5, "nose": aim * 0.5}
+    raised = raise_region_emphasis(medians, {"jaw": 1.5}, goal=0.2, lowest=lowest)
+    assert raised["jaw"] == pytest.approx(1.5 * (0.7 / 0.5) ** 2), "under the goal, but slipped"
+    assert raised["eye"] == 1.0, "at its lowest level: no raise"
+    assert raised["nose"] == pytest.approx(REGION_EMPHASIS_STEP), "the larger growth, one step"
+    # Without a lowest level a region under the goal is never raised (the rule before).
+    assert raise_region_emphasis(medians, {}, goal=0.2)["jaw"] == 1.0
+    # The cap in all holds for the slip's raise too.
+    capped = raise_region_emphasis(medians, {}, 0.2, base={"jaw": 3.0}, lowest=lowest)
+    assert capped["jaw"] == pytest.approx(REGION_EMPHASIS_MAX / 3.0)
+    # A region that had reached zero error and slipped takes the full step.
+    assert raise_region_emphasis({"jaw": 0.01}, {}, 0.2, lowest={"jaw": 0.0})["jaw"] == 2.0
+
+
+def test_raising_the_emphasis_refuses_bad_levels() -> None:
+    with pytest.raises(DesignError, match="region goal must be > 0"):
+        raise_region_emphasis({"jaw": 0.1}, {}, goal=0.0)
+    with pytest.raises(DesignError, match=r"finite and >= 0, got \{'jaw': nan\}"):
+        raise_region_emphasis({"jaw": float("nan")}, {}, goal=0.2)
+    with pytest.raises(DesignError, match=r"finite and >= 0.*'eye': -0\.1"):
+        raise_region_emphasis({"jaw": 0.1}, {}, goal=0.2, lowest={"eye": -0.1})
 
 
 def test_an_eyeless_rig_is_told_its_eye_region_was_lifted(face) -> None:  # type: ignore[no-untyped-def]

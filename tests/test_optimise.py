@@ -285,6 +285,21 @@ def test_shapes_with_a_goal_of_their_own_are_raised_one_by_one() -> None:
     assert capped[0] == REGION_EMPHASIS_MAX, "region and own together stay under the cap"
 
 
+def test_the_rounds_remember_each_regions_lowest_median_and_hold_it() -> None:
+    aim = 0.2 * REGION_GOAL_MARGIN
+    good = {"jawOpen": aim * 0.4, "jawLeft": aim * 0.4, "eyeWideLeft": aim * 0.5}
+    names, reached, targets = _shapes_reached(good)
+    first = raise_emphasis(Emphasis({}, {}), names, reached, targets, 0.2)
+    assert first.regions == {"jaw": 1.0, "eye": 1.0}, "nothing was measured before"
+    assert dict(first.lowest) == pytest.approx({"jaw": aim * 0.4, "eye": aim * 0.5})
+    # The jaw slips to 0.6 aim (still under the goal): it is raised by (0.6 / 0.4)^2.
+    names, reached, targets = _shapes_reached({**good, "jawOpen": aim * 0.6, "jawLeft": aim * 0.6})
+    second = raise_emphasis(first, names, reached, targets, 0.2)
+    assert second.regions["jaw"] == pytest.approx(2.0, rel=1e-6), "(1.5)^2 = 2.25, one step"
+    assert second.regions["eye"] == 1.0
+    assert second.lowest["jaw"] == pytest.approx(aim * 0.4), "the lowest level is kept"
+
+
 def test_a_rig_without_blinks_has_no_shape_emphasis() -> None:
     names, reached, targets = _shapes_reached({"jawOpen": 0.9, "mouthClose": 0.9})
     raised = raise_emphasis(Emphasis({}, {}), names, reached, targets, 0.2)
