@@ -158,19 +158,21 @@ def test_the_rounds_raise_a_lifted_region_only_up_to_the_cap_in_all() -> None:
 
 def test_a_region_that_slips_above_its_own_lowest_median_is_raised() -> None:
     aim = 0.2 * REGION_GOAL_MARGIN
-    medians = {"jaw": aim * 0.7, "eye": aim * 0.5, "nose": aim * 1.1}
-    lowest = {"jaw": aim * 0.5, "eye": aim * 0.5, "nose": aim * 0.5}
+    medians = {"jaw": aim * 0.8, "eye": aim * 0.5, "nose": aim * 1.1, "brow": aim * 0.03}
+    lowest = {"jaw": aim * 0.5, "eye": aim * 0.5, "nose": aim * 0.5, "brow": aim * 0.01}
     raised = raise_region_emphasis(medians, {"jaw": 1.5}, goal=0.2, lowest=lowest)
-    assert raised["jaw"] == pytest.approx(1.5 * (0.7 / 0.5) ** 2), "under the goal, but slipped"
+    assert raised["jaw"] == pytest.approx(1.5 * 1.3**2), "under the goal, but slipped 0.3 aim"
     assert raised["eye"] == 1.0, "at its lowest level: no raise"
-    assert raised["nose"] == pytest.approx(REGION_EMPHASIS_STEP), "the larger growth, one step"
+    assert raised["nose"] == REGION_EMPHASIS_STEP, "the larger growth (1.6^2), one step"
+    # A small median that triples but moves 0.02 aim is measured on the goal's scale.
+    assert raised["brow"] == pytest.approx(1.02**2)
     # Without a lowest level a region under the goal is never raised (the rule before).
     assert raise_region_emphasis(medians, {}, goal=0.2)["jaw"] == 1.0
     # The cap in all holds for the slip's raise too.
     capped = raise_region_emphasis(medians, {}, 0.2, base={"jaw": 3.0}, lowest=lowest)
     assert capped["jaw"] == pytest.approx(REGION_EMPHASIS_MAX / 3.0)
-    # A region that had reached zero error and slipped takes the full step.
-    assert raise_region_emphasis({"jaw": 0.01}, {}, 0.2, lowest={"jaw": 0.0})["jaw"] == 2.0
+    # A slip of a whole aim or more takes the full step.
+    assert raise_region_emphasis({"jaw": aim}, {}, 0.2, lowest={"jaw": 0.0})["jaw"] == 2.0
 
 
 def test_raising_the_emphasis_refuses_bad_levels() -> None:

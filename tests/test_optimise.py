@@ -292,10 +292,10 @@ def test_the_rounds_remember_each_regions_lowest_median_and_hold_it() -> None:
     first = raise_emphasis(Emphasis({}, {}), names, reached, targets, 0.2)
     assert first.regions == {"jaw": 1.0, "eye": 1.0}, "nothing was measured before"
     assert dict(first.lowest) == pytest.approx({"jaw": aim * 0.4, "eye": aim * 0.5})
-    # The jaw slips to 0.6 aim (still under the goal): it is raised by (0.6 / 0.4)^2.
+    # The jaw slips to 0.6 aim (still under the goal): it is raised by (1 + 0.2)^2.
     names, reached, targets = _shapes_reached({**good, "jawOpen": aim * 0.6, "jawLeft": aim * 0.6})
     second = raise_emphasis(first, names, reached, targets, 0.2)
-    assert second.regions["jaw"] == pytest.approx(2.0, rel=1e-6), "(1.5)^2 = 2.25, one step"
+    assert second.regions["jaw"] == pytest.approx(1.2**2, rel=1e-6)
     assert second.regions["eye"] == 1.0
     assert second.lowest["jaw"] == pytest.approx(aim * 0.4), "the lowest level is kept"
 

@@ -258,11 +258,14 @@ def raise_region_emphasis(
 
     A region also slips behind when the others' raises take its share: with ``lowest`` (the
     least median each region reached in the earlier rounds), a region now above its own
-    lowest median is raised by the same rule with that level as its aim, ``(median /
-    lowest)^2`` (the larger of the two growths), so the raises of the regions behind their
-    goal do not buy their gain from a region that already met it (flame_static_eyes: the jaw
-    met its goal at 0.110 and, never raised, slipped to 0.168 while the others rose x2-2.7;
-    held to its level it ends at 0.113, overall 0.1675 -> 0.1619).
+    lowest median is raised by its slip measured on the goal's scale, ``(1 + (median -
+    lowest) / aim)^2`` (the larger of the two growths), so the raises of the regions behind
+    their goal do not buy their gain from a region that already met it (flame_static_eyes:
+    the jaw met its goal at 0.110 and, never raised, slipped to 0.168 while the others rose
+    x2-2.7; held, it ends at 0.120, overall 0.1675 -> 0.1623). On the goal's scale, not the
+    region's own (``median / lowest``): a region far under its goal whose small median
+    wobbles (the default face's nose, 0.015 -> 0.02) is not raised x2 at the others' cost
+    (default face with teeth and tongue: 0.0384, against 0.0403 by the ratio, 0.0387 before).
 
     Args:
         medians: region -> median relative error now [-].
@@ -291,7 +294,7 @@ def raise_region_emphasis(
         ratio = median / aim
         held = (lowest or {}).get(region)
         if held is not None and median > held:
-            ratio = max(ratio, median / held) if held > 0 else np.inf
+            ratio = max(ratio, 1.0 + (median - held) / aim)
         growth = min(REGION_EMPHASIS_STEP, max(1.0, ratio**2))
         most = max(1.0, REGION_EMPHASIS_MAX / (base or {}).get(region, 1.0))
         out[region] = max(current, min(most, current * growth))
