@@ -181,6 +181,23 @@ def test_failed_alignment_is_an_alignment_error(aligner: ForcedAligner) -> None:
         aligner.align(Audio(noise, 16000), "hello world this is a long sentence with words")
 
 
+
+def test_nothing_aligned_gives_the_default_models_own_output(aligner: ForcedAligner) -> None:
+    """When the transcript cannot be aligned, ``--text`` hands the whole recording to the
+    default model: the same values as ``facekit animate`` without a transcript (the lips
+    closed again after the filter), with a warning."""
+    from facekit.speech.alignment import animate_transcript
+    from facekit.speech.default_model import DefaultArticulator
+
+    noise = np.random.default_rng(0).standard_normal(16000).astype(np.float32) * 0.1
+    result = animate_transcript(
+        Audio(noise, 16000), "hello world this is a long sentence with words", aligner
+    )
+    assert result.alignment is None and result.message.startswith("warning: ")
+    expected = DefaultArticulator().animate([noise], "zero-phase")
+    np.testing.assert_array_equal(result.values, expected)
+
+
 def test_wrong_rate_and_empty_audio(aligner: ForcedAligner) -> None:
     with pytest.raises(SpeechError, match="16000"):
         aligner.align(Audio(np.ones(800, np.float32) * 0.1, 8000), "hello")

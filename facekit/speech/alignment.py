@@ -44,10 +44,11 @@ from .frontends.phonemes import (
     PhonemeSegment,
     phone_class,
 )
-from .phoneme_timings import timings_coefficients
+from .phoneme_timings import finished_values, timings_coefficients
 
-#: Longest recording aligned in one piece [s]: the aligner keeps a backtrace per 10 ms frame
-#: for the whole utterance, so longer audio should be split with its transcript.
+#: Longest recording aligned [s]: the phone pass runs on pieces of at most :data:`PIECE_S`,
+#: but the word pass keeps a backtrace per 10 ms frame for the whole utterance, so longer
+#: audio should be split with its transcript.
 MAX_ALIGN_S = 20 * 60.0
 
 #: Fewest 10 ms frames a phone occupies (the acoustic model's HMMs have three emitting states).
@@ -609,25 +610,27 @@ def animate_transcript(
     """The ``--text`` pipeline: align, articulate, hand poorly fitting spans to the default model.
 
     The aligned phones drive the articulator (:func:`alignment_coefficients`); the default
-    model takes over where the words do not fit (:func:`blend_with_acoustic`), or everywhere
-    when nothing aligns; the result gets the 7 Hz zero-phase filter of every facekit model
-    (:func:`~facekit.speech.phoneme_timings.finished_values`).
+    model takes over where the words do not fit (:func:`blend_with_acoustic`) and the result
+    gets the 7 Hz zero-phase filter of every facekit model
+    (:func:`~facekit.speech.phoneme_timings.finished_values`). When nothing aligns the output
+    is the default model's own, as ``facekit animate`` without a transcript gives it
+    (:meth:`~facekit.speech.default_model.DefaultArticulator.animate`: the lips closed again
+    after the filter).
 
     Raises:
         SpeechError: bad audio or an empty transcript (see :meth:`ForcedAligner.align`).
     """
     from .default_model import DefaultArticulator
-    from .phoneme_timings import finished_values
 
     aligner = aligner or ForcedAligner()
+    model = DefaultArticulator()
     try:
         alignment = aligner.align(audio, text)
     except AlignmentError as error:
         message = (f"warning: {error}; animated by the acoustic default model instead "
                    "(transcript confidence 0)")  # fmt: skip
-        acoustic = DefaultArticulator().coefficients([audio.samples])
-        return TranscriptAnimation(finished_values(acoustic), None, message)
-    acoustic = DefaultArticulator().coefficients([audio.samples])
+        return TranscriptAnimation(model.animate([audio.samples], "zero-phase"), None, message)
+    acoustic = model.coefficients([audio.samples])
     raw = blend_with_acoustic(alignment_coefficients(alignment), acoustic, alignment)
     return TranscriptAnimation(finished_values(raw), alignment, alignment_summary(alignment))
 

@@ -101,7 +101,6 @@ def articulate(
     """
     p = params or CoarticulationParams()
     check_segments(segments)
-    sub = int(FINE_RATE_HZ / FEATURE_RATE_HZ)
     fine_t = _fine_times(num_frames, start_s)
     table = target_table(p.rest_openness)
     silence = table[PHONE_CLASSES.index("SIL")]
@@ -133,7 +132,7 @@ def articulate(
     for name, gain in (("browInnerUp", 1.0), ("browOuterUpLeft", 0.6), ("browOuterUpRight", 0.6)):
         col = BLENDSHAPE_NAMES.index(name)
         fine[:, col] = np.clip(fine[:, col] + gain * p.brow_gain * brows, 0.0, 1.0)
-    return np.asarray(fine.reshape(num_frames, sub, NUM_BLENDSHAPES).mean(axis=1))
+    return np.asarray(fine.reshape(num_frames, -1, NUM_BLENDSHAPES).mean(axis=1))
 
 
 def _span(seg: PhonemeSegment, p: CoarticulationParams) -> tuple[float, float, float]:
