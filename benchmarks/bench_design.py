@@ -79,12 +79,11 @@ def linear_capacity_bound(rig_path: Path, degrees_of_freedom: int) -> dict:
     import numpy as np
 
     from facekit.design.loss_weights import blendshape_loss_weights
-    from facekit.design.options import DesignOptions
     from facekit.design.validation import motion_space_report
     from facekit.rig.loading import load_rig
 
     rig = load_rig(rig_path)
-    weights = blendshape_loss_weights(rig, DesignOptions().shape_floor_mm)
+    weights = blendshape_loss_weights(rig)  # the design's default, derived from the rig
     matrix = rig.displacements.reshape(len(weights), -1) * weights[:, None]
     u, singular, vt = np.linalg.svd(matrix, full_matrices=False)
     k = degrees_of_freedom

@@ -181,7 +181,6 @@ def test_failed_alignment_is_an_alignment_error(aligner: ForcedAligner) -> None:
         aligner.align(Audio(noise, 16000), "hello world this is a long sentence with words")
 
 
-
 def test_nothing_aligned_gives_the_default_models_own_output(aligner: ForcedAligner) -> None:
     """When the transcript cannot be aligned, ``--text`` hands the whole recording to the
     default model: the same values as ``facekit animate`` without a transcript (the lips

@@ -40,9 +40,11 @@ SHAPE_FLOOR_FRACTION = 0.0329
 #: The far-skin ramp, as fractions of :func:`face_scale` (:func:`derived_far_skin`): 15-30 mm
 #: on FLAME and on the default face, whose moving skin spans 243 mm [-].
 FAR_SKIN_FRACTIONS = (0.0617, 0.1234)
-#: Most a derived region emphasis may be (:func:`derived_region_emphasis`): as much as the
-#: command rounds may raise it in all [-].
-DERIVED_EMPHASIS_MAX = 4.0
+#: Most a region's emphasis may be in all: what the rig's lift (:func:`derived_region_emphasis`)
+#: and the command rounds' raises (:func:`raise_region_emphasis`) together give it [-].
+REGION_EMPHASIS_MAX = 4.0
+#: Most a derived region emphasis may be: as much as the command rounds may raise it in all.
+DERIVED_EMPHASIS_MAX = REGION_EMPHASIS_MAX
 #: :func:`face_scale` measures the moving skin between these quantiles per axis, so a few
 #: stray vertices that a shape barely moves do not set it [-].
 FACE_SCALE_QUANTILES = (0.01, 0.99)
@@ -56,7 +58,7 @@ def blendshape_loss_weights(
     Validation takes the median per region, so a region with few shapes (nose: 2) must not be
     drowned by one with many (mouth: 23): each shape is also divided by its region's shape
     count to the power :data:`REGION_BALANCE_EXPONENT`, and multiplied by its region's
-    ``emphasis`` (default :data:`REGION_EMPHASIS`; regions not named: 1).
+    ``emphasis`` (default :func:`derived_region_emphasis`; regions not named: 1).
 
     Args:
         rig: the face rig.
@@ -131,7 +133,8 @@ def derived_region_emphasis(rig: FaceRig, floor_mm: float) -> dict[str, float]:
     smaller share is lifted by the square root of the ratio, so its median shape counts as
     much (at most :data:`DERIVED_EMPHASIS_MAX`). The hand-tuned :data:`REGION_EMPHASIS` stays
     as the least emphasis: the lift alone gives FLAME brow 1.8, nose 1.2, cheek 1.05 and cost
-    it 0.0023 in overall error (0.1450 -> 0.1473). What the lift adds: eye 2.8 on FLAME's face
+    it 0.0023 in overall error (0.1450 -> 0.1473, measured before the per-blink goal of the
+    command rounds landed). What the lift adds: eye 2.8 on FLAME's face
     without eyeballs or with static ones (their gaze shapes move only lid skin: a ninth of
     the mouth's share, against 1.2 times with FLAME's turning eyeballs), nose 1.8 on the
     default face; FLAME, its decimated, subdivided, Z-up and asymmetric members get exactly
@@ -228,9 +231,8 @@ def far_skin_ramp(
 
 #: The command rounds aim each region's median relative error this far under the goal [-].
 REGION_GOAL_MARGIN = 0.9
-#: Most a region's emphasis grows in one round, and in all [-].
+#: Most a region's emphasis grows in one round (in all: :data:`REGION_EMPHASIS_MAX`) [-].
 REGION_EMPHASIS_STEP = 2.0
-REGION_EMPHASIS_MAX = 4.0
 
 
 def raise_region_emphasis(

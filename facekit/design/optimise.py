@@ -484,7 +484,7 @@ def _solve_commands(stages: _Stages, free_poses: FreePoses) -> tuple[CommandRoun
                 options.region_goal,
                 options.region_emphasis,
             )
-            changed = raised[:2] != emphasis[:2]
+            changed = (raised.regions, raised.shapes) != (emphasis.regions, emphasis.shapes)
             emphasis = raised  # the lowest medians, whether or not a weight changed
             if changed:
                 shape_weights = problem.shape_weights * emphasis.factors(rig.blendshape_names)

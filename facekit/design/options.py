@@ -41,7 +41,9 @@ class DesignOptions:
             skin's; see :func:`facekit.design.loss_weights.far_skin_ramp`; None: derived from
             the size of the face (:func:`facekit.design.loss_weights.derived_far_skin`) [mm].
         region_emphasis: region -> extra loss weight of its blendshapes (regions not named: 1;
-            None: :data:`facekit.design.loss_weights.REGION_EMPHASIS`); see
+            None: derived from the rig, at least
+            :data:`facekit.design.loss_weights.REGION_EMPHASIS`,
+            :func:`facekit.design.loss_weights.derived_region_emphasis`); see
             :func:`facekit.design.loss_weights.blendshape_loss_weights` [-].
         region_goal: median relative error per region that the command rounds steer toward:
             a region above it gets more loss weight for the next round (see
@@ -117,7 +119,7 @@ class DesignOptions:
             try:
                 far = tuple(float(distance) for distance in self.far_skin_mm)
             except (TypeError, ValueError):
-                far = ()
+                far = ()  # refused below: not two numbers
             if len(far) == 2:
                 object.__setattr__(self, "far_skin_mm", far)
         checks = {

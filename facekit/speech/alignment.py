@@ -171,7 +171,8 @@ def _check_phones(word: str, phones: str) -> str:
 #: sounds several times more. On held-out synthetic English aligned in the first attempt
 #: (100 Hz, 1e-48 beam) correct words have a 90th percentile of 2.5 and words substituted
 #: into the transcript a median of 2.6 and a 90th percentile of 10 (the words around them
-#: included); at 200 Hz, 13.4 for correct words. Voices that only the later attempts align
+#: included); at 200 Hz, 13.4 for correct words (one-off measurements made while setting the
+#: limits; the benchmark does not print them). Voices that only the later attempts align
 #: (fast or unusual, TTS) fit worse throughout: there most words fall below 1 and the
 #: default model takes a larger share, which is the behaviour wanted where the aligner
 #: is unsure (``benchmarks/bench_speech_alignment.py`` prints the shares).
@@ -179,7 +180,8 @@ SCORE_LIMITS: dict[float, tuple[float, float]] = {100.0: (2.5, 6.0), 200.0: (13.
 
 #: A word's fit relative to the utterance's typical fit at which its confidence is 1 and 0
 #: (:func:`word_confidences`). The first is the 90th percentile of that ratio for the words of
-#: correct held-out transcripts; a word that is not said costs two to ten times the typical.
+#: correct held-out transcripts; a word that is not said costs two to ten times the typical
+#: (one-off measurements, as for :data:`SCORE_LIMITS`).
 RATIO_LIMITS = (1.75, 3.0)
 
 #: Pocketsphinx's log base and the shift of its acoustic scores: score units -> nats.

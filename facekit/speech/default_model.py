@@ -65,8 +65,9 @@ class Articulation(NamedTuple):
 
 #: Closure probability below which the lips are left alone, and from which they close fully:
 #: the network's probability is mapped linearly between the two (clipped), so that the small
-#: probabilities it gives in noise do not pull every frame a little shut. Chosen on held-out
-#: synthetic speech (``benchmarks/bench_speech_default.py``), never on the reference clips.
+#: probabilities it gives in noise do not pull every frame a little shut. Chosen by hand,
+#: judged on held-out synthetic speech (``benchmarks/bench_speech_default.py`` prints the
+#: closure recall and r they give; it does not sweep them), never on the reference clips.
 CLOSURE_FLOOR, CLOSURE_FULL = 0.2, 0.6
 
 

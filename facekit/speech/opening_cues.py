@@ -72,12 +72,15 @@ class OpeningCueParams:
         confident_motion: the network's mean frame-to-frame openness change on speech it
             follows: the median over clean held-out synthetic utterances (eSpeak NG and
             Festival 0.120, Flite slt 0.118; in noise and rooms 0.067-0.080, jobs_speech_1
-            0.078, mawanglang 0.078, song_1 0.051) [openness / frame].
+            0.078, mawanglang 0.078, song_1 0.051; measured once while choosing it, not
+            printed by a benchmark) [openness / frame].
         min_confidence: lower bound of the confidence (the acoustic term grows by at most its
             inverse).
         snr_range_db: (none, full) recording SNR [dB] over which the cues' term rises from
             nothing to its full weight (chosen on held-out augmented speech: the 10th
-            percentile of r in noise, 0.21 without it, 0.26 with it).
+            percentile of r in noise, 0.21 without it, 0.26 with it, as
+            ``benchmarks/bench_speech_default.py`` prints it; the 20 and 40 dB ends were set
+            by hand, not swept).
     """
 
     loudness_weight: float = 0.25
