@@ -13,6 +13,7 @@ from __future__ import annotations
 
 import os
 import struct
+import tokenize
 import zipfile
 import zlib
 from collections.abc import Mapping
@@ -115,6 +116,7 @@ def read_npz(
         UnicodeDecodeError, OverflowError, MemoryError,
         NotImplementedError,  # zipfile: a member's compression method is unknown
         RuntimeError,  # zipfile: a member is marked encrypted
+        SyntaxError, tokenize.TokenError,  # numpy: a damaged .npy header it parses as Python
     ) as problem:  # fmt: skip
         raise error(f"{what} {source}: not a readable npz archive ({problem})") from None
     for key, value in arrays.items():

@@ -18,7 +18,7 @@ import pytest
 import yaml
 from conftest import build_tiny_spec
 from file_damage import damage_file
-from hypothesis import HealthCheck, given, settings
+from hypothesis import HealthCheck, example, given, settings
 from hypothesis import strategies as st
 from hypothesis.extra import numpy as hnp
 
@@ -201,6 +201,9 @@ def test_any_array_in_robot_npz_gives_a_spec_or_a_spec_error(key: str, value: np
 
 @settings(max_examples=60, deadline=None, suppress_health_check=[HealthCheck.too_slow])
 @given(st.integers(0, 10**7), st.binary(min_size=1, max_size=8), st.booleans())
+# found by this test: bytes in an .npy header that numpy's header parser tokenizes as an
+# unclosed statement (tokenize.TokenError escaped numpy)
+@example(position=1361, patch=b"\x80\x00\x13", cut=False)
 def test_any_damage_to_robot_npz_bytes_gives_a_spec_or_a_spec_error(
     position: int, patch: bytes, cut: bool
 ) -> None:
