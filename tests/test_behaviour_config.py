@@ -36,7 +36,14 @@ def test_presets() -> None:
         (lambda: GazeConfig(fixation_shape=0.0), "fixation_shape must be > 0"),
         (lambda: HeadConfig(sway_deg=(1.0, 2.0)), "sway_deg must be 3"),
         (lambda: HeadConfig(range_fraction=2.0), r"range_fraction must lie in \[0, 1\]"),
-        (lambda: EmotionConfig(lip_closed_below=0.5, lip_open_above=0.1), "lip_open_above"),
+        (
+            lambda: EmotionConfig(lip_closed_below=0.5, lip_open_above=0.1),
+            r"lip_open_above must exceed lip_closed_below.*lip_closed_below=0\.5",
+        ),
+        (
+            lambda: EmotionConfig(closed_fraction=0.8, open_fraction=0.5),
+            r"open_fraction must exceed closed_fraction.*open_fraction=0\.5",
+        ),
         (lambda: BehaviourConfig(seed=-1), "seed must be an integer >= 0"),
         (lambda: BehaviourConfig(seed=1.5), "seed"),  # type: ignore[arg-type]
         (lambda: BehaviourConfig(blinks=GazeConfig()), "blinks must be a BlinkConfig"),  # type: ignore[arg-type]

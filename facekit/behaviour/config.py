@@ -292,8 +292,10 @@ class EmotionConfig:
             or self.open_fraction <= self.closed_fraction
         ):
             raise BehaviourError(
-                "EmotionConfig.lip_open_above must exceed lip_closed_below, and open_fraction "
-                "closed_fraction"
+                "EmotionConfig.lip_open_above must exceed lip_closed_below and open_fraction "
+                f"must exceed closed_fraction, got lip_closed_below={self.lip_closed_below!r}, "
+                f"lip_open_above={self.lip_open_above!r}, closed_fraction="
+                f"{self.closed_fraction!r}, open_fraction={self.open_fraction!r}"
             )
 
 
