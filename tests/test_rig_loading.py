@@ -388,8 +388,19 @@ def test_empty_folder(tmp_path: Path) -> None:
 
 def test_no_neutral(rig_folder: Path) -> None:
     (rig_folder / "neutral.obj").unlink()
-    with pytest.raises(RigError, match=r"no neutral face; name it neutral\.obj or ABase\.obj"):
+    with pytest.raises(
+        RigError, match=r"no neutral face; name it neutral\.obj, ABase\.obj or Basis\.obj"
+    ):
         load_rig(rig_folder)
+
+
+def test_blender_basis_is_the_neutral(rig_folder: Path) -> None:
+    expected = load_rig(rig_folder)
+    (rig_folder / "neutral.obj").rename(rig_folder / "Basis.obj")
+    rig = load_rig(rig_folder)
+    assert rig.blendshape_names == expected.blendshape_names
+    np.testing.assert_array_equal(rig.neutral, expected.neutral)
+    np.testing.assert_array_equal(rig.displacements, expected.displacements)
 
 
 def test_two_neutrals(rig_folder: Path) -> None:

@@ -65,12 +65,12 @@ def load_rig(
     elif source.suffix.lower() == ".obj":
         raise RigError(
             f"face rig {str(source)!r} is one OBJ file; pass the folder that holds it, the "
-            f"neutral (neutral.obj or ABase.obj) and one OBJ per blendshape"
+            f"neutral (neutral.obj, ABase.obj or Basis.obj) and one OBJ per blendshape"
         )
     else:
         raise RigError(
             f"face rig {str(source)!r}: unsupported file type {source.suffix or '(none)'!r}; "
-            f"supported: an OBJ folder (neutral.obj or ABase.obj + one OBJ per blendshape), "
+            f"supported: an OBJ folder (neutral.obj, ABase.obj or Basis.obj + one OBJ per blendshape), "
             f"{', '.join(SUPPORTED_EXTENSIONS)}"
         )
     if regions is not None:

@@ -1,4 +1,5 @@
-"""OBJ rigs: a folder of ``neutral.obj`` (or ``ABase.obj``) plus one OBJ per blendshape.
+"""OBJ rigs: a folder of ``neutral.obj`` (or ``ABase.obj``, or ``Basis.obj`` as Blender names
+a mesh's rest shape key) plus one OBJ per blendshape.
 
 Each blendshape file is named by its ARKit or Live Link spelling (``eyeBlinkLeft.obj``,
 ``EyeBlinkLeft.obj``, ``eyeBlink_L.obj``) and holds absolute vertex positions in the same
@@ -24,7 +25,7 @@ from .face_rig import FaceRig
 from .units import bounding_diagonal, resolve_units
 
 #: File stems (lower case) accepted as the neutral face of an OBJ folder.
-NEUTRAL_STEMS: tuple[str, ...] = ("neutral", "abase")
+NEUTRAL_STEMS: tuple[str, ...] = ("neutral", "abase", "basis")
 
 #: The "/texture/normal" part of an OBJ face corner.
 _OBJ_INDEX_SUFFIX = re.compile(r"/\S*")
@@ -51,7 +52,7 @@ def load_obj_folder(folder: Path, units: str | None) -> FaceRig:
     if not neutral_paths:
         raise RigError(
             f"face rig folder {str(folder)!r} has {len(objs)} OBJ files but no neutral face; "
-            f"name it neutral.obj or ABase.obj"
+            f"name it neutral.obj, ABase.obj or Basis.obj"
         )
     if len(neutral_paths) > 1:
         raise RigError(
