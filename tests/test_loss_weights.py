@@ -18,22 +18,18 @@ from facekit.design.loss_weights import (
     derived_far_skin,
     derived_region_emphasis,
     derived_shape_floor,
-    face_scale,
     raise_region_emphasis,
     resolved_options,
     vertex_loss_weights,
 )
 from facekit.design.optimise import DesignOptions, build_design_problem
-from facekit.errors import DesignError
+from facekit.errors import DesignError, RigError
 from facekit.rig.edit import (
-    add_mesh,
     freeze_components,
     move_rig,
     remove_components,
-    subdivide_rig,
 )
 from facekit.rig.face_rig import FaceRig
-from facekit.tolerances import MOVED_VERTEX_THRESHOLD
 
 
 def _with_displacements(rig: FaceRig, displacements: np.ndarray) -> FaceRig:
@@ -42,23 +38,9 @@ def _with_displacements(rig: FaceRig, displacements: np.ndarray) -> FaceRig:
     )
 
 
-def test_face_scale_ignores_skin_no_shape_moves_and_follows_the_rig_size(face) -> None:  # type: ignore[no-untyped-def]
-    scale = face_scale(face)
-    moved = np.any(np.linalg.norm(face.displacements, axis=2) > MOVED_VERTEX_THRESHOLD, axis=0)
-    box = float(np.linalg.norm(np.ptp(face.neutral[moved], axis=0)))
-    assert 0.8 * box < scale <= box, "the moving skin's box, less its stray extremes"
-    # A static mesh half a metre away (a body, a hat) does not count.
-    far = face.neutral[:3] + np.array([0.5, 0.5, 0.0])
-    assert face_scale(add_mesh(face, far, np.array([[0, 1, 2]]))) == pytest.approx(scale)
-    # Twice the size, twice the scale (up to the skin that now moves more than the threshold);
-    # a finer mesh of the same face, the same scale.
-    assert face_scale(move_rig(face, scale=2.0)) == pytest.approx(2 * scale, rel=0.01)
-    assert face_scale(subdivide_rig(face)) == pytest.approx(scale, rel=0.03)
-
-
 def test_far_skin_ramp_is_a_fraction_of_the_face(face) -> None:  # type: ignore[no-untyped-def]
     start, end = derived_far_skin(face)
-    scale_mm = face_scale(face) * 1e3
+    scale_mm = face.face_scale * 1e3
     assert (start, end) == pytest.approx(tuple(f * scale_mm for f in FAR_SKIN_FRACTIONS))
     half = derived_far_skin(move_rig(face, scale=0.5))
     assert half == pytest.approx((start / 2, end / 2), rel=0.02)
@@ -66,7 +48,7 @@ def test_far_skin_ramp_is_a_fraction_of_the_face(face) -> None:  # type: ignore[
 
 def test_shape_floor_is_a_fraction_of_the_face(face) -> None:  # type: ignore[no-untyped-def]
     floor = derived_shape_floor(face)
-    assert floor == pytest.approx(SHAPE_FLOOR_FRACTION * face_scale(face) * 1e3)
+    assert floor == pytest.approx(SHAPE_FLOOR_FRACTION * face.face_scale * 1e3)
     assert derived_shape_floor(move_rig(face, scale=2.0)) == pytest.approx(2 * floor, rel=0.01)
     # A shape at the floor and one below it weigh the same; above it, less.
     weights = blendshape_loss_weights(face)
@@ -128,10 +110,10 @@ def test_design_problem_uses_and_notes_the_derived_settings(face) -> None:  # ty
 
 def test_a_rig_that_moves_nothing_is_refused(face) -> None:  # type: ignore[no-untyped-def]
     still = _with_displacements(face, np.zeros_like(face.displacements))
-    with pytest.raises(DesignError, match="moves any vertex"):
-        face_scale(still)
-    with pytest.raises(DesignError, match="moves any vertex"):
+    with pytest.raises(RigError, match="moves any vertex"):
         derived_shape_floor(still)
+    with pytest.raises(RigError, match="moves any vertex"):
+        derived_far_skin(still)
     with pytest.raises(DesignError, match="moves any vertex"):
         derived_region_emphasis(still, 8.0)
 

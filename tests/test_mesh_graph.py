@@ -9,6 +9,7 @@ from facekit.rig.mesh_graph import (
     connected_parts,
     edge_length_graph,
     geodesic_distances,
+    mean_edge_lengths,
     mesh_edges,
     vertex_normals,
 )
@@ -60,6 +61,21 @@ def test_edge_length_graph_is_symmetric_with_edge_lengths() -> None:
     # a zero-length edge still connects
     vertices[1] = vertices[0]
     assert edge_length_graph(vertices, faces)[0, 1] > 0.0
+
+
+def test_mean_edge_lengths_read_the_edge_length_graph() -> None:
+    vertices, faces = grid(3, 3, spacing=0.02)
+    # A tenth vertex in no triangle has no edges: 0.
+    vertices = np.vstack([vertices, [1.0, 1.0, 1.0]])
+    means = mean_edge_lengths(edge_length_graph(vertices, faces))
+    assert means.shape == (10,) and means[9] == 0.0
+    edges = mesh_edges(faces)
+    lengths = np.linalg.norm(vertices[edges[:, 0]] - vertices[edges[:, 1]], axis=1)
+    for vertex in range(9):
+        mine = lengths[(edges == vertex).any(axis=1)]
+        assert means[vertex] == pytest.approx(mine.mean())
+    assert means[0] == pytest.approx(0.02), "a corner: two grid edges, no diagonal"
+    assert means[1] == pytest.approx((3 * 0.02 + 0.02 * np.sqrt(2)) / 4)
 
 
 def folded_strip(length: int = 41, spacing: float = 0.005):  # type: ignore[no-untyped-def]

@@ -33,11 +33,12 @@ REGION_BALANCE_EXPONENT = 0.25
 #: (docs/design.md, "Skin far from a shape") [-].
 REGION_EMPHASIS: dict[str, float] = {"brow": 2.0, "nose": 1.5, "cheek": 1.2}
 
-#: Shapes smaller than this fraction of :func:`face_scale` count as that size
+#: Shapes smaller than this fraction of the face's scale
+#: (:attr:`~facekit.rig.face_rig.FaceRig.face_scale`) count as that size
 #: (:func:`derived_shape_floor`): 8 mm on FLAME and on the default face, whose moving skin
 #: spans 243 mm [-].
 SHAPE_FLOOR_FRACTION = 0.0329
-#: The far-skin ramp, as fractions of :func:`face_scale` (:func:`derived_far_skin`): 15-30 mm
+#: The far-skin ramp, as fractions of the face's scale (:func:`derived_far_skin`): 15-30 mm
 #: on FLAME and on the default face, whose moving skin spans 243 mm [-].
 FAR_SKIN_FRACTIONS = (0.0617, 0.1234)
 #: Most a region's emphasis may be in all: what the rig's lift (:func:`derived_region_emphasis`)
@@ -45,9 +46,6 @@ FAR_SKIN_FRACTIONS = (0.0617, 0.1234)
 REGION_EMPHASIS_MAX = 4.0
 #: Most a derived region emphasis may be: as much as the command rounds may raise it in all.
 DERIVED_EMPHASIS_MAX = REGION_EMPHASIS_MAX
-#: :func:`face_scale` measures the moving skin between these quantiles per axis, so a few
-#: stray vertices that a shape barely moves do not set it [-].
-FACE_SCALE_QUANTILES = (0.01, 0.99)
 
 
 def blendshape_loss_weights(
@@ -82,41 +80,20 @@ def blendshape_loss_weights(
     return array / array.max()
 
 
-def face_scale(rig: FaceRig) -> float:
-    """The size of the skin the rig's blendshapes move: its bounding box's diagonal [m].
-
-    Measured between :data:`FACE_SCALE_QUANTILES` per axis, over the vertices any shape moves
-    by more than :data:`~facekit.tolerances.MOVED_VERTEX_THRESHOLD`: the back of a head, a
-    neck or a scalp that no shape moves do not count, so a face cut out of a full head has
-    about the same scale, and the quantiles make it independent of the mesh's resolution.
-
-    Raises:
-        DesignError: no blendshape moves any vertex.
-    """
-    moved = np.any(np.linalg.norm(rig.displacements, axis=2) > MOVED_VERTEX_THRESHOLD, axis=0)
-    if not moved.any():
-        raise DesignError(
-            f"no blendshape of rig {rig.name!r} moves any vertex by more than "
-            f"{MOVED_VERTEX_THRESHOLD * 1e3:g} mm: nothing to design for"
-        )
-    low, high = np.quantile(rig.neutral[moved], FACE_SCALE_QUANTILES, axis=0)
-    return float(np.linalg.norm(high - low))
-
-
 def derived_shape_floor(rig: FaceRig) -> float:
     """The size below which a blendshape's loss weight stops growing: :data:`SHAPE_FLOOR_FRACTION`
-    of :func:`face_scale` [mm].
+    of :attr:`~facekit.rig.face_rig.FaceRig.face_scale` [mm].
 
     It follows the face's size, not its units or resolution: the same face in centimetres, cut
     out of its head, or meshed finer gets the same floor.
     """
-    return float(SHAPE_FLOOR_FRACTION * face_scale(rig) * 1e3)
+    return float(SHAPE_FLOOR_FRACTION * rig.face_scale * 1e3)
 
 
 def derived_far_skin(rig: FaceRig) -> tuple[float, float]:
     """(start, end) of the far-skin ramp (:func:`far_skin_ramp`): :data:`FAR_SKIN_FRACTIONS`
-    of :func:`face_scale` [mm]."""
-    scale = face_scale(rig) * 1e3
+    of :attr:`~facekit.rig.face_rig.FaceRig.face_scale` [mm]."""
+    scale = rig.face_scale * 1e3
     return (FAR_SKIN_FRACTIONS[0] * scale, FAR_SKIN_FRACTIONS[1] * scale)
 
 

@@ -56,10 +56,13 @@ EYEBALL_ROTATION_DEG = 40.0
 
 #: A part moves rigidly when a rigid fit explains its motion to within this fraction [-].
 RIGID_RESIDUAL_FRACTION = 0.15
-#: Mirror symmetry holds when mirrored vertices lie this close to real ones, relative to size.
-SYMMETRY_TOLERANCE = 0.01
-#: Weight of position against motion in the clustering features [-].
-POSITION_FEATURE_WEIGHT = 1.5
+#: Mirror symmetry holds when mirrored vertices lie this close to real ones, as a fraction of
+#: the face's scale (:attr:`~facekit.rig.face_rig.FaceRig.face_scale`, the skin the shapes
+#: move: a neck or the back of a head does not change it): 4.5 mm on FLAME [-].
+SYMMETRY_TOLERANCE = 0.0185
+#: Weight of position (as a fraction of the face's scale) against motion in the clustering
+#: features [-].
+POSITION_FEATURE_WEIGHT = 0.81
 
 
 @dataclass(frozen=True)
@@ -125,10 +128,6 @@ def scale_budget(total: int) -> dict[str, int]:
     return validate_budget(budget)
 
 
-def _face_size(rig: FaceRig) -> float:
-    return float(np.linalg.norm(np.ptp(rig.neutral, axis=0)))
-
-
 def mirror_map(rig: FaceRig) -> NDArray[np.int64] | None:
     """Index of each vertex's left/right mirror image, or None if the face is not symmetric."""
     from scipy.spatial import cKDTree
@@ -137,7 +136,7 @@ def mirror_map(rig: FaceRig) -> NDArray[np.int64] | None:
     mirrored = rig.neutral.copy()
     mirrored[:, 0] = 2 * centre - mirrored[:, 0]
     distance, index = cKDTree(rig.neutral).query(mirrored)
-    size = _face_size(rig)
+    size = rig.face_scale
     if (
         np.median(distance) > 0.5 * SYMMETRY_TOLERANCE * size
         or np.quantile(distance, 0.9) > SYMMETRY_TOLERANCE * size
@@ -327,7 +326,7 @@ def place_skin_handles(
         ],
         axis=1,
     )
-    size = _face_size(rig)
+    size = rig.face_scale
     position = rig.neutral[candidates] / size * POSITION_FEATURE_WEIGHT * np.sqrt(len(names))
     features = np.concatenate([position, motion], axis=1)
     energy = np.sum(motion**2, axis=1) + NONZERO_FLOOR
@@ -370,7 +369,7 @@ def place_skin_handles(
         vertex = int(candidates[local])
         taken_vertices.add(vertex)
         x = rig.neutral[vertex, 0] - centre
-        side = "centre" if abs(x) < 0.01 * size else ("left" if x > 0 else "right")
+        side = "centre" if abs(x) < SYMMETRY_TOLERANCE * size else ("left" if x > 0 else "right")
         placed.append(_handle(rig, group, f"{group}_{side}_{c}", vertex, normals))
     return placed
 

@@ -38,17 +38,20 @@ FloatArray = NDArray[np.float64]
 WEIGHT_SOLVERS: tuple[str, ...] = ("clarabel", "cvxpy-clarabel", "cvxpy-scs")
 
 #: Influence radius of a skin handle, as a multiple of the geodesic distance to its nearest
-#: fellow handle, clamped to a fraction of the face's size [-].
+#: fellow handle, clamped to a fraction of the face's scale
+#: (:attr:`~facekit.rig.face_rig.FaceRig.face_scale`, the skin the shapes move, so a neck or
+#: the back of a head does not widen it): 22.5-67.6 mm on FLAME and on the default face [-].
 RADIUS_FACTOR = 2.5
-RADIUS_RANGE = (0.05, 0.15)
+RADIUS_RANGE = (0.0926, 0.278)
 #: A vertex whose geodesic distance from a handle exceeds this multiple of the straight-line
-#: distance (plus a slack, as a fraction of the face's size) is across an opening from it [-].
+#: distance (plus a slack, as a fraction of the face's scale: 1.35 mm on FLAME) is across an
+#: opening from it [-].
 #: Within :data:`DETOUR_NEAR_EDGES` edge lengths of the handle the slack also has one edge
 #: length: a path along mesh edges overshoots a short surface distance by up to that much
 #: (two edges round a fold where the surface crosses one), while the skin across an opening a
 #: few millimetres wide is tens of millimetres away along the surface.
 DETOUR_RATIO = 1.8
-DETOUR_SLACK = 0.003
+DETOUR_SLACK = 0.00556
 DETOUR_NEAR_EDGES = 2.0
 #: Weights below this are dropped after each solve [-].
 WEIGHT_EPSILON = 1e-4
@@ -82,7 +85,7 @@ def build_influences(
     if max_influences < 1:
         raise DesignError(f"max_influences must be >= 1, got {max_influences}")
     num_vertices = rig.num_vertices
-    size = float(np.linalg.norm(np.ptp(rig.neutral, axis=0)))
+    size = rig.face_scale
     graph = edge_length_graph(rig.neutral, rig.faces)
     handles = [j for j, p in enumerate(points) if p.kind == "skin"]
     # score[j, i]: how close vertex i is to control point j (1 at the point, 0 at its radius).
@@ -91,7 +94,7 @@ def build_influences(
         anchors = np.array([points[j].vertex for j in handles])
         limit = RADIUS_RANGE[1] * size
         distance = geodesic_distances(graph, anchors, limit=limit * 1.01)
-        edge_length = mean_edge_lengths(rig.neutral, rig.faces)
+        edge_length = mean_edge_lengths(graph)
         for row, j in enumerate(handles):
             others = np.delete(distance[row, anchors], row)
             nearest = float(np.min(others)) if others.size and np.isfinite(others).any() else limit

@@ -3,12 +3,18 @@
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from functools import cached_property
 
 import numpy as np
 from numpy.typing import NDArray
 
 from ..arkit import ACCEPTED_SPELLINGS, BLENDSHAPE_NAMES, VERTEX_REGIONS, canonical_name, map_names
 from ..errors import RigError
+from ..tolerances import MOVED_VERTEX_THRESHOLD
+
+#: :attr:`FaceRig.face_scale` measures the moving skin between these quantiles per axis, so a
+#: few stray vertices that a shape barely moves do not set it [-].
+FACE_SCALE_QUANTILES = (0.01, 0.99)
 
 
 @dataclass(frozen=True)
@@ -102,6 +108,30 @@ class FaceRig:
     def missing_names(self) -> tuple[str, ...]:
         """Driven ARKit blendshapes this rig does not have."""
         return tuple(n for n in BLENDSHAPE_NAMES if n not in self.blendshape_names)
+
+    @cached_property
+    def face_scale(self) -> float:
+        """The size of the skin the rig's blendshapes move: its bounding box's diagonal [m].
+
+        Measured between :data:`FACE_SCALE_QUANTILES` per axis, over the vertices any shape
+        moves by more than :data:`~facekit.tolerances.MOVED_VERTEX_THRESHOLD`: the back of a
+        head, a neck, a scalp or a body that no shape moves do not count, so a face cut out of
+        a full head has about the same scale, and the quantiles make it independent of the
+        mesh's resolution (243 mm on FLAME and on the default face, whose whole meshes span
+        451 mm and 352 mm). Every length the design derives from the face's size is a
+        fraction of this one (computed once per rig).
+
+        Raises:
+            RigError: no blendshape moves any vertex.
+        """
+        moved = np.any(np.linalg.norm(self.displacements, axis=2) > MOVED_VERTEX_THRESHOLD, axis=0)
+        if not moved.any():
+            raise RigError(
+                f"no blendshape of rig {self.name!r} moves any vertex by more than "
+                f"{MOVED_VERTEX_THRESHOLD * 1e3:g} mm: nothing to design for"
+            )
+        low, high = np.quantile(self.neutral[moved], FACE_SCALE_QUANTILES, axis=0)
+        return float(np.linalg.norm(high - low))
 
     def displacement(self, name: str) -> NDArray[np.float64]:
         """(U, 3) metres, the displacement of one blendshape (any accepted spelling)."""

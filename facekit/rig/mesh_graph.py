@@ -31,14 +31,15 @@ def edge_length_graph(vertices: NDArray[np.float64], faces: NDArray[np.int64]) -
     return (graph + graph.T).tocsr()
 
 
-def mean_edge_lengths(
-    vertices: NDArray[np.float64], faces: NDArray[np.int64]
-) -> NDArray[np.float64]:
-    """(U,) the mean length of each vertex's mesh edges [m]; 0 for a vertex in no face."""
-    edges = mesh_edges(faces)
-    lengths = np.linalg.norm(vertices[edges[:, 0]] - vertices[edges[:, 1]], axis=1)
-    total = np.bincount(edges.ravel(), np.repeat(lengths, 2), minlength=len(vertices))
-    count = np.bincount(edges.ravel(), minlength=len(vertices))
+def mean_edge_lengths(graph: sp.csr_matrix) -> NDArray[np.float64]:
+    """(U,) the mean length of each vertex's mesh edges [m]; 0 for a vertex in no face.
+
+    Args:
+        graph: the mesh's :func:`edge_length_graph`, whose row i holds vertex i's edges.
+    """
+    graph = sp.csr_matrix(graph)
+    total = np.asarray(graph.sum(axis=1)).ravel()
+    count = np.diff(graph.indptr)
     return np.asarray(total / np.maximum(count, 1))
 
 
