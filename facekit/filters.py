@@ -11,9 +11,14 @@ second-order sections (poles nearest the unit circle last, as scipy orders them)
 order's real pole a first-order one, each with unit gain at DC. Filtering runs the sections in
 transposed direct form II along axis 0, vectorised over the other axes and unrolled over blocks
 of samples as one state-space system, carrying state between calls.
+
+:class:`RunningStats` is the running mean and variance that speech and behaviour both
+standardise their streams by (plain averages at first, then exponential).
 """
 
 from __future__ import annotations
+
+import math
 
 import numpy as np
 from numpy.typing import NDArray
@@ -232,3 +237,64 @@ def halfband_taps(half: int, beta: float) -> NDArray[np.float64]:
     window = np.kaiser(2 * half + 1, beta)[::2]
     taps = np.sinc(offsets / 2.0) * window
     return np.asarray(0.5 * taps / taps.sum(), dtype=np.float64)
+
+
+class RunningStats:
+    """Running mean and variance of a stream of values, one value at a time.
+
+    Plain (cumulative) averages until ``frames`` values have been seen, then exponentially
+    weighted with a time constant of ``frames`` values, so that the statistics are usable
+    from the first values on and follow a drifting stream later. A value costs O(1).
+
+    Attributes:
+        alpha: weight of a new value once the window is full, ``1 / max(frames, 1)``.
+        count: values pushed so far.
+        mean: running mean (0 before any value).
+        var: running variance (0 before two values).
+    """
+
+    def __init__(self, frames: float) -> None:
+        """
+        Args:
+            frames: time constant, in values (e.g. frames of a 25 Hz stream); below 1
+                counts as 1 (each value replaces the last).
+
+        Raises:
+            FilterError: ``frames`` not a positive finite number.
+        """
+        if not (math.isfinite(frames) and frames > 0):
+            raise FilterError(
+                f"running statistics need a positive finite time constant in values, got {frames}"
+            )
+        self.alpha = 1.0 / max(frames, 1.0)
+        self.count = 0
+        self.mean = 0.0
+        self.var = 0.0
+
+    def push(self, value: float) -> None:
+        """Take one more value."""
+        self.count += 1
+        if self.count == 1:
+            self.mean, self.var = value, 0.0
+            return
+        alpha = max(self.alpha, 1.0 / self.count)  # plain averages until the window fills
+        delta = value - self.mean
+        self.mean += alpha * delta
+        self.var = (1.0 - alpha) * (self.var + alpha * delta * delta)
+
+    @property
+    def std(self) -> float:
+        """The running standard deviation."""
+        return math.sqrt(max(self.var, 0.0))
+
+    def spread(self, floor: float) -> float:
+        """The standard deviation, at least ``floor``."""
+        return max(self.std, floor)
+
+    def z(self, value: float) -> float:
+        """``value`` standardised by the running mean and deviation; 0 while the deviation is 0
+        (no value or one value yet, or a constant stream)."""
+        std = self.std
+        if std <= 0.0:
+            return 0.0
+        return (value - self.mean) / std

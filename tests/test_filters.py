@@ -10,6 +10,7 @@ from hypothesis import strategies as st
 from facekit.behaviour.prosody import HALFBAND_HALF_TAPS, HALFBAND_KAISER_BETA
 from facekit.errors import FilterError
 from facekit.filters import (
+    RunningStats,
     butterworth_lowpass_sos,
     default_padlen,
     halfband_taps,
@@ -112,3 +113,48 @@ def test_halfband_low_pass() -> None:
     assert 20 * np.log10(gain[freqs >= 5000].max()) < -55  # what would fold under 3 kHz
     with pytest.raises(FilterError, match="odd half-length"):
         halfband_taps(4, HALFBAND_KAISER_BETA)
+
+
+@settings(max_examples=60, deadline=None)
+@given(
+    st.lists(st.floats(-1e3, 1e3, allow_nan=False), min_size=1, max_size=40),
+    st.floats(1.0, 100.0),
+)
+def test_running_stats_are_plain_averages_until_the_window_fills(
+    values: list[float], frames: float
+) -> None:
+    stats = RunningStats(frames)
+    for k, value in enumerate(values, 1):
+        stats.push(value)
+        if k <= frames:  # cumulative: the exact mean and (population) variance so far
+            assert stats.mean == pytest.approx(np.mean(values[:k]), abs=1e-9)
+            assert stats.var == pytest.approx(np.var(values[:k]), rel=1e-9, abs=1e-6)
+    assert stats.count == len(values) and stats.std >= 0
+
+
+def test_running_stats_follow_a_drifting_stream_exponentially() -> None:
+    stats = RunningStats(10.0)
+    for _ in range(200):
+        stats.push(0.0)
+    for _ in range(10):  # one time constant after a step to 1: 1 - (1 - 1/10)^10 of the way
+        stats.push(1.0)
+    assert stats.mean == pytest.approx(1 - 0.9**10)
+    assert stats.z(stats.mean) == 0.0 and stats.z(2.0) > 0
+    assert stats.spread(10.0) == 10.0 and stats.spread(0.0) == stats.std
+
+
+def test_running_stats_without_spread_standardise_to_zero() -> None:
+    stats = RunningStats(5.0)
+    assert stats.z(3.0) == 0.0  # no value yet
+    stats.push(2.0)
+    assert stats.mean == 2.0 and stats.z(3.0) == 0.0  # one value: no spread
+    fast = RunningStats(0.5)  # below one value: each value replaces the last
+    fast.push(1.0)
+    fast.push(4.0)
+    assert fast.mean == 4.0 and fast.var == 0.0
+
+
+@pytest.mark.parametrize("frames", [0.0, -1.0, float("nan"), float("inf")])
+def test_running_stats_need_a_positive_finite_time_constant(frames: float) -> None:
+    with pytest.raises(FilterError, match="positive finite time constant"):
+        RunningStats(frames)

@@ -12,7 +12,9 @@ from hypothesis import strategies as st
 
 from facekit.errors import AlignmentError, SpeechError
 from facekit.speech.alignment import (
+    AlignedWord,
     ForcedAligner,
+    TranscriptAlignment,
     align_transcript,
     alignment_coefficients,
     alignment_summary,
@@ -23,7 +25,7 @@ from facekit.speech.alignment import (
     transcript_words,
 )
 from facekit.speech.audio import Audio, load_audio
-from facekit.speech.frontends.phonemes import PHONE_CLASSES
+from facekit.speech.frontends.phonemes import PHONE_CLASSES, PhonemeSegment
 
 #: The first sentences of jobs_speech_1 (from the public text of the 2005 Stanford address;
 #: benchmarks/jobs_speech_1.txt is the whole clip).
@@ -195,6 +197,64 @@ def test_nothing_aligned_gives_the_default_models_own_output(aligner: ForcedAlig
     assert result.alignment is None and result.message.startswith("warning: ")
     expected = DefaultArticulator().animate([noise], "zero-phase")
     np.testing.assert_array_equal(result.values, expected)
+
+
+class _FixedAligner(ForcedAligner):
+    """Gives one alignment whatever the audio (no pocketsphinx): the hand-over's arithmetic."""
+
+    def __init__(self, alignment: TranscriptAlignment) -> None:
+        self.alignment = alignment
+
+    def align(self, audio: Audio, text: str) -> TranscriptAlignment:
+        return self.alignment
+
+
+def _hello_audio() -> Audio:
+    from importlib import resources
+
+    with resources.as_file(resources.files("facekit") / "data" / "speech_hello.wav") as path:
+        return load_audio(path)
+
+
+@pytest.mark.parametrize("confidence", [0.0, 0.4, 1.0])
+def test_the_default_models_share_closes_the_lips_again_after_the_filter(
+    confidence: float,
+) -> None:
+    """Where the words do not fit, ``--text`` is the default model's output as ``facekit
+    animate`` gives it without a transcript: its closures blended in again after the filter,
+    in its share of each frame; where they fit, the aligned articulation alone."""
+    from facekit.speech.alignment import animate_transcript
+    from facekit.speech.default_model import DefaultArticulator, closure_posture
+    from facekit.speech.phoneme_timings import finished_values
+
+    audio = _hello_audio()
+    phones = [PhonemeSegment("SIL", 0.0, 0.2), PhonemeSegment("AA", 0.2, 4.0),
+              PhonemeSegment("SIL", 4.0, audio.duration_s)]  # fmt: skip
+    words = [AlignedWord("ah", 0.2, 4.0, 2.0, confidence)]
+    alignment = TranscriptAlignment(words, phones, audio.duration_s)
+    result = animate_transcript(audio, "ah", _FixedAligner(alignment))
+    model = DefaultArticulator()
+    acoustic = model.articulation([audio.samples])
+    assert acoustic.closure.max() == 1.0  # the clip's bilabials: closures to keep
+    aligned = alignment_coefficients(alignment)
+    weight = confidence_track(alignment, len(aligned))
+    if confidence == 0.0:  # all the default model's: exactly its own output
+        np.testing.assert_allclose(
+            result.values, model.animate([audio.samples], "zero-phase"), atol=1e-12
+        )
+    elif confidence == 1.0:  # all the aligned articulation's
+        inside = weight == 1.0
+        np.testing.assert_allclose(result.values[inside], finished_values(aligned)[inside])
+    else:  # a closed frame of the default model's share is pulled to the closure posture
+        blended = finished_values(blend_with_acoustic(aligned, acoustic.values, alignment))
+        shut = (acoustic.closure == 1.0) & np.isclose(weight, confidence)
+        assert shut.sum() >= 3
+        posture = closure_posture()
+        moved = (blended[shut] > 0) & (blended[shut] < 1)  # values the filter did not clip
+        assert moved.sum() >= 3 * 5  # the opening channels at least
+        pulled = posture + confidence * (blended[shut] - posture)
+        np.testing.assert_allclose(result.values[shut][moved], pulled[moved], atol=1e-12)
+    assert result.values.shape == aligned.shape
 
 
 def test_wrong_rate_and_empty_audio(aligner: ForcedAligner) -> None:

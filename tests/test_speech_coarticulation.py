@@ -32,6 +32,9 @@ def test_arpabet_and_ipa() -> None:
     assert arpabet("AA1") == "AA" and arpabet("ae") == "AE"
     assert arpabet("ʃ") == "SH" and arpabet("aɪ") == "AY" and arpabet("ˈɑː") == "AA"
     assert arpabet("sil") == "SIL" and arpabet("") == "SIL"
+    # decoder fillers are silence, by the one filler test (frontends.phonemes.is_filler)
+    assert arpabet("<sil>") == "SIL" and arpabet("[NOISE]") == "SIL"
+    assert arpabet("+breath+") == "SIL" and arpabet("</s>") == "SIL"
     with pytest.raises(SpeechError, match="unknown phoneme"):
         arpabet("ʘ")  # a click: no lip posture of English is near it
     with pytest.raises(SpeechError, match="unknown phoneme"):

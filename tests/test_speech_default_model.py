@@ -20,11 +20,12 @@ from facekit.speech.default_model import (
     close_lips,
     closure_posture,
     closure_weight,
+    finish,
     split_outputs,
 )
 from facekit.speech.evaluation import best_lag_correlation
 from facekit.speech.frontends.mel import MelFrontend
-from facekit.speech.opening_cues import OpeningCues
+from facekit.speech.opening_cues import OpeningCueParams
 from facekit.speech.stream.articulator import StreamingArticulator
 
 JAW = BLENDSHAPE_NAMES.index("jawOpen")
@@ -90,7 +91,7 @@ def test_chunking_and_block_sizes_do_not_change_the_result() -> None:
     assert np.allclose(whole, pieces, atol=1e-6)
     # Network frames pushed a few at a time equal the whole sequence.
     log_mel = MelFrontend(NUM_BANDS, LOG_FLOOR).features(Audio(samples, 16000))
-    frames = NetFrames(model.net, OpeningCues())
+    frames = NetFrames(model.net, OpeningCueParams())
     parts = [frames.push(log_mel[a:b]) for a, b in ((0, 1), (1, 3), (3, 50), (50, len(log_mel)))]
     joined = split_outputs(model.net, np.concatenate([*parts, frames.finish()]))
     assert np.allclose(joined.values, whole, atol=1e-6)
@@ -192,3 +193,30 @@ def test_parallel_decoding_matches_sequential(speech_dir: Path) -> None:
     one = list(segments_chunked(model.frontend, blocks, chunk_s=2.0, workers=1))
     two = list(segments_chunked(model.frontend, blocks, chunk_s=2.0, workers=2))
     assert one == two and len(one) > 10
+
+
+def test_finish_smooths_then_closes_the_lips_again() -> None:
+    """The one ending of the default model's frames (with or without a transcript): the
+    filter would open a short closure halfway; blending the closure posture in after it
+    shuts it again, and ``animate`` is exactly ``finish`` of the raw articulation."""
+    raw = DefaultArticulator().articulation([_hello()])
+    assert raw.closure.max() > 0.9  # the test clip has closures to keep
+    for smoothing in ("zero-phase", "release", "none"):
+        out = DefaultArticulator().animate([_hello()], smoothing)
+        np.testing.assert_array_equal(out, finish(raw.values, raw.closure, smoothing))
+    closed = raw.closure == 1.0
+    smoothed_only = finish(raw.values, np.zeros(len(raw.closure)), "zero-phase")
+    out = finish(raw.values, raw.closure, "zero-phase")
+    posture = closure_posture()
+    gap = np.abs(out[closed] - posture).max()
+    assert gap < 1e-9 and np.abs(smoothed_only[closed] - posture).max() > 0.01
+
+
+def test_finish_refuses_mismatched_weights_and_unknown_smoothing() -> None:
+    values = np.zeros((10, 51))
+    with pytest.raises(SpeechError, match=r"\(T,\) closure weights"):
+        finish(values, np.zeros(9), "zero-phase")
+    with pytest.raises(SpeechError, match=r"\(T, 51\) frames"):
+        finish(values[0], np.zeros(10), "zero-phase")
+    with pytest.raises(InvalidChoiceError, match="smoothing"):
+        finish(values, np.zeros(10), "gaussian")

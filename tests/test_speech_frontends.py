@@ -18,7 +18,13 @@ from facekit.speech.frontends import (
     frontend_options,
 )
 from facekit.speech.frontends.cache import cached_features
-from facekit.speech.frontends.phonemes import PHONE_CLASSES, PhonemeSegment, occupancy
+from facekit.speech.frontends.phonemes import (
+    PHONE_CLASSES,
+    PhonemeSegment,
+    decoder_word,
+    is_filler,
+    occupancy,
+)
 
 
 def _bursts(seconds: float = 3.0, rate: int = 16000) -> np.ndarray:
@@ -189,3 +195,12 @@ def test_phonemes_config_roundtrip_and_validation() -> None:
         build_frontend("phonemes", frame_step=5)
     with pytest.raises(SpeechError, match=r"beam must lie in \(0, 1\)"):
         build_frontend("phonemes", beam=2.0)
+
+
+def test_decoder_fillers_and_alternative_pronunciations() -> None:
+    for filler in ("<sil>", "<s>", "</s>", "[NOISE]", "+breath+", "+um+(2)", " <sil> "):
+        assert is_filler(filler), filler
+    for word in ("read", "read(2)", "c++", "a+b", "(2)", ""):
+        assert not is_filler(word), word
+    assert decoder_word("read(2)") == "read" and decoder_word("read") == "read"
+    assert decoder_word("(12)") == "" and decoder_word("x(2)y") == "x(2)y"

@@ -34,7 +34,7 @@ from numpy.typing import NDArray
 
 from ..arkit import BLENDSHAPE_NAMES
 from ..errors import BehaviourError
-from ..filters import halfband_taps
+from ..filters import RunningStats, halfband_taps
 from ..tolerances import CONTROL_RATE_HZ, WHOLE_NUMBER_SLACK
 
 FloatArray = NDArray[np.float64]
@@ -141,34 +141,6 @@ def silent_frame(time_s: float) -> ProsodyFrame:
     )  # fmt: skip
 
 
-class _RunningStats:
-    """Exponentially weighted mean and variance (time constant in frames)."""
-
-    def __init__(self, frames: float) -> None:
-        self.alpha = 1.0 / max(frames, 1.0)
-        self.count = 0
-        self.mean = 0.0
-        self.var = 0.0
-
-    def push(self, value: float) -> None:
-        self.count += 1
-        if self.count == 1:
-            self.mean, self.var = value, 0.0
-            return
-        alpha = max(self.alpha, 1.0 / self.count)  # plain averages until the window fills
-        delta = value - self.mean
-        self.mean += alpha * delta
-        self.var = (1.0 - alpha) * (self.var + alpha * delta * delta)
-
-    @property
-    def std(self) -> float:
-        return math.sqrt(max(self.var, 0.0))
-
-    def spread(self, floor: float) -> float:
-        """The standard deviation, at least ``floor``."""
-        return max(self.std, floor)
-
-
 class SlidingExtremes:
     """Minimum and maximum over the last N values (amortised O(1), monotone deques)."""
 
@@ -225,8 +197,8 @@ class PhraseTracker:
         self._pause_frames = max(1, math.ceil(MIN_PAUSE_S * rate_hz - WHOLE_NUMBER_SLACK))
         self._onset_frames = max(1, math.ceil(MIN_ONSET_S * rate_hz - WHOLE_NUMBER_SLACK))
         self._state = _PhraseState()
-        self._pitch = _RunningStats(STATS_TIME_S * rate_hz)
-        self._loudness = _RunningStats(STATS_TIME_S * rate_hz)
+        self._pitch = RunningStats(STATS_TIME_S * rate_hz)
+        self._loudness = RunningStats(STATS_TIME_S * rate_hz)
         self._recent: deque[tuple[int, float]] = deque()  # (frame, semitones) of voiced frames
         self._window = max(2, round(max(ACCENT_WINDOW_S, QUESTION_WINDOW_S) * rate_hz))
         self._previous: tuple[float, float] | None = None  # (semitones, energy) of frame k-1

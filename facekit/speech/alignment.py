@@ -42,9 +42,11 @@ from .frontends.phonemes import (
     SILENCE_FLOOR_DB,
     SPHINX_FRAME_S,
     PhonemeSegment,
+    decoder_word,
+    is_filler,
     phone_class,
 )
-from .phoneme_timings import finished_values, timings_coefficients
+from .phoneme_timings import timings_coefficients
 
 #: Longest recording aligned [s]: the phone pass runs on pieces of at most :data:`PIECE_S`,
 #: but the word pass keeps a backtrace per 10 ms frame for the whole utterance, so longer
@@ -418,8 +420,7 @@ def _chunks(
     current: list[str] = []
     last_cut: tuple[int, int] | None = None  # (frame, words before it) of the latest pause
     for name, a, b in segments:
-        word = re.sub(r"\(\d+\)$", "", name)
-        if word.startswith(("<", "[")) or (word.startswith("+") and word.endswith("+")):
+        if is_filler(name):
             if b - a >= pause and current:
                 last_cut = ((a + b) // 2, len(current))
             continue
@@ -427,7 +428,7 @@ def _chunks(
             cut, count = last_cut
             pieces.append((first, cut, current[:count]))
             first, current, last_cut = cut, current[count:], None
-        current.append(word)
+        current.append(decoder_word(name))
     pieces.append((first, None, current))
     return pieces
 
@@ -458,10 +459,9 @@ def _words(alignment: Any, rate_hz: float, guessed: set[str], offset: int = 0) -
     """The aligned words (confidence still 1: :func:`word_confidences` sets it)."""
     out = []
     for word in alignment.words():
-        name = re.sub(r"\(\d+\)$", "", word.name)
+        name = decoder_word(word.name)
         start, end = _span(word, rate_hz, offset)
-        filler = name.startswith(("<", "[")) or (name.startswith("+") and name.endswith("+"))
-        if end > start and not filler:
+        if end > start and not is_filler(name):
             out.append(AlignedWord(name, start, end, _fit(word, rate_hz), 1.0, name in guessed))
     return out
 
@@ -551,10 +551,8 @@ def blend_with_acoustic(
     b = np.asarray(acoustic, np.float64)
     if a.ndim != 2 or b.ndim != 2 or a.shape[1] != b.shape[1]:
         raise SpeechError(f"need two (T, 51) coefficient arrays, got {a.shape} and {b.shape}")
-    if len(b) < len(a):
-        b = np.concatenate([b, np.repeat(b[-1:], len(a) - len(b), axis=0)])
     weight = confidence_track(alignment, len(a))[:, None]
-    return np.asarray(weight * a + (1.0 - weight) * b[: len(a)])
+    return np.asarray(weight * a + (1.0 - weight) * _fit_length(b, len(a)))
 
 
 #: Word confidence below which a word is counted as not fitting the audio.
@@ -613,8 +611,12 @@ def animate_transcript(
 
     The aligned phones drive the articulator (:func:`alignment_coefficients`); the default
     model takes over where the words do not fit (:func:`blend_with_acoustic`) and the result
-    gets the 7 Hz zero-phase filter of every facekit model
-    (:func:`~facekit.speech.phoneme_timings.finished_values`). When nothing aligns the output
+    gets the 7 Hz zero-phase filter of every facekit model, after which the default model's
+    closures are blended in again in its share of each frame (``1 -`` the
+    :func:`confidence_track`), as :func:`~facekit.speech.default_model.finish` does without a
+    transcript; the aligned closures are held long enough to survive the filter
+    (:attr:`~facekit.speech.coarticulation.CoarticulationParams.min_closure_s`). When nothing
+    aligns the output
     is the default model's own, as ``facekit animate`` without a transcript gives it
     (:meth:`~facekit.speech.default_model.DefaultArticulator.animate`: the lips closed again
     after the filter).
@@ -622,7 +624,7 @@ def animate_transcript(
     Raises:
         SpeechError: bad audio or an empty transcript (see :meth:`ForcedAligner.align`).
     """
-    from .default_model import DefaultArticulator
+    from .default_model import DefaultArticulator, finish
 
     aligner = aligner or ForcedAligner()
     model = DefaultArticulator()
@@ -632,9 +634,23 @@ def animate_transcript(
         message = (f"warning: {error}; animated by the acoustic default model instead "
                    "(transcript confidence 0)")  # fmt: skip
         return TranscriptAnimation(model.animate([audio.samples], "zero-phase"), None, message)
-    acoustic = model.coefficients([audio.samples])
-    raw = blend_with_acoustic(alignment_coefficients(alignment), acoustic, alignment)
-    return TranscriptAnimation(finished_values(raw), alignment, alignment_summary(alignment))
+    acoustic = model.articulation([audio.samples])
+    aligned = alignment_coefficients(alignment)
+    raw = blend_with_acoustic(aligned, acoustic.values, alignment)
+    # The default model's closures are blended in again after the filter where it animates
+    # (as without a transcript); the aligned phones' closures are held long enough to survive it.
+    share = 1.0 - confidence_track(alignment, len(raw))
+    closure = share * _fit_length(acoustic.closure, len(raw))
+    values = finish(raw, closure, "zero-phase")
+    return TranscriptAnimation(values, alignment, alignment_summary(alignment))
+
+
+def _fit_length(frames: NDArray[np.floating], count: int) -> NDArray[np.float64]:
+    """``frames`` (T, ...) cut, or their last frame repeated, to ``count`` frames (T >= 1)."""
+    data = np.asarray(frames, np.float64)
+    if len(data) >= count:
+        return data[:count]
+    return np.concatenate([data, np.repeat(data[-1:], count - len(data), axis=0)])
 
 
 def align_transcript(

@@ -93,6 +93,40 @@ def close_lips(values: NDArray[np.floating], closure: NDArray[np.floating]) -> N
     return np.asarray(values, np.float64) * (1.0 - p) + p * closure_posture()
 
 
+def finish(
+    values: NDArray[np.floating], closure: NDArray[np.floating], smoothing: str
+) -> NDArray[np.float64]:
+    """(T, 51) output coefficients in [0, 1] of raw frames and their closure weights.
+
+    The raw frames are smoothed, then the closure posture is blended in once more
+    (:func:`close_lips`), so that the filter does not open a closure of two or three frames,
+    then clipped. The one ending of the default model's frames, with or without a transcript.
+
+    Args:
+        values: (T, 51) raw coefficients, the closures blended in once
+            (:attr:`Articulation.values`).
+        closure: (T,) closure weights in [0, 1] (:attr:`Articulation.closure`).
+        smoothing: one of :data:`facekit.speech.openroboexp.SMOOTHING`; with ``"none"`` the
+            frames are only clipped (their closures are already blended in once).
+
+    Raises:
+        SpeechError: frames that are not (T, 51) or weights of another length.
+        InvalidChoiceError: an unknown smoothing.
+    """
+    from .openroboexp import smooth
+
+    raw = np.asarray(values, np.float64)
+    weight = np.asarray(closure, np.float64)
+    if raw.ndim != 2 or weight.shape != (len(raw),):
+        raise SpeechError(
+            f"need (T, 51) frames and (T,) closure weights, got {raw.shape} and {weight.shape}"
+        )
+    smoothed = smooth(raw, smoothing, FEATURE_RATE_HZ)
+    if smoothing == "none":
+        return np.clip(smoothed, 0.0, 1.0)
+    return np.clip(close_lips(smoothed, weight), 0.0, 1.0)
+
+
 def split_outputs(net: ArticulationNet, out: NDArray[np.float64]) -> Articulation:
     """The network's (T, outputs) frames as an :class:`Articulation`."""
     closure = closure_weight(out[:, NUM_BLENDSHAPES]) if net.has_closure else np.zeros(len(out))
@@ -118,12 +152,18 @@ class NetFrames:
     :meth:`ArticulationNet.forward` pads a whole sequence, so the output does not depend on
     how the input was chunked. With ``cues`` the 51 coefficients of each emitted frame are
     opened by the acoustic cues of its audio (:mod:`.opening_cues`, causal, so the stream and
-    the whole file still give the same frames).
+    the whole file still give the same frames). The one place where the network and its cues
+    are put together, for the whole file (:class:`DefaultArticulator`) and for the stream
+    (:class:`~facekit.speech.stream.articulator.StreamingArticulator`).
+
+    Args:
+        net: the articulation network.
+        cues: the acoustic cues' parameters; None gives the network's frames as they are.
     """
 
-    def __init__(self, net: ArticulationNet, cues: OpeningCues | None = None) -> None:
+    def __init__(self, net: ArticulationNet, cues: OpeningCueParams | None = None) -> None:
         self.net = net
-        self.cues = cues
+        self.cues = None if cues is None else OpeningCues(cues)
         self._normalise = LiveNormaliser()
         self._buffer = np.zeros((0, net.input_dim), np.float32)
         self._buffer_start = -net.past_frames  # frame index of _buffer[0]
@@ -195,7 +235,7 @@ class DefaultArticulator:
     def raw_frames(self, blocks: Iterable[NDArray[np.float32]]) -> Iterator[NDArray[np.float64]]:
         """(n, outputs) network frames (:attr:`ArticulationNet.output_names`) of a recording
         given as 16 kHz blocks."""
-        frames = NetFrames(self.net, None if self.cues is None else OpeningCues(self.cues))
+        frames = NetFrames(self.net, self.cues)
         for chunk in features_chunked(MelFrontend(NUM_BANDS, LOG_FLOOR), blocks):
             out = frames.push(chunk)
             if len(out):
@@ -223,13 +263,8 @@ class DefaultArticulator:
                 the closure posture is blended in once more (:func:`close_lips`), so that the
                 filter does not open a closure of two or three frames.
         """
-        from .openroboexp import smooth
-
         raw = self.articulation(blocks)
-        smoothed = smooth(raw.values, smoothing, FEATURE_RATE_HZ)
-        if smoothing == "none":
-            return np.clip(smoothed, 0.0, 1.0)
-        return np.clip(close_lips(smoothed, raw.closure), 0.0, 1.0)
+        return finish(raw.values, raw.closure, smoothing)
 
 
 @dataclass

@@ -46,6 +46,7 @@ from numpy.typing import NDArray
 
 from ..arkit import BLENDSHAPE_NAMES, NUM_BLENDSHAPES
 from ..errors import SpeechError
+from ..filters import RunningStats
 from .acoustic import NUM_BANDS, PEAK_FALL_DB_PER_S, SILENCE_LEVEL, subframe_levels
 from .audio import SPEECH_RATE_HZ
 from .frontends.base import FEATURE_RATE_HZ
@@ -140,31 +141,6 @@ def opening_direction() -> NDArray[np.float64]:
     return direction
 
 
-@dataclass
-class _Running:
-    """Running mean and variance (cumulative, then exponential over ``frames``)."""
-
-    frames: float
-    mean: float | None = None
-    var: float = 0.0
-    count: int = 0
-
-    def update(self, value: float) -> None:
-        self.count += 1
-        if self.mean is None:
-            self.mean = value
-            return
-        alpha = max(1.0 / self.count, 1.0 / self.frames)
-        delta = value - self.mean
-        self.mean += alpha * delta
-        self.var = (1.0 - alpha) * (self.var + alpha * delta * delta)
-
-    def z(self, value: float) -> float:
-        if self.mean is None or self.var <= 0:
-            return 0.0
-        return (value - self.mean) / float(np.sqrt(self.var))
-
-
 class CueFrames:
     """The raw cues of each frame (:meth:`OpeningCues.push`), before standardisation.
 
@@ -219,10 +195,10 @@ class OpeningCues:
         self._smoothed: NDArray[np.float64] | None = None
         self.queued = CueFrames()
         frames = p.time_s * FEATURE_RATE_HZ
-        self._loudness = _Running(frames)
-        self._formant = _Running(frames)
-        self._openness = _Running(frames)
-        self._motion = _Running(frames)
+        self._loudness = RunningStats(frames)
+        self._formant = RunningStats(frames)
+        self._openness = RunningStats(frames)
+        self._motion = RunningStats(frames)
         self._last_openness: float | None = None
         self._peak_snr_db: float | None = None
         self._direction = opening_direction()
@@ -286,12 +262,12 @@ class OpeningCues:
         term = np.zeros(len(v))
         for t in range(len(v)):
             if active[t]:
-                self._loudness.update(float(loudness[t]))
-                self._openness.update(float(openness[t]))
+                self._loudness.push(float(loudness[t]))
+                self._openness.push(float(openness[t]))
                 if self._last_openness is not None:
-                    self._motion.update(abs(float(openness[t]) - self._last_openness))
+                    self._motion.push(abs(float(openness[t]) - self._last_openness))
                 if np.isfinite(formant[t]):
-                    self._formant.update(float(formant[t]))
+                    self._formant.push(float(formant[t]))
                 snr_db = 10.0 * float(np.log10(max(float(snr[t]), 1e-10)))
                 previous = self._peak_snr_db
                 fall = PEAK_FALL_DB_PER_S / FEATURE_RATE_HZ  # as the live normaliser's peak
@@ -301,7 +277,7 @@ class OpeningCues:
             if active[t] and np.isfinite(formant[t]):
                 reliability = snr[t] / (1.0 + snr[t])
                 cue += p.formant_weight * reliability * self._formant.z(float(formant[t]))
-            motion = self._motion.mean
+            motion = self._motion.mean if self._motion.count else None
             confidence = 1.0 if motion is None else motion / p.confident_motion
             confidence = min(1.0, max(p.min_confidence, confidence))
             low, high = p.snr_range_db

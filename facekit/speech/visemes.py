@@ -16,7 +16,7 @@ from numpy.typing import NDArray
 
 from ..arkit import BLENDSHAPE_NAMES, NUM_BLENDSHAPES
 from ..errors import SpeechError
-from .frontends.phonemes import ARPABET_PHONES, PHONE_CLASSES
+from .frontends.phonemes import ARPABET_PHONES, PHONE_CLASSES, is_filler
 
 #: Openness per phone (1 = widest vowel). Silence and noise use :data:`REST_OPENNESS`.
 OPENNESS: dict[str, float] = {
@@ -94,7 +94,9 @@ _IPA: dict[str, str] = {
 #: aspiration, palatalisation, dental/lowered/raised/voiceless diacritics, and eSpeak NG's
 #: ``.``/``-``/``?``/``:`` annotations.
 _IPA_MARKS = "\u02c8\u02cc\u02d0\u02d1\u0329\u032f\u0303\u02b0\u02b2\u02b7\u032a\u031e\u031d\u0325\u030a\u0320\u031f\u0339\u031c\u02c0\u02e4.-?:'"
-_SILENCE = {"", "SIL", "SP", "SPN", "PAU", "PAUSE", "_", "#", "<SIL>", "<S>", "</S>", "NOISE"}
+#: (Decoder fillers, ``<sil>``, ``[NOISE]``, ``+breath+``, are silence too:
+#: :func:`~facekit.speech.frontends.phonemes.is_filler`.)
+_SILENCE = {"", "SIL", "SP", "SPN", "PAU", "PAUSE", "_", "#", "NOISE"}
 
 
 def arpabet(symbol: str) -> str:
@@ -107,7 +109,7 @@ def arpabet(symbol: str) -> str:
     upper = raw.upper().rstrip("012")
     if upper in ARPABET_PHONES:
         return upper
-    if upper in _SILENCE or (upper.startswith("+") and upper.endswith("+")):
+    if upper in _SILENCE or is_filler(upper):
         return "SIL"
     ipa = raw.lower().translate({ord(c): None for c in _IPA_MARKS})
     if ipa in _IPA:

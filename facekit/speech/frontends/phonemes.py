@@ -10,6 +10,7 @@ one-hot track integrated over the frame rather than sampled.
 from __future__ import annotations
 
 import os
+import re
 from collections.abc import Iterable, Iterator
 from typing import Any, ClassVar, NamedTuple
 
@@ -47,6 +48,28 @@ class PhonemeSegment(NamedTuple):
     phoneme: str
     start: float
     end: float
+
+
+#: pocketsphinx's alternative-pronunciation suffix of a dictionary word: ``read(2)``.
+_ALTERNATIVE = re.compile(r"\(\d+\)$")
+
+
+def decoder_word(label: str) -> str:
+    """A decoder's word label without its alternative-pronunciation suffix (``read(2)`` ->
+    ``read``)."""
+    return _ALTERNATIVE.sub("", label.strip())
+
+
+def is_filler(label: str) -> bool:
+    """True for a decoder token that is no word or phone: silence and sentence markers
+    (``<sil>``, ``<s>``, ``</s>``), bracketed noise (``[NOISE]``) and ``+filler+`` words
+    (``+breath+``), an alternative-pronunciation suffix ignored.
+
+    The one test of it, for the aligner's words and pieces
+    (:mod:`facekit.speech.alignment`) and for phone labels (:func:`facekit.speech.visemes.arpabet`).
+    """
+    name = decoder_word(label)
+    return name.startswith(("<", "[")) or (name.startswith("+") and name.endswith("+"))
 
 
 def phone_class(label: str) -> str:

@@ -15,7 +15,7 @@ from ..articulation_net import ArticulationNet, default_net
 from ..default_model import MEL_DELAY_S, NetFrames, close_lips, split_outputs
 from ..frontends.base import FEATURE_RATE_HZ
 from ..frontends.mel import MelFrontend
-from ..opening_cues import OpeningCueParams, OpeningCues
+from ..opening_cues import OpeningCueParams
 from .features import feature_stream
 
 
@@ -39,7 +39,7 @@ class StreamingArticulator:
 
     def __post_init__(self) -> None:
         self._features = feature_stream(MelFrontend(NUM_BANDS, LOG_FLOOR))
-        self._frames = NetFrames(self.net, None if self.cues is None else OpeningCues(self.cues))
+        self._frames = NetFrames(self.net, self.cues)
         self._smoother = CausalSmoother(NUM_BLENDSHAPES, FEATURE_RATE_HZ)
         self._read = 0
         self._next_frame = 0
