@@ -308,3 +308,37 @@ def test_budget_must_be_whole_numbers() -> None:
         validate_budget({"mouth": 2.5})
     with pytest.raises(LayoutError, match="whole numbers"):
         validate_budget({"jaw": True})
+
+
+# --- what the rig contains beyond its face ------------------------------------------------------
+
+
+def with_static_body(face: FaceRig) -> FaceRig:
+    """The face with a static, mirror-symmetric slab 40 cm below it (a body no shape moves)."""
+    from facekit.rig.edit import add_mesh
+    from facekit.rig.regions import label_vertex_regions
+
+    centre = float(np.median(face.neutral[:, 0]))
+    low = face.neutral.min(axis=0)
+    slab = np.array(
+        [[centre - 0.2, low[1] - 0.4, low[2]], [centre + 0.2, low[1] - 0.4, low[2]],
+         [centre - 0.2, low[1] - 0.4, low[2] + 0.3], [centre + 0.2, low[1] - 0.4, low[2] + 0.3]]
+    )  # fmt: skip
+    body = add_mesh(face, slab, np.array([[0, 1, 2], [1, 3, 2]]))
+    return body.with_regions(label_vertex_regions(body))
+
+
+def test_a_static_body_far_from_the_face_changes_no_handle(
+    paper_points,  # type: ignore[no-untyped-def]
+    face: FaceRig,
+) -> None:
+    # The sizes placement derives (clustering scale, symmetry tolerance) follow the skin the
+    # shapes move, not the mesh's box: a neck, a body or the back of a head changes nothing.
+    body = with_static_body(face)
+    assert np.linalg.norm(np.ptp(body.neutral, axis=0)) > 1.3 * np.linalg.norm(
+        np.ptp(face.neutral, axis=0)
+    )
+    assert mirror_map(body) is not None
+    points = place_control_points(body).points
+    assert [p.name for p in points] == [p.name for p in paper_points[0]]
+    assert [p.vertex for p in points] == [p.vertex for p in paper_points[0]]

@@ -6,6 +6,7 @@ from typing import NamedTuple
 
 import numpy as np
 import pytest
+from test_placement import with_static_body
 
 from facekit.design.influences import Influences
 from facekit.design.placement import place_control_points
@@ -462,3 +463,15 @@ def test_a_handle_reaches_skin_two_edges_round_a_fold() -> None:
     straight = np.linalg.norm(neutral[across_the_fold] - neutral[anchor])
     assert straight == pytest.approx(0.003)
     assert influences.weight[across_the_fold].sum() > 0.0
+
+
+def test_a_static_body_far_from_the_face_changes_no_influence(placed: Placed) -> None:
+    # The influence radii and the detour slack follow the skin the shapes move (its face
+    # scale), not the mesh's box: a body 40 cm below the face leaves every list as it was.
+    body = with_static_body(placed.face)
+    points, rigid = place_control_points(body)[:2]
+    influences = build_influences(body, points, rigid)
+    face = slice(0, placed.face.num_vertices)
+    np.testing.assert_array_equal(influences.index[face], placed.influences.index)
+    np.testing.assert_allclose(influences.weight[face], placed.influences.weight)
+    assert not influences.free[placed.face.num_vertices :].any(), "the body is skull"
