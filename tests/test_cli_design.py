@@ -124,12 +124,8 @@ def test_region_options_reach_the_optimiser(tmp_path: Path, seen) -> None:  # ty
     out = tmp_path / "o"
     arguments = ["--region-emphasis", "brow=3", "--region-emphasis", "nose=1", "--quiet"]
     assert main(["design", str(FACE), "--out", str(out), *arguments]) == 1
-    from facekit.design.loss_weights import derived_region_emphasis, derived_shape_floor
-    from facekit.rig.loading import load_rig
-
-    rig = load_rig(FACE)
-    derived = derived_region_emphasis(rig, derived_shape_floor(rig))
-    assert seen[0].region_emphasis == {**derived, "brow": 3.0, "nose": 1.0}
+    # Only the regions named: the optimiser derives the others from the rig (one home).
+    assert seen[0].region_emphasis == {"brow": 3.0, "nose": 1.0}
     assert seen[0].region_goal == 0.2 and seen[0].far_skin_mm is None, "derived from the rig"
     arguments = ["--region-goal", "0", "--far-skin-mm", "10", "40", "--quiet"]
     assert main(["design", str(FACE), "--out", str(out), *arguments]) == 1
@@ -137,7 +133,7 @@ def test_region_options_reach_the_optimiser(tmp_path: Path, seen) -> None:  # ty
     assert seen[1].region_emphasis is None, "derived from the rig by the optimiser"
 
 
-@pytest.mark.parametrize("item", ["forehead=2", "brow=0", "brow", "brow=much"])
+@pytest.mark.parametrize("item", ["forehead=2", "brow=0", "brow", "brow=much", "brow=inf"])
 def test_bad_region_emphasis_is_named(
     item: str, tmp_path: Path, capsys: pytest.CaptureFixture[str]
 ) -> None:
@@ -146,6 +142,16 @@ def test_bad_region_emphasis_is_named(
     error = capsys.readouterr().err
     assert item in error and "eye, brow, nose, cheek, mouth, jaw" in error and "FACTOR > 0" in error
     assert not out.exists()
+
+
+def test_region_emphasis_items_parse_to_the_regions_named() -> None:
+    from facekit.cli.design import parse_region_emphasis
+    from facekit.errors import DesignError
+
+    assert parse_region_emphasis([]) == {}
+    assert parse_region_emphasis(["brow=3", "eye=0.5", "brow=2"]) == {"brow": 2.0, "eye": 0.5}
+    with pytest.raises(DesignError, match=r"--region-emphasis 'eye=nan'.*FACTOR > 0"):
+        parse_region_emphasis(["eye=nan"])
 
 
 def test_far_skin_distances_out_of_order(

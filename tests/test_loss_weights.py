@@ -100,12 +100,27 @@ def test_design_problem_uses_and_notes_the_derived_settings(face) -> None:  # ty
     )
     assert resolved_options(face, DesignOptions.draft()) == problem.options
     # Given settings are kept and not noted.
-    given = DesignOptions.draft(shape_floor_mm=5.0, far_skin_mm=(10.0, 20.0), region_emphasis={})
+    flat = dict.fromkeys(derived_region_emphasis(face, floor), 1.0)
+    given = DesignOptions.draft(shape_floor_mm=5.0, far_skin_mm=(10.0, 20.0), region_emphasis=flat)
     problem = build_design_problem(face, given)
     assert (problem.options.shape_floor_mm, problem.options.far_skin_mm) == (5.0, (10.0, 20.0))
-    assert problem.options.region_emphasis == {}
+    assert problem.options.region_emphasis == flat
     np.testing.assert_allclose(problem.shape_weights, blendshape_loss_weights(face, 5.0, {}))
     assert not [n for n in problem.notes if n.startswith("loss derived")]
+
+
+def test_given_region_emphasis_replaces_the_derived_one_region_by_region(face) -> None:  # type: ignore[no-untyped-def]
+    floor = derived_shape_floor(face)
+    derived = derived_region_emphasis(face, floor)
+    lifted = max(derived, key=lambda region: derived[region] / REGION_EMPHASIS.get(region, 1.0))
+    assert derived[lifted] > REGION_EMPHASIS.get(lifted, 1.0), "the default face lifts a region"
+    resolved = resolved_options(face, DesignOptions.draft(region_emphasis={"brow": 3.0}))
+    assert resolved.region_emphasis == {**derived, "brow": 3.0}
+    # The note names the lifted regions the designer left to the rig, not the ones given.
+    kept = build_design_problem(face, DesignOptions.draft(region_emphasis={"brow": 3.0})).notes
+    assert any(f"{lifted} x{derived[lifted]:.2f}" in note for note in kept)
+    given = build_design_problem(face, DesignOptions.draft(region_emphasis={lifted: 1.0})).notes
+    assert not any(f"{lifted} x" in note for note in given)
 
 
 def test_a_rig_that_moves_nothing_is_refused(face) -> None:  # type: ignore[no-untyped-def]

@@ -285,6 +285,25 @@ def test_shapes_with_a_goal_of_their_own_are_raised_one_by_one() -> None:
     assert capped[0] == REGION_EMPHASIS_MAX, "region and own together stay under the cap"
 
 
+def test_a_shapes_whole_emphasis_counts_the_rigs_lift() -> None:
+    names = ("eyeBlinkLeft", "eyeWideLeft", "browInnerUp", "jawOpen")
+    emphasis = Emphasis({"eye": 1.2, "brow": 1.5}, {"eyeBlinkLeft": 4.0})
+    # The eye is lifted x2.83 by the rig: lift, region raise and own raise at most x4 in all.
+    lifted = emphasis.factors(names, {"eye": 2.83, "brow": 2.0})
+    np.testing.assert_allclose(lifted, [REGION_EMPHASIS_MAX / 2.83, 1.2, 1.5, 1.0])
+    assert 2.83 * lifted[0] == pytest.approx(REGION_EMPHASIS_MAX)
+    # Without a lift the cap is the rounds' own; a base above the cap leaves the region's.
+    np.testing.assert_allclose(emphasis.factors(names)[:2], [REGION_EMPHASIS_MAX, 1.2])
+    assert emphasis.factors(names, {"eye": 6.0})[0] == 1.2, "no own raise past the cap"
+    # The own raise stops where the whole emphasis reaches the cap.
+    aim = 0.2 * REGION_GOAL_MARGIN
+    names, reached, targets = _shapes_reached({"eyeBlinkLeft": aim * 3, "eyeWideLeft": 0.0})
+    raised = raise_emphasis(Emphasis({"eye": 1.2}, {}), names, reached, targets, 0.2, {"eye": 2.83})
+    assert raised.shapes["eyeBlinkLeft"] == pytest.approx(REGION_EMPHASIS_MAX / (2.83 * 1.2))
+    plain = raise_emphasis(Emphasis({}, {}), names, reached, targets, 0.2)
+    assert plain.shapes["eyeBlinkLeft"] == REGION_EMPHASIS_STEP, "FLAME: no lift, no change"
+
+
 def test_the_rounds_remember_each_regions_lowest_median_and_hold_it() -> None:
     aim = 0.2 * REGION_GOAL_MARGIN
     good = {"jawOpen": aim * 0.4, "jawLeft": aim * 0.4, "eyeWideLeft": aim * 0.5}

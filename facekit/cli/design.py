@@ -4,15 +4,11 @@ from __future__ import annotations
 
 import argparse
 import json
+import math
 import sys
-from collections.abc import Mapping
 from pathlib import Path
-from typing import TYPE_CHECKING
 
 from ..design.placement import PAPER_BUDGET
-
-if TYPE_CHECKING:
-    from ..rig.face_rig import FaceRig
 
 HELP = "design a robot face from a face rig and export its spec"
 
@@ -72,10 +68,10 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     )  # fmt: skip
     parser.add_argument(
         "--region-emphasis", action="append", default=[], metavar="REGION=FACTOR",
-        help="extra loss weight of a region's blendshapes, instead of the default derived from "
+        help="extra loss weight of a region's blendshapes, instead of the one derived from "
         "the rig (at least brow=2, nose=1.5, cheek=1.2; more for a region whose median shape "
         "counts less in the loss than the mouth's, e.g. the eyes of a rig without eyeballs; "
-        "the design's notes say which); repeatable",
+        "the design's notes say which); the regions not named keep theirs; repeatable",
     )  # fmt: skip
     parser.add_argument(
         "--region-goal", type=float, default=defaults.region_goal,
@@ -109,38 +105,27 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--quiet", action="store_true", help="no progress output")
 
 
-def parse_region_emphasis(
-    items: list[str], defaults: Mapping[str, float] | None = None
-) -> dict[str, float]:
-    """``["brow=3", ...]`` on top of ``defaults`` (the emphasis derived for the rig); a
-    facekit error names a bad item."""
+def parse_region_emphasis(items: list[str]) -> dict[str, float]:
+    """``["brow=3", ...]`` -> ``{"brow": 3.0, ...}`` (the later item wins); a facekit error
+    names a bad item. The regions not named keep the emphasis the optimiser derives for the
+    rig (:func:`facekit.design.loss_weights.resolved_options`)."""
     from ..arkit import REGIONS
     from ..errors import DesignError
 
-    emphasis = dict(defaults or {})
+    emphasis: dict[str, float] = {}
     for item in items:
         region, _, factor = item.partition("=")
         try:
             value = float(factor)
         except ValueError:
             value = float("nan")
-        if region not in REGIONS or not value > 0:
+        if region not in REGIONS or not (math.isfinite(value) and value > 0):
             raise DesignError(
                 f"--region-emphasis {item!r}: expected REGION=FACTOR with REGION one of "
-                f"{', '.join(REGIONS)} and FACTOR > 0"
+                f"{', '.join(REGIONS)} and FACTOR > 0 (finite)"
             )
         emphasis[region] = value
     return emphasis
-
-
-def _region_emphasis(args: argparse.Namespace, rig: FaceRig) -> dict[str, float] | None:
-    """None (the optimiser derives it from the rig), or the derived emphasis with the items."""
-    if not args.region_emphasis:
-        return None
-    from ..design.loss_weights import derived_region_emphasis, derived_shape_floor
-
-    floor = derived_shape_floor(rig) if args.shape_floor_mm is None else args.shape_floor_mm
-    return parse_region_emphasis(args.region_emphasis, derived_region_emphasis(rig, floor))
 
 
 def run(args: argparse.Namespace) -> int:
@@ -171,7 +156,7 @@ def run(args: argparse.Namespace) -> int:
         "unmoved_floor": args.unmoved_floor,
         "far_skin_mm": None if args.far_skin_mm is None else tuple(args.far_skin_mm),
         "shape_floor_mm": args.shape_floor_mm,
-        "region_emphasis": _region_emphasis(args, rig),
+        "region_emphasis": parse_region_emphasis(args.region_emphasis) or None,
         "region_goal": args.region_goal or None,
         "up": None if args.up is None else tuple(parse_axis(args.up)),
         "forward": None if args.forward is None else tuple(parse_axis(args.forward)),

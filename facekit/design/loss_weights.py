@@ -150,15 +150,13 @@ def resolved_options(rig: FaceRig, options: DesignOptions) -> DesignOptions:
     """``options`` with the loss settings derived from the rig filled in.
 
     ``shape_floor_mm`` and ``far_skin_mm`` left at None take :func:`derived_shape_floor` and
-    :func:`derived_far_skin`; given ones are kept.
+    :func:`derived_far_skin`; given ones are kept. ``region_emphasis`` gives the regions it
+    names their factor and the others :func:`derived_region_emphasis`'s (all of them when
+    None), so ``facekit design --region-emphasis brow=3`` changes the brow alone.
     """
     floor = derived_shape_floor(rig) if options.shape_floor_mm is None else options.shape_floor_mm
     far = derived_far_skin(rig) if options.far_skin_mm is None else options.far_skin_mm
-    emphasis = (
-        derived_region_emphasis(rig, floor)
-        if options.region_emphasis is None
-        else dict(options.region_emphasis)
-    )
+    emphasis = {**derived_region_emphasis(rig, floor), **(options.region_emphasis or {})}
     return replace(options, shape_floor_mm=floor, far_skin_mm=far, region_emphasis=emphasis)
 
 

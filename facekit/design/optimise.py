@@ -181,11 +181,12 @@ def _derived_notes(given: DesignOptions, resolved: DesignOptions) -> tuple[str, 
         parts.append(f"shape-size floor {resolved.shape_floor_mm:.2f} mm")
     if given.far_skin_mm is None and resolved.far_skin_mm is not None:
         parts.append("far-skin ramp {:.1f}-{:.1f} mm".format(*resolved.far_skin_mm))
-    if given.region_emphasis is None and resolved.region_emphasis is not None:
+    if resolved.region_emphasis is not None:
+        given_regions = given.region_emphasis or {}
         lifted = [
             f"{region} x{factor:.2f}"
             for region, factor in sorted(resolved.region_emphasis.items())
-            if factor > REGION_EMPHASIS.get(region, 1.0)
+            if region not in given_regions and factor > REGION_EMPHASIS.get(region, 1.0)
         ]
         if lifted:
             parts.append(f"region emphasis lifted where the shapes count less: {', '.join(lifted)}")
@@ -253,15 +254,34 @@ class Emphasis(NamedTuple):
     shapes: dict[str, float]
     lowest: Mapping[str, float] = MappingProxyType({})
 
-    def factors(self, names: tuple[str, ...]) -> FloatArray:
-        """(B,) each blendshape's region and own multipliers together, at most
-        :data:`REGION_EMPHASIS_MAX`: a blink whose eye region is already raised to the cap
-        weighs no more than the region's other shapes (x16 would let a blink that no servo
-        can reach take over the weights and the directions)."""
-        return np.minimum(
-            REGION_EMPHASIS_MAX,
-            [self.regions.get(region_of(n), 1.0) * self.shapes.get(n, 1.0) for n in names],
-        )
+    def factors(
+        self, names: tuple[str, ...], base: Mapping[str, float] | None = None
+    ) -> FloatArray:
+        """(B,) each blendshape's region and own multipliers together.
+
+        A shape's whole emphasis, its region's ``base`` (what the loss weights already carry,
+        :func:`~facekit.design.loss_weights.derived_region_emphasis`) times these, is at most
+        :data:`REGION_EMPHASIS_MAX` (or its region's alone, where that is already more): a
+        blink whose eye region is already raised to the cap weighs no more than the region's
+        other shapes (x16 would let a blink that no servo can reach take over the weights and
+        the directions), and on a rig whose eye the loss already lifts x2.83 (no moving
+        eyeballs) a blink is raised by at most x1.41 in all, not x4 on top of the lift.
+
+        Args:
+            names: (B,) blendshape names.
+            base: region -> the emphasis already in the loss weights (missing: 1).
+
+        Returns:
+            (B,) multipliers of the blendshapes' loss weights (>= 1).
+        """
+        base = base or {}
+        factors = []
+        for name in names:
+            region = region_of(name)
+            own = self.regions.get(region, 1.0)
+            most = max(own, REGION_EMPHASIS_MAX / base.get(region, 1.0))
+            factors.append(min(most, own * self.shapes.get(name, 1.0)))
+        return np.array(factors, dtype=np.float64)
 
 
 def raise_emphasis(
@@ -283,12 +303,18 @@ def raise_emphasis(
     report = motion_space_report(names, reached, targets, 0, 0, 0.0)
     medians = {region: row["median_relative"] for region, row in report.regions.items()}
     own = {s.name: s.relative for s in report.shapes if s.name in OWN_GOAL_SHAPES}
+    # A shape's own raise stops where its whole emphasis (its region's base and raise, and
+    # its own) reaches the cap, as :meth:`Emphasis.factors` holds it.
+    shape_base = {
+        name: (base or {}).get(region_of(name), 1.0) * emphasis.regions.get(region_of(name), 1.0)
+        for name in own
+    }
     lowest = dict(emphasis.lowest)
     for region, median in medians.items():
         lowest[region] = min(median, lowest.get(region, median))
     return Emphasis(
         raise_region_emphasis(medians, emphasis.regions, goal, base, emphasis.lowest),
-        raise_region_emphasis(own, emphasis.shapes, goal),
+        raise_region_emphasis(own, emphasis.shapes, goal, shape_base),
         MappingProxyType(lowest),
     )
 
@@ -487,7 +513,9 @@ def _solve_commands(stages: _Stages, free_poses: FreePoses) -> tuple[CommandRoun
             changed = (raised.regions, raised.shapes) != (emphasis.regions, emphasis.shapes)
             emphasis = raised  # the lowest medians, whether or not a weight changed
             if changed:
-                shape_weights = problem.shape_weights * emphasis.factors(rig.blendshape_names)
+                shape_weights = problem.shape_weights * emphasis.factors(
+                    rig.blendshape_names, options.region_emphasis
+                )
                 raised_now = {**emphasis.regions, **emphasis.shapes}
                 stages.tell(
                     "emphasis: "

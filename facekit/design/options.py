@@ -40,11 +40,11 @@ class DesignOptions:
             the weight of the skin it leaves still rises from the weights above to 1, the moving
             skin's; see :func:`facekit.design.loss_weights.far_skin_ramp`; None: derived from
             the size of the face (:func:`facekit.design.loss_weights.derived_far_skin`) [mm].
-        region_emphasis: region -> extra loss weight of its blendshapes (regions not named: 1;
-            None: derived from the rig, at least
-            :data:`facekit.design.loss_weights.REGION_EMPHASIS`,
-            :func:`facekit.design.loss_weights.derived_region_emphasis`); see
-            :func:`facekit.design.loss_weights.blendshape_loss_weights` [-].
+        region_emphasis: region -> extra loss weight of its blendshapes, instead of the one
+            derived from the rig (at least :data:`facekit.design.loss_weights.REGION_EMPHASIS`,
+            :func:`facekit.design.loss_weights.derived_region_emphasis`) for the regions named;
+            the others (all where None) keep the derived one; see
+            :func:`facekit.design.loss_weights.resolved_options` [-].
         region_goal: median relative error per region that the command rounds steer toward:
             a region above it gets more loss weight for the next round (see
             :func:`facekit.design.loss_weights.raise_region_emphasis`); None keeps the weights fixed [-].
