@@ -173,6 +173,23 @@ def test_chosen_couplings_are_mirrored_and_capped() -> None:
     assert not none.any(), "no coupling promises enough"
 
 
+def test_each_actuator_may_have_its_own_least_gain() -> None:
+    points = _points()
+    point_index = np.array([0, 1, 2])
+    gains = np.zeros((3, 3))
+    gains[2, 0], gains[2, 1] = 5.0, 3.0
+    gains[0, 2] = 4.0
+    # The jaw servo's own shapes cost little: a gain of 4 is worth a coupling there only.
+    thresholds = np.array([10.0, 10.0, 1.0])
+    chosen = choose_couplings(points, point_index, gains, max_couplings=1, min_gain=thresholds)
+    assert chosen.tolist() == [[False, False, True], [False, False, False], [False] * 3]
+    # Twins choose together, by the smaller of their two thresholds (mirrored pair 0/1).
+    twins = choose_couplings(points, point_index, gains, 1, np.array([10.0, 2.0, 100.0]))
+    assert twins[2, 0] and twins[2, 1] and not twins[:, 2].any()
+    with pytest.raises(DesignError, match=r"one per actuator \(3\), got shape \(2,\)"):
+        choose_couplings(points, point_index, gains, 1, np.array([1.0, 2.0]))
+
+
 def test_built_actuators_carry_their_couplings() -> None:
     rng = np.random.default_rng(3)
     directions, lower, upper = normalise_directions(

@@ -10,6 +10,7 @@ import pytest
 from facekit.design.influences import Influences
 from facekit.design.pose_fit import (
     ShapeFit,
+    actuator_costs,
     build_direction_problem,
     build_shape_fitter,
     coupling_gains,
@@ -198,6 +199,22 @@ def test_coupling_gains_point_at_the_missing_coupling() -> None:
     assert int(np.argmax(gains[:, 0])) == 1, "servo 0 should also move point 1"
     assert gains[1, 0] == gains.max(), "no other entry promises as much"
     assert gains[1, 0] < problem.cost, "a first-order gain, not more than the whole cost"
+
+
+def test_actuator_costs_weigh_each_shapes_cost_by_its_command() -> None:
+    rig, true_mapping, commands, targets = _coupled_problem()
+    start = true_mapping.copy()
+    start[6:12, 0] = 0.0
+    fitter = fitter_for(rig, shapes=6)
+    problem = build_direction_problem(fitter, targets, np.ones(6), start, commands)
+    assert problem.costs.shape == (6,) and problem.cost == pytest.approx(problem.costs.sum())
+    shares = (commands / np.abs(commands).max(axis=0)) ** 2
+    np.testing.assert_allclose(actuator_costs(problem, commands), problem.costs @ shares)
+    # A servo driven in one shape only works on that shape's cost; an idle one on none.
+    alone = np.zeros_like(commands)
+    alone[2, 0] = -0.5
+    np.testing.assert_allclose(actuator_costs(problem, alone), [problem.costs[2], 0.0])
+    assert np.all(actuator_costs(problem, commands) <= problem.cost * (1 + 1e-12))
 
 
 def test_refining_a_coupled_mapping_recovers_it() -> None:

@@ -294,7 +294,7 @@ def choose_couplings(
     point_index: NDArray[np.int64],
     gains: FloatArray,
     max_couplings: int,
-    min_gain: float,
+    min_gain: float | FloatArray,
     existing: NDArray[np.bool_] | None = None,
 ) -> NDArray[np.bool_]:
     """(J, A): the control points each actuator couples to, by expected cost reduction.
@@ -309,10 +309,19 @@ def choose_couplings(
         point_index: (A,) each actuator's own control point.
         gains: (J, A) first-order cost reduction of coupling actuator a to point j.
         max_couplings: couplings per actuator.
-        min_gain: smallest gain worth a coupling.
+        min_gain: smallest gain worth a coupling, for every actuator or (A,) for each (twins
+            take the smaller of theirs).
         existing: (J, A) couplings chosen before (default: none).
     """
     allowed = coupling_candidates(points, point_index)
+    thresholds = np.asarray(min_gain, dtype=np.float64)
+    if thresholds.ndim == 0:
+        thresholds = np.full(len(point_index), float(thresholds))
+    if thresholds.shape != (len(point_index),):
+        raise DesignError(
+            f"min_gain must be one number or one per actuator ({len(point_index)}), "
+            f"got shape {thresholds.shape}"
+        )
     chosen = np.zeros_like(allowed) if existing is None else existing & allowed
     allowed &= ~chosen
     twin_point = _mirror_index(points)
@@ -325,6 +334,7 @@ def choose_couplings(
             continue
         partners = np.nonzero((point_index == twin_point[point_index[a]]) & (rank == rank[a]))[0]
         twin = int(partners[0]) if len(partners) and int(partners[0]) != a else -1
+        threshold = float(thresholds[a]) if twin < 0 else float(min(thresholds[[a, twin]]))
         score = np.where(allowed[:, a], gains[:, a], -np.inf)
         if twin >= 0:
             score = score + np.where(allowed[twin_point, twin], gains[twin_point, twin], -np.inf)
@@ -332,7 +342,7 @@ def choose_couplings(
         slots = max_couplings - int(chosen[:, a].sum())
         if twin >= 0:
             slots = min(slots, max_couplings - int(chosen[:, twin].sum()))
-        order = [j for j in np.argsort(score)[::-1][: max(slots, 0)] if score[j] > min_gain]
+        order = [j for j in np.argsort(score)[::-1][: max(slots, 0)] if score[j] > threshold]
         for j in order:
             chosen[j, a] = True
             if twin >= 0:

@@ -60,6 +60,7 @@ from .loss_weights import (
 from .options import DesignOptions
 from .placement import PAPER_BUDGET, place_control_points, validate_budget
 from .pose_fit import (
+    actuator_costs,
     build_direction_problem,
     build_shape_fitter,
     coupling_gains,
@@ -530,7 +531,8 @@ def _solve_commands(stages: _Stages, free_poses: FreePoses) -> tuple[CommandRoun
         if round_index < COUPLING_ROUNDS and options.max_couplings > 0:
             coupled = choose_couplings(
                 points, directions.point_index, coupling_gains(linearised, commands, movable),
-                options.max_couplings, COUPLING_MIN_GAIN * linearised.cost, coupled,
+                options.max_couplings,
+                COUPLING_MIN_GAIN * actuator_costs(linearised, commands), coupled,
             )  # fmt: skip
             free |= np.repeat(coupled, 6, axis=0) & movable[:, None]
             stages.say(f"couplings: {int(coupled.sum())} further control points moved by servos")

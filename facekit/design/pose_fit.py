@@ -233,6 +233,7 @@ class DirectionProblem(NamedTuple):
     hessians: FloatArray  # (B, 6J, 6J), each scaled by its shape weight squared
     gradients: FloatArray  # (B, 6J), likewise
     cost: float  # shape-weighted sum of squared errors [m^2]
+    costs: FloatArray  # (B,) each blendshape's share of ``cost`` [m^2]
 
 
 def build_direction_problem(
@@ -252,14 +253,36 @@ def build_direction_problem(
         commands: (B, A) commands of each blendshape.
     """
     num_points = len(fitter.pivots)
-    hessians, gradients, cost = [], [], 0.0
+    hessians, gradients, costs = [], [], []
     for b in range(len(targets)):
         weight = shape_weights[b] ** 2
         h, g, c = fitter.linearise(b, targets[b], (mapping @ commands[b]).reshape(num_points, 6))
         hessians.append(weight * h)
         gradients.append(weight * g)
-        cost += weight * c
-    return DirectionProblem(np.stack(hessians), np.stack(gradients), cost)
+        costs.append(weight * c)
+    return DirectionProblem(
+        np.stack(hessians), np.stack(gradients), float(np.sum(costs)), np.array(costs)
+    )
+
+
+def actuator_costs(problem: DirectionProblem, commands: FloatArray) -> FloatArray:
+    """(A,) the cost each actuator works on: every blendshape's cost, by its command squared.
+
+    ``sum_b cost_b (s_ba / max_b |s_ba|)^2``: a servo that drives the mouth's shapes works on
+    most of the face's cost, an eyelid servo only on the eye shapes'. The gain of a coupling
+    (:func:`coupling_gains`) is weighted by the same squared commands, so measured against
+    this it is the share of its own servo's shapes' cost it would remove.
+
+    Args:
+        problem: from :func:`build_direction_problem`.
+        commands: (B, A) the commands it was built at.
+
+    Returns:
+        (A,) [m^2]; 0 for an actuator no blendshape commands.
+    """
+    peak = np.max(np.abs(commands), axis=0)
+    share = np.divide(commands, peak, out=np.zeros_like(commands), where=peak > 0) ** 2
+    return np.asarray(problem.costs @ share)
 
 
 def coupling_gains(
