@@ -222,7 +222,8 @@ def check_actuator_budget(budget: Mapping[str, int], options: DesignOptions) -> 
 OWN_GOAL_SHAPES: tuple[str, ...] = ("eyeBlinkLeft", "eyeBlinkRight")
 #: Refinements of the directions that may add couplings (the first ones) [-].
 COUPLING_ROUNDS = 2
-#: Couplings must promise at least this fraction of the current cost in first-order gain [-].
+#: Couplings must promise at least this fraction, in first-order gain, of the current cost of
+#: the shapes their servo drives (:func:`~facekit.design.pose_fit.actuator_costs`) [-].
 COUPLING_MIN_GAIN = 1e-3
 
 
