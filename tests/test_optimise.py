@@ -329,3 +329,20 @@ def test_shape_emphasis_refuses_mismatched_shapes() -> None:
     names, reached, targets = _shapes_reached({"eyeBlinkLeft": 0.5})
     with pytest.raises(DesignError, match=r"must both be \(1, U, 3\)"):
         raise_emphasis(Emphasis({}, {}), names, reached[:, :1], targets, 0.2)
+
+
+def test_the_history_lists_only_emphasis_that_was_raised(default_draft_design) -> None:  # type: ignore[no-untyped-def]
+    # The default face meets the goal: the rounds record each region at x1, and say nothing.
+    lines = [line for line in default_draft_design.history if line.startswith("emphasis")]
+    assert all(" x" in line for line in lines), lines
+
+
+def test_the_coupling_rounds_share_the_slots() -> None:
+    from facekit.design.optimise import COUPLING_ROUNDS, coupling_slots
+
+    assert COUPLING_ROUNDS == 2
+    assert [coupling_slots(6, r) for r in range(3)] == [3, 6, 6]
+    assert [coupling_slots(5, r) for r in range(2)] == [3, 5], "rounded up, all in the end"
+    assert coupling_slots(0, 0) == 0 and coupling_slots(1, 0) == 1
+    with pytest.raises(DesignError, match=r"must be >= 0, got -1 and 0"):
+        coupling_slots(-1, 0)

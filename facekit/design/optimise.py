@@ -227,6 +227,27 @@ COUPLING_ROUNDS = 2
 COUPLING_MIN_GAIN = 1e-3
 
 
+def coupling_slots(max_couplings: int, round_index: int) -> int:
+    """Couplings each servo may have after coupling round ``round_index`` (from 0).
+
+    The :data:`COUPLING_ROUNDS` share the ``max_couplings`` slots evenly (rounded up), so the
+    first, linearised at commands fitted before any refinement, does not spend them all:
+    with the gain measured against the servo's own shapes (:func:`actuator_costs`) every
+    slot finds a taker at once (the default face: 0.0352 spending all six in the first
+    round, 0.0323 with three; docs/design.md, "Couplings measured against their own servo's
+    shapes").
+
+    Raises:
+        DesignError: ``max_couplings`` or ``round_index`` is negative.
+    """
+    if max_couplings < 0 or round_index < 0:
+        raise DesignError(
+            f"max_couplings and round_index must be >= 0, got {max_couplings} and {round_index}"
+        )
+    rounds = min(round_index + 1, COUPLING_ROUNDS)
+    return -(-max_couplings * rounds // COUPLING_ROUNDS)
+
+
 class FreePoses(NamedTuple):
     """The pose stage's outcome: free control-point poses and the skinning they were fit with.
 
@@ -519,10 +540,9 @@ def _solve_commands(stages: _Stages, free_poses: FreePoses) -> tuple[CommandRoun
                     rig.blendshape_names, options.region_emphasis
                 )
                 raised_now = {**emphasis.regions, **emphasis.shapes}
-                stages.tell(
-                    "emphasis: "
-                    + ", ".join(f"{r} x{e:.2f}" for r, e in sorted(raised_now.items()) if e > 1)
-                )
+                listed = [f"{r} x{e:.2f}" for r, e in sorted(raised_now.items()) if e > 1]
+                if listed:
+                    stages.tell("emphasis: " + ", ".join(listed))
         fitter = build_shape_fitter(
             rig.neutral, influences, stages.pivots, stages.frames, problem.vertex_weights
         )
@@ -532,7 +552,7 @@ def _solve_commands(stages: _Stages, free_poses: FreePoses) -> tuple[CommandRoun
         if round_index < COUPLING_ROUNDS and options.max_couplings > 0:
             coupled = choose_couplings(
                 points, directions.point_index, coupling_gains(linearised, commands, movable),
-                options.max_couplings,
+                coupling_slots(options.max_couplings, round_index),
                 COUPLING_MIN_GAIN * actuator_costs(linearised, commands), coupled,
             )  # fmt: skip
             free |= np.repeat(coupled, 6, axis=0) & movable[:, None]
