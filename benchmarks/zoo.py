@@ -12,9 +12,9 @@ Members (issue 11 item 5):
   rotate in ``eyeLook*``.
 * ``flame_face_no_eyes_cm``: the face only (the skin the shapes move and a margin), eyeballs
   removed (open sockets), in centimetres: ``eyeLook*`` move only eyelid skin.
-* ``flame_face_no_eyes_10k_cm``: the same face subdivided once, about 10,000 vertices: the
-  kind of rig issue 11's reporter has (a 9,409-vertex scan-based face, centimetres, eyes not in
-  the rig), at its resolution.
+* ``flame_face_no_eyes_10k_cm``: the same face with two rings of margin, subdivided once
+  (9,615 vertices): the kind of rig issue 11's reporter has (a 9,409-vertex scan-based face,
+  centimetres, eyes not in the rig), at its resolution and under the 10k-vertex time target.
 * ``flame_static_eyes``: eyeballs kept as separate meshes that no shape moves.
 * ``flame_decimated``: quadric decimation to about 2,500 vertices (new topology).
 * ``flame_subdivided``: one Loop subdivision, about 20,000 vertices (new topology).
@@ -88,7 +88,7 @@ def build_member(name: str, flame: FaceRig | None, default: FaceRig, out: Path) 
                 face_only(remove_components(flame, "eyeball")), scale=100.0
             ),
             "flame_face_no_eyes_10k_cm": lambda: move_rig(
-                subdivide_rig(face_only(remove_components(flame, "eyeball"))), scale=100.0
+                subdivide_rig(face_only(remove_components(flame, "eyeball"), rings=2)), scale=100.0
             ),
             "flame_static_eyes": lambda: freeze_components(flame, "eyeball"),
             "flame_decimated": lambda: decimate_rig(flame, 2500),

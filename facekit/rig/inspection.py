@@ -23,7 +23,7 @@ from .orientation import FaceFrame, detect_frame
 #: Fewer vertices than this cannot be a face to design for.
 MIN_FACE_VERTICES = 100
 #: The skin the eye/brow shapes move and the skin the mouth/jaw shapes move lie at least this
-#: fraction of the moving skin's size apart on a face [-].
+#: fraction of the moving skin's size (:attr:`FaceRig.face_scale`) apart on a face [-].
 MIN_REGION_SEPARATION = 0.15
 #: A left/right pair is "not mirrored" when their sizes differ by more than this fraction [-].
 PAIR_ASYMMETRY = 0.1
@@ -198,8 +198,7 @@ def face_problems(
             f"{MIN_FACE_VERTICES} (this does not look like a face)"
         )
     face = components.face_mask()
-    skin = np.nonzero(moved.any(axis=0) & face)[0]
-    size = float(np.linalg.norm(np.ptp(rig.neutral[skin], axis=0))) if len(skin) > 1 else 0.0
+    size = rig.face_scale
 
     def centroid(select: list[int]) -> NDArray[np.float64] | None:
         weights = magnitude[select][:, face].sum(axis=0) if select else np.zeros(0)
