@@ -61,13 +61,13 @@ from .options import DesignOptions
 from .placement import PAPER_BUDGET, place_control_points, validate_budget
 from .pose_fit import (
     actuator_costs,
-    build_direction_problem,
     build_shape_fitter,
     coupling_gains,
+    direction_problem,
     refine_actuation,
 )
 from .reach import bounds_from_hull, fit_mapping_into_bounds, reach_hull, servo_bounds
-from .shape_fits import ShapeFitJob, ShapeFits, fit_shapes
+from .shape_fits import LinearisationJob, ShapeFitJob, ShapeFits, fit_shapes, linearise_shapes
 from .skinning import build_influences, solve_weights
 from .validation import MotionSpaceReport, motion_space_report, shape_errors
 
@@ -546,8 +546,15 @@ def _solve_commands(stages: _Stages, free_poses: FreePoses) -> tuple[CommandRoun
         fitter = build_shape_fitter(
             rig.neutral, influences, stages.pivots, stages.frames, problem.vertex_weights
         )
-        linearised = build_direction_problem(
-            fitter, rig.displacements, shape_weights, directions.mapping, commands
+        # One product per shape, as the fits compute them (a matrix product of all shapes
+        # at once rounds differently).
+        poses = np.stack([directions.mapping @ c for c in commands])
+        poses = poses.reshape(num_shapes, num_points, 6)
+        linearised = direction_problem(
+            linearise_shapes(
+                LinearisationJob(fitter, rig.displacements, poses), options.resolved_workers()
+            ),
+            shape_weights,
         )
         if round_index < COUPLING_ROUNDS and options.max_couplings > 0:
             coupled = choose_couplings(

@@ -13,6 +13,7 @@ move at all, the sparsity pattern of the pose Jacobian); its
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from dataclasses import dataclass
 from typing import NamedTuple
 
@@ -253,16 +254,37 @@ def build_direction_problem(
         commands: (B, A) commands of each blendshape.
     """
     num_points = len(fitter.pivots)
-    hessians, gradients, costs = [], [], []
-    for b in range(len(targets)):
-        weight = shape_weights[b] ** 2
-        h, g, c = fitter.linearise(b, targets[b], (mapping @ commands[b]).reshape(num_points, 6))
-        hessians.append(weight * h)
-        gradients.append(weight * g)
-        costs.append(weight * c)
-    return DirectionProblem(
-        np.stack(hessians), np.stack(gradients), float(np.sum(costs)), np.array(costs)
-    )
+    linearisations = [
+        fitter.linearise(b, targets[b], (mapping @ commands[b]).reshape(num_points, 6))
+        for b in range(len(targets))
+    ]
+    return direction_problem(linearisations, shape_weights)
+
+
+def direction_problem(
+    linearisations: Sequence[tuple[FloatArray, FloatArray, float]], shape_weights: FloatArray
+) -> DirectionProblem:
+    """The :class:`DirectionProblem` of every blendshape's :meth:`ShapeFitter.linearise`.
+
+    :func:`build_direction_problem` linearises in this process;
+    :func:`facekit.design.shape_fits.linearise_shapes` in forked workers (the same result).
+
+    Args:
+        linearisations: (B,) each blendshape's Hessian (6J, 6J), gradient (6J,) and cost.
+        shape_weights: (B,) importance of each blendshape (squared in the cost).
+
+    Raises:
+        DesignError: the two have different lengths.
+    """
+    if len(linearisations) != len(shape_weights):
+        raise DesignError(
+            f"{len(linearisations)} linearisations for {len(shape_weights)} shape weights"
+        )
+    weights = np.asarray(shape_weights, dtype=np.float64) ** 2
+    hessians = np.stack([w * h for w, (h, _, _) in zip(weights, linearisations, strict=True)])
+    gradients = np.stack([w * g for w, (_, g, _) in zip(weights, linearisations, strict=True)])
+    costs = np.array([w * c for w, (_, _, c) in zip(weights, linearisations, strict=True)])
+    return DirectionProblem(hessians, gradients, float(np.sum(costs)), costs)
 
 
 def actuator_costs(problem: DirectionProblem, commands: FloatArray) -> FloatArray:

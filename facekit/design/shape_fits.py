@@ -1,8 +1,9 @@
 """Fitting every blendshape for one skinning, in forked worker processes where the OS forks.
 
-Blendshapes are independent given the skinning, so :func:`fit_shapes` fits them in
-``workers`` processes forked from this one (each inherits the fitter through the pool's
-initializer, without pickling it); the results are identical to a serial run.
+Blendshapes are independent given the skinning, so :func:`fit_shapes` fits them, and
+:func:`linearise_shapes` linearises them, in ``workers`` processes forked from this one (each
+inherits the fitter through the pool's initializer, without pickling it); the results are
+identical to a serial run.
 """
 
 from __future__ import annotations
@@ -13,6 +14,7 @@ from typing import NamedTuple
 import numpy as np
 from numpy.typing import NDArray
 
+from ..errors import DesignError
 from .pose_fit import ShapeFitter
 
 FloatArray = NDArray[np.float64]
@@ -51,18 +53,41 @@ class ShapeFits(NamedTuple):
     reached: FloatArray
 
 
+class LinearisationJob(NamedTuple):
+    """What every blendshape's linearisation of one round shares.
+
+    Attributes:
+        fitter: the fitter for the current skinning.
+        targets: (B, U, 3) target displacements [m].
+        poses: (B, J, 6) each blendshape's local control-point poses [rad, m].
+    """
+
+    fitter: ShapeFitter
+    targets: FloatArray
+    poses: FloatArray
+
+
 #: The job of a forked worker, installed by :func:`_install_job` in the child only.
-_worker_job: ShapeFitJob | None = None
+_worker_job: ShapeFitJob | LinearisationJob | None = None
 
 
-def _install_job(job: ShapeFitJob) -> None:
+def _install_job(job: ShapeFitJob | LinearisationJob) -> None:
     global _worker_job
     _worker_job = job
 
 
 def _fit_in_worker(b: int) -> tuple[FloatArray, FloatArray]:
-    assert _worker_job is not None, "a worker runs only after _install_job"
+    assert isinstance(_worker_job, ShapeFitJob), "a worker runs only after _install_job"
     return _fit_one(_worker_job, b)
+
+
+def _linearise_in_worker(b: int) -> tuple[FloatArray, FloatArray, float]:
+    assert isinstance(_worker_job, LinearisationJob), "a worker runs only after _install_job"
+    return _linearise_one(_worker_job, b)
+
+
+def _linearise_one(job: LinearisationJob, b: int) -> tuple[FloatArray, FloatArray, float]:
+    return job.fitter.linearise(b, job.targets[b], job.poses[b])
 
 
 def _fit_one(job: ShapeFitJob, b: int) -> tuple[FloatArray, FloatArray]:
@@ -89,3 +114,36 @@ def fit_shapes(job: ShapeFitJob, workers: int) -> ShapeFits:
     else:
         results = [_fit_one(job, b) for b in shapes]
     return ShapeFits(np.stack([r[0] for r in results]), np.stack([r[1] for r in results]))
+
+
+def linearise_shapes(
+    job: LinearisationJob, workers: int
+) -> list[tuple[FloatArray, FloatArray, float]]:
+    """Every blendshape's :meth:`~facekit.design.pose_fit.ShapeFitter.linearise` at its poses,
+    in ``workers`` forked processes when > 1 (for
+    :func:`~facekit.design.pose_fit.direction_problem`).
+
+    Args:
+        job: the round's shared inputs.
+        workers: processes (1: in this one; > 1 needs the ``fork`` start method).
+
+    Returns:
+        (B,) each blendshape's Hessian (6J, 6J), gradient (6J,) and cost.
+
+    Raises:
+        DesignError: the poses are not one (J, 6) block per target.
+    """
+    num_points = len(job.fitter.pivots)
+    if job.poses.shape != (len(job.targets), num_points, 6):
+        raise DesignError(
+            f"poses must be ({len(job.targets)}, {num_points}, 6) for {len(job.targets)} "
+            f"targets and {num_points} control points, got {job.poses.shape}"
+        )
+    shapes = range(len(job.targets))
+    if workers > 1:
+        context = multiprocessing.get_context("fork")
+        with context.Pool(workers, initializer=_install_job, initargs=(job,)) as pool:
+            return pool.map(
+                _linearise_in_worker, shapes, chunksize=max(1, len(shapes) // (4 * workers))
+            )
+    return [_linearise_one(job, b) for b in shapes]

@@ -1,0 +1,71 @@
+"""Blendshape fits and linearisations in forked workers give what a serial run gives."""
+
+from __future__ import annotations
+
+import multiprocessing
+
+import numpy as np
+import pytest
+from test_pose_fit import fitter_for, small_rig, target_of
+
+from facekit.design.pose_fit import build_direction_problem, direction_problem
+from facekit.design.shape_fits import (
+    LinearisationJob,
+    ShapeFitJob,
+    fit_shapes,
+    linearise_shapes,
+)
+from facekit.errors import DesignError
+
+FORKS = "fork" in multiprocessing.get_all_start_methods()
+
+
+def _shapes(count: int = 5):  # type: ignore[no-untyped-def]
+    rig = small_rig()
+    rng = np.random.default_rng(8)
+    poses = rng.normal(0.0, 0.02, (count, 3, 6))
+    targets = np.stack([target_of(rig, p) for p in poses])
+    return rig, poses, targets
+
+
+@pytest.mark.skipif(not FORKS, reason="needs the fork start method")
+def test_linearising_in_workers_is_the_serial_result() -> None:
+    rig, poses, targets = _shapes()
+    fitter = fitter_for(rig, shapes=len(targets))
+    start = 0.6 * poses
+    job = LinearisationJob(fitter, targets, start)
+    serial, forked = linearise_shapes(job, 1), linearise_shapes(job, 2)
+    for (h1, g1, c1), (h2, g2, c2) in zip(serial, forked, strict=True):
+        np.testing.assert_array_equal(h1, h2)
+        np.testing.assert_array_equal(g1, g2)
+        assert c1 == c2 > 0
+    # The same problem as linearising here: the identity mapping, the poses as commands.
+    weights = np.linspace(0.5, 1.0, len(targets))
+    here = build_direction_problem(
+        fitter, targets, weights, np.eye(18), start.reshape(len(targets), 18)
+    )
+    built = direction_problem(forked, weights)
+    np.testing.assert_array_equal(built.hessians, here.hessians)
+    np.testing.assert_array_equal(built.costs, here.costs)
+    assert built.cost == here.cost
+
+
+@pytest.mark.skipif(not FORKS, reason="needs the fork start method")
+def test_fitting_in_workers_is_the_serial_result() -> None:
+    rig, _, targets = _shapes()
+    fitter = fitter_for(rig, shapes=len(targets))
+    bound = np.full(18, 0.5)
+    job = ShapeFitJob(fitter, targets, np.eye(18), -bound, bound, np.zeros((5, 18)), 3)
+    serial, forked = fit_shapes(job, 1), fit_shapes(job, 2)
+    np.testing.assert_array_equal(serial.parameters, forked.parameters)
+    np.testing.assert_array_equal(serial.reached, forked.reached)
+
+
+def test_mismatched_linearisations_are_refused() -> None:
+    rig, poses, targets = _shapes()
+    fitter = fitter_for(rig, shapes=len(targets))
+    with pytest.raises(DesignError, match=r"poses must be \(5, 3, 6\) .* got \(5, 18\)"):
+        linearise_shapes(LinearisationJob(fitter, targets, poses.reshape(5, 18)), 1)
+    linearisations = linearise_shapes(LinearisationJob(fitter, targets, poses), 1)
+    with pytest.raises(DesignError, match="5 linearisations for 4 shape weights"):
+        direction_problem(linearisations, np.ones(4))
