@@ -191,6 +191,52 @@ def _rotation_jacobians(frames: FloatArray, poses: FloatArray) -> tuple[FloatArr
     return rotations, left_jacobian_so3(world_vectors) @ frames
 
 
+def pose_affines(pivots: FloatArray, frames: FloatArray, poses: FloatArray) -> FloatArray:
+    """Each control point's motion of a point as one affine map: ``M (x - p) + t = A [x; 1]``.
+
+    LBS displacements are linear in these maps: vertex ``i`` moves by
+    ``sum_j w_ij A_j [x_i; 1]``, which is what lets a least-squares fit over the vertices be
+    reduced exactly to moments of the vertices (see :mod:`facekit.design.pose_fit`).
+
+    Args:
+        pivots: (J, 3) metres.
+        frames: (J, 3, 3) local axes as columns.
+        poses: (J, 6) local poses [rad, m].
+
+    Returns:
+        (J, 3, 4): ``[R - I | t - (R - I) p]``, 0 at the rest pose [-, m].
+    """
+    motions, translations = pose_motions(frames, poses)
+    out = np.empty((len(pivots), 3, 4))
+    out[:, :, :3] = motions
+    out[:, :, 3] = translations - np.einsum("jab,jb->ja", motions, pivots)
+    return out
+
+
+def pose_affine_jacobians(pivots: FloatArray, frames: FloatArray, poses: FloatArray) -> FloatArray:
+    """Derivative of :func:`pose_affines` with respect to each control point's own pose.
+
+    Args:
+        pivots: (J, 3) metres.
+        frames: (J, 3, 3).
+        poses: (J, 6) local poses [rad, m] to linearise at.
+
+    Returns:
+        (J, 6, 3, 4): d affine map / d pose component [per rad or per m].
+    """
+    rotations, rotation_jacobians = _rotation_jacobians(frames, np.asarray(poses, dtype=np.float64))
+    # d(R y) = [w]x R y with w the world rotation-vector change, the columns of
+    # rotation_jacobians per local component; so dA = [w]x [R | -R p] for a rotation.
+    rigid = np.empty((len(pivots), 3, 4))
+    rigid[:, :, :3] = rotations
+    rigid[:, :, 3] = -np.einsum("jab,jb->ja", rotations, pivots)
+    axes = skew(np.swapaxes(rotation_jacobians, 1, 2))  # (J, 3 components, 3, 3)
+    out = np.zeros((len(pivots), 6, 3, 4))
+    out[:, :3] = np.einsum("jcab,jbd->jcad", axes, rigid)
+    out[:, 3:, :, 3] = np.swapaxes(frames, 1, 2)
+    return out
+
+
 def slot_motions(
     neutral: FloatArray,
     index: NDArray[np.int64],

@@ -11,6 +11,8 @@ from facekit.kinematics import (
     exp_so3,
     left_jacobian_so3,
     log_so3,
+    pose_affine_jacobians,
+    pose_affines,
     skew,
     skin_displacements,
     skin_jacobian,
@@ -315,3 +317,32 @@ def test_sparse_jacobian_matches_finite_differences() -> None:
                 / (2 * eps)
             )
             np.testing.assert_allclose(jacobian[u, :, k, c], numeric, atol=1e-9)
+
+
+def test_pose_affines_move_points_as_the_control_points_do() -> None:
+    neutral, index, _, pivots, frames, poses = random_sparse_rig(43)
+    affine = pose_affines(pivots, frames, poses)  # (J, 3, 4)
+    homogeneous = np.concatenate([neutral, np.ones((len(neutral), 1))], axis=1)
+    moved = np.einsum("ukab,ub->uka", affine[index], homogeneous)
+    np.testing.assert_allclose(
+        moved, slot_motions(neutral, index, pivots, frames, poses), atol=1e-15
+    )
+    assert np.all(pose_affines(pivots, frames, np.zeros_like(poses)) == 0.0)
+
+
+def test_pose_affine_jacobians_match_finite_differences() -> None:
+    _, _, _, pivots, frames, poses = random_sparse_rig(44)
+    jacobian = pose_affine_jacobians(pivots, frames, poses)  # (J, 6, 3, 4)
+    assert jacobian.shape == (len(pivots), 6, 3, 4)
+    for j in range(len(pivots)):
+        for c in range(6):
+            eps = 1e-6 if c < 3 else 1e-7
+            plus, minus = poses.copy(), poses.copy()
+            plus[j, c] += eps
+            minus[j, c] -= eps
+            numeric = (pose_affines(pivots, frames, plus) - pose_affines(pivots, frames, minus)) / (
+                2 * eps
+            )
+            np.testing.assert_allclose(jacobian[j, c], numeric[j], atol=1e-8)
+            others = np.delete(numeric, j, axis=0)
+            assert np.all(others == 0.0)  # a pose moves only its own control point's map

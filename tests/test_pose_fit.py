@@ -7,6 +7,7 @@ from typing import NamedTuple
 import numpy as np
 import pytest
 
+from facekit.design import pose_fit
 from facekit.design.influences import Influences
 from facekit.design.pose_fit import (
     ShapeFit,
@@ -46,9 +47,16 @@ def target_of(rig: Rig, poses: np.ndarray) -> np.ndarray:
     return skin_displacements(rig.neutral, rig.influences.dense(3), rig.pivots, rig.frames, poses)
 
 
-def fitter_for(rig: Rig, shapes: int = 1, vertex_weights: np.ndarray | None = None):  # type: ignore[no-untyped-def]
+def fitter_for(  # type: ignore[no-untyped-def]
+    rig: Rig,
+    shapes: int = 1,
+    vertex_weights: np.ndarray | None = None,
+    moments: bool | None = None,
+):
     weights = np.ones((shapes, len(rig.neutral))) if vertex_weights is None else vertex_weights
-    return build_shape_fitter(rig.neutral, rig.influences, rig.pivots, rig.frames, weights)
+    return build_shape_fitter(
+        rig.neutral, rig.influences, rig.pivots, rig.frames, weights, moments=moments
+    )
 
 
 TRUE_POSES = np.array(
@@ -271,3 +279,49 @@ def test_refinement_needs_an_alternation() -> None:
             fitter, targets, np.ones(6), problem, true_mapping, commands, -np.ones(2),
             np.ones(2), true_mapping != 0, alternations=0,
         )  # fmt: skip
+
+
+def shared_slot_rig() -> Rig:
+    """small_rig with one more slot per vertex, naming a control point a slot already names."""
+    rig = small_rig(62)
+    index = np.column_stack([rig.influences.index, np.full(len(rig.neutral), 1)])
+    weight = np.column_stack([0.5 * rig.influences.weight, 0.5 * rig.influences.weight[:, 1]])
+    weight[:, 1] *= 2.0
+    return rig._replace(influences=Influences(index, weight, weight > 0))
+
+
+@pytest.mark.parametrize("rig", [small_rig(), shared_slot_rig()], ids=["plain", "shared-slot"])
+def test_moment_fits_equal_the_fits_on_every_vertex(rig: Rig) -> None:
+    rng = np.random.default_rng(63)
+    vertex_weights = rng.uniform(0.2, 2.0, size=(2, len(rig.neutral)))
+    rows = fitter_for(rig, 2, vertex_weights, moments=False)
+    moments = fitter_for(rig, 2, vertex_weights, moments=True)
+    assert rows.features is None and moments.features is not None
+    target = target_of(rig, TRUE_POSES) + rng.normal(scale=1e-4, size=rig.neutral.shape)
+    poses = 0.5 * TRUE_POSES
+    for a, b in zip(
+        rows.linearise(1, target, poses), moments.linearise(1, target, poses), strict=True
+    ):
+        np.testing.assert_allclose(b, a, rtol=1e-10, atol=1e-14 * np.max(np.abs(a)))
+    mapping = rng.normal(size=(18, 4))
+    for fit_mapping, lower, upper in (
+        (np.eye(18), -WIDE, WIDE),
+        (mapping, -np.ones(4), np.ones(4)),
+    ):
+        initial = np.zeros(len(lower))
+        a = rows.fit(1, target, fit_mapping, lower, upper, initial, iterations=6)
+        b = moments.fit(1, target, fit_mapping, lower, upper, initial, iterations=6)
+        np.testing.assert_allclose(b.parameters, a.parameters, rtol=1e-8, atol=1e-12)
+        np.testing.assert_allclose(b.reached, a.reached, atol=1e-12)
+        assert b.cost == pytest.approx(a.cost, rel=1e-9)
+        assert np.all(b.reached[[0, 7, 48, 55]] == 0.0)  # the skull's vertices stay put
+
+
+def test_fitters_choose_moments_by_the_moved_vertex_count(monkeypatch: pytest.MonkeyPatch) -> None:
+    rig = small_rig()
+    moved = int(np.sum(rig.influences.weight.sum(axis=1) > 0))
+    monkeypatch.setattr(pose_fit, "MOMENT_VERTICES", moved)
+    assert fitter_for(rig).features is None  # at the limit: every vertex row
+    monkeypatch.setattr(pose_fit, "MOMENT_VERTICES", moved - 1)
+    assert fitter_for(rig).features is not None
+    assert fitter_for(rig, moments=False).features is None

@@ -23,7 +23,12 @@ from numpy.typing import NDArray
 
 from ..boxqp import solve_box_qp
 from ..errors import DesignError
-from ..kinematics import sparse_skin_displacements, sparse_skin_jacobian
+from ..kinematics import (
+    pose_affine_jacobians,
+    pose_affines,
+    sparse_skin_displacements,
+    sparse_skin_jacobian,
+)
 from ..tolerances import GAIN_RIDGE, NONZERO_FLOOR
 from .influences import Influences
 
@@ -32,6 +37,8 @@ FloatArray = NDArray[np.float64]
 #: Relative Levenberg damping added to the Gauss-Newton Hessian's diagonal [-] (the box QPs'
 #: ``ridge``, see :func:`facekit.boxqp.solve_box_qp`).
 DAMPING = 1e-6
+#: Moved vertices above which :func:`build_shape_fitter` fits on the vertices' moments [-].
+MOMENT_VERTICES = 6000
 
 
 class ShapeFit(NamedTuple):
@@ -40,6 +47,24 @@ class ShapeFit(NamedTuple):
     parameters: FloatArray  # (n,)
     reached: FloatArray  # (U, 3) metres, full mesh
     cost: float  # weighted sum of squared errors over all vertices [m^2]
+
+
+class _Moments(NamedTuple):
+    """One blendshape's weighted vertex moments: its cost is a quadratic in the affine maps.
+
+    With ``phi_i`` (4J,) vertex ``i``'s features and ``c_i`` its weight: ``second`` (4J, 4J)
+    ``sum c_i phi_i phi_i^T``, ``cross`` (4J, 3) ``sum c_i phi_i y_i^T`` [m], ``energy``
+    ``sum c_i |y_i|^2`` [m^2].
+    """
+
+    second: FloatArray
+    cross: FloatArray
+    energy: float
+
+
+def _flat_affines(pivots: FloatArray, frames: FloatArray, poses: FloatArray) -> FloatArray:
+    """(3, 4J) every control point's affine map side by side: displacement ``= A phi_i``."""
+    return pose_affines(pivots, frames, poses).transpose(1, 0, 2).reshape(3, -1)
 
 
 @dataclass(frozen=True)
@@ -58,6 +83,47 @@ class ShapeFitter:
     jacobian_order: NDArray[np.int64]  # entries of the (n, 3, K, 6) Jacobian in CSR order
     jacobian_indices: NDArray[np.int32]  # their CSR column indices
     jacobian_indptr: NDArray[np.int32]  # CSR row pointers of the (3n, 6J) pose Jacobian
+    #: (n, 4J) ``w_ik [x_i; 1]`` in the columns of each vertex's control points, when the fits
+    #: work on the vertices' moments (:func:`build_shape_fitter`); None: on every vertex row.
+    features: sp.csr_matrix | None = None
+
+    def _moments(self, shape: int, active_target: FloatArray) -> _Moments:
+        """The weighted moments of blendshape ``shape``'s vertices, target (n, 3) metres."""
+        assert self.features is not None, "moments exist only for a moment fitter"
+        weighted = (self.features.T @ sp.diags(self.vertex_weights[shape])).tocsr()
+        return _Moments(
+            np.asarray((weighted @ self.features).toarray()),
+            np.asarray(weighted @ active_target),
+            float(self.vertex_weights[shape] @ np.sum(active_target**2, axis=1)),
+        )
+
+    def _moment_cost(self, moments: _Moments, poses: FloatArray) -> float:
+        """Weighted squared error at poses (J, 6), from the moments alone."""
+        affine = _flat_affines(self.pivots, self.frames, poses)
+        return float(
+            np.sum((affine @ moments.second) * affine)
+            - 2.0 * np.sum(affine * moments.cross.T)
+            + moments.energy
+        )
+
+    def _moment_normal_equations(
+        self, moments: _Moments, poses: FloatArray
+    ) -> tuple[FloatArray, FloatArray]:
+        """Pose-space Gauss-Newton Hessian (6J, 6J) and gradient (6J,) from the moments.
+
+        Equal to :meth:`_normal_equations` of the identity mapping: with the residual
+        ``r_i = A phi_i - y_i`` and ``dr_i / dq_ja = dA_ja phi_i``, the sums over the vertices
+        are ``tr(dA_ja S dA_lb^T)`` and ``tr(dA_ja (S A^T - C))``.
+        """
+        num_points = len(self.pivots)
+        affine = _flat_affines(self.pivots, self.frames, poses)
+        derivative = pose_affine_jacobians(self.pivots, self.frames, poses)  # (J, 6, 3, 4)
+        second = moments.second.reshape(num_points, 4, num_points, 4)
+        residual = (moments.second @ affine.T - moments.cross).reshape(num_points, 4, 3)
+        gradient = np.einsum("jamn,jnm->ja", derivative, residual).ravel()
+        half = np.einsum("jamn,jnlp->jamlp", derivative, second)
+        hessian = np.einsum("jamlp,lbmp->jalb", half, derivative)
+        return hessian.reshape(6 * num_points, 6 * num_points), gradient
 
     def _skin(self, poses: FloatArray) -> FloatArray:
         """(n, 3) metres: exact LBS displacement of the active vertices at poses (J, 6)."""
@@ -107,6 +173,12 @@ class ShapeFitter:
         active_target = target[self.active]
         reached = self._skin(poses)
         residual = reached - active_target
+        if self.features is not None:
+            hessian, gradient = self._moment_normal_equations(
+                self._moments(shape, active_target), poses
+            )
+            cost = float(self.vertex_weights[shape] @ np.sum(residual**2, axis=1))
+            return hessian, gradient, cost
         jacobian = self._skin_jacobian(poses)
         hessian, gradient = self._normal_equations(
             jacobian, residual, np.zeros((0, 0)), True, shape
@@ -162,6 +234,10 @@ class ShapeFitter:
             residual = reached - active_target
             return poses, reached, float(self.vertex_weights[shape] @ np.sum(residual**2, axis=1))
 
+        if self.features is not None:
+            return self._fit_moments(
+                shape, active_target, mapping, lower, upper, x, iterations, static_cost
+            )
         poses, reached, cost = evaluate(x)
         for _ in range(iterations):
             jacobian = self._skin_jacobian(poses)
@@ -185,6 +261,49 @@ class ShapeFitter:
         full[self.active] = reached
         return ShapeFit(x, full, cost + static_cost)
 
+    def _fit_moments(
+        self,
+        shape: int,
+        active_target: FloatArray,
+        mapping: FloatArray,
+        lower: FloatArray,
+        upper: FloatArray,
+        x: FloatArray,
+        iterations: int,
+        static_cost: float,
+    ) -> ShapeFit:
+        """:meth:`fit`'s bounded Gauss-Newton on the vertices' moments (the same steps)."""
+        num_points = len(self.pivots)
+        moments = self._moments(shape, active_target)
+
+        def evaluate(parameters: FloatArray) -> tuple[FloatArray, float]:
+            poses = (mapping @ parameters).reshape(num_points, 6)
+            return poses, self._moment_cost(moments, poses)
+
+        poses, cost = evaluate(x)
+        for _ in range(iterations):
+            pose_hessian, pose_gradient = self._moment_normal_equations(moments, poses)
+            hessian = mapping.T @ pose_hessian @ mapping
+            gradient = mapping.T @ pose_gradient
+            step = solve_box_qp(hessian, gradient, lower - x, upper - x, ridge=DAMPING).x
+            for _ in range(6):
+                candidate = np.clip(x + step, lower, upper)
+                new_poses, new_cost = evaluate(candidate)
+                if new_cost <= cost:
+                    break
+                step *= 0.5
+            else:
+                break
+            improvement = cost - new_cost
+            x, poses, cost = candidate, new_poses, new_cost
+            if improvement <= 1e-6 * max(cost, 1e-30):
+                break
+        reached = self._skin(poses)
+        cost = float(self.vertex_weights[shape] @ np.sum((reached - active_target) ** 2, axis=1))
+        full = np.zeros((self.num_vertices, 3))
+        full[self.active] = reached
+        return ShapeFit(x, full, cost + static_cost)
+
 
 def build_shape_fitter(
     neutral: FloatArray,
@@ -192,6 +311,7 @@ def build_shape_fitter(
     pivots: FloatArray,
     frames: FloatArray,
     vertex_weights: FloatArray,
+    moments: bool | None = None,
 ) -> ShapeFitter:
     """Precompute the fitting of blendshapes for one skinning.
 
@@ -201,6 +321,8 @@ def build_shape_fitter(
         pivots: (J, 3) metres.
         frames: (J, 3, 3).
         vertex_weights: (B, U) importance of each vertex's error in each blendshape.
+        moments: fit on the vertices' moments (True) or on every vertex row (False); None:
+            on the moments where the moved vertices exceed :data:`MOMENT_VERTICES`.
     """
     active = np.nonzero(influences.weight.sum(axis=1) > 0)[0]
     sub = Influences(influences.index[active], influences.weight[active], influences.free[active])
@@ -216,10 +338,24 @@ def build_shape_fitter(
     entries = np.nonzero(used)[0]
     order = entries[np.lexsort((columns.ravel()[entries], rows.ravel()[entries]))]
     indptr = np.searchsorted(rows.ravel()[order], np.arange(3 * n + 1)).astype(np.int32)
+    if moments is None:
+        moments = n > MOMENT_VERTICES
+    features = None
+    if moments:
+        slot = sub.weight > 0
+        homogeneous = np.concatenate([neutral[active], np.ones((n, 1))], axis=1)  # (n, 4)
+        values = sub.weight[:, :, None] * homogeneous[:, None, :]  # (n, K, 4)
+        vertex = np.broadcast_to(np.arange(n)[:, None, None], values.shape)
+        column = (4 * sub.index)[:, :, None] + np.arange(4)
+        # coo -> csr sums the slots of one vertex that name the same control point.
+        features = sp.coo_matrix(
+            (values[slot].ravel(), (vertex[slot].ravel(), column[slot].ravel())),
+            shape=(n, 4 * len(pivots)),
+        ).tocsr()
     return ShapeFitter(
         neutral[active], sub, pivots, frames, weights[:, active], active, static, weights[:, static],
         len(neutral), order,
-        columns.ravel()[order].astype(np.int32), indptr,
+        columns.ravel()[order].astype(np.int32), indptr, features,
     )  # fmt: skip
 
 
