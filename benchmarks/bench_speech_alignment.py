@@ -53,7 +53,7 @@ from facekit.speech.alignment import (
     animate_transcript,
 )
 from facekit.speech.audio import Audio, load_audio
-from facekit.speech.coarticulation import articulate
+from facekit.speech.coarticulation import CoarticulationParams, articulate
 from facekit.speech.default_model import DefaultArticulator
 from facekit.speech.evaluation import check_closures, compare_lip_sync, mouth_opening, pearson
 from facekit.speech.frontends.base import frame_count
@@ -229,7 +229,8 @@ def held_out(folder: Path, data: Path) -> None:
         rates[alignment.frame_rate_hz] = rates.get(alignment.frame_rate_hz, 0) + 1
         errors.extend(matched_onsets(exact, alignment.phones))
         n = frame_count(len(audio.samples))
-        truth = finished_values(articulate(exact, n))
+        # The exact phones without the pre-onset opening (synthetic voices take no breath).
+        truth = finished_values(articulate(exact, n, CoarticulationParams(pre_onset=None)))
         ours = result.values[:n]
         if rig is not None:
             rs.append(pearson(mouth_opening(ours, rig), mouth_opening(truth, rig)))

@@ -197,7 +197,9 @@ def held_out(folder: Path, rig: object, model: DefaultArticulator) -> list[tuple
 
     corpus = load_corpus(folder)
     rest = float(model.net.meta.get("rest_openness", CoarticulationParams().rest_openness))  # type: ignore[arg-type]
-    params = CoarticulationParams(rest_openness=rest)
+    # The reference is the articulator as the network was trained on it: no pre-onset opening
+    # (synthetic voices take no breath), so figures stay comparable with and without it.
+    params = CoarticulationParams(rest_openness=rest, pre_onset=None)
     closed_mm = float(mouth_opening(np.zeros((1, 51)), rig)[0]) * 1000  # type: ignore[arg-type]
     limit_mm = closed_limit_mm(rig)
     rng = np.random.default_rng(11)

@@ -61,8 +61,9 @@ HEAVY = {
 
 
 def target_params(rest_openness: float) -> CoarticulationParams:
-    """The articulator's timing for the training targets."""
-    return dataclasses.replace(CoarticulationParams(), rest_openness=rest_openness)
+    """The articulator's timing for the training targets: without the pre-onset opening, which
+    the default model adds to the network's frames itself (:mod:`facekit.speech.onsets`)."""
+    return dataclasses.replace(CoarticulationParams(), rest_openness=rest_openness, pre_onset=None)
 
 
 Example = tuple[np.ndarray, np.ndarray, np.ndarray]

@@ -25,6 +25,7 @@ from facekit.speech.default_model import (
 )
 from facekit.speech.evaluation import best_lag_correlation
 from facekit.speech.frontends.mel import MelFrontend
+from facekit.speech.onsets import PreOnsetParams
 from facekit.speech.opening_cues import OpeningCueParams
 from facekit.speech.stream.articulator import StreamingArticulator
 
@@ -91,12 +92,12 @@ def test_chunking_and_block_sizes_do_not_change_the_result() -> None:
     assert np.allclose(whole, pieces, atol=1e-6)
     # Network frames pushed a few at a time equal the whole sequence.
     log_mel = MelFrontend(NUM_BANDS, LOG_FLOOR).features(Audio(samples, 16000))
-    frames = NetFrames(model.net, OpeningCueParams())
+    frames = NetFrames(model.net, OpeningCueParams(), PreOnsetParams())
     parts = [frames.push(log_mel[a:b]) for a, b in ((0, 1), (1, 3), (3, 50), (50, len(log_mel)))]
     joined = split_outputs(model.net, np.concatenate([*parts, frames.finish()]))
     assert np.allclose(joined.values, whole, atol=1e-6)
     # Without the acoustic cues the network's own frames come out, also chunk by chunk.
-    alone = DefaultArticulator(cues=None).coefficients([samples])
+    alone = DefaultArticulator(cues=None, pre_onset=None).coefficients([samples])
     frames = NetFrames(model.net)
     parts = [frames.push(log_mel[a:b]) for a, b in ((0, 7), (7, len(log_mel)))]
     assert np.allclose(split_outputs(model.net, np.concatenate([*parts, frames.finish()])).values,

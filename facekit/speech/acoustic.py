@@ -140,3 +140,20 @@ class LiveNormaliser:
 def articulation_features(log_mel: NDArray[np.floating]) -> NDArray[np.float32]:
     """(T, :data:`FEATURE_DIM`) features of a whole recording's (T, 160) log-mel frames."""
     return LiveNormaliser()(log_mel)
+
+
+def voiced(features: NDArray[np.floating]) -> NDArray[np.bool_]:
+    """(T,) frames of :class:`LiveNormaliser` features that hold voice: a sub-frame within
+    :data:`ACTIVE_RANGE_DB` of the peak level (the normaliser's own rule for active audio).
+
+    Args:
+        features: (T, :data:`FEATURE_DIM`) normalised frames.
+
+    Raises:
+        SpeechError: frames of another shape.
+    """
+    data = np.asarray(features)
+    if data.ndim != 2 or data.shape[1] != FEATURE_DIM:
+        raise SpeechError(f"features must be (T, {FEATURE_DIM}), got {data.shape}")
+    relative = data.reshape(len(data), SUBFRAMES, NUM_BANDS + 1)[..., NUM_BANDS]
+    return np.asarray((relative > -1.0).any(axis=1))

@@ -5,13 +5,14 @@ exponentially outside it; the coefficients at time t are the dominance-weighted 
 phone targets (:mod:`facekit.speech.visemes`). Strong phones (bilabial closures, lip-teeth
 contact) win against weak neighbours, so /m/ closes the lips even between open vowels while a
 /t/ between vowels barely moves them. Brows follow vocal emphasis: a slow envelope of the
-openness of long or loud vowels raises ``browInnerUp``/``browOuterUp``.
+openness of long or loud vowels raises ``browInnerUp``/``browOuterUp``. Before each onset that
+follows a pause the mouth takes the breath posture (:mod:`.onsets`: pre-phonation opening).
 """
 
 from __future__ import annotations
 
 from collections.abc import Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import numpy as np
 from numpy.typing import NDArray
@@ -20,6 +21,7 @@ from ..arkit import BLENDSHAPE_NAMES, NUM_BLENDSHAPES
 from ..errors import SpeechError
 from .frontends.base import FEATURE_RATE_HZ
 from .frontends.phonemes import PHONE_CLASSES, PhonemeSegment
+from .onsets import BREATH_PHONE, PreOnsetParams, breath_segments, open_to_breath
 from .visemes import OPENNESS, REST_OPENNESS, phone_dominance, target_table
 
 #: Phones whose lips close (bilabials).
@@ -48,6 +50,8 @@ class CoarticulationParams:
             frames (80 ms), so that at least one whole 40 ms frame lies inside; lip
             closures of fluent English bilabials last about 70-100 ms (0: the segment as
             given) [s].
+        pre_onset: the breath posture before each onset that follows a pause
+            (:mod:`.onsets`); None leaves the silence at rest up to the first phone.
     """
 
     decay_s: float = 0.02
@@ -58,6 +62,7 @@ class CoarticulationParams:
     brow_gain: float = 0.35
     brow_time_s: float = 0.25
     min_closure_s: float = 2.0 / FEATURE_RATE_HZ
+    pre_onset: PreOnsetParams | None = field(default_factory=PreOnsetParams)
 
     def __post_init__(self) -> None:
         if not (self.decay_s > 0 and 0 <= self.core <= 1 and self.reach_s > self.decay_s):
@@ -128,6 +133,8 @@ def articulate(
             # Long open vowels carry stress in English: they feed the brow envelope.
             emphasis[lo:hi][inside] = max(0.0, min(1.0, (end - start - 0.06) / 0.15))
     fine = numerator / denominator[:, None]
+    if p.pre_onset is not None:
+        fine = _breathe(fine, fine_t, segments, p, p.pre_onset)
     brows = _brow_envelope(emphasis, p)
     for name, gain in (("browInnerUp", 1.0), ("browOuterUpLeft", 0.6), ("browOuterUpRight", 0.6)):
         col = BLENDSHAPE_NAMES.index(name)
@@ -145,6 +152,31 @@ def _span(seg: PhonemeSegment, p: CoarticulationParams) -> tuple[float, float, f
         middle = (start + end) / 2
         start, end = middle - p.min_closure_s / 2, middle + p.min_closure_s / 2
     return start, end, 1.0
+
+
+def _breathe(
+    fine: NDArray[np.float64],
+    fine_t: NDArray[np.float64],
+    segments: Sequence[PhonemeSegment],
+    p: CoarticulationParams,
+    pre_onset: PreOnsetParams,
+) -> NDArray[np.float64]:
+    """Fine frames opened to the breath posture over the lead of each onset after a pause
+    (:mod:`.onsets`), moved ``anticipation_s`` earlier as every phone; never where a bilabial
+    holds the lips closed."""
+    from .opening_cues import opening_direction
+
+    marked = np.zeros(len(fine_t), bool)
+    for breath in breath_segments(segments, pre_onset):
+        start, end = breath.start - p.anticipation_s, breath.end - p.anticipation_s
+        marked |= (fine_t >= start) & (fine_t < end)
+    for seg in segments:
+        if seg.phoneme in CLOSURES:
+            start, end, _ = _span(seg, p)
+            marked &= ~((fine_t >= start) & (fine_t < end))
+    if not marked.any():
+        return fine
+    return open_to_breath(fine, marked, opening_direction(), OPENNESS[BREATH_PHONE])
 
 
 def _fine_times(num_frames: int, start_s: float) -> NDArray[np.float64]:

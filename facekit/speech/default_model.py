@@ -31,15 +31,16 @@ from numpy.typing import NDArray
 
 from ..arkit import NUM_BLENDSHAPES
 from ..errors import SpeechError
-from .acoustic import LOG_FLOOR, NUM_BANDS, LiveNormaliser
+from .acoustic import LOG_FLOOR, NUM_BANDS, LiveNormaliser, voiced
 from .articulation_net import ArticulationNet, default_net
 from .audio import SPEECH_RATE_HZ
 from .coarticulation import CoarticulationParams, articulate
 from .frontends.base import FEATURE_RATE_HZ, features_chunked, frame_count
 from .frontends.mel import HOP_SAMPLES, SUBFRAMES, WINDOW_SAMPLES, MelFrontend
 from .frontends.phonemes import PhonemeFrontend, PhonemeSegment, segments_chunked
-from .opening_cues import OpeningCueParams, OpeningCues
-from .visemes import phone_target
+from .onsets import BREATH_PHONE, PreOnsetParams, open_to_breath, pre_onset_frames
+from .opening_cues import OpeningCueParams, OpeningCues, opening_direction
+from .visemes import OPENNESS, phone_target
 
 #: Name of the embedded model on the command line (``--model default``).
 DEFAULT_MODEL_NAME = "default"
@@ -152,18 +153,42 @@ class NetFrames:
     :meth:`ArticulationNet.forward` pads a whole sequence, so the output does not depend on
     how the input was chunked. With ``cues`` the 51 coefficients of each emitted frame are
     opened by the acoustic cues of its audio (:mod:`.opening_cues`, causal, so the stream and
-    the whole file still give the same frames). The one place where the network and its cues
-    are put together, for the whole file (:class:`DefaultArticulator`) and for the stream
+    the whole file still give the same frames). With ``pre_onset`` the frames in the lead of
+    an onset after a pause (:mod:`.onsets`; activity: :func:`.acoustic.voiced`) open to the
+    breath posture: the lead lies within the network's future frames, which a frame already
+    waits for, so this too is the same in a stream. The one place where the network, its cues
+    and the pre-onset opening are put together, for the whole file
+    (:class:`DefaultArticulator`) and for the stream
     (:class:`~facekit.speech.stream.articulator.StreamingArticulator`).
 
     Args:
         net: the articulation network.
         cues: the acoustic cues' parameters; None gives the network's frames as they are.
+        pre_onset: the pre-phonation opening; None leaves pauses as the network gives them.
+
+    Raises:
+        SpeechError: a pre-onset lead longer than the network's future frames (a frame could
+            not know of the onset when it is emitted).
     """
 
-    def __init__(self, net: ArticulationNet, cues: OpeningCueParams | None = None) -> None:
+    def __init__(
+        self,
+        net: ArticulationNet,
+        cues: OpeningCueParams | None = None,
+        pre_onset: PreOnsetParams | None = None,
+    ) -> None:
+        if pre_onset is not None and pre_onset.lead_frames > net.future_frames:
+            raise SpeechError(
+                f"a pre-onset lead of {pre_onset.lead_frames} frames needs as many future frames; "
+                f"the network sees {net.future_frames} (lead_s <= "
+                f"{net.future_frames / FEATURE_RATE_HZ:g} s)"
+            )
         self.net = net
         self.cues = None if cues is None else OpeningCues(cues)
+        self.pre_onset = pre_onset
+        self._active = np.zeros(0, bool)  # voice activity of frames _active_start onwards
+        self._active_start = 0
+        self._direction = opening_direction()
         self._normalise = LiveNormaliser()
         self._buffer = np.zeros((0, net.input_dim), np.float32)
         self._buffer_start = -net.past_frames  # frame index of _buffer[0]
@@ -176,6 +201,7 @@ class NetFrames:
         if self.cues is not None:
             self.cues.push(log_mel)
         feats = self._normalise(log_mel)
+        self._active = np.concatenate([self._active, voiced(feats)])
         if len(self._buffer) == 0:  # the first frames: repeat the first as the past
             feats = np.concatenate([np.repeat(feats[:1], self.net.past_frames, 0), feats])
         self._buffer = np.concatenate([self._buffer, feats])
@@ -189,6 +215,9 @@ class NetFrames:
         self._buffer = np.concatenate(
             [self._buffer, np.repeat(self._buffer[-1:], self.net.future_frames, 0)]
         )
+        self._active = np.concatenate(
+            [self._active, np.repeat(self._active[-1:], self.net.future_frames)]
+        )
         return self._run(stop)
 
     def _run(self, stop: int) -> NDArray[np.float64]:
@@ -199,6 +228,20 @@ class NetFrames:
         out = self.net.forward(self._buffer[lo:hi], pad=False)
         if self.cues is not None:
             out[:, :NUM_BLENDSHAPES] = self.cues.apply(out[:, :NUM_BLENDSHAPES])
+        if self.pre_onset is not None:
+            # Every onset within the lead of these frames is known (lead <= future frames),
+            # and the window reaches back a whole shortest pause before the first of them.
+            marked = pre_onset_frames(self._active, self.pre_onset)
+            lo = self._emitted - self._active_start
+            out[:, :NUM_BLENDSHAPES] = open_to_breath(
+                out[:, :NUM_BLENDSHAPES],
+                marked[lo : lo + len(out)],
+                self._direction,
+                OPENNESS[BREATH_PHONE],
+            )
+            first = max(0, stop - self.pre_onset.pause_frames)
+            self._active = self._active[first - self._active_start :]
+            self._active_start = first
         self._emitted = stop
         keep = self._emitted - self.net.past_frames - self._buffer_start
         if keep > 0:
@@ -215,10 +258,13 @@ class DefaultArticulator:
         net: the network; the shipped one by default.
         cues: how the acoustic cues open the network's frames (:mod:`.opening_cues`); None
             leaves the network's frames as they are.
+        pre_onset: the pre-phonation opening before onsets after a pause (:mod:`.onsets`);
+            None leaves the pauses as the network gives them.
     """
 
     net: ArticulationNet = field(default_factory=default_net)
     cues: OpeningCueParams | None = field(default_factory=OpeningCueParams)
+    pre_onset: PreOnsetParams | None = field(default_factory=PreOnsetParams)
 
     def __post_init__(self) -> None:
         if self.net.input_dim != SUBFRAMES * (NUM_BANDS + 1):
@@ -235,7 +281,7 @@ class DefaultArticulator:
     def raw_frames(self, blocks: Iterable[NDArray[np.float32]]) -> Iterator[NDArray[np.float64]]:
         """(n, outputs) network frames (:attr:`ArticulationNet.output_names`) of a recording
         given as 16 kHz blocks."""
-        frames = NetFrames(self.net, self.cues)
+        frames = NetFrames(self.net, self.cues, self.pre_onset)
         for chunk in features_chunked(MelFrontend(NUM_BANDS, LOG_FLOOR), blocks):
             out = frames.push(chunk)
             if len(out):

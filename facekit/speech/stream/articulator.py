@@ -15,6 +15,7 @@ from ..articulation_net import ArticulationNet, default_net
 from ..default_model import MEL_DELAY_S, NetFrames, close_lips, split_outputs
 from ..frontends.base import FEATURE_RATE_HZ
 from ..frontends.mel import MelFrontend
+from ..onsets import PreOnsetParams
 from ..opening_cues import OpeningCueParams
 from .features import feature_stream
 
@@ -32,14 +33,17 @@ class StreamingArticulator:
         net: the network; the shipped one by default.
         cues: how the acoustic cues open the network's frames (:mod:`..opening_cues`, causal);
             None leaves them as they are.
+        pre_onset: the pre-phonation opening (:mod:`..onsets`); its lead lies within the
+            network's future frames, so it is the offline one exactly. None: none.
     """
 
     net: ArticulationNet = field(default_factory=default_net)
     cues: OpeningCueParams | None = field(default_factory=OpeningCueParams)
+    pre_onset: PreOnsetParams | None = field(default_factory=PreOnsetParams)
 
     def __post_init__(self) -> None:
         self._features = feature_stream(MelFrontend(NUM_BANDS, LOG_FLOOR))
-        self._frames = NetFrames(self.net, self.cues)
+        self._frames = NetFrames(self.net, self.cues, self.pre_onset)
         self._smoother = CausalSmoother(NUM_BLENDSHAPES, FEATURE_RATE_HZ)
         self._read = 0
         self._next_frame = 0
