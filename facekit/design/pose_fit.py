@@ -83,17 +83,20 @@ class ShapeFitter:
     jacobian_order: NDArray[np.int64]  # entries of the (n, 3, K, 6) Jacobian in CSR order
     jacobian_indices: NDArray[np.int32]  # their CSR column indices
     jacobian_indptr: NDArray[np.int32]  # CSR row pointers of the (3n, 6J) pose Jacobian
-    #: (n, 4J) ``w_ik [x_i; 1]`` in the columns of each vertex's control points, when the fits
+    #: (n, 4J) ``w_ik [x_i; 1]`` in the columns of each vertex's control points (0 elsewhere), when the fits
     #: work on the vertices' moments (:func:`build_shape_fitter`); None: on every vertex row.
-    features: sp.csr_matrix | None = None
+    features: FloatArray | None = None
 
     def _moments(self, shape: int, active_target: FloatArray) -> _Moments:
         """The weighted moments of blendshape ``shape``'s vertices, target (n, 3) metres."""
         assert self.features is not None, "moments exist only for a moment fitter"
-        weighted = (self.features.T @ sp.diags(self.vertex_weights[shape])).tocsr()
+        # Dense: each row has at most 4K of its 4J entries set, but one BLAS product over the
+        # vertices is ~3x faster than the sparse one (9,615 vertices, J = 21, K = 6).
+        weighted = self.features * self.vertex_weights[shape][:, None]
+        second = self.features.T @ weighted
         return _Moments(
-            np.asarray((weighted @ self.features).toarray()),
-            np.asarray(weighted @ active_target),
+            0.5 * (second + second.T),
+            self.features.T @ (self.vertex_weights[shape][:, None] * active_target),
             float(self.vertex_weights[shape] @ np.sum(active_target**2, axis=1)),
         )
 
@@ -347,11 +350,9 @@ def build_shape_fitter(
         values = sub.weight[:, :, None] * homogeneous[:, None, :]  # (n, K, 4)
         vertex = np.broadcast_to(np.arange(n)[:, None, None], values.shape)
         column = (4 * sub.index)[:, :, None] + np.arange(4)
-        # coo -> csr sums the slots of one vertex that name the same control point.
-        features = sp.coo_matrix(
-            (values[slot].ravel(), (vertex[slot].ravel(), column[slot].ravel())),
-            shape=(n, 4 * len(pivots)),
-        ).tocsr()
+        features = np.zeros((n, 4 * len(pivots)))
+        # add.at sums the slots of one vertex that name the same control point.
+        np.add.at(features, (vertex[slot].ravel(), column[slot].ravel()), values[slot].ravel())
     return ShapeFitter(
         neutral[active], sub, pivots, frames, weights[:, active], active, static, weights[:, static],
         len(neutral), order,
