@@ -51,9 +51,10 @@ def test_linearising_in_workers_is_the_serial_result() -> None:
 
 
 @pytest.mark.skipif(not FORKS, reason="needs the fork start method")
-def test_fitting_in_workers_is_the_serial_result() -> None:
+@pytest.mark.parametrize("moments", [False, True], ids=["rows", "moments"])
+def test_fitting_in_workers_is_the_serial_result(moments: bool) -> None:
     rig, _, targets = _shapes()
-    fitter = fitter_for(rig, shapes=len(targets))
+    fitter = fitter_for(rig, shapes=len(targets), moments=moments)
     bound = np.full(18, 0.5)
     job = ShapeFitJob(fitter, targets, np.eye(18), -bound, bound, np.zeros((5, 18)), 3)
     serial, forked = fit_shapes(job, 1), fit_shapes(job, 2)
@@ -69,3 +70,19 @@ def test_mismatched_linearisations_are_refused() -> None:
     linearisations = linearise_shapes(LinearisationJob(fitter, targets, poses), 1)
     with pytest.raises(DesignError, match="5 linearisations for 4 shape weights"):
         direction_problem(linearisations, np.ones(4))
+
+
+@pytest.mark.skipif(not FORKS, reason="needs the fork start method")
+def test_moment_fits_in_workers_equal_the_row_fits() -> None:
+    rig, _, targets = _shapes()
+    bound = np.full(18, 0.5)
+    fits = {}
+    for moments in (False, True):
+        fitter = fitter_for(rig, shapes=len(targets), moments=moments)
+        job = ShapeFitJob(fitter, targets, np.eye(18), -bound, bound, np.zeros((5, 18)), 3)
+        fits[moments] = fit_shapes(job, 2)
+    np.testing.assert_allclose(fits[True].parameters, fits[False].parameters, atol=1e-10)
+    np.testing.assert_allclose(fits[True].reached, fits[False].reached, atol=1e-12)
+    # and the fits moved toward the targets (the row form's own tests check how far)
+    error = np.abs(fits[True].reached - targets).max()
+    assert error < 0.5 * np.abs(targets).max()
