@@ -9,6 +9,14 @@ box-constrained least-squares subproblem and backtracks if the exact cost went u
 :func:`build_shape_fitter` precomputes what depends only on the skinning (the vertices that
 move at all, the sparsity pattern of the pose Jacobian); its
 :meth:`ShapeFitter.fit` then fits one blendshape.
+
+The weighted sums over the vertices reduce exactly to moments: LBS moves vertex ``i`` by
+``A phi_i``, linear in the control points' affine maps ``A`` (3, 4J)
+(:func:`facekit.kinematics.pose_affines`) with ``phi_i = w_i (x) [x_i; 1]``, so the cost, its
+gradient and its Gauss-Newton Hessian need only ``S = sum c_i phi_i phi_i^T``,
+``C = sum c_i phi_i y_i^T`` and ``e = sum c_i |y_i|^2``. Above :data:`MOMENT_VERTICES` moved
+vertices the fits work on these (O(J^2) a step, whatever the resolution) and return the
+reached displacements and costs of every vertex, as the row form does.
 """
 
 from __future__ import annotations
