@@ -14,9 +14,11 @@ from facekit.design.actuation import (
     choose_couplings,
     coupling_candidates,
     derive_directions,
+    loss_shares,
     normalise_directions,
     servo_travel_deg,
 )
+from facekit.design.influences import Influences
 from facekit.design.reach import fit_mapping_into_bounds, reach_hull
 from facekit.errors import DesignError
 from facekit.spec.control_points import ControlPoint
@@ -64,6 +66,55 @@ def test_too_small_budget() -> None:
         derive_directions(
             _points(), np.zeros((4, 3, 6)), np.stack([np.eye(6)] * 3), np.ones(4), face_budget=2
         )
+
+
+def _influences() -> Influences:
+    # Vertex 0 is the first handle's alone, vertex 1 is split between the handles, vertex 2 is
+    # the jaw's.
+    return Influences(
+        np.array([[0, 0], [0, 1], [2, 0]]),
+        np.array([[1.0, 0.0], [0.5, 0.5], [1.0, 0.0]]),
+        np.zeros((3, 2), dtype=bool),
+    )
+
+
+def test_loss_shares_split_each_shape_by_the_skinning() -> None:
+    displacements = np.zeros((2, 3, 3))
+    displacements[0, 0, 0] = 0.002  # shape 0 moves vertex 0 only
+    displacements[1, 1, 1] = 0.001  # shape 1 moves the shared vertex and the jaw's
+    displacements[1, 2, 2] = 0.001
+    weights = np.ones((2, 3))
+    weights[1, 2] = 3.0
+    shares = loss_shares(displacements, weights, _influences(), 3)
+    np.testing.assert_allclose(shares, [[1.0, 0.0, 0.0], [0.125, 0.125, 0.75]])
+    # A shape that moves nothing owns nothing, without dividing by zero.
+    np.testing.assert_allclose(loss_shares(np.zeros((1, 3, 3)), weights[:1], _influences(), 3), 0)
+
+
+def test_loss_shares_refuse_mismatched_shapes() -> None:
+    with pytest.raises(DesignError, match=r"displacements must be \(B, U, 3\)"):
+        loss_shares(np.zeros((2, 4, 3)), np.ones((2, 3)), _influences(), 3)
+    with pytest.raises(DesignError, match="influences cover 3 vertices; the shapes move 4"):
+        loss_shares(np.zeros((2, 4, 3)), np.ones((2, 4)), _influences(), 3)
+
+
+def test_shares_turn_a_handles_direction_to_the_shapes_on_its_skin() -> None:
+    # The first handle's own shapes move it along y; other shapes' fits move it further along x
+    # but their loss lies elsewhere. One servo each: without shares it follows x, with them y.
+    poses = np.zeros((20, 3, 6))
+    poses[:10, 0, 4] = 0.004
+    poses[10:, 0, 3] = 0.006
+    poses[:, 1, 3] = 0.003
+    poses[:, 2, 0] = 0.2
+    shares = np.ones((20, 3))
+    shares[10:, 0] = 0.01
+    metrics = np.stack([np.eye(6)] * 3)
+    plain = derive_directions(_points(), poses, metrics, np.ones(20), 3).own_poses()[0]
+    owned = derive_directions(_points(), poses, metrics, np.ones(20), 3, shares).own_poses()[0]
+    assert abs(plain[3]) > 0.99 * np.linalg.norm(plain)
+    assert abs(owned[4]) > 0.99 * np.linalg.norm(owned)
+    with pytest.raises(DesignError, match=r"shares must be \(B, J\) = \(20, 3\)"):
+        derive_directions(_points(), poses, metrics, np.ones(20), 3, shares[:, :2])
 
 
 def test_normalised_commands_fit_their_limits_with_headroom() -> None:

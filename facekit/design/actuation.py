@@ -158,12 +158,45 @@ def normalise_directions(
     return ActuatorDirections(directions.point_index, mapping, commands), lower, upper
 
 
+def loss_shares(
+    displacements: FloatArray,
+    vertex_weights: FloatArray,
+    influences: Influences,
+    num_points: int,
+) -> FloatArray:
+    """(B, J): the share of each blendshape's loss that lies on each control point's skin.
+
+    A vertex's weighted squared target displacement is split among the control points by its
+    skinning weights, so a shape's shares sum to the skinned part of its loss (at most 1).
+
+    Args:
+        displacements: (B, U, 3) blendshape targets [m].
+        vertex_weights: (B, U) loss weight per vertex and blendshape.
+        influences: the skinning (U, K).
+        num_points: J, the number of control points.
+    """
+    num_shapes, num_vertices = vertex_weights.shape
+    if displacements.shape != (num_shapes, num_vertices, 3):
+        raise DesignError(
+            f"displacements must be (B, U, 3) = ({num_shapes}, {num_vertices}, 3) to match "
+            f"the vertex weights; got {displacements.shape}"
+        )
+    if influences.index.shape[0] != num_vertices:
+        raise DesignError(
+            f"influences cover {influences.index.shape[0]} vertices; the shapes move {num_vertices}"
+        )
+    loss = vertex_weights * np.sum(displacements**2, axis=2)  # (B, U)
+    total = np.maximum(loss.sum(axis=1, keepdims=True), 1e-300)
+    return np.asarray((loss @ influences.dense(num_points)) / total)
+
+
 def derive_directions(
     points: Sequence[ControlPoint],
     poses: FloatArray,
     metrics: FloatArray,
     shape_weights: FloatArray,
     face_budget: int,
+    shares: FloatArray | None = None,
 ) -> ActuatorDirections:
     """Allocate ``face_budget`` actuators to control points and choose their directions.
 
@@ -173,11 +206,20 @@ def derive_directions(
         metrics: (J, 6, 6) from :func:`skin_metrics`.
         shape_weights: (B,) importance of each blendshape.
         face_budget: actuators for the control points (not the neck); >= J.
+        shares: (B, J) from :func:`loss_shares`, or None: each shape's pose counts in a
+            control point's principal components by the share of the shape's loss on that
+            point's skin (its energy scales by the share), so a point's directions follow the
+            shapes it is there to make, not the incidental motion other shapes' fits give it.
     """
     num_points = len(points)
     if face_budget < num_points:
         raise DesignError(
             f"{face_budget} actuators cannot drive {num_points} control points; each needs one"
+        )
+    if shares is not None and shares.shape != poses.shape[:2]:
+        raise DesignError(
+            f"shares must be (B, J) = {poses.shape[:2]}, one per blendshape and control "
+            f"point; got {shares.shape}"
         )
     components: list[
         tuple[FloatArray, FloatArray]
@@ -192,6 +234,9 @@ def derive_directions(
         root = np.linalg.cholesky(metric)  # metric = root root^T
         samples = poses[:, j] * shape_weights[:, None]
         _, singular, vt = np.linalg.svd(samples @ root, full_matrices=False)
+        if shares is not None:
+            owned = samples * np.sqrt(shares[:, j])[:, None]
+            vt = np.linalg.svd(owned @ root, full_matrices=False)[2]
         directions = np.linalg.solve(root.T, vt.T)  # pose-space directions, columns
         directions[pinned] = 0.0
         components.append((directions, singular**2))

@@ -44,6 +44,7 @@ from .actuation import (
     build_actuators,
     choose_couplings,
     derive_directions,
+    loss_shares,
     normalise_directions,
     skin_metrics,
 )
@@ -489,8 +490,19 @@ def _solve_commands(stages: _Stages, free_poses: FreePoses) -> tuple[CommandRoun
             f"{' and the 3-servo neck' if options.neck else ''}; allow at least "
             f"{num_points + (len(NECK_AXES) if options.neck else 0)}"
         )
+    # Without eyeball joints the lid handles make the gaze shapes too, and the incidental lid
+    # motion of the brow, cheek and mouth fits bends their directions away from them: there a
+    # shape's pose counts in a handle's directions by its loss share on the handle's skin
+    # (measured on FLAME with eyeballs it costs the eye region: docs/design.md).
+    shares = (
+        None
+        if any(p.group == "eyeball" for p in points)
+        else loss_shares(rig.displacements, problem.vertex_weights, influences, num_points)
+    )
     directions, lower, upper = normalise_directions(
-        derive_directions(points, free_poses.poses, metrics, problem.shape_weights, face_budget)
+        derive_directions(
+            points, free_poses.poses, metrics, problem.shape_weights, face_budget, shares
+        )
     )
     movable = (bounds[:, :, 1] > bounds[:, :, 0]).ravel()  # (6J,)
     free = np.zeros_like(directions.mapping, dtype=bool)  # mapping entries the refinement moves
