@@ -21,9 +21,9 @@ reached displacements and costs of every vertex, as the row form does.
 
 from __future__ import annotations
 
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass
-from typing import NamedTuple
+from typing import NamedTuple, TypeVar
 
 import numpy as np
 import scipy.sparse as sp
@@ -76,6 +76,52 @@ class _Moments(NamedTuple):
 def _flat_affines(pivots: FloatArray, frames: FloatArray, poses: FloatArray) -> FloatArray:
     """(3, 4J) every control point's affine map side by side: displacement ``= A phi_i``."""
     return pose_affines(pivots, frames, poses).transpose(1, 0, 2).reshape(3, -1)
+
+
+State = TypeVar("State")
+
+
+def _bounded_gauss_newton(
+    x: FloatArray,
+    evaluate: Callable[[FloatArray], tuple[State, float]],
+    normal_equations: Callable[[State], tuple[FloatArray, FloatArray]],
+    lower: FloatArray,
+    upper: FloatArray,
+    iterations: int,
+) -> tuple[FloatArray, State, float]:
+    """Bounded Gauss-Newton from ``x`` (inside the bounds), the loop of :meth:`ShapeFitter.fit`.
+
+    Each step solves the box QP of the Gauss-Newton model, halves it (at most 6 times) until
+    the exact cost does not go up, and stops when no halving helps, after ``iterations``
+    steps, or once a step gains less than 1e-6 of the cost.
+
+    Args:
+        x: (n,) start.
+        evaluate: parameters -> (what ``normal_equations`` needs there, exact cost).
+        normal_equations: that state -> Hessian (n, n) and gradient (n,) in parameter space.
+        lower, upper: (n,) bounds.
+        iterations: at most this many steps.
+
+    Returns:
+        The last accepted parameters, their state and cost.
+    """
+    state, cost = evaluate(x)
+    for _ in range(iterations):
+        hessian, gradient = normal_equations(state)
+        step = solve_box_qp(hessian, gradient, lower - x, upper - x, ridge=DAMPING).x
+        for _ in range(6):
+            candidate = np.clip(x + step, lower, upper)
+            new_state, new_cost = evaluate(candidate)
+            if new_cost <= cost:
+                break
+            step *= 0.5
+        else:
+            break
+        improvement = cost - new_cost
+        x, state, cost = candidate, new_state, new_cost
+        if improvement <= 1e-6 * max(cost, 1e-30):
+            break
+    return x, state, cost
 
 
 @dataclass(frozen=True)
@@ -252,25 +298,22 @@ class ShapeFitter:
             return self._fit_moments(
                 shape, active_target, mapping, lower, upper, x, iterations, static_cost
             )
-        poses, reached, cost = evaluate(x)
-        for _ in range(iterations):
-            jacobian = self._skin_jacobian(poses)
-            hessian, gradient = self._normal_equations(
-                jacobian, reached - active_target, mapping, identity, shape
+
+        def normal_equations(
+            state: tuple[FloatArray, FloatArray],
+        ) -> tuple[FloatArray, FloatArray]:
+            poses, reached = state
+            return self._normal_equations(
+                self._skin_jacobian(poses), reached - active_target, mapping, identity, shape
             )
-            step = solve_box_qp(hessian, gradient, lower - x, upper - x, ridge=DAMPING).x
-            for _ in range(6):
-                candidate = np.clip(x + step, lower, upper)
-                new_poses, new_reached, new_cost = evaluate(candidate)
-                if new_cost <= cost:
-                    break
-                step *= 0.5
-            else:
-                break
-            improvement = cost - new_cost
-            x, poses, reached, cost = candidate, new_poses, new_reached, new_cost
-            if improvement <= 1e-6 * max(cost, 1e-30):
-                break
+
+        def evaluate_state(parameters: FloatArray) -> tuple[tuple[FloatArray, FloatArray], float]:
+            poses, reached, cost = evaluate(parameters)
+            return (poses, reached), cost
+
+        x, (_, reached), cost = _bounded_gauss_newton(
+            x, evaluate_state, normal_equations, lower, upper, iterations
+        )
         full = np.zeros((self.num_vertices, 3))
         full[self.active] = reached
         return ShapeFit(x, full, cost + static_cost)
@@ -294,24 +337,11 @@ class ShapeFitter:
             poses = (mapping @ parameters).reshape(num_points, 6)
             return poses, self._moment_cost(moments, poses)
 
-        poses, cost = evaluate(x)
-        for _ in range(iterations):
+        def normal_equations(poses: FloatArray) -> tuple[FloatArray, FloatArray]:
             pose_hessian, pose_gradient = self._moment_normal_equations(moments, poses)
-            hessian = mapping.T @ pose_hessian @ mapping
-            gradient = mapping.T @ pose_gradient
-            step = solve_box_qp(hessian, gradient, lower - x, upper - x, ridge=DAMPING).x
-            for _ in range(6):
-                candidate = np.clip(x + step, lower, upper)
-                new_poses, new_cost = evaluate(candidate)
-                if new_cost <= cost:
-                    break
-                step *= 0.5
-            else:
-                break
-            improvement = cost - new_cost
-            x, poses, cost = candidate, new_poses, new_cost
-            if improvement <= 1e-6 * max(cost, 1e-30):
-                break
+            return mapping.T @ pose_hessian @ mapping, mapping.T @ pose_gradient
+
+        x, poses, _ = _bounded_gauss_newton(x, evaluate, normal_equations, lower, upper, iterations)
         reached = self._skin(poses)
         cost = float(self.vertex_weights[shape] @ np.sum((reached - active_target) ** 2, axis=1))
         full = np.zeros((self.num_vertices, 3))
