@@ -15,7 +15,7 @@ The weighted sums over the vertices reduce exactly to moments: LBS moves vertex 
 (:func:`facekit.kinematics.pose_affines`) with ``phi_i = w_i (x) [x_i; 1]``, so the cost, its
 gradient and its Gauss-Newton Hessian need only ``S = sum c_i phi_i phi_i^T``,
 ``C = sum c_i phi_i y_i^T`` and ``e = sum c_i |y_i|^2``. Above :data:`MOMENT_VERTICES` moved
-vertices the fits work on these (O(J^2) a step, whatever the resolution) and return the
+vertices (every rig) the fits work on these (O(J^2) a step, whatever the resolution) and return the
 reached displacements and costs of every vertex, as the row form does.
 """
 
@@ -45,11 +45,13 @@ FloatArray = NDArray[np.float64]
 #: Relative Levenberg damping added to the Gauss-Newton Hessian's diagonal [-] (the box QPs'
 #: ``ridge``, see :func:`facekit.boxqp.solve_box_qp`).
 DAMPING = 1e-6
-#: Moved vertices above which :func:`build_shape_fitter` fits on the vertices' moments [-].
-#: Not a tuning of any result: both forms are exact and agree to round-off (~1e-12 relative on
-#: a 9,615-vertex rig's whole design); below it the row form keeps the designs of rigs up to
-#: FLAME's resolution (5,023) bit-identical to those already published, at ~1 s per fit.
-MOMENT_VERTICES = 6000
+#: Moved vertices above which :func:`build_shape_fitter` fits on the vertices' moments [-]:
+#: every rig with any moved vertex. Not a tuning of any result: both forms are exact and agree
+#: to round-off (~1e-13 relative on FLAME's and the default face's overall error, ~1e-11 on a
+#: 9,615-vertex rig's whole design), and the moments are faster at every resolution measured
+#: (``facekit design`` end to end: FLAME 52.6 -> 34.9 s, the default face 41.8 -> 28.6 s). The
+#: row form (``moments=False``) stays as the reference the moment form is tested against.
+MOMENT_VERTICES = 0
 
 
 class ShapeFit(NamedTuple):
