@@ -372,18 +372,9 @@ def build_shape_fitter(
     """
     active = np.nonzero(influences.weight.sum(axis=1) > 0)[0]
     sub = Influences(influences.index[active], influences.weight[active], influences.free[active])
-    n, k = sub.index.shape
+    n = len(sub.index)
     weights = np.asarray(vertex_weights, dtype=np.float64)
     static = np.setdiff1d(np.arange(len(neutral)), active)
-    # Slots of weight 0 have a zero Jacobian; leaving them out makes every (row, column) unique.
-    used = np.broadcast_to((sub.weight > 0)[:, None, :, None], (n, 3, k, 6)).ravel()
-    rows = np.broadcast_to(
-        (3 * np.arange(n)[:, None] + np.arange(3))[:, :, None, None], (n, 3, k, 6)
-    )
-    columns = np.broadcast_to((6 * sub.index)[:, None, :, None] + np.arange(6), (n, 3, k, 6))
-    entries = np.nonzero(used)[0]
-    order = entries[np.lexsort((columns.ravel()[entries], rows.ravel()[entries]))]
-    indptr = np.searchsorted(rows.ravel()[order], np.arange(3 * n + 1)).astype(np.int32)
     if moments is None:
         moments = n > MOMENT_VERTICES
     features = None
@@ -396,11 +387,34 @@ def build_shape_fitter(
         features = np.zeros((n, 4 * len(pivots)))
         # add.at sums the slots of one vertex that name the same control point.
         np.add.at(features, (vertex[slot].ravel(), column[slot].ravel()), values[slot].ravel())
+        # The moment form never builds the per-vertex Jacobian: no sparse pattern.
+        order = np.zeros(0, np.int64)
+        indices = np.zeros(0, np.int32)
+        indptr = np.zeros(0, np.int32)
+    else:
+        order, indices, indptr = _jacobian_pattern(sub)
     return ShapeFitter(
         neutral[active], sub, pivots, frames, weights[:, active], active, static, weights[:, static],
-        len(neutral), order,
-        columns.ravel()[order].astype(np.int32), indptr, features,
+        len(neutral), order, indices, indptr, features,
     )  # fmt: skip
+
+
+def _jacobian_pattern(
+    sub: Influences,
+) -> tuple[NDArray[np.int64], NDArray[np.int32], NDArray[np.int32]]:
+    """CSR layout of the (3n, 6J) pose Jacobian of the row form: the order of the (n, 3, K, 6)
+    entries, their column indices and the row pointers."""
+    n, k = sub.index.shape
+    # Slots of weight 0 have a zero Jacobian; leaving them out makes every (row, column) unique.
+    used = np.broadcast_to((sub.weight > 0)[:, None, :, None], (n, 3, k, 6)).ravel()
+    rows = np.broadcast_to(
+        (3 * np.arange(n)[:, None] + np.arange(3))[:, :, None, None], (n, 3, k, 6)
+    )
+    columns = np.broadcast_to((6 * sub.index)[:, None, :, None] + np.arange(6), (n, 3, k, 6))
+    entries = np.nonzero(used)[0]
+    order = entries[np.lexsort((columns.ravel()[entries], rows.ravel()[entries]))]
+    indptr = np.searchsorted(rows.ravel()[order], np.arange(3 * n + 1)).astype(np.int32)
+    return order, columns.ravel()[order].astype(np.int32), indptr
 
 
 class DirectionProblem(NamedTuple):
