@@ -179,6 +179,9 @@ def test_raising_the_emphasis_refuses_bad_levels() -> None:
         raise_region_emphasis({"jaw": float("nan")}, {}, goal=0.2)
     with pytest.raises(DesignError, match=r"finite and >= 0.*'eye': -0\.1"):
         raise_region_emphasis({"jaw": 0.1}, {}, goal=0.2, lowest={"eye": -0.1})
+    with pytest.raises(DesignError, match=r"finite and >= 0, got \{'jaw': nan\}"):
+        # a region's lowest level must not hide its bad median
+        raise_region_emphasis({"jaw": float("nan")}, {}, goal=0.2, lowest={"jaw": 0.1})
 
 
 def test_an_eyeless_rig_is_told_its_eye_region_was_lifted(face) -> None:  # type: ignore[no-untyped-def]

@@ -258,8 +258,8 @@ def raise_region_emphasis(
     """
     if not goal > 0:
         raise DesignError(f"region goal must be > 0, got {goal!r}")
-    levels = {**medians, **(lowest or {})}
-    bad = {r: v for r, v in levels.items() if not (np.isfinite(v) and v >= 0)}
+    levels = [*medians.items(), *(lowest or {}).items()]  # a lowest level must not hide a median
+    bad = {r: v for r, v in levels if not (np.isfinite(v) and v >= 0)}
     if bad:
         raise DesignError(
             f"median relative errors must be finite and >= 0, got {bad} (region -> value)"

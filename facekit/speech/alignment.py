@@ -498,10 +498,8 @@ def alignment_coefficients(
     path of TTS phoneme timings, cut to the recording's frame count.
     """
     frames = frame_count(round(alignment.duration_s * SPEECH_RATE_HZ))
-    raw = timings_coefficients(alignment.phones, params)
-    if len(raw) < frames:  # the timings end before the audio: rest until it does
-        raw = np.concatenate([raw, np.repeat(raw[-1:], frames - len(raw), axis=0)])
-    return raw[:frames]
+    # the timings end before the audio: rest until it does
+    return _fit_length(timings_coefficients(alignment.phones, params), frames)
 
 
 def confidence_track(alignment: TranscriptAlignment, num_frames: int) -> NDArray[np.float64]:

@@ -201,7 +201,8 @@ class NetFrames:
         if self.cues is not None:
             self.cues.push(log_mel)
         feats = self._normalise(log_mel)
-        self._active = np.concatenate([self._active, voiced(feats)])
+        if self.pre_onset is not None:  # the voice activity only the pre-onset opening reads
+            self._active = np.concatenate([self._active, voiced(feats)])
         if len(self._buffer) == 0:  # the first frames: repeat the first as the past
             feats = np.concatenate([np.repeat(feats[:1], self.net.past_frames, 0), feats])
         self._buffer = np.concatenate([self._buffer, feats])
@@ -215,9 +216,10 @@ class NetFrames:
         self._buffer = np.concatenate(
             [self._buffer, np.repeat(self._buffer[-1:], self.net.future_frames, 0)]
         )
-        self._active = np.concatenate(
-            [self._active, np.repeat(self._active[-1:], self.net.future_frames)]
-        )
+        if self.pre_onset is not None:
+            self._active = np.concatenate(
+                [self._active, np.repeat(self._active[-1:], self.net.future_frames)]
+            )
         return self._run(stop)
 
     def _run(self, stop: int) -> NDArray[np.float64]:
