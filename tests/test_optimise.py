@@ -334,7 +334,7 @@ def test_shape_emphasis_refuses_mismatched_shapes() -> None:
 def test_the_history_lists_only_emphasis_that_was_raised(default_draft_design) -> None:  # type: ignore[no-untyped-def]
     # The default face meets the goal: the rounds record each region at x1, and say nothing.
     lines = [line for line in default_draft_design.history if line.startswith("emphasis")]
-    assert all(" x" in line for line in lines), lines
+    assert lines == [], lines
 
 
 def test_the_coupling_rounds_share_the_slots() -> None:

@@ -7,7 +7,6 @@ from typing import NamedTuple
 import numpy as np
 import pytest
 
-from facekit.design import pose_fit
 from facekit.design.influences import Influences
 from facekit.design.pose_fit import (
     ShapeFit,
@@ -51,7 +50,7 @@ def fitter_for(  # type: ignore[no-untyped-def]
     rig: Rig,
     shapes: int = 1,
     vertex_weights: np.ndarray | None = None,
-    moments: bool | None = None,
+    moments: bool = True,
 ):
     weights = np.ones((shapes, len(rig.neutral))) if vertex_weights is None else vertex_weights
     return build_shape_fitter(
@@ -317,11 +316,10 @@ def test_moment_fits_equal_the_fits_on_every_vertex(rig: Rig) -> None:
         assert np.all(b.reached[[0, 7, 48, 55]] == 0.0)  # the skull's vertices stay put
 
 
-def test_fitters_choose_moments_by_the_moved_vertex_count(monkeypatch: pytest.MonkeyPatch) -> None:
+def test_fitters_use_the_moments_unless_told_to_fit_every_row() -> None:
     rig = small_rig()
-    moved = int(np.sum(rig.influences.weight.sum(axis=1) > 0))
-    monkeypatch.setattr(pose_fit, "MOMENT_VERTICES", moved)
-    assert fitter_for(rig).features is None  # at the limit: every vertex row
-    monkeypatch.setattr(pose_fit, "MOMENT_VERTICES", moved - 1)
-    assert fitter_for(rig).features is not None
-    assert fitter_for(rig, moments=False).features is None
+    weights = np.ones((1, len(rig.neutral)))
+    default = build_shape_fitter(rig.neutral, rig.influences, rig.pivots, rig.frames, weights)
+    assert default.features is not None and len(default.jacobian_order) == 0
+    rows = fitter_for(rig, moments=False)
+    assert rows.features is None and len(rows.jacobian_order) > 0

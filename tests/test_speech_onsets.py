@@ -183,6 +183,7 @@ def test_default_model_opens_before_onsets_and_nowhere_else() -> None:
     # The second "hello" follows 1 s of quiet noise: the mouth opens before it.
     second = (len(samples) // 2 + 16000) // 640
     assert marked[second - 4 : second + 8].any()
+    assert np.any((moved >= second - 4) & (moved < second + 8)), "the model opens there"
 
 
 def test_default_model_stream_equals_offline_with_the_opening() -> None:

@@ -14,9 +14,13 @@ The weighted sums over the vertices reduce exactly to moments: LBS moves vertex 
 ``A phi_i``, linear in the control points' affine maps ``A`` (3, 4J)
 (:func:`facekit.kinematics.pose_affines`) with ``phi_i = w_i (x) [x_i; 1]``, so the cost, its
 gradient and its Gauss-Newton Hessian need only ``S = sum c_i phi_i phi_i^T``,
-``C = sum c_i phi_i y_i^T`` and ``e = sum c_i |y_i|^2``. Above :data:`MOMENT_VERTICES` moved
-vertices (every rig) the fits work on these (O(J^2) a step, whatever the resolution) and return the
-reached displacements and costs of every vertex, as the row form does.
+``C = sum c_i phi_i y_i^T`` and ``e = sum c_i |y_i|^2``. The fits work on these (O(J^2) a
+step, whatever the resolution) and return the reached displacements and costs of every vertex,
+as the row form does. Both forms are exact and agree to round-off (~1e-13 relative on FLAME's
+and the default face's overall error, ~1e-11 on a 9,615-vertex rig's whole design), and the
+moments are faster at every resolution measured (``facekit design`` end to end: FLAME 52.6 ->
+34.9 s, the default face 41.8 -> 28.6 s), so :func:`build_shape_fitter` uses them; the row form
+(``moments=False``) stays as the reference the moment form is tested against.
 """
 
 from __future__ import annotations
@@ -45,13 +49,6 @@ FloatArray = NDArray[np.float64]
 #: Relative Levenberg damping added to the Gauss-Newton Hessian's diagonal [-] (the box QPs'
 #: ``ridge``, see :func:`facekit.boxqp.solve_box_qp`).
 DAMPING = 1e-6
-#: Moved vertices above which :func:`build_shape_fitter` fits on the vertices' moments [-]:
-#: every rig with any moved vertex. Not a tuning of any result: both forms are exact and agree
-#: to round-off (~1e-13 relative on FLAME's and the default face's overall error, ~1e-11 on a
-#: 9,615-vertex rig's whole design), and the moments are faster at every resolution measured
-#: (``facekit design`` end to end: FLAME 52.6 -> 34.9 s, the default face 41.8 -> 28.6 s). The
-#: row form (``moments=False``) stays as the reference the moment form is tested against.
-MOMENT_VERTICES = 0
 
 
 class ShapeFit(NamedTuple):
@@ -357,7 +354,7 @@ def build_shape_fitter(
     pivots: FloatArray,
     frames: FloatArray,
     vertex_weights: FloatArray,
-    moments: bool | None = None,
+    moments: bool = True,
 ) -> ShapeFitter:
     """Precompute the fitting of blendshapes for one skinning.
 
@@ -367,16 +364,14 @@ def build_shape_fitter(
         pivots: (J, 3) metres.
         frames: (J, 3, 3).
         vertex_weights: (B, U) importance of each vertex's error in each blendshape.
-        moments: fit on the vertices' moments (True) or on every vertex row (False); None:
-            on the moments where the moved vertices exceed :data:`MOMENT_VERTICES`.
+        moments: fit on the vertices' moments (True) or on every vertex row (False: the
+            reference the moment form is tested against).
     """
     active = np.nonzero(influences.weight.sum(axis=1) > 0)[0]
     sub = Influences(influences.index[active], influences.weight[active], influences.free[active])
     n = len(sub.index)
     weights = np.asarray(vertex_weights, dtype=np.float64)
     static = np.setdiff1d(np.arange(len(neutral)), active)
-    if moments is None:
-        moments = n > MOMENT_VERTICES
     features = None
     if moments:
         slot = sub.weight > 0
