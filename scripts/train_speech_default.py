@@ -50,6 +50,7 @@ from facekit.speech.audio import Audio
 from facekit.speech.coarticulation import CoarticulationParams, articulate, closure_fraction
 from facekit.speech.frontends.base import frame_count
 from facekit.speech.frontends.mel import MelFrontend
+from facekit.speech.openroboexp import is_openroboexp_model, release_path
 from facekit.speech.visemes import REST_OPENNESS
 
 #: Channels the loss weighs more: the opening and the lip closures the eye reads first.
@@ -224,7 +225,8 @@ def train(argv: list[str] | None = None) -> int:
     check_mix(args.teacher_mix)
     inputs = [*args.train, *([args.heldout] if args.heldout else [])]
     if args.teacher:
-        inputs.append(args.teacher.removeprefix("openroboexp:"))
+        if is_openroboexp_model(args.teacher):  # the checkpoint file is an input too
+            inputs.append(str(release_path(args.teacher)))
         if args.cache is None:
             args.cache = args.output.with_name(args.output.name + ".cache")
     check_output(args.output, inputs, what="network weights")

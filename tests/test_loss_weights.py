@@ -7,7 +7,6 @@ import pytest
 
 from facekit.arkit import region_of
 from facekit.design.loss_weights import (
-    DERIVED_EMPHASIS_MAX,
     FAR_SKIN_FRACTIONS,
     REGION_EMPHASIS,
     REGION_EMPHASIS_MAX,
@@ -80,7 +79,7 @@ def test_a_region_that_counts_less_in_the_loss_is_lifted(face) -> None:  # type:
         lifts.append(derived_region_emphasis(_with_displacements(face, displacements), floor))
     eye_lifts = [lift["eye"] for lift in lifts]
     assert eye_lifts == sorted(eye_lifts) and eye_lifts[-1] > 1.0
-    assert eye_lifts[-1] == DERIVED_EMPHASIS_MAX, "a tenth the size: the cap"
+    assert eye_lifts[-1] == REGION_EMPHASIS_MAX, "a tenth the size: the cap"
     # The loss weights' default emphasis is this one.
     np.testing.assert_allclose(
         blendshape_loss_weights(face), blendshape_loss_weights(face, floor, emphasis)

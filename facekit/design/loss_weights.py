@@ -44,8 +44,6 @@ FAR_SKIN_FRACTIONS = (0.0617, 0.1234)
 #: Most a region's emphasis may be in all: what the rig's lift (:func:`derived_region_emphasis`)
 #: and the command rounds' raises (:func:`raise_region_emphasis`) together give it [-].
 REGION_EMPHASIS_MAX = 4.0
-#: Most a derived region emphasis may be: as much as the command rounds may raise it in all.
-DERIVED_EMPHASIS_MAX = REGION_EMPHASIS_MAX
 
 
 def blendshape_loss_weights(
@@ -108,7 +106,7 @@ def derived_region_emphasis(rig: FaceRig, floor_mm: float) -> dict[str, float]:
     the region with the most blendshapes (the mouth's 23 on an ARKit rig), which neither a
     region of small shapes nor a missing eyeball moves. Each region whose median shape has a
     smaller share is lifted by the square root of the ratio, so its median shape counts as
-    much (at most :data:`DERIVED_EMPHASIS_MAX`). The hand-tuned :data:`REGION_EMPHASIS` stays
+    much (at most :data:`REGION_EMPHASIS_MAX`). The hand-tuned :data:`REGION_EMPHASIS` stays
     as the least emphasis: the lift alone gives FLAME brow 1.8, nose 1.2, cheek 1.05 and cost
     it 0.0023 in overall error (0.1450 -> 0.1473, measured before the per-blink goal of the
     command rounds landed). What the lift adds: eye 2.8 on FLAME's face
@@ -142,7 +140,7 @@ def derived_region_emphasis(rig: FaceRig, floor_mm: float) -> dict[str, float]:
         members = (regions == region) & moving
         factor = np.sqrt(reference / np.median(share[members])) if members.any() else 1.0
         hand = REGION_EMPHASIS.get(str(region), 1.0)
-        emphasis[region] = float(max(hand, min(factor, DERIVED_EMPHASIS_MAX)))
+        emphasis[region] = float(max(hand, min(factor, REGION_EMPHASIS_MAX)))
     return emphasis
 
 
