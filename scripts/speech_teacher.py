@@ -28,6 +28,7 @@ from __future__ import annotations
 import hashlib
 import io
 from collections.abc import Sequence
+from dataclasses import dataclass, field
 from pathlib import Path
 from typing import NamedTuple
 
@@ -62,13 +63,16 @@ class Teacher(NamedTuple):
 
     Attributes:
         animator: the checkpoint with its front-end and style.
-        smoothing: the smoothing ``facekit animate`` applies to it by default.
         key: hex digest naming its weights, front-end, style and smoothing (the cache key).
     """
 
     animator: NetworkAnimator
-    smoothing: str
     key: str
+
+    @property
+    def smoothing(self) -> str:
+        """The smoothing ``facekit animate`` applies to it by default (its animator's)."""
+        return self.animator.smoothing
 
 
 def _folder_digest(path: Path) -> str:
@@ -120,37 +124,47 @@ def load_teacher(
         frontend["model"] = _folder_digest(local) if local.is_dir() else wav2vec2_model
     digest.update(repr(sorted(frontend.items())).encode())
     digest.update(f"style={animator.style} smoothing={animator.smoothing} pad={PAD_S}".encode())
-    return Teacher(animator, animator.smoothing, digest.hexdigest())
+    return Teacher(animator, digest.hexdigest())
 
 
 def teacher_frames(
-    teacher: Teacher, samples: NDArray[np.float32], cache: Path | None = None
+    teacher: Teacher,
+    samples: NDArray[np.float32],
+    cache: Path | None = None,
+    memo: dict[str, NDArray[np.float32]] | None = None,
 ) -> NDArray[np.float32]:
     """The teacher's coefficients of one clean utterance, :data:`PAD_S` of silence either side.
+
+    Computed once per utterance where ``memo`` or ``cache`` is given: the one place the
+    teacher runs (the amplitude fit and every augmented copy read the same frames).
 
     Args:
         teacher: see :func:`load_teacher`.
         samples: (N,) the utterance at 16 kHz.
         cache: folder keeping each utterance's frames (keyed by the teacher and the samples).
+        memo: frames already computed in this process, by the same key; filled here.
 
     Returns:
         (T, 51) in [0, 1]; frame k is at ``k / 25 - PAD_S`` s of the utterance's own time.
     """
     audio = np.asarray(samples, np.float32)
-    pad = np.zeros(round(PAD_S * 16000), np.float32)
-    file = None
-    if cache is not None:
-        name = hashlib.sha256(audio.tobytes()).hexdigest()[:20]
-        file = cache / teacher.key[:16] / f"{name}.npy"
-        if file.is_file():
-            return np.load(file)
-    values = teacher.animator.animate([np.concatenate([pad, audio, pad])], teacher.smoothing)
-    frames = values.astype(np.float32)
-    if file is not None:
-        buffer = io.BytesIO()
-        np.save(buffer, frames)
-        with atomic_write(file, "wb") as handle:
-            handle.write(buffer.getvalue())
+    name = f"{teacher.key[:16]}/{hashlib.sha256(audio.tobytes()).hexdigest()[:20]}"
+    if memo is not None and name in memo:
+        return memo[name]
+    file = None if cache is None else cache / f"{name}.npy"
+    if file is not None and file.is_file():
+        frames = np.load(file)
+    else:
+        pad = np.zeros(round(PAD_S * 16000), np.float32)
+        values = teacher.animator.animate([np.concatenate([pad, audio, pad])], teacher.smoothing)
+        frames = values.astype(np.float32)
+        if file is not None:
+            buffer = io.BytesIO()
+            np.save(buffer, frames)
+            with atomic_write(file, "wb") as handle:
+                handle.write(buffer.getvalue())
+    if memo is not None:
+        memo[name] = frames
     return frames
 
 
@@ -236,28 +250,38 @@ def mix_targets(
         exact: (T, C) exact-phone targets.
         teacher: (T, C) teacher targets (amplitude already mapped).
         closure: (T,) fraction of each frame the exact phones hold the lips closed, in [0, 1].
-        mix: the teacher's weight in [0, 1].
+        mix: the teacher's weight in [0, 1] (checked once where it is given:
+            :class:`TeacherTargets`).
     """
-    check_mix(mix)
     mixed = mix * np.asarray(teacher, np.float64) + (1.0 - mix) * np.asarray(exact, np.float64)
     c = np.clip(np.asarray(closure, np.float64), 0.0, 1.0)[:, None]
     return (c * exact + (1.0 - c) * mixed).astype(np.float32)
 
 
-class TeacherTargets(NamedTuple):
+@dataclass(frozen=True)
+class TeacherTargets:
     """Everything that turns a teacher's frames into training targets.
 
     Attributes:
         teacher: see :func:`load_teacher`.
-        cache: folder of the per-utterance teacher frames (None: recomputed every time).
-        mix: the teacher's weight against the exact-phone targets, in [0, 1].
+        cache: folder of the per-utterance teacher frames (None: kept in memory only).
+        mix: the teacher's weight against the exact-phone targets, in [0, 1] (checked here).
         amplitude: the teacher's amplitude map (:func:`fit_amplitude`).
+        memo: the teacher's frames computed so far, by utterance (:func:`teacher_frames`), so
+            that each utterance is heard once however many copies it has.
+
+    Raises:
+        SpeechError: ``mix`` outside [0, 1].
     """
 
     teacher: Teacher
     cache: Path | None
     mix: float
     amplitude: AmplitudeMap
+    memo: dict[str, NDArray[np.float32]] = field(default_factory=dict, repr=False, compare=False)
+
+    def __post_init__(self) -> None:
+        check_mix(self.mix)
 
     def targets(
         self,
@@ -274,7 +298,7 @@ class TeacherTargets(NamedTuple):
             original: its phones; ``moved``: the copy's phones (give the time map).
             exact: (T, 51) the copy's exact-phone targets; closure: (T,) its closure fraction.
         """
-        frames = teacher_frames(self.teacher, samples, self.cache)
+        frames = teacher_frames(self.teacher, samples, self.cache, self.memo)
         speed, shift = time_map(original, moved)
         warped = self.amplitude.apply(warp(frames, len(exact), speed, shift))
         return mix_targets(exact, warped, closure, self.mix)
@@ -307,13 +331,15 @@ def build_teacher_targets(
         SpeechError: ``mix`` outside [0, 1], an empty corpus.
         InvalidChoiceError: an unknown ``amplitude``.
     """
-    check_mix(mix)
+    check_mix(mix)  # before the teacher runs
     require_choice("teacher amplitude", amplitude, AMPLITUDES)
     if not corpus:
         raise SpeechError("no utterances to fit the teacher's amplitude on")
-    frames = [teacher_frames(teacher, samples, cache) for samples, _ in corpus]
+    memo: dict[str, NDArray[np.float32]] = {}
+    frames = [teacher_frames(teacher, samples, cache, memo) for samples, _ in corpus]
     exact = [
         articulate(shifted(phones, PAD_S), len(f), params)
         for (_, phones), f in zip(corpus, frames, strict=True)
     ]
-    return TeacherTargets(teacher, cache, mix, fit_amplitude(frames, exact, amplitude))
+    amplitude_map = fit_amplitude(frames, exact, amplitude)
+    return TeacherTargets(teacher, cache, mix, amplitude_map, memo)

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import dataclasses
 import json
 import sys
 from pathlib import Path
@@ -17,6 +18,7 @@ import train_speech_default
 from speech_augment import load_corpus
 from speech_teacher import (
     PAD_S,
+    TeacherTargets,
     build_teacher_targets,
     fit_amplitude,
     load_teacher,
@@ -126,7 +128,9 @@ def test_copy_targets_are_the_teacher_moved_and_closures_stay_exact(
     closed = closure == 1
     np.testing.assert_allclose(targets[closed], exact[closed], atol=1e-6)
     # Half the teacher: the open frames are the mean, the closed ones still the exact phones.
-    half = own._replace(mix=0.5).targets(utterance.samples, utterance.phones, moved, exact, closure)
+    half = dataclasses.replace(own, mix=0.5).targets(
+        utterance.samples, utterance.phones, moved, exact, closure
+    )
     np.testing.assert_allclose(half[open_frames], 0.5 * (expected + exact)[open_frames], atol=1e-6)
     np.testing.assert_allclose(half[closed], exact[closed], atol=1e-6)
     # A copy at speed 0.8 (slower: times x 1.25) 0.2 s later: frame j at clean (j/25 - 0.2) x 0.8.
@@ -138,6 +142,34 @@ def test_copy_targets_are_the_teacher_moved_and_closures_stay_exact(
     warped = warp(frames, 60, speed, shift)
     j = 30  # clean time 0.8 s: teacher frame (0.8 + PAD_S) x 25 = 57.5
     np.testing.assert_allclose(warped[j], 0.5 * (frames[57] + frames[58]), atol=1e-6)
+
+
+def test_the_teacher_hears_each_utterance_once(
+    tmp_path: Path, models: tuple[Path, Path], monkeypatch: pytest.MonkeyPatch
+) -> None:
+    release, w2v = models
+    teacher = load_teacher(f"openroboexp:{release}", str(w2v), STYLE)
+    corpus = load_corpus(_corpus(tmp_path / "corpus"))
+    params = train_speech_default.target_params(0.35)
+    heard: list[int] = []
+    animate = NetworkAnimator.animate
+
+    def counted(self: NetworkAnimator, blocks: list[np.ndarray], smoothing: str) -> np.ndarray:
+        heard.append(sum(len(b) for b in blocks))
+        return animate(self, blocks, smoothing)
+
+    monkeypatch.setattr(NetworkAnimator, "animate", counted)
+    # No disk cache: the amplitude fit and every copy still share one hearing per utterance.
+    own = build_teacher_targets(teacher, [(u.samples, u.phones) for u in corpus], params, 1.0,
+                                "exact", None)  # fmt: skip
+    assert len(heard) == len(corpus)
+    for utterance in corpus:
+        for delay in (0.1, 0.3):
+            moved = shifted(utterance.phones, delay)
+            exact = articulate(moved, 40, params)
+            own.targets(utterance.samples, utterance.phones, moved, exact, np.zeros(40))
+    assert len(heard) == len(corpus)
+    assert teacher.smoothing == teacher.animator.smoothing == "release"  # derived, not stored
 
 
 def test_amplitude_takes_the_exact_targets_spread() -> None:
@@ -160,8 +192,11 @@ def test_amplitude_takes_the_exact_targets_spread() -> None:
     np.testing.assert_allclose(identity, np.clip(teacher[0], 0, 1), atol=1e-6)
     with pytest.raises(InvalidChoiceError, match="teacher amplitude"):
         fit_amplitude(teacher, exact, "loud")
+    identity_map = fit_amplitude(teacher, exact, "teacher")
+    mixed = mix_targets(exact[0], teacher[0], np.zeros(40), 0.25)
+    np.testing.assert_allclose(mixed, 0.25 * teacher[0] + 0.75 * exact[0], atol=1e-6)
     with pytest.raises(SpeechError, match=r"teacher mix must be in \[0, 1\].*got 1.5"):
-        mix_targets(exact[0], teacher[0], np.zeros(40), 1.5)
+        TeacherTargets(None, None, 1.5, identity_map)  # type: ignore[arg-type]
 
 
 def test_training_with_the_teacher_end_to_end_and_its_cache(
