@@ -323,3 +323,43 @@ def test_fitters_use_the_moments_unless_told_to_fit_every_row() -> None:
     assert default.features is not None and len(default.jacobian_order) == 0
     rows = fitter_for(rig, moments=False)
     assert rows.features is None and len(rows.jacobian_order) > 0
+
+
+def test_a_fits_moments_linearise_as_moments_computed_afresh() -> None:
+    # The moments depend on the skinning, the vertex weights and the target, not the poses:
+    # the fit's own moments give the linearisation it would compute, bit for bit.
+    rig = small_rig()
+    rng = np.random.default_rng(64)
+    vertex_weights = rng.uniform(0.2, 2.0, size=(2, len(rig.neutral)))
+    fitter = fitter_for(rig, 2, vertex_weights)
+    target = target_of(rig, TRUE_POSES) + rng.normal(scale=1e-4, size=rig.neutral.shape)
+    fit = fitter.fit(1, target, np.eye(18), -WIDE, WIDE, np.zeros(18), iterations=4)
+    assert fit.moments is not None
+    fresh = fitter.moments(1, target)
+    for a, b in zip(fit.moments, fresh, strict=True):
+        np.testing.assert_array_equal(a, b)
+    poses = fit.parameters.reshape(3, 6)
+    for a, b in zip(
+        fitter.linearise(1, target, poses, fit.moments),
+        fitter.linearise(1, target, poses),
+        strict=True,
+    ):
+        np.testing.assert_array_equal(a, b)
+    # another shape's moments are another shape's: its vertex weights differ
+    assert not np.array_equal(fitter.moments(0, target).second, fresh.second)
+
+
+def test_the_row_form_has_no_moments() -> None:
+    rig = small_rig()
+    rows = fitter_for(rig, moments=False)
+    target = target_of(rig, TRUE_POSES)
+    assert rows.fit(0, target, np.eye(18), -WIDE, WIDE, np.zeros(18)).moments is None
+    with pytest.raises(
+        DesignError, match="moments exist only for a fitter built with moments=True"
+    ):
+        rows.moments(0, target)
+    moments = fitter_for(rig).moments(0, target)
+    with pytest.raises(
+        DesignError, match="moments were given to a fitter built with moments=False"
+    ):
+        rows.linearise(0, target, TRUE_POSES, moments)

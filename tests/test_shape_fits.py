@@ -60,6 +60,34 @@ def test_fitting_in_workers_is_the_serial_result(moments: bool) -> None:
     serial, forked = fit_shapes(job, 1), fit_shapes(job, 2)
     np.testing.assert_array_equal(serial.parameters, forked.parameters)
     np.testing.assert_array_equal(serial.reached, forked.reached)
+    if not moments:
+        assert serial.moments is None and forked.moments is None
+        return
+    assert serial.moments is not None and forked.moments is not None
+    for b, (one, other) in enumerate(zip(serial.moments, forked.moments, strict=True)):
+        for fresh, a, c in zip(fitter.moments(b, targets[b]), one, other, strict=True):
+            np.testing.assert_array_equal(a, fresh)
+            np.testing.assert_array_equal(c, fresh)
+
+
+@pytest.mark.skipif(not FORKS, reason="needs the fork start method")
+def test_linearising_with_the_fits_moments_is_linearising_afresh() -> None:
+    # What the design's command rounds do: fit, then linearise the same skinning at the
+    # fitted poses with the moments the fits returned (not computed a second time).
+    rig, _, targets = _shapes()
+    fitter = fitter_for(rig, shapes=len(targets))
+    bound = np.full(18, 0.5)
+    job = ShapeFitJob(fitter, targets, np.eye(18), -bound, bound, np.zeros((5, 18)), 3)
+    fits = fit_shapes(job, 2)
+    poses = fits.parameters.reshape(5, 3, 6)
+    afresh = linearise_shapes(LinearisationJob(fitter, targets, poses), 2)
+    for workers in (1, 2):
+        reused = linearise_shapes(LinearisationJob(fitter, targets, poses, fits.moments), workers)
+        for one, other in zip(afresh, reused, strict=True):
+            for a, b in zip(one, other, strict=True):
+                np.testing.assert_array_equal(a, b)
+    with pytest.raises(DesignError, match="4 blendshape moments for 5 targets"):
+        linearise_shapes(LinearisationJob(fitter, targets, poses, fits.moments[:4]), 1)
 
 
 def test_mismatched_linearisations_are_refused() -> None:

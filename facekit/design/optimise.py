@@ -61,6 +61,7 @@ from .loss_weights import (
 from .options import DesignOptions
 from .placement import PAPER_BUDGET, place_control_points, validate_budget
 from .pose_fit import (
+    ShapeFitter,
     actuator_costs,
     build_shape_fitter,
     coupling_gains,
@@ -372,14 +373,17 @@ class _Stages:
         self.say = progress or (lambda message: None)
         self.history: list[str] = []
 
+    def fitter(self, influences: Influences) -> ShapeFitter:
+        """The blendshape fitter of one skinning (built once, used by every fit of it)."""
+        return build_shape_fitter(
+            self.rig.neutral, influences, self.pivots, self.frames, self.problem.vertex_weights
+        )
+
     def fit(
-        self, influences: Influences, mapping: FloatArray, lower: FloatArray,
+        self, fitter: ShapeFitter, mapping: FloatArray, lower: FloatArray,
         upper: FloatArray, initial: FloatArray,
     ) -> ShapeFits:  # fmt: skip
         """Fit every blendshape's parameters (poses or commands) for one skinning."""
-        fitter = build_shape_fitter(
-            self.rig.neutral, influences, self.pivots, self.frames, self.problem.vertex_weights
-        )
         job = ShapeFitJob(
             fitter, self.rig.displacements, mapping, lower, upper, initial,
             self.options.gauss_newton_steps,
@@ -456,7 +460,9 @@ def _solve_free_poses(stages: _Stages) -> FreePoses:
     parameters = np.zeros((num_shapes, 6 * num_points))
     influences = problem.influences
     for round_index in range(options.pose_rounds):
-        parameters, reached = stages.fit(influences, identity, pose_lower, pose_upper, parameters)
+        parameters, reached, _ = stages.fit(
+            stages.fitter(influences), identity, pose_lower, pose_upper, parameters
+        )
         stages.note(
             f"poses {round_index + 1}/{options.pose_rounds}", reached, problem.shape_weights
         )
@@ -521,7 +527,10 @@ def _solve_commands(stages: _Stages, free_poses: FreePoses) -> tuple[CommandRoun
     # measured under the latest region emphasis), and keeps the one before.
     best: CommandRound | None = None
     for round_index in range(options.command_rounds):
-        commands, reached = stages.fit(influences, directions.mapping, lower, upper, commands)
+        # One fitter per skinning: the fits, the linearisation and the refinement share it,
+        # and the linearisation reuses the moments the fits computed.
+        fitter = stages.fitter(influences)
+        commands, reached, moments = stages.fit(fitter, directions.mapping, lower, upper, commands)
         loss = stages.note(
             f"commands {round_index + 1}/{options.command_rounds}", reached, shape_weights
         )
@@ -555,16 +564,14 @@ def _solve_commands(stages: _Stages, free_poses: FreePoses) -> tuple[CommandRoun
                 listed = [f"{r} x{e:.2f}" for r, e in sorted(raised_now.items()) if e > 1]
                 if listed:
                     stages.tell("emphasis: " + ", ".join(listed))
-        fitter = build_shape_fitter(
-            rig.neutral, influences, stages.pivots, stages.frames, problem.vertex_weights
-        )
         # One product per shape, as the fits compute them (a matrix product of all shapes
         # at once rounds differently).
         poses = np.stack([directions.mapping @ c for c in commands])
         poses = poses.reshape(num_shapes, num_points, 6)
         linearised = direction_problem(
             linearise_shapes(
-                LinearisationJob(fitter, rig.displacements, poses), options.resolved_workers()
+                LinearisationJob(fitter, rig.displacements, poses, moments),
+                options.resolved_workers(),
             ),
             shape_weights,
         )

@@ -51,25 +51,35 @@ FloatArray = NDArray[np.float64]
 DAMPING = 1e-6
 
 
-class ShapeFit(NamedTuple):
-    """Result of fitting one blendshape."""
-
-    parameters: FloatArray  # (n,)
-    reached: FloatArray  # (U, 3) metres, full mesh
-    cost: float  # weighted sum of squared errors over all vertices [m^2]
-
-
-class _Moments(NamedTuple):
+class Moments(NamedTuple):
     """One blendshape's weighted vertex moments: its cost is a quadratic in the affine maps.
 
     With ``phi_i`` (4J,) vertex ``i``'s features and ``c_i`` its weight: ``second`` (4J, 4J)
     ``sum c_i phi_i phi_i^T``, ``cross`` (4J, 3) ``sum c_i phi_i y_i^T`` [m], ``energy``
-    ``sum c_i |y_i|^2`` [m^2].
+    ``sum c_i |y_i|^2`` [m^2]. They depend on the skinning, the shape's vertex weights and its
+    target, not on the poses: one fit's moments serve every later use of the same fitter and
+    target (:meth:`ShapeFitter.linearise`).
     """
 
     second: FloatArray
     cross: FloatArray
     energy: float
+
+
+class ShapeFit(NamedTuple):
+    """Result of fitting one blendshape.
+
+    Attributes:
+        parameters: (n,) the fitted parameters.
+        reached: (U, 3) metres, the displacement they reach on the full mesh.
+        cost: weighted sum of squared errors over all vertices [m^2].
+        moments: the moments the fit worked on (a moment fitter), or None (the row form).
+    """
+
+    parameters: FloatArray
+    reached: FloatArray
+    cost: float
+    moments: Moments | None = None
 
 
 def _flat_affines(pivots: FloatArray, frames: FloatArray, poses: FloatArray) -> FloatArray:
@@ -143,20 +153,34 @@ class ShapeFitter:
     #: work on the vertices' moments (:func:`build_shape_fitter`); None: on every vertex row.
     features: FloatArray | None = None
 
-    def _moments(self, shape: int, active_target: FloatArray) -> _Moments:
-        """The weighted moments of blendshape ``shape``'s vertices, target (n, 3) metres."""
+    def moments(self, shape: int, target: FloatArray) -> Moments:
+        """The weighted moments of blendshape ``shape``'s vertices.
+
+        Args:
+            shape: index of the blendshape (selects its vertex weights).
+            target: (U, 3) metres, its displacement on the full mesh.
+
+        Raises:
+            DesignError: the fitter works on every vertex row (``moments=False``).
+        """
+        if self.features is None:
+            raise DesignError("moments exist only for a fitter built with moments=True")
+        return self._moments(shape, target[self.active])
+
+    def _moments(self, shape: int, active_target: FloatArray) -> Moments:
+        """:meth:`moments` of the active vertices' target (n, 3) metres."""
         assert self.features is not None, "moments exist only for a moment fitter"
         # Dense: each row has at most 4K of its 4J entries set, but one BLAS product over the
         # vertices is ~3x faster than the sparse one (9,615 vertices, J = 21, K = 6).
         weighted = self.features * self.vertex_weights[shape][:, None]
         second = self.features.T @ weighted
-        return _Moments(
+        return Moments(
             0.5 * (second + second.T),
             self.features.T @ (self.vertex_weights[shape][:, None] * active_target),
             float(self.vertex_weights[shape] @ np.sum(active_target**2, axis=1)),
         )
 
-    def _moment_cost(self, moments: _Moments, poses: FloatArray) -> float:
+    def _moment_cost(self, moments: Moments, poses: FloatArray) -> float:
         """Weighted squared error at poses (J, 6), from the moments alone."""
         affine = _flat_affines(self.pivots, self.frames, poses)
         return float(
@@ -166,7 +190,7 @@ class ShapeFitter:
         )
 
     def _moment_normal_equations(
-        self, moments: _Moments, poses: FloatArray
+        self, moments: Moments, poses: FloatArray
     ) -> tuple[FloatArray, FloatArray]:
         """Pose-space Gauss-Newton Hessian (6J, 6J) and gradient (6J,) from the moments.
 
@@ -226,16 +250,30 @@ class ShapeFitter:
         return hessian, weighted_jacobian.T @ residual.ravel()
 
     def linearise(
-        self, shape: int, target: FloatArray, poses: FloatArray
+        self, shape: int, target: FloatArray, poses: FloatArray, moments: Moments | None = None
     ) -> tuple[FloatArray, FloatArray, float]:
-        """Pose-space Gauss-Newton Hessian (6J, 6J), gradient (6J,) and cost at poses (J, 6)."""
+        """Pose-space Gauss-Newton Hessian (6J, 6J), gradient (6J,) and cost at poses (J, 6).
+
+        Args:
+            shape: index of the blendshape.
+            target: (U, 3) metres.
+            poses: (J, 6) local poses to linearise at.
+            moments: this fitter's :meth:`moments` of ``shape`` and ``target`` (e.g. the
+                :attr:`ShapeFit.moments` of its fit), which do not depend on the poses; None:
+                computed here. Only for a moment fitter.
+
+        Raises:
+            DesignError: ``moments`` given to a fitter that works on every vertex row.
+        """
         active_target = target[self.active]
         reached = self._skin(poses)
         residual = reached - active_target
+        if moments is not None and self.features is None:
+            raise DesignError("moments were given to a fitter built with moments=False")
         if self.features is not None:
-            hessian, gradient = self._moment_normal_equations(
-                self._moments(shape, active_target), poses
-            )
+            if moments is None:
+                moments = self._moments(shape, active_target)
+            hessian, gradient = self._moment_normal_equations(moments, poses)
             cost = float(self.vertex_weights[shape] @ np.sum(residual**2, axis=1))
             return hessian, gradient, cost
         jacobian = self._skin_jacobian(poses)
@@ -345,7 +383,7 @@ class ShapeFitter:
         cost = float(self.vertex_weights[shape] @ np.sum((reached - active_target) ** 2, axis=1))
         full = np.zeros((self.num_vertices, 3))
         full[self.active] = reached
-        return ShapeFit(x, full, cost + static_cost)
+        return ShapeFit(x, full, cost + static_cost, moments)
 
 
 def build_shape_fitter(

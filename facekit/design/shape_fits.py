@@ -3,7 +3,9 @@
 Blendshapes are independent given the skinning, so :func:`fit_shapes` fits them, and
 :func:`linearise_shapes` linearises them, in ``workers`` processes forked from this one (each
 inherits the fitter through the pool's initializer, without pickling it); the results are
-identical to a serial run.
+identical to a serial run. A moment fitter's fits also return each blendshape's moments
+(:class:`~facekit.design.pose_fit.Moments`, which do not depend on the poses), so the
+linearisation of the same skinning reuses them instead of computing them again.
 """
 
 from __future__ import annotations
@@ -15,7 +17,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from ..errors import DesignError
-from .pose_fit import ShapeFitter
+from .pose_fit import Moments, ShapeFitter
 
 FloatArray = NDArray[np.float64]
 
@@ -47,10 +49,12 @@ class ShapeFits(NamedTuple):
     Attributes:
         parameters: (B, n) the fitted parameters (poses or commands).
         reached: (B, U, 3) the displacements they reach [m].
+        moments: (B,) each blendshape's moments (a moment fitter), or None (the row form).
     """
 
     parameters: FloatArray
     reached: FloatArray
+    moments: tuple[Moments, ...] | None = None
 
 
 class LinearisationJob(NamedTuple):
@@ -60,11 +64,14 @@ class LinearisationJob(NamedTuple):
         fitter: the fitter for the current skinning.
         targets: (B, U, 3) target displacements [m].
         poses: (B, J, 6) each blendshape's local control-point poses [rad, m].
+        moments: (B,) each blendshape's moments from a fit with the same fitter and targets
+            (:attr:`ShapeFits.moments`), or None: computed in the linearisation.
     """
 
     fitter: ShapeFitter
     targets: FloatArray
     poses: FloatArray
+    moments: tuple[Moments, ...] | None = None
 
 
 #: The job of a forked worker, installed by :func:`_install_job` in the child only.
@@ -76,7 +83,7 @@ def _install_job(job: ShapeFitJob | LinearisationJob) -> None:
     _worker_job = job
 
 
-def _fit_in_worker(b: int) -> tuple[FloatArray, FloatArray]:
+def _fit_in_worker(b: int) -> tuple[FloatArray, FloatArray, Moments | None]:
     assert isinstance(_worker_job, ShapeFitJob), "a worker runs only after _install_job"
     return _fit_one(_worker_job, b)
 
@@ -87,14 +94,15 @@ def _linearise_in_worker(b: int) -> tuple[FloatArray, FloatArray, float]:
 
 
 def _linearise_one(job: LinearisationJob, b: int) -> tuple[FloatArray, FloatArray, float]:
-    return job.fitter.linearise(b, job.targets[b], job.poses[b])
+    moments = None if job.moments is None else job.moments[b]
+    return job.fitter.linearise(b, job.targets[b], job.poses[b], moments)
 
 
-def _fit_one(job: ShapeFitJob, b: int) -> tuple[FloatArray, FloatArray]:
+def _fit_one(job: ShapeFitJob, b: int) -> tuple[FloatArray, FloatArray, Moments | None]:
     fit = job.fitter.fit(
         b, job.targets[b], job.mapping, job.lower, job.upper, job.initial[b], job.steps
     )
-    return fit.parameters, fit.reached
+    return fit.parameters, fit.reached, fit.moments
 
 
 def fit_shapes(job: ShapeFitJob, workers: int) -> ShapeFits:
@@ -113,7 +121,12 @@ def fit_shapes(job: ShapeFitJob, workers: int) -> ShapeFits:
             )
     else:
         results = [_fit_one(job, b) for b in shapes]
-    return ShapeFits(np.stack([r[0] for r in results]), np.stack([r[1] for r in results]))
+    moments = tuple(r[2] for r in results if r[2] is not None)
+    return ShapeFits(
+        np.stack([r[0] for r in results]),
+        np.stack([r[1] for r in results]),
+        moments if len(moments) == len(results) else None,
+    )
 
 
 def linearise_shapes(
@@ -131,13 +144,19 @@ def linearise_shapes(
         (B,) each blendshape's Hessian (6J, 6J), gradient (6J,) and cost.
 
     Raises:
-        DesignError: the poses are not one (J, 6) block per target.
+        DesignError: the poses are not one (J, 6) block per target, or the moments not one
+            per target.
     """
     num_points = len(job.fitter.pivots)
     if job.poses.shape != (len(job.targets), num_points, 6):
         raise DesignError(
             f"poses must be ({len(job.targets)}, {num_points}, 6) for {len(job.targets)} "
             f"targets and {num_points} control points, got {job.poses.shape}"
+        )
+    if job.moments is not None and len(job.moments) != len(job.targets):
+        raise DesignError(
+            f"{len(job.moments)} blendshape moments for {len(job.targets)} targets: "
+            "give one per target (the fit's), or None"
         )
     shapes = range(len(job.targets))
     if workers > 1:
