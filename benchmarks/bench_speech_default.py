@@ -24,7 +24,8 @@
    file (x real time), a 10-second clip (wall), and start-up (a 0.2 s clip).
 
     python benchmarks/bench_speech_default.py [--data ../shared/data] [--tts DIR [DIR ...]]
-        [--tts-minutes 6] [--net WEIGHTS.npz] [--no-cues] [--previous] [--no-speed]
+        [--tts-minutes 6] [--net WEIGHTS.npz | --latency default|low] [--no-cues] [--previous]
+        [--no-speed]
 
 Section 1 also prints the network alone (without the acoustic opening cues of
 ``speech.opening_cues``); ``--no-cues`` scores the network alone in section 2.
@@ -32,7 +33,8 @@ Section 1 also prints the network alone (without the acoustic opening cues of
 ``--tts DIR`` reads held-out corpora already written; otherwise one is synthesised into a
 temporary folder when eSpeak NG (and, for their voices, Festival and Flite) is installed.
 ``--net`` scores a candidate network (``scripts/train_speech_default.py -o``) instead of the
-shipped one.
+shipped one; ``--latency low`` the shipped low-latency network (``facekit animate --latency
+low``, also in section 3).
 """
 
 from __future__ import annotations
@@ -60,7 +62,7 @@ from facekit.arkit import BLENDSHAPE_NAMES  # noqa: E402
 from facekit.coefficients import read_coefficients  # noqa: E402
 from facekit.coefficients.smoothing import smooth_offline  # noqa: E402
 from facekit.rig.loading import load_rig  # noqa: E402
-from facekit.speech.articulation_net import load_net  # noqa: E402
+from facekit.speech.articulation_net import load_net, shipped_net  # noqa: E402
 from facekit.speech.audio import load_audio  # noqa: E402
 from facekit.speech.coarticulation import (  # noqa: E402
     CoarticulationParams,
@@ -272,10 +274,11 @@ def held_out(folder: Path, rig: object, model: DefaultArticulator) -> list[tuple
     return summary
 
 
-def speed(work: Path, source: Path) -> None:
+def speed(work: Path, source: Path, latency: str) -> None:
     audio = load_audio(source).samples
     print(
-        "\n3. speed of `python -m facekit.cli animate FILE -o OUT.csv` (start-up included; "
+        f"\n3. speed of `python -m facekit.cli animate FILE -o OUT.csv --latency {latency}` "
+        "(start-up included; "
         f"load average {os.getloadavg()[0]:.1f} on {os.cpu_count()} cores)"
     )
     for label, seconds in (("start-up (0.2 s clip)", 0.2), ("10 s clip", 10.0),
@@ -289,7 +292,8 @@ def speed(work: Path, source: Path) -> None:
             start = time.perf_counter()
             subprocess.run(
                 [sys.executable, "-m", "facekit.cli", "animate", str(wav), "-o",
-                 str(work / "out.csv")], check=True, capture_output=True, cwd=ROOT,
+                 str(work / "out.csv"), "--latency", latency], check=True, capture_output=True,
+                cwd=ROOT,
             )  # fmt: skip
             after = resource.getrusage(resource.RUSAGE_CHILDREN)
             best = min(best, time.perf_counter() - start)
@@ -309,6 +313,8 @@ def main() -> int:
     parser.add_argument("--net", type=Path, default=None,
                         help="score these network weights instead of the shipped ones "
                              "(sections 1 and 2)")  # fmt: skip
+    parser.add_argument("--latency", default="default",
+                        help="the shipped network of this latency: 'default' or 'low'")  # fmt: skip
     parser.add_argument("--no-cues", action="store_true",
                         help="score the network alone, without the acoustic opening cues")  # fmt: skip
     parser.add_argument("--tts-minutes", type=float, default=6.0)
@@ -320,7 +326,8 @@ def main() -> int:
         print(f"skipped: no FLAME rig at {args.data / 'flame-arkit'} to measure mouth opening")
         return 0
     rig = load_rig(args.data / "flame-arkit")
-    model = DefaultArticulator() if args.net is None else DefaultArticulator(load_net(args.net))
+    net = shipped_net(args.latency) if args.net is None else load_net(args.net)
+    model = DefaultArticulator(net)
     if args.no_cues:
         model = replace(model, cues=None)
     print(f"default model: {json.dumps(model.net.meta)}; acoustic opening cues: {model.cues}")
@@ -337,7 +344,7 @@ def main() -> int:
             if not source.is_file() and folders:
                 source = next(folders[0].glob("*.wav"))
             if source.is_file():
-                speed(work, source)
+                speed(work, source, args.latency)
     return 0
 
 

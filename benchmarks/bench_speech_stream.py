@@ -4,7 +4,9 @@ A minute of speech (the shared clips, looped) is paced in real time in 40 ms chu
 each causal animator; for each frame, latency = wall time it leaves minus wall time its audio
 sample arrived. Target: <= 200 ms (look-ahead included), none late for 25 Hz.
 
-Animators: the default model, then trained checkpoints: those given with ``--model``, or else
+Animators: the default model with each shipped network (``--latency``: ``default``, 147.5 ms of
+look-ahead, and ``low``, 67.5 ms; ``--net`` adds articulation networks written by
+``scripts/train_speech_default.py``), the previous default (phones), then trained checkpoints: those given with ``--model``, or else
 a network with random weights for each of the ``mel`` and ``phonemes`` front-ends (latency
 does not depend on the weights; the paper's shape, K = 8, H = 64). For every checkpoint the
 stream's raw (unfiltered) output is also compared with the offline inference of the same
@@ -12,6 +14,7 @@ audio: max |difference| (mel: exact up to float rounding) and the median per-cha
 correlation (phonemes: the live decoder's phones differ from offline decoding).
 
     python benchmarks/bench_speech_stream.py [--seconds 60] [--lookahead-ms 120] [--model CKPT]
+        [--latency default|low] [--net WEIGHTS.npz]
 """
 
 from __future__ import annotations
@@ -77,6 +80,12 @@ def main() -> int:
     parser.add_argument("--budget-ms", type=float, default=200.0)
     parser.add_argument("--model", action="append", default=[], help="checkpoint(s) to stream")
     parser.add_argument("--no-default", action="store_true", help="skip the default model")
+    parser.add_argument("--latency", action="append", default=[],
+                        help="the default model's shipped network(s) to stream (default: all)")  # fmt: skip
+    parser.add_argument("--net", type=Path, action="append", default=[],
+                        help="articulation network weights to stream as the default model")  # fmt: skip
+    parser.add_argument("--no-checkpoints", action="store_true",
+                        help="skip the previous default and the checkpoints")  # fmt: skip
     args = parser.parse_args()
     clips = sorted((args.data / "speech").glob("*.wav"))
     if clips:
@@ -88,9 +97,17 @@ def main() -> int:
     samples = np.tile(samples, need // len(samples) + 1)[:need]
     print("40 ms input chunks, paced in real time")
     if not args.no_default:
+        from facekit.speech.articulation_net import LATENCIES, load_net, shipped_net
         from facekit.speech.stream.articulator import StreamingArticulator
 
-        measure("default model", StreamingArticulator(), samples, args.budget_ms)
+        nets = [(f"default model, --latency {name}", shipped_net(name))
+                for name in args.latency or LATENCIES]  # fmt: skip
+        nets += [(f"default model, {path.name}", load_net(path)) for path in args.net]
+        for label, net in nets:
+            measure(label, StreamingArticulator(net), samples, args.budget_ms)
+    if args.no_checkpoints:
+        return 0
+    if not args.no_default:
         measure("previous default (phones)", StreamingDefault(args.lookahead_ms / 1000), samples,
                 args.budget_ms)  # fmt: skip
     from facekit.speech.inference import NetworkAnimator, load_animator

@@ -18,6 +18,12 @@ bilabial (:func:`facekit.speech.coarticulation.closure_fraction`); at run time i
     python scripts/train_speech_default.py /tmp/tts/train /tmp/tts/flite \\
         --heldout /tmp/tts/heldout -o facekit/data/speech_articulation.npz
 
+``--layout`` sets the temporal taps, which fix what the network hears of the future: the
+default ``-3,-2,-1,0,1;-6,-4,-2,0,2`` reads 3 frames ahead (120 ms; 147.5 ms of look-ahead with
+the mel window), the low-latency network of ``facekit animate --latency low``
+(``facekit/data/speech_articulation_low.npz``) ``--layout="-3,-2,-1,0,1;-8,-6,-4,-2,0"``, one
+frame (40 ms; 67.5 ms). Write it with ``=``: the value starts with a minus sign.
+
 Needs torch (training only; the shipped network runs in numpy).
 """
 
@@ -187,7 +193,10 @@ def train(argv: list[str] | None = None) -> int:
     parser.add_argument("--copies", type=int, default=3, help="augmented copies per utterance")
     parser.add_argument("--hidden", type=int, default=64)
     parser.add_argument("--layout", default="-3,-2,-1,0,1;-6,-4,-2,0,2",
-                        help="temporal layers' frame offsets, ';' between layers")  # fmt: skip
+                        help="temporal layers' frame offsets, ';' between layers; the largest "
+                             "offsets add up to the future frames the network reads (the "
+                             "default 3; --layout=-3,-2,-1,0,1;-8,-6,-4,-2,0 for --latency "
+                             "low's 1)")  # fmt: skip
     parser.add_argument("--steps", type=int, default=3000)
     parser.add_argument("--batch", type=int, default=32)
     parser.add_argument("--crop", type=int, default=150, help="frames per training crop")

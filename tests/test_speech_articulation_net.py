@@ -2,20 +2,27 @@
 
 from __future__ import annotations
 
+from importlib import resources
 from pathlib import Path
 
 import numpy as np
 import pytest
+from hypothesis import given
+from hypothesis import strategies as st
 
 from facekit.arkit import NUM_BLENDSHAPES
-from facekit.errors import SpeechError
+from facekit.errors import InvalidChoiceError, SpeechError
 from facekit.speech.articulation_net import (
     CLOSURE_OUTPUT,
+    LATENCIES,
+    LATENCY_WEIGHTS,
     ArticulationNet,
     ConvLayer,
+    check_latency,
     default_net,
     load_net,
     save_net,
+    shipped_net,
 )
 
 
@@ -114,3 +121,43 @@ def test_shipped_network_loads() -> None:
     net = default_net()
     assert net.input_dim == 164 and net.future_frames <= 3 and net.has_closure
     assert net.meta["trained_by"] == "scripts/train_speech_default.py"
+
+
+def test_low_latency_network_loads_and_sees_one_frame_ahead() -> None:
+    from facekit.speech.default_model import DefaultArticulator
+    from facekit.speech.stream.articulator import StreamingArticulator
+
+    assert LATENCIES == ("default", "low") and default_net() is shipped_net("default")
+    low = shipped_net("low")
+    assert low is shipped_net("low")  # loaded once
+    assert low.input_dim == 164 and low.has_closure
+    assert low.future_frames == 1 < default_net().future_frames == 3
+    assert low.meta["trained_by"] == "scripts/train_speech_default.py"
+    assert max(offsets[-1] for offsets in low.meta["layout"]) <= 1  # type: ignore[attr-defined]
+    # One frame (40 ms) of the future and the mel window's 27.5 ms: 67.5 ms, stream and file.
+    assert StreamingArticulator(low).lookahead_s == pytest.approx(0.0675)
+    assert DefaultArticulator(low).lookahead_s == pytest.approx(0.0675)
+    assert StreamingArticulator().lookahead_s == pytest.approx(0.1475)
+    # Shipped small, in float16, like the default network.
+    for name in LATENCY_WEIGHTS.values():
+        with resources.as_file(resources.files("facekit") / "data" / name) as path:
+            assert path.stat().st_size < 300 * 1024
+            with np.load(path) as data:
+                assert {data[k].dtype for k in data.files if k[0] == "w"} == {np.dtype("float16")}
+
+
+def test_an_unknown_latency_is_refused_with_the_valid_ones() -> None:
+    with pytest.raises(
+        InvalidChoiceError, match=r"unknown latency 'fast'; valid choices: default, low"
+    ):
+        shipped_net("fast")
+    assert check_latency("low") == "low"
+
+
+@given(st.text(max_size=12))
+def test_latency_parses_only_the_shipped_names(value: str) -> None:
+    if value in LATENCIES:
+        assert check_latency(value) == value
+    else:
+        with pytest.raises(InvalidChoiceError, match="valid choices: default, low"):
+            check_latency(value)

@@ -126,6 +126,58 @@ def test_stream_drives_the_default_robot_in_simulation(tmp_path: Path) -> None:
     assert read_coefficients(out).num_frames == 25
 
 
+def test_animate_latency_low_offline_equals_its_stream(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    from facekit.coefficients.smoothing import CausalSmoother
+    from facekit.speech.articulation_net import shipped_net
+    from facekit.speech.default_model import DefaultArticulator, close_lips
+
+    wav = _wav(tmp_path / "s.wav", seconds=3.0, rate=16000)
+    samples = soundfile.read(wav, dtype="float32")[0]
+    model = DefaultArticulator(shipped_net("low"))
+    off, stream = tmp_path / "off.csv", tmp_path / "stream.csv"
+    assert main(["animate", str(wav), "-o", str(off), "--latency", "low", "--smoothing", "none",
+                 "--behaviour", "none"]) == 0  # fmt: skip
+    assert np.allclose(read_coefficients(off).values, model.animate([samples], "none"), atol=1e-5)
+    capsys.readouterr()
+    assert main(["animate", "--stream", "--input", str(wav), "--no-pacing", "--latency", "low",
+                 "-o", str(stream), "--behaviour", "none"]) == 0  # fmt: skip
+    assert "(look-ahead 68 ms)" in capsys.readouterr().out
+    raw, closure = model.articulation([samples])
+    expected = np.clip(close_lips(CausalSmoother(51, 25.0).process(raw), closure), 0, 1)
+    assert np.allclose(read_coefficients(stream).values, expected, atol=1e-5)
+    # The default network's offline frames differ: the option chose the network.
+    default = tmp_path / "default.csv"
+    assert main(["animate", str(wav), "-o", str(default), "--smoothing", "none",
+                 "--behaviour", "none"]) == 0  # fmt: skip
+    assert not np.allclose(read_coefficients(default).values, read_coefficients(off).values)
+
+
+def test_animate_latency_errors_list_the_valid_ones(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    wav = _wav(tmp_path / "s.wav", rate=16000)
+    out = str(tmp_path / "o.csv")
+    for command in (["animate", str(wav), "-o", out, "--latency", "fast"],
+                    ["animate", "--stream", "--input", str(wav), "--no-pacing", "--latency", ""]):  # fmt: skip
+        assert main(command) == 1
+        assert "unknown latency" in (err := capsys.readouterr().err)
+        assert "valid choices: default, low" in err
+    assert main(["animate", str(wav), "-o", out, "--latency", "low", "--model", "x.pt"]) == 1
+    assert "chooses the default model's network" in capsys.readouterr().err
+    assert main(["animate", "--stream", "--input", str(wav), "--no-pacing", "--latency", "low",
+                 "--lookahead-ms", "50"]) == 1  # fmt: skip
+    assert "needs 67.5 ms of look-ahead" in capsys.readouterr().err
+    assert main(["animate", str(wav), "-o", out, "--latency", "low", "--text", "hi"]) == 1
+    assert "--latency apply to audio analysis without a transcript" in capsys.readouterr().err
+    timings = tmp_path / "t.json"
+    timings.write_text(json.dumps([{"phoneme": "AA", "start": 0.0, "end": 0.3}]))
+    assert main(["animate", "--phonemes", str(timings), "-o", out, "--latency", "low"]) == 1
+    assert "--phonemes drives the articulator" in capsys.readouterr().err
+    assert not Path(out).exists()
+
+
 def test_animate_text_alignment_errors_are_clean(
     tmp_path: Path, capsys: pytest.CaptureFixture[str]
 ) -> None:

@@ -9,10 +9,10 @@ import pytest
 
 from facekit.arkit import BLENDSHAPE_NAMES
 from facekit.coefficients.smoothing import CausalSmoother
-from facekit.errors import SpeechError
+from facekit.errors import InvalidChoiceError, SpeechError
 from facekit.rig.face_rig import FaceRig
 from facekit.speech.acoustic import FEATURE_DIM, LOG_FLOOR, NUM_BANDS, LiveNormaliser, voiced
-from facekit.speech.articulation_net import default_net
+from facekit.speech.articulation_net import ArticulationNet, ConvLayer, default_net, shipped_net
 from facekit.speech.audio import Audio, load_audio
 from facekit.speech.coarticulation import CoarticulationParams, articulate
 from facekit.speech.default_model import DefaultArticulator, NetFrames, close_lips
@@ -186,22 +186,65 @@ def test_default_model_opens_before_onsets_and_nowhere_else() -> None:
     assert np.any((moved >= second - 4) & (moved < second + 8)), "the model opens there"
 
 
-def test_default_model_stream_equals_offline_with_the_opening() -> None:
+@pytest.mark.parametrize("latency", ["default", "low"])
+def test_default_model_stream_equals_offline_with_the_opening(latency: str) -> None:
     samples = _speech_after_a_pause()
-    raw = np.zeros(0)
-    for size in (640, 317, 4000):
-        model = StreamingArticulator()
+    net = shipped_net(latency)
+    raw, closure = DefaultArticulator(net).articulation([samples])
+    expected = np.clip(close_lips(CausalSmoother(51, 25.0).process(raw), closure), 0, 1)
+    ragged = np.cumsum(np.random.default_rng(1).integers(1, 900, len(samples) // 400))
+    for cuts in (640, 317, 4000, ragged[ragged < len(samples)]):
+        model = StreamingArticulator(net)
         model.prepare()
         frames = []
-        for chunk in np.array_split(samples, np.arange(size, len(samples), size)):
+        edges = np.arange(cuts, len(samples), cuts) if isinstance(cuts, int) else cuts
+        for chunk in np.array_split(samples, edges):  # ragged: 1 to 900 samples each
             frames += model.feed(chunk)
         frames += model.finish()
-        raw, closure = DefaultArticulator().articulation([samples])
-        expected = np.clip(close_lips(CausalSmoother(51, 25.0).process(raw), closure), 0, 1)
+        assert np.allclose([t for t, _ in frames], np.arange(len(raw)) / 25)
         assert np.allclose(np.stack([c for _, c in frames]), expected, atol=1e-6)
     # ... with the opening in it
-    plain = DefaultArticulator(pre_onset=None).articulation([samples]).values
+    plain = DefaultArticulator(net, pre_onset=None).articulation([samples]).values
     assert not np.allclose(raw, plain, atol=1e-3)
+
+
+def test_within_cuts_the_lead_to_the_future_a_stream_sees() -> None:
+    p = PreOnsetParams()
+    assert p.within(3) is p and p.within(5) is p
+    one = p.within(1)
+    assert one is not None and one.lead_frames == 1 and one.pause_s == p.pause_s
+    assert p.within(0) is None
+    with pytest.raises(SpeechError, match="frames of look-ahead must be >= 0, got -1"):
+        p.within(-1)
+
+
+def _without_future(net: ArticulationNet) -> ArticulationNet:
+    """``net`` with every tap moved back so that it reads no future frame."""
+    layers = tuple(
+        ConvLayer(layer.weight, layer.bias, layer.offsets - layer.future) for layer in net.layers
+    )
+    return ArticulationNet(net.input_mean, net.input_std, layers, net.meta)
+
+
+def test_the_lead_is_what_the_networks_stream_sees() -> None:
+    low = shipped_net("low")
+    for model in (DefaultArticulator(low), StreamingArticulator(low)):
+        assert isinstance(model.pre_onset, PreOnsetParams)
+        assert model.pre_onset.lead_frames == low.future_frames == 1
+        assert model.pre_onset.pause_s == PreOnsetParams().pause_s
+    assert DefaultArticulator().pre_onset == PreOnsetParams()  # the default network: 3 frames
+    for explicit in (PreOnsetParams(), PreOnsetParams(lead_s=0.08)):
+        with pytest.raises(SpeechError, match=r"lead of \d frames .* sees 1 \(lead_s <= 0.04 s\)"):
+            DefaultArticulator(low, pre_onset=explicit)
+        with pytest.raises(SpeechError, match=r"lead of \d frames .* sees 1 \(lead_s <= 0.04 s\)"):
+            StreamingArticulator(low, pre_onset=explicit)
+    with pytest.raises(InvalidChoiceError, match="valid choices: network"):
+        DefaultArticulator(low, pre_onset="wide")  # type: ignore[arg-type]
+    # A network that sees no future frame cannot open before an onset it has not heard.
+    causal = _without_future(low)
+    assert causal.future_frames == 0
+    assert DefaultArticulator(causal).pre_onset is None
+    assert StreamingArticulator(causal).lookahead_s == pytest.approx(0.0275)
 
 
 def test_a_lead_beyond_the_networks_future_is_refused() -> None:

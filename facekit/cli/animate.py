@@ -74,8 +74,16 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
         "--lookahead-ms",
         type=float,
         default=None,
-        help="streaming look-ahead budget in ms (default model: the 147.5 ms it needs, less is "
-        "refused; a checkpoint: the whole window's, exact network windows)",
+        help="streaming look-ahead budget in ms (default model: what its network needs, 147.5 "
+        "ms, 67.5 with --latency low; less is refused; a checkpoint: the whole window's, exact "
+        "network windows)",
+    )
+    parser.add_argument(
+        "--latency",
+        default=None,
+        help="the default model's network: 'default' (120 ms of the future, 147.5 ms "
+        "look-ahead streaming) or 'low' (40 ms, 67.5 ms look-ahead, for live use); offline "
+        "gives the frames its stream gives",
     )
     parser.add_argument(
         "--no-pacing", action="store_true", help="stream a file as fast as possible"
@@ -153,9 +161,10 @@ def _run_aligned(args: argparse.Namespace) -> int:
     if args.phonemes or args.stream:
         raise SpeechError("--text aligns a speech file offline; it does not combine with "
                           "--phonemes or --stream")  # fmt: skip
-    if args.model != "default":
+    if args.model != "default" or args.latency is not None:
         raise SpeechError("--text drives the embedded articulator from the aligned phones; "
-                          "--model applies to audio analysis without a transcript")  # fmt: skip
+                          "--model and --latency apply to audio analysis without a "
+                          "transcript")  # fmt: skip
     if not args.audio:
         raise SpeechError("--text needs the speech file it transcribes")
     if not args.output:
@@ -195,6 +204,9 @@ def run(args: argparse.Namespace) -> int:
 
         if not args.output:
             raise SpeechError("give -o/--output for the coefficient file")
+        if args.latency is not None:
+            raise SpeechError("--latency chooses the default model's network for audio; "
+                              "--phonemes drives the articulator from timed phones")  # fmt: skip
         raw = timings_coefficients(load_timings(args.phonemes))
         _write_timed_phones(args, finished_values(raw))
         return 0
@@ -204,7 +216,9 @@ def run(args: argparse.Namespace) -> int:
         raise SpeechError("give -o/--output for the coefficient file")
     from ..speech.inference import animate_file, load_animator
 
-    animator = load_animator(args.model, args.style, wav2vec2_model=args.wav2vec2_model)
+    animator = load_animator(
+        args.model, args.style, wav2vec2_model=args.wav2vec2_model, latency=args.latency
+    )
     smoothing = args.smoothing or getattr(animator, "smoothing", "zero-phase")
     sequence = animate_file(args.audio, animator=animator, smoothing=smoothing)
     print(f"smoothing: {SMOOTHING_TEXT[smoothing]}")
@@ -235,7 +249,9 @@ def _run_stream(args: argparse.Namespace) -> int:
     if source is None:
         raise SpeechError("give --input mic or --input FILE for --stream")
     budget = None if args.lookahead_ms is None else args.lookahead_ms / 1000.0
-    animator = load_streaming_animator(args.model, args.style, budget, args.wav2vec2_model)
+    animator = load_streaming_animator(
+        args.model, args.style, budget, args.wav2vec2_model, args.latency
+    )
     if isinstance(animator, StreamingNetwork):
         window = "the whole network window" if animator.exact else "network window cut short"
         print(f"streaming {args.model} ({animator.animator.frontend.name} front-end): look-ahead "

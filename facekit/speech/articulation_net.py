@@ -3,7 +3,8 @@
 The embedded default's learnt part (:mod:`facekit.speech.default_model`): trained by
 ``scripts/train_speech_default.py`` on speech the project synthesises itself (eSpeak NG and
 Festival voices, exact phone timings, augmented), never on the reference data. The weights
-ship as ``facekit/data/speech_articulation.npz`` and run without torch:
+ship as ``facekit/data/speech_articulation.npz`` (and, reading one frame of the future for
+live use, ``speech_articulation_low.npz``: :func:`shipped_net`) and run without torch:
 
 * input standardisation (``input_mean``, ``input_std``, (D,));
 * layers ``w0 .. w{L-1}`` of shape (K, H_in, H_out) with biases ``b{i}`` and integer frame
@@ -33,10 +34,20 @@ import numpy as np
 from numpy.typing import NDArray
 
 from ..arkit import BLENDSHAPE_NAMES, NUM_BLENDSHAPES
-from ..errors import SpeechError
+from ..errors import InvalidChoiceError, SpeechError
 
 #: The shipped weights, in facekit's package data.
 DEFAULT_WEIGHTS = "speech_articulation.npz"
+
+#: The shipped low-latency weights: the same recipe, one frame (40 ms) of the future.
+LOW_LATENCY_WEIGHTS = "speech_articulation_low.npz"
+
+#: The shipped networks by latency (``--latency``): ``"default"`` sees 3 frames (120 ms) of the
+#: future, ``"low"`` one frame (40 ms), for live use.
+LATENCY_WEIGHTS = {"default": DEFAULT_WEIGHTS, "low": LOW_LATENCY_WEIGHTS}
+
+#: The latencies a shipped network is chosen by, the default first.
+LATENCIES = tuple(LATENCY_WEIGHTS)
 
 #: Name of the optional output after the 51 coefficients: P(lips closed for a bilabial).
 CLOSURE_OUTPUT = "lipClosure"
@@ -233,13 +244,38 @@ def load_net(path: str | Path) -> ArticulationNet:
     return net
 
 
+def check_latency(latency: str) -> str:
+    """``latency`` if it names a shipped network (:data:`LATENCIES`).
+
+    Raises:
+        InvalidChoiceError: any other value (the message lists the valid ones).
+    """
+    if latency not in LATENCY_WEIGHTS:
+        raise InvalidChoiceError("latency", latency, LATENCIES)
+    return latency
+
+
 @cache
-def default_net() -> ArticulationNet:
-    """The shipped network (:data:`DEFAULT_WEIGHTS`), loaded once."""
-    with resources.as_file(resources.files("facekit") / "data" / DEFAULT_WEIGHTS) as path:
+def shipped_net(latency: str = "default") -> ArticulationNet:
+    """A shipped network (:data:`LATENCY_WEIGHTS`), loaded once.
+
+    Args:
+        latency: one of :data:`LATENCIES`.
+
+    Raises:
+        InvalidChoiceError: an unknown latency.
+        SpeechError: the weights are missing from the package data.
+    """
+    name = LATENCY_WEIGHTS[check_latency(latency)]
+    with resources.as_file(resources.files("facekit") / "data" / name) as path:
         if not path.is_file():
             raise SpeechError(
-                f"the default model's weights {DEFAULT_WEIGHTS} are missing from facekit's "
+                f"the default model's weights {name} are missing from facekit's "
                 "package data; reinstall facekit or run scripts/train_speech_default.py"
             )
         return load_net(path)
+
+
+def default_net() -> ArticulationNet:
+    """The shipped network of the default latency (:data:`DEFAULT_WEIGHTS`), loaded once."""
+    return shipped_net(LATENCIES[0])

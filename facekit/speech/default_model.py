@@ -24,13 +24,13 @@ from __future__ import annotations
 
 from collections.abc import Iterable, Iterator
 from dataclasses import dataclass, field
-from typing import NamedTuple
+from typing import Final, Literal, NamedTuple
 
 import numpy as np
 from numpy.typing import NDArray
 
 from ..arkit import NUM_BLENDSHAPES
-from ..errors import SpeechError
+from ..errors import InvalidChoiceError, SpeechError
 from .acoustic import LOG_FLOOR, NUM_BANDS, LiveNormaliser, voiced
 from .articulation_net import ArticulationNet, default_net
 from .audio import SPEECH_RATE_HZ
@@ -134,6 +134,42 @@ def split_outputs(net: ArticulationNet, out: NDArray[np.float64]) -> Articulatio
     return Articulation(close_lips(out[:, :NUM_BLENDSHAPES], closure), closure)
 
 
+#: ``pre_onset`` asking for the pre-phonation opening of :class:`PreOnsetParams` with its lead
+#: cut to what the network sees ahead (:meth:`PreOnsetParams.within` its future frames): the
+#: default, 120 ms for the default network, 40 ms for the low-latency one.
+NETWORK_LEAD: Final = "network"
+
+#: What ``pre_onset`` takes: explicit parameters, :data:`NETWORK_LEAD`, or None (no opening).
+PreOnset = PreOnsetParams | Literal["network"] | None
+
+
+def network_pre_onset(net: ArticulationNet, pre_onset: PreOnset) -> PreOnsetParams | None:
+    """The pre-phonation opening that ``net``'s frames can carry, stream and file alike.
+
+    Args:
+        net: the articulation network.
+        pre_onset: :data:`NETWORK_LEAD` (:class:`PreOnsetParams`, its lead cut to the
+            network's future frames; None for a network that sees no future frame), explicit
+            parameters (their lead must lie within the future frames), or None.
+
+    Raises:
+        SpeechError: a lead longer than the network's future frames (a frame could not know of
+            the onset when it is emitted).
+        InvalidChoiceError: a string other than :data:`NETWORK_LEAD`.
+    """
+    if isinstance(pre_onset, str):
+        if pre_onset != NETWORK_LEAD:
+            raise InvalidChoiceError("pre-onset opening", pre_onset, (NETWORK_LEAD,))
+        return PreOnsetParams().within(net.future_frames)
+    if pre_onset is not None and pre_onset.lead_frames > net.future_frames:
+        raise SpeechError(
+            f"a pre-onset lead of {pre_onset.lead_frames} frames needs as many future frames; "
+            f"the network sees {net.future_frames} (lead_s <= "
+            f"{net.future_frames / FEATURE_RATE_HZ:g} s)"
+        )
+    return pre_onset
+
+
 def default_workers() -> int:
     """Decoder processes: one per available CPU core, at most 4."""
     import os
@@ -143,6 +179,19 @@ def default_workers() -> int:
     except AttributeError:  # not on Linux
         cores = os.cpu_count() or 1
     return max(1, min(4, cores))
+
+
+def check_features(net: ArticulationNet) -> None:
+    """Refuse a network that does not take the default model's features.
+
+    Raises:
+        SpeechError: another feature size than :func:`.acoustic.articulation_features`'.
+    """
+    if net.input_dim != SUBFRAMES * (NUM_BANDS + 1):
+        raise SpeechError(
+            f"the articulation network takes {net.input_dim}-d features; the default "
+            f"model gives {SUBFRAMES * (NUM_BANDS + 1)}-d"
+        )
 
 
 class NetFrames:
@@ -164,7 +213,9 @@ class NetFrames:
     Args:
         net: the articulation network.
         cues: the acoustic cues' parameters; None gives the network's frames as they are.
-        pre_onset: the pre-phonation opening; None leaves pauses as the network gives them.
+        pre_onset: the pre-phonation opening (:func:`network_pre_onset`: :data:`NETWORK_LEAD`
+            cuts the lead to the network's future frames); None leaves pauses as the network
+            gives them.
 
     Raises:
         SpeechError: a pre-onset lead longer than the network's future frames (a frame could
@@ -175,17 +226,11 @@ class NetFrames:
         self,
         net: ArticulationNet,
         cues: OpeningCueParams | None = None,
-        pre_onset: PreOnsetParams | None = None,
+        pre_onset: PreOnset = None,
     ) -> None:
-        if pre_onset is not None and pre_onset.lead_frames > net.future_frames:
-            raise SpeechError(
-                f"a pre-onset lead of {pre_onset.lead_frames} frames needs as many future frames; "
-                f"the network sees {net.future_frames} (lead_s <= "
-                f"{net.future_frames / FEATURE_RATE_HZ:g} s)"
-            )
         self.net = net
         self.cues = None if cues is None else OpeningCues(cues)
-        self.pre_onset = pre_onset
+        self.pre_onset = network_pre_onset(net, pre_onset)
         self._active = np.zeros(0, bool)  # voice activity of frames _active_start onwards
         self._active_start = 0
         self._direction = opening_direction()
@@ -257,23 +302,24 @@ class DefaultArticulator:
     """Audio -> raw (unsmoothed) 25 Hz coefficients through the articulation network.
 
     Attributes:
-        net: the network; the shipped one by default.
+        net: the network; the shipped one of the default latency by default
+            (:func:`.articulation_net.shipped_net` ``("low")`` for live use).
         cues: how the acoustic cues open the network's frames (:mod:`.opening_cues`); None
             leaves the network's frames as they are.
-        pre_onset: the pre-phonation opening before onsets after a pause (:mod:`.onsets`);
-            None leaves the pauses as the network gives them.
+        pre_onset: the pre-phonation opening before onsets after a pause (:mod:`.onsets`):
+            by default :class:`PreOnsetParams` with the lead cut to the network's future frames
+            (:func:`network_pre_onset`; after construction, the parameters in use); explicit
+            parameters with a longer lead are refused; None leaves the pauses as the network
+            gives them.
     """
 
     net: ArticulationNet = field(default_factory=default_net)
     cues: OpeningCueParams | None = field(default_factory=OpeningCueParams)
-    pre_onset: PreOnsetParams | None = field(default_factory=PreOnsetParams)
+    pre_onset: PreOnset = NETWORK_LEAD
 
     def __post_init__(self) -> None:
-        if self.net.input_dim != SUBFRAMES * (NUM_BANDS + 1):
-            raise SpeechError(
-                f"the articulation network takes {self.net.input_dim}-d features; the default "
-                f"model gives {SUBFRAMES * (NUM_BANDS + 1)}-d"
-            )
+        check_features(self.net)
+        self.pre_onset = network_pre_onset(self.net, self.pre_onset)
 
     @property
     def lookahead_s(self) -> float:

@@ -107,11 +107,36 @@ class NetworkAnimator:
         return np.clip(smooth(raw, smoothing, FEATURE_RATE_HZ), 0.0, 1.0)
 
 
+def default_articulator(
+    style: str | int | None = None, latency: str | None = None
+) -> DefaultArticulator:
+    """The embedded default model with the shipped network of ``latency``.
+
+    Args:
+        style: None or 0 (the default model has one speaking style).
+        latency: one of :data:`.articulation_net.LATENCIES`; None: ``"default"``.
+
+    Raises:
+        SpeechError: another style.
+        InvalidChoiceError: an unknown latency (the message lists the valid ones).
+    """
+    from .articulation_net import LATENCIES, check_latency, shipped_net
+    from .default_model import DefaultArticulator
+
+    chosen = check_latency(LATENCIES[0] if latency is None else latency)
+    if style not in (None, 0, "0"):
+        raise SpeechError(
+            "the default model has one speaking style (0); --style applies to checkpoints"
+        )
+    return DefaultArticulator(shipped_net(chosen))
+
+
 def load_animator(
     model: str = "default",
     style: str | int | None = None,
     device: str = "auto",
     wav2vec2_model: str | None = None,
+    latency: str | None = None,
 ) -> DefaultArticulator | NetworkAnimator:
     """The embedded default (``"default"``) or a checkpoint, ready to animate.
 
@@ -121,18 +146,23 @@ def load_animator(
         style: style index or name (checkpoints only; the release has 12 named styles).
         device: torch device for a wav2vec2 front-end.
         wav2vec2_model: override of a wav2vec2 checkpoint's hub id / local folder.
+        latency: the default model's shipped network (:func:`default_articulator`); a
+            checkpoint's latency is its own, so it takes none.
 
     Raises:
-        SpeechError: unknown model, bad checkpoint, style out of range, front-end unavailable.
+        SpeechError: unknown model, bad checkpoint, style out of range, front-end unavailable,
+            a latency given for a checkpoint.
+        InvalidChoiceError: an unknown latency (the message lists the valid ones).
     """
-    from .default_model import DEFAULT_MODEL_NAME, DefaultArticulator
+    from .default_model import DEFAULT_MODEL_NAME
 
     if model == DEFAULT_MODEL_NAME:
-        if style not in (None, 0, "0"):
-            raise SpeechError(
-                "the default model has one speaking style (0); --style applies to checkpoints"
-            )
-        return DefaultArticulator()
+        return default_articulator(style, latency)
+    if latency is not None:
+        raise SpeechError(
+            f"a latency ({latency!r}) chooses the default model's network; a checkpoint's "
+            "look-ahead is its own window (--lookahead-ms cuts it for a stream)"
+        )
     from .checkpoint import load_checkpoint
     from .frontends import frontend_from_config
     from .openroboexp import is_openroboexp_model, load_openroboexp, release_path, release_style

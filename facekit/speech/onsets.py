@@ -25,6 +25,7 @@ network's future frames), so the stream gives the offline frames exactly.
 
 from __future__ import annotations
 
+import dataclasses
 from collections.abc import Sequence
 from dataclasses import dataclass
 
@@ -77,6 +78,22 @@ class PreOnsetParams:
     def pause_frames(self) -> int:
         """The shortest pause in 25 Hz frames (rounded up)."""
         return int(np.ceil(self.pause_s * FEATURE_RATE_HZ - 1e-9))
+
+    def within(self, frames: int) -> PreOnsetParams | None:
+        """These parameters with the lead cut to ``frames`` 25 Hz frames, the future a stream
+        sees ahead of a frame (a network's future frames); None where it sees none (no frame
+        can know of an onset after it before it is emitted).
+
+        Args:
+            frames: whole frames of look-ahead, >= 0.
+        """
+        if frames < 0:
+            raise SpeechError(f"frames of look-ahead must be >= 0, got {frames}")
+        if frames == 0:
+            return None
+        if frames >= self.lead_frames:
+            return self
+        return dataclasses.replace(self, lead_s=frames / FEATURE_RATE_HZ)
 
 
 def pre_onset_frames(active: NDArray[np.bool_], params: PreOnsetParams) -> NDArray[np.bool_]:

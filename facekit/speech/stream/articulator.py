@@ -12,10 +12,18 @@ from ...coefficients.smoothing import CausalSmoother
 from ...errors import SpeechError
 from ..acoustic import LOG_FLOOR, NUM_BANDS
 from ..articulation_net import ArticulationNet, default_net
-from ..default_model import MEL_DELAY_S, NetFrames, close_lips, split_outputs
+from ..default_model import (
+    MEL_DELAY_S,
+    NETWORK_LEAD,
+    NetFrames,
+    PreOnset,
+    check_features,
+    close_lips,
+    network_pre_onset,
+    split_outputs,
+)
 from ..frontends.base import FEATURE_RATE_HZ
 from ..frontends.mel import MelFrontend
-from ..onsets import PreOnsetParams
 from ..opening_cues import OpeningCueParams
 from .features import feature_stream
 
@@ -30,18 +38,23 @@ class StreamingArticulator:
     exactly, whatever the chunking.
 
     Attributes:
-        net: the network; the shipped one by default.
+        net: the network; the shipped one of the default latency by default
+            (:func:`..articulation_net.shipped_net` ``("low")``: 67.5 ms of look-ahead).
         cues: how the acoustic cues open the network's frames (:mod:`..opening_cues`, causal);
             None leaves them as they are.
-        pre_onset: the pre-phonation opening (:mod:`..onsets`); its lead lies within the
-            network's future frames, so it is the offline one exactly. None: none.
+        pre_onset: the pre-phonation opening (:mod:`..onsets`); by default its lead is cut to
+            the network's future frames (:func:`..default_model.network_pre_onset`; after
+            construction, the parameters in use), so it is the offline one exactly; a longer
+            explicit lead is refused. None: none.
     """
 
     net: ArticulationNet = field(default_factory=default_net)
     cues: OpeningCueParams | None = field(default_factory=OpeningCueParams)
-    pre_onset: PreOnsetParams | None = field(default_factory=PreOnsetParams)
+    pre_onset: PreOnset = NETWORK_LEAD
 
     def __post_init__(self) -> None:
+        check_features(self.net)
+        self.pre_onset = network_pre_onset(self.net, self.pre_onset)
         self._features = feature_stream(MelFrontend(NUM_BANDS, LOG_FLOOR))
         self._frames = NetFrames(self.net, self.cues, self.pre_onset)
         self._smoother = CausalSmoother(NUM_BLENDSHAPES, FEATURE_RATE_HZ)

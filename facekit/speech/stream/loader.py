@@ -17,6 +17,7 @@ def load_streaming_animator(
     style: str | int | None = None,
     lookahead_s: float | None = None,
     wav2vec2_model: str | None = None,
+    latency: str | None = None,
 ) -> StreamingArticulator | StreamingNetwork:
     """The streaming form of ``--model``: the default model or a checkpoint.
 
@@ -27,27 +28,28 @@ def load_streaming_animator(
             ``lookahead_s``; a smaller budget is refused), the whole network window for a
             checkpoint.
         wav2vec2_model: override of a wav2vec2 checkpoint's hub id / local folder.
+        latency: the default model's shipped network
+            (:data:`~facekit.speech.articulation_net.LATENCIES`; None: ``"default"``, 147.5 ms
+            of look-ahead; ``"low"``: 67.5 ms); checkpoints take none.
 
     Raises:
-        SpeechError: bad model or style, a front-end that does not stream, a budget too small.
+        SpeechError: bad model or style, a front-end that does not stream, a budget too small,
+            a latency given for a checkpoint.
+        InvalidChoiceError: an unknown latency (the message lists the valid ones).
     """
     from ..default_model import DEFAULT_MODEL_NAME
-    from ..inference import NetworkAnimator, load_animator
+    from ..inference import NetworkAnimator, default_articulator, load_animator
 
     if model == DEFAULT_MODEL_NAME:
-        if style not in (None, 0, "0"):
-            raise SpeechError(
-                "the default model has one speaking style (0); --style applies to checkpoints"
-            )
         from .articulator import StreamingArticulator
 
-        default = StreamingArticulator()
+        default = StreamingArticulator(default_articulator(style, latency).net)
         if lookahead_s is not None and lookahead_s + TIME_SLACK_S < default.lookahead_s:
             raise SpeechError(
                 f"the default model needs {default.lookahead_s * 1000:.1f} ms of look-ahead "
                 f"(its network's future frames and the mel window); got {lookahead_s * 1000:g} ms"
             )
         return default
-    animator = load_animator(model, style, wav2vec2_model=wav2vec2_model)
+    animator = load_animator(model, style, wav2vec2_model=wav2vec2_model, latency=latency)
     assert isinstance(animator, NetworkAnimator)
     return StreamingNetwork(animator, lookahead_s)
