@@ -2,7 +2,7 @@
 
 A minute of speech (the shared clips, looped) is paced in real time in 40 ms chunks through
 each causal animator; for each frame, latency = wall time it leaves minus wall time its audio
-sample arrived. Target: <= 200 ms (look-ahead included), none late for 25 Hz.
+sample arrived. Target: <= 200 ms (look-ahead included; the moonshot 100 ms), none late.
 
 Animators: the default model with each shipped network (``--latency``: ``default``, 147.5 ms of
 look-ahead, and ``low``, 67.5 ms; ``--net`` adds articulation networks written by
@@ -55,18 +55,18 @@ def random_checkpoint(folder: Path, frontend: str) -> Path:
 
 
 def measure(
-    name: str, animator: StreamingAnimator, samples: np.ndarray, budget_ms: float
+    name: str, animator: StreamingAnimator, samples: np.ndarray, budgets_ms: list[float]
 ) -> np.ndarray:
     start = time.perf_counter()
     frames, timings = run_stream(animator, paced_blocks(samples, chunk_s=0.04, realtime=True))
     wall = time.perf_counter() - start
     latency = np.array([t.latency_s for t in timings]) * 1000
-    late = int(np.sum(latency > budget_ms))
+    late = ", ".join(f"{int(np.sum(latency > b))} over {b:g} ms" for b in budgets_ms)
     print(f"{name}: {len(samples) / 16000:.0f} s in {wall:.1f} s wall, {len(frames)} frames, "
           f"look-ahead {animator.lookahead_s * 1000:.1f} ms")  # fmt: skip
     print(f"  latency per frame: median {np.median(latency):.0f} ms, p99 "
-          f"{np.percentile(latency, 99):.0f} ms, max {latency.max():.0f} ms; frames over the "
-          f"{budget_ms:.0f} ms budget: {late}")  # fmt: skip
+          f"{np.percentile(latency, 99):.0f} ms, max {latency.max():.0f} ms; late frames: "
+          f"{late}")  # fmt: skip
     return np.stack([c for _, c in frames])
 
 
@@ -77,7 +77,9 @@ def main() -> int:
     parser.add_argument(
         "--lookahead-ms", type=float, default=120.0, help="previous default (phones)"
     )
-    parser.add_argument("--budget-ms", type=float, default=200.0)
+    parser.add_argument("--budget-ms", type=float, nargs="+", default=[200.0, 100.0],
+                        help="latency budgets to count late frames against (the target 200 ms, "
+                             "the moonshot 100 ms)")  # fmt: skip
     parser.add_argument("--model", action="append", default=[], help="checkpoint(s) to stream")
     parser.add_argument("--no-default", action="store_true", help="skip the default model")
     parser.add_argument("--latency", action="append", default=[],
