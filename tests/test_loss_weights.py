@@ -17,6 +17,7 @@ from facekit.design.loss_weights import (
     derived_far_skin,
     derived_region_emphasis,
     derived_shape_floor,
+    least_emphasis,
     raise_region_emphasis,
     resolved_options,
     vertex_loss_weights,
@@ -169,6 +170,25 @@ def test_a_region_that_slips_above_its_own_lowest_median_is_raised() -> None:
     assert capped["jaw"] == pytest.approx(REGION_EMPHASIS_MAX / 3.0)
     # A slip of a whole aim or more takes the full step.
     assert raise_region_emphasis({"jaw": aim}, {}, 0.2, lowest={"jaw": 0.0})["jaw"] == 2.0
+
+
+def test_the_cap_is_relative_to_the_least_emphasised_region() -> None:
+    # Every region behind its goal and raised: the eye, lifted x2.83 by the rig, already at
+    # x4 in all, rises with the others instead of falling behind them.
+    behind = {"eye": 10.0, "mouth": 10.0, "jaw": 10.0}
+    base = {"eye": 2.83}
+    emphasis = {"eye": REGION_EMPHASIS_MAX / 2.83, "mouth": 2.0, "jaw": 2.0}
+    least = least_emphasis(behind, emphasis, base)
+    assert least == 2.0, "mouth and jaw: base 1 x 2"
+    raised = raise_region_emphasis(behind, emphasis, 0.2, base, least=least)
+    assert raised["eye"] == pytest.approx(2 * REGION_EMPHASIS_MAX / 2.83), "x4 of the least"
+    assert raised["mouth"] == raised["jaw"] == 4.0, "one step (x2) each"
+    # With the least at 1 (a region not raised, no lift) the cap is x4 in all, as before.
+    assert least_emphasis({"eye": 1.0, "nose": 1.0}, {"eye": 3.0}) == 1.0
+    assert raise_region_emphasis(behind, emphasis, 0.2, base)["eye"] == emphasis["eye"]
+    assert least_emphasis((), {"eye": 3.0}) == 1.0
+    with pytest.raises(DesignError, match=r"least emphasis must be finite and > 0, got 0\.0"):
+        raise_region_emphasis(behind, emphasis, 0.2, base, least=0.0)
 
 
 def test_raising_the_emphasis_refuses_bad_levels() -> None:

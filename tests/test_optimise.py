@@ -285,6 +285,20 @@ def test_shapes_with_a_goal_of_their_own_are_raised_one_by_one() -> None:
     assert capped[0] == REGION_EMPHASIS_MAX, "region and own together stay under the cap"
 
 
+def test_the_rounds_cap_each_region_against_the_least_emphasised_one() -> None:
+    aim = 0.2 * REGION_GOAL_MARGIN
+    names, reached, targets = _shapes_reached({"eyeWideLeft": aim * 3, "jawOpen": aim * 3})
+    # The eye lifted x2.83 and at x4 in all; the jaw raised x2: the eye may reach x8 in all.
+    emphasis = Emphasis({"eye": REGION_EMPHASIS_MAX / 2.83, "jaw": 2.0}, {})
+    raised = raise_emphasis(emphasis, names, reached, targets, 0.2, {"eye": 2.83})
+    assert raised.regions["eye"] == pytest.approx(2 * REGION_EMPHASIS_MAX / 2.83)
+    assert raised.regions["jaw"] == 4.0
+    # A blink's own raise stops at x4 of the least-emphasised region too.
+    blink = Emphasis({"eye": 2.0, "jaw": 2.0}, {"eyeBlinkLeft": 4.0})
+    factors = blink.factors(("eyeBlinkLeft", "eyeWideLeft", "jawOpen"))
+    np.testing.assert_allclose(factors, [2 * REGION_EMPHASIS_MAX, 2.0, 2.0])
+
+
 def test_a_shapes_whole_emphasis_counts_the_rigs_lift() -> None:
     names = ("eyeBlinkLeft", "eyeWideLeft", "browInnerUp", "jawOpen")
     emphasis = Emphasis({"eye": 1.2, "brow": 1.5}, {"eyeBlinkLeft": 4.0})
@@ -295,9 +309,11 @@ def test_a_shapes_whole_emphasis_counts_the_rigs_lift() -> None:
     # Without a lift the cap is the rounds' own; a base above the cap leaves the region's.
     np.testing.assert_allclose(emphasis.factors(names)[:2], [REGION_EMPHASIS_MAX, 1.2])
     assert emphasis.factors(names, {"eye": 6.0})[0] == 1.2, "no own raise past the cap"
-    # The own raise stops where the whole emphasis reaches the cap.
+    # The own raise stops where the whole emphasis reaches the cap (x4 of the jaw's, at 1).
     aim = 0.2 * REGION_GOAL_MARGIN
-    names, reached, targets = _shapes_reached({"eyeBlinkLeft": aim * 3, "eyeWideLeft": 0.0})
+    names, reached, targets = _shapes_reached(
+        {"eyeBlinkLeft": aim * 3, "eyeWideLeft": 0.0, "jawOpen": 0.0}
+    )
     raised = raise_emphasis(Emphasis({"eye": 1.2}, {}), names, reached, targets, 0.2, {"eye": 2.83})
     assert raised.shapes["eyeBlinkLeft"] == pytest.approx(REGION_EMPHASIS_MAX / (2.83 * 1.2))
     plain = raise_emphasis(Emphasis({}, {}), names, reached, targets, 0.2)

@@ -9,7 +9,7 @@ as much far from it. The command rounds raise the emphasis of regions behind the
 
 from __future__ import annotations
 
-from collections.abc import Mapping
+from collections.abc import Iterable, Mapping
 from dataclasses import replace
 
 import numpy as np
@@ -214,6 +214,7 @@ def raise_region_emphasis(
     goal: float,
     base: Mapping[str, float] | None = None,
     lowest: Mapping[str, float] | None = None,
+    least: float = 1.0,
 ) -> dict[str, float]:
     """Per-region multipliers of the blendshapes' loss weights for the next round.
 
@@ -225,8 +226,8 @@ def raise_region_emphasis(
 
     The cap holds for a region's whole emphasis: with a ``base`` (the emphasis its loss
     weights already carry, :func:`derived_region_emphasis`), the multiplier stops where base
-    times multiplier reaches :data:`REGION_EMPHASIS_MAX` (1 where the base is already above
-    it), so a region the rig already lifted (the eyes of a rig without eyeballs) does not
+    times multiplier reaches :data:`REGION_EMPHASIS_MAX` times ``least``, the least whole
+    emphasis of any region (1 where the base is already above that), so a region the rig already lifted (the eyes of a rig without eyeballs) does not
     also take the rounds' full raise from the regions that meet their goal (FLAME's face
     without eyeballs, eye lifted x2.83: 0.1626 overall and jaw 0.114 with the cap, 0.1674
     and 0.127 without).
@@ -242,6 +243,15 @@ def raise_region_emphasis(
     wobbles (the default face's nose, 0.015 -> 0.02) is not raised x2 at the others' cost
     (default face with teeth and tongue: 0.0384, against 0.0403 by the ratio, 0.0387 before).
 
+    The cap bounds a region's emphasis against the least-emphasised region's (``least``:
+    :func:`least_emphasis`), not in absolute terms: the loss does not change when every
+    region's weight is multiplied by the same factor (the weight QP divides its data term by
+    its scale, the refinement's damping is relative, the rounds compare losses under the same
+    weights), so when every region is behind the goal and every one is raised, an absolute
+    cap only demotes the region that reached it. A rig's lifted eye region (x2.83) met the cap
+    in the first raise and fell behind the others as they rose toward it
+    (``flame_face_no_eyes_cm``: eye 0.202 -> 0.189 with the cap relative to the least).
+
     Args:
         medians: region -> median relative error now [-].
         emphasis: region -> current multiplier (missing: 1).
@@ -249,13 +259,17 @@ def raise_region_emphasis(
         base: region -> the emphasis already in the loss weights (missing: 1).
         lowest: region -> the least median relative error it reached in earlier rounds
             (missing: not held to an earlier level) [-].
+        least: the least whole emphasis (base times multiplier) of any region now, the
+            cap's unit (:func:`least_emphasis`; 1: the cap is absolute) [-].
 
     Raises:
-        DesignError: ``goal`` is not positive, or a median or lowest level is negative or
-            not finite.
+        DesignError: ``goal`` or ``least`` is not positive, or a median or lowest level is
+            negative or not finite.
     """
     if not goal > 0:
         raise DesignError(f"region goal must be > 0, got {goal!r}")
+    if not (np.isfinite(least) and least > 0):
+        raise DesignError(f"the least emphasis must be finite and > 0, got {least!r}")
     levels = [*medians.items(), *(lowest or {}).items()]  # a lowest level must not hide a median
     bad = {r: v for r, v in levels if not (np.isfinite(v) and v >= 0)}
     if bad:
@@ -271,9 +285,23 @@ def raise_region_emphasis(
         if held is not None and median > held:
             ratio = max(ratio, 1.0 + (median - held) / aim)
         growth = min(REGION_EMPHASIS_STEP, max(1.0, ratio**2))
-        most = max(1.0, REGION_EMPHASIS_MAX / (base or {}).get(region, 1.0))
+        most = max(1.0, REGION_EMPHASIS_MAX * least / (base or {}).get(region, 1.0))
         out[region] = max(current, min(most, current * growth))
     return out
+
+
+def least_emphasis(
+    regions: Iterable[str], emphasis: Mapping[str, float], base: Mapping[str, float] | None = None
+) -> float:
+    """The least whole emphasis (``base`` times ``emphasis``, missing: 1) among ``regions``.
+
+    The unit of :data:`REGION_EMPHASIS_MAX`: a region's whole emphasis is at most that many
+    times the least-emphasised region's (:func:`raise_region_emphasis`). 1 where ``regions``
+    is empty.
+    """
+    base = base or {}
+    wholes = [base.get(r, 1.0) * emphasis.get(r, 1.0) for r in regions]
+    return float(min(wholes)) if wholes else 1.0
 
 
 def vertex_loss_weights(

@@ -54,6 +54,7 @@ from .loss_weights import (
     REGION_EMPHASIS,
     REGION_EMPHASIS_MAX,
     blendshape_loss_weights,
+    least_emphasis,
     raise_region_emphasis,
     resolved_options,
     vertex_loss_weights,
@@ -286,7 +287,9 @@ class Emphasis(NamedTuple):
 
         A shape's whole emphasis, its region's ``base`` (what the loss weights already carry,
         :func:`~facekit.design.loss_weights.derived_region_emphasis`) times these, is at most
-        :data:`REGION_EMPHASIS_MAX` (or its region's alone, where that is already more): a
+        :data:`REGION_EMPHASIS_MAX` times the least whole emphasis of the regions of ``names``
+        (:func:`~facekit.design.loss_weights.least_emphasis`; or its region's alone, where
+        that is already more): a
         blink whose eye region is already raised to the cap weighs no more than the region's
         other shapes (x16 would let a blink that no servo can reach take over the weights and
         the directions), and on a rig whose eye the loss already lifts x2.83 (no moving
@@ -300,11 +303,12 @@ class Emphasis(NamedTuple):
             (B,) multipliers of the blendshapes' loss weights (>= 1).
         """
         base = base or {}
+        least = least_emphasis({region_of(name) for name in names}, self.regions, base)
         factors = []
         for name in names:
             region = region_of(name)
             own = self.regions.get(region, 1.0)
-            most = max(own, REGION_EMPHASIS_MAX / base.get(region, 1.0))
+            most = max(own, REGION_EMPHASIS_MAX * least / base.get(region, 1.0))
             factors.append(min(most, own * self.shapes.get(name, 1.0)))
         return np.array(factors, dtype=np.float64)
 
@@ -337,9 +341,10 @@ def raise_emphasis(
     lowest = dict(emphasis.lowest)
     for region, median in medians.items():
         lowest[region] = min(median, lowest.get(region, median))
+    least = least_emphasis(medians, emphasis.regions, base)
     return Emphasis(
-        raise_region_emphasis(medians, emphasis.regions, goal, base, emphasis.lowest),
-        raise_region_emphasis(own, emphasis.shapes, goal, shape_base),
+        raise_region_emphasis(medians, emphasis.regions, goal, base, emphasis.lowest, least),
+        raise_region_emphasis(own, emphasis.shapes, goal, shape_base, least=least),
         MappingProxyType(lowest),
     )
 
