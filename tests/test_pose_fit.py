@@ -339,12 +339,17 @@ def test_a_fits_moments_linearise_as_moments_computed_afresh() -> None:
     for a, b in zip(fit.moments, fresh, strict=True):
         np.testing.assert_array_equal(a, b)
     poses = fit.parameters.reshape(3, 6)
-    for a, b in zip(
+    afresh = fitter.linearise(1, target, poses)
+    for reused in (
         fitter.linearise(1, target, poses, fit.moments),
-        fitter.linearise(1, target, poses),
-        strict=True,
+        fitter.linearise(1, target, poses, fit.moments, fit.reached),
     ):
-        np.testing.assert_array_equal(a, b)
+        for a, b in zip(reused, afresh, strict=True):
+            np.testing.assert_array_equal(a, b)
+    with pytest.raises(
+        DesignError, match=r"reached must be \(56, 3\), the full mesh, got \(52, 3\)"
+    ):
+        fitter.linearise(1, target, poses, fit.moments, fit.reached[fitter.active])
     # another shape's moments are another shape's: its vertex weights differ
     assert not np.array_equal(fitter.moments(0, target).second, fresh.second)
 

@@ -79,15 +79,44 @@ def test_linearising_with_the_fits_moments_is_linearising_afresh() -> None:
     bound = np.full(18, 0.5)
     job = ShapeFitJob(fitter, targets, np.eye(18), -bound, bound, np.zeros((5, 18)), 3)
     fits = fit_shapes(job, 2)
-    poses = fits.parameters.reshape(5, 3, 6)
+    assert fits.moments is not None
+    poses = np.stack([np.eye(18) @ p for p in fits.parameters]).reshape(5, 3, 6)
     afresh = linearise_shapes(LinearisationJob(fitter, targets, poses), 2)
     for workers in (1, 2):
-        reused = linearise_shapes(LinearisationJob(fitter, targets, poses, fits.moments), workers)
-        for one, other in zip(afresh, reused, strict=True):
-            for a, b in zip(one, other, strict=True):
-                np.testing.assert_array_equal(a, b)
+        for reached in (None, fits.reached):
+            reused = linearise_shapes(
+                LinearisationJob(fitter, targets, poses, fits.moments, reached), workers
+            )
+            for one, other in zip(afresh, reused, strict=True):
+                for a, b in zip(one, other, strict=True):
+                    np.testing.assert_array_equal(a, b)
     with pytest.raises(DesignError, match="4 blendshape moments for 5 targets"):
         linearise_shapes(LinearisationJob(fitter, targets, poses, fits.moments[:4]), 1)
+    with pytest.raises(DesignError, match=r"reached must be \(5, 56, 3\) like the targets"):
+        linearise_shapes(
+            LinearisationJob(fitter, targets, poses, fits.moments, fits.reached[:, :9]), 1
+        )
+
+
+def test_a_fits_own_linearisation_needs_no_worker(monkeypatch: pytest.MonkeyPatch) -> None:
+    # With the fits' moments and reached displacements nothing per vertex is left: the
+    # linearisation runs here (no fork), whatever the workers.
+    rig, _, targets = _shapes()
+    fitter = fitter_for(rig, shapes=len(targets))
+    bound = np.full(18, 0.5)
+    job = ShapeFitJob(fitter, targets, np.eye(18), -bound, bound, np.zeros((5, 18)), 3)
+    fits = fit_shapes(job, 1)
+    poses = np.stack([np.eye(18) @ p for p in fits.parameters]).reshape(5, 3, 6)
+    expected = linearise_shapes(LinearisationJob(fitter, targets, poses), 1)
+
+    def no_fork(method: str) -> None:
+        raise AssertionError(f"asked for a {method!r} pool")
+
+    monkeypatch.setattr(multiprocessing, "get_context", no_fork)
+    got = linearise_shapes(LinearisationJob(fitter, targets, poses, fits.moments, fits.reached), 2)
+    for one, other in zip(expected, got, strict=True):
+        for a, b in zip(one, other, strict=True):
+            np.testing.assert_array_equal(a, b)
 
 
 def test_mismatched_linearisations_are_refused() -> None:

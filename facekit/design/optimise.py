@@ -533,7 +533,8 @@ def _solve_commands(stages: _Stages, free_poses: FreePoses) -> tuple[CommandRoun
     best: CommandRound | None = None
     for round_index in range(options.command_rounds):
         # One fitter per skinning: the fits, the linearisation and the refinement share it,
-        # and the linearisation reuses the moments the fits computed.
+        # and the linearisation, at the fitted poses, reuses the fits' moments and reached
+        # displacements (nothing per vertex is left to it).
         fitter = stages.fitter(influences)
         commands, reached, moments = stages.fit(fitter, directions.mapping, lower, upper, commands)
         loss = stages.note(
@@ -575,7 +576,7 @@ def _solve_commands(stages: _Stages, free_poses: FreePoses) -> tuple[CommandRoun
         poses = poses.reshape(num_shapes, num_points, 6)
         linearised = direction_problem(
             linearise_shapes(
-                LinearisationJob(fitter, rig.displacements, poses, moments),
+                LinearisationJob(fitter, rig.displacements, poses, moments, reached),
                 options.resolved_workers(),
             ),
             shape_weights,

@@ -250,9 +250,17 @@ class ShapeFitter:
         return hessian, weighted_jacobian.T @ residual.ravel()
 
     def linearise(
-        self, shape: int, target: FloatArray, poses: FloatArray, moments: Moments | None = None
+        self,
+        shape: int,
+        target: FloatArray,
+        poses: FloatArray,
+        moments: Moments | None = None,
+        reached: FloatArray | None = None,
     ) -> tuple[FloatArray, FloatArray, float]:
         """Pose-space Gauss-Newton Hessian (6J, 6J), gradient (6J,) and cost at poses (J, 6).
+
+        With a fit's ``moments`` and ``reached`` a moment fitter's linearisation costs O(J^2),
+        whatever the resolution: nothing of it is per vertex.
 
         Args:
             shape: index of the blendshape.
@@ -261,12 +269,22 @@ class ShapeFitter:
             moments: this fitter's :meth:`moments` of ``shape`` and ``target`` (e.g. the
                 :attr:`ShapeFit.moments` of its fit), which do not depend on the poses; None:
                 computed here. Only for a moment fitter.
+            reached: (U, 3) metres, this fitter's displacement at exactly ``poses`` (e.g. the
+                :attr:`ShapeFit.reached` of the fit that ended there); None: computed here.
 
         Raises:
-            DesignError: ``moments`` given to a fitter that works on every vertex row.
+            DesignError: ``moments`` given to a fitter that works on every vertex row, or
+                ``reached`` not (U, 3).
         """
         active_target = target[self.active]
-        reached = self._skin(poses)
+        if reached is None:
+            reached = self._skin(poses)
+        elif reached.shape != (self.num_vertices, 3):
+            raise DesignError(
+                f"reached must be ({self.num_vertices}, 3), the full mesh, got {reached.shape}"
+            )
+        else:
+            reached = reached[self.active]
         residual = reached - active_target
         if moments is not None and self.features is None:
             raise DesignError("moments were given to a fitter built with moments=False")

@@ -5,7 +5,8 @@ Blendshapes are independent given the skinning, so :func:`fit_shapes` fits them,
 inherits the fitter through the pool's initializer, without pickling it); the results are
 identical to a serial run. A moment fitter's fits also return each blendshape's moments
 (:class:`~facekit.design.pose_fit.Moments`, which do not depend on the poses), so the
-linearisation of the same skinning reuses them instead of computing them again.
+linearisation of the same skinning at the fitted poses reuses them and the reached
+displacements: it has nothing left to do per vertex, and runs in this process.
 """
 
 from __future__ import annotations
@@ -66,12 +67,16 @@ class LinearisationJob(NamedTuple):
         poses: (B, J, 6) each blendshape's local control-point poses [rad, m].
         moments: (B,) each blendshape's moments from a fit with the same fitter and targets
             (:attr:`ShapeFits.moments`), or None: computed in the linearisation.
+        reached: (B, U, 3) the fitter's displacements at exactly ``poses`` (the
+            :attr:`ShapeFits.reached` of the fits that ended there) [m], or None: computed in
+            the linearisation.
     """
 
     fitter: ShapeFitter
     targets: FloatArray
     poses: FloatArray
     moments: tuple[Moments, ...] | None = None
+    reached: FloatArray | None = None
 
 
 #: The job of a forked worker, installed by :func:`_install_job` in the child only.
@@ -95,7 +100,8 @@ def _linearise_in_worker(b: int) -> tuple[FloatArray, FloatArray, float]:
 
 def _linearise_one(job: LinearisationJob, b: int) -> tuple[FloatArray, FloatArray, float]:
     moments = None if job.moments is None else job.moments[b]
-    return job.fitter.linearise(b, job.targets[b], job.poses[b], moments)
+    reached = None if job.reached is None else job.reached[b]
+    return job.fitter.linearise(b, job.targets[b], job.poses[b], moments, reached)
 
 
 def _fit_one(job: ShapeFitJob, b: int) -> tuple[FloatArray, FloatArray, Moments | None]:
@@ -136,6 +142,10 @@ def linearise_shapes(
     in ``workers`` forked processes when > 1 (for
     :func:`~facekit.design.pose_fit.direction_problem`).
 
+    A moment fitter's job that carries the fits' moments and reached displacements has no
+    per-vertex work left (O(J^2) a shape): it runs in this process whatever ``workers`` says
+    (a fork would cost more than the work), with the same result.
+
     Args:
         job: the round's shared inputs.
         workers: processes (1: in this one; > 1 needs the ``fork`` start method).
@@ -158,8 +168,13 @@ def linearise_shapes(
             f"{len(job.moments)} blendshape moments for {len(job.targets)} targets: "
             "give one per target (the fit's), or None"
         )
+    if job.reached is not None and job.reached.shape != job.targets.shape:
+        raise DesignError(
+            f"reached must be {job.targets.shape} like the targets, got {job.reached.shape}"
+        )
     shapes = range(len(job.targets))
-    if workers > 1:
+    per_vertex = job.fitter.features is None or job.moments is None or job.reached is None
+    if workers > 1 and per_vertex:
         context = multiprocessing.get_context("fork")
         with context.Pool(workers, initializer=_install_job, initargs=(job,)) as pool:
             return pool.map(
