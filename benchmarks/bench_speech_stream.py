@@ -14,7 +14,7 @@ audio: max |difference| (mel: exact up to float rounding) and the median per-cha
 correlation (phonemes: the live decoder's phones differ from offline decoding).
 
     python benchmarks/bench_speech_stream.py [--seconds 60] [--lookahead-ms 120] [--model CKPT]
-        [--latency default|low] [--net WEIGHTS.npz]
+        [--latency default|low] [--net WEIGHTS.npz] [--chunk-ms 40] [--no-checkpoints]
 """
 
 from __future__ import annotations
@@ -55,10 +55,14 @@ def random_checkpoint(folder: Path, frontend: str) -> Path:
 
 
 def measure(
-    name: str, animator: StreamingAnimator, samples: np.ndarray, budgets_ms: list[float]
+    name: str,
+    animator: StreamingAnimator,
+    samples: np.ndarray,
+    budgets_ms: list[float],
+    chunk_s: float = 0.04,
 ) -> np.ndarray:
     start = time.perf_counter()
-    frames, timings = run_stream(animator, paced_blocks(samples, chunk_s=0.04, realtime=True))
+    frames, timings = run_stream(animator, paced_blocks(samples, chunk_s=chunk_s, realtime=True))
     wall = time.perf_counter() - start
     latency = np.array([t.latency_s for t in timings]) * 1000
     late = ", ".join(f"{int(np.sum(latency > b))} over {b:g} ms" for b in budgets_ms)
@@ -86,6 +90,9 @@ def main() -> int:
                         help="the default model's shipped network(s) to stream (default: all)")  # fmt: skip
     parser.add_argument("--net", type=Path, action="append", default=[],
                         help="articulation network weights to stream as the default model")  # fmt: skip
+    parser.add_argument("--chunk-ms", type=float, default=40.0,
+                        help="input chunk of the default model's streams (a microphone's block; "
+                             "the previous default and the checkpoints keep 40 ms)")  # fmt: skip
     parser.add_argument("--no-checkpoints", action="store_true",
                         help="skip the previous default and the checkpoints")  # fmt: skip
     args = parser.parse_args()
@@ -97,7 +104,7 @@ def main() -> int:
         samples = (0.3 * np.sin(2 * np.pi * 150 * t) * (np.mod(t, 0.25) < 0.15)).astype(np.float32)
     need = int(args.seconds * 16000)
     samples = np.tile(samples, need // len(samples) + 1)[:need]
-    print("40 ms input chunks, paced in real time")
+    print(f"{args.chunk_ms:g} ms input chunks, paced in real time")
     if not args.no_default:
         from facekit.speech.articulation_net import LATENCIES, load_net, shipped_net
         from facekit.speech.stream.articulator import StreamingArticulator
@@ -106,7 +113,7 @@ def main() -> int:
                 for name in args.latency or LATENCIES]  # fmt: skip
         nets += [(f"default model, {path.name}", load_net(path)) for path in args.net]
         for label, net in nets:
-            measure(label, StreamingArticulator(net), samples, args.budget_ms)
+            measure(label, StreamingArticulator(net), samples, args.budget_ms, args.chunk_ms / 1000)
     if args.no_checkpoints:
         return 0
     if not args.no_default:
