@@ -181,6 +181,13 @@ def default_workers() -> int:
     return max(1, min(4, cores))
 
 
+def network_lookahead_s(net: ArticulationNet) -> float:
+    """Audio after a frame's time that the frame depends on, file or stream [s]: the network's
+    future frames and the mel window (:data:`MEL_DELAY_S`); 147.5 ms for the default network,
+    67.5 ms for the low-latency one."""
+    return net.future_frames / FEATURE_RATE_HZ + MEL_DELAY_S
+
+
 def check_features(net: ArticulationNet) -> None:
     """Refuse a network that does not take the default model's features.
 
@@ -323,8 +330,8 @@ class DefaultArticulator:
 
     @property
     def lookahead_s(self) -> float:
-        """Audio after a frame's time that the frame depends on [s]."""
-        return self.net.future_frames / FEATURE_RATE_HZ + MEL_DELAY_S
+        """Audio after a frame's time that the frame depends on [s] (:func:`network_lookahead_s`)."""
+        return network_lookahead_s(self.net)
 
     def raw_frames(self, blocks: Iterable[NDArray[np.float32]]) -> Iterator[NDArray[np.float64]]:
         """(n, outputs) network frames (:attr:`ArticulationNet.output_names`) of a recording

@@ -13,12 +13,12 @@ from ...errors import SpeechError
 from ..acoustic import LOG_FLOOR, NUM_BANDS
 from ..articulation_net import ArticulationNet, default_net
 from ..default_model import (
-    MEL_DELAY_S,
     NETWORK_LEAD,
     NetFrames,
     PreOnset,
     check_features,
     close_lips,
+    network_lookahead_s,
     network_pre_onset,
     split_outputs,
 )
@@ -64,7 +64,7 @@ class StreamingArticulator:
     @property
     def lookahead_s(self) -> float:
         """Audio after a frame's time needed before it is emitted [s]."""
-        return self.net.future_frames / FEATURE_RATE_HZ + MEL_DELAY_S
+        return network_lookahead_s(self.net)
 
     def prepare(self) -> None:
         """Nothing to load: the network is in memory (kept for the streaming interface)."""
