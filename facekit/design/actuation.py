@@ -200,6 +200,12 @@ def derive_directions(
 ) -> ActuatorDirections:
     """Allocate ``face_budget`` actuators to control points and choose their directions.
 
+    Mirror twins (``*_left*`` / ``*_right*``) get their servos together. Where one servo is
+    left for the pairs, it drives a pair's two twins together (one servo with a tendon to
+    each, the twin's as a coupling in the mapping), along the pair's principal direction of
+    what their own servos leave, so a symmetric face keeps a symmetric robot; it goes there
+    when that captures more skin motion than any unpaired control point's next direction.
+
     Args:
         points: (J,) control points.
         poses: (B, J, 6) local poses [rad, m] per blendshape.
@@ -224,6 +230,11 @@ def derive_directions(
     components: list[
         tuple[FloatArray, FloatArray]
     ] = []  # per point: directions (6, r), energies (r,)
+    # Per point, in its skin metric's root space: the samples the directions decompose, and
+    # the samples the energies measure (the same without shares).
+    decomposed: list[FloatArray] = []
+    measured: list[FloatArray] = []
+    roots: list[FloatArray] = []
     for j in range(num_points):
         metric = metrics[j] + METRIC_RIDGE * max(np.trace(metrics[j]), 1e-30) * np.eye(6)
         bounds = points[j].pose_bounds
@@ -240,6 +251,9 @@ def derive_directions(
         directions = np.linalg.solve(root.T, vt.T)  # pose-space directions, columns
         directions[pinned] = 0.0
         components.append((directions, singular**2))
+        roots.append(root)
+        measured.append(samples @ root)
+        decomposed.append(measured[-1] if shares is None else owned @ root)
     # An eyeball gazes about two axes whatever the energies say: its look shapes are small
     # beside the mouth's, but one servo per eye cannot look both up and sideways.
     allocation = np.array(
@@ -272,37 +286,85 @@ def derive_directions(
         energies = components[j][1]
         return float(energies[allocation[j]]) if allocation[j] < len(energies) else -1.0
 
+    def own_span(j: int) -> FloatArray:
+        """(6, r) orthonormal root-space basis of point j's allocated directions."""
+        return np.linalg.qr(roots[j].T @ components[j][0][:, : allocation[j]])[0]
+
+    shared: tuple[int, int, FloatArray] | None = None  # twins and their joint direction
     while remaining > 0:
-        best, best_gain, chosen = -1, 0.0, []
+        best, best_gain, chosen, together = -1, 0.0, [], None
         for g, members in enumerate(groups):
-            if len(members) > remaining:
-                # One servo left for a pair: it goes to the pair's stronger side.
-                members = [max(members, key=next_energy)]
             if any(allocation[j] >= len(components[j][1]) for j in members):
                 continue
-            gain = sum(float(components[j][1][allocation[j]]) for j in members) / len(members)
             threshold = MIN_ENERGY_FRACTION * max(total_energy[j] for j in members)
+            direction = None
+            if len(members) > remaining:
+                # One servo left for a pair: it drives both twins.
+                gain, direction = _shared_component(
+                    [decomposed[j] for j in members], [measured[j] for j in members],
+                    [own_span(j) for j in members],
+                )  # fmt: skip
+            else:
+                gain = sum(float(components[j][1][allocation[j]]) for j in members) / len(members)
             if gain > threshold and gain > best_gain:
-                best, best_gain, chosen = g, gain, members
+                best, best_gain, chosen, together = g, gain, members, direction
         if best < 0:
+            break
+        if together is not None:
+            shared = (chosen[0], chosen[1], together)
             break
         for j in chosen:
             allocation[j] += 1
         remaining -= len(chosen)
     point_index: list[int] = []
     columns: list[FloatArray] = []
+    left_over: dict[int, FloatArray] = {}  # (B, 6) poses each point's own servos leave
     mapping = np.zeros((6 * num_points, face_budget))
     for j in range(num_points):
         basis = components[j][0][:, : allocation[j]]
         gram = basis.T @ metrics[j] @ basis + BASIS_RIDGE * np.eye(allocation[j])
         coefficients = np.linalg.solve(gram, basis.T @ metrics[j] @ poses[:, j].T).T  # (B, r)
+        left_over[j] = poses[:, j] - coefficients @ basis.T
         for r in range(allocation[j]):
             mapping[6 * j : 6 * j + 6, len(point_index)] = basis[:, r]
             point_index.append(j)
             columns.append(coefficients[:, r])
+    if shared is not None:
+        # The shared servo sits on the first twin; its commands project what both twins' own
+        # servos leave onto its direction, in their skin metrics.
+        column = len(point_index)
+        projected, norm = np.zeros(len(poses)), 0.0
+        for i, j in enumerate(shared[:2]):
+            half = np.linalg.solve(roots[j].T, shared[2][6 * i : 6 * i + 6])
+            half[points[j].pose_bounds[:, 1] <= points[j].pose_bounds[:, 0]] = 0.0
+            mapping[6 * j : 6 * j + 6, column] = half
+            projected += left_over[j] @ metrics[j] @ half
+            norm += float(half @ metrics[j] @ half)
+        point_index.append(shared[0])
+        columns.append(projected / max(norm, 1e-300))
     return ActuatorDirections(
         np.array(point_index), mapping[:, : len(point_index)], np.column_stack(columns)
     )
+
+
+def _shared_component(
+    decomposed: Sequence[FloatArray], measured: Sequence[FloatArray], spans: Sequence[FloatArray]
+) -> tuple[float, FloatArray]:
+    """The principal direction of what two twins' own servos leave, taken together.
+
+    Args:
+        decomposed: per twin, (B, 6) samples the directions come from (root space).
+        measured: per twin, (B, 6) samples the energies measure (root space).
+        spans: per twin, (6, r) orthonormal basis of its allocated directions (root space).
+
+    Returns:
+        The skin motion the direction captures of the measured samples (the allocation's
+        energy), and the (12,) direction, the first twin's six entries first.
+    """
+    left = [s - s @ q @ q.T for s, q in zip(decomposed, spans, strict=True)]
+    direction = np.linalg.svd(np.hstack(left), full_matrices=False)[2][0]
+    left_measured = [s - s @ q @ q.T for s, q in zip(measured, spans, strict=True)]
+    return float(np.sum((np.hstack(left_measured) @ direction) ** 2)), direction
 
 
 def coupling_candidates(

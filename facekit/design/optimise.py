@@ -524,7 +524,10 @@ def _solve_commands(stages: _Stages, free_poses: FreePoses) -> tuple[CommandRoun
     )
     stages.say(f"actuation: {len(directions.point_index)} face/jaw actuators")
     commands = directions.commands
-    coupled = np.zeros((num_points, len(directions.point_index)), dtype=bool)
+    # A servo derive_directions gave to two twins starts with the second as its coupling.
+    coupled = np.any(directions.mapping.reshape(num_points, 6, -1) != 0, axis=1)
+    coupled[directions.point_index, np.arange(len(directions.point_index))] = False
+    free |= np.repeat(coupled, 6, axis=0) & movable[:, None]
     emphasis = Emphasis({}, {})
     shape_weights = problem.shape_weights
     # The blocks alternate, but shrinking the mapping into the bounds can cost more than a
