@@ -61,6 +61,30 @@ def test_allocation_gives_every_point_one_and_keeps_twins_together() -> None:
     assert abs(jaw[0]) > 0.99 * np.linalg.norm(jaw), "the jaw's servo is its hinge rotation"
 
 
+def test_an_odd_servo_left_for_a_pair_drives_both_twins() -> None:
+    # Four servos for two mirror twins and the jaw: one is left after each point's first, and
+    # the jaw needs no second (it only hinges). It drives both twins along what their own
+    # servos leave (y, the same on both), not the stronger side alone.
+    rng = np.random.default_rng(0)
+    metrics = np.stack([np.eye(6)] * 3)
+    directions = derive_directions(_points(), _poses(rng), metrics, np.ones(20), face_budget=4)
+    assert np.bincount(directions.point_index, minlength=3).tolist() == [2, 1, 1]
+    shared = directions.mapping[:, 3].reshape(3, 6)
+    assert np.all(shared[2] == 0), "the jaw's rows are untouched"
+    for twin in (0, 1):
+        assert abs(shared[twin, 4]) > 0.99 * np.linalg.norm(shared[twin]), "along y"
+    assert shared[0, 4] == pytest.approx(shared[1, 4]), "both twins alike: a symmetric robot"
+    own = directions.own_poses()
+    assert abs(own[0, 3]) > 0.99 * np.linalg.norm(own[0]) and abs(
+        own[1, 3]
+    ) > 0.99 * np.linalg.norm(own[1])
+    # In the spec the second twin is a coupling of the shared servo.
+    directions, lower, upper = normalise_directions(directions)
+    servo = build_actuators(_points(), directions, lower, upper, neck=False).actuators[3]
+    assert servo.control_point == "mouth_left_0"
+    assert [c.control_point for c in servo.couplings] == ["mouth_right_0"]
+
+
 def test_too_small_budget() -> None:
     with pytest.raises(DesignError, match="each needs one"):
         derive_directions(
