@@ -183,20 +183,58 @@ def test_failed_alignment_is_an_alignment_error(aligner: ForcedAligner) -> None:
         aligner.align(Audio(noise, 16000), "hello world this is a long sentence with words")
 
 
+def _default_models_ending(samples: np.ndarray) -> np.ndarray:
+    """What ``facekit animate`` gives without a transcript, computed from the raw articulation
+    here (not through ``finish`` or ``animate``): the 7 Hz zero-phase filter, then the closure
+    posture blended in by the closure weight, clipped to [0, 1]."""
+    from facekit.coefficients.smoothing import smooth_offline
+    from facekit.speech.default_model import DefaultArticulator, closure_posture
+
+    raw = DefaultArticulator().articulation([samples])
+    w = raw.closure[:, None]
+    smoothed = smooth_offline(raw.values, 25.0)
+    return np.clip((1.0 - w) * smoothed + w * closure_posture(), 0.0, 1.0)
+
+
 def test_nothing_aligned_gives_the_default_models_own_output(aligner: ForcedAligner) -> None:
     """When the transcript cannot be aligned, ``--text`` hands the whole recording to the
-    default model: the same values as ``facekit animate`` without a transcript (the lips
-    closed again after the filter), with a warning."""
+    default model: its frames filtered and the lips closed again after the filter, with a
+    warning."""
     from facekit.speech.alignment import animate_transcript
-    from facekit.speech.default_model import DefaultArticulator
 
     noise = np.random.default_rng(0).standard_normal(16000).astype(np.float32) * 0.1
     result = animate_transcript(
         Audio(noise, 16000), "hello world this is a long sentence with words", aligner
     )
     assert result.alignment is None and result.message.startswith("warning: ")
-    expected = DefaultArticulator().animate([noise], "zero-phase")
-    np.testing.assert_array_equal(result.values, expected)
+    np.testing.assert_allclose(result.values, _default_models_ending(noise), rtol=0, atol=1e-12)
+
+
+class _RefusingAligner(ForcedAligner):
+    """Aligns nothing (no pocketsphinx): the hand-over on speech with closures."""
+
+    def __init__(self) -> None:
+        pass
+
+    def align(self, audio: Audio, text: str) -> TranscriptAlignment:
+        raise AlignmentError("could not align the transcript (test)")
+
+
+def test_nothing_aligned_keeps_the_default_models_closures_shut() -> None:
+    """The hand-over on speech with b, m, p: the frames the default model closes are the
+    closure posture after the filter, the frames it leaves open are the filtered frames."""
+    from facekit.speech.alignment import animate_transcript
+    from facekit.speech.default_model import DefaultArticulator, closure_posture
+
+    audio = _hello_audio()
+    result = animate_transcript(audio, "hello", _RefusingAligner())
+    assert result.alignment is None and "could not align the transcript (test)" in result.message
+    np.testing.assert_allclose(
+        result.values, _default_models_ending(audio.samples), rtol=0, atol=1e-12
+    )
+    closure = DefaultArticulator().articulation([audio.samples]).closure
+    assert closure.max() == 1.0
+    assert np.abs(result.values[closure == 1.0] - closure_posture()).max() < 1e-12
 
 
 class _FixedAligner(ForcedAligner):

@@ -199,18 +199,36 @@ def test_parallel_decoding_matches_sequential(speech_dir: Path) -> None:
 def test_finish_smooths_then_closes_the_lips_again() -> None:
     """The one ending of the default model's frames (with or without a transcript): the
     filter would open a short closure halfway; blending the closure posture in after it
-    shuts it again, and ``animate`` is exactly ``finish`` of the raw articulation."""
+    shuts it again. ``animate`` gives, computed here from the raw articulation without
+    ``finish``: the filtered frames moved to the closure posture by the closure weight, in
+    [0, 1]; with no smoothing, the raw frames clipped."""
+    from facekit.speech.openroboexp import release_lowpass
+
     raw = DefaultArticulator().articulation([_hello()])
-    assert raw.closure.max() > 0.9  # the test clip has closures to keep
-    for smoothing in ("zero-phase", "release", "none"):
-        out = DefaultArticulator().animate([_hello()], smoothing)
-        np.testing.assert_array_equal(out, finish(raw.values, raw.closure, smoothing))
-    closed = raw.closure == 1.0
-    smoothed_only = finish(raw.values, np.zeros(len(raw.closure)), "zero-phase")
-    out = finish(raw.values, raw.closure, "zero-phase")
+    assert raw.closure.max() > 0.9 and raw.closure.min() == 0.0  # closures to keep, and open frames
+    w = raw.closure[:, None]
     posture = closure_posture()
-    gap = np.abs(out[closed] - posture).max()
-    assert gap < 1e-9 and np.abs(smoothed_only[closed] - posture).max() > 0.01
+    filters = {
+        "zero-phase": smooth_offline(raw.values, 25.0),
+        "release": release_lowpass(raw.values, 25.0),
+    }
+    for smoothing, filtered in filters.items():
+        out = DefaultArticulator().animate([_hello()], smoothing)
+        expected = np.clip((1.0 - w) * filtered + w * posture, 0.0, 1.0)
+        np.testing.assert_allclose(out, expected, rtol=0, atol=1e-12)
+        closed, open_ = raw.closure == 1.0, raw.closure == 0.0
+        assert np.abs(out[closed] - posture).max() < 1e-12  # shut, whatever the filter did
+        assert np.abs(filtered[closed] - posture).max() > 0.01  # which had opened them
+        np.testing.assert_allclose(out[open_], np.clip(filtered[open_], 0, 1), atol=1e-12)
+    out = DefaultArticulator().animate([_hello()], "none")
+    np.testing.assert_allclose(out, np.clip(raw.values, 0.0, 1.0), rtol=0, atol=1e-12)
+    # finish itself, on frames whose closure the filter halves: a lone closed frame.
+    values = np.full((20, 51), 0.5)
+    weight = np.zeros(20)
+    values[10], weight[10] = posture, 1.0
+    halved = smooth_offline(values, 25.0)[10]
+    assert np.abs(halved - posture).max() > 0.05
+    np.testing.assert_allclose(finish(values, weight, "zero-phase")[10], posture, atol=1e-12)
 
 
 def test_finish_refuses_mismatched_weights_and_unknown_smoothing() -> None:

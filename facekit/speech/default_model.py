@@ -24,7 +24,8 @@ from __future__ import annotations
 
 from collections.abc import Iterable, Iterator
 from dataclasses import dataclass, field
-from typing import Final, Literal, NamedTuple
+from enum import StrEnum
+from typing import Final, NamedTuple
 
 import numpy as np
 from numpy.typing import NDArray
@@ -134,13 +135,23 @@ def split_outputs(net: ArticulationNet, out: NDArray[np.float64]) -> Articulatio
     return Articulation(close_lips(out[:, :NUM_BLENDSHAPES], closure), closure)
 
 
-#: ``pre_onset`` asking for the pre-phonation opening of :class:`PreOnsetParams` with its lead
-#: cut to what the network sees ahead (:meth:`PreOnsetParams.within` its future frames): the
-#: default, 120 ms for the default network, 40 ms for the low-latency one.
-NETWORK_LEAD: Final = "network"
+class PreOnsetLead(StrEnum):
+    """The pre-onset leads named rather than given (a ``str``: ``"network"`` is accepted too).
+
+    Attributes:
+        NETWORK: the pre-phonation opening of :class:`PreOnsetParams` with its lead cut to what
+            the network sees ahead (:meth:`PreOnsetParams.within` its future frames): the
+            default, 120 ms for the default network, 40 ms for the low-latency one.
+    """
+
+    NETWORK = "network"
+
+
+#: The default ``pre_onset``: :attr:`PreOnsetLead.NETWORK`.
+NETWORK_LEAD: Final = PreOnsetLead.NETWORK
 
 #: What ``pre_onset`` takes: explicit parameters, :data:`NETWORK_LEAD`, or None (no opening).
-PreOnset = PreOnsetParams | Literal["network"] | None
+PreOnset = PreOnsetParams | PreOnsetLead | None
 
 
 def network_pre_onset(net: ArticulationNet, pre_onset: PreOnset) -> PreOnsetParams | None:
@@ -158,8 +169,10 @@ def network_pre_onset(net: ArticulationNet, pre_onset: PreOnset) -> PreOnsetPara
         InvalidChoiceError: a string other than :data:`NETWORK_LEAD`.
     """
     if isinstance(pre_onset, str):
-        if pre_onset != NETWORK_LEAD:
-            raise InvalidChoiceError("pre-onset opening", pre_onset, (NETWORK_LEAD,))
+        if pre_onset not in tuple(PreOnsetLead):
+            raise InvalidChoiceError(
+                "pre-onset opening", pre_onset, tuple(lead.value for lead in PreOnsetLead)
+            )
         return PreOnsetParams().within(net.future_frames)
     if pre_onset is not None and pre_onset.lead_frames > net.future_frames:
         raise SpeechError(
