@@ -201,6 +201,63 @@ def test_obj_reader_errors(tmp_path: Path, text: str, message: str) -> None:
         read_obj(tmp_path / "bad.obj")
 
 
+@st.composite
+def _obj_texts(draw: st.DrawFn) -> tuple[str, bool]:
+    """OBJ text in the shapes exporters write (comments, vt lines, slashed indices, trailing
+    spaces, every kind of line end) and whether it is plain (triangles, 3 numbers a vertex,
+    no tabs: what the vectorised reader takes); otherwise colours, tabs or quads as well."""
+    plain = draw(st.booleans())
+    count = draw(st.integers(4, 12))
+    number = st.floats(-1e3, 1e3, allow_nan=False, width=32).map(lambda x: f"{x:.6g}")
+    extras = st.just("") if plain else st.sampled_from(["", " 0.5 0.5 0.5"])
+    lines = ["# exported"]
+    for _ in range(count):
+        lead = "v " if plain else draw(st.sampled_from(["v ", "v\t"]))
+        xyz = " ".join(draw(st.lists(number, min_size=3, max_size=3)))
+        lines.append(lead + xyz + draw(extras) + draw(st.sampled_from(["", " "])))
+        if draw(st.booleans()):
+            lines.append("vt 0.5 0.5")
+    for _ in range(draw(st.integers(1, 6))):
+        size = 3 if plain else draw(st.integers(3, 4))
+        corners = draw(st.lists(st.integers(1, count), min_size=size, max_size=size))
+        style = draw(st.sampled_from(["{}", "{}/1", "{}//2", "{}/1/2"]))
+        lines.append("f " + " ".join(style.format(c) for c in corners))
+    end = draw(st.sampled_from(["\n", "\r\n"] if plain else ["\n", "\r\n", "\r"]))
+    return end.join(lines) + end, plain
+
+
+@given(_obj_texts())
+@settings(max_examples=150, deadline=None)
+def test_both_obj_readers_read_what_the_file_says(case: tuple[str, bool]) -> None:
+    import tempfile
+
+    from facekit.rig import obj
+
+    text, plain = case
+    lines = text.splitlines()
+    rows = [[float(f) for f in line.split()[1:4]] for line in lines if line.split()[:1] == ["v"]]
+    triangles = []
+    for line in lines:
+        if line.split()[:1] == ["f"]:
+            corners = [int(field.split("/")[0]) - 1 for field in line.split()[1:]]
+            triangles += [
+                (corners[0], corners[k], corners[k + 1]) for k in range(1, len(corners) - 1)
+            ]
+    expected = np.array(rows).reshape(-1, 3), np.array(triangles).reshape(-1, 3)
+    fast = obj._parse_plain_obj(text)
+    if plain:  # the vectorised reader takes every plain file, whatever its line ends
+        assert fast is not None
+    if fast is not None:
+        np.testing.assert_array_equal(fast[0], expected[0])
+        np.testing.assert_array_equal(fast[1], expected[1])
+    with tempfile.TemporaryDirectory() as folder:
+        path = Path(folder) / "m.obj"
+        path.write_bytes(text.encode())
+        vertices, faces = read_obj(path)
+    np.testing.assert_array_equal(vertices, expected[0])
+    np.testing.assert_array_equal(faces, expected[1])
+
+
 # ---------------------------------------------------------------------------- round trips
 
 
