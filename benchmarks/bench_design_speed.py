@@ -82,30 +82,49 @@ def run_design(code: Path, rig: Path, out: Path, profile: Path | None = None) ->
     }
 
 
+def _relative(x: float, y: float) -> float:
+    """|x - y| relative to |x|; 0 for equal values (NaN equal to NaN), inf for one NaN."""
+    if x == y or (np.isnan(x) and np.isnan(y)):
+        return 0.0
+    if np.isnan(x) or np.isnan(y):
+        return float("inf")
+    return abs(x - y) / max(abs(x), 1e-300)
+
+
 def largest_difference(a: Path, b: Path) -> tuple[float, float, float]:
     """Between two designs: |overall relative error difference|, the region medians' and
-    robot.npz arrays' largest relative differences (0.0: identical)."""
+    robot.npz arrays' largest relative differences (0.0: identical; inf: a region or an array
+    only one of them has, arrays of other shapes or kinds, a NaN only one of them has)."""
     ra = json.loads((a / "report.json").read_text())
     rb = json.loads((b / "report.json").read_text())
-    overall = abs(ra["relative_error"] - rb["relative_error"])
+    x, y = float(ra["relative_error"]), float(rb["relative_error"])
+    overall = 0.0 if _relative(x, y) == 0.0 else abs(x - y) if np.isfinite(x - y) else np.inf
     medians = 0.0
-    for region, row in ra["regions"].items():
-        for key in ("median_mm", "median_relative"):
-            x, y = row[key], rb["regions"][region][key]
-            medians = max(medians, abs(x - y) / max(abs(x), 1e-300))
+    if set(ra["regions"]) != set(rb["regions"]):
+        medians = float("inf")
+    else:
+        for region, row in ra["regions"].items():
+            for key in ("median_mm", "median_relative"):
+                medians = max(medians, _relative(row[key], rb["regions"][region][key]))
     arrays = 0.0
     with np.load(a / "robot.npz") as za, np.load(b / "robot.npz") as zb:
+        if set(za.files) != set(zb.files):
+            return overall, medians, float("inf")
         for name in za.files:
             x, y = za[name], zb[name]
+            if x.shape != y.shape or x.dtype.kind != y.dtype.kind:
+                return overall, medians, float("inf")
             if x.dtype.kind not in "fc":
                 if not np.array_equal(x, y):
                     return overall, medians, float("inf")
                 continue
-            if x.shape != y.shape:
+            if np.array_equal(x, y, equal_nan=True):
+                continue
+            if not np.array_equal(np.isnan(x), np.isnan(y)):
                 return overall, medians, float("inf")
-            if x.size:
-                scale = max(float(np.max(np.abs(x))), 1e-300)
-                arrays = max(arrays, float(np.max(np.abs(x - y))) / scale)
+            finite = ~np.isnan(x)
+            scale = max(float(np.max(np.abs(x[finite]), initial=0.0)), 1e-300)
+            arrays = max(arrays, float(np.max(np.abs(x[finite] - y[finite]))) / scale)
     return overall, medians, arrays
 
 
