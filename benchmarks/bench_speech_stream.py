@@ -107,13 +107,20 @@ def main() -> int:
     print(f"{args.chunk_ms:g} ms input chunks, paced in real time")
     if not args.no_default:
         from facekit.speech.articulation_net import LATENCIES, load_net, shipped_net
+        from facekit.speech.default_model import DefaultArticulator
         from facekit.speech.stream.articulator import StreamingArticulator
 
         nets = [(f"default model, --latency {name}", shipped_net(name))
                 for name in args.latency or LATENCIES]  # fmt: skip
         nets += [(f"default model, {path.name}", load_net(path)) for path in args.net]
         for label, net in nets:
-            measure(label, StreamingArticulator(net), samples, args.budget_ms, args.chunk_ms / 1000)
+            measure(
+                label,
+                StreamingArticulator(DefaultArticulator(net)),
+                samples,
+                args.budget_ms,
+                args.chunk_ms / 1000,
+            )
     if args.no_checkpoints:
         return 0
     if not args.no_default:

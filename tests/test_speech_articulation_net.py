@@ -135,7 +135,7 @@ def test_low_latency_network_loads_and_sees_one_frame_ahead() -> None:
     assert low.meta["trained_by"] == "scripts/train_speech_default.py"
     assert max(offsets[-1] for offsets in low.meta["layout"]) <= 1  # type: ignore[attr-defined]
     # One frame (40 ms) of the future and the mel window's 27.5 ms: 67.5 ms, stream and file.
-    assert StreamingArticulator(low).lookahead_s == pytest.approx(0.0675)
+    assert StreamingArticulator(DefaultArticulator(low)).lookahead_s == pytest.approx(0.0675)
     assert DefaultArticulator(low).lookahead_s == pytest.approx(0.0675)
     assert StreamingArticulator().lookahead_s == pytest.approx(0.1475)
     # Shipped small, in float16, like the default network.

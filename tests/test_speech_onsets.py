@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import dataclasses
 from importlib import resources
 
 import numpy as np
@@ -194,7 +195,7 @@ def test_default_model_stream_equals_offline_with_the_opening(latency: str) -> N
     expected = np.clip(close_lips(CausalSmoother(51, 25.0).process(raw), closure), 0, 1)
     ragged = np.cumsum(np.random.default_rng(1).integers(1, 900, len(samples) // 400))
     for cuts in (640, 317, 4000, ragged[ragged < len(samples)]):
-        model = StreamingArticulator(net)
+        model = StreamingArticulator(DefaultArticulator(net))
         model.prepare()
         frames = []
         edges = np.arange(cuts, len(samples), cuts) if isinstance(cuts, int) else cuts
@@ -228,23 +229,42 @@ def _without_future(net: ArticulationNet) -> ArticulationNet:
 
 def test_the_lead_is_what_the_networks_stream_sees() -> None:
     low = shipped_net("low")
-    for model in (DefaultArticulator(low), StreamingArticulator(low)):
-        assert isinstance(model.pre_onset, PreOnsetParams)
-        assert model.pre_onset.lead_frames == low.future_frames == 1
-        assert model.pre_onset.pause_s == PreOnsetParams().pause_s
-    assert DefaultArticulator().pre_onset == PreOnsetParams()  # the default network: 3 frames
+    model = DefaultArticulator(low)
+    used = model.pre_onset_params
+    assert model.pre_onset == "network"  # the field stays as given
+    assert isinstance(used, PreOnsetParams)
+    assert used.lead_frames == low.future_frames == 1
+    assert used.pause_s == PreOnsetParams().pause_s
+    assert StreamingArticulator(model).model.pre_onset_params == used
+    assert DefaultArticulator().pre_onset_params == PreOnsetParams()  # default network: 3 frames
     for explicit in (PreOnsetParams(), PreOnsetParams(lead_s=0.08)):
         with pytest.raises(SpeechError, match=r"lead of \d frames .* sees 1 \(lead_s <= 0.04 s\)"):
             DefaultArticulator(low, pre_onset=explicit)
-        with pytest.raises(SpeechError, match=r"lead of \d frames .* sees 1 \(lead_s <= 0.04 s\)"):
-            StreamingArticulator(low, pre_onset=explicit)
     with pytest.raises(InvalidChoiceError, match="valid choices: network"):
         DefaultArticulator(low, pre_onset="wide")  # type: ignore[arg-type]
     # A network that sees no future frame cannot open before an onset it has not heard.
     causal = _without_future(low)
     assert causal.future_frames == 0
-    assert DefaultArticulator(causal).pre_onset is None
-    assert StreamingArticulator(causal).lookahead_s == pytest.approx(0.0275)
+    assert DefaultArticulator(causal).pre_onset_params is None
+    assert StreamingArticulator(DefaultArticulator(causal)).lookahead_s == pytest.approx(0.0275)
+
+
+def test_replacing_the_network_gives_that_networks_lead() -> None:
+    low, default = shipped_net("low"), default_net()
+    # The lead is resolved for the network in use, not frozen at construction.
+    to_low = dataclasses.replace(DefaultArticulator(), net=low)
+    assert to_low.pre_onset_params == PreOnsetParams().within(1)
+    to_default = dataclasses.replace(DefaultArticulator(low), net=default)
+    assert to_default.pre_onset_params == PreOnsetParams()  # 120 ms, not the low one's 40 ms
+    assert to_default.frames().pre_onset == PreOnsetParams()
+
+
+def test_a_pre_onset_of_another_type_is_refused() -> None:
+    for bad in (3.0, 3, PreOnsetParams):
+        with pytest.raises(SpeechError, match=r"pre_onset must be PreOnsetParams, 'network'"):
+            DefaultArticulator(pre_onset=bad)  # type: ignore[arg-type]
+    with pytest.raises(SpeechError, match=r"takes a DefaultArticulator .* got ArticulationNet"):
+        StreamingArticulator(default_net())  # type: ignore[arg-type]
 
 
 def test_a_lead_beyond_the_networks_future_is_refused() -> None:

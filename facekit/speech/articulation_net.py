@@ -247,6 +247,12 @@ def load_net(path: str | Path) -> ArticulationNet:
 def check_latency(latency: str) -> str:
     """``latency`` if it names a shipped network (:data:`LATENCIES`).
 
+    Args:
+        latency: the name to check (``"default"``: 147.5 ms of look-ahead, ``"low"``: 67.5 ms).
+
+    Returns:
+        ``latency`` unchanged.
+
     Raises:
         InvalidChoiceError: any other value (the message lists the valid ones).
     """

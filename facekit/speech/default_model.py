@@ -34,10 +34,9 @@ from ..arkit import NUM_BLENDSHAPES
 from ..errors import InvalidChoiceError, SpeechError
 from .acoustic import LOG_FLOOR, NUM_BANDS, LiveNormaliser, voiced
 from .articulation_net import ArticulationNet, default_net
-from .audio import SPEECH_RATE_HZ
 from .coarticulation import CoarticulationParams, articulate
 from .frontends.base import FEATURE_RATE_HZ, features_chunked, frame_count
-from .frontends.mel import HOP_SAMPLES, SUBFRAMES, WINDOW_SAMPLES, MelFrontend
+from .frontends.mel import DELAY_S, SUBFRAMES, MelFrontend
 from .frontends.phonemes import PhonemeFrontend, PhonemeSegment, segments_chunked
 from .onsets import BREATH_PHONE, PreOnsetParams, open_to_breath, pre_onset_frames
 from .opening_cues import OpeningCueParams, OpeningCues, opening_direction
@@ -45,9 +44,6 @@ from .visemes import OPENNESS, phone_target
 
 #: Name of the embedded model on the command line (``--model default``).
 DEFAULT_MODEL_NAME = "default"
-
-#: Audio past a frame's time that its mel features need: the last sub-frame's window [s].
-MEL_DELAY_S = ((SUBFRAMES - 1) * HOP_SAMPLES // 2 + WINDOW_SAMPLES // 2) / SPEECH_RATE_HZ
 
 
 class Articulation(NamedTuple):
@@ -163,11 +159,21 @@ def network_pre_onset(net: ArticulationNet, pre_onset: PreOnset) -> PreOnsetPara
             network's future frames; None for a network that sees no future frame), explicit
             parameters (their lead must lie within the future frames), or None.
 
+    Returns:
+        The parameters in use: explicit ones as given, :data:`NETWORK_LEAD`'s resolved for
+        ``net``; None for no opening.
+
     Raises:
         SpeechError: a lead longer than the network's future frames (a frame could not know of
-            the onset when it is emitted).
+            the onset when it is emitted), or a value of another type.
         InvalidChoiceError: a string other than :data:`NETWORK_LEAD`.
     """
+    if not isinstance(pre_onset, PreOnsetParams | str | None):
+        raise SpeechError(
+            f"pre_onset must be PreOnsetParams, {NETWORK_LEAD.value!r} (the lead cut to the "
+            f"network's future frames) or None (no opening), got {type(pre_onset).__name__} "
+            f"{pre_onset!r}"
+        )
     if isinstance(pre_onset, str):
         if pre_onset not in tuple(PreOnsetLead):
             raise InvalidChoiceError(
@@ -195,10 +201,17 @@ def default_workers() -> int:
 
 
 def network_lookahead_s(net: ArticulationNet) -> float:
-    """Audio after a frame's time that the frame depends on, file or stream [s]: the network's
-    future frames and the mel window (:data:`MEL_DELAY_S`); 147.5 ms for the default network,
-    67.5 ms for the low-latency one."""
-    return net.future_frames / FEATURE_RATE_HZ + MEL_DELAY_S
+    """Audio after a frame's time that the frame depends on, file or stream.
+
+    Args:
+        net: the articulation network.
+
+    Returns:
+        The look-ahead [s]: the network's future 25 Hz frames and the mel window
+        (:data:`.frontends.mel.DELAY_S`, 27.5 ms); 147.5 ms for the default network, 67.5 ms
+        for the low-latency one.
+    """
+    return net.future_frames / FEATURE_RATE_HZ + DELAY_S
 
 
 def check_features(net: ArticulationNet) -> None:
@@ -317,20 +330,29 @@ class NetFrames:
         return out
 
 
-@dataclass
+@dataclass(frozen=True)
 class DefaultArticulator:
     """Audio -> raw (unsmoothed) 25 Hz coefficients through the articulation network.
+
+    The one configuration of the default model, for the whole file and for the stream
+    (:class:`~facekit.speech.stream.articulator.StreamingArticulator` holds one).
 
     Attributes:
         net: the network; the shipped one of the default latency by default
             (:func:`.articulation_net.shipped_net` ``("low")`` for live use).
         cues: how the acoustic cues open the network's frames (:mod:`.opening_cues`); None
             leaves the network's frames as they are.
-        pre_onset: the pre-phonation opening before onsets after a pause (:mod:`.onsets`):
-            by default :class:`PreOnsetParams` with the lead cut to the network's future frames
-            (:func:`network_pre_onset`; after construction, the parameters in use); explicit
-            parameters with a longer lead are refused; None leaves the pauses as the network
-            gives them.
+        pre_onset: the pre-phonation opening before onsets after a pause (:mod:`.onsets`), as
+            given: by default :data:`NETWORK_LEAD` (:class:`PreOnsetParams` with the lead cut
+            to the network's future frames, resolved for whatever ``net`` is:
+            :attr:`pre_onset_params`); explicit parameters with a longer lead are refused; None
+            leaves the pauses as the network gives them.
+
+    Raises:
+        SpeechError: a network that does not take the default model's features
+            (:func:`check_features`), a pre-onset lead longer than its future frames or a
+            ``pre_onset`` of another type (:func:`network_pre_onset`).
+        InvalidChoiceError: a ``pre_onset`` string other than :data:`NETWORK_LEAD`.
     """
 
     net: ArticulationNet = field(default_factory=default_net)
@@ -339,7 +361,16 @@ class DefaultArticulator:
 
     def __post_init__(self) -> None:
         check_features(self.net)
-        self.pre_onset = network_pre_onset(self.net, self.pre_onset)
+        network_pre_onset(self.net, self.pre_onset)  # refused now, not at the first frame
+
+    @property
+    def pre_onset_params(self) -> PreOnsetParams | None:
+        """The pre-onset opening in use with :attr:`net` (:func:`network_pre_onset`)."""
+        return network_pre_onset(self.net, self.pre_onset)
+
+    def frames(self) -> NetFrames:
+        """A fresh :class:`NetFrames` of this configuration, for one recording or stream."""
+        return NetFrames(self.net, self.cues, self.pre_onset_params)
 
     @property
     def lookahead_s(self) -> float:
@@ -349,7 +380,7 @@ class DefaultArticulator:
     def raw_frames(self, blocks: Iterable[NDArray[np.float32]]) -> Iterator[NDArray[np.float64]]:
         """(n, outputs) network frames (:attr:`ArticulationNet.output_names`) of a recording
         given as 16 kHz blocks."""
-        frames = NetFrames(self.net, self.cues, self.pre_onset)
+        frames = self.frames()
         for chunk in features_chunked(MelFrontend(NUM_BANDS, LOG_FLOOR), blocks):
             out = frames.push(chunk)
             if len(out):

@@ -114,7 +114,12 @@ def default_articulator(
 
     Args:
         style: None or 0 (the default model has one speaking style).
-        latency: one of :data:`.articulation_net.LATENCIES`; None: ``"default"``.
+        latency: one of :data:`.articulation_net.LATENCIES`; None: ``"default"`` (147.5 ms
+            of look-ahead; ``"low"``: 67.5 ms).
+
+    Returns:
+        The default model with that network, its acoustic cues and its pre-onset opening
+        (the lead cut to the network's future frames).
 
     Raises:
         SpeechError: another style.

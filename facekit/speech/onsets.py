@@ -19,8 +19,10 @@ opens its frames over the same lead before each onset of its voice activity
 Nothing here was fitted to data: the posture is the articulator's own breath (/h/: neutral
 lips, :data:`.visemes.OPENNESS` ``["HH"]``, between its rest and its vowels); the lead is three
 25 Hz frames (120 ms, inside the 100-300 ms of the literature and where the paper model opens
-most), which is also what the default model's stream already sees ahead of a frame (the
-network's future frames), so the stream gives the offline frames exactly.
+most) for the articulator; the default model cuts it to what its network sees ahead of a frame
+(its future frames, :meth:`PreOnsetParams.within`: 120 ms with the default network, 40 ms with
+``--latency low``), which its stream already waits for, so the stream gives the offline frames
+exactly.
 """
 
 from __future__ import annotations
@@ -80,12 +82,18 @@ class PreOnsetParams:
         return int(np.ceil(self.pause_s * FEATURE_RATE_HZ - 1e-9))
 
     def within(self, frames: int) -> PreOnsetParams | None:
-        """These parameters with the lead cut to ``frames`` 25 Hz frames, the future a stream
-        sees ahead of a frame (a network's future frames); None where it sees none (no frame
-        can know of an onset after it before it is emitted).
+        """These parameters with the lead cut to the future a stream sees ahead of a frame.
 
         Args:
-            frames: whole frames of look-ahead, >= 0.
+            frames: whole 25 Hz frames of look-ahead (a network's future frames), >= 0.
+
+        Returns:
+            These parameters where their lead (:attr:`lead_frames`) is at most ``frames``;
+            otherwise a copy with ``lead_s = frames / 25`` [s] and the same ``pause_s``; None
+            for 0 frames (no frame can know of an onset after it before it is emitted).
+
+        Raises:
+            SpeechError: a negative number of frames.
         """
         if frames < 0:
             raise SpeechError(f"frames of look-ahead must be >= 0, got {frames}")

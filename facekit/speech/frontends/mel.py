@@ -22,6 +22,13 @@ FFT_SIZE = 512
 SUBFRAMES = SAMPLES_PER_FRAME // HOP_SAMPLES  # 4
 LOG_FLOOR = 1e-6
 
+#: Audio past a frame's time that its features need [samples]: the last sub-frame of frame k
+#: is centred 1.5 hops after 640 k and its window reaches half a window further (27.5 ms).
+DELAY_SAMPLES = (SUBFRAMES - 1) * HOP_SAMPLES // 2 + WINDOW_SAMPLES // 2
+
+#: :data:`DELAY_SAMPLES` in seconds [s].
+DELAY_S = DELAY_SAMPLES / SPEECH_RATE_HZ
+
 
 def mel_filter_bank(
     n_mels: int,

@@ -11,20 +11,10 @@ from ...arkit import NUM_BLENDSHAPES
 from ...coefficients.smoothing import CausalSmoother
 from ...errors import SpeechError
 from ..acoustic import LOG_FLOOR, NUM_BANDS
-from ..articulation_net import ArticulationNet, default_net
-from ..default_model import (
-    NETWORK_LEAD,
-    NetFrames,
-    PreOnset,
-    check_features,
-    close_lips,
-    network_lookahead_s,
-    network_pre_onset,
-    split_outputs,
-)
+from ..articulation_net import ArticulationNet
+from ..default_model import DefaultArticulator, close_lips, split_outputs
 from ..frontends.base import FEATURE_RATE_HZ
 from ..frontends.mel import MelFrontend
-from ..opening_cues import OpeningCueParams
 from .features import feature_stream
 
 
@@ -38,33 +28,38 @@ class StreamingArticulator:
     exactly, whatever the chunking.
 
     Attributes:
-        net: the network; the shipped one of the default latency by default
-            (:func:`..articulation_net.shipped_net` ``("low")``: 67.5 ms of look-ahead).
-        cues: how the acoustic cues open the network's frames (:mod:`..opening_cues`, causal);
-            None leaves them as they are.
-        pre_onset: the pre-phonation opening (:mod:`..onsets`); by default its lead is cut to
-            the network's future frames (:func:`..default_model.network_pre_onset`; after
-            construction, the parameters in use), so it is the offline one exactly; a longer
-            explicit lead is refused. None: none.
+        model: the default model's configuration (its network, acoustic cues and pre-onset
+            opening, validated there); by default :class:`DefaultArticulator`'s: the shipped
+            network of the default latency (147.5 ms of look-ahead; the ``"low"`` one of
+            :func:`..articulation_net.shipped_net` gives 67.5 ms).
+
+    Raises:
+        SpeechError: a ``model`` that is not a :class:`DefaultArticulator`.
     """
 
-    net: ArticulationNet = field(default_factory=default_net)
-    cues: OpeningCueParams | None = field(default_factory=OpeningCueParams)
-    pre_onset: PreOnset = NETWORK_LEAD
+    model: DefaultArticulator = field(default_factory=DefaultArticulator)
 
     def __post_init__(self) -> None:
-        check_features(self.net)
-        self.pre_onset = network_pre_onset(self.net, self.pre_onset)
+        if not isinstance(self.model, DefaultArticulator):
+            raise SpeechError(
+                "StreamingArticulator takes a DefaultArticulator (network, cues, pre-onset), "
+                f"got {type(self.model).__name__}"
+            )
         self._features = feature_stream(MelFrontend(NUM_BANDS, LOG_FLOOR))
-        self._frames = NetFrames(self.net, self.cues, self.pre_onset)
+        self._frames = self.model.frames()
         self._smoother = CausalSmoother(NUM_BLENDSHAPES, FEATURE_RATE_HZ)
         self._read = 0
         self._next_frame = 0
 
     @property
+    def net(self) -> ArticulationNet:
+        """The articulation network (:attr:`DefaultArticulator.net`)."""
+        return self.model.net
+
+    @property
     def lookahead_s(self) -> float:
         """Audio after a frame's time needed before it is emitted [s]."""
-        return network_lookahead_s(self.net)
+        return self.model.lookahead_s
 
     def prepare(self) -> None:
         """Nothing to load: the network is in memory (kept for the streaming interface)."""

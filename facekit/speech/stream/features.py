@@ -226,14 +226,12 @@ def feature_stream(frontend: Frontend) -> FeatureStream:
     Raises:
         SpeechError: a front-end that does not stream (see :data:`STREAMING_FRONTENDS`).
     """
-    from ..frontends.mel import HOP_SAMPLES, SUBFRAMES, WINDOW_SAMPLES, MelFrontend
+    from ..frontends.mel import DELAY_SAMPLES, MelFrontend
     from ..frontends.wav2vec2 import Wav2Vec2Frontend
 
     if isinstance(frontend, MelFrontend):
-        # The last sub-frame of frame k is centred 1.5 hops after 640 k; its window reaches
-        # half a window further. One frame of left context covers the first sub-frame's.
-        reach = (SUBFRAMES - 1) * HOP_SAMPLES // 2 + WINDOW_SAMPLES // 2
-        return WindowedFeatures(frontend, 1, reach)
+        # One frame of left context covers the first sub-frame's window.
+        return WindowedFeatures(frontend, 1, DELAY_SAMPLES)
     if isinstance(frontend, PhonemeFrontend):
         return PhoneFeatures(frontend)
     if isinstance(frontend, Wav2Vec2Frontend):

@@ -43,7 +43,7 @@ def load_streaming_animator(
     if model == DEFAULT_MODEL_NAME:
         from .articulator import StreamingArticulator
 
-        default = StreamingArticulator(default_articulator(style, latency).net)
+        default = StreamingArticulator(default_articulator(style, latency))
         if lookahead_s is not None and lookahead_s + TIME_SLACK_S < default.lookahead_s:
             raise SpeechError(
                 f"the default model needs {default.lookahead_s * 1000:.1f} ms of look-ahead "
