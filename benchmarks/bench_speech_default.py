@@ -62,7 +62,7 @@ from facekit.arkit import BLENDSHAPE_NAMES  # noqa: E402
 from facekit.coefficients import read_coefficients  # noqa: E402
 from facekit.coefficients.smoothing import smooth_offline  # noqa: E402
 from facekit.rig.loading import load_rig  # noqa: E402
-from facekit.speech.articulation_net import load_net, shipped_net  # noqa: E402
+from facekit.speech.articulation_net import LATENCIES, load_net, shipped_net  # noqa: E402
 from facekit.speech.audio import load_audio  # noqa: E402
 from facekit.speech.coarticulation import (  # noqa: E402
     CoarticulationParams,
@@ -310,11 +310,12 @@ def main() -> int:
     add_data_argument(parser)
     parser.add_argument("--tts", type=Path, nargs="+", default=None,
                         help="held-out corpus folders")  # fmt: skip
-    parser.add_argument("--net", type=Path, default=None,
-                        help="score these network weights instead of the shipped ones "
-                             "(sections 1 and 2)")  # fmt: skip
-    parser.add_argument("--latency", default="default",
-                        help="the shipped network of this latency: 'default' or 'low'")  # fmt: skip
+    network = parser.add_mutually_exclusive_group()
+    network.add_argument("--net", type=Path, default=None,
+                         help="score these network weights instead of the shipped ones "
+                              "(sections 1 and 2; the speed section is skipped)")  # fmt: skip
+    network.add_argument("--latency", default=LATENCIES[0], choices=LATENCIES,
+                         help="the shipped network of this latency")  # fmt: skip
     parser.add_argument("--no-cues", action="store_true",
                         help="score the network alone, without the acoustic opening cues")  # fmt: skip
     parser.add_argument("--tts-minutes", type=float, default=6.0)
@@ -339,7 +340,9 @@ def main() -> int:
         folders = tts_corpus(args.tts, args.tts_minutes, work)
         for folder in folders:
             held_out(folder, rig, model)
-        if not args.no_speed:
+        if not args.no_speed and args.net is not None:
+            print("\n3. speed: skipped (it times the CLI, which runs the shipped networks only)")
+        elif not args.no_speed:
             source = args.data / "speech" / "jobs_speech_1.wav"
             if not source.is_file() and folders:
                 source = next(folders[0].glob("*.wav"))

@@ -28,6 +28,7 @@ from pathlib import Path
 import numpy as np
 from reference import add_data_argument
 
+from facekit.speech.articulation_net import LATENCIES
 from facekit.speech.audio import load_audio
 from facekit.speech.stream import (
     StreamingAnimator,
@@ -86,7 +87,7 @@ def main() -> int:
                              "the moonshot 100 ms)")  # fmt: skip
     parser.add_argument("--model", action="append", default=[], help="checkpoint(s) to stream")
     parser.add_argument("--no-default", action="store_true", help="skip the default model")
-    parser.add_argument("--latency", action="append", default=[],
+    parser.add_argument("--latency", action="append", default=[], choices=LATENCIES,
                         help="the default model's shipped network(s) to stream (default: all)")  # fmt: skip
     parser.add_argument("--net", type=Path, action="append", default=[],
                         help="articulation network weights to stream as the default model")  # fmt: skip
@@ -96,6 +97,10 @@ def main() -> int:
     parser.add_argument("--no-checkpoints", action="store_true",
                         help="skip the previous default and the checkpoints")  # fmt: skip
     args = parser.parse_args()
+    if args.no_default and (args.latency or args.net):
+        parser.error(
+            "--latency and --net choose the default model's networks; not with --no-default"
+        )
     clips = sorted((args.data / "speech").glob("*.wav"))
     if clips:
         samples = np.concatenate([load_audio(p).samples for p in clips])
@@ -106,7 +111,7 @@ def main() -> int:
     samples = np.tile(samples, need // len(samples) + 1)[:need]
     print(f"{args.chunk_ms:g} ms input chunks, paced in real time")
     if not args.no_default:
-        from facekit.speech.articulation_net import LATENCIES, load_net, shipped_net
+        from facekit.speech.articulation_net import load_net, shipped_net
         from facekit.speech.default_model import DefaultArticulator
         from facekit.speech.stream.articulator import StreamingArticulator
 

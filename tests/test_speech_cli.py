@@ -330,3 +330,35 @@ def test_train_bad_device_output_and_data_leave_nothing(
     assert not run.exists()
     assert main([*argv, "--style", "x"]) == 1
     assert "--style chooses the style of an --init checkpoint" in capsys.readouterr().err
+
+
+def test_animate_stream_options_need_stream(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    wav = _wav(tmp_path / "s.wav", rate=16000)
+    out = tmp_path / "o.csv"
+    offline = ["animate", str(wav), "-o", str(out)]
+    for extra in (["--lookahead-ms", "50"], ["--no-pacing"], ["--input", str(wav)]):
+        assert main([*offline, *extra]) == 1
+        assert f"{extra[0]} applies to streaming: it needs --stream" in capsys.readouterr().err
+    timings = tmp_path / "t.json"
+    timings.write_text(json.dumps([{"phoneme": "AA", "start": 0.0, "end": 0.3}]))
+    stream = ["animate", "--stream", "--input", str(wav), "--no-pacing", "-o", str(out)]
+    assert main([*stream, "--phonemes", str(timings)]) == 1
+    assert "--phonemes drives the articulator from timed phones offline" in capsys.readouterr().err
+    for budget in ("nan", "inf", "0", "-5"):
+        assert main([*stream, "--lookahead-ms", budget]) == 1
+        assert "look-ahead budget must be a finite number of ms > 0" in capsys.readouterr().err
+    assert main(["animate", "--stream", "--input", "mic", "--no-pacing"]) == 1
+    assert "--no-pacing streams a file" in capsys.readouterr().err
+    assert not out.exists()
+
+
+def test_stream_without_pacing_measures_no_latency(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    wav = _wav(tmp_path / "s.wav", rate=16000)
+    assert main(["animate", "--stream", "--input", str(wav), "--no-pacing"]) == 0
+    printed = capsys.readouterr().out
+    assert "streamed 50 frames; latency not measured without pacing (look-ahead 148 ms)" in printed
+    assert "median" not in printed

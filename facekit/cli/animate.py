@@ -83,7 +83,8 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
         default=None,
         help="the default model's network: 'default' (120 ms of the future, 147.5 ms "
         "look-ahead streaming) or 'low' (40 ms, 67.5 ms look-ahead, for live use); offline "
-        "gives the frames its stream gives",
+        "gives the raw frames its stream gives (then zero-phase filtered; the stream's "
+        "filter is causal)",
     )
     parser.add_argument(
         "--no-pacing", action="store_true", help="stream a file as fast as possible"
@@ -191,6 +192,15 @@ def run(args: argparse.Namespace) -> int:
     if args.smoothing and (args.stream or args.phonemes or args.text is not None or args.text_file):
         raise SpeechError("--smoothing applies to animating a speech file offline with --model; "
                           "not to --stream, --phonemes or --text")  # fmt: skip
+    if not args.stream:
+        stream_only = (("--lookahead-ms", args.lookahead_ms is not None),
+                       ("--no-pacing", args.no_pacing), ("--input", args.input is not None))  # fmt: skip
+        for option, given in stream_only:
+            if given:
+                raise SpeechError(f"{option} applies to streaming: it needs --stream")
+    elif args.phonemes:
+        raise SpeechError("--phonemes drives the articulator from timed phones offline; "
+                          "--stream animates audio (--input mic or a file)")  # fmt: skip
     if args.output:
         check_output(args.output, _inputs(args), what="coefficient file")
     if args.text is not None or args.text_file:
@@ -248,6 +258,9 @@ def _run_stream(args: argparse.Namespace) -> int:
     source = args.input or args.audio
     if source is None:
         raise SpeechError("give --input mic or --input FILE for --stream")
+    if source == "mic" and args.no_pacing:
+        raise SpeechError("--no-pacing streams a file as fast as it is read; the microphone "
+                          "comes in real time")  # fmt: skip
     budget = None if args.lookahead_ms is None else args.lookahead_ms / 1000.0
     animator = load_streaming_animator(
         args.model, args.style, budget, args.wav2vec2_model, args.latency
@@ -313,7 +326,10 @@ def _run_stream(args: argparse.Namespace) -> int:
             print("stream stopped", file=sys.stderr)
             return 130
     latency = np.array([t.latency_s for t in timings]) * 1000
-    if latency.size:
+    if args.no_pacing:  # the audio arrived before its time: no latency to measure
+        print(f"streamed {len(frames)} frames; latency not measured without pacing "
+              f"(look-ahead {animator.lookahead_s * 1000:.0f} ms)")  # fmt: skip
+    elif latency.size:
         print(f"streamed {len(frames)} frames; latency median {np.median(latency):.0f} ms, "
               f"max {latency.max():.0f} ms (look-ahead {animator.lookahead_s * 1000:.0f} ms)")  # fmt: skip
     if args.output and frames:

@@ -33,11 +33,18 @@ def load_streaming_animator(
             of look-ahead; ``"low"``: 67.5 ms); checkpoints take none.
 
     Raises:
-        SpeechError: bad model or style, a front-end that does not stream, a budget too small,
-            a latency given for a checkpoint.
+        SpeechError: bad model or style, a front-end that does not stream, a budget that is
+            not finite and > 0 or too small, a latency given for a checkpoint.
         InvalidChoiceError: an unknown latency (the message lists the valid ones).
     """
+    import math
+
     from ..default_model import DEFAULT_MODEL_NAME
+
+    if lookahead_s is not None and not (math.isfinite(lookahead_s) and lookahead_s > 0):
+        raise SpeechError(
+            f"the look-ahead budget must be a finite number of ms > 0, got {lookahead_s * 1000:g}"
+        )
     from ..inference import NetworkAnimator, default_articulator, load_animator
 
     if model == DEFAULT_MODEL_NAME:
