@@ -85,6 +85,21 @@ def test_an_odd_servo_left_for_a_pair_drives_both_twins() -> None:
     assert [c.control_point for c in servo.couplings] == ["mouth_right_0"]
 
 
+def test_without_couplings_the_odd_servo_goes_to_the_stronger_twin_alone() -> None:
+    # max_couplings=0 means one control point per servo: the servo left for the pair is not
+    # shared; it goes to the twin whose next direction captures more.
+    rng = np.random.default_rng(0)
+    metrics = np.stack([np.eye(6)] * 3)
+    poses = _poses(rng)
+    poses[:, 1, 4] *= 0.5  # the left twin's second direction (y) is the stronger
+    directions = derive_directions(
+        _points(), poses, metrics, np.ones(20), face_budget=4, allow_shared=False
+    )
+    assert np.bincount(directions.point_index, minlength=3).tolist() == [2, 1, 1]
+    blocks = np.abs(directions.mapping).reshape(3, 6, -1).sum(axis=1)  # (J, servos)
+    assert np.all((blocks > 0).sum(axis=0) == 1), "every servo moves one control point"
+
+
 def test_too_small_budget() -> None:
     with pytest.raises(DesignError, match="each needs one"):
         derive_directions(

@@ -118,6 +118,17 @@ def test_deterministic(face) -> None:  # type: ignore[no-untyped-def]
     np.testing.assert_array_equal(first.spec.weights, second.spec.weights)
 
 
+def test_no_couplings_means_one_control_point_per_servo(face) -> None:  # type: ignore[no-untyped-def]
+    # Three servos for a mouth pair: one is left after each twin's first. With couplings off
+    # it may not drive both twins (before: it did, the twin a coupling in the spec).
+    options = DesignOptions.draft(budget={"mouth": 2}, max_actuators=3, neck=False, max_couplings=0)
+    spec = design_robot(face, options).spec
+    assert len(spec.actuators) == 3
+    assert all(not a.couplings for a in spec.actuators), [
+        (a.name, [c.control_point for c in a.couplings]) for a in spec.actuators
+    ]
+
+
 def test_layout_fixed_points_keep_their_bounds(face) -> None:  # type: ignore[no-untyped-def]
     corner = int(np.argmax(np.linalg.norm(face.displacement("mouthSmileLeft"), axis=1)))
     layout = parse_layout(

@@ -197,6 +197,7 @@ def derive_directions(
     shape_weights: FloatArray,
     face_budget: int,
     shares: FloatArray | None = None,
+    allow_shared: bool = True,
 ) -> ActuatorDirections:
     """Allocate ``face_budget`` actuators to control points and choose their directions.
 
@@ -216,6 +217,9 @@ def derive_directions(
             control point's principal components by the share of the shape's loss on that
             point's skin (its energy scales by the share), so a point's directions follow the
             shapes it is there to make, not the incidental motion other shapes' fits give it.
+        allow_shared: whether one servo may drive both twins of a pair (a servo moving two
+            control points, so only where couplings are allowed: ``max_couplings > 0``);
+            False: a servo left for a pair goes to the pair's stronger side alone.
     """
     num_points = len(points)
     if face_budget < num_points:
@@ -294,6 +298,9 @@ def derive_directions(
     while remaining > 0:
         best, best_gain, chosen, together = -1, 0.0, [], None
         for g, members in enumerate(groups):
+            if len(members) > remaining and not allow_shared:
+                # One servo left for a pair, none may drive two points: the stronger side.
+                members = [max(members, key=next_energy)]
             if any(allocation[j] >= len(components[j][1]) for j in members):
                 continue
             threshold = MIN_ENERGY_FRACTION * max(total_energy[j] for j in members)

@@ -512,7 +512,13 @@ def _solve_commands(stages: _Stages, free_poses: FreePoses) -> tuple[CommandRoun
     )
     directions, lower, upper = normalise_directions(
         derive_directions(
-            points, free_poses.poses, metrics, problem.shape_weights, face_budget, shares
+            points,
+            free_poses.poses,
+            metrics,
+            problem.shape_weights,
+            face_budget,
+            shares,
+            allow_shared=options.max_couplings > 0,
         )
     )
     movable = (bounds[:, :, 1] > bounds[:, :, 0]).ravel()  # (6J,)
