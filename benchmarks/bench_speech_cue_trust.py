@@ -45,13 +45,13 @@ from reference import add_data_argument
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT / "scripts"))
 
-from bench_speech_default import loudness_envelope, smoothed  # noqa: E402
+from bench_speech_default import loudness_envelope, reference_params, smoothed  # noqa: E402
 
 from facekit.coefficients import read_coefficients  # noqa: E402
 from facekit.rig.loading import load_rig  # noqa: E402
 from facekit.speech.acoustic import LOG_FLOOR, NUM_BANDS  # noqa: E402
 from facekit.speech.audio import load_audio  # noqa: E402
-from facekit.speech.coarticulation import CoarticulationParams, articulate  # noqa: E402
+from facekit.speech.coarticulation import articulate  # noqa: E402
 from facekit.speech.default_model import DefaultArticulator  # noqa: E402
 from facekit.speech.evaluation import mouth_opening, pearson  # noqa: E402
 from facekit.speech.frontends.base import FEATURE_RATE_HZ, features_chunked, frame_count  # noqa: E402
@@ -127,7 +127,7 @@ def held_out(folder: Path, rig: object, models: dict[float, DefaultArticulator])
     from speech_augment import augment, load_corpus
 
     corpus = load_corpus(folder)
-    params = CoarticulationParams(pre_onset=None)  # the reference of bench_speech_default.py
+    params = reference_params(next(iter(models.values())).net)  # bench_speech_default.py's
     rng = np.random.default_rng(11)  # its augmentation seed: the same copies
     out = []
     for condition, strength in (("clean", 0.0), ("augmented", 1.0)):
@@ -162,6 +162,21 @@ def spearman(a: np.ndarray, b: np.ndarray) -> float:
     return float(spearmanr(a, b)[0])
 
 
+def quintiles(values: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """The quintile edges of (n,) values and the quintile of each, every value in exactly one.
+
+    Args:
+        values: (n,) statistics, n >= 1.
+
+    Returns:
+        (6,) edges (min, the four inner quantiles, max) and (n,) quintile indices in 0..4:
+        quintile q holds ``edges[q] <= v < edges[q + 1]``, the last also its maximum (a value
+        on an inner edge counts in the upper quintile only).
+    """
+    edges = np.quantile(values, np.linspace(0, 1, 6))
+    return edges, np.digitize(values, edges[1:-1])
+
+
 def report(recordings: list[Recording], weights: list[float]) -> None:
     print(f"\n   median r per set at loudness weight {', '.join(f'{w:g}' for w in weights)}")
     for label in sorted({x.label for x in recordings}):
@@ -174,19 +189,25 @@ def report(recordings: list[Recording], weights: list[float]) -> None:
     r = np.array([[x.r[w] for w in weights] for x in recordings])
     base = r[:, weights.index(0.0)]
     small = r[:, weights.index(0.25)] - base
+    large = r[:, weights.index(1.0)] - r[:, weights.index(0.25)] if 1.0 in weights else None
     print(f"\n   Spearman with the gain (all {len(recordings)} recordings)")
     print(f"   {'statistic':14s} {'0.25 over 0':>11s} {'1 over 0.25':>11s}")
     for k in STATISTICS:
         v = np.array([x.stats[k] for x in recordings])
-        large = (r[:, weights.index(1.0)] - r[:, weights.index(0.25)]) if 1.0 in weights else small
-        print(f"   {k:14s} {spearman(v, small):11.3f} {spearman(v, large):11.3f}")
+        over = "n/a" if large is None else f"{spearman(v, large):.3f}"  # 1.0 not in --weights
+        print(f"   {k:14s} {spearman(v, small):11.3f} {over:>11s}")
     for k in ("agreement", "smear", "envelope r"):
         v = np.array([x.stats[k] for x in recordings])
-        edges = np.quantile(v, np.linspace(0, 1, 6))
-        print(f"   mean gain over weight 0 by quintile of {k}:")
-        for lo, hi in itertools.pairwise(edges):
-            m = (v >= lo) & (v <= hi)
-            gains = " ".join(f"{g:+7.4f}" for g in (r[m] - base[m, None]).mean(axis=0))
+        edges, fifth = quintiles(v)
+        print(
+            f"   mean gain over weight 0 by quintile of {k} (from .. below, the last to its max):"
+        )
+        for q, (lo, hi) in enumerate(itertools.pairwise(edges)):
+            m = fifth == q
+            if m.any():
+                gains = " ".join(f"{g:+7.4f}" for g in (r[m] - base[m, None]).mean(axis=0))
+            else:
+                gains = "none (tied values: all in a higher quintile)"
             print(f"     {lo:6.2f} .. {hi:6.2f} ({m.sum():3d}): {gains}")
     best = r.max(axis=1).mean()
     print(f"   mean r: best weight per recording (oracle) {best:.4f}, weight 0 {base.mean():.4f}, "

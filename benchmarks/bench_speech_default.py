@@ -62,7 +62,12 @@ from facekit.arkit import BLENDSHAPE_NAMES  # noqa: E402
 from facekit.coefficients import read_coefficients  # noqa: E402
 from facekit.coefficients.smoothing import smooth_offline  # noqa: E402
 from facekit.rig.loading import load_rig  # noqa: E402
-from facekit.speech.articulation_net import LATENCIES, load_net, shipped_net  # noqa: E402
+from facekit.speech.articulation_net import (  # noqa: E402
+    LATENCIES,
+    ArticulationNet,
+    load_net,
+    shipped_net,
+)
 from facekit.speech.audio import load_audio  # noqa: E402
 from facekit.speech.coarticulation import (  # noqa: E402
     CoarticulationParams,
@@ -194,14 +199,27 @@ def tts_corpus(folders: list[Path] | None, minutes: float, work: Path) -> list[P
     return [out]
 
 
+def reference_params(net: ArticulationNet) -> CoarticulationParams:
+    """The held-out reference's articulator: as ``net`` was trained on it.
+
+    Args:
+        net: the articulation network (its ``meta["rest_openness"]``, the articulator's
+            default where it has none).
+
+    Returns:
+        The coarticulation parameters of the reference: the network's rest openness and no
+        pre-onset opening (synthetic voices take no breath), so figures stay comparable with
+        and without the model's opening.
+    """
+    rest = float(net.meta.get("rest_openness", CoarticulationParams().rest_openness))  # type: ignore[arg-type]
+    return CoarticulationParams(rest_openness=rest, pre_onset=None)
+
+
 def held_out(folder: Path, rig: object, model: DefaultArticulator) -> list[tuple[str, float]]:
     from speech_augment import augment, load_corpus
 
     corpus = load_corpus(folder)
-    rest = float(model.net.meta.get("rest_openness", CoarticulationParams().rest_openness))  # type: ignore[arg-type]
-    # The reference is the articulator as the network was trained on it: no pre-onset opening
-    # (synthetic voices take no breath), so figures stay comparable with and without it.
-    params = CoarticulationParams(rest_openness=rest, pre_onset=None)
+    params = reference_params(model.net)
     closed_mm = float(mouth_opening(np.zeros((1, 51)), rig)[0]) * 1000  # type: ignore[arg-type]
     limit_mm = closed_limit_mm(rig)
     rng = np.random.default_rng(11)

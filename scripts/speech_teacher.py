@@ -268,7 +268,10 @@ class TeacherTargets:
         mix: the teacher's weight against the exact-phone targets, in [0, 1] (checked here).
         amplitude: the teacher's amplitude map (:func:`fit_amplitude`).
         memo: the teacher's frames computed so far, by utterance (:func:`teacher_frames`), so
-            that each utterance is heard once however many copies it has.
+            that each utterance is heard once however many copies it has; used only without
+            a ``cache`` (a new one by default), where the frames are kept in memory for the
+            whole run. With a cache the frames are read back from disk and nothing is kept in
+            memory (a memo given then is not read).
 
     Raises:
         SpeechError: ``mix`` outside [0, 1].
@@ -278,10 +281,12 @@ class TeacherTargets:
     cache: Path | None
     mix: float
     amplitude: AmplitudeMap
-    memo: dict[str, NDArray[np.float32]] = field(default_factory=dict, repr=False, compare=False)
+    memo: dict[str, NDArray[np.float32]] | None = field(default=None, repr=False, compare=False)
 
     def __post_init__(self) -> None:
         check_mix(self.mix)
+        if self.cache is None and self.memo is None:  # the in-memory store of a cacheless run
+            object.__setattr__(self, "memo", {})
 
     def targets(
         self,
@@ -298,7 +303,8 @@ class TeacherTargets:
             original: its phones; ``moved``: the copy's phones (give the time map).
             exact: (T, 51) the copy's exact-phone targets; closure: (T,) its closure fraction.
         """
-        frames = teacher_frames(self.teacher, samples, self.cache, self.memo)
+        memo = self.memo if self.cache is None else None
+        frames = teacher_frames(self.teacher, samples, self.cache, memo)
         speed, shift = time_map(original, moved)
         warped = self.amplitude.apply(warp(frames, len(exact), speed, shift))
         return mix_targets(exact, warped, closure, self.mix)
@@ -335,7 +341,7 @@ def build_teacher_targets(
     require_choice("teacher amplitude", amplitude, AMPLITUDES)
     if not corpus:
         raise SpeechError("no utterances to fit the teacher's amplitude on")
-    memo: dict[str, NDArray[np.float32]] = {}
+    memo: dict[str, NDArray[np.float32]] | None = {} if cache is None else None  # disk, not RAM
     frames = [teacher_frames(teacher, samples, cache, memo) for samples, _ in corpus]
     exact = [
         articulate(shifted(phones, PAD_S), len(f), params)

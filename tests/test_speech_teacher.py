@@ -172,6 +172,34 @@ def test_the_teacher_hears_each_utterance_once(
     assert teacher.smoothing == teacher.animator.smoothing == "release"  # derived, not stored
 
 
+def test_with_a_cache_the_teachers_frames_are_not_kept_in_memory(
+    tmp_path: Path, models: tuple[Path, Path], monkeypatch: pytest.MonkeyPatch
+) -> None:
+    release, w2v = models
+    teacher = load_teacher(f"openroboexp:{release}", str(w2v), STYLE)
+    corpus = load_corpus(_corpus(tmp_path / "corpus"))
+    params = train_speech_default.target_params(0.35)
+    heard: list[int] = []
+    animate = NetworkAnimator.animate
+
+    def counted(self: NetworkAnimator, blocks: list[np.ndarray], smoothing: str) -> np.ndarray:
+        heard.append(sum(len(b) for b in blocks))
+        return animate(self, blocks, smoothing)
+
+    monkeypatch.setattr(NetworkAnimator, "animate", counted)
+    clean = [(u.samples, u.phones) for u in corpus]
+    own = build_teacher_targets(teacher, clean, params, 1.0, "exact", tmp_path / "cache")
+    for utterance in corpus:
+        moved = shifted(utterance.phones, 0.2)
+        own.targets(utterance.samples, utterance.phones, moved, articulate(moved, 40, params),
+                    np.zeros(40))  # fmt: skip
+    assert own.memo is None  # the frames live on disk only
+    assert len(heard) == len(corpus)  # ... and are still heard once each
+    assert len(list((tmp_path / "cache").rglob("*.npy"))) == len(corpus)
+    # Without a cache they are kept in memory (the one store), one entry per utterance.
+    assert TeacherTargets(teacher, None, 1.0, own.amplitude).memo == {}
+
+
 def test_amplitude_takes_the_exact_targets_spread() -> None:
     rng = np.random.default_rng(1)
     exact = [rng.uniform(0, 0.8, (40, 51)) for _ in range(3)]
