@@ -12,7 +12,9 @@ from facekit.design.loss_weights import (
     REGION_GOAL_MARGIN,
     blendshape_loss_weights,
     derived_region_emphasis,
+    emphasis_ceiling,
     far_skin_ramp,
+    least_emphasis,
     raise_region_emphasis,
     still_skin_weights,
 )
@@ -294,6 +296,21 @@ def test_shapes_with_a_goal_of_their_own_are_raised_one_by_one() -> None:
     )
     capped = Emphasis({"eye": REGION_EMPHASIS_MAX}, {"eyeBlinkLeft": 2.0}).factors(names)
     assert capped[0] == REGION_EMPHASIS_MAX, "region and own together stay under the cap"
+
+
+def test_a_region_weighed_down_by_the_designer_does_not_cap_the_others() -> None:
+    # region_emphasis={"mouth": 0.25} asks the mouth to count less; it is no unit of the cap:
+    # a region behind its goal is still raised (before: least 0.25 capped everyone at x1).
+    aim = 0.2 * REGION_GOAL_MARGIN
+    base = {"mouth": 0.25}
+    assert least_emphasis(["mouth", "eye"], {}, base) == 1.0
+    raised = raise_region_emphasis(
+        {"eye": aim * 1.2, "mouth": aim * 0.5}, {}, 0.2, base, least=least_emphasis(
+            ["mouth", "eye"], {}, base)
+    )  # fmt: skip
+    assert raised["eye"] == pytest.approx(1.44), "raised by the squared ratio"
+    assert raised.get("mouth", 1.0) == 1.0
+    assert emphasis_ceiling(1.0, 2.0) == REGION_EMPHASIS_MAX / 2
 
 
 def test_the_rounds_cap_each_region_against_the_least_emphasised_one() -> None:

@@ -227,7 +227,8 @@ def raise_region_emphasis(
     The cap holds for a region's whole emphasis: with a ``base`` (the emphasis its loss
     weights already carry, :func:`derived_region_emphasis`), the multiplier stops where base
     times multiplier reaches :data:`REGION_EMPHASIS_MAX` times ``least``, the least whole
-    emphasis of any region (1 where the base is already above that), so a region the rig already lifted (the eyes of a rig without eyeballs) does not
+    emphasis of any region (:func:`emphasis_ceiling`; 1 where the base is already above
+    that), so a region the rig already lifted (the eyes of a rig without eyeballs) does not
     also take the rounds' full raise from the regions that meet their goal (FLAME's face
     without eyeballs, eye lifted x2.83: 0.1626 overall and jaw 0.114 with the cap, 0.1674
     and 0.127 without).
@@ -285,7 +286,7 @@ def raise_region_emphasis(
         if held is not None and median > held:
             ratio = max(ratio, 1.0 + (median - held) / aim)
         growth = min(REGION_EMPHASIS_STEP, max(1.0, ratio**2))
-        most = max(1.0, REGION_EMPHASIS_MAX * least / (base or {}).get(region, 1.0))
+        most = max(1.0, emphasis_ceiling(least, (base or {}).get(region, 1.0)))
         out[region] = max(current, min(most, current * growth))
     return out
 
@@ -296,12 +297,34 @@ def least_emphasis(
     """The least whole emphasis (``base`` times ``emphasis``, missing: 1) among ``regions``.
 
     The unit of :data:`REGION_EMPHASIS_MAX`: a region's whole emphasis is at most that many
-    times the least-emphasised region's (:func:`raise_region_emphasis`). 1 where ``regions``
-    is empty.
+    times the least-emphasised region's (:func:`raise_region_emphasis`). A base below 1 (a
+    designer's ``region_emphasis={"mouth": 0.25}``, which asks the mouth to count less)
+    counts as 1 here, so it does not also cap every other region at x1; the derived bases are
+    at least 1, so this changes nothing for them.
+
+    Args:
+        regions: the regions to take the least of.
+        emphasis: region -> the command rounds' multiplier so far (missing: 1).
+        base: region -> the emphasis already in the loss weights (missing: 1).
+
+    Returns:
+        The least whole emphasis [-]; 1 where ``regions`` is empty.
     """
     base = base or {}
-    wholes = [base.get(r, 1.0) * emphasis.get(r, 1.0) for r in regions]
+    wholes = [max(base.get(r, 1.0), 1.0) * emphasis.get(r, 1.0) for r in regions]
     return float(min(wholes)) if wholes else 1.0
+
+
+def emphasis_ceiling(least: float, base: float = 1.0) -> float:
+    """The most multiplier a region whose loss weights carry ``base`` may take in all [-].
+
+    :data:`REGION_EMPHASIS_MAX` times the ``least`` whole emphasis
+    (:func:`least_emphasis`), over the region's own base, so that base times multiplier is
+    at most :data:`REGION_EMPHASIS_MAX` times the least-emphasised region's; the one home of
+    the cap for :func:`raise_region_emphasis` and the shapes' own raises
+    (:meth:`facekit.design.optimise.Emphasis.factors`).
+    """
+    return REGION_EMPHASIS_MAX * least / base
 
 
 def vertex_loss_weights(

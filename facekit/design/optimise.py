@@ -52,8 +52,8 @@ from .influences import Influences
 from .layout import Layout
 from .loss_weights import (
     REGION_EMPHASIS,
-    REGION_EMPHASIS_MAX,
     blendshape_loss_weights,
+    emphasis_ceiling,
     least_emphasis,
     raise_region_emphasis,
     resolved_options,
@@ -287,13 +287,14 @@ class Emphasis(NamedTuple):
 
         A shape's whole emphasis, its region's ``base`` (what the loss weights already carry,
         :func:`~facekit.design.loss_weights.derived_region_emphasis`) times these, is at most
-        :data:`REGION_EMPHASIS_MAX` times the least whole emphasis of the regions of ``names``
-        (:func:`~facekit.design.loss_weights.least_emphasis`; or its region's alone, where
-        that is already more): a
-        blink whose eye region is already raised to the cap weighs no more than the region's
-        other shapes (x16 would let a blink that no servo can reach take over the weights and
-        the directions), and on a rig whose eye the loss already lifts x2.83 (no moving
-        eyeballs) a blink is raised by at most x1.41 in all, not x4 on top of the lift.
+        :data:`~facekit.design.loss_weights.REGION_EMPHASIS_MAX` times the least whole
+        emphasis of the regions of ``names`` (:func:`~facekit.design.loss_weights.least_emphasis`;
+        or its region's alone, where that is already more; the cap of
+        :func:`~facekit.design.loss_weights.emphasis_ceiling`): a blink whose eye region is already raised to the cap weighs
+        no more than the region's other shapes (x16 would let a blink that no servo can reach
+        take over the weights and the directions), and on a rig whose eye the loss already
+        lifts x2.83 (no moving eyeballs) a blink is raised by at most x1.41 in all, not x4 on
+        top of the lift.
 
         Args:
             names: (B,) blendshape names.
@@ -308,7 +309,7 @@ class Emphasis(NamedTuple):
         for name in names:
             region = region_of(name)
             own = self.regions.get(region, 1.0)
-            most = max(own, REGION_EMPHASIS_MAX * least / base.get(region, 1.0))
+            most = max(own, emphasis_ceiling(least, base.get(region, 1.0)))
             factors.append(min(most, own * self.shapes.get(name, 1.0)))
         return np.array(factors, dtype=np.float64)
 
