@@ -10,6 +10,7 @@ from facekit.design.actuation import (
     PULSE_RANGE_US,
     SERVO_ANGLE_RANGE_DEG,
     ActuatorDirections,
+    _shared_component,
     build_actuators,
     choose_couplings,
     coupling_candidates,
@@ -98,6 +99,21 @@ def test_without_couplings_the_odd_servo_goes_to_the_stronger_twin_alone() -> No
     assert np.bincount(directions.point_index, minlength=3).tolist() == [2, 1, 1]
     blocks = np.abs(directions.mapping).reshape(3, 6, -1).sum(axis=1)  # (J, servos)
     assert np.all((blocks > 0).sum(axis=0) == 1), "every servo moves one control point"
+
+
+def test_the_shared_candidate_is_scored_by_its_principal_energy() -> None:
+    # With loss shares the direction comes from other samples than the energy: the score is
+    # still the principal energy of what is left of the measured samples, as for every other
+    # candidate, not what the decomposed samples' direction happens to capture.
+    rng = np.random.default_rng(1)
+    measured = [rng.normal(size=(20, 6)) for _ in range(2)]
+    decomposed = [m * np.array([1.0, 1.0, 0.1, 0.1, 0.1, 0.1]) for m in measured]
+    spans = [np.eye(6)[:, :1]] * 2
+    energy, direction = _shared_component(decomposed, measured, spans)
+    left = np.hstack([m - m @ q @ q.T for m, q in zip(measured, spans, strict=True)])
+    assert energy == pytest.approx(np.linalg.svd(left, compute_uv=False)[0] ** 2)
+    assert direction.shape == (12,)
+    assert energy > np.sum((left @ direction) ** 2), "more than the weighted direction captures"
 
 
 def test_too_small_budget() -> None:

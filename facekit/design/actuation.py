@@ -365,13 +365,17 @@ def _shared_component(
         spans: per twin, (6, r) orthonormal basis of its allocated directions (root space).
 
     Returns:
-        The skin motion the direction captures of the measured samples (the allocation's
-        energy), and the (12,) direction, the first twin's six entries first.
+        The allocation's energy: the principal energy of what the twins' own servos leave of
+        the measured samples, as every other candidate's next direction is scored (with loss
+        shares the direction follows the decomposed samples, and the skin motion it captures of
+        the measured ones may be less), and the (12,) direction, the first twin's six entries
+        first.
     """
     left = [s - s @ q @ q.T for s, q in zip(decomposed, spans, strict=True)]
     direction = np.linalg.svd(np.hstack(left), full_matrices=False)[2][0]
     left_measured = [s - s @ q @ q.T for s, q in zip(measured, spans, strict=True)]
-    return float(np.sum((np.hstack(left_measured) @ direction) ** 2)), direction
+    energy = float(np.linalg.svd(np.hstack(left_measured), compute_uv=False)[0] ** 2)
+    return energy, direction
 
 
 def coupling_candidates(
