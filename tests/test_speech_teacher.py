@@ -144,21 +144,27 @@ def test_copy_targets_are_the_teacher_moved_and_closures_stay_exact(
     np.testing.assert_allclose(warped[j], 0.5 * (frames[57] + frames[58]), atol=1e-6)
 
 
+@pytest.fixture
+def heard(monkeypatch: pytest.MonkeyPatch) -> list[int]:
+    """The frame counts of every time the teacher's network hears something, in order."""
+    counts: list[int] = []
+    animate = NetworkAnimator.animate
+
+    def counted(self: NetworkAnimator, blocks: list[np.ndarray], smoothing: str) -> np.ndarray:
+        counts.append(sum(len(b) for b in blocks))
+        return animate(self, blocks, smoothing)
+
+    monkeypatch.setattr(NetworkAnimator, "animate", counted)
+    return counts
+
+
 def test_the_teacher_hears_each_utterance_once(
-    tmp_path: Path, models: tuple[Path, Path], monkeypatch: pytest.MonkeyPatch
+    tmp_path: Path, models: tuple[Path, Path], heard: list[int]
 ) -> None:
     release, w2v = models
     teacher = load_teacher(f"openroboexp:{release}", str(w2v), STYLE)
     corpus = load_corpus(_corpus(tmp_path / "corpus"))
     params = train_speech_default.target_params(0.35)
-    heard: list[int] = []
-    animate = NetworkAnimator.animate
-
-    def counted(self: NetworkAnimator, blocks: list[np.ndarray], smoothing: str) -> np.ndarray:
-        heard.append(sum(len(b) for b in blocks))
-        return animate(self, blocks, smoothing)
-
-    monkeypatch.setattr(NetworkAnimator, "animate", counted)
     # No disk cache: the amplitude fit and every copy still share one hearing per utterance.
     own = build_teacher_targets(teacher, [(u.samples, u.phones) for u in corpus], params, 1.0,
                                 "exact", None)  # fmt: skip
@@ -173,20 +179,12 @@ def test_the_teacher_hears_each_utterance_once(
 
 
 def test_with_a_cache_the_teachers_frames_are_not_kept_in_memory(
-    tmp_path: Path, models: tuple[Path, Path], monkeypatch: pytest.MonkeyPatch
+    tmp_path: Path, models: tuple[Path, Path], heard: list[int]
 ) -> None:
     release, w2v = models
     teacher = load_teacher(f"openroboexp:{release}", str(w2v), STYLE)
     corpus = load_corpus(_corpus(tmp_path / "corpus"))
     params = train_speech_default.target_params(0.35)
-    heard: list[int] = []
-    animate = NetworkAnimator.animate
-
-    def counted(self: NetworkAnimator, blocks: list[np.ndarray], smoothing: str) -> np.ndarray:
-        heard.append(sum(len(b) for b in blocks))
-        return animate(self, blocks, smoothing)
-
-    monkeypatch.setattr(NetworkAnimator, "animate", counted)
     clean = [(u.samples, u.phones) for u in corpus]
     own = build_teacher_targets(teacher, clean, params, 1.0, "exact", tmp_path / "cache")
     for utterance in corpus:
