@@ -82,6 +82,13 @@ def test_linearising_with_the_fits_moments_is_linearising_afresh() -> None:
     assert fits.moments is not None
     poses = np.stack([np.eye(18) @ p for p in fits.parameters]).reshape(5, 3, 6)
     afresh = linearise_shapes(LinearisationJob(fitter, targets, poses), 2)
+    after = LinearisationJob.from_fits(fitter, targets, np.eye(18), fits)
+    np.testing.assert_array_equal(after.poses, poses)
+    assert after.moments is fits.moments and after.reached is fits.reached
+    with pytest.raises(DesignError, match=r"fits of \(5, 18\) parameters do not match 4 targets"):
+        LinearisationJob.from_fits(fitter, targets[:4], np.eye(18), fits)
+    with pytest.raises(DesignError, match="a mapping of 12 parameters"):
+        LinearisationJob.from_fits(fitter, targets, np.eye(18)[:, :12], fits)
     for workers in (1, 2):
         for reached in (None, fits.reached):
             reused = linearise_shapes(
@@ -113,7 +120,7 @@ def test_a_fits_own_linearisation_needs_no_worker(monkeypatch: pytest.MonkeyPatc
         raise AssertionError(f"asked for a {method!r} pool")
 
     monkeypatch.setattr(multiprocessing, "get_context", no_fork)
-    got = linearise_shapes(LinearisationJob(fitter, targets, poses, fits.moments, fits.reached), 2)
+    got = linearise_shapes(LinearisationJob.from_fits(fitter, targets, np.eye(18), fits), 2)
     for one, other in zip(expected, got, strict=True):
         for a, b in zip(one, other, strict=True):
             np.testing.assert_array_equal(a, b)

@@ -546,7 +546,8 @@ def _solve_commands(stages: _Stages, free_poses: FreePoses) -> tuple[CommandRoun
         # and the linearisation, at the fitted poses, reuses the fits' moments and reached
         # displacements (nothing per vertex is left to it).
         fitter = stages.fitter(influences)
-        commands, reached, moments = stages.fit(fitter, directions.mapping, lower, upper, commands)
+        fits = stages.fit(fitter, directions.mapping, lower, upper, commands)
+        commands, reached = fits.parameters, fits.reached
         loss = stages.note(
             f"commands {round_index + 1}/{options.command_rounds}", reached, shape_weights
         )
@@ -580,13 +581,9 @@ def _solve_commands(stages: _Stages, free_poses: FreePoses) -> tuple[CommandRoun
                 listed = [f"{r} x{e:.2f}" for r, e in sorted(raised_now.items()) if e > 1]
                 if listed:
                     stages.tell("emphasis: " + ", ".join(listed))
-        # One product per shape, as the fits compute them (a matrix product of all shapes
-        # at once rounds differently).
-        poses = np.stack([directions.mapping @ c for c in commands])
-        poses = poses.reshape(num_shapes, num_points, 6)
         linearised = direction_problem(
             linearise_shapes(
-                LinearisationJob(fitter, rig.displacements, poses, moments, reached),
+                LinearisationJob.from_fits(fitter, rig.displacements, directions.mapping, fits),
                 options.resolved_workers(),
             ),
             shape_weights,

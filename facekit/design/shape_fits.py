@@ -78,6 +78,34 @@ class LinearisationJob(NamedTuple):
     moments: tuple[Moments, ...] | None = None
     reached: FloatArray | None = None
 
+    @classmethod
+    def from_fits(
+        cls, fitter: ShapeFitter, targets: FloatArray, mapping: FloatArray, fits: ShapeFits
+    ) -> LinearisationJob:
+        """The linearisation where ``fits`` ended: the poses ``mapping`` gives the fitted
+        parameters (one product per shape, as the fits compute them: a matrix product of all
+        shapes at once rounds differently) with the fits' moments and reached displacements,
+        so nothing is computed a second time.
+
+        Args:
+            fitter: the fitter the fits used.
+            targets: (B, U, 3) the targets they fitted [m].
+            mapping: (6J, n) the local poses per parameter they used.
+            fits: their result.
+
+        Raises:
+            DesignError: ``fits`` hold another number of shapes or parameters.
+        """
+        num_shapes = len(targets)
+        if fits.parameters.shape != (num_shapes, mapping.shape[1]):
+            raise DesignError(
+                f"fits of {fits.parameters.shape} parameters do not match {num_shapes} targets "
+                f"and a mapping of {mapping.shape[1]} parameters"
+            )
+        poses = np.stack([mapping @ p for p in fits.parameters])
+        poses = poses.reshape(num_shapes, mapping.shape[0] // 6, 6)
+        return cls(fitter, targets, poses, fits.moments, fits.reached)
+
 
 #: The job of a forked worker, installed by :func:`_install_job` in the child only.
 _worker_job: ShapeFitJob | LinearisationJob | None = None
