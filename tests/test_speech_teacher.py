@@ -6,6 +6,7 @@ import dataclasses
 import json
 import sys
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 import pytest
@@ -158,13 +159,19 @@ def heard(monkeypatch: pytest.MonkeyPatch) -> list[int]:
     return counts
 
 
-def test_the_teacher_hears_each_utterance_once(
-    tmp_path: Path, models: tuple[Path, Path], heard: list[int]
-) -> None:
+@pytest.fixture
+def hearing(tmp_path: Path, models: tuple[Path, Path]) -> tuple[Any, list[Any], Any]:
+    """A teacher on the tiny release, a small corpus and the articulator's target parameters."""
     release, w2v = models
     teacher = load_teacher(f"openroboexp:{release}", str(w2v), STYLE)
     corpus = load_corpus(_corpus(tmp_path / "corpus"))
-    params = train_speech_default.target_params(0.35)
+    return teacher, corpus, train_speech_default.target_params(0.35)
+
+
+def test_the_teacher_hears_each_utterance_once(
+    hearing: tuple[Any, list[Any], Any], heard: list[int]
+) -> None:
+    teacher, corpus, params = hearing
     # No disk cache: the amplitude fit and every copy still share one hearing per utterance.
     own = build_teacher_targets(teacher, [(u.samples, u.phones) for u in corpus], params, 1.0,
                                 "exact", None)  # fmt: skip
@@ -179,12 +186,9 @@ def test_the_teacher_hears_each_utterance_once(
 
 
 def test_with_a_cache_the_teachers_frames_are_not_kept_in_memory(
-    tmp_path: Path, models: tuple[Path, Path], heard: list[int]
+    tmp_path: Path, hearing: tuple[Any, list[Any], Any], heard: list[int]
 ) -> None:
-    release, w2v = models
-    teacher = load_teacher(f"openroboexp:{release}", str(w2v), STYLE)
-    corpus = load_corpus(_corpus(tmp_path / "corpus"))
-    params = train_speech_default.target_params(0.35)
+    teacher, corpus, params = hearing
     clean = [(u.samples, u.phones) for u in corpus]
     own = build_teacher_targets(teacher, clean, params, 1.0, "exact", tmp_path / "cache")
     for utterance in corpus:
