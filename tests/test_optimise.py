@@ -23,6 +23,7 @@ from facekit.design.optimise import (
     Emphasis,
     build_design_problem,
     design_robot,
+    missed_goals,
     raise_emphasis,
     solve_design,
 )
@@ -255,6 +256,46 @@ def test_region_options_are_checked() -> None:
     assert DesignOptions(far_skin_mm=[10, 20]).far_skin_mm == (10.0, 20.0)  # type: ignore[arg-type]
     with pytest.raises(DesignError, match="region_goal"):
         DesignOptions(region_goal=-0.1)
+    with pytest.raises(DesignError, match="overall_goal"):
+        DesignOptions(overall_goal=0.0)
+    with pytest.raises(DesignError, match="extra_command_rounds"):
+        DesignOptions(extra_command_rounds=-1)
+    assert DesignOptions.draft().extra_command_rounds == 0, "a draft spends no extra rounds"
+
+
+def test_missed_goals_names_the_overall_error_and_each_region_behind() -> None:
+    names, reached, targets = _shapes_reached(
+        {"jawOpen": 0.1, "mouthClose": 0.1, "browInnerUp": 0.3, "eyeBlinkLeft": 0.1}
+    )
+    both = DesignOptions(overall_goal=0.12, region_goal=0.2)
+    assert missed_goals(names, reached, targets, both) == [
+        "overall 0.173 > 0.12", "brow 0.300 > 0.2"
+    ]  # fmt: skip
+    assert missed_goals(names, reached, targets, DesignOptions(overall_goal=0.2)) == [
+        "brow 0.300 > 0.2"
+    ]
+    assert (
+        missed_goals(names, reached, targets, DesignOptions(region_goal=0.5, overall_goal=0.2))
+        == []
+    )
+    unset = DesignOptions(overall_goal=None, region_goal=None)
+    assert missed_goals(names, reached, targets, unset) == []
+
+
+def test_extra_rounds_run_only_while_a_goal_is_missed(face) -> None:  # type: ignore[no-untyped-def]
+    draft = {"pose_rounds": 1, "command_rounds": 2, "gauss_newton_steps": 2}
+    met = design_robot(face, DesignOptions(**draft, extra_command_rounds=2, overall_goal=0.9))
+    without = design_robot(face, DesignOptions(**draft, extra_command_rounds=0))
+    rounds = [line for line in met.history if line.startswith("commands ")]
+    assert len(rounds) == 2 and not any("misses" in line for line in met.history)
+    np.testing.assert_array_equal(met.spec.blendshape_commands, without.spec.blendshape_commands)
+    missed = design_robot(face, DesignOptions(**draft, extra_command_rounds=2, overall_goal=1e-3))
+    extra = [line for line in missed.history if "misses overall" in line]
+    assert extra and extra[0].startswith("commands: after 2 rounds the design misses overall")
+    ran = [line for line in missed.history if line.startswith("commands ")]
+    # every round runs while the goal is missed, unless one stops lowering the loss
+    assert len(ran) == 4 or any("did not lower the loss" in line for line in missed.history)
+    assert len(ran) > 2
 
 
 def test_regions_behind_the_goal_weigh_more_in_later_rounds(face) -> None:  # type: ignore[no-untyped-def]

@@ -79,6 +79,12 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
         "weight of regions behind it; 0: fixed weights (default %(default)s)",
     )  # fmt: skip
     parser.add_argument(
+        "--overall-goal", type=float, default=defaults.overall_goal,
+        help="overall relative error the design aims under: while it or a region goal is "
+        f"missed, up to {defaults.extra_command_rounds} more command rounds run (standard "
+        "quality); 0: none (default %(default)s)",
+    )  # fmt: skip
+    parser.add_argument(
         "--units", choices=("m", "cm", "mm"), help="the rig's length unit (default: detect)"
     )
     parser.add_argument(
@@ -158,6 +164,7 @@ def run(args: argparse.Namespace) -> int:
         "shape_floor_mm": args.shape_floor_mm,
         "region_emphasis": parse_region_emphasis(args.region_emphasis) or None,
         "region_goal": args.region_goal or None,
+        "overall_goal": args.overall_goal or None,
         "up": None if args.up is None else tuple(parse_axis(args.up)),
         "forward": None if args.forward is None else tuple(parse_axis(args.forward)),
     }  # fmt: skip

@@ -314,6 +314,33 @@ class Emphasis(NamedTuple):
         return np.array(factors, dtype=np.float64)
 
 
+def missed_goals(
+    names: tuple[str, ...], reached: FloatArray, targets: FloatArray, options: DesignOptions
+) -> list[str]:
+    """The design goals ``reached`` misses: the overall relative error above
+    ``options.overall_goal`` and each region whose median relative error is above
+    ``options.region_goal``, described (empty: every goal met, or none set).
+
+    Args:
+        names: (B,) blendshape names.
+        reached, targets: (B, U, 3) displacements [m].
+        options: the goals (None: not a goal).
+    """
+    if options.overall_goal is None and options.region_goal is None:
+        return []
+    report = motion_space_report(names, reached, targets, 0, 0, 0.0)
+    missed = []
+    if options.overall_goal is not None and report.relative_error > options.overall_goal:
+        missed.append(f"overall {report.relative_error:.3f} > {options.overall_goal:g}")
+    if options.region_goal is not None:
+        missed += [
+            f"{region} {row['median_relative']:.3f} > {options.region_goal:g}"
+            for region, row in report.regions.items()
+            if row["median_relative"] > options.region_goal
+        ]
+    return missed
+
+
 def raise_emphasis(
     emphasis: Emphasis, names: tuple[str, ...], reached: FloatArray, targets: FloatArray,
     goal: float, base: Mapping[str, float] | None = None,
@@ -541,7 +568,8 @@ def _solve_commands(stages: _Stages, free_poses: FreePoses) -> tuple[CommandRoun
     # round gains: the alternation stops at the first round that does not lower the loss (both
     # measured under the latest region emphasis), and keeps the one before.
     best: CommandRound | None = None
-    for round_index in range(options.command_rounds):
+    rounds = options.command_rounds + options.extra_command_rounds
+    for round_index in range(rounds):
         # One fitter per skinning: the fits, the linearisation and the refinement share it,
         # and the linearisation, at the fitted poses, reuses the fits' moments and reached
         # displacements (nothing per vertex is left to it).
@@ -557,8 +585,14 @@ def _solve_commands(stages: _Stages, free_poses: FreePoses) -> tuple[CommandRoun
         best = CommandRound(
             reached, directions._replace(commands=commands), lower, upper, influences
         )
-        if round_index == options.command_rounds - 1:
-            break
+        if round_index >= options.command_rounds - 1:
+            missed = missed_goals(rig.blendshape_names, reached, rig.displacements, options)
+            if round_index == rounds - 1 or not missed:
+                break
+            stages.tell(
+                f"commands: after {round_index + 1} rounds the design misses "
+                f"{', '.join(missed)}: one more round ({rounds - round_index - 1} left)"
+            )
         if options.region_goal is not None and round_index >= 1:
             # From the second fit on (the first is before any refinement), regions behind
             # their goal, and shapes with a goal of their own, weigh more in the refinement,

@@ -48,8 +48,15 @@ class DesignOptions:
         region_goal: median relative error per region that the command rounds steer toward:
             a region above it gets more loss weight for the next round (see
             :func:`facekit.design.loss_weights.raise_region_emphasis`); None keeps the weights fixed [-].
+        overall_goal: the overall relative error the design aims under; with the region goal,
+            what decides whether the command rounds go on past ``command_rounds`` (see
+            ``extra_command_rounds``); None: no overall goal [-].
         pose_rounds: alternations of pose fit and weights before actuation.
         command_rounds: alternations of command fit and weights after actuation.
+        extra_command_rounds: further command rounds while the design misses a goal (the
+            overall relative error above ``overall_goal`` or a region's median above
+            ``region_goal``) and the rounds still lower the loss: a rig that meets its goals
+            costs no more time.
         gauss_newton_steps: Gauss-Newton steps per blendshape fit.
         weight_solver: QP solver for the weights, one of :data:`WEIGHT_SOLVERS`.
         seed: placement seed.
@@ -72,8 +79,10 @@ class DesignOptions:
     far_skin_mm: tuple[float, float] | None = None
     region_emphasis: Mapping[str, float] | None = None
     region_goal: float | None = 0.2
+    overall_goal: float | None = 0.15
     pose_rounds: int = 3
     command_rounds: int = 5
+    extra_command_rounds: int = 3
     gauss_newton_steps: int = 3
     weight_solver: str = "clarabel"
     seed: int = 0
@@ -101,6 +110,7 @@ class DesignOptions:
         settings: dict[str, object] = {
             "pose_rounds": 1,
             "command_rounds": 3,
+            "extra_command_rounds": 0,
             "gauss_newton_steps": 2,
         }
         settings.update(changes)
@@ -133,8 +143,10 @@ class DesignOptions:
             "unmoved_floor": 0 <= self.unmoved_floor <= 1,
             "far_skin_mm": self.far_skin_mm is None or (len(far) == 2 and 0 <= far[0] < far[1]),
             "region_goal": self.region_goal is None or self.region_goal > 0,
+            "overall_goal": self.overall_goal is None or self.overall_goal > 0,
             "pose_rounds": self.pose_rounds >= 1,
             "command_rounds": self.command_rounds >= 1,
+            "extra_command_rounds": self.extra_command_rounds >= 0,
             "gauss_newton_steps": self.gauss_newton_steps >= 1,
             "workers": self.workers is None or self.workers >= 1,
         }
@@ -155,7 +167,8 @@ class DesignOptions:
         if bad:
             raise DesignError(
                 f"invalid design options {bad}: actuators/influences/rounds/steps must be >= 1, "
-                "smoothness, mouth_weight and max_couplings >= 0, shape_floor_mm > 0 or None, "
-                "unmoved_weight and unmoved_floor in [0, 1], far_skin_mm two distances "
-                "0 <= start < end or None, region_goal > 0 or None"
+                "smoothness, mouth_weight, max_couplings and extra_command_rounds >= 0, "
+                "shape_floor_mm > 0 or None, unmoved_weight and unmoved_floor in [0, 1], "
+                "far_skin_mm two distances 0 <= start < end or None, region_goal and "
+                "overall_goal > 0 or None"
             )
