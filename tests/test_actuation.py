@@ -111,7 +111,8 @@ def test_the_shared_candidate_is_scored_by_its_principal_energy() -> None:
     spans = [np.eye(6)[:, :1]] * 2
     energy, direction = _shared_component(decomposed, measured, spans)
     left = np.hstack([m - m @ q @ q.T for m, q in zip(measured, spans, strict=True)])
-    assert energy == pytest.approx(np.linalg.svd(left, compute_uv=False)[0] ** 2)
+    # the leftover's principal energy: the largest eigenvalue of its Gram matrix
+    assert energy == pytest.approx(np.linalg.eigvalsh(left.T @ left)[-1])
     assert direction.shape == (12,)
     assert energy > np.sum((left @ direction) ** 2), "more than the weighted direction captures"
 

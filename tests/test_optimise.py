@@ -28,6 +28,7 @@ from facekit.design.optimise import (
     solve_design,
 )
 from facekit.design.options import DesignOptions
+from facekit.design.validation import motion_space_report
 from facekit.errors import DesignError, InvalidChoiceError
 from facekit.kinematics import skin_displacements
 from facekit.tolerances import MOVED_VERTEX_THRESHOLD, RANGE_CROSSING_TIME_S
@@ -267,19 +268,15 @@ def test_missed_goals_names_the_overall_error_and_each_region_behind() -> None:
     names, reached, targets = _shapes_reached(
         {"jawOpen": 0.1, "mouthClose": 0.1, "browInnerUp": 0.3, "eyeBlinkLeft": 0.1}
     )
+    report = motion_space_report(names, reached, targets, 0, 0, 0.0)
     both = DesignOptions(overall_goal=0.12, region_goal=0.2)
-    assert missed_goals(names, reached, targets, both) == [
+    assert missed_goals(report, both) == [
         "overall 0.173 > 0.12", "brow 0.300 > 0.2"
     ]  # fmt: skip
-    assert missed_goals(names, reached, targets, DesignOptions(overall_goal=0.2)) == [
-        "brow 0.300 > 0.2"
-    ]
-    assert (
-        missed_goals(names, reached, targets, DesignOptions(region_goal=0.5, overall_goal=0.2))
-        == []
-    )
+    assert missed_goals(report, DesignOptions(overall_goal=0.2)) == ["brow 0.300 > 0.2"]
+    assert missed_goals(report, DesignOptions(region_goal=0.5, overall_goal=0.2)) == []
     unset = DesignOptions(overall_goal=None, region_goal=None)
-    assert missed_goals(names, reached, targets, unset) == []
+    assert missed_goals(report, unset) == []
 
 
 def test_extra_rounds_run_only_while_a_goal_is_missed(face) -> None:  # type: ignore[no-untyped-def]
@@ -351,7 +348,7 @@ def test_a_region_weighed_down_by_the_designer_does_not_cap_the_others() -> None
     )  # fmt: skip
     assert raised["eye"] == pytest.approx(1.44), "raised by the squared ratio"
     assert raised.get("mouth", 1.0) == 1.0
-    assert emphasis_ceiling(1.0, 2.0) == REGION_EMPHASIS_MAX / 2
+    assert emphasis_ceiling(1.0, 2.0) == 2.0, "x4 the least (1) over a base of 2"
 
 
 def test_the_rounds_cap_each_region_against_the_least_emphasised_one() -> None:

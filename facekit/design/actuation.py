@@ -248,16 +248,18 @@ def derive_directions(
         metric[pinned, pinned] = 1.0
         root = np.linalg.cholesky(metric)  # metric = root root^T
         samples = poses[:, j] * shape_weights[:, None]
-        _, singular, vt = np.linalg.svd(samples @ root, full_matrices=False)
+        rooted = samples @ root  # the samples in the metric's root space
+        _, singular, vt = np.linalg.svd(rooted, full_matrices=False)
+        owned = rooted
         if shares is not None:
-            owned = samples * np.sqrt(shares[:, j])[:, None]
-            vt = np.linalg.svd(owned @ root, full_matrices=False)[2]
+            owned = (samples * np.sqrt(shares[:, j])[:, None]) @ root
+            vt = np.linalg.svd(owned, full_matrices=False)[2]
         directions = np.linalg.solve(root.T, vt.T)  # pose-space directions, columns
         directions[pinned] = 0.0
         components.append((directions, singular**2))
         roots.append(root)
-        measured.append(samples @ root)
-        decomposed.append(measured[-1] if shares is None else owned @ root)
+        measured.append(rooted)
+        decomposed.append(owned)
     # An eyeball gazes about two axes whatever the energies say: its look shapes are small
     # beside the mouth's, but one servo per eye cannot look both up and sideways.
     allocation = np.array(

@@ -288,10 +288,11 @@ class Emphasis(NamedTuple):
         A shape's whole emphasis, its region's ``base`` (what the loss weights already carry,
         :func:`~facekit.design.loss_weights.derived_region_emphasis`) times these, is at most
         :data:`~facekit.design.loss_weights.REGION_EMPHASIS_MAX` times the least whole
-        emphasis of the regions of ``names`` (:func:`~facekit.design.loss_weights.least_emphasis`;
-        or its region's alone, where that is already more; the cap of
-        :func:`~facekit.design.loss_weights.emphasis_ceiling`): a blink whose eye region is already raised to the cap weighs
-        no more than the region's other shapes (x16 would let a blink that no servo can reach
+        emphasis of the regions of ``names``
+        (:func:`~facekit.design.loss_weights.least_emphasis`; or its region's alone, where that
+        is already more; the cap of :func:`~facekit.design.loss_weights.emphasis_ceiling`): a
+        blink whose eye region is already raised to the cap weighs no more than the region's
+        other shapes (x16 would let a blink that no servo can reach
         take over the weights and the directions), and on a rig whose eye the loss already
         lifts x2.83 (no moving eyeballs) a blink is raised by at most x1.41 in all, not x4 on
         top of the lift.
@@ -314,21 +315,15 @@ class Emphasis(NamedTuple):
         return np.array(factors, dtype=np.float64)
 
 
-def missed_goals(
-    names: tuple[str, ...], reached: FloatArray, targets: FloatArray, options: DesignOptions
-) -> list[str]:
-    """The design goals ``reached`` misses: the overall relative error above
+def missed_goals(report: MotionSpaceReport, options: DesignOptions) -> list[str]:
+    """The design goals a round's ``report`` misses: the overall relative error above
     ``options.overall_goal`` and each region whose median relative error is above
     ``options.region_goal``, described (empty: every goal met, or none set).
 
     Args:
-        names: (B,) blendshape names.
-        reached, targets: (B, U, 3) displacements [m].
+        report: the round's :func:`~facekit.design.validation.motion_space_report`.
         options: the goals (None: not a goal).
     """
-    if options.overall_goal is None and options.region_goal is None:
-        return []
-    report = motion_space_report(names, reached, targets, 0, 0, 0.0)
     missed = []
     if options.overall_goal is not None and report.relative_error > options.overall_goal:
         missed.append(f"overall {report.relative_error:.3f} > {options.overall_goal:g}")
@@ -344,6 +339,7 @@ def missed_goals(
 def raise_emphasis(
     emphasis: Emphasis, names: tuple[str, ...], reached: FloatArray, targets: FloatArray,
     goal: float, base: Mapping[str, float] | None = None,
+    report: MotionSpaceReport | None = None,
 ) -> Emphasis:  # fmt: skip
     """The next round's emphasis: regions by their median relative error (against the goal
     and against the least median each reached in the earlier rounds), and each of
@@ -356,8 +352,11 @@ def raise_emphasis(
         goal: the relative error each region's median, and each such shape, should stay under.
         base: region -> the emphasis the loss weights already carry (see
             :func:`raise_region_emphasis`).
+        report: ``motion_space_report`` of ``reached`` and ``targets`` where the caller has
+            it (None: computed here).
     """
-    report = motion_space_report(names, reached, targets, 0, 0, 0.0)
+    if report is None:
+        report = motion_space_report(names, reached, targets, 0, 0, 0.0)
     medians = {region: row["median_relative"] for region, row in report.regions.items()}
     own = {s.name: s.relative for s in report.shapes if s.name in OWN_GOAL_SHAPES}
     # A shape's own raise stops where its whole emphasis (its region's base and raise, and
@@ -572,12 +571,13 @@ def _solve_commands(stages: _Stages, free_poses: FreePoses) -> tuple[CommandRoun
     for round_index in range(rounds):
         # One fitter per skinning: the fits, the linearisation and the refinement share it,
         # and the linearisation, at the fitted poses, reuses the fits' moments and reached
-        # displacements (nothing per vertex is left to it).
+        # displacements (no Jacobian and no moments are built again).
         fitter = stages.fitter(influences)
         fits = stages.fit(fitter, directions.mapping, lower, upper, commands)
         commands, reached = fits.parameters, fits.reached
+        extra = " (extra)" if round_index >= options.command_rounds else ""
         loss = stages.note(
-            f"commands {round_index + 1}/{options.command_rounds}", reached, shape_weights
+            f"commands {round_index + 1}/{options.command_rounds}{extra}", reached, shape_weights
         )
         if best is not None and loss >= stages.loss(best.reached, shape_weights):
             stages.say("commands: the last round did not lower the loss; keeping the one before")
@@ -585,15 +585,27 @@ def _solve_commands(stages: _Stages, free_poses: FreePoses) -> tuple[CommandRoun
         best = CommandRound(
             reached, directions._replace(commands=commands), lower, upper, influences
         )
-        if round_index >= options.command_rounds - 1:
-            missed = missed_goals(rig.blendshape_names, reached, rig.displacements, options)
-            if round_index == rounds - 1 or not missed:
+        if round_index == rounds - 1:
+            break
+        goals_due = round_index >= options.command_rounds - 1
+        emphasis_due = options.region_goal is not None and round_index >= 1
+        # One report of this round's fits serves the goals and the emphasis.
+        report = (
+            motion_space_report(rig.blendshape_names, reached, rig.displacements, 0, 0, 0.0)
+            if goals_due or emphasis_due
+            else None
+        )
+        if goals_due:
+            assert report is not None
+            missed = missed_goals(report, options)
+            if not missed:
                 break
             stages.tell(
                 f"commands: after {round_index + 1} rounds the design misses "
                 f"{', '.join(missed)}: one more round ({rounds - round_index - 1} left)"
             )
-        if options.region_goal is not None and round_index >= 1:
+        if emphasis_due:
+            assert options.region_goal is not None
             # From the second fit on (the first is before any refinement), regions behind
             # their goal, and shapes with a goal of their own, weigh more in the refinement,
             # the weights and the next comparison.
@@ -604,6 +616,7 @@ def _solve_commands(stages: _Stages, free_poses: FreePoses) -> tuple[CommandRoun
                 rig.displacements,
                 options.region_goal,
                 options.region_emphasis,
+                report,
             )
             changed = (raised.regions, raised.shapes) != (emphasis.regions, emphasis.shapes)
             emphasis = raised  # the lowest medians, whether or not a weight changed

@@ -149,8 +149,10 @@ class ShapeFitter:
     jacobian_order: NDArray[np.int64]  # entries of the (n, 3, K, 6) Jacobian in CSR order
     jacobian_indices: NDArray[np.int32]  # their CSR column indices
     jacobian_indptr: NDArray[np.int32]  # CSR row pointers of the (3n, 6J) pose Jacobian
-    #: (n, 4J) ``w_ik [x_i; 1]`` in the columns of each vertex's control points (0 elsewhere), when the fits
-    #: work on the vertices' moments (:func:`build_shape_fitter`); None: on every vertex row.
+    #: (n, 4J) ``w_ik [x_i; 1]`` in the columns of each vertex's control points (0 elsewhere),
+    #: when the fits work on the vertices' moments (:func:`build_shape_fitter`); None: on every
+    #: vertex row. Built with ``np.add.at`` rather than ``Influences.dense``: two slots naming
+    #: one control point then add ``w1 x + w2 x``, as the rows' skinning does (bit-identical).
     features: FloatArray | None = None
 
     def moments(self, shape: int, target: FloatArray) -> Moments:
@@ -259,8 +261,9 @@ class ShapeFitter:
     ) -> tuple[FloatArray, FloatArray, float]:
         """Pose-space Gauss-Newton Hessian (6J, 6J), gradient (6J,) and cost at poses (J, 6).
 
-        With a fit's ``moments`` and ``reached`` a moment fitter's linearisation costs O(J^2),
-        whatever the resolution: nothing of it is per vertex.
+        With a fit's ``moments`` and ``reached`` a moment fitter's linearisation builds no
+        Jacobian and no moments: its Hessian and gradient cost O(J^2); only the cost is a sum
+        over the moved vertices (O(U), from the residual, which keeps it bit-identical).
 
         Args:
             shape: index of the blendshape.
@@ -339,6 +342,10 @@ class ShapeFitter:
         # Vertices no control point moves keep their full error whatever the parameters.
         static_cost = float(self.static_weights[shape] @ np.sum(target[self.static] ** 2, axis=1))
         x = np.clip(np.asarray(initial, dtype=np.float64), lower, upper)
+        if self.features is not None:
+            return self._fit_moments(
+                shape, active_target, mapping, lower, upper, x, iterations, static_cost
+            )
         identity = mapping.shape[0] == mapping.shape[1] and np.array_equal(
             mapping, np.eye(len(mapping))
         )
@@ -348,11 +355,6 @@ class ShapeFitter:
             reached = self._skin(poses)
             residual = reached - active_target
             return poses, reached, float(self.vertex_weights[shape] @ np.sum(residual**2, axis=1))
-
-        if self.features is not None:
-            return self._fit_moments(
-                shape, active_target, mapping, lower, upper, x, iterations, static_cost
-            )
 
         def normal_equations(
             state: tuple[FloatArray, FloatArray],
@@ -512,7 +514,9 @@ def direction_problem(
     """The :class:`DirectionProblem` of every blendshape's :meth:`ShapeFitter.linearise`.
 
     :func:`build_direction_problem` linearises in this process;
-    :func:`facekit.design.shape_fits.linearise_shapes` in forked workers (the same result).
+    :func:`facekit.design.shape_fits.linearise_shapes` in forked workers where a job has
+    per-vertex work (without the fits' moments and reached displacements), else here: the
+    design's command rounds give it both (the same result either way).
 
     Args:
         linearisations: (B,) each blendshape's Hessian (6J, 6J), gradient (6J,) and cost.
@@ -541,7 +545,7 @@ def actuator_costs(problem: DirectionProblem, commands: FloatArray) -> FloatArra
     this it is the share of its own servo's shapes' cost it would remove.
 
     Args:
-        problem: from :func:`build_direction_problem`.
+        problem: from :func:`direction_problem` (or :func:`build_direction_problem`).
         commands: (B, A) the commands it was built at.
 
     Returns:
@@ -560,7 +564,7 @@ def coupling_gains(
     The Gauss-Newton decrease ``g^T H^-1 g / 2`` of the mapping block (j, a) alone.
 
     Args:
-        problem: from :func:`build_direction_problem`.
+        problem: from :func:`direction_problem` (or :func:`build_direction_problem`).
         commands: (B, A) the commands it was built at.
         movable: (6J,) False for pose components the control points' bounds pin at 0.
     """
@@ -630,7 +634,8 @@ def refine_actuation(
         fitter: for the current skinning.
         targets: (B, U, 3) metres.
         shape_weights: (B,) importance of each blendshape (squared in the cost).
-        problem: from :func:`build_direction_problem` at ``mapping`` and ``commands``.
+        problem: from :func:`direction_problem` (or :func:`build_direction_problem`) at
+            ``mapping`` and ``commands``.
         mapping: (6J, A) current local poses per unit command.
         commands: (B, A) commands of each blendshape, inside the limits.
         lower, upper: (A,) command limits.

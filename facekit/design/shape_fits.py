@@ -6,7 +6,7 @@ inherits the fitter through the pool's initializer, without pickling it); the re
 identical to a serial run. A moment fitter's fits also return each blendshape's moments
 (:class:`~facekit.design.pose_fit.Moments`, which do not depend on the poses), so the
 linearisation of the same skinning at the fitted poses reuses them and the reached
-displacements: it has nothing left to do per vertex, and runs in this process.
+displacements: it builds no Jacobian and no moments, and runs in this process.
 """
 
 from __future__ import annotations
@@ -170,9 +170,10 @@ def linearise_shapes(
     in ``workers`` forked processes when > 1 (for
     :func:`~facekit.design.pose_fit.direction_problem`).
 
-    A moment fitter's job that carries the fits' moments and reached displacements has no
-    per-vertex work left (O(J^2) a shape): it runs in this process whatever ``workers`` says
-    (a fork would cost more than the work), with the same result.
+    A moment fitter's job that carries the fits' moments and reached displacements (what the
+    design's command rounds give it) builds no Jacobian and no moments: O(J^2) a shape plus
+    the cost's sum over the vertices, so it runs in this process whatever ``workers`` says (a
+    fork would cost more than the work), with the same result.
 
     Args:
         job: the round's shared inputs.
