@@ -19,7 +19,8 @@ estimates predict when a larger weight helps:
   of that 2-8 Hz part [dB]; ``smear``, the lag-1 autocorrelation of the standardised envelope;
   and, needing the target, ``envelope r``, the RMS envelope's r (the oracle);
 * Spearman's rank correlation of each statistic with the gain of weight 0.25 over 0 and of 1
-  over 0.25, and the mean gain over weight 0 by quintile of ``agreement`` and ``smear``.
+  over 0.25, and the mean gain over weight 0 by quintile of ``agreement``, ``smear`` and
+  ``envelope r``.
 
 Material: held-out synthetic speech (``--tts``, clean and augmented with the same seed as
 ``bench_speech_default.py``; reference: the articulator on the exact phones) and recordings with

@@ -109,7 +109,10 @@ def main() -> int:
         samples = (0.3 * np.sin(2 * np.pi * 150 * t) * (np.mod(t, 0.25) < 0.15)).astype(np.float32)
     need = int(args.seconds * 16000)
     samples = np.tile(samples, need // len(samples) + 1)[:need]
-    print(f"{args.chunk_ms:g} ms input chunks, paced in real time")
+    print(
+        f"{args.chunk_ms:g} ms input chunks for the default model (40 ms for the others), "
+        "paced in real time"
+    )
     if not args.no_default:
         from facekit.speech.articulation_net import load_net, shipped_net
         from facekit.speech.default_model import DefaultArticulator

@@ -271,7 +271,7 @@ class TeacherTargets:
             that each utterance is heard once however many copies it has; used only without
             a ``cache`` (a new one by default), where the frames are kept in memory for the
             whole run. With a cache the frames are read back from disk and nothing is kept in
-            memory (a memo given then is not read).
+            memory (a memo given then is dropped).
 
     Raises:
         SpeechError: ``mix`` outside [0, 1].
@@ -285,7 +285,10 @@ class TeacherTargets:
 
     def __post_init__(self) -> None:
         check_mix(self.mix)
-        if self.cache is None and self.memo is None:  # the in-memory store of a cacheless run
+        # The in-memory store only for a cacheless run (with a cache the frames live on disk).
+        if self.cache is not None:
+            object.__setattr__(self, "memo", None)
+        elif self.memo is None:
             object.__setattr__(self, "memo", {})
 
     def targets(
@@ -303,8 +306,7 @@ class TeacherTargets:
             original: its phones; ``moved``: the copy's phones (give the time map).
             exact: (T, 51) the copy's exact-phone targets; closure: (T,) its closure fraction.
         """
-        memo = self.memo if self.cache is None else None
-        frames = teacher_frames(self.teacher, samples, self.cache, memo)
+        frames = teacher_frames(self.teacher, samples, self.cache, self.memo)
         speed, shift = time_map(original, moved)
         warped = self.amplitude.apply(warp(frames, len(exact), speed, shift))
         return mix_targets(exact, warped, closure, self.mix)

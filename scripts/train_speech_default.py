@@ -234,8 +234,9 @@ def train(argv: list[str] | None = None) -> int:
     check_mix(args.teacher_mix)
     inputs = [*args.train, *([args.heldout] if args.heldout else [])]
     if args.teacher:
-        if is_openroboexp_model(args.teacher):  # the checkpoint file is an input too
-            inputs.append(str(release_path(args.teacher)))
+        # the teacher's checkpoint (a release file or a `facekit train` run) is an input too
+        teacher = args.teacher
+        inputs.append(str(release_path(teacher)) if is_openroboexp_model(teacher) else teacher)
         if args.cache is None:
             args.cache = args.output.with_name(args.output.name + ".cache")
     check_output(args.output, inputs, what="network weights")

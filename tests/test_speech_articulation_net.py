@@ -152,9 +152,10 @@ def test_an_unknown_latency_is_refused_with_the_valid_ones() -> None:
     ):
         shipped_net("fast")
     assert check_latency("low") == "low"
+    assert shipped_net() is shipped_net("default") is shipped_net(latency="default"), "loaded once"
 
 
-@given(st.text(max_size=12))
+@given(st.sampled_from(LATENCIES) | st.text(max_size=12))
 def test_latency_parses_only_the_shipped_names(value: str) -> None:
     if value in LATENCIES:
         assert check_latency(value) == value

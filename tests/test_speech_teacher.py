@@ -321,3 +321,23 @@ def test_bad_teachers_are_refused(
     assert run([str(corpus), "-o", str(corpus / "net.npz"), "--teacher", model]) == 1
     assert "error:" in capsys.readouterr().err
     assert not (tmp_path / "net.npz").exists() and not (corpus / "net.npz").exists()
+
+
+@pytest.mark.parametrize(
+    ("teacher", "output", "message"),
+    [("run", "run/net.npz", "inside the input folder"),  # a `facekit train` run folder
+     ("openroboexp:run/best.pth", "run/best.pth", "also an input")],  # a release checkpoint
+)  # fmt: skip
+def test_the_teachers_checkpoint_is_never_the_output(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str], teacher: str, output: str, message: str
+) -> None:
+    # The teacher named by --teacher is an input: weights that would overwrite it are
+    # refused before anything is trained.
+    (tmp_path / "run").mkdir()
+    (tmp_path / "run" / "best.pth").write_bytes(b"")
+    (tmp_path / "corpus").mkdir()
+    teacher = teacher.replace("run", str(tmp_path / "run"))
+    argv = [str(tmp_path / "corpus"), "--teacher", teacher, "-o", str(tmp_path / output)]
+    assert train_speech_default.main(argv) != 0
+    assert message in capsys.readouterr().err
+    assert (tmp_path / "run" / "best.pth").read_bytes() == b""

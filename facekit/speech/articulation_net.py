@@ -34,7 +34,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from ..arkit import BLENDSHAPE_NAMES, NUM_BLENDSHAPES
-from ..errors import InvalidChoiceError, SpeechError
+from ..errors import SpeechError, require_choice
 
 #: The shipped weights, in facekit's package data.
 DEFAULT_WEIGHTS = "speech_articulation.npz"
@@ -256,12 +256,9 @@ def check_latency(latency: str) -> str:
     Raises:
         InvalidChoiceError: any other value (the message lists the valid ones).
     """
-    if latency not in LATENCY_WEIGHTS:
-        raise InvalidChoiceError("latency", latency, LATENCIES)
-    return latency
+    return require_choice("latency", latency, LATENCIES)
 
 
-@cache
 def shipped_net(latency: str = "default") -> ArticulationNet:
     """A shipped network (:data:`LATENCY_WEIGHTS`), loaded once.
 
@@ -272,7 +269,12 @@ def shipped_net(latency: str = "default") -> ArticulationNet:
         InvalidChoiceError: an unknown latency.
         SpeechError: the weights are missing from the package data.
     """
-    name = LATENCY_WEIGHTS[check_latency(latency)]
+    return _load_shipped(LATENCY_WEIGHTS[check_latency(latency)])
+
+
+@cache
+def _load_shipped(name: str) -> ArticulationNet:
+    """The shipped weights file ``name``, loaded once whatever form the call took."""
     with resources.as_file(resources.files("facekit") / "data" / name) as path:
         if not path.is_file():
             raise SpeechError(
