@@ -10,9 +10,22 @@ from facekit.errors import SpeechError
 from facekit.rig.face_rig import FaceRig
 from facekit.speech.coarticulation import CoarticulationParams, articulate, closure_fraction
 from facekit.speech.evaluation import check_closures, mouth_opening
-from facekit.speech.frontends.phonemes import PhonemeSegment
+from facekit.speech.frontends.phonemes import (
+    ARPABET_PHONES,
+    PHONE_CLASSES,
+    SILENT_PHONES,
+    PhonemeSegment,
+)
+from facekit.speech.onsets import PreOnsetParams, breath_segments
 from facekit.speech.phoneme_timings import finished_values
-from facekit.speech.visemes import arpabet, phone_target, target_table
+from facekit.speech.visemes import (
+    DOMINANCE,
+    SILENCE_DOMINANCE,
+    arpabet,
+    phone_dominance,
+    phone_target,
+    target_table,
+)
 
 JAW = BLENDSHAPE_NAMES.index("jawOpen")
 PRESS = BLENDSHAPE_NAMES.index("mouthPressLeft")
@@ -26,6 +39,20 @@ def test_targets_follow_phonetics() -> None:
     assert phone_target("UW")[PUCKER] > 0.3
     table = target_table()
     assert table.shape[1] == 51 and np.all((table >= 0) & (table <= 1))
+
+
+def test_silent_phones_are_the_non_speech_classes_everywhere() -> None:
+    assert set(SILENT_PHONES) == set(PHONE_CLASSES) - set(ARPABET_PHONES) == {"SIL", "NOISE"}
+    # The articulator's dominance and the pre-onset breath read the same silent labels.
+    assert SILENCE_DOMINANCE not in DOMINANCE.values()
+    assert [p for p in PHONE_CLASSES if phone_dominance(p) == SILENCE_DOMINANCE] == list(
+        SILENT_PHONES
+    )
+    for silent in SILENT_PHONES:
+        segs = [PhonemeSegment(silent, 0.0, 1.0), PhonemeSegment("AA", 1.0, 1.3)]
+        # Silence or noise before the vowel is a pause: the breath comes before the vowel.
+        breaths = breath_segments(segs, PreOnsetParams())
+        assert [(b.start, b.end) for b in breaths] == [(pytest.approx(0.88), 1.0)], silent
 
 
 def test_arpabet_and_ipa() -> None:

@@ -36,13 +36,10 @@ from numpy.typing import NDArray
 
 from ..errors import SpeechError
 from .frontends.base import FEATURE_RATE_HZ
-from .frontends.phonemes import PhonemeSegment
+from .frontends.phonemes import SILENT_PHONES, PhonemeSegment
 
 #: The phone whose posture the mouth takes before an onset (a breath: open jaw, neutral lips).
 BREATH_PHONE = "HH"
-
-#: Labels that are not speech (gaps between segments are silence too).
-SILENT_PHONES = ("SIL", "NOISE")
 
 
 @dataclass(frozen=True)
@@ -173,9 +170,9 @@ def breath_segments(
 ) -> list[PhonemeSegment]:
     """The breath (:data:`BREATH_PHONE`) segments before each onset of timed phones.
 
-    An onset is a speech phone (not :data:`SILENT_PHONES`) that starts at least
-    ``params.pause_s`` after the end of the previous speech phone (or after time 0); its
-    breath spans ``[start - lead_s, start)``, clipped at 0.
+    An onset is a speech phone (not :data:`.frontends.phonemes.SILENT_PHONES`) that starts
+    at least ``params.pause_s`` after the end of the previous speech phone (or after time 0);
+    its breath spans ``[start - lead_s, start)``, clipped at 0.
 
     Args:
         segments: timed phones (any order; gaps are silence).

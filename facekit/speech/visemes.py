@@ -16,7 +16,7 @@ from numpy.typing import NDArray
 
 from ..arkit import BLENDSHAPE_NAMES, NUM_BLENDSHAPES
 from ..errors import SpeechError
-from .frontends.phonemes import ARPABET_PHONES, PHONE_CLASSES, is_filler
+from .frontends.phonemes import ARPABET_PHONES, PHONE_CLASSES, SILENT_PHONES, is_filler
 
 #: Openness per phone (1 = widest vowel). Silence and noise use :data:`REST_OPENNESS`.
 OPENNESS: dict[str, float] = {
@@ -136,7 +136,7 @@ def phone_target(phone: str, rest_openness: float = REST_OPENNESS) -> NDArray[np
 
 def phone_dominance(phone: str) -> float:
     """Relative dominance (Cohen-Massaro alpha) of a phone."""
-    if phone in ("SIL", "NOISE"):
+    if phone in SILENT_PHONES:
         return SILENCE_DOMINANCE
     return DOMINANCE[SHAPE.get(phone, "neutral")]
 

@@ -32,6 +32,10 @@ ARPABET_PHONES: tuple[str, ...] = (
 #: Feature columns: silence, the ARPAbet phones, then non-speech noise.
 PHONE_CLASSES: tuple[str, ...] = ("SIL", *ARPABET_PHONES, "NOISE")
 
+#: The :data:`PHONE_CLASSES` that are not speech: silence and noise (gaps between segments are
+#: silence too).
+SILENT_PHONES: tuple[str, ...] = ("SIL", "NOISE")
+
 #: Pocketsphinx frame period [s].
 SPHINX_FRAME_S = 0.01
 
