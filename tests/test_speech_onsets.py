@@ -21,6 +21,7 @@ from facekit.speech.evaluation import check_closures
 from facekit.speech.frontends.mel import MelFrontend
 from facekit.speech.frontends.phonemes import PhonemeSegment as Seg
 from facekit.speech.onsets import (
+    BREATH_OPENNESS,
     PreOnsetParams,
     breath_segments,
     open_to_breath,
@@ -91,6 +92,16 @@ def test_open_to_breath_only_opens_and_keeps_the_lip_shape() -> None:
     assert _openness(out[3:4])[0] == pytest.approx(0.5) and out[3, PUCKER] == rounded[PUCKER]
     with pytest.raises(SpeechError, match=r"need \(T, C\) values, \(T,\) marks and a \(C,\)"):
         open_to_breath(values, np.ones(3, bool), opening_direction(), 0.5)
+    # The articulator and the default model open the same way: the defaults are the
+    # articulator's opening direction and /h/'s openness.
+    assert BREATH_OPENNESS == OPENNESS["HH"] == 0.5
+    marks = np.array([0, 1, 1, 1], bool)
+    assert np.array_equal(open_to_breath(values, marks), out)
+    wider = open_to_breath(values, marks, breath_openness=0.8)
+    assert _openness(wider[1:2])[0] == pytest.approx(0.8)
+    jaw_only = np.zeros(51)
+    jaw_only[JAW] = 1.0
+    assert not np.allclose(open_to_breath(values, marks, jaw_only), out)
 
 
 def test_breath_segments_before_onsets_after_pauses() -> None:

@@ -21,7 +21,7 @@ from ..arkit import BLENDSHAPE_NAMES, NUM_BLENDSHAPES
 from ..errors import SpeechError
 from .frontends.base import FEATURE_RATE_HZ
 from .frontends.phonemes import PHONE_CLASSES, PhonemeSegment
-from .onsets import BREATH_PHONE, PreOnsetParams, breath_segments, open_to_breath
+from .onsets import PreOnsetParams, breath_segments, open_to_breath
 from .visemes import OPENNESS, REST_OPENNESS, phone_dominance, target_table
 
 #: Phones whose lips close (bilabials).
@@ -164,8 +164,6 @@ def _breathe(
     """Fine frames opened to the breath posture over the lead of each onset after a pause
     (:mod:`.onsets`), moved ``anticipation_s`` earlier as every phone; never where a bilabial
     holds the lips closed."""
-    from .opening_cues import opening_direction
-
     marked = np.zeros(len(fine_t), bool)
     for breath in breath_segments(segments, pre_onset):
         start, end = breath.start - p.anticipation_s, breath.end - p.anticipation_s
@@ -176,7 +174,7 @@ def _breathe(
             marked &= ~((fine_t >= start) & (fine_t < end))
     if not marked.any():
         return fine
-    return open_to_breath(fine, marked, opening_direction(), OPENNESS[BREATH_PHONE])
+    return open_to_breath(fine, marked)
 
 
 def _fine_times(num_frames: int, start_s: float) -> NDArray[np.float64]:

@@ -38,9 +38,9 @@ from .coarticulation import CoarticulationParams, articulate
 from .frontends.base import FEATURE_RATE_HZ, features_chunked, frame_count
 from .frontends.mel import DELAY_S, SUBFRAMES, MelFrontend
 from .frontends.phonemes import PhonemeFrontend, PhonemeSegment, segments_chunked
-from .onsets import BREATH_PHONE, PreOnsetParams, open_to_breath, pre_onset_frames
-from .opening_cues import OpeningCueParams, OpeningCues, opening_direction
-from .visemes import OPENNESS, phone_target
+from .onsets import PreOnsetParams, open_to_breath, pre_onset_frames
+from .opening_cues import OpeningCueParams, OpeningCues
+from .visemes import phone_target
 
 #: Name of the embedded model on the command line (``--model default``).
 DEFAULT_MODEL_NAME = "default"
@@ -266,7 +266,6 @@ class NetFrames:
         self.pre_onset = network_pre_onset(net, pre_onset)
         self._active = np.zeros(0, bool)  # voice activity of frames _active_start onwards
         self._active_start = 0
-        self._direction = opening_direction()
         self._normalise = LiveNormaliser()
         self._buffer = np.zeros((0, net.input_dim), np.float32)
         self._buffer_start = -net.past_frames  # frame index of _buffer[0]
@@ -314,10 +313,7 @@ class NetFrames:
             marked = pre_onset_frames(self._active, self.pre_onset)
             lo = self._emitted - self._active_start
             out[:, :NUM_BLENDSHAPES] = open_to_breath(
-                out[:, :NUM_BLENDSHAPES],
-                marked[lo : lo + len(out)],
-                self._direction,
-                OPENNESS[BREATH_PHONE],
+                out[:, :NUM_BLENDSHAPES], marked[lo : lo + len(out)]
             )
             first = max(0, stop - self.pre_onset.pause_frames)
             self._active = self._active[first - self._active_start :]

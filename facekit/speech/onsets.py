@@ -37,9 +37,14 @@ from numpy.typing import NDArray
 from ..errors import SpeechError
 from .frontends.base import FEATURE_RATE_HZ
 from .frontends.phonemes import SILENT_PHONES, PhonemeSegment
+from .opening_cues import opening_direction
+from .visemes import OPENNESS
 
 #: The phone whose posture the mouth takes before an onset (a breath: open jaw, neutral lips).
 BREATH_PHONE = "HH"
+
+#: How far the mouth opens before an onset: :data:`BREATH_PHONE`'s openness (0..1).
+BREATH_OPENNESS = OPENNESS[BREATH_PHONE]
 
 
 @dataclass(frozen=True)
@@ -134,8 +139,8 @@ def pre_onset_frames(active: NDArray[np.bool_], params: PreOnsetParams) -> NDArr
 def open_to_breath(
     values: NDArray[np.floating],
     marked: NDArray[np.bool_],
-    direction: NDArray[np.floating],
-    breath_openness: float,
+    direction: NDArray[np.floating] | None = None,
+    breath_openness: float = BREATH_OPENNESS,
 ) -> NDArray[np.float64]:
     """(T, 51) frames, the marked ones opened along ``direction`` to the breath's openness.
 
@@ -145,16 +150,17 @@ def open_to_breath(
     Args:
         values: (T, 51) coefficients.
         marked: (T,) frames to open (:func:`pre_onset_frames`).
-        direction: (51,) the opening direction (:func:`.opening_cues.opening_direction`); a
-            frame's openness is its projection on it.
-        breath_openness: the openness to open to (0..1).
+        direction: (51,) the opening direction; a frame's openness is its projection on it.
+            None: the articulator's (:func:`.opening_cues.opening_direction`), as both the
+            articulator and the default model open.
+        breath_openness: the openness to open to (0..1); by default :data:`BREATH_OPENNESS`.
 
     Raises:
         SpeechError: shapes that do not match.
     """
     v = np.array(values, np.float64)
     mask = np.asarray(marked, bool)
-    d = np.asarray(direction, np.float64)
+    d = np.asarray(opening_direction() if direction is None else direction, np.float64)
     if v.ndim != 2 or mask.shape != (len(v),) or d.shape != (v.shape[1],):
         raise SpeechError(
             f"need (T, C) values, (T,) marks and a (C,) direction, got {v.shape}, {mask.shape}, "
