@@ -16,7 +16,7 @@ from facekit.speech.acoustic import FEATURE_DIM, LOG_FLOOR, NUM_BANDS, LiveNorma
 from facekit.speech.articulation_net import ArticulationNet, ConvLayer, default_net, shipped_net
 from facekit.speech.audio import Audio, load_audio
 from facekit.speech.coarticulation import CoarticulationParams, articulate
-from facekit.speech.default_model import DefaultArticulator, NetFrames, close_lips
+from facekit.speech.default_model import NETWORK_LEAD, DefaultArticulator, NetFrames, close_lips
 from facekit.speech.evaluation import check_closures
 from facekit.speech.frontends.mel import MelFrontend
 from facekit.speech.frontends.phonemes import PhonemeSegment as Seg
@@ -251,7 +251,12 @@ def test_the_lead_is_what_the_networks_stream_sees() -> None:
     for explicit in (PreOnsetParams(), PreOnsetParams(lead_s=0.08)):
         with pytest.raises(SpeechError, match=r"lead of \d frames .* sees 1 \(lead_s <= 0.04 s\)"):
             DefaultArticulator(low, pre_onset=explicit)
-    with pytest.raises(InvalidChoiceError, match="valid choices: network"):
+    # The lead is named by the plain string "network" (the default, NETWORK_LEAD).
+    assert NETWORK_LEAD == "network" and DefaultArticulator(low).pre_onset == NETWORK_LEAD
+    assert DefaultArticulator(low, pre_onset="network").pre_onset_params == used
+    with pytest.raises(
+        InvalidChoiceError, match=r"^unknown pre-onset opening 'wide'; valid choices: network$"
+    ):
         DefaultArticulator(low, pre_onset="wide")  # type: ignore[arg-type]
     # A network that sees no future frame cannot open before an onset it has not heard.
     causal = _without_future(low)

@@ -24,14 +24,13 @@ from __future__ import annotations
 
 from collections.abc import Iterable, Iterator
 from dataclasses import dataclass, field
-from enum import StrEnum
-from typing import Final, NamedTuple
+from typing import Final, Literal, NamedTuple
 
 import numpy as np
 from numpy.typing import NDArray
 
 from ..arkit import NUM_BLENDSHAPES
-from ..errors import InvalidChoiceError, SpeechError
+from ..errors import SpeechError, require_choice
 from .acoustic import LOG_FLOOR, NUM_BANDS, LiveNormaliser, voiced
 from .articulation_net import ArticulationNet, default_net
 from .coarticulation import CoarticulationParams, articulate
@@ -131,23 +130,14 @@ def split_outputs(net: ArticulationNet, out: NDArray[np.float64]) -> Articulatio
     return Articulation(close_lips(out[:, :NUM_BLENDSHAPES], closure), closure)
 
 
-class PreOnsetLead(StrEnum):
-    """The pre-onset leads named rather than given (a ``str``: ``"network"`` is accepted too).
-
-    Attributes:
-        NETWORK: the pre-phonation opening of :class:`PreOnsetParams` with its lead cut to what
-            the network sees ahead (:meth:`PreOnsetParams.within` its future frames): the
-            default, 120 ms for the default network, 40 ms for the low-latency one.
-    """
-
-    NETWORK = "network"
-
-
-#: The default ``pre_onset``: :attr:`PreOnsetLead.NETWORK`.
-NETWORK_LEAD: Final = PreOnsetLead.NETWORK
+#: The pre-onset lead named rather than given, and the default ``pre_onset``: the
+#: pre-phonation opening of :class:`PreOnsetParams` with its lead cut to what the network sees
+#: ahead (:meth:`PreOnsetParams.within` its future frames): 120 ms for the default network,
+#: 40 ms for the low-latency one.
+NETWORK_LEAD: Final = "network"
 
 #: What ``pre_onset`` takes: explicit parameters, :data:`NETWORK_LEAD`, or None (no opening).
-PreOnset = PreOnsetParams | PreOnsetLead | None
+PreOnset = PreOnsetParams | Literal["network"] | None
 
 
 def network_pre_onset(net: ArticulationNet, pre_onset: PreOnset) -> PreOnsetParams | None:
@@ -170,15 +160,12 @@ def network_pre_onset(net: ArticulationNet, pre_onset: PreOnset) -> PreOnsetPara
     """
     if not isinstance(pre_onset, PreOnsetParams | str | None):
         raise SpeechError(
-            f"pre_onset must be PreOnsetParams, {NETWORK_LEAD.value!r} (the lead cut to the "
+            f"pre_onset must be PreOnsetParams, {NETWORK_LEAD!r} (the lead cut to the "
             f"network's future frames) or None (no opening), got {type(pre_onset).__name__} "
             f"{pre_onset!r}"
         )
     if isinstance(pre_onset, str):
-        if pre_onset not in tuple(PreOnsetLead):
-            raise InvalidChoiceError(
-                "pre-onset opening", pre_onset, tuple(lead.value for lead in PreOnsetLead)
-            )
+        require_choice("pre-onset opening", pre_onset, (NETWORK_LEAD,))
         return PreOnsetParams().within(net.future_frames)
     if pre_onset is not None and pre_onset.lead_frames > net.future_frames:
         raise SpeechError(
