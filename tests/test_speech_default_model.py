@@ -92,13 +92,13 @@ def test_chunking_and_block_sizes_do_not_change_the_result() -> None:
     assert np.allclose(whole, pieces, atol=1e-6)
     # Network frames pushed a few at a time equal the whole sequence.
     log_mel = MelFrontend(NUM_BANDS, LOG_FLOOR).features(Audio(samples, 16000))
-    frames = NetFrames(model.net, OpeningCueParams(), PreOnsetParams())
+    frames = NetFrames(DefaultArticulator(model.net, OpeningCueParams(), PreOnsetParams()))
     parts = [frames.push(log_mel[a:b]) for a, b in ((0, 1), (1, 3), (3, 50), (50, len(log_mel)))]
     joined = split_outputs(model.net, np.concatenate([*parts, frames.finish()]))
     assert np.allclose(joined.values, whole, atol=1e-6)
     # Without the acoustic cues the network's own frames come out, also chunk by chunk.
     alone = DefaultArticulator(cues=None, pre_onset=None).coefficients([samples])
-    frames = NetFrames(model.net)
+    frames = NetFrames(DefaultArticulator(model.net, cues=None, pre_onset=None))
     parts = [frames.push(log_mel[a:b]) for a, b in ((0, 7), (7, len(log_mel)))]
     assert np.allclose(split_outputs(model.net, np.concatenate([*parts, frames.finish()])).values,
                        alone, atol=1e-6)  # fmt: skip

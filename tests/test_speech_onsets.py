@@ -284,10 +284,22 @@ def test_a_pre_onset_of_another_type_is_refused() -> None:
 
 
 def test_a_lead_beyond_the_networks_future_is_refused() -> None:
-    net = default_net()
-    with pytest.raises(SpeechError, match=r"a pre-onset lead of 4 frames needs as many future"):
-        NetFrames(net, pre_onset=PreOnsetParams(lead_s=0.16))
-    with pytest.raises(SpeechError, match=r"lead_s <= 0.12 s"):
-        DefaultArticulator(pre_onset=PreOnsetParams(lead_s=0.16)).articulation(
-            [np.zeros(1600, np.float32)]
-        )
+    # Refused when the model is configured, before any frame (NetFrames takes the model's
+    # resolved configuration only).
+    with pytest.raises(
+        SpeechError,
+        match=r"a pre-onset lead of 4 frames needs as many future frames; the network sees 3 "
+        r"\(lead_s <= 0.12 s\)",
+    ):
+        DefaultArticulator(default_net(), pre_onset=PreOnsetParams(lead_s=0.16))
+
+
+def test_net_frames_use_the_models_resolved_configuration() -> None:
+    low = shipped_net("low")
+    frames = NetFrames(DefaultArticulator(low))
+    assert frames.net is low and frames.cues is not None
+    assert frames.pre_onset == PreOnsetParams().within(1)  # "network", resolved for low
+    plain = NetFrames(DefaultArticulator(low, cues=None, pre_onset=None))
+    assert plain.cues is None and plain.pre_onset is None
+    explicit = PreOnsetParams(lead_s=0.04, pause_s=0.5)
+    assert NetFrames(DefaultArticulator(low, pre_onset=explicit)).pre_onset is explicit

@@ -220,42 +220,37 @@ class NetFrames:
     Frame t is emitted once the features of frame ``t + future_frames`` are known; before the
     first and after the last frame the features are repeated, as
     :meth:`ArticulationNet.forward` pads a whole sequence, so the output does not depend on
-    how the input was chunked. With ``cues`` the 51 coefficients of each emitted frame are
-    opened by the acoustic cues of its audio (:mod:`.opening_cues`, causal, so the stream and
-    the whole file still give the same frames). With ``pre_onset`` the frames in the lead of
-    an onset after a pause (:mod:`.onsets`; activity: :func:`.acoustic.voiced`) open to the
-    breath posture: the lead lies within the network's future frames, which a frame already
-    waits for, so this too is the same in a stream. The one place where the network, its cues
-    and the pre-onset opening are put together, for the whole file
-    (:class:`DefaultArticulator`) and for the stream
-    (:class:`~facekit.speech.stream.articulator.StreamingArticulator`).
+    how the input was chunked. With the model's ``cues`` the 51 coefficients of each emitted
+    frame are opened by the acoustic cues of its audio (:mod:`.opening_cues`, causal, so the
+    stream and the whole file still give the same frames). With its pre-onset opening
+    (:attr:`DefaultArticulator.pre_onset_params`) the frames in the lead of an onset after a
+    pause (:mod:`.onsets`; activity: :func:`.acoustic.voiced`) open to the breath posture: the
+    lead lies within the network's future frames, which a frame already waits for, so this too
+    is the same in a stream. The one place where the network, its cues and the pre-onset
+    opening are put together, for the whole file (:meth:`DefaultArticulator.raw_frames`) and
+    for the stream (:class:`~facekit.speech.stream.articulator.StreamingArticulator`); the
+    configuration is the model's, validated and resolved there (:func:`network_pre_onset`).
 
     Args:
-        net: the articulation network.
-        cues: the acoustic cues' parameters; None gives the network's frames as they are.
-        pre_onset: the pre-phonation opening (:func:`network_pre_onset`: :data:`NETWORK_LEAD`
-            cuts the lead to the network's future frames); None leaves pauses as the network
-            gives them.
+        model: the default model's configuration (usually through
+            :meth:`DefaultArticulator.frames`).
 
-    Raises:
-        SpeechError: a pre-onset lead longer than the network's future frames (a frame could
-            not know of the onset when it is emitted).
+    Attributes:
+        net: the model's network.
+        cues: the model's acoustic cues (fresh state for this recording); None without.
+        pre_onset: the pre-onset opening in use (:attr:`DefaultArticulator.pre_onset_params`);
+            None without.
     """
 
-    def __init__(
-        self,
-        net: ArticulationNet,
-        cues: OpeningCueParams | None = None,
-        pre_onset: PreOnset = None,
-    ) -> None:
-        self.net = net
-        self.cues = None if cues is None else OpeningCues(cues)
-        self.pre_onset = network_pre_onset(net, pre_onset)
+    def __init__(self, model: DefaultArticulator) -> None:
+        self.net = model.net
+        self.cues = None if model.cues is None else OpeningCues(model.cues)
+        self.pre_onset = model.pre_onset_params
         self._active = np.zeros(0, bool)  # voice activity of frames _active_start onwards
         self._active_start = 0
         self._normalise = LiveNormaliser()
-        self._buffer = np.zeros((0, net.input_dim), np.float32)
-        self._buffer_start = -net.past_frames  # frame index of _buffer[0]
+        self._buffer = np.zeros((0, self.net.input_dim), np.float32)
+        self._buffer_start = -self.net.past_frames  # frame index of _buffer[0]
         self._emitted = 0
 
     def push(self, log_mel: NDArray[np.floating]) -> NDArray[np.float64]:
@@ -353,7 +348,7 @@ class DefaultArticulator:
 
     def frames(self) -> NetFrames:
         """A fresh :class:`NetFrames` of this configuration, for one recording or stream."""
-        return NetFrames(self.net, self.cues, self.pre_onset_params)
+        return NetFrames(self)
 
     @property
     def lookahead_s(self) -> float:
