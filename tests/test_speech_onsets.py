@@ -220,6 +220,30 @@ def test_default_model_stream_equals_offline_with_the_opening(latency: str) -> N
     assert not np.allclose(raw, plain, atol=1e-3)
 
 
+@pytest.mark.parametrize("latency", ["default", "low"])
+def test_a_pause_longer_than_the_networks_past_streams_exactly(latency: str) -> None:
+    # NetFrames keeps the features of a whole shortest pause before the next frame, so the
+    # onsets it reads from them are the offline ones even when the pause reaches further back
+    # than the network's own past frames.
+    net = shipped_net(latency)
+    slow = PreOnsetParams(lead_s=0.04, pause_s=0.8)
+    assert slow.pause_frames == 20 > net.past_frames
+    samples = _speech_after_a_pause()  # pauses of 1 s: onsets after 25 quiet frames
+    model = DefaultArticulator(net, pre_onset=slow)
+    raw, closure = model.articulation([samples])
+    plain = DefaultArticulator(net, pre_onset=None).articulation([samples]).values
+    assert not np.allclose(raw, plain, atol=1e-3)  # the long pause opens the mouth
+    expected = np.clip(close_lips(CausalSmoother(51, 25.0).process(raw), closure), 0, 1)
+    ragged = np.cumsum(np.random.default_rng(2).integers(1, 900, len(samples) // 400))
+    for edges in (np.arange(640, len(samples), 640), ragged[ragged < len(samples)]):
+        stream = StreamingArticulator(model)
+        frames = []
+        for chunk in np.array_split(samples, edges):
+            frames += stream.feed(chunk)
+        frames += stream.finish()
+        assert np.allclose(np.stack([c for _, c in frames]), expected, atol=1e-6)
+
+
 def test_within_cuts_the_lead_to_the_future_a_stream_sees() -> None:
     p = PreOnsetParams()
     assert p.within(3) is p and p.within(5) is p

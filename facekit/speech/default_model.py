@@ -246,11 +246,15 @@ class NetFrames:
         self.net = model.net
         self.cues = None if model.cues is None else OpeningCues(model.cues)
         self.pre_onset = model.pre_onset_params
-        self._active = np.zeros(0, bool)  # voice activity of frames _active_start onwards
-        self._active_start = 0
         self._normalise = LiveNormaliser()
+        # The normalised features of the frames still needed: the network's past frames before
+        # the next frame to emit, and the pre-onset opening's shortest pause (its onsets are
+        # read from these same features, :func:`.acoustic.voiced`); the first frame is repeated
+        # as the past before it.
         self._buffer = np.zeros((0, self.net.input_dim), np.float32)
         self._buffer_start = -self.net.past_frames  # frame index of _buffer[0]
+        pause = 0 if self.pre_onset is None else self.pre_onset.pause_frames
+        self._history = max(self.net.past_frames, pause)  # frames kept before the next one
         self._emitted = 0
 
     def push(self, log_mel: NDArray[np.floating]) -> NDArray[np.float64]:
@@ -260,8 +264,6 @@ class NetFrames:
         if self.cues is not None:
             self.cues.push(log_mel)
         feats = self._normalise(log_mel)
-        if self.pre_onset is not None:  # the voice activity only the pre-onset opening reads
-            self._active = np.concatenate([self._active, voiced(feats)])
         if len(self._buffer) == 0:  # the first frames: repeat the first as the past
             feats = np.concatenate([np.repeat(feats[:1], self.net.past_frames, 0), feats])
         self._buffer = np.concatenate([self._buffer, feats])
@@ -275,10 +277,6 @@ class NetFrames:
         self._buffer = np.concatenate(
             [self._buffer, np.repeat(self._buffer[-1:], self.net.future_frames, 0)]
         )
-        if self.pre_onset is not None:
-            self._active = np.concatenate(
-                [self._active, np.repeat(self._active[-1:], self.net.future_frames)]
-            )
         return self._run(stop)
 
     def _run(self, stop: int) -> NDArray[np.float64]:
@@ -291,17 +289,17 @@ class NetFrames:
             out[:, :NUM_BLENDSHAPES] = self.cues.apply(out[:, :NUM_BLENDSHAPES])
         if self.pre_onset is not None:
             # Every onset within the lead of these frames is known (lead <= future frames),
-            # and the window reaches back a whole shortest pause before the first of them.
-            marked = pre_onset_frames(self._active, self.pre_onset)
-            lo = self._emitted - self._active_start
+            # and the window reaches back a whole shortest pause before the first of them
+            # (not into the repeated first frame: before it the activity is unknown).
+            first = max(0, self._emitted - self.pre_onset.pause_frames)
+            active = voiced(self._buffer[first - self._buffer_start :])
+            marked = pre_onset_frames(active, self.pre_onset)
+            lo = self._emitted - first
             out[:, :NUM_BLENDSHAPES] = open_to_breath(
                 out[:, :NUM_BLENDSHAPES], marked[lo : lo + len(out)]
             )
-            first = max(0, stop - self.pre_onset.pause_frames)
-            self._active = self._active[first - self._active_start :]
-            self._active_start = first
         self._emitted = stop
-        keep = self._emitted - self.net.past_frames - self._buffer_start
+        keep = self._emitted - self._history - self._buffer_start
         if keep > 0:
             self._buffer = self._buffer[keep:]
             self._buffer_start += keep
