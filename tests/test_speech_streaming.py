@@ -180,8 +180,6 @@ def test_streaming_errors(tmp_path: Path) -> None:
     from facekit.speech.stream import StreamingNetwork, feature_stream, load_streaming_animator
 
     path = str(_checkpoint(tmp_path, n_mels=8))
-    with pytest.raises(SpeechError, match="look-ahead"):
-        load_streaming_animator(path, lookahead_s=1.5)
     with pytest.raises(SpeechError, match="style"):
         load_streaming_animator("default", style=1)
     with pytest.raises(InvalidChoiceError, match="calm, lively"):
@@ -216,6 +214,33 @@ def test_streaming_errors(tmp_path: Path) -> None:
 
     with pytest.raises(SpeechError, match="mel, phonemes, wav2vec2"):
         feature_stream(Energy())
+
+
+def test_one_look_ahead_budget_rule_for_every_model(tmp_path: Path) -> None:
+    from facekit.speech.stream import StreamingNetwork, load_streaming_animator
+
+    path = str(_checkpoint(tmp_path, n_mels=8))
+    animator = _animator(tmp_path, n_mels=8)
+    makers = (
+        lambda budget: load_streaming_animator("default", lookahead_s=budget),
+        lambda budget: load_streaming_animator(path, lookahead_s=budget),
+        lambda budget: StreamingNetwork(animator, max_lookahead_s=budget),
+    )
+    for budget, shown in ((0.0, "0"), (-0.005, "-5"), (float("nan"), "nan"), (np.inf, "inf")):
+        for make in makers:
+            with pytest.raises(
+                SpeechError,
+                match=rf"^the look-ahead budget must be a finite number of ms > 0, got {shown}$",
+            ):
+                make(budget)
+    # A budget is a ceiling: more than a model needs gives it what it needs, whatever the model.
+    whole = StreamingNetwork(animator)
+    for budget in (0.5, 1.5, 1e308):
+        wide = makers[1](budget)
+        assert isinstance(wide, StreamingNetwork) and wide.exact
+        assert wide.lookahead_s == whole.lookahead_s
+        assert makers[0](budget).lookahead_s == pytest.approx(0.1475)
+    assert makers[1](0.09).future_frames == 1  # within the window: future frames dropped
 
 
 def test_default_model_streams_the_listening_network() -> None:

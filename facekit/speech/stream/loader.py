@@ -7,6 +7,7 @@ from typing import TYPE_CHECKING
 from ...errors import SpeechError
 from ...tolerances import TIME_SLACK_S
 from .network_animator import StreamingNetwork
+from .protocol import check_lookahead_budget
 
 if TYPE_CHECKING:
     from .articulator import StreamingArticulator
@@ -34,17 +35,14 @@ def load_streaming_animator(
 
     Raises:
         SpeechError: bad model or style, a front-end that does not stream, a budget that is
-            not finite and > 0 or too small, a latency given for a checkpoint.
+            not finite and > 0 (:func:`.protocol.check_lookahead_budget`) or too small for the
+            model, a latency given for a checkpoint.
         InvalidChoiceError: an unknown latency (the message lists the valid ones).
     """
-    import math
-
     from ..default_model import DEFAULT_MODEL_NAME
 
-    if lookahead_s is not None and not (math.isfinite(lookahead_s) and lookahead_s > 0):
-        raise SpeechError(
-            f"the look-ahead budget must be a finite number of ms > 0, got {lookahead_s * 1000:g}"
-        )
+    if lookahead_s is not None:  # refused before any model loads
+        lookahead_s = check_lookahead_budget(lookahead_s)
     from ..inference import NetworkAnimator, default_articulator, load_animator
 
     if model == DEFAULT_MODEL_NAME:

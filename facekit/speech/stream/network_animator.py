@@ -13,7 +13,7 @@ from ...errors import SpeechError
 from ...tolerances import TIME_SLACK_S, WHOLE_NUMBER_SLACK
 from ..frontends.base import FEATURE_RATE_HZ
 from .features import PhoneFeatures, feature_stream
-from .protocol import Frames, check_chunk
+from .protocol import Frames, check_chunk, check_lookahead_budget
 
 if TYPE_CHECKING:  # torch is imported only when a checkpoint streams
     from ..inference import NetworkAnimator
@@ -29,8 +29,9 @@ class StreamingNetwork:
 
     Args:
         animator: the loaded checkpoint and its front-end (:func:`~facekit.speech.inference.load_animator`).
-        max_lookahead_s: look-ahead budget [s]; None: the whole window's. It must cover the
-            front-end's own delay (:attr:`FeatureStream.delay_s`).
+        max_lookahead_s: look-ahead budget [s] (:func:`.protocol.check_lookahead_budget`: a
+            finite number > 0); None: the whole window's, as is any larger budget. It must
+            cover the front-end's own delay (:attr:`FeatureStream.delay_s`).
         smooth: apply the causal 7 Hz Butterworth (off: the network's raw output).
         torch_threads: intra-op threads torch is set to (process-wide) by :meth:`prepare`;
             None leaves torch's setting. A streamed frame is a batch of one window, which one
@@ -38,7 +39,8 @@ class StreamingNetwork:
             ~100 ms (measured), so the default is 1.
 
     Raises:
-        SpeechError: a front-end that does not stream, or a budget below its delay.
+        SpeechError: a front-end that does not stream, a budget that is not finite and > 0,
+            or one below the front-end's delay.
     """
 
     def __init__(
@@ -59,18 +61,15 @@ class StreamingNetwork:
         if max_lookahead_s is None:
             self.future_frames = full
         else:
-            if not 0 <= max_lookahead_s <= 1.0:
-                raise SpeechError(f"look-ahead must lie in [0, 1] s, got {max_lookahead_s}")
-            spare = max_lookahead_s - self.features.delay_s
+            spare = check_lookahead_budget(max_lookahead_s) - self.features.delay_s
             if spare < -TIME_SLACK_S:
                 raise SpeechError(
                     f"a look-ahead of {max_lookahead_s * 1000:.0f} ms is below the "
                     f"{animator.frontend.name} front-end's own "
                     f"{self.features.delay_s * 1000:.1f} ms; give at least that"
                 )
-            self.future_frames = min(
-                full, int(np.floor(spare * FEATURE_RATE_HZ + WHOLE_NUMBER_SLACK))
-            )
+            fits = np.floor(spare * FEATURE_RATE_HZ + WHOLE_NUMBER_SLACK)  # may be huge
+            self.future_frames = full if fits >= full else int(fits)
         self.smooth = smooth
         self._columns = animator.checkpoint.output_columns()
         self._smoother = CausalSmoother(NUM_BLENDSHAPES, FEATURE_RATE_HZ)

@@ -38,6 +38,33 @@ class StreamingAnimator(Protocol):
         ...
 
 
+def check_lookahead_budget(lookahead_s: float) -> float:
+    """A streaming look-ahead budget, checked: the one rule for every model.
+
+    A budget is a ceiling on the audio a frame may wait for after its time; each model then
+    asks for what it needs within it (the default model refuses a budget below its own
+    look-ahead; a checkpoint drops future frames to fit it, and uses its whole window under a
+    larger budget).
+
+    Args:
+        lookahead_s: the budget [s].
+
+    Returns:
+        ``lookahead_s`` as a float.
+
+    Raises:
+        SpeechError: a budget that is not a finite number > 0.
+    """
+    import math
+
+    budget = float(lookahead_s)
+    if not (math.isfinite(budget) and budget > 0):
+        raise SpeechError(
+            f"the look-ahead budget must be a finite number of ms > 0, got {budget * 1000:g}"
+        )
+    return budget
+
+
 def check_chunk(samples: NDArray[np.float32]) -> NDArray[np.float32]:
     data = np.asarray(samples, np.float32)
     if data.ndim != 1:
