@@ -46,17 +46,15 @@ from reference import add_data_argument
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT / "scripts"))
 
-from bench_speech_default import loudness_envelope, reference_params, smoothed  # noqa: E402
+from bench_speech_default import loudness_envelope  # noqa: E402
+from speech_heldout import held_out_recordings, reference_params  # noqa: E402
 
 from facekit.coefficients import read_coefficients  # noqa: E402
 from facekit.rig.loading import load_rig  # noqa: E402
-from facekit.speech.acoustic import LOG_FLOOR, NUM_BANDS  # noqa: E402
 from facekit.speech.audio import load_audio  # noqa: E402
-from facekit.speech.coarticulation import articulate  # noqa: E402
-from facekit.speech.default_model import DefaultArticulator  # noqa: E402
+from facekit.speech.default_model import DefaultArticulator, finish, log_mel_frames  # noqa: E402
 from facekit.speech.evaluation import mouth_opening, pearson  # noqa: E402
-from facekit.speech.frontends.base import FEATURE_RATE_HZ, features_chunked, frame_count  # noqa: E402
-from facekit.speech.frontends.mel import MelFrontend  # noqa: E402
+from facekit.speech.frontends.base import FEATURE_RATE_HZ  # noqa: E402
 from facekit.speech.opening_cues import (  # noqa: E402
     OpeningCueParams,
     OpeningCues,
@@ -82,15 +80,19 @@ class Recording:
     stats: dict[str, float]
 
 
-def input_statistics(samples: np.ndarray) -> dict[str, float]:
-    """The statistics of :data:`STATISTICS` that need only the input (no target)."""
+def input_statistics(log_mel: list[np.ndarray]) -> dict[str, float]:
+    """The statistics of :data:`STATISTICS` that need only the input (no target).
+
+    Args:
+        log_mel: the recording's log-mel frames in their chunks
+            (``default_model.log_mel_frames``).
+    """
     from scipy.signal import butter, sosfiltfilt
 
-    log_mel = np.concatenate(list(features_chunked(MelFrontend(NUM_BANDS, LOG_FLOOR), [samples])))
     cues = OpeningCues(OpeningCueParams())
-    cues.push(log_mel)
+    cues.push(np.concatenate(log_mel))
     loudness, active = cues.queued.loudness, cues.queued.active
-    alone = DefaultArticulator(cues=None, pre_onset=None).articulation([samples]).values
+    alone = DefaultArticulator(cues=None, pre_onset=None).mel_articulation(log_mel).values
     direction = opening_direction()
     openness = alone @ direction / float(direction @ direction)
     n = min(len(loudness), len(openness))
@@ -113,34 +115,45 @@ def input_statistics(samples: np.ndarray) -> dict[str, float]:
 def score(
     samples: np.ndarray, reference: np.ndarray, rig: object, models: dict[float, DefaultArticulator]
 ) -> tuple[dict[float, float], dict[str, float]]:
+    """Mouth-opening r of each model (``animate(..., "zero-phase")``) and the statistics.
+
+    The mel analysis runs once per recording: every model, and the statistics, read the same
+    log-mel frames (``default_model.log_mel_frames``).
+
+    Args:
+        samples: (N,) 16 kHz audio.
+        reference: (T,) the reference mouth opening [m].
+        rig: the rig whose lips give the opening.
+        models: the default model at each loudness weight.
+
+    Returns:
+        r per weight, and the :data:`STATISTICS` by name.
+    """
+    log_mel = list(log_mel_frames([samples]))
     n = len(reference)
     r = {}
     for weight, model in models.items():
-        values = model.animate([samples], "zero-phase")
+        values = finish(*model.mel_articulation(log_mel), "zero-phase")
         m = min(n, len(values))
         r[weight] = pearson(mouth_opening(values[:m], rig), reference[:m])  # type: ignore[arg-type]
-    stats = input_statistics(samples)
+    stats = input_statistics(log_mel)
     stats["envelope r"] = pearson(loudness_envelope(samples, n), reference)
     return r, stats
 
 
 def held_out(folder: Path, rig: object, models: dict[float, DefaultArticulator]) -> list[Recording]:
-    from speech_augment import augment, load_corpus
+    """The held-out recordings of ``bench_speech_default.py`` (the same copies and reference:
+    ``speech_heldout.held_out_recordings``), scored; those with a still reference are left out.
+    """
+    from speech_augment import load_corpus
 
-    corpus = load_corpus(folder)
-    params = reference_params(next(iter(models.values())).net)  # bench_speech_default.py's
-    rng = np.random.default_rng(11)  # its augmentation seed: the same copies
+    params = reference_params(next(iter(models.values())).net)
     out = []
-    for condition, strength in (("clean", 0.0), ("augmented", 1.0)):
-        for utterance in corpus:
-            samples, phones = augment(utterance, rng, babble=corpus, strength=strength)
-            frames = frame_count(len(samples))
-            reference = mouth_opening(smoothed(articulate(phones, frames, params)), rig)  # type: ignore[arg-type]
-            if np.std(reference) == 0:
-                continue
-            r, stats = score(samples, reference, rig, models)
-            group = "English" if utterance.language.startswith("en") else "other"
-            out.append(Recording(f"{folder.name} {condition} {group}", r, stats))
+    for x in held_out_recordings(load_corpus(folder), rig, params, other="other"):  # type: ignore[arg-type]
+        if np.std(x.reference) == 0:
+            continue
+        r, stats = score(x.samples, x.reference, rig, models)
+        out.append(Recording(f"{folder.name} {x.condition} {x.group}", r, stats))
     return out
 
 

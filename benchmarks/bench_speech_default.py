@@ -40,6 +40,7 @@ low``, also in section 3).
 from __future__ import annotations
 
 import argparse
+import itertools
 import json
 import os
 import resource
@@ -54,6 +55,7 @@ from pathlib import Path
 import numpy as np
 import soundfile
 from reference import add_data_argument
+from speech_heldout import held_out_recordings, reference_params, smoothed
 
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT / "scripts"))
@@ -64,14 +66,11 @@ from facekit.coefficients.smoothing import smooth_offline  # noqa: E402
 from facekit.rig.loading import load_rig  # noqa: E402
 from facekit.speech.articulation_net import (  # noqa: E402
     LATENCIES,
-    ArticulationNet,
     load_net,
     shipped_net,
 )
 from facekit.speech.audio import load_audio  # noqa: E402
 from facekit.speech.coarticulation import (  # noqa: E402
-    CoarticulationParams,
-    articulate,
     closure_fraction,
 )
 from facekit.speech.default_model import (  # noqa: E402
@@ -85,7 +84,6 @@ from facekit.speech.evaluation import (  # noqa: E402
     mouth_opening,
     pearson,
 )
-from facekit.speech.frontends.base import frame_count  # noqa: E402
 from facekit.speech.inference import animate_file  # noqa: E402
 from facekit.speech.visemes import OPENNESS  # noqa: E402
 
@@ -134,10 +132,6 @@ def closed_limit_mm(rig: object) -> float:
     probe[1, BLENDSHAPE_NAMES.index("jawOpen")] = 1.0
     neutral, wide = mouth_opening(probe, rig)  # type: ignore[arg-type]
     return float(CLOSURE_TOLERANCE * abs(wide - neutral) * 1000)
-
-
-def smoothed(raw: np.ndarray) -> np.ndarray:
-    return np.clip(smooth_offline(raw, 25.0), 0.0, 1.0)
 
 
 def shared_clips(data: Path, rig: object, previous: bool, model: DefaultArticulator) -> None:
@@ -199,30 +193,13 @@ def tts_corpus(folders: list[Path] | None, minutes: float, work: Path) -> list[P
     return [out]
 
 
-def reference_params(net: ArticulationNet) -> CoarticulationParams:
-    """The held-out reference's articulator: as ``net`` was trained on it.
-
-    Args:
-        net: the articulation network (its ``meta["rest_openness"]``, the articulator's
-            default where it has none).
-
-    Returns:
-        The coarticulation parameters of the reference: the network's rest openness and no
-        pre-onset opening (synthetic voices take no breath), so figures stay comparable with
-        and without the model's opening.
-    """
-    rest = float(net.meta.get("rest_openness", CoarticulationParams().rest_openness))  # type: ignore[arg-type]
-    return CoarticulationParams(rest_openness=rest, pre_onset=None)
-
-
 def held_out(folder: Path, rig: object, model: DefaultArticulator) -> list[tuple[str, float]]:
-    from speech_augment import augment, load_corpus
+    from speech_augment import load_corpus
 
     corpus = load_corpus(folder)
     params = reference_params(model.net)
     closed_mm = float(mouth_opening(np.zeros((1, 51)), rig)[0]) * 1000  # type: ignore[arg-type]
     limit_mm = closed_limit_mm(rig)
-    rng = np.random.default_rng(11)
     print(f"\n2. held-out synthetic speech {folder} ({len(corpus)} utterances, "
           f"{sum(len(u.samples) for u in corpus) / 16000 / 60:.1f} min; voices, variants and "
           "sentences not in training)")  # fmt: skip
@@ -231,21 +208,21 @@ def held_out(folder: Path, rig: object, model: DefaultArticulator) -> list[tuple
           f"{'lag ms':>6s} {'env med':>7s} {'env pooled':>10s}")  # fmt: skip
     summary = []
     closure_rows = []
-    for condition, strength in (("clean", 0.0), ("augmented", 1.0)):
+    recordings = held_out_recordings(corpus, rig, params)  # type: ignore[arg-type]
+    for condition, copies in itertools.groupby(recordings, key=lambda x: x.condition):
         rows: dict[str, list[tuple[float, float, int, np.ndarray, np.ndarray, np.ndarray]]] = {}
         extremes: dict[str, dict[str, tuple[list[float], list[float]]]] = {}
-        for utterance in corpus:
-            samples, phones = augment(utterance, rng, babble=corpus, strength=strength)
-            frames = frame_count(len(samples))
-            raw_reference = articulate(phones, frames, params)
-            reference = mouth_opening(smoothed(raw_reference), rig)  # type: ignore[arg-type]
+        for x in copies:
+            samples, phones, reference, group = x.samples, x.phones, x.reference, x.group
+            frames = len(reference)
             closure = closure_fraction(phones, frames, params)
             closed = np.clip(
-                close_lips(smooth_offline(close_lips(raw_reference, closure), 25.0), closure), 0, 1
+                close_lips(smooth_offline(close_lips(x.raw_reference, closure), 25.0), closure),
+                0,
+                1,
             )
             ours = mouth_opening(model.animate([samples], "zero-phase")[:frames], rig)  # type: ignore[arg-type]
             env = loudness_envelope(samples, frames)
-            group = "English" if utterance.language.startswith("en") else "other languages"
             sets = extremes.setdefault(group, {})
             for label, opening in (("default", ours), ("exact phones", reference),
                                    ("exact phones + closures",

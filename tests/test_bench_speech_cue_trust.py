@@ -68,3 +68,42 @@ def test_the_one_over_quarter_column_is_na_without_weight_one(
     bench.report(_recordings(bench, [0.0, 0.25, 1.0]), [0.0, 0.25, 1.0])
     rows = capsys.readouterr().out.split("1 over 0.25")[1].split("mean gain")[0]
     assert "n/a" not in rows
+
+
+def test_held_out_scores_each_recording_from_one_mel_analysis(
+    bench: ModuleType, tmp_path: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    from heldout_corpus import flame_lip_rig, write_corpus
+    from speech_augment import load_corpus
+    from speech_heldout import held_out_recordings, reference_params
+
+    from facekit.speech import default_model
+    from facekit.speech.default_model import DefaultArticulator
+    from facekit.speech.evaluation import mouth_opening, pearson
+    from facekit.speech.opening_cues import OpeningCueParams
+
+    folder = write_corpus(tmp_path / "corpus")
+    rig = flame_lip_rig()
+    models = {w: DefaultArticulator(cues=OpeningCueParams(loudness_weight=w)) for w in (0.0, 1.0)}
+    analyses = []
+    analyse = default_model.features_chunked
+
+    def counted(frontend: object, blocks: object) -> object:
+        analyses.append(frontend)
+        return analyse(frontend, blocks)  # type: ignore[arg-type]
+
+    monkeypatch.setattr(default_model, "features_chunked", counted)
+    recordings = bench.held_out(folder, rig, models)
+    assert len(analyses) == len(recordings) == 6  # once per recording, not per weight
+    labels = [x.label for x in recordings]
+    assert labels[:3] == ["corpus clean English", "corpus clean other", "corpus clean English"]
+    assert labels[3:] == [label.replace("clean", "augmented") for label in labels[:3]]
+    # ... and the same r as each model animating the audio itself.
+    params = reference_params(models[0.0].net)
+    copies = held_out_recordings(load_corpus(folder), rig, params, other="other")
+    for x, recording in zip(copies, recordings, strict=True):
+        for weight, model in models.items():
+            ours = mouth_opening(model.animate([x.samples], "zero-phase"), rig)
+            n = min(len(ours), len(x.reference))
+            assert recording.r[weight] == pearson(ours[:n], x.reference[:n])
+    assert recordings[0].r[0.0] != recordings[0].r[1.0]  # the weights do differ

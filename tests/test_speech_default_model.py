@@ -21,6 +21,7 @@ from facekit.speech.default_model import (
     closure_posture,
     closure_weight,
     finish,
+    log_mel_frames,
     split_outputs,
 )
 from facekit.speech.evaluation import best_lag_correlation
@@ -103,6 +104,14 @@ def test_chunking_and_block_sizes_do_not_change_the_result() -> None:
     assert np.allclose(split_outputs(model.net, np.concatenate([*parts, frames.finish()])).values,
                        alone, atol=1e-6)  # fmt: skip
     assert not np.allclose(alone, whole, atol=1e-3)
+    # One mel analysis serves several configurations: the same frames as from the audio.
+    blocks = np.array_split(samples, [1000, 20000])
+    analysed = list(log_mel_frames(blocks))
+    assert np.allclose(np.concatenate(analysed), log_mel, atol=1e-6)
+    for config in (model, DefaultArticulator(cues=None, pre_onset=None)):
+        via_mel, via_audio = config.mel_articulation(analysed), config.articulation(blocks)
+        assert np.array_equal(via_mel.values, via_audio.values)
+        assert np.array_equal(via_mel.closure, via_audio.closure)
 
 
 def test_long_recording_in_blocks_matches_whole(speech_dir: Path) -> None:

@@ -201,6 +201,16 @@ def network_lookahead_s(net: ArticulationNet) -> float:
     return net.future_frames / FEATURE_RATE_HZ + DELAY_S
 
 
+def log_mel_frames(blocks: Iterable[NDArray[np.float32]]) -> Iterator[NDArray[np.float32]]:
+    """(m, 160) log-mel frames of 16 kHz blocks, chunk by chunk: the default model's analysis.
+
+    The mel front-end of :mod:`.frontends.mel` (:data:`.acoustic.NUM_BANDS` bands, four 10 ms
+    sub-frames a 25 Hz frame, floor :data:`.acoustic.LOG_FLOOR`), in the chunks of
+    :func:`.frontends.base.features_chunked`; what :meth:`DefaultArticulator.raw_frames` reads.
+    """
+    return features_chunked(MelFrontend(NUM_BANDS, LOG_FLOOR), blocks)
+
+
 def check_features(net: ArticulationNet) -> None:
     """Refuse a network that does not take the default model's features.
 
@@ -356,8 +366,15 @@ class DefaultArticulator:
     def raw_frames(self, blocks: Iterable[NDArray[np.float32]]) -> Iterator[NDArray[np.float64]]:
         """(n, outputs) network frames (:attr:`ArticulationNet.output_names`) of a recording
         given as 16 kHz blocks."""
+        return self.mel_raw_frames(log_mel_frames(blocks))
+
+    def mel_raw_frames(
+        self, log_mel: Iterable[NDArray[np.floating]]
+    ) -> Iterator[NDArray[np.float64]]:
+        """(n, outputs) network frames of a recording's (m, 160) log-mel frames
+        (:func:`log_mel_frames`) given chunk by chunk: :meth:`raw_frames` of its audio."""
         frames = self.frames()
-        for chunk in features_chunked(MelFrontend(NUM_BANDS, LOG_FLOOR), blocks):
+        for chunk in log_mel:
             out = frames.push(chunk)
             if len(out):
                 yield out
@@ -367,7 +384,12 @@ class DefaultArticulator:
 
     def articulation(self, blocks: Iterable[NDArray[np.float32]]) -> Articulation:
         """The raw frames and closure probabilities of a recording given as 16 kHz blocks."""
-        parts = list(self.raw_frames(blocks))
+        return self.mel_articulation(log_mel_frames(blocks))
+
+    def mel_articulation(self, log_mel: Iterable[NDArray[np.floating]]) -> Articulation:
+        """:meth:`articulation` of a recording's log-mel frames (:func:`log_mel_frames`), so
+        that one analysis serves several configurations."""
+        parts = list(self.mel_raw_frames(log_mel))
         out = np.concatenate(parts) if parts else np.zeros((0, len(self.net.output_names)))
         return split_outputs(self.net, out)
 
