@@ -84,6 +84,7 @@ from facekit.speech.evaluation import (  # noqa: E402
     mouth_opening,
     pearson,
 )
+from facekit.speech.frontends.base import FEATURE_RATE_HZ  # noqa: E402
 from facekit.speech.inference import animate_file  # noqa: E402
 from facekit.speech.visemes import OPENNESS  # noqa: E402
 
@@ -122,7 +123,7 @@ def loudness_envelope(samples: np.ndarray, frames: int, db: bool = False) -> np.
     padded = np.pad(samples.astype(np.float64), (320, 320 + 640 * frames))
     rms = np.sqrt(np.mean(padded[: 640 * frames].reshape(frames, 640) ** 2, axis=1) + 1e-12)
     level = np.maximum(20 * np.log10(rms), 20 * np.log10(rms.max()) - 50) if db else rms
-    return smooth_offline(level[:, None], 25.0)[:, 0]
+    return smooth_offline(level[:, None], FEATURE_RATE_HZ)[:, 0]
 
 
 def closed_limit_mm(rig: object) -> float:
@@ -217,7 +218,9 @@ def held_out(folder: Path, rig: object, model: DefaultArticulator) -> list[tuple
             frames = len(reference)
             closure = closure_fraction(phones, frames, params)
             closed = np.clip(
-                close_lips(smooth_offline(close_lips(x.raw_reference, closure), 25.0), closure),
+                close_lips(
+                    smooth_offline(close_lips(x.raw_reference, closure), FEATURE_RATE_HZ), closure
+                ),
                 0,
                 1,
             )

@@ -50,12 +50,12 @@ from speech_teacher import (
 from facekit.arkit import BLENDSHAPE_NAMES
 from facekit.atomic import check_output
 from facekit.errors import FacekitError, SpeechError
-from facekit.speech.acoustic import LOG_FLOOR, NUM_BANDS, articulation_features
+from facekit.speech.acoustic import articulation_features
 from facekit.speech.articulation_net import ArticulationNet, ConvLayer, save_net
 from facekit.speech.audio import Audio
 from facekit.speech.coarticulation import CoarticulationParams, articulate, closure_fraction
+from facekit.speech.default_model import mel_frontend
 from facekit.speech.frontends.base import frame_count
-from facekit.speech.frontends.mel import MelFrontend
 from facekit.speech.openroboexp import is_openroboexp_model, release_path
 from facekit.speech.visemes import REST_OPENNESS
 
@@ -92,7 +92,7 @@ def make_examples(
             n = len([k for k in data.files if k.startswith("f")])
             return [(data[f"f{i}"], data[f"t{i}"], data[f"c{i}"]) for i in range(n)]
     rng = np.random.default_rng(seed)
-    frontend = MelFrontend(NUM_BANDS, LOG_FLOOR)
+    frontend = mel_frontend()
     out = []
     for utterance in corpus:
         for copy in range(copies):

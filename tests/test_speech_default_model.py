@@ -11,7 +11,6 @@ import pytest
 from facekit.arkit import BLENDSHAPE_NAMES
 from facekit.coefficients.smoothing import CausalSmoother, smooth_offline
 from facekit.errors import InvalidChoiceError, SpeechError
-from facekit.speech.acoustic import LOG_FLOOR, NUM_BANDS
 from facekit.speech.audio import Audio, iter_audio_blocks, load_audio
 from facekit.speech.default_model import (
     DefaultArticulator,
@@ -22,10 +21,10 @@ from facekit.speech.default_model import (
     closure_weight,
     finish,
     log_mel_frames,
+    mel_frontend,
     split_outputs,
 )
 from facekit.speech.evaluation import best_lag_correlation
-from facekit.speech.frontends.mel import MelFrontend
 from facekit.speech.onsets import PreOnsetParams
 from facekit.speech.opening_cues import OpeningCueParams
 from facekit.speech.stream.articulator import StreamingArticulator
@@ -92,7 +91,7 @@ def test_chunking_and_block_sizes_do_not_change_the_result() -> None:
     pieces = model.coefficients(np.array_split(samples, [1000, 1500, 20000, 21111]))
     assert np.allclose(whole, pieces, atol=1e-6)
     # Network frames pushed a few at a time equal the whole sequence.
-    log_mel = MelFrontend(NUM_BANDS, LOG_FLOOR).features(Audio(samples, 16000))
+    log_mel = mel_frontend().features(Audio(samples, 16000))
     frames = NetFrames(DefaultArticulator(model.net, OpeningCueParams(), PreOnsetParams()))
     parts = [frames.push(log_mel[a:b]) for a, b in ((0, 1), (1, 3), (3, 50), (50, len(log_mel)))]
     joined = split_outputs(model.net, np.concatenate([*parts, frames.finish()]))
@@ -104,6 +103,10 @@ def test_chunking_and_block_sizes_do_not_change_the_result() -> None:
     assert np.allclose(split_outputs(model.net, np.concatenate([*parts, frames.finish()])).values,
                        alone, atol=1e-6)  # fmt: skip
     assert not np.allclose(alone, whole, atol=1e-3)
+    # The recording ends once: a second finish adds nothing, and a push after it is refused.
+    assert len(frames.finish()) == 0
+    with pytest.raises(SpeechError, match="push after finish"):
+        frames.push(log_mel[:2])
     # One mel analysis serves several configurations: the same frames as from the audio.
     blocks = np.array_split(samples, [1000, 20000])
     analysed = list(log_mel_frames(blocks))

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import re
 from pathlib import Path
 
 import numpy as np
@@ -233,6 +234,15 @@ def test_one_look_ahead_budget_rule_for_every_model(tmp_path: Path) -> None:
                 match=rf"^the look-ahead budget must be a finite number of ms > 0, got {shown}$",
             ):
                 make(budget)
+    for bad in ("soon", [0.1]):
+        for make in makers:
+            with pytest.raises(
+                SpeechError, match=rf"finite number of ms > 0, got {re.escape(repr(bad))}$"
+            ):
+                make(bad)  # type: ignore[arg-type]
+    # A budget below the front-end's delay is said in the unit given, not rounded to 0 ms.
+    with pytest.raises(SpeechError, match=r"^a look-ahead of 0.4 ms is below the"):
+        makers[2](0.0004)
     # A budget is a ceiling: more than a model needs gives it what it needs, whatever the model.
     whole = StreamingNetwork(animator)
     for budget in (0.5, 1.5, 1e308):

@@ -201,6 +201,13 @@ def network_lookahead_s(net: ArticulationNet) -> float:
     return net.future_frames / FEATURE_RATE_HZ + DELAY_S
 
 
+def mel_frontend() -> MelFrontend:
+    """The default model's mel analysis: :data:`.acoustic.NUM_BANDS` bands, four 10 ms sub-frames
+    a 25 Hz frame, floor :data:`.acoustic.LOG_FLOOR` (the one place it is configured: the whole
+    file, the stream and the training script use it)."""
+    return MelFrontend(NUM_BANDS, LOG_FLOOR)
+
+
 def log_mel_frames(blocks: Iterable[NDArray[np.float32]]) -> Iterator[NDArray[np.float32]]:
     """(m, 160) log-mel frames of 16 kHz blocks, chunk by chunk: the default model's analysis.
 
@@ -208,7 +215,7 @@ def log_mel_frames(blocks: Iterable[NDArray[np.float32]]) -> Iterator[NDArray[np
     sub-frames a 25 Hz frame, floor :data:`.acoustic.LOG_FLOOR`), in the chunks of
     :func:`.frontends.base.features_chunked`; what :meth:`DefaultArticulator.raw_frames` reads.
     """
-    return features_chunked(MelFrontend(NUM_BANDS, LOG_FLOOR), blocks)
+    return features_chunked(mel_frontend(), blocks)
 
 
 def check_features(net: ArticulationNet) -> None:
@@ -266,9 +273,16 @@ class NetFrames:
         pause = 0 if self.pre_onset is None else self.pre_onset.pause_frames
         self._history = max(self.net.past_frames, pause)  # frames kept before the next one
         self._emitted = 0
+        self._finished = False
 
     def push(self, log_mel: NDArray[np.floating]) -> NDArray[np.float64]:
-        """(n, outputs) network frames made ready by (m, 160) more log-mel frames."""
+        """(n, outputs) network frames made ready by (m, 160) more log-mel frames.
+
+        Raises:
+            SpeechError: frames pushed after :meth:`finish`.
+        """
+        if self._finished:
+            raise SpeechError("NetFrames.push after finish: the recording has ended")
         if len(log_mel) == 0:
             return np.zeros((0, len(self.net.output_names)))
         if self.cues is not None:
@@ -280,9 +294,11 @@ class NetFrames:
         return self._run(self._buffer_start + len(self._buffer) - self.net.future_frames)
 
     def finish(self) -> NDArray[np.float64]:
-        """The frames left, the last input frame repeated as the future."""
-        if len(self._buffer) == 0:
+        """The frames left, the last input frame repeated as the future; nothing when called again."""
+        if self._finished or len(self._buffer) == 0:
+            self._finished = True
             return np.zeros((0, len(self.net.output_names)))
+        self._finished = True
         stop = self._buffer_start + len(self._buffer)
         self._buffer = np.concatenate(
             [self._buffer, np.repeat(self._buffer[-1:], self.net.future_frames, 0)]

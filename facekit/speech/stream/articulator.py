@@ -10,11 +10,9 @@ from numpy.typing import NDArray
 from ...arkit import NUM_BLENDSHAPES
 from ...coefficients.smoothing import CausalSmoother
 from ...errors import SpeechError
-from ..acoustic import LOG_FLOOR, NUM_BANDS
 from ..articulation_net import ArticulationNet
-from ..default_model import DefaultArticulator, close_lips, split_outputs
+from ..default_model import DefaultArticulator, close_lips, mel_frontend, split_outputs
 from ..frontends.base import FEATURE_RATE_HZ
-from ..frontends.mel import MelFrontend
 from .features import feature_stream
 
 
@@ -45,7 +43,7 @@ class StreamingArticulator:
                 "StreamingArticulator takes a DefaultArticulator (network, cues, pre-onset), "
                 f"got {type(self.model).__name__}"
             )
-        self._features = feature_stream(MelFrontend(NUM_BANDS, LOG_FLOOR))
+        self._features = feature_stream(mel_frontend())
         self._frames = self.model.frames()
         self._smoother = CausalSmoother(NUM_BLENDSHAPES, FEATURE_RATE_HZ)
         self._read = 0

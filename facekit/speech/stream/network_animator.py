@@ -61,10 +61,11 @@ class StreamingNetwork:
         if max_lookahead_s is None:
             self.future_frames = full
         else:
-            spare = check_lookahead_budget(max_lookahead_s) - self.features.delay_s
+            budget = check_lookahead_budget(max_lookahead_s)
+            spare = budget - self.features.delay_s
             if spare < -TIME_SLACK_S:
                 raise SpeechError(
-                    f"a look-ahead of {max_lookahead_s * 1000:.0f} ms is below the "
+                    f"a look-ahead of {budget * 1000:g} ms is below the "
                     f"{animator.frontend.name} front-end's own "
                     f"{self.features.delay_s * 1000:.1f} ms; give at least that"
                 )

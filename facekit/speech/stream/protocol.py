@@ -57,7 +57,12 @@ def check_lookahead_budget(lookahead_s: float) -> float:
     """
     import math
 
-    budget = float(lookahead_s)
+    try:
+        budget = float(lookahead_s)
+    except (TypeError, ValueError):
+        raise SpeechError(
+            f"the look-ahead budget must be a finite number of ms > 0, got {lookahead_s!r}"
+        ) from None
     if not (math.isfinite(budget) and budget > 0):
         raise SpeechError(
             f"the look-ahead budget must be a finite number of ms > 0, got {budget * 1000:g}"
