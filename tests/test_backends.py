@@ -227,6 +227,17 @@ def test_serial_open_on_missing_port_is_a_clear_error(tiny_spec, tmp_path: Path)
     assert not backend.status().connected
 
 
+def test_serial_settings_and_pulses_that_are_not_finite_are_clear_errors(tiny_spec) -> None:  # type: ignore[no-untyped-def]
+    for name in ("watchdog_s", "ease_s", "timeout_s", "reconnect_interval_s"):
+        for bad in (float("nan"), float("inf"), -1.0):
+            with pytest.raises(ServoIOError, match=rf"^{name} must be a finite number"):
+                SerialBackend(tiny_spec, "loop://", **{name: bad})
+    backend = SerialBackend(tiny_spec, "loop://", timeout_s=0.2)
+    channel = tiny_spec.actuators[0].channel.index
+    with pytest.raises(ServoIOError, match=rf"channel {channel}: pulse nan us is not a finite"):
+        backend.send_pulses({channel: float("nan")})  # type: ignore[dict-item]
+
+
 def test_serial_over_a_silent_loopback_times_out(tiny_spec) -> None:  # type: ignore[no-untyped-def]
     # pyserial's loop:// echoes our own frames back: no facekit device answers them
     backend = SerialBackend(tiny_spec, "loop://", timeout_s=0.2)

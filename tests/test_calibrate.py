@@ -109,6 +109,14 @@ def test_cli_scripted_session_without_hardware(robot: Path, tmp_path: Path, caps
     assert load_spec(robot).actuators[2].calibration.min_pulse_us == 1300
 
 
+def test_a_widening_that_is_not_a_number_of_us_is_refused(tiny_spec, robot: Path, capsys) -> None:  # type: ignore[no-untyped-def]
+    for bad in (float("nan"), float("-inf"), -1.0, 3000.0):
+        with pytest.raises(ServoIOError, match=r"widen must be a number of us in 0\.\.2200"):
+            Calibrator(tiny_spec, RecordingLink(), robot, widen_us=bad)
+    assert main(["calibrate", "--robot", str(robot), "--sim", "--widen", "nan"]) == 1
+    assert "widen must be a number of us" in capsys.readouterr().err
+
+
 def test_cli_needs_port_or_sim(robot: Path, capsys) -> None:  # type: ignore[no-untyped-def]
     assert main(["calibrate", "--robot", str(robot)]) == 1
     assert "--port" in capsys.readouterr().err

@@ -165,6 +165,23 @@ def test_estop_is_latched_across_a_reconnection(  # type: ignore[no-untyped-def]
     device.vanish()
 
 
+def test_an_estop_released_while_the_handshake_ran_is_released_on_the_device(  # type: ignore[no-untyped-def]
+    tiny_spec, tmp_path: Path, fake_device
+) -> None:
+    # A background reconnect handshakes with the e-stop latched; the operator releases it
+    # before the main thread takes the connection over: the device must not stay latched.
+    device = fake_device(tmp_path)
+    device.start()
+    backend = SerialBackend(tiny_spec, device.port)
+    backend.estop(True)
+    link = backend._connect()  # what the reconnect worker runs: it latches the device
+    backend.estop(False)  # not connected: only remembered
+    backend._adopt(link)
+    assert not backend.poll_status().estopped
+    backend.close()
+    device.vanish()
+
+
 def test_device_watchdog_eases_to_neutral_when_the_host_goes_quiet(  # type: ignore[no-untyped-def]
     tiny_spec, tmp_path: Path, fake_device
 ) -> None:

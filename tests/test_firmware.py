@@ -105,7 +105,7 @@ def test_firmware_sources_compile_strictly(tmp_path: Path) -> None:
     assert device.exists()
     sketch = (FIRMWARE_DIR / "esp32" / "facekit_servo.ino").read_text()
     assert '#include "protocol_core.h"' in sketch
-    for call in ("fk_core_feed", "fk_core_tick", "fk_core_output_us"):
+    for call in ("fk_core_feed", "fk_core_tick", "fk_core_output_ticks"):
         assert call in sketch
 
 

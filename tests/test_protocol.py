@@ -98,6 +98,9 @@ def test_set_pulses_payload_fills_gaps_with_zero() -> None:
         set_pulses_payload({64: 1500})
     with pytest.raises(ServoIOError, match="no channels"):
         set_pulses_payload({})
+    for bad in (float("nan"), float("inf")):
+        with pytest.raises(ServoIOError, match=r"channel 2: pulse .* is not a finite number"):
+            set_pulses_payload({2: bad})  # type: ignore[dict-item]
 
 
 def test_set_limits_payload_validation() -> None:
@@ -154,6 +157,24 @@ def test_channel_limits_from_spec(tiny_spec) -> None:  # type: ignore[no-untyped
         assert record.max_us - record.min_us >= high - low - 2
         # 0.12 s / 60 deg at ~11 us/deg: thousands of us/s
         assert 1000 < record.slew_us_per_s <= 0xFFFF
+
+
+def test_a_servo_slower_than_the_record_can_say_still_gets_a_slew_limit(tiny_spec) -> None:  # type: ignore[no-untyped-def]
+    # 12 deg/s at 0.056 us/deg is 0.67 us/s: the record's 0 would mean "no slew limit"
+    import dataclasses
+
+    from facekit.spec.servo import ServoCalibration, ServoModel
+
+    calibration = ServoCalibration(1490.0, 1510.0, 1500.0, 1, 360.0)
+    actuators = tuple(
+        dataclasses.replace(a, calibration=calibration, half_range_deg=90.0)
+        for a in tiny_spec.actuators
+    )
+    slow = dataclasses.replace(
+        tiny_spec, actuators=actuators, servo_model=ServoModel(seconds_per_60deg=5.0)
+    )
+    assert slow.servo_model.degrees_per_second * calibration.microseconds_per_degree < 1
+    assert {record.slew_us_per_s for record in channel_limits(slow).values()} == {1}
 
 
 # --- properties of the decoder (hypothesis) -------------------------------------------------

@@ -172,6 +172,15 @@ class Calibrator:
         self.spec = spec
         self.link = link
         self.directory = directory
+        if not (
+            isinstance(widen_us, (int, float))
+            and math.isfinite(widen_us)
+            and 0 <= widen_us <= PULSE_CEILING_US - PULSE_FLOOR_US
+        ):
+            raise ServoIOError(
+                f"widen must be a number of us in 0..{PULSE_CEILING_US - PULSE_FLOOR_US}, "
+                f"got {widen_us!r}"
+            )
         self.step_us = int(step_us)
         self.widen_us = float(widen_us)
         self._save = save

@@ -10,6 +10,7 @@ little-endian, CRC-16/CCITT-FALSE over everything after the two sync bytes.
 
 from __future__ import annotations
 
+import math
 import struct
 from collections.abc import Mapping, Sequence
 from enum import IntEnum, IntFlag
@@ -209,6 +210,8 @@ def set_pulses_payload(pulses: Mapping[int, int]) -> bytes:
     first, count = _channel_block(list(pulses))
     values = [0] * count
     for channel, pulse in pulses.items():
+        if not math.isfinite(pulse):
+            raise ServoIOError(f"channel {channel}: pulse {pulse} us is not a finite number")
         value = int(pulse)
         if not PULSE_FLOOR_US <= value <= PULSE_CEILING_US:
             raise ServoIOError(
@@ -331,7 +334,8 @@ def channel_limits(spec: RobotSpec) -> dict[int, ChannelLimits]:
 
     Pulses: the spec's wire limits (:attr:`facekit.spec.pulses.PulseMap.wire_limits`, the
     pulses at the command limits rounded inwards). Slew: the servo model's top speed in pulse
-    units (deg/s x us/deg), at most 65535 us/s.
+    units (deg/s x us/deg), at least 1 and at most 65535 us/s (the record's 0 means "no slew
+    limit", so a servo slower than 1 us/s gets the slowest limit the record holds, never none).
     """
     wire = PulseMap.from_spec(spec).wire_limits
     limits = {}
@@ -339,6 +343,6 @@ def channel_limits(spec: RobotSpec) -> dict[int, ChannelLimits]:
         low, high, neutral = int(wire.low[a]), int(wire.high[a]), int(wire.neutral[a])
         slew = spec.servo_model.degrees_per_second * actuator.calibration.microseconds_per_degree
         limits[_check_channel(actuator.channel.index)] = ChannelLimits(
-            low, high, neutral, min(int(slew), 0xFFFF)
+            low, high, neutral, max(1, min(int(slew), 0xFFFF))
         ).check(actuator.channel.index)
     return limits

@@ -181,12 +181,13 @@ class Simulator:
             k = start + reach
             while k < stop:  # behind: move at full speed until on target again
                 angle = advance_servos(angle, delayed[k], self.tick_s, step / self.tick_s, 0.0)
-                # on target (up to rounding)
-                if np.all(np.abs(angle - delayed[k]) <= COMMAND_SLACK):
+                # on target (up to rounding): back to the fast path from the next tick
+                caught_up = bool(np.all(np.abs(angle - delayed[k]) <= COMMAND_SLACK))
+                if caught_up:
                     angle = delayed[k]
                 angles[k] = angle
                 k += 1
-                if angle is delayed[k - 1]:
+                if caught_up:
                     break
             start = k
         self._angle = angle.copy()

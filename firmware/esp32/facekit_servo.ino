@@ -12,7 +12,9 @@
  * only moves bytes and pulses. Outputs stay off until the host has sent calibrated limits.
  * See docs/protocol.md.
  *
- * Library: "Adafruit PWM Servo Driver Library" (>= 2.4, for writeMicroseconds).
+ * Library: "Adafruit PWM Servo Driver Library" (>= 2.4). Pulses are written as whole timer
+ * ticks that the core has clamped within each channel's limits (fk_core_output_ticks): the
+ * library's writeMicroseconds truncates to a tick, up to one tick (about 4.9 us) below a limit.
  */
 #include <Adafruit_PWMServoDriver.h>
 #include <Wire.h>
@@ -46,16 +48,17 @@ static Adafruit_PWMServoDriver boards[4] = {
 
 static fk_core_t core;
 static uint8_t reply[FK_MAX_FRAME];
-static uint16_t emitted[FK_MAX_CHANNELS];
+static uint16_t emitted[FK_MAX_CHANNELS]; /* ticks, 0 = off */
+static uint8_t prescale = 0;               /* the boards' PCA9685 prescale (read back) */
 static uint32_t last_output_ms = 0;
 
-static void emit(unsigned channel, uint16_t pulse_us) {
+static void emit(unsigned channel, uint16_t ticks) {
     Adafruit_PWMServoDriver &board = boards[channel / 16];
     uint8_t pin = channel % 16;
-    if (pulse_us == 0) {
+    if (ticks == 0) {
         board.setPWM(pin, 0, 4096); /* fully off: the servo is not driven */
     } else {
-        board.writeMicroseconds(pin, pulse_us);
+        board.setPWM(pin, 0, ticks);
     }
 }
 
@@ -68,6 +71,7 @@ void setup() {
         boards[b].setOscillatorFrequency(OSCILLATOR_HZ);
         boards[b].setPWMFreq(SERVO_FREQUENCY_HZ);
     }
+    prescale = boards[0].readPrescale(); /* the same oscillator setting on every board */
     if (ESTOP_PIN >= 0) {
         pinMode(ESTOP_PIN, INPUT_PULLUP);
     }
@@ -93,10 +97,10 @@ void loop() {
     if (now - last_output_ms >= OUTPUT_PERIOD_MS) {
         last_output_ms = now;
         for (unsigned channel = 0; channel < 16 * BOARD_COUNT; channel++) {
-            uint16_t pulse = fk_core_output_us(&core, channel);
-            if (pulse != emitted[channel]) {
-                emit(channel, pulse);
-                emitted[channel] = pulse;
+            uint16_t ticks = fk_core_output_ticks(&core, channel, OSCILLATOR_HZ, prescale);
+            if (ticks != emitted[channel]) {
+                emit(channel, ticks);
+                emitted[channel] = ticks;
             }
         }
     }

@@ -65,6 +65,7 @@ void fk_core_init(fk_core_t *core, uint32_t now_ms, uint8_t channels) {
     core->now_ms = now_ms;
     core->last_tick_ms = now_ms;
     core->last_command_ms = now_ms;
+    core->last_byte_ms = now_ms;
     core->watchdog_ms = FK_DEFAULT_WATCHDOG_MS;
     core->ease_ms = FK_DEFAULT_EASE_MS;
 }
@@ -272,8 +273,10 @@ static size_t handle_frame(fk_core_t *core, uint8_t *reply, size_t cap) {
     return fk_core_status_frame(core, seq, reply, cap);
 }
 
-size_t fk_core_feed(fk_core_t *core, uint8_t byte, uint32_t now_ms, uint8_t *reply, size_t cap) {
-    core->now_ms = now_ms;
+/* Parse one byte. Returns the length of a reply written to reply (0 for none); sets *rescan
+ * when the frame collected so far was dropped (bad header or CRC) and the bytes after its
+ * first sync byte must be looked at again for a frame that starts inside it. */
+static size_t parse_byte(fk_core_t *core, uint8_t byte, uint8_t *reply, size_t cap, int *rescan) {
     switch (core->state) {
     case STATE_SYNC0:
         if (byte == FK_SYNC0) {
@@ -298,10 +301,12 @@ size_t fk_core_feed(fk_core_t *core, uint8_t byte, uint32_t now_ms, uint8_t *rep
         core->payload_length = read_u16(core->frame + 6);
         if (core->frame[2] != FK_PROTOCOL_VERSION) {
             core->state = STATE_SYNC0;
+            *rescan = 1;
             return reject(core, FK_ERR_VERSION, reply, cap);
         }
         if (core->payload_length > FK_MAX_PAYLOAD) {
             core->state = STATE_SYNC0;
+            *rescan = 1;
             return reject(core, FK_ERR_LENGTH, reply, cap);
         }
     }
@@ -315,9 +320,38 @@ size_t fk_core_feed(fk_core_t *core, uint8_t byte, uint32_t now_ms, uint8_t *rep
     if (fk_crc16(core->frame + 2, body) != expected) {
         bump(&core->crc_errors);
         core->last_error = FK_ERR_CRC;
+        *rescan = 1;
         return 0; /* a corrupt frame is not answered: its seq cannot be trusted */
     }
     return handle_frame(core, reply, cap);
+}
+
+size_t fk_core_feed(fk_core_t *core, uint8_t byte, uint32_t now_ms, uint8_t *reply, size_t cap) {
+    core->now_ms = now_ms;
+    if (core->state != STATE_SYNC0 && now_ms - core->last_byte_ms > FK_FRAME_GAP_MS) {
+        core->state = STATE_SYNC0; /* a frame left unfinished (a reconnect, a lost byte) */
+    }
+    core->last_byte_ms = now_ms;
+    /* The bytes still to parse: this one, and those of a dropped frame after its first sync
+     * byte (as the host parser does, so a corrupted length never swallows the frames behind
+     * it). Each rescan re-parses fewer bytes than it drops, so FK_MAX_FRAME bytes suffice. */
+    uint8_t queue[FK_MAX_FRAME];
+    size_t head = 0, count = 1, written = 0;
+    queue[0] = byte;
+    while (head < count) {
+        int rescan = 0;
+        size_t n = parse_byte(core, queue[head++], reply + written, cap - written, &rescan);
+        written += n;
+        if (rescan) {
+            size_t dropped = core->position > 1 ? (size_t)core->position - 1u : 0u;
+            size_t rest = count - head;
+            memmove(queue + dropped, queue + head, rest);
+            memcpy(queue, core->frame + 1, dropped);
+            head = 0;
+            count = dropped + rest;
+        }
+    }
+    return written;
 }
 
 void fk_core_tick(fk_core_t *core, uint32_t now_ms) {
@@ -361,6 +395,37 @@ void fk_core_tick(fk_core_t *core, uint32_t now_ms) {
         }
         core->position_ns[ch] += delta;
     }
+}
+
+uint16_t fk_pulse_ticks(uint16_t pulse_us, uint16_t min_us, uint16_t max_us,
+                        uint32_t oscillator_hz, uint8_t prescale) {
+    if (pulse_us == 0 || oscillator_hz == 0) {
+        return 0;
+    }
+    /* One tick is (prescale + 1) / oscillator_hz seconds: ticks = us * osc / (1e6 (p + 1)),
+     * in exact integer arithmetic. */
+    uint64_t per_tick = 1000000ull * ((uint64_t)prescale + 1u);
+    uint64_t lo = ((uint64_t)min_us * oscillator_hz + per_tick - 1u) / per_tick; /* ceil */
+    uint64_t hi = ((uint64_t)max_us * oscillator_hz) / per_tick;                 /* floor */
+    if (lo > hi || hi > 4095u) {
+        return 0; /* no tick lies within the limits: leave the channel undriven */
+    }
+    uint64_t ticks = ((uint64_t)pulse_us * oscillator_hz + per_tick / 2u) / per_tick;
+    if (ticks < lo) ticks = lo;
+    if (ticks > hi) ticks = hi;
+    return (uint16_t)ticks;
+}
+
+uint16_t fk_core_output_ticks(const fk_core_t *core, unsigned channel, uint32_t oscillator_hz,
+                              uint8_t prescale) {
+    uint16_t us = fk_core_output_us(core, channel);
+    if (us == 0) {
+        return 0;
+    }
+    const fk_limits_t *lim = &core->limits[channel];
+    uint16_t lo = lim->min_us > FK_PULSE_FLOOR_US ? lim->min_us : (uint16_t)FK_PULSE_FLOOR_US;
+    uint16_t hi = lim->max_us < FK_PULSE_CEILING_US ? lim->max_us : (uint16_t)FK_PULSE_CEILING_US;
+    return fk_pulse_ticks(us, lo, hi, oscillator_hz, prescale);
 }
 
 uint16_t fk_core_output_us(const fk_core_t *core, unsigned channel) {

@@ -40,6 +40,9 @@ extern "C" {
 #define FK_PULSE_FLOOR_US 400u
 #define FK_PULSE_CEILING_US 2600u
 
+/* A frame whose next byte does not come within this is dropped [ms] (a 210-byte frame takes
+ * 18 ms at 115200 baud, sent in one write). */
+#define FK_FRAME_GAP_MS 50u
 #define FK_DEFAULT_WATCHDOG_MS 250u
 #define FK_DEFAULT_EASE_MS 1000u
 
@@ -103,6 +106,7 @@ typedef struct {
 
     /* timing */
     uint32_t now_ms;
+    uint32_t last_byte_ms;
     uint32_t last_tick_ms;
     uint32_t last_command_ms;
     uint16_t watchdog_ms;
@@ -131,6 +135,9 @@ void fk_core_init(fk_core_t *core, uint32_t now_ms, uint8_t channels);
 /*
  * Feed one received byte. When it completes a frame that needs an answer, the reply frame is
  * written to reply (capacity cap, at least FK_MAX_FRAME) and its length returned; else 0.
+ * A frame dropped for a bad header or CRC is searched again from its second byte for a frame
+ * inside it (whose replies follow each other in reply, as many as fit); a partial frame is
+ * dropped when its next byte comes more than FK_FRAME_GAP_MS later.
  */
 size_t fk_core_feed(fk_core_t *core, uint8_t byte, uint32_t now_ms, uint8_t *reply, size_t cap);
 
@@ -143,6 +150,19 @@ void fk_core_tick(fk_core_t *core, uint32_t now_ms);
 
 /* The pulse channel should emit now [us], or 0 for "no pulse" (not configured yet). */
 uint16_t fk_core_output_us(const fk_core_t *core, unsigned channel);
+
+/*
+ * A pulse as whole PCA9685 timer ticks, one tick being (prescale + 1) / oscillator_hz seconds
+ * (the board's prescale register and its oscillator): the nearest tick, then clamped to the
+ * ticks that lie within [min_us, max_us] (exact integer arithmetic), so the conversion never
+ * steps outside the limits. 0 for no pulse, and where no tick lies within the limits.
+ */
+uint16_t fk_pulse_ticks(uint16_t pulse_us, uint16_t min_us, uint16_t max_us,
+                        uint32_t oscillator_hz, uint8_t prescale);
+
+/* fk_core_output_us as ticks within the channel's limits and the pulse envelope; 0: off. */
+uint16_t fk_core_output_ticks(const fk_core_t *core, unsigned channel, uint32_t oscillator_hz,
+                              uint8_t prescale);
 
 /* Build a STATUS frame answering frame seq into out; returns its length. */
 size_t fk_core_status_frame(const fk_core_t *core, uint16_t seq, uint8_t *out, size_t cap);

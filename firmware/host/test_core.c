@@ -263,6 +263,100 @@ static void test_device_estop(void) {
     CHECK(!(core.flags & FK_FLAG_ESTOP));
 }
 
+/* Feed bytes one by one at time now; returns every reply byte they produced. */
+static size_t feed_all(fk_core_t *core, const uint8_t *data, size_t n, uint32_t now,
+                       uint8_t *out, size_t cap) {
+    size_t total = 0;
+    for (size_t i = 0; i < n; i++) {
+        uint8_t r[FK_MAX_FRAME];
+        size_t k = fk_core_feed(core, data[i], now, r, sizeof r);
+        if (total + k <= cap) memcpy(out + total, r, k);
+        total += k;
+    }
+    return total;
+}
+
+static void test_resync_inside_a_dropped_frame(void) {
+    fk_core_t core;
+    fk_core_init(&core, 0, FK_DEFAULT_CHANNELS);
+    uint8_t out[4 * FK_MAX_FRAME], hello[16];
+    size_t h = fk_encode_frame(FK_MSG_HELLO, 5, NULL, 0, hello, sizeof hello);
+    /* a stray header claiming 200 bytes, then five HELLOs (50 bytes): the claimed frame ends
+     * with a bad CRC, and the HELLOs inside it are found again and answered */
+    const uint8_t stray[] = {0xFA, 0xCE, 1, FK_MSG_SET_PULSES, 0, 0, 200, 0};
+    size_t got = feed_all(&core, stray, sizeof stray, 0, out, sizeof out);
+    for (int i = 0; i < 5; i++) got += feed_all(&core, hello, h, 0, out + got, sizeof out - got);
+    CHECK(got == 0); /* still inside the claimed frame: nothing can be known yet */
+    uint8_t filler[FK_MAX_FRAME];
+    memset(filler, 0, sizeof filler);
+    got = feed_all(&core, filler, FK_HEADER_SIZE + 200 + FK_CRC_SIZE - sizeof stray - 5 * h, 0,
+                   out, sizeof out);
+    CHECK(core.crc_errors == 1);
+    CHECK(got == 5 * (FK_HEADER_SIZE + 9 + FK_CRC_SIZE)); /* five HELLO_REPLYs */
+    CHECK(got >= 4 && out[3] == FK_MSG_HELLO_REPLY && out[4] == 5);
+    /* a bad version inside which a frame starts: refused, then the frame is found */
+    uint8_t frame[FK_MAX_FRAME];
+    size_t n = fk_encode_frame(FK_MSG_HELLO, 6, NULL, 0, frame, sizeof frame);
+    const uint8_t bad[] = {0xFA, 0xCE, 9, 0xFA, 0xCE};
+    uint8_t joined[64];
+    memcpy(joined, bad, sizeof bad);
+    memcpy(joined + sizeof bad, frame + 2, n - 2); /* the HELLO's sync is the bad header's tail */
+    got = feed_all(&core, joined, sizeof bad + n - 2, 0, out, sizeof out);
+    CHECK(got == (FK_HEADER_SIZE + 16 + FK_CRC_SIZE) + (FK_HEADER_SIZE + 9 + FK_CRC_SIZE));
+    CHECK(out[3] == FK_MSG_STATUS && out[FK_HEADER_SIZE + 3] == FK_ERR_VERSION);
+    CHECK(out[FK_HEADER_SIZE + 16 + FK_CRC_SIZE + 3] == FK_MSG_HELLO_REPLY);
+}
+
+static void test_a_frame_left_unfinished_is_dropped(void) {
+    fk_core_t core;
+    fk_core_init(&core, 0, FK_DEFAULT_CHANNELS);
+    uint8_t out[2 * FK_MAX_FRAME], hello[16];
+    size_t h = fk_encode_frame(FK_MSG_HELLO, 7, NULL, 0, hello, sizeof hello);
+    /* half a header before a reconnect, then a HELLO after a pause: answered at once */
+    const uint8_t half[] = {0xFA, 0xCE, 1, FK_MSG_SET_PULSES, 0, 0, 200};
+    feed_all(&core, half, sizeof half, 1000, out, sizeof out);
+    size_t got = feed_all(&core, hello, h, 1000 + FK_FRAME_GAP_MS + 1, out, sizeof out);
+    CHECK(got == FK_HEADER_SIZE + 9 + FK_CRC_SIZE && out[3] == FK_MSG_HELLO_REPLY);
+    /* bytes of one frame that arrive within the gap still make the frame */
+    for (size_t i = 0; i < h; i++) {
+        got = fk_core_feed(&core, hello[i], 5000 + (uint32_t)i * FK_FRAME_GAP_MS, out, sizeof out);
+    }
+    CHECK(got == FK_HEADER_SIZE + 9 + FK_CRC_SIZE);
+}
+
+static void test_pulse_ticks_stay_within_the_limits(void) {
+    /* the ESP32's PCA9685: 27 MHz, 50 Hz -> prescale 131, one tick 4.889 us */
+    const uint32_t osc = 27000000u;
+    const uint8_t prescale = 131;
+    const double tick = 1e6 * (prescale + 1) / osc;
+    const uint16_t lows[] = {400, 1000, 1200, 1389, 2500};
+    const uint16_t highs[] = {410, 1003, 1800, 1390, 2600};
+    for (size_t k = 0; k < sizeof lows / sizeof lows[0]; k++) {
+        for (uint16_t us = lows[k]; us <= highs[k]; us++) {
+            uint16_t t = fk_pulse_ticks(us, lows[k], highs[k], osc, prescale);
+            double emitted = t * tick;
+            if (t == 0) {
+                CHECK(highs[k] - lows[k] < tick); /* only when no tick lies within */
+                continue;
+            }
+            CHECK(emitted >= lows[k] && emitted <= highs[k]);
+            CHECK(emitted > us - tick && emitted < us + tick);
+        }
+    }
+    CHECK(fk_pulse_ticks(1389, 1389, 1390, osc, prescale) == 0); /* 284.1-284.3 ticks: none */
+    CHECK(fk_pulse_ticks(0, 400, 2600, osc, prescale) == 0);
+    CHECK(fk_pulse_ticks(1500, 400, 2600, osc, prescale) == 307); /* 306.8 -> 307 */
+    /* through the core: a channel at its minimum emits a tick at or above it */
+    fk_core_t core;
+    fk_core_init(&core, 0, FK_DEFAULT_CHANNELS);
+    limits(&core, 2, 1000, 2000, 1000, 0, 0);
+    pulse(&core, 2, 1000, 1, 0);
+    run(&core, 0, 10);
+    CHECK(fk_core_output_us(&core, 2) == 1000);
+    CHECK(fk_core_output_ticks(&core, 2, osc, prescale) * tick >= 1000.0);
+    CHECK(fk_core_output_ticks(&core, 3, osc, prescale) == 0); /* never configured */
+}
+
 int main(void) {
     test_crc();
     test_hello();
@@ -274,6 +368,9 @@ int main(void) {
     test_zero_means_unchanged();
     test_channel_count();
     test_device_estop();
+    test_resync_inside_a_dropped_frame();
+    test_a_frame_left_unfinished_is_dropped();
+    test_pulse_ticks_stay_within_the_limits();
     if (failures) {
         fprintf(stderr, "%d of %d checks failed\n", failures, checks);
         return 1;

@@ -25,6 +25,12 @@ static int failures = 0;
         }                                                                       \
     } while (0)
 
+/* The pin emits the pulse nearest to us that lies within [lo, hi] (one tick: about 4.9 us). */
+static bool emits(unsigned board, unsigned pin, double us, double lo = 400, double hi = 2600) {
+    double pulse = boards[board].pulse_us(pin), tick = boards[board].tick_us();
+    return pulse >= lo && pulse <= hi && pulse > us - tick && pulse < us + tick;
+}
+
 static void put16(uint8_t *p, uint16_t v) { p[0] = (uint8_t)v; p[1] = (uint8_t)(v >> 8); }
 
 static void send(uint8_t type, uint16_t seq, const uint8_t *payload, uint16_t length) {
@@ -67,8 +73,8 @@ int main() {
     put16(pulses + 2 + 2 * 17, 1000);   /* channel 17: below min */
     send(FK_MSG_SET_PULSES, 4, pulses, sizeof pulses);
     run_ms(20);
-    CHECK(boards[0].pins[0].microseconds == 1800);
-    CHECK(boards[1].pins[1].microseconds == 1200);
+    CHECK(emits(0, 0, 1800, 1200, 1800));
+    CHECK(emits(1, 1, 1200, 1200, 1800)); /* 1200 us is 245.5 ticks: 246 */
     CHECK(boards[0].pins[1].off); /* never configured: still off */
     size_t statuses = Serial.output.size() / (FK_HEADER_SIZE + 16 + FK_CRC_SIZE);
     CHECK(statuses == 3);
@@ -80,8 +86,8 @@ int main() {
 
     /* the host goes quiet: the watchdog eases back to neutral */
     run_ms(3000);
-    CHECK(boards[0].pins[0].microseconds == 1500);
-    CHECK(boards[1].pins[1].microseconds == 1500);
+    CHECK(emits(0, 0, 1500));
+    CHECK(emits(1, 1, 1500));
 
 #if FACEKIT_ESTOP_PIN >= 0
     /* the normally-closed e-stop button opens: latched, pulses refused, neutral held */
@@ -89,10 +95,10 @@ int main() {
     put16(pulses + 2, 1700);
     send(FK_MSG_SET_PULSES, 5, pulses, sizeof pulses);
     run_ms(100);
-    CHECK(boards[0].pins[0].microseconds == 1700);
+    CHECK(emits(0, 0, 1700));
     host_pin_level[FACEKIT_ESTOP_PIN] = HIGH;
     run_ms(1000);
-    CHECK(boards[0].pins[0].microseconds == 1500);
+    CHECK(emits(0, 0, 1500));
     Serial.output.clear();
     send(FK_MSG_SET_PULSES, 6, pulses, sizeof pulses);
     run_ms(1);
@@ -102,13 +108,13 @@ int main() {
     send(FK_MSG_ESTOP, 7, &release, 1);
     send(FK_MSG_SET_PULSES, 8, pulses, sizeof pulses);
     run_ms(100);
-    CHECK(boards[0].pins[0].microseconds == 1500);
+    CHECK(emits(0, 0, 1500));
     /* button closed again, then released by the host: motion resumes */
     host_pin_level[FACEKIT_ESTOP_PIN] = LOW;
     send(FK_MSG_ESTOP, 9, &release, 1);
     send(FK_MSG_SET_PULSES, 10, pulses, sizeof pulses);
     run_ms(100);
-    CHECK(boards[0].pins[0].microseconds == 1700);
+    CHECK(emits(0, 0, 1700));
 #endif
 
     if (failures) {

@@ -17,6 +17,7 @@ never stalls the control loop; the new connection is taken over by the next ``se
 from __future__ import annotations
 
 import contextlib
+import math
 import threading
 import time
 from collections.abc import Callable, Mapping
@@ -90,6 +91,7 @@ class _Connection:
         self.last_answer = clock()
         self.device: DeviceStatus | None = None
         self.problems: list[str] = []
+        self.estop_sent = False  # the handshake latched the device's e-stop
 
     def write(self, message: int, payload: bytes) -> int:
         self.seq = (self.seq + 1) & 0xFFFF
@@ -189,6 +191,14 @@ class SerialBackend(BaseBackend):
         clock: Callable[[], float] = time.monotonic,
     ) -> None:
         super().__init__(spec, on_event=on_event)
+        for name, value in (
+            ("watchdog_s", watchdog_s),
+            ("ease_s", ease_s),
+            ("timeout_s", timeout_s),
+            ("reconnect_interval_s", reconnect_interval_s),
+        ):
+            if not isinstance(value, (int, float)) or not math.isfinite(value) or value < 0:
+                raise ServoIOError(f"{name} must be a finite number of seconds >= 0, got {value!r}")
         self.port = str(port)
         self.baudrate = int(baudrate)
         self.timeout_s = float(timeout_s)
@@ -274,6 +284,7 @@ class SerialBackend(BaseBackend):
         self._send_limits(link, dict(self._device_limits))
         if self._estopped:
             link.request(MessageType.ESTOP, estop_payload(True), MessageType.STATUS)
+            link.estop_sent = True
 
     @staticmethod
     def _send_limits(link: _Connection, limits: dict[int, ChannelLimits]) -> None:
@@ -294,6 +305,8 @@ class SerialBackend(BaseBackend):
         self._ever_connected = True
         if self._estopped:  # latched while the handshake ran
             link.write(MessageType.ESTOP, estop_payload(True))
+        elif link.estop_sent:  # released while the handshake ran: the device is still latched
+            link.write(MessageType.ESTOP, estop_payload(False))
 
     def _lost(self, error: BaseException) -> None:
         self.report(f"serial port {self.port} lost ({error}); reconnecting")
@@ -364,10 +377,13 @@ class SerialBackend(BaseBackend):
         """Send raw pulses by channel [us] (calibration), clamped to the device limits.
 
         Raises:
-            ServoIOError: a channel has no limits (it is not one of the spec's).
+            ServoIOError: a channel has no limits (it is not one of the spec's), or a pulse is
+                not a finite number.
         """
         safe = {}
         for channel, pulse in pulses.items():
+            if not math.isfinite(pulse):
+                raise ServoIOError(f"channel {channel}: pulse {pulse} us is not a finite number")
             if channel not in self._device_limits:
                 raise ServoIOError(
                     f"channel {channel} has no limits; the spec's channels: "
