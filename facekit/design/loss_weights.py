@@ -212,7 +212,6 @@ def raise_region_emphasis(
     medians: Mapping[str, float],
     emphasis: Mapping[str, float],
     goal: float,
-    base: Mapping[str, float] | None = None,
     lowest: Mapping[str, float] | None = None,
     least: float = 1.0,
 ) -> dict[str, float]:
@@ -224,14 +223,16 @@ def raise_region_emphasis(
     :data:`REGION_EMPHASIS_MAX` in all; the others keep theirs. Emphasis only grows: lowering
     a region that meets its goal would give its share to regions that already fail.
 
-    The cap holds for a region's whole emphasis: with a ``base`` (the emphasis its loss
-    weights already carry, :func:`derived_region_emphasis`), the multiplier stops where base
-    times multiplier reaches :data:`REGION_EMPHASIS_MAX` times ``least``, the least whole
-    emphasis of any region (:func:`emphasis_ceiling`; 1 where the base is already above
-    that), so a region the rig already lifted (the eyes of a rig without eyeballs) does not
-    also take the rounds' full raise from the regions that meet their goal (FLAME's face
-    without eyeballs, eye lifted x2.83: 0.1626 overall and jaw 0.114 with the cap, 0.1674
-    and 0.127 without).
+    The cap bounds the rounds' raise, the multiplier, at :data:`REGION_EMPHASIS_MAX` times
+    ``least``, the least whole emphasis of any region (:func:`emphasis_ceiling`). The
+    emphasis a region's loss weights already carry (its base,
+    :func:`derived_region_emphasis` or the designer's) comes on top: the rig's lift makes a
+    region whose shapes move little (the eyes of a rig without moving eyeballs, x2.83) count
+    as much as the others, it is not a raise, and capping lift times raise left such a
+    region x1.41 of room where the others had x4, so the region goal could not hold it:
+    ``flame_face_no_eyes_cm`` ended with its eye at 0.198 and ``flame_static_eyes`` at
+    0.192, and with other placement seeds of the same rigs at 0.204-0.206, over the goal
+    (docs/design.md, "The rounds' cap bounds their raises, not the rig's lift").
 
     A region also slips behind when the others' raises take its share: with ``lowest`` (the
     least median each region reached in the earlier rounds), a region now above its own
@@ -257,7 +258,6 @@ def raise_region_emphasis(
         medians: region -> median relative error now [-].
         emphasis: region -> current multiplier (missing: 1).
         goal: the median relative error each region should stay under [-].
-        base: region -> the emphasis already in the loss weights (missing: 1).
         lowest: region -> the least median relative error it reached in earlier rounds
             (missing: not held to an earlier level) [-].
         least: the least whole emphasis (base times multiplier) of any region now, the
@@ -286,7 +286,7 @@ def raise_region_emphasis(
         if held is not None and median > held:
             ratio = max(ratio, 1.0 + (median - held) / aim)
         growth = min(REGION_EMPHASIS_STEP, max(1.0, ratio**2))
-        most = max(1.0, emphasis_ceiling(least, (base or {}).get(region, 1.0)))
+        most = max(1.0, emphasis_ceiling(least))
         out[region] = max(current, min(most, current * growth))
     return out
 
@@ -315,16 +315,16 @@ def least_emphasis(
     return float(min(wholes)) if wholes else 1.0
 
 
-def emphasis_ceiling(least: float, base: float = 1.0) -> float:
-    """The most multiplier a region whose loss weights carry ``base`` may take in all [-].
+def emphasis_ceiling(least: float) -> float:
+    """The most multiplier the command rounds may raise a region (or a shape) to [-].
 
     :data:`REGION_EMPHASIS_MAX` times the ``least`` whole emphasis
-    (:func:`least_emphasis`), over the region's own base, so that base times multiplier is
-    at most :data:`REGION_EMPHASIS_MAX` times the least-emphasised region's; the one home of
-    the cap for :func:`raise_region_emphasis` and the shapes' own raises
+    (:func:`least_emphasis`); the emphasis a region's loss weights already carry comes on
+    top (:func:`raise_region_emphasis`). The one home of the cap for
+    :func:`raise_region_emphasis` and the shapes' own raises
     (:meth:`facekit.design.optimise.Emphasis.factors`).
     """
-    return REGION_EMPHASIS_MAX * least / base
+    return REGION_EMPHASIS_MAX * least
 
 
 def vertex_loss_weights(

@@ -52,6 +52,8 @@ from .influences import Influences
 from .layout import Layout
 from .loss_weights import (
     REGION_EMPHASIS,
+    REGION_EMPHASIS_STEP,
+    REGION_GOAL_MARGIN,
     blendshape_loss_weights,
     emphasis_ceiling,
     least_emphasis,
@@ -274,28 +276,31 @@ class Emphasis(NamedTuple):
         shapes: blendshape name -> further multiplier of its own loss weight (missing: 1).
         lowest: region -> the least median relative error it reached in the rounds measured
             so far (a region is held to it: :func:`raise_region_emphasis`) [-].
+        overall: the overall goal's emphasis (1: none): raised while the design misses its
+            ``overall_goal`` in its last rounds (:func:`raise_emphasis`), it adds the overall
+            error's own loss to the shapes' weights (:meth:`weights`) [-].
     """
 
     regions: dict[str, float]
     shapes: dict[str, float]
     lowest: Mapping[str, float] = MappingProxyType({})
+    overall: float = 1.0
 
     def factors(
         self, names: tuple[str, ...], base: Mapping[str, float] | None = None
     ) -> FloatArray:
         """(B,) each blendshape's region and own multipliers together.
 
-        A shape's whole emphasis, its region's ``base`` (what the loss weights already carry,
-        :func:`~facekit.design.loss_weights.derived_region_emphasis`) times these, is at most
+        A shape's region and own raises together are at most
         :data:`~facekit.design.loss_weights.REGION_EMPHASIS_MAX` times the least whole
-        emphasis of the regions of ``names``
-        (:func:`~facekit.design.loss_weights.least_emphasis`; or its region's alone, where that
-        is already more; the cap of :func:`~facekit.design.loss_weights.emphasis_ceiling`): a
-        blink whose eye region is already raised to the cap weighs no more than the region's
-        other shapes (x16 would let a blink that no servo can reach
-        take over the weights and the directions), and on a rig whose eye the loss already
-        lifts x2.83 (no moving eyeballs) a blink is raised by at most x1.41 in all, not x4 on
-        top of the lift.
+        emphasis (``base``, what the loss weights already carry, times the raise:
+        :func:`~facekit.design.loss_weights.least_emphasis`) of the regions of ``names`` (or
+        its region's raise alone, where that is already more; the cap of
+        :func:`~facekit.design.loss_weights.emphasis_ceiling`): a blink whose eye region is
+        already raised to the cap weighs no more than the region's other shapes (x16 would
+        let a blink that no servo can reach take over the weights and the directions). The
+        rig's lift of a region comes on top, as for the region
+        (:func:`~facekit.design.loss_weights.raise_region_emphasis`).
 
         Args:
             names: (B,) blendshape names.
@@ -310,28 +315,67 @@ class Emphasis(NamedTuple):
         for name in names:
             region = region_of(name)
             own = self.regions.get(region, 1.0)
-            most = max(own, emphasis_ceiling(least, base.get(region, 1.0)))
+            most = max(own, emphasis_ceiling(least))
             factors.append(min(most, own * self.shapes.get(name, 1.0)))
         return np.array(factors, dtype=np.float64)
 
+    def weights(
+        self,
+        shape_weights: FloatArray,
+        names: tuple[str, ...],
+        base: Mapping[str, float] | None = None,
+    ) -> FloatArray:
+        """(B,) the blendshapes' loss weights under this emphasis.
 
-def missed_goals(report: MotionSpaceReport, options: DesignOptions) -> list[str]:
+        Each weight times :meth:`factors`; with an :attr:`overall` emphasis ``e`` above 1,
+        every shape's squared weight also gains ``(e - 1)`` times the mean squared weight,
+        ``w_b^2 + (e - 1) mean(w^2)``: the loss gains the overall error's own loss (every
+        shape by its squared size, as the overall relative error counts them) at ``e - 1``
+        times the loss's mean weight. The region goal weighs each shape by its relative
+        error, so on its own it cannot see that a design misses the overall goal through its
+        largest shapes (``jawOpen``, ``mouthClose``: docs/design.md).
+
+        Args:
+            shape_weights: (B,) the problem's loss weights (the rig's lift included).
+            names: (B,) blendshape names.
+            base: region -> the emphasis already in the loss weights (missing: 1).
+        """
+        weighted = shape_weights * self.factors(names, base)
+        if self.overall <= 1.0:
+            return weighted
+        extra = (self.overall - 1.0) * float(np.mean(weighted**2))
+        return np.asarray(np.sqrt(weighted**2 + extra), dtype=np.float64)
+
+
+def missed_goals(
+    report: MotionSpaceReport, options: DesignOptions, margin: float = 1.0
+) -> list[str]:
     """The design goals a round's ``report`` misses: the overall relative error above
     ``options.overall_goal`` and each region whose median relative error is above
-    ``options.region_goal``, described (empty: every goal met, or none set).
+    ``options.region_goal``, each goal times ``margin``, described (empty: every goal met,
+    or none set).
 
     Args:
         report: the round's :func:`~facekit.design.validation.motion_space_report`.
         options: the goals (None: not a goal).
+        margin: the goals' factor (1: the goals; ``REGION_GOAL_MARGIN``: the aim the
+            emphasis steers to) [-].
+
+    Raises:
+        DesignError: ``margin`` is not in (0, 1].
     """
+    if not 0 < margin <= 1:
+        raise DesignError(f"the goals' margin must be in (0, 1], got {margin!r}")
     missed = []
-    if options.overall_goal is not None and report.relative_error > options.overall_goal:
-        missed.append(f"overall {report.relative_error:.3f} > {options.overall_goal:g}")
+    overall = None if options.overall_goal is None else options.overall_goal * margin
+    if overall is not None and report.relative_error > overall:
+        missed.append(f"overall {report.relative_error:.3f} > {overall:.3g}")
     if options.region_goal is not None:
+        region = options.region_goal * margin
         missed += [
-            f"{region} {row['median_relative']:.3f} > {options.region_goal:g}"
-            for region, row in report.regions.items()
-            if row["median_relative"] > options.region_goal
+            f"{name} {row['median_relative']:.3f} > {region:.3g}"
+            for name, row in report.regions.items()
+            if row["median_relative"] > region
         ]
     return missed
 
@@ -339,40 +383,52 @@ def missed_goals(report: MotionSpaceReport, options: DesignOptions) -> list[str]
 def raise_emphasis(
     emphasis: Emphasis, names: tuple[str, ...], reached: FloatArray, targets: FloatArray,
     goal: float, base: Mapping[str, float] | None = None,
-    report: MotionSpaceReport | None = None,
+    report: MotionSpaceReport | None = None, overall_goal: float | None = None,
 ) -> Emphasis:  # fmt: skip
     """The next round's emphasis: regions by their median relative error (against the goal
-    and against the least median each reached in the earlier rounds), and each of
-    :data:`OWN_GOAL_SHAPES` the rig has by its own (:func:`raise_region_emphasis`'s rule).
+    and against the least median each reached in the earlier rounds), each of
+    :data:`OWN_GOAL_SHAPES` the rig has by its own (:func:`raise_region_emphasis`'s rule),
+    and, with an ``overall_goal``, the overall goal's emphasis while the overall relative
+    error is above it, by the same rule on the goal itself: ``(overall / overall_goal)^2``,
+    at most :data:`~facekit.design.loss_weights.REGION_EMPHASIS_STEP` a round.
 
     Args:
         emphasis: the emphasis so far.
         names: (B,) blendshape names.
         reached, targets: (B, U, 3) displacements [m].
         goal: the relative error each region's median, and each such shape, should stay under.
-        base: region -> the emphasis the loss weights already carry (see
-            :func:`raise_region_emphasis`).
+        base: region -> the emphasis the loss weights already carry (what
+            :func:`least_emphasis` counts).
         report: ``motion_space_report`` of ``reached`` and ``targets`` where the caller has
             it (None: computed here).
+        overall_goal: the overall relative error to steer under (None: the overall
+            emphasis stays as it is; the command rounds pass it in the rounds that decide
+            whether more run) [-].
     """
     if report is None:
         report = motion_space_report(names, reached, targets, 0, 0, 0.0)
     medians = {region: row["median_relative"] for region, row in report.regions.items()}
     own = {s.name: s.relative for s in report.shapes if s.name in OWN_GOAL_SHAPES}
-    # A shape's own raise stops where its whole emphasis (its region's base and raise, and
-    # its own) reaches the cap, as :meth:`Emphasis.factors` holds it.
-    shape_base = {
-        name: (base or {}).get(region_of(name), 1.0) * emphasis.regions.get(region_of(name), 1.0)
-        for name in own
-    }
     lowest = dict(emphasis.lowest)
     for region, median in medians.items():
         lowest[region] = min(median, lowest.get(region, median))
     least = least_emphasis(medians, emphasis.regions, base)
+    shapes = dict(emphasis.shapes)
+    for name, relative in own.items():
+        # A shape's own raise stops where its region's raise and its own together reach
+        # the cap, as :meth:`Emphasis.factors` holds it.
+        region = emphasis.regions.get(region_of(name), 1.0)
+        shapes.update(
+            raise_region_emphasis({name: relative}, shapes, goal, least=least / region)
+        )
+    overall = emphasis.overall
+    if overall_goal is not None and report.relative_error > overall_goal:
+        overall *= min(REGION_EMPHASIS_STEP, (report.relative_error / overall_goal) ** 2)
     return Emphasis(
-        raise_region_emphasis(medians, emphasis.regions, goal, base, emphasis.lowest, least),
-        raise_region_emphasis(own, emphasis.shapes, goal, shape_base, least=least),
+        raise_region_emphasis(medians, emphasis.regions, goal, emphasis.lowest, least),
+        shapes,
         MappingProxyType(lowest),
+        overall,
     )
 
 
@@ -597,11 +653,17 @@ def _solve_commands(stages: _Stages, free_poses: FreePoses) -> tuple[CommandRoun
         )
         if goals_due:
             assert report is not None
-            missed = missed_goals(report, options)
+            # A design that met its goals after ``command_rounds`` stops there; one that
+            # missed them, and so runs extra rounds, goes on until it meets the aim its
+            # emphasis steers to (the goals times REGION_GOAL_MARGIN), or they run out: a
+            # design that stops the moment it meets a goal meets it by a hair.
+            extra_now = round_index >= options.command_rounds
+            missed = missed_goals(report, options, REGION_GOAL_MARGIN if extra_now else 1.0)
             if not missed:
                 break
+            aim = "its aim " if extra_now else ""
             stages.tell(
-                f"commands: after {round_index + 1} rounds the design misses "
+                f"commands: after {round_index + 1} rounds the design misses {aim}"
                 f"{', '.join(missed)}: one more round ({rounds - round_index - 1} left)"
             )
         if emphasis_due:
@@ -609,6 +671,8 @@ def _solve_commands(stages: _Stages, free_poses: FreePoses) -> tuple[CommandRoun
             # From the second fit on (the first is before any refinement), regions behind
             # their goal, and shapes with a goal of their own, weigh more in the refinement,
             # the weights and the next comparison.
+            # In the rounds that decide whether more run, a missed overall goal steers the
+            # weights too (the region goal alone does not see the largest shapes' error).
             raised = raise_emphasis(
                 emphasis,
                 rig.blendshape_names,
@@ -617,14 +681,17 @@ def _solve_commands(stages: _Stages, free_poses: FreePoses) -> tuple[CommandRoun
                 options.region_goal,
                 options.region_emphasis,
                 report,
+                options.overall_goal if goals_due else None,
             )
-            changed = (raised.regions, raised.shapes) != (emphasis.regions, emphasis.shapes)
+            changed = (raised.regions, raised.shapes, raised.overall) != (
+                emphasis.regions, emphasis.shapes, emphasis.overall
+            )  # fmt: skip
             emphasis = raised  # the lowest medians, whether or not a weight changed
             if changed:
-                shape_weights = problem.shape_weights * emphasis.factors(
-                    rig.blendshape_names, options.region_emphasis
+                shape_weights = emphasis.weights(
+                    problem.shape_weights, rig.blendshape_names, options.region_emphasis
                 )
-                raised_now = {**emphasis.regions, **emphasis.shapes}
+                raised_now = {**emphasis.regions, **emphasis.shapes, "overall": emphasis.overall}
                 listed = [f"{r} x{e:.2f}" for r, e in sorted(raised_now.items()) if e > 1]
                 if listed:
                     stages.tell("emphasis: " + ", ".join(listed))
