@@ -140,15 +140,17 @@ def test_derived_settings_validate() -> None:
     assert DesignOptions(shape_floor_mm=6).shape_floor_mm == 6
 
 
-def test_the_rounds_raise_a_lifted_region_only_up_to_the_cap_in_all() -> None:
+def test_the_rounds_cap_their_raise_and_the_rigs_lift_comes_on_top() -> None:
     behind = {"eye": 10.0, "brow": 10.0, "jaw": 0.0}
-    raised = raise_region_emphasis(behind, {}, goal=0.2, base={"eye": 2.0, "brow": 8.0})
-    assert raised["eye"] == pytest.approx(REGION_EMPHASIS_MAX / 2.0), "2 x 2 = the cap"
-    assert raised["brow"] == 1.0, "a base above the cap gets no raise"
+    # The cap bounds the multiplier (x4 the least whole emphasis); the base is not in it.
+    raised = raise_region_emphasis(behind, {"eye": 3.0, "brow": 1.0}, goal=0.2)
+    assert raised["eye"] == REGION_EMPHASIS_MAX, "one step (x2) would pass the cap"
+    assert raised["brow"] == REGION_EMPHASIS_STEP
     assert raised["jaw"] == 1.0, "a region that meets its goal keeps its emphasis"
     # Emphasis only grows, even where a raise would pass the cap.
-    assert raise_region_emphasis(behind, {"eye": 3.0}, goal=0.2, base={"eye": 2.0})["eye"] == 3.0
-    # Without a base the cap is on the multiplier alone, as before.
+    assert raise_region_emphasis(behind, {"eye": 5.0}, goal=0.2)["eye"] == 5.0
+    # The cap's unit is the least whole emphasis.
+    assert raise_region_emphasis(behind, {"eye": 3.0}, goal=0.2, least=2.0)["eye"] == 6.0
     aim = 0.2 * REGION_GOAL_MARGIN
     assert raise_region_emphasis({"nose": aim * 1.2}, {}, goal=0.2)["nose"] == pytest.approx(1.44)
 
@@ -165,30 +167,30 @@ def test_a_region_that_slips_above_its_own_lowest_median_is_raised() -> None:
     assert raised["brow"] == pytest.approx(1.02**2)
     # Without a lowest level a region under the goal is never raised (the rule before).
     assert raise_region_emphasis(medians, {}, goal=0.2)["jaw"] == 1.0
-    # The cap in all holds for the slip's raise too.
-    capped = raise_region_emphasis(medians, {}, 0.2, base={"jaw": 3.0}, lowest=lowest)
-    assert capped["jaw"] == pytest.approx(REGION_EMPHASIS_MAX / 3.0)
+    # The cap holds for the slip's raise too.
+    capped = raise_region_emphasis(medians, {"jaw": 3.0}, 0.2, lowest=lowest)
+    assert capped["jaw"] == REGION_EMPHASIS_MAX
     # A slip of a whole aim or more takes the full step.
     assert raise_region_emphasis({"jaw": aim}, {}, 0.2, lowest={"jaw": 0.0})["jaw"] == 2.0
 
 
 def test_the_cap_is_relative_to_the_least_emphasised_region() -> None:
-    # Every region behind its goal and raised: the eye, lifted x2.83 by the rig, already at
-    # x4 in all, rises with the others instead of falling behind them.
+    # Every region behind its goal and raised: the eye, lifted x2.83 by the rig, rises with
+    # the others instead of falling behind them.
     behind = {"eye": 10.0, "mouth": 10.0, "jaw": 10.0}
     base = {"eye": 2.83}
     emphasis = {"eye": REGION_EMPHASIS_MAX / 2.83, "mouth": 2.0, "jaw": 2.0}
     least = least_emphasis(behind, emphasis, base)
     assert least == 2.0, "mouth and jaw: base 1 x 2"
-    raised = raise_region_emphasis(behind, emphasis, 0.2, base, least=least)
-    assert raised["eye"] == pytest.approx(2 * REGION_EMPHASIS_MAX / 2.83), "x4 of the least"
+    raised = raise_region_emphasis(behind, emphasis, 0.2, least=least)
+    assert raised["eye"] == pytest.approx(2 * REGION_EMPHASIS_MAX / 2.83), "one step (x2)"
     assert raised["mouth"] == raised["jaw"] == 4.0, "one step (x2) each"
-    # With the least at 1 (a region not raised, no lift) the cap is x4 in all, as before.
+    # With the least at 1 (a region not raised, no lift) the cap is x4, as before.
     assert least_emphasis({"eye": 1.0, "nose": 1.0}, {"eye": 3.0}) == 1.0
-    assert raise_region_emphasis(behind, emphasis, 0.2, base)["eye"] == emphasis["eye"]
+    assert raise_region_emphasis(behind, {"eye": 3.0}, 0.2)["eye"] == REGION_EMPHASIS_MAX
     assert least_emphasis((), {"eye": 3.0}) == 1.0
     with pytest.raises(DesignError, match=r"least emphasis must be finite and > 0, got 0\.0"):
-        raise_region_emphasis(behind, emphasis, 0.2, base, least=0.0)
+        raise_region_emphasis(behind, emphasis, 0.2, least=0.0)
 
 
 def test_raising_the_emphasis_refuses_bad_levels() -> None:

@@ -277,6 +277,14 @@ def test_missed_goals_names_the_overall_error_and_each_region_behind() -> None:
     assert missed_goals(report, DesignOptions(region_goal=0.5, overall_goal=0.2)) == []
     unset = DesignOptions(overall_goal=None, region_goal=None)
     assert missed_goals(report, unset) == []
+    # In the extra rounds the goals are the aim the emphasis steers to (x REGION_GOAL_MARGIN).
+    near = DesignOptions(overall_goal=0.18, region_goal=0.32)
+    assert missed_goals(report, near) == []
+    assert missed_goals(report, near, REGION_GOAL_MARGIN) == [
+        "overall 0.173 > 0.162", "brow 0.300 > 0.288"
+    ]  # fmt: skip
+    with pytest.raises(DesignError, match=r"margin must be in \(0, 1\], got 1\.5"):
+        missed_goals(report, near, 1.5)
 
 
 def test_extra_rounds_run_only_while_a_goal_is_missed(face) -> None:  # type: ignore[no-untyped-def]
@@ -293,6 +301,11 @@ def test_extra_rounds_run_only_while_a_goal_is_missed(face) -> None:  # type: ig
     # every round runs while the goal is missed, unless one stops lowering the loss
     assert len(ran) == 4 or any("did not lower the loss" in line for line in missed.history)
     assert len(ran) > 2
+    if len(ran) == 4:  # past the first extra round, the rounds go on to the aim
+        assert any(
+            line.startswith("commands: after 3 rounds the design misses its aim overall")
+            for line in missed.history
+        ), missed.history
 
 
 def test_regions_behind_the_goal_weigh_more_in_later_rounds(face) -> None:  # type: ignore[no-untyped-def]
@@ -343,21 +356,21 @@ def test_a_region_weighed_down_by_the_designer_does_not_cap_the_others() -> None
     base = {"mouth": 0.25}
     assert least_emphasis(["mouth", "eye"], {}, base) == 1.0
     raised = raise_region_emphasis(
-        {"eye": aim * 1.2, "mouth": aim * 0.5}, {}, 0.2, base, least=least_emphasis(
+        {"eye": aim * 1.2, "mouth": aim * 0.5}, {}, 0.2, least=least_emphasis(
             ["mouth", "eye"], {}, base)
     )  # fmt: skip
     assert raised["eye"] == pytest.approx(1.44), "raised by the squared ratio"
     assert raised.get("mouth", 1.0) == 1.0
-    assert emphasis_ceiling(1.0, 2.0) == 2.0, "x4 the least (1) over a base of 2"
+    assert emphasis_ceiling(2.0) == 2.0 * REGION_EMPHASIS_MAX, "x4 the least (2)"
 
 
 def test_the_rounds_cap_each_region_against_the_least_emphasised_one() -> None:
     aim = 0.2 * REGION_GOAL_MARGIN
     names, reached, targets = _shapes_reached({"eyeWideLeft": aim * 3, "jawOpen": aim * 3})
-    # The eye lifted x2.83 and at x4 in all; the jaw raised x2: the eye may reach x8 in all.
+    # The eye lifted x2.83 and raised x1.41; the jaw raised x2: the least is the jaw's 2.
     emphasis = Emphasis({"eye": REGION_EMPHASIS_MAX / 2.83, "jaw": 2.0}, {})
     raised = raise_emphasis(emphasis, names, reached, targets, 0.2, {"eye": 2.83})
-    assert raised.regions["eye"] == pytest.approx(2 * REGION_EMPHASIS_MAX / 2.83)
+    assert raised.regions["eye"] == pytest.approx(2 * REGION_EMPHASIS_MAX / 2.83), "one step"
     assert raised.regions["jaw"] == 4.0
     # A blink's own raise stops at x4 of the least-emphasised region too.
     blink = Emphasis({"eye": 2.0, "jaw": 2.0}, {"eyeBlinkLeft": 4.0})
@@ -365,25 +378,49 @@ def test_the_rounds_cap_each_region_against_the_least_emphasised_one() -> None:
     np.testing.assert_allclose(factors, [2 * REGION_EMPHASIS_MAX, 2.0, 2.0])
 
 
-def test_a_shapes_whole_emphasis_counts_the_rigs_lift() -> None:
-    names = ("eyeBlinkLeft", "eyeWideLeft", "browInnerUp", "jawOpen")
-    emphasis = Emphasis({"eye": 1.2, "brow": 1.5}, {"eyeBlinkLeft": 4.0})
-    # The eye is lifted x2.83 by the rig: lift, region raise and own raise at most x4 in all.
-    lifted = emphasis.factors(names, {"eye": 2.83, "brow": 2.0})
-    np.testing.assert_allclose(lifted, [REGION_EMPHASIS_MAX / 2.83, 1.2, 1.5, 1.0])
-    assert 2.83 * lifted[0] == pytest.approx(REGION_EMPHASIS_MAX)
-    # Without a lift the cap is the rounds' own; a base above the cap leaves the region's.
-    np.testing.assert_allclose(emphasis.factors(names)[:2], [REGION_EMPHASIS_MAX, 1.2])
-    assert emphasis.factors(names, {"eye": 6.0})[0] == 1.2, "no own raise past the cap"
-    # The own raise stops where the whole emphasis reaches the cap (x4 of the jaw's, at 1).
+def test_the_rigs_lift_is_not_in_the_rounds_cap() -> None:
+    # A rig without moving eyeballs lifts its eye x2.83 (its shapes move only lid skin);
+    # the lift makes the eye count as much as the others and is not a raise: the rounds may
+    # raise the eye as far as any region (before: lift times raise at most x4, the eye had
+    # x1.41 of room while the others had x4, and stayed behind its goal).
     aim = 0.2 * REGION_GOAL_MARGIN
     names, reached, targets = _shapes_reached(
-        {"eyeBlinkLeft": aim * 3, "eyeWideLeft": 0.0, "jawOpen": 0.0}
+        {"eyeWideLeft": aim * 3, "eyeBlinkLeft": aim * 3, "jawOpen": 0.0}
     )
-    raised = raise_emphasis(Emphasis({"eye": 1.2}, {}), names, reached, targets, 0.2, {"eye": 2.83})
-    assert raised.shapes["eyeBlinkLeft"] == pytest.approx(REGION_EMPHASIS_MAX / (2.83 * 1.2))
+    lifted = {"eye": 2.83}
+    emphasis = Emphasis({"eye": REGION_EMPHASIS_MAX / 2.83}, {})
+    raised = raise_emphasis(emphasis, names, reached, targets, 0.2, lifted)
+    assert raised.regions["eye"] == pytest.approx(2 * REGION_EMPHASIS_MAX / 2.83), "one step"
+    again = raise_emphasis(raised, names, reached, targets, 0.2, lifted)
+    assert again.regions["eye"] == REGION_EMPHASIS_MAX, "up to x4 the least (the jaw's 1)"
+    # A shape's own raise: region raise and own raise together at most x4 the least.
+    assert again.shapes["eyeBlinkLeft"] == pytest.approx(REGION_EMPHASIS_STEP)
+    factors = again.factors(names, lifted)
+    np.testing.assert_allclose(factors, [REGION_EMPHASIS_MAX, REGION_EMPHASIS_MAX, 1.0])
     plain = raise_emphasis(Emphasis({}, {}), names, reached, targets, 0.2)
     assert plain.shapes["eyeBlinkLeft"] == REGION_EMPHASIS_STEP, "FLAME: no lift, no change"
+
+
+def test_a_missed_overall_goal_adds_the_overall_error_to_the_weights() -> None:
+    names, reached, targets = _shapes_reached({"jawOpen": 0.3, "eyeWideLeft": 0.0})
+    unsteered = raise_emphasis(Emphasis({}, {}), names, reached, targets, 0.9)
+    assert unsteered.overall == 1.0, "without an overall goal the overall emphasis stays"
+    report = motion_space_report(names, reached, targets, 0, 0, 0.0)
+    goal = report.relative_error / 1.2
+    steered = raise_emphasis(Emphasis({}, {}), names, reached, targets, 0.9, overall_goal=goal)
+    assert steered.overall == pytest.approx(1.44), "(overall / goal)^2"
+    far = raise_emphasis(steered, names, reached, targets, 0.9, overall_goal=goal / 10)
+    assert far.overall == pytest.approx(1.44 * REGION_EMPHASIS_STEP), "one step a round"
+    met = raise_emphasis(steered, names, reached, targets, 0.9, overall_goal=1.0)
+    assert met.overall == steered.overall, "a met goal keeps it"
+    # The weights: w_b^2 + (e - 1) mean(w^2); at e = 1 exactly the region-weighted ones.
+    weights = np.array([2.0, 1.0])
+    emphasis = Emphasis({"jaw": 1.5}, {})
+    np.testing.assert_array_equal(
+        emphasis.weights(weights, names), weights * emphasis.factors(names)
+    )
+    overall = emphasis._replace(overall=3.0).weights(weights, names)
+    np.testing.assert_allclose(overall**2, [9.0 + 2 * 5.0, 1.0 + 2 * 5.0])
 
 
 def test_the_rounds_remember_each_regions_lowest_median_and_hold_it() -> None:

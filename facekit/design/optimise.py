@@ -417,10 +417,8 @@ def raise_emphasis(
     for name, relative in own.items():
         # A shape's own raise stops where its region's raise and its own together reach
         # the cap, as :meth:`Emphasis.factors` holds it.
-        region = emphasis.regions.get(region_of(name), 1.0)
-        shapes.update(
-            raise_region_emphasis({name: relative}, shapes, goal, least=least / region)
-        )
+        raised = emphasis.regions.get(region_of(name), 1.0)
+        shapes.update(raise_region_emphasis({name: relative}, shapes, goal, least=least / raised))
     overall = emphasis.overall
     if overall_goal is not None and report.relative_error > overall_goal:
         overall *= min(REGION_EMPHASIS_STEP, (report.relative_error / overall_goal) ** 2)
