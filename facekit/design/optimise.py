@@ -634,7 +634,7 @@ def _solve_commands(stages: _Stages, free_poses: FreePoses) -> tuple[CommandRoun
             f"commands {round_index + 1}/{options.command_rounds}{extra}", reached, shape_weights
         )
         if best is not None and loss >= stages.loss(best.reached, shape_weights):
-            stages.say("commands: the last round did not lower the loss; keeping the one before")
+            stages.tell("commands: the last round did not lower the loss; keeping the one before")
             break
         best = CommandRound(
             reached, directions._replace(commands=commands), lower, upper, influences
