@@ -155,7 +155,7 @@ def check_output(
 
     Run before long work starts. ``inputs`` may hold files or folders: an output inside an
     input folder (e.g. a spec's ``robot.npz``) is refused as well as an output that is an input
-    file. Nothing is created.
+    file. Nothing is left behind (the folder is probed with an unnamed temporary file).
 
     Returns:
         ``destination`` as a :class:`~pathlib.Path`.
@@ -187,6 +187,14 @@ def check_output(
         probe = probe.parent
     if not probe.is_dir() or not os.access(probe, os.W_OK | os.X_OK):
         raise OutputError(f"cannot write the {what} {target}: {probe} is not a writable folder")
+    try:  # access() answers yes for root and on some file systems that refuse every write
+        with tempfile.TemporaryFile(dir=probe):
+            pass
+    except OSError as error:
+        raise OutputError(
+            f"cannot write the {what} {target}: {probe} is not a writable folder "
+            f"({error.strerror or error})"
+        ) from None
     if target.exists() and not os.access(target, os.W_OK) and not os.access(folder, os.W_OK):
         raise OutputError(f"cannot write the {what} {target}: permission denied")
     return target

@@ -90,6 +90,16 @@ def test_check_output_refuses_unwritable_folder(tmp_path: Path) -> None:
         locked.chmod(0o700)
 
 
+@pytest.mark.skipif(not Path("/proc/self").is_dir(), reason="no /proc file system")
+def test_check_output_refuses_a_file_system_that_refuses_every_write(tmp_path: Path) -> None:
+    # /proc refuses new files whoever asks, though access() says yes to root
+    with pytest.raises(OutputError, match=r"cannot write the output /proc/x/out.csv: /proc is"):
+        check_output("/proc/x/out.csv")
+    before = sorted(tmp_path.iterdir())
+    check_output(tmp_path / "out.csv")
+    assert sorted(tmp_path.iterdir()) == before, "the probe leaves nothing behind"
+
+
 def test_check_output_accepts_new_file_in_new_folder(tmp_path: Path) -> None:
     assert check_output(tmp_path / "a" / "b.csv", [tmp_path / "in.csv"]) == tmp_path / "a" / "b.csv"
     assert not (tmp_path / "a").exists()

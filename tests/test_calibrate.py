@@ -117,6 +117,19 @@ def test_a_widening_that_is_not_a_number_of_us_is_refused(tiny_spec, robot: Path
     assert "widen must be a number of us" in capsys.readouterr().err
 
 
+def test_a_script_that_cannot_be_read_is_a_clear_error(robot: Path, tmp_path: Path, capsys) -> None:  # type: ignore[no-untyped-def]
+    binary = tmp_path / "binary.txt"
+    binary.write_bytes(b"channel 2\n\x80\xff\n")
+    for script, message in (
+        (tmp_path / "none.txt", "no such file"),
+        (tmp_path, "is a folder"),
+        (binary, "is not UTF-8 text"),
+    ):
+        assert main(["calibrate", "--robot", str(robot), "--sim", "--script", str(script)]) == 1
+        err = capsys.readouterr().err
+        assert message in err and "Traceback" not in err
+
+
 def test_cli_needs_port_or_sim(robot: Path, capsys) -> None:  # type: ignore[no-untyped-def]
     assert main(["calibrate", "--robot", str(robot)]) == 1
     assert "--port" in capsys.readouterr().err

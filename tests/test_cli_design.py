@@ -165,11 +165,50 @@ def test_far_skin_distances_out_of_order(
     assert not out.exists()
 
 
-@pytest.mark.parametrize("floor", ["0", "-2"])
+@pytest.mark.parametrize("floor", ["0", "-2", "inf"])
 def test_shape_floor_must_be_positive(
     floor: str, tmp_path: Path, capsys: pytest.CaptureFixture[str]
 ) -> None:
     out = tmp_path / "o"
     assert main(["design", str(FACE), "--out", str(out), "--shape-floor-mm", floor, "--quiet"]) == 1
-    assert "shape_floor_mm > 0 or None" in capsys.readouterr().err
+    error = capsys.readouterr().err
+    assert f"shape_floor_mm = {float(floor)!r} (must be a finite number > 0, or None)" in error
+    assert "RuntimeWarning" not in error and "no blendshape" not in error
     assert not out.exists()
+
+
+def test_out_that_would_overwrite_the_rig_is_refused_before_any_work(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str], seen: list[object]
+) -> None:
+    import shutil
+
+    rig = tmp_path / "rig"
+    shutil.copytree(FACE, rig)
+    for out in (rig, rig / "designs" / "mine"):  # the rig folder, or a folder inside it
+        assert main(["design", str(rig), "--out", str(out), "--quiet"]) == 1
+        assert "is inside the input folder" in capsys.readouterr().err
+    assert not (rig / "robot.yaml").exists() and not (rig / "designs").exists()
+    # a rig given as robot.npz in the output folder: the spec's robot.npz would replace it
+    npz = tmp_path / "npz"
+    npz.mkdir()
+    (npz / "robot.npz").write_bytes(b"rig")
+    assert main(["design", str(npz / "robot.npz"), "--out", str(npz), "--quiet"]) == 1
+    assert "is also an input" in capsys.readouterr().err
+    assert (npz / "robot.npz").read_bytes() == b"rig"
+    assert seen == [], "refused before the design started"
+
+
+def test_an_unwritable_out_is_refused_before_any_work(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str], seen: list[object]
+) -> None:
+    import os
+
+    if os.geteuid() == 0:
+        locked = Path("/proc/facekit-design")  # not writable even for root
+    else:
+        folder = tmp_path / "locked"
+        folder.mkdir(mode=0o500)
+        locked = folder / "out"
+    assert main(["design", str(FACE), "--out", str(locked), "--quiet"]) == 1
+    assert "cannot write the design" in capsys.readouterr().err
+    assert seen == []

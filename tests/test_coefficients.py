@@ -522,3 +522,30 @@ def test_any_bytes_give_a_sequence_or_a_coefficient_file_error(data: bytes) -> N
             return
         assert sequence.values.shape == (sequence.num_frames, 51)
         assert np.all(np.isfinite(sequence.values)) and sequence.time[0] >= 0
+
+
+def test_head_and_eye_angles_beyond_half_a_turn_are_refused(tmp_path: Path) -> None:
+    from facekit.coefficients.sequence import MAX_POSE_ANGLE_RAD
+
+    frames = 4
+    values = np.zeros((frames, 51))
+    time = np.arange(frames) / 25.0
+    head = np.zeros((frames, 3))
+    head[2, 0] = 100.0  # degrees given as radians
+    with pytest.raises(CoefficientFileError, match=r"^head_pose: HeadYaw is 100 rad at frame 2"):
+        CoefficientSequence(time, values, 25.0, head_pose=head)
+    eyes = np.zeros((frames, 6))
+    eyes[1, 4] = -1e6
+    with pytest.raises(CoefficientFileError, match=r"eye_pose: .* is -1e\+06 rad at frame 1"):
+        CoefficientSequence(time, values, 25.0, eye_pose=eyes)
+    # from a file too: a Live Link CSV with its head yaw at 1e6
+    turned = CoefficientSequence(time, values, 25.0, head_pose=np.full((frames, 3), 0.5))
+    path = tmp_path / "take.csv"
+    write_coefficients(path, turned, format="livelink")
+    text = path.read_text().replace("0.5", "1000000.0", 1)
+    path.write_text(text)
+    with pytest.raises(CoefficientFileError, match="rad at frame 0"):
+        read_coefficients(path)
+    # half a turn is still a pose
+    edge = np.full((frames, 3), MAX_POSE_ANGLE_RAD)
+    assert CoefficientSequence(time, values, 25.0, head_pose=edge).head_pose is not None

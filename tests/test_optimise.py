@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import re
+
 import numpy as np
 import pytest
 
@@ -162,7 +164,12 @@ def test_layout_fixed_points_keep_their_bounds(face) -> None:  # type: ignore[no
 def test_infeasible_budgets(face) -> None:  # type: ignore[no-untyped-def]
     with pytest.raises(DesignError, match="cannot drive 21 control points"):
         design_robot(face, DesignOptions.draft(max_actuators=20))
-    with pytest.raises(DesignError, match="actuators/influences"):
+    with pytest.raises(DesignError, match=r"\(--max-actuators\), or no neck \(--no-neck\)$"):
+        design_robot(face, DesignOptions.draft(max_actuators=2))  # never "at most -1"
+    with pytest.raises(
+        DesignError,
+        match=r"^invalid design options: max_influences = 0 \(must be a whole number >= 1\)$",
+    ):
         DesignOptions(max_influences=0)
     with pytest.raises(InvalidChoiceError, match="valid choices: clarabel"):
         DesignOptions(weight_solver="gurobi")
@@ -262,6 +269,25 @@ def test_region_options_are_checked() -> None:
     with pytest.raises(DesignError, match="extra_command_rounds"):
         DesignOptions(extra_command_rounds=-1)
     assert DesignOptions.draft().extra_command_rounds == 0, "a draft spends no extra rounds"
+
+
+def test_options_that_are_not_finite_or_whole_are_named_with_their_value_and_rule() -> None:
+    inf = float("inf")
+    for name, value, rule in (
+        ("shape_floor_mm", inf, "a finite number > 0, or None"),
+        ("overall_goal", inf, "a finite number > 0, or None"),
+        ("region_goal", float("nan"), "a finite number > 0, or None"),
+        ("smoothness", inf, "a finite number >= 0"),
+        ("far_skin_mm", (1.0, inf), "two finite distances 0 <= start < end, or None"),
+        ("max_actuators", 2.5, "a whole number >= 1"),
+        ("command_rounds", True, "a whole number >= 1"),
+    ):
+        shown = re.escape(f"{name} = {value!r} (must be {rule})")
+        with pytest.raises(DesignError, match=rf"^invalid design options: {shown}$"):
+            DesignOptions(**{name: value})  # type: ignore[arg-type]
+    with pytest.raises(DesignError, match=r"max_couplings = -1 \(.*\); unmoved_floor = 1\.5"):
+        DesignOptions(max_couplings=-1, unmoved_floor=1.5)
+    assert DesignOptions(max_actuators=np.int64(20)).max_actuators == 20  # type: ignore[arg-type]
 
 
 def test_missed_goals_names_the_overall_error_and_each_region_behind() -> None:

@@ -36,6 +36,8 @@ def run(args: argparse.Namespace) -> int:
     from ..spec import load_spec
 
     spec = load_spec(args.robot)
+    # a script is read whole before the board is touched: a bad file ends nothing half-done
+    script = _read_script(args.script) if args.script and args.script != "-" else None
     link: RecordingLink | SerialLink
     if args.sim:
         link = RecordingLink()
@@ -52,7 +54,7 @@ def run(args: argparse.Namespace) -> int:
         if args.script is None and sys.stdin.isatty():
             _keys(calibrator)
         else:
-            _lines(calibrator, args.script)
+            _lines(calibrator, script)
     finally:
         if calibrator.unsaved and not calibrator.finished:
             print("unsaved changes dropped", file=sys.stderr)
@@ -60,12 +62,30 @@ def run(args: argparse.Namespace) -> int:
     return 0
 
 
-def _lines(calibrator: Calibrator, script: str | None) -> None:
-    """Scripted session: one command per line from a file or stdin."""
-    if script and script != "-":
-        with open(script, encoding="utf-8") as handle:
-            lines = handle.read().splitlines()
-    else:
+def _read_script(path: str) -> list[str]:
+    """The lines of a calibration script file.
+
+    Raises:
+        ServoIOError: the file is missing, a folder, unreadable or not UTF-8 text.
+    """
+    from ..errors import ServoIOError
+
+    try:
+        with open(path, encoding="utf-8") as handle:
+            return handle.read().splitlines()
+    except FileNotFoundError:
+        raise ServoIOError(f"--script {path}: no such file") from None
+    except IsADirectoryError:
+        raise ServoIOError(f"--script {path} is a folder; give a text file of commands") from None
+    except UnicodeDecodeError:
+        raise ServoIOError(f"--script {path} is not UTF-8 text (one command per line)") from None
+    except OSError as error:
+        raise ServoIOError(f"--script {path}: cannot read it ({error.strerror})") from None
+
+
+def _lines(calibrator: Calibrator, lines: list[str] | None) -> None:
+    """Scripted session: one command per line from a script's lines, or from stdin."""
+    if lines is None:
         lines = sys.stdin.read().splitlines()
     for line in lines:
         if calibrator.finished:

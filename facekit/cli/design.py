@@ -135,6 +135,7 @@ def parse_region_emphasis(items: list[str]) -> dict[str, float]:
 
 
 def run(args: argparse.Namespace) -> int:
+    from ..atomic import check_output
     from ..design.layout import load_layout
     from ..design.optimise import DesignOptions, design_robot
     from ..design.placement import scale_budget
@@ -146,6 +147,11 @@ def run(args: argparse.Namespace) -> int:
     out = Path(args.out)
     if out.exists() and not out.is_dir():
         raise OutputError(f"--out {out} exists and is not a folder")
+    # before the design starts: the spec must not overwrite the rig or the layout, and --out
+    # must be writable
+    inputs = [args.rig] + ([args.layout] if args.layout else [])
+    for name in ("robot.yaml", "robot.npz"):
+        check_output(out / name, inputs, what="design")
     rig = load_rig(args.rig, units=args.units, regions=args.regions)
     if not args.quiet:
         for note in rig.notes:

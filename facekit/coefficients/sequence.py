@@ -44,6 +44,10 @@ MAX_GAP_STEPS = 1000.0
 #: The longest sequence [s]: a day, the span of a Live Link timecode.
 MAX_DURATION_S = 86400.0
 
+#: Head and eye angles are radians within +-pi: a larger one is no pose (often degrees read as
+#: radians) [rad].
+MAX_POSE_ANGLE_RAD = math.pi
+
 _INDEX = {name: i for i, name in enumerate(BLENDSHAPE_NAMES)}
 
 
@@ -117,7 +121,10 @@ def _frozen(array: object, dtype: type = np.float64) -> FloatArray:
     return result
 
 
-def _optional_block(block: object, frames: int, width: int, what: str) -> FloatArray | None:
+def _optional_block(
+    block: object, frames: int, names: tuple[str, ...], what: str
+) -> FloatArray | None:
+    width = len(names)
     if block is None:
         return None
     array = _frozen(block)
@@ -128,6 +135,13 @@ def _optional_block(block: object, frames: int, width: int, what: str) -> FloatA
     if not np.all(np.isfinite(array)):
         frame = int(np.argmax(~np.all(np.isfinite(array), axis=1)))
         raise CoefficientFileError(f"{what} has NaN or infinite entries (frame {frame})")
+    wild = np.abs(array) > MAX_POSE_ANGLE_RAD + 1e-9
+    if np.any(wild):
+        frame, column = (int(i) for i in np.argwhere(wild)[0])
+        raise CoefficientFileError(
+            f"{what}: {names[column]} is {array[frame, column]:g} rad at frame {frame}; angles "
+            f"are radians within +-{MAX_POSE_ANGLE_RAD:.4g} (degrees given as radians?)"
+        )
     return array
 
 
@@ -148,8 +162,9 @@ class CoefficientSequence:
             or None.
 
     Raises:
-        CoefficientFileError: shapes, non-finite entries, a rate outside
-            :data:`RATE_RANGE_HZ` or times breaking the timestamp rule.
+        CoefficientFileError: shapes, non-finite entries, a head or eye angle beyond
+            :data:`MAX_POSE_ANGLE_RAD`, a rate outside :data:`RATE_RANGE_HZ` or times breaking
+            the timestamp rule.
     """
 
     time: FloatArray
@@ -180,9 +195,11 @@ class CoefficientSequence:
         object.__setattr__(self, "time", time)
         object.__setattr__(self, "values", values)
         object.__setattr__(
-            self, "head_pose", _optional_block(self.head_pose, frames, 3, "head_pose")
+            self, "head_pose", _optional_block(self.head_pose, frames, HEAD_POSE_NAMES, "head_pose")
         )
-        object.__setattr__(self, "eye_pose", _optional_block(self.eye_pose, frames, 6, "eye_pose"))
+        object.__setattr__(
+            self, "eye_pose", _optional_block(self.eye_pose, frames, EYE_POSE_NAMES, "eye_pose")
+        )
         object.__setattr__(self, "rate_hz", check_rate(self.rate_hz, "rate_hz"))
 
     @classmethod

@@ -210,11 +210,16 @@ def check_actuator_budget(budget: Mapping[str, int], options: DesignOptions) -> 
     points = sum(validate_budget(budget).values())
     neck = len(NECK_AXES) if options.neck else 0
     if options.max_actuators - neck < points:
+        spare = options.max_actuators - neck
+        fewer = (
+            f", or fewer control points (at most {spare})"
+            if spare >= 1
+            else (", or no neck (--no-neck)" if options.neck and options.max_actuators >= 1 else "")
+        )
         raise DesignError(
             f"{options.max_actuators} actuators cannot drive {points} control points"
             f"{' and the 3-servo neck' if options.neck else ''}: each control point needs a "
-            f"servo; allow at least {points + neck} actuators (--max-actuators), or fewer "
-            f"control points (at most {options.max_actuators - neck})"
+            f"servo; allow at least {points + neck} actuators (--max-actuators){fewer}"
         )
 
 

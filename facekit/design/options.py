@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import multiprocessing
+import numbers
 import os
 import sys
 from collections.abc import Mapping
@@ -137,23 +138,58 @@ class DesignOptions:
                 far = ()  # refused below: not two numbers
             if len(far) == 2:
                 object.__setattr__(self, "far_skin_mm", far)
-        checks = {
-            "max_actuators": self.max_actuators >= 1,
-            "max_couplings": self.max_couplings >= 0,
-            "max_influences": self.max_influences >= 1,
-            "smoothness": self.smoothness >= 0,
-            "mouth_weight": self.mouth_weight >= 0,
-            "shape_floor_mm": self.shape_floor_mm is None or self.shape_floor_mm > 0,
-            "unmoved_weight": 0 <= self.unmoved_weight <= 1,
-            "unmoved_floor": 0 <= self.unmoved_floor <= 1,
-            "far_skin_mm": self.far_skin_mm is None or (len(far) == 2 and 0 <= far[0] < far[1]),
-            "region_goal": self.region_goal is None or self.region_goal > 0,
-            "overall_goal": self.overall_goal is None or self.overall_goal > 0,
-            "pose_rounds": self.pose_rounds >= 1,
-            "command_rounds": self.command_rounds >= 1,
-            "extra_command_rounds": self.extra_command_rounds >= 0,
-            "gauss_newton_steps": self.gauss_newton_steps >= 1,
-            "workers": self.workers is None or self.workers >= 1,
+
+        def number(value: object, low: float, high: float = np.inf, *, above: bool = False) -> bool:
+            """A finite number in [low, high] (above: > low)."""
+            if isinstance(value, bool) or not isinstance(value, numbers.Real):
+                return False
+            x = float(value)
+            if not np.isfinite(x):
+                return False
+            return (x > low if above else x >= low) and x <= high
+
+        def count(value: object, low: int) -> bool:
+            """A whole number >= low."""
+            return number(value, low) and float(value).is_integer()  # type: ignore[arg-type]
+
+        whole, fraction, positive = (
+            "a whole number >= {}",
+            "a number in [0, 1]",
+            "a finite number > 0",
+        )
+        checks = {  # option: (valid?, the rule)
+            "max_actuators": (count(self.max_actuators, 1), whole.format(1)),
+            "max_couplings": (count(self.max_couplings, 0), whole.format(0)),
+            "max_influences": (count(self.max_influences, 1), whole.format(1)),
+            "smoothness": (number(self.smoothness, 0), "a finite number >= 0"),
+            "mouth_weight": (number(self.mouth_weight, 0), "a finite number >= 0"),
+            "shape_floor_mm": (
+                self.shape_floor_mm is None or number(self.shape_floor_mm, 0, above=True),
+                f"{positive}, or None",
+            ),
+            "unmoved_weight": (number(self.unmoved_weight, 0, 1), fraction),
+            "unmoved_floor": (number(self.unmoved_floor, 0, 1), fraction),
+            "far_skin_mm": (
+                self.far_skin_mm is None
+                or (len(far) == 2 and bool(np.all(np.isfinite(far))) and 0 <= far[0] < far[1]),
+                "two finite distances 0 <= start < end, or None",
+            ),
+            "region_goal": (
+                self.region_goal is None or number(self.region_goal, 0, above=True),
+                f"{positive}, or None",
+            ),
+            "overall_goal": (
+                self.overall_goal is None or number(self.overall_goal, 0, above=True),
+                f"{positive}, or None",
+            ),
+            "pose_rounds": (count(self.pose_rounds, 1), whole.format(1)),
+            "command_rounds": (count(self.command_rounds, 1), whole.format(1)),
+            "extra_command_rounds": (count(self.extra_command_rounds, 0), whole.format(0)),
+            "gauss_newton_steps": (count(self.gauss_newton_steps, 1), whole.format(1)),
+            "workers": (
+                self.workers is None or number(self.workers, 1),
+                f"{whole.format(1)}, or None",
+            ),
         }
         for axis_name in ("up", "forward"):
             axis = getattr(self, axis_name)
@@ -168,12 +204,10 @@ class DesignOptions:
                     f"{axis_name} must be three finite numbers, not all 0; got {axis}"
                 )
             object.__setattr__(self, axis_name, vector)
-        bad = [name for name, ok in checks.items() if not ok]
+        bad = [
+            f"{name} = {getattr(self, name)!r} (must be {rule})"
+            for name, (ok, rule) in checks.items()
+            if not ok
+        ]
         if bad:
-            raise DesignError(
-                f"invalid design options {bad}: actuators/influences/rounds/steps must be >= 1, "
-                "smoothness, mouth_weight, max_couplings and extra_command_rounds >= 0, "
-                "shape_floor_mm > 0 or None, unmoved_weight and unmoved_floor in [0, 1], "
-                "far_skin_mm two distances 0 <= start < end or None, region_goal and "
-                "overall_goal > 0 or None"
-            )
+            raise DesignError(f"invalid design options: {'; '.join(bad)}")
