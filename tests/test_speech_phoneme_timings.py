@@ -44,3 +44,21 @@ def test_bad_timings(tmp_path: Path) -> None:
         parse_timings([{"phoneme": "??", "start": 0, "end": 0.2}])
     with pytest.raises(SpeechError, match="no phonemes"):
         parse_timings([])
+
+
+def test_a_phone_past_a_day_is_refused_when_loaded(tmp_path: Path) -> None:
+    """1e12 s once allocated 728 TiB in the articulator, 100000 s 9.4 GB before the writer
+    refused it: the day limit of every coefficient sequence is checked on the timings."""
+    from facekit.coefficients.sequence import MAX_DURATION_S
+
+    for end in (1e12, 100000.0, MAX_DURATION_S + 0.01):
+        with pytest.raises(SpeechError, match=r"entry 0 \(AA\) ends at .* s, later than 86400 s"):
+            parse_timings([{"phoneme": "AA", "start": 0, "end": end}])
+    path = tmp_path / "ms.json"
+    path.write_text(json.dumps([{"phoneme": "AA", "start": 0, "end": 100000}]))
+    with pytest.raises(SpeechError, match="'start_ms'/'end_ms' for milliseconds"):
+        load_timings(path)
+    # a phone ending at the limit is kept, and its rest is cut at the limit
+    segments = parse_timings([{"phoneme": "AA", "start": MAX_DURATION_S - 0.1,
+                               "end": MAX_DURATION_S}])  # fmt: skip
+    assert segments[0].end == MAX_DURATION_S

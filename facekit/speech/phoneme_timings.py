@@ -3,7 +3,9 @@
 A timings file is a JSON list of ``{"phoneme": str, "start": s, "end": s}`` (ARPAbet with or
 without stress digits, or IPA; see :func:`facekit.speech.visemes.arpabet`), or an object with
 such a list under ``"phonemes"``. Times may be given in milliseconds with ``"start_ms"`` /
-``"end_ms"``. The phones drive the same articulator as the default model.
+``"end_ms"``. No phone may end later than
+:data:`~facekit.coefficients.sequence.MAX_DURATION_S` (a day, the longest coefficient
+sequence). The phones drive the same articulator as the default model.
 """
 
 from __future__ import annotations
@@ -15,6 +17,7 @@ from typing import Any
 import numpy as np
 from numpy.typing import NDArray
 
+from ..coefficients.sequence import MAX_DURATION_S
 from ..errors import SpeechError
 from .coarticulation import CoarticulationParams, articulate
 from .frontends.base import FEATURE_RATE_HZ
@@ -23,7 +26,13 @@ from .visemes import arpabet
 
 
 def parse_timings(items: Any, source: str = "timings") -> list[PhonemeSegment]:
-    """Validate decoded JSON into time-ordered :class:`PhonemeSegment` s."""
+    """Validate decoded JSON into time-ordered :class:`PhonemeSegment` s.
+
+    Raises:
+        SpeechError: not a list of phones, a phone without numeric times, times not
+            ``0 <= start < end``, a phone ending after :data:`MAX_DURATION_S`, an unknown
+            phoneme, or no phones.
+    """
     if isinstance(items, dict):
         items = items.get("phonemes")
     if not isinstance(items, list):
@@ -44,6 +53,12 @@ def parse_timings(items: Any, source: str = "timings") -> list[PhonemeSegment]:
         if not (np.isfinite(start) and np.isfinite(end) and 0 <= start < end):
             raise SpeechError(
                 f"{source}: entry {i} ({item['phoneme']}) needs 0 <= start < end, got {start}..{end}"
+            )
+        if end > MAX_DURATION_S:
+            raise SpeechError(
+                f"{source}: entry {i} ({item['phoneme']}) ends at {end:g} s, later than "
+                f"{MAX_DURATION_S:g} s (a day, the longest coefficient sequence); times are in "
+                "seconds ('start_ms'/'end_ms' for milliseconds)"
             )
         segments.append(PhonemeSegment(arpabet(str(item["phoneme"])), start, end))
     if not segments:
@@ -68,8 +83,9 @@ def timings_coefficients(
     params: CoarticulationParams | None = None,
     tail_s: float = 0.3,
 ) -> NDArray[np.float64]:
-    """(T, 51) raw coefficients at 25 Hz covering the timings plus ``tail_s`` of rest."""
-    end = max(s.end for s in segments) + tail_s
+    """(T, 51) raw coefficients at 25 Hz covering the timings plus ``tail_s`` of rest (the
+    rest cut short where it would pass :data:`MAX_DURATION_S`)."""
+    end = min(max(s.end for s in segments) + tail_s, MAX_DURATION_S)
     return articulate(segments, int(np.ceil(end * FEATURE_RATE_HZ)) + 1, params)
 
 
