@@ -88,5 +88,29 @@ def require_choice(what: str, value: str, valid: Iterable[str]) -> str:
     return value
 
 
+#: The largest seed facekit takes: ``2**32 - 1``, the range every generator it seeds accepts
+#: (numpy's ``np.random.seed`` takes no more; python's and torch's take it too).
+MAX_SEED = 2**32 - 1
+
+
+def check_seed(seed: object, error: type[FacekitError], what: str = "seed") -> int:
+    """Return ``seed`` if it is an integer in ``[0, MAX_SEED]``, else raise ``error``.
+
+    The one seed rule of every command and configuration that takes a seed (the behaviour
+    layer, the demo, training).
+
+    Args:
+        seed: the value given.
+        error: the layer's error type to raise (e.g. :class:`SpeechError`).
+        what: the option's name for the message (``"--seed"``, ``"seed"``).
+
+    Raises:
+        error: ``seed`` is not an integer (a bool is not one) or is outside ``[0, MAX_SEED]``.
+    """
+    if isinstance(seed, bool) or not isinstance(seed, int) or not 0 <= seed <= MAX_SEED:
+        raise error(f"{what} must be an integer >= 0 and <= 2**32 - 1 ({MAX_SEED}), got {seed!r}")
+    return seed
+
+
 class FilterError(FacekitError, ValueError):
     """A digital filter's design or input is out of range (cutoff, order, rate, padding)."""

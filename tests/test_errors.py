@@ -82,3 +82,11 @@ def test_require_choice_rejects_and_lists_valid() -> None:
     assert "sim, serial, livelink" in str(info.value)
     with pytest.raises(InvalidChoiceError, match=r"valid choices: $"):
         require_choice("backend", "sim", ())
+
+
+def test_check_seed_is_the_one_seed_rule() -> None:
+    assert errors.check_seed(0, errors.SpeechError) == 0
+    assert errors.check_seed(errors.MAX_SEED, errors.SpeechError) == 2**32 - 1
+    for bad in (-1, 2**32, 1.0, True, "3", None):
+        with pytest.raises(errors.BehaviourError, match=r"--seed must be an integer >= 0 and "):
+            errors.check_seed(bad, errors.BehaviourError, "--seed")

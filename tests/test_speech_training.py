@@ -213,3 +213,26 @@ def test_a_failed_run_leaves_no_debris(tmp_path: Path) -> None:
         (run / "last.pt").write_bytes(b"checkpoint")
         raise SpeechError("interrupted after an epoch")
     assert (run / "last.pt").exists()
+
+
+def test_a_seed_outside_what_the_generators_take_is_refused(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    """``--seed -1`` was numpy's ValueError traceback from ``np.random.seed``; the one seed
+    rule (errors.check_seed, the behaviour layer's) refuses it before any feature is made."""
+    from facekit.cli import main
+    from facekit.errors import MAX_SEED
+
+    for seed in (-1, MAX_SEED + 1, 1.5, True):
+        with pytest.raises(SpeechError, match=r"seed must be an integer >= 0 and <= 2\*\*32 - 1"):
+            TrainConfig(seed=seed)  # type: ignore[arg-type]
+    assert TrainConfig(seed=MAX_SEED).seed == MAX_SEED
+    data = _pairs(tmp_path / "data", count=1)
+    run = tmp_path / "run"
+    assert main(["train", str(data), "-o", str(run), "--epochs", "1", "--seed", "-1"]) == 1
+    assert "seed must be an integer >= 0 and <= 2**32 - 1 (4294967295), got -1" in (
+        capsys.readouterr().err
+    )
+    assert not run.exists() and sorted(p.name for p in data.iterdir()) == [
+        "clip0.face.csv", "clip0.wav"
+    ]  # fmt: skip

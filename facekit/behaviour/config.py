@@ -12,7 +12,7 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass, field, fields, replace
 
-from ..errors import BehaviourError, require_choice
+from ..errors import BehaviourError, check_seed, require_choice
 
 #: Names accepted by :func:`behaviour_preset` (``facekit ... --behaviour NAME``).
 BEHAVIOUR_PRESETS: tuple[str, ...] = ("default", "none")
@@ -318,8 +318,7 @@ class BehaviourConfig:
     emotion: EmotionConfig = field(default_factory=EmotionConfig)
 
     def __post_init__(self) -> None:
-        if isinstance(self.seed, bool) or not isinstance(self.seed, int) or self.seed < 0:
-            raise BehaviourError(f"seed must be an integer >= 0, got {self.seed!r}")
+        check_seed(self.seed, BehaviourError)
         for name, kind in (
             ("blinks", BlinkConfig), ("gaze", GazeConfig), ("brows", BrowConfig),
             ("head", HeadConfig), ("idle", IdleConfig), ("emotion", EmotionConfig),

@@ -61,11 +61,9 @@ def behaviour_from_args(
         BehaviourError: a bad intensity, seed or timeline file.
     """
     from ..behaviour import Behaviour, behaviour_preset, load_emotion_timeline, parse_emotion
-    from ..errors import BehaviourError
+    from ..errors import BehaviourError, check_seed
 
-    if args.seed < 0:
-        raise BehaviourError(f"--seed must be an integer >= 0, got {args.seed}")
-    config = behaviour_preset(args.behaviour, seed=args.seed)
+    config = behaviour_preset(args.behaviour, seed=check_seed(args.seed, BehaviourError, "--seed"))
     emotion = parse_emotion(args.emotion) if args.emotion else None
     timeline = load_emotion_timeline(args.emotion_timeline) if args.emotion_timeline else None
     if emotion is None and timeline is None and config.active:

@@ -42,11 +42,9 @@ def run(args: argparse.Namespace) -> int:
 
     from ..behaviour import EmotionConfig, behaviour_preset, load_emotion_timeline, parse_emotion
     from ..demo import DemoOptions, run_demo
-    from ..errors import BehaviourError
+    from ..errors import BehaviourError, check_seed
 
-    if args.seed < 0:
-        raise BehaviourError(f"--seed must be an integer >= 0, got {args.seed}")
-    config = behaviour_preset(args.behaviour, seed=args.seed)
+    config = behaviour_preset(args.behaviour, seed=check_seed(args.seed, BehaviourError, "--seed"))
     if not config.active and (args.emotion or args.emotion_timeline):  # the emotion alone
         config = replace(config, emotion=EmotionConfig())
     options = DemoOptions(

@@ -35,7 +35,9 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--epochs", type=int, default=200)
     parser.add_argument("--batch-size", type=int, default=64)
     parser.add_argument("--lr", type=float, default=1e-4)
-    parser.add_argument("--seed", type=int, default=0)
+    parser.add_argument(
+        "--seed", type=int, default=0, help="seed of python, numpy and torch, 0 to 2**32 - 1"
+    )
     parser.add_argument(
         "--rig",
         default=None,
@@ -65,7 +67,10 @@ def run(args: argparse.Namespace) -> int:
     from ..speech.frontends import build_frontend, frontend_from_config
     from ..speech.training import TrainConfig, no_debris_on_failure, resolve_device, train
 
-    resolve_device(args.device)  # a bad --device fails before any feature is computed
+    # a bad --device or setting fails before any feature is computed
+    resolve_device(args.device)
+    config = TrainConfig(epochs=args.epochs, batch_size=args.batch_size, lr=args.lr,
+                         seed=args.seed, mouth_weight=args.mouth_weight)  # fmt: skip
     check_output(Path(args.output) / "last.pt", [args.data], what="run folder")
     if args.style is not None and not args.init:
         raise SpeechError("--style chooses the style of an --init checkpoint to fine-tune")
@@ -117,8 +122,6 @@ def run(args: argparse.Namespace) -> int:
                 raise SpeechError(
                     f"mouth vertices outside the rig's 0..{displacements.shape[1] - 1}"
                 )
-        config = TrainConfig(epochs=args.epochs, batch_size=args.batch_size, lr=args.lr,
-                             seed=args.seed, mouth_weight=args.mouth_weight)  # fmt: skip
         frames = sum(len(s.targets) for s in sequences)
         print(
             f"{len(sequences)} sequences, {frames} frames at 25 Hz, front-end {frontend.name} "

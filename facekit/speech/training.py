@@ -28,7 +28,7 @@ from torch import nn
 
 from ..arkit import BLENDSHAPE_NAMES
 from ..atomic import atomic_write
-from ..errors import SpeechError
+from ..errors import MAX_SEED, SpeechError, check_seed
 from .checkpoint import SpeechCheckpoint, load_checkpoint, save_checkpoint
 from .datasets import Sequence, hold_out_spans, split_groups
 from .network import ArticulationNetwork, BlendshapeDecoder, NetworkConfig
@@ -67,6 +67,7 @@ class TrainConfig:
             raise SpeechError(
                 f"need epochs >= 1, batch_size >= 1, lr > 0; got {self.epochs}, {self.batch_size}, {self.lr}"
             )
+        check_seed(self.seed, SpeechError)
 
 
 @dataclass
@@ -218,6 +219,9 @@ class _Loss(nn.Module):
 
 
 def _seed(seed: int) -> None:
+    """Seed python, numpy and torch (``seed`` wraps into ``[0, MAX_SEED]``: the rank's
+    offset under DDP may pass it)."""
+    seed %= MAX_SEED + 1
     random.seed(seed)
     np.random.seed(seed)
     torch.manual_seed(seed)
