@@ -236,3 +236,48 @@ def test_a_seed_outside_what_the_generators_take_is_refused(
     assert not run.exists() and sorted(p.name for p in data.iterdir()) == [
         "clip0.face.csv", "clip0.wav"
     ]  # fmt: skip
+
+
+@pytest.mark.parametrize(
+    ("settings", "message"),
+    [
+        ({"lr": float("inf")}, r"lr must be a finite number > 0, got inf"),
+        ({"lr": float("nan")}, r"lr must be a finite number > 0, got nan"),
+        ({"lr": 0.0}, r"lr must be a finite number > 0, got 0.0"),
+        ({"mouth_weight": float("nan")}, r"mouth_weight must be a finite number >= 0, got nan"),
+        ({"mouth_weight": -1.0}, r"mouth_weight must be a finite number >= 0, got -1.0"),
+        ({"weight_decay": float("inf")}, r"weight_decay must be a finite number >= 0, got inf"),
+        ({"dropout": 1.0}, r"dropout must be in \[0, 1\), got 1.0"),
+        ({"betas": (0.9, 1.0)}, r"betas must be two numbers in \[0, 1\), got 1.0"),
+        ({"betas": (0.9,)}, r"betas must be two numbers in \[0, 1\), got \(0.9,\)"),
+        ({"epochs": 0}, r"epochs must be an integer >= 1, got 0"),
+        ({"batch_size": 2.5}, r"batch_size must be an integer >= 1, got 2.5"),
+        ({"window": 0}, r"window must be an integer >= 1, got 0"),
+    ],
+)
+def test_training_settings_are_checked(settings: dict[str, object], message: str) -> None:
+    with pytest.raises(SpeechError, match=message):
+        TrainConfig(**settings)  # type: ignore[arg-type]
+
+
+def test_a_diverged_run_writes_no_checkpoint(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    """A NaN loss (here: a learning rate that overflows the weights) stops the run with a
+    SpeechError; no best.pt/last.pt of the NaN network is written (was: exit 0, NaN weights)."""
+    frontend = build_frontend("mel", n_mels=16)
+    sequences = load_pairs(_pairs(tmp_path / "data", count=1), frontend, tmp_path / "cache")
+    run = tmp_path / "run"
+    diverged = r"training diverged \((validation )?loss (nan|inf) at epoch 1\); lower --lr"
+    with pytest.raises(SpeechError, match=diverged + r" \(the learning rate, 1e\+30\); no chec"):
+        train(sequences, frontend.config(), run, TrainConfig(epochs=2, lr=1e30), progress=False)
+    assert not (run / "last.pt").exists() and not (run / "best.pt").exists()
+    # the command refuses --lr inf / --mouth-weight nan before any work and leaves nothing
+    data = tmp_path / "data"
+    for option in (["--lr", "inf"], ["--mouth-weight", "nan"], ["--mouth-weight", "-1"]):
+        from facekit.cli import main
+
+        command = ["train", str(data), "-o", str(tmp_path / "cli"), "--epochs", "1", *option]
+        assert main(command) == 1
+        assert "must be a finite number" in capsys.readouterr().err
+        assert not (tmp_path / "cli").exists()

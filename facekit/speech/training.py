@@ -16,7 +16,7 @@ import json
 import math
 import os
 import random
-from collections.abc import Iterator
+from collections.abc import Callable, Iterator
 from dataclasses import asdict, dataclass, field
 from pathlib import Path
 from typing import Any
@@ -63,11 +63,30 @@ class TrainConfig:
     hidden: int = 64
 
     def __post_init__(self) -> None:
-        if self.epochs < 1 or self.batch_size < 1 or not self.lr > 0:
-            raise SpeechError(
-                f"need epochs >= 1, batch_size >= 1, lr > 0; got {self.epochs}, {self.batch_size}, {self.lr}"
-            )
+        for name in ("epochs", "batch_size", "window", "hidden"):
+            value = getattr(self, name)
+            if isinstance(value, bool) or not isinstance(value, int) or value < 1:
+                raise SpeechError(f"{name} must be an integer >= 1, got {value!r}")
+        _check_number("lr", self.lr, "a finite number > 0", lambda x: x > 0)
+        _check_number("weight_decay", self.weight_decay, "a finite number >= 0", lambda x: x >= 0)
+        _check_number("mouth_weight", self.mouth_weight, "a finite number >= 0", lambda x: x >= 0)
+        _check_number("dropout", self.dropout, "in [0, 1)", lambda x: 0 <= x < 1)
+        if not (isinstance(self.betas, (tuple, list)) and len(self.betas) == 2):
+            raise SpeechError(f"betas must be two numbers in [0, 1), got {self.betas!r}")
+        for beta in self.betas:
+            _check_number("betas", beta, "two numbers in [0, 1)", lambda x: 0 <= x < 1)
         check_seed(self.seed, SpeechError)
+
+
+def _check_number(name: str, value: object, valid: str, rule: Callable[[float], bool]) -> None:
+    """Refuse a setting that is not a finite real number obeying ``rule``."""
+    if (
+        isinstance(value, bool)
+        or not isinstance(value, (int, float))
+        or not math.isfinite(value)
+        or not rule(float(value))
+    ):
+        raise SpeechError(f"{name} must be {valid}, got {value!r}")
 
 
 @dataclass
@@ -437,15 +456,20 @@ def train(
         for windows, style, target in loader:
             windows, style, target = windows.to(dev), style.to(dev), target.to(dev)
             loss = loss_fn(model(windows, style), target)
+            value = float(loss.detach())
+            if not math.isfinite(value):  # no checkpoint of a diverged network is written
+                raise SpeechError(_diverged(value, epoch + 1, cfg.lr, last_path))
             optimiser.zero_grad(set_to_none=True)
             loss.backward()
             optimiser.step()
-            total += float(loss.detach()) * len(target)
+            total += value * len(target)
             count += len(target)
         train_loss = total / max(count, 1)
         entry = {"epoch": epoch + 1, "train": train_loss}
         if val_loader is not None:
             val_loss = _evaluate(network, loss_fn, val_loader, dev)
+            if not math.isfinite(val_loss):
+                raise SpeechError(_diverged(val_loss, epoch + 1, cfg.lr, last_path, "validation "))
             entry["val"] = val_loss
             bar.set_postfix(train=f"{train_loss:.3g}", val=f"{val_loss:.3g}")
         else:
@@ -473,6 +497,19 @@ def train(
         with atomic_write(best_path, "wb") as stream:
             stream.write(last_path.read_bytes())
     return TrainResult(best_path, last_path, history, validation)
+
+
+def _diverged(loss: float, epoch: int, lr: float, last: Path, which: str = "") -> str:
+    """What to say when a loss went NaN or infinite (and what is left on disk)."""
+    kept = (
+        f"{last} holds the last good epoch's weights"
+        if last.exists()
+        else "no checkpoint was written"
+    )
+    return (
+        f"training diverged ({which}loss {loss} at epoch {epoch}); lower --lr (the learning "
+        f"rate, {lr:g}); {kept}"
+    )
 
 
 def _evaluate(
