@@ -171,3 +171,45 @@ def test_any_checkpoint_field_replaced_loads_or_is_a_speech_error(
             load_checkpoint(path)
         except FacekitError as error:
             assert isinstance(error, SpeechError), error
+
+
+def test_a_file_that_is_not_a_torch_file_says_what_it_is_and_what_is_expected(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    """``--model hello.csv`` said 'not a loadable facekit speech checkpoint: pop from empty
+    list' (the unpickler's words); now it says what the file is and what the option takes."""
+    from facekit.cli import main
+    from facekit.speech.openroboexp import load_openroboexp
+
+    csv = tmp_path / "hello.csv"
+    csv.write_text("time,jawOpen\n0.0,0.5\n")
+    expected = (
+        r"give a facekit speech checkpoint \(\.pt, written by 'facekit train'\), the run folder "
+        r"'facekit train -o RUN' wrote, openroboexp:PATH/best\.pth .* or, to animate, 'default'"
+    )
+    text = r"hello\.csv is a text file \(its first line: 'time,jawOpen'\), not a torch file: "
+    with pytest.raises(
+        SpeechError, match=text + "it cannot be a facekit speech checkpoint; " + expected
+    ):
+        load_checkpoint(csv)
+    with pytest.raises(SpeechError, match=text + "it cannot be an OpenRoboExp release checkpoint"):
+        load_openroboexp(csv)
+    (tmp_path / "empty.pt").write_bytes(b"")
+    with pytest.raises(SpeechError, match=r"empty\.pt is an empty file, not a torch file"):
+        load_checkpoint(tmp_path / "empty.pt")
+    (tmp_path / "elf.pt").write_bytes(b"\x7fELF\x02\x01\x01\x00\x00\xff\xfe")
+    with pytest.raises(SpeechError, match=r"elf\.pt is a binary file \(it starts with b'\\x7fELF"):
+        load_checkpoint(tmp_path / "elf.pt")
+    # animate --model and train --init say the same, with no traceback
+    wav = tmp_path / "a.wav"
+    import numpy as np
+    import soundfile
+
+    soundfile.write(wav, np.zeros(1600, np.float32), 16000)
+    assert main(["animate", str(wav), "-o", str(tmp_path / "o.csv"), "--model", str(csv)]) == 1
+    data = tmp_path / "data"
+    data.mkdir()
+    assert main(["train", str(data), "-o", str(tmp_path / "run"), "--init", str(csv)]) == 1
+    err = capsys.readouterr().err
+    assert err.count("is a text file (its first line: 'time,jawOpen'), not a torch file") == 2
+    assert "pop from empty list" not in err and "Traceback" not in err

@@ -75,7 +75,7 @@ def test_bad_checkpoints(tmp_path: Path) -> None:
         load_animator(str(wrong))
     junk = tmp_path / "junk.pt"
     junk.write_bytes(b"not a checkpoint")
-    with pytest.raises(SpeechError, match="not a loadable"):
+    with pytest.raises(SpeechError, match="not a torch file: it cannot be a facekit speech"):
         load_checkpoint(junk)
     torch.save({"state_dict": {}}, tmp_path / "foreign.pt")
     with pytest.raises(SpeechError, match="not a facekit"):

@@ -9,6 +9,7 @@ state, epoch and seed for ``--resume``.
 
 from __future__ import annotations
 
+import codecs
 import re
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -25,6 +26,13 @@ from .network import ArticulationNetwork, NetworkConfig
 
 FORMAT = "facekit-speech-checkpoint"
 VERSION = 1
+
+#: What a speech model may be given as (``--model``, ``train --init``), for the messages.
+MODEL_FORMS = (
+    "a facekit speech checkpoint (.pt, written by 'facekit train'), the run folder "
+    "'facekit train -o RUN' wrote, openroboexp:PATH/best.pth (the paper's released model) "
+    "or, to animate, 'default' (the embedded model)"
+)
 
 
 @dataclass
@@ -134,13 +142,35 @@ def _torch_reason(error: BaseException) -> str:
     return " ".join(kept[:2]) or type(error).__name__
 
 
-def torch_load(path: str | Path, device: str | torch.device, what: str) -> Any:
+def _not_torch(file: Path) -> str | None:
+    """What a file is when it cannot be a torch file (e.g. "a text file (its first line:
+    'time,jawOpen')"), or None when it may be one: a torch zip archive or a pickle."""
+    with open(file, "rb") as handle:
+        head = handle.read(512)
+    if head.startswith(b"PK\x03\x04") or head[:1] == b"\x80":  # torch.save: zip, legacy pickle
+        return None
+    if not head:
+        return "an empty file"
+    try:  # an incremental decoder holds back a character cut at the end of the block
+        text = codecs.getincrementaldecoder("utf-8")().decode(head)
+    except UnicodeDecodeError:
+        text = "\x00"
+    if "\x00" in text:
+        return f"a binary file (it starts with {head[:8]!r})"
+    lines = text.strip().splitlines()
+    first = lines[0].strip()[:60] if lines else ""
+    return f"a text file (its first line: {first!r})"
+
+
+def torch_load(path: str | Path, device: str | torch.device, what: str, expected: str = "") -> Any:
     """``torch.load(weights_only=True)`` of a file, every failure a :class:`SpeechError`.
 
     Args:
         path: the file.
         device: where to map its tensors.
         what: what the file should be, for the messages (e.g. "model checkpoint").
+        expected: what may be given instead, for the message on a file that is not a torch
+            file at all (e.g. :data:`MODEL_FORMS`).
 
     Raises:
         SpeechError: the file is missing or not a torch file of plain data.
@@ -149,6 +179,13 @@ def torch_load(path: str | Path, device: str | torch.device, what: str) -> Any:
     if not file.is_file():
         raise SpeechError(
             f"{what} {file} does not exist" + (" (it is a folder)" if file.is_dir() else "")
+        )
+    foreign = _not_torch(file)
+    if foreign is not None:
+        give = f"; give {expected}" if expected else ""
+        article = "an" if what[:1].lower() in "aeiou" else "a"
+        raise SpeechError(
+            f"{file} is {foreign}, not a torch file: it cannot be {article} {what}{give}"
         )
     try:
         return torch.load(file, map_location=device, weights_only=True)
@@ -236,7 +273,7 @@ def load_checkpoint(path: str | Path, device: str | torch.device = "cpu") -> Spe
             is checked: type, shape, and agreement with the network).
     """
     file = resolve_checkpoint_path(path)
-    data = torch_load(file, device, "facekit speech checkpoint")
+    data = torch_load(file, device, "facekit speech checkpoint", MODEL_FORMS)
     if not isinstance(data, dict) or data.get("format") != FORMAT:
         hint = (
             " (it looks like the OpenRoboExp release: use --model openroboexp:PATH)"

@@ -229,11 +229,11 @@ def load_openroboexp(path: str | Path, device: str = "cpu") -> SpeechCheckpoint:
         SpeechError: missing or unreadable file, not the release's layout (see
             :func:`convert_state_dict`).
     """
-    from .checkpoint import SpeechCheckpoint, torch_load
+    from .checkpoint import MODEL_FORMS, SpeechCheckpoint, torch_load
     from .network import ArticulationNetwork, NetworkConfig
 
     file = Path(path)
-    data = torch_load(file, device, "OpenRoboExp release checkpoint (best.pth)")
+    data = torch_load(file, device, "OpenRoboExp release checkpoint (best.pth)", MODEL_FORMS)
     if not isinstance(data, Mapping) or "state_dict" not in data:
         keys = sorted(map(str, data)) if isinstance(data, Mapping) else type(data).__name__
         raise SpeechError(
