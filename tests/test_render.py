@@ -305,3 +305,48 @@ def test_turn_head_rotates_about_the_pivot_and_keeps_still_frames(tiny_spec):
         np.linalg.norm(moved, axis=1), np.linalg.norm(before, axis=1), atol=1e-6
     )  # fmt: skip  (a rigid turn about the pivot)
     assert np.all(moved[:, 0] - before[:, 0] > 0)  # the plane in front of the pivot turns to +x
+
+
+def _nan_wav(path: Path, seconds: float = 3.0, nan_at: float = 2.5) -> Path:
+    """A float WAV whose samples turn NaN ``nan_at`` seconds in (its header is valid)."""
+    import soundfile
+
+    rate = 16000
+    samples = (0.3 * np.sin(np.arange(int(seconds * rate)) / 10.0)).astype(np.float32)
+    samples[int(nan_at * rate) : int(nan_at * rate) + 100] = np.nan
+    soundfile.write(str(path), samples, rate, subtype="FLOAT")
+    return path
+
+
+def test_audio_with_nan_samples_is_refused_before_rendering(tmp_path, tiny_spec, capsys):
+    """A NaN WAV printed ffmpeg's AAC error, then 'wrote ... with audio' with rc 0 (the
+    header check passed); now the samples are checked before any work, as animate does."""
+    from facekit.cli import main
+    from facekit.spec import save_spec
+
+    audio = _nan_wav(tmp_path / "wnan.wav")
+    with pytest.raises(SpeechError, match=r"wnan\.wav has NaN or infinite samples"):
+        render_video(tiny_spec, _jaw_sequence(), tmp_path / "out.mp4", audio=audio, size=64,
+                     progress=False)  # fmt: skip
+    save_spec(tiny_spec, tmp_path / "robot")
+    write_coefficients(tmp_path / "two.csv", _jaw_sequence())
+    code = main(["render", str(tmp_path / "robot"), str(tmp_path / "two.csv"), "-o",
+                 str(tmp_path / "r7.mp4"), "--size", "64", "--audio", str(audio), "--quiet"])  # fmt: skip
+    out = capsys.readouterr()
+    assert code == 1 and "wnan.wav has NaN or infinite samples" in out.err
+    assert "wrote" not in out.out and "aac" not in out.err
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["robot", "two.csv", "wnan.wav"]
+
+
+def test_a_failed_audio_mux_is_an_error_not_a_success(tmp_path, tiny_spec, monkeypatch):
+    """Whatever ffmpeg refuses in the audio (here NaN samples past the sample check), the
+    render fails with ffmpeg's reason and leaves nothing: no video without sound."""
+    audio = _nan_wav(tmp_path / "wnan.wav")
+    monkeypatch.setattr(render_module, "_check_audio", lambda path: Path(path))
+    (tmp_path / "out.mp4").write_bytes(b"previous video")
+    with pytest.raises(OutputError, match=r"ffmpeg could not add the audio .*wnan\.wav to the "
+                       r"video \(.*NaN.*\); nothing was written"):  # fmt: skip
+        render_video(tiny_spec, _jaw_sequence(), tmp_path / "out.mp4", audio=audio, size=64,
+                     progress=False)  # fmt: skip
+    assert (tmp_path / "out.mp4").read_bytes() == b"previous video"
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["out.mp4", "wnan.wav"]

@@ -222,6 +222,24 @@ def iter_audio_blocks(
         raise SpeechError(f"{info.path} holds no audio samples")
 
 
+def check_audio_file(path: str | Path) -> AudioInfo:
+    """Refuse, before any work, a file :func:`load_audio` would refuse: its header
+    (:func:`audio_info`) and every sample (decoded block by block at the file's own rate, no
+    resampling: the NaN/inf check of :func:`iter_audio_blocks`).
+
+    Returns:
+        the file's :class:`AudioInfo`.
+
+    Raises:
+        SpeechError: missing, unreadable, empty, too short, a rate out of range, truncated,
+            corrupt, or NaN or infinite samples.
+    """
+    info = audio_info(path)
+    for _ in iter_audio_blocks(info.path, info.rate_hz):
+        pass
+    return info
+
+
 def load_audio(path: str | Path, rate_hz: int = SPEECH_RATE_HZ) -> Audio:
     """Load a whole file as mono float32 at ``rate_hz`` (16 kHz by default).
 

@@ -270,11 +270,46 @@ class RenderReport(NamedTuple):
 
 
 def _check_audio(audio: str | os.PathLike[str] | None) -> Path | None:
+    """The audio file to mux, checked before any work: header and every sample
+    (:func:`facekit.speech.audio.check_audio_file`; SpeechError naming a missing, unreadable
+    or NaN/inf file)."""
     if audio is None:
         return None
-    from ..speech.audio import audio_info
+    from ..speech.audio import check_audio_file
 
-    return audio_info(Path(audio)).path  # raises SpeechError naming a missing or unreadable file
+    return check_audio_file(Path(audio)).path
+
+
+def _mux_audio(video: Path, audio: Path, out: Path, destination: Path) -> None:
+    """Copy the H.264 stream of ``video`` into ``out`` with ``audio`` encoded as AAC.
+
+    ffmpeg runs as a child whose exit status and messages are read here (imageio-ffmpeg's
+    writer reports neither: a failed audio encode left a video without sound behind a
+    success message).
+
+    Raises:
+        OutputError: ffmpeg failed; the message has its last error line.
+    """
+    import subprocess
+
+    import imageio_ffmpeg
+
+    command = [
+        imageio_ffmpeg.get_ffmpeg_exe(), "-y", "-v", "error", "-nostdin", "-i", str(video),
+        "-i", str(audio), "-map", "0:v:0", "-map", "1:a:0", "-c:v", "copy", "-c:a", "aac",
+        "-f", "mp4", "-movflags", "+faststart", str(out),
+    ]  # fmt: skip
+    try:
+        done = subprocess.run(command, capture_output=True, text=True, errors="replace")
+    except OSError as error:
+        raise OutputError(f"{destination}: cannot run ffmpeg to add the audio ({error})") from None
+    if done.returncode != 0:
+        lines = [line.strip() for line in done.stderr.splitlines() if line.strip()]
+        reason = lines[0] if lines else f"exit status {done.returncode}"
+        raise OutputError(
+            f"{destination}: ffmpeg could not add the audio {audio} to the video ({reason}); "
+            "nothing was written"
+        )
 
 
 def encode_mp4(
@@ -295,9 +330,9 @@ def encode_mp4(
         audio: optional audio file muxed in as AAC.
 
     Raises:
-        OutputError: the folder cannot be written or ffmpeg fails; nothing is left under
-            ``path``.
-        SpeechError: the audio file is missing or unreadable.
+        OutputError: the folder cannot be written or ffmpeg fails (writing the frames or
+            adding the audio); nothing is left under ``path``.
+        SpeechError: the audio file is missing, unreadable or has NaN or infinite samples.
     """
     import imageio_ffmpeg
 
@@ -305,25 +340,31 @@ def encode_mp4(
     audio_path = _check_audio(audio)
     output = ["-f", "mp4", "-movflags", "+faststart", "-preset", "veryfast"]
     with atomic_path(destination, suffix=".mp4") as temporary:
-        writer = imageio_ffmpeg.write_frames(
-            str(temporary), size, pix_fmt_in="rgba", fps=fps, codec="libx264", quality=None,
-            bitrate=None, macro_block_size=16, ffmpeg_log_level="error", output_params=output,
-            audio_path=None if audio_path is None else str(audio_path),
-            audio_codec=None if audio_path is None else "aac",
-        )  # fmt: skip
+        # with audio, the frames go to a second temporary file and the audio is added after
+        video = temporary if audio_path is None else temporary.with_suffix(".video.mp4")
         try:
-            writer.send(None)
-            for frame in frames:
-                writer.send(np.ascontiguousarray(frame))
-            writer.close()
-        except (OSError, RuntimeError) as error:
-            writer.close()
-            raise OutputError(
-                f"{destination}: ffmpeg could not write the video ({error})"
-            ) from None
-        except BaseException:
-            writer.close()
-            raise
+            writer = imageio_ffmpeg.write_frames(
+                str(video), size, pix_fmt_in="rgba", fps=fps, codec="libx264", quality=None,
+                bitrate=None, macro_block_size=16, ffmpeg_log_level="error", output_params=output,
+            )  # fmt: skip
+            try:
+                writer.send(None)
+                for frame in frames:
+                    writer.send(np.ascontiguousarray(frame))
+                writer.close()
+            except (OSError, RuntimeError) as error:
+                writer.close()
+                raise OutputError(
+                    f"{destination}: ffmpeg could not write the video ({error})"
+                ) from None
+            except BaseException:
+                writer.close()
+                raise
+            if audio_path is not None:
+                _mux_audio(video, audio_path, temporary, destination)
+        finally:
+            if video != temporary:
+                video.unlink(missing_ok=True)
     return destination
 
 
@@ -443,8 +484,9 @@ def render_video(
     Raises:
         RuntimeLayerError: a bad size or frame rate, or a single frame.
         SafetyError: coefficients the value rule refuses.
-        SpeechError: missing or unreadable audio.
-        OutputError: the MP4 cannot be written.
+        SpeechError: missing or unreadable audio, or audio with NaN or infinite samples
+            (checked before any work).
+        OutputError: the MP4 cannot be written (or ffmpeg cannot add the audio).
     """
     from tqdm import tqdm
 
