@@ -14,6 +14,11 @@ DEGENERATE_FACE_AREA = 1e-14
 #: Plausible size of a face's bounding-box diagonal when expressed in metres [m].
 FACE_DIAGONAL_RANGE_M = (0.05, 1.0)
 
+#: A blendshape that moves a vertex farther than this many times the neutral mesh's
+#: bounding-box diagonal is a broken export (a stray vertex, another file's units), not motion:
+#: the largest human shapes move a few tenths of it (jawOpen 48 mm on FLAME's ~0.3 m).
+SHAPE_REACH_LIMIT = 2.0
+
 #: Default servo speed: seconds per 60 degrees (paper: 0.12 s / 60 deg).
 SERVO_SECONDS_PER_60_DEG = 0.12
 

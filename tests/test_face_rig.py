@@ -44,3 +44,23 @@ def test_a_rig_that_moves_nothing_has_no_face_scale(face) -> None:  # type: igno
     )  # fmt: skip
     with pytest.raises(RigError, match=r"no blendshape of rig 'still' moves any vertex"):
         _ = still.face_scale
+
+
+def test_a_shape_that_moves_a_vertex_beyond_the_mesh_is_refused(face) -> None:  # type: ignore[no-untyped-def]
+    # a stray vertex in one exported shape (or another file's units) is a broken rig, not motion
+    size = float(np.linalg.norm(np.ptp(face.neutral, axis=0)))
+    jaw = face.blendshape_names.index("jawOpen")
+    for far in (1e30, 3 * size):
+        broken = face.displacements.copy()
+        broken[jaw, 7] = (far, 0.0, 0.0)
+        with pytest.raises(
+            RigError, match=r"^blendshape jawOpen moves vertex 7 by .* x the neutral"
+        ):
+            FaceRig(
+                face.neutral, face.faces, face.blendshape_names, broken, face.vertex_regions, "x"
+            )
+    # the largest real shapes move a vertex a fraction of the mesh's size
+    assert np.linalg.norm(face.displacements, axis=2).max() < 0.5 * size
+    wide = face.displacements.copy()
+    wide[jaw, 7] = (1.5 * size, 0.0, 0.0)  # extreme, but within the limit: kept
+    FaceRig(face.neutral, face.faces, face.blendshape_names, wide, face.vertex_regions, "x")

@@ -10,7 +10,7 @@ from numpy.typing import NDArray
 
 from ..arkit import ACCEPTED_SPELLINGS, BLENDSHAPE_NAMES, VERTEX_REGIONS, canonical_name, map_names
 from ..errors import RigError
-from ..tolerances import MOVED_VERTEX_THRESHOLD
+from ..tolerances import MOVED_VERTEX_THRESHOLD, SHAPE_REACH_LIMIT
 
 #: :attr:`FaceRig.face_scale` measures the moving skin between these quantiles per axis, so a
 #: few stray vertices that a shape barely moves do not set it [-].
@@ -83,6 +83,17 @@ class FaceRig:
         if not np.all(np.isfinite(displacements)):
             bad = sorted({names[b] for b in np.nonzero(~np.isfinite(displacements))[0]})
             raise RigError(f"blendshapes {bad} have NaN or infinite coordinates")
+        diagonal = float(np.linalg.norm(np.ptp(neutral, axis=0))) if len(neutral) else 0.0
+        if displacements.size and diagonal > 0:
+            reach = np.linalg.norm(displacements, axis=2)  # (B, U)
+            b, u = np.unravel_index(int(np.argmax(reach)), reach.shape)
+            if reach[b, u] > SHAPE_REACH_LIMIT * diagonal:
+                raise RigError(
+                    f"blendshape {names[b]} moves vertex {u} by {reach[b, u]:.4g} (rig units), "
+                    f"{reach[b, u] / diagonal:.3g} x the neutral mesh's size ({diagonal:.4g}); "
+                    f"a shape moves a vertex at most {SHAPE_REACH_LIMIT:g} x it: is the file "
+                    "broken (a stray vertex) or in other units than the neutral?"
+                )
         order = sorted(range(len(names)), key=lambda b: BLENDSHAPE_NAMES.index(names[b]))
         regions = np.asarray(self.vertex_regions)
         if regions.size and regions.shape != (len(neutral),):
