@@ -15,6 +15,7 @@ from __future__ import annotations
 
 import contextlib
 import os
+import shutil
 import tempfile
 from collections.abc import Iterable, Iterator
 from pathlib import Path
@@ -22,14 +23,19 @@ from typing import IO, Literal, cast, overload
 
 from facekit.errors import OutputError
 
-__all__ = ["atomic_path", "atomic_write", "check_output", "default_file_mode"]
+__all__ = ["atomic_folder", "atomic_path", "atomic_write", "check_output", "default_file_mode"]
+
+
+def _umask() -> int:
+    """The process umask (read by setting it and putting it back)."""
+    mask = os.umask(0)
+    os.umask(mask)
+    return mask
 
 
 def default_file_mode() -> int:
     """Return the mode a new file gets from ``open()``: ``0o666`` less the process umask."""
-    mask = os.umask(0)
-    os.umask(mask)
-    return 0o666 & ~mask
+    return 0o666 & ~_umask()
 
 
 def _prepare_folder(destination: Path) -> Path:
@@ -82,6 +88,49 @@ def atomic_path(destination: str | os.PathLike[str], suffix: str = "") -> Iterat
         with contextlib.suppress(OSError):
             temporary.unlink()
         raise
+
+
+@contextlib.contextmanager
+def atomic_folder(destination: str | os.PathLike[str]) -> Iterator[Path]:
+    """Yield an empty temporary folder beside ``destination``; on success its files go there.
+
+    For outputs that are a folder of files (a report). The block writes everything into the
+    temporary folder (with :func:`atomic_write` / :func:`atomic_path` as anywhere). When it
+    ends without an exception, a ``destination`` that did not exist is the temporary folder
+    renamed (it appears whole, in one step); into an existing one each file is renamed to its
+    place (sub-folders made as needed), replacing a file of its name and keeping the files the
+    block did not write. On an exception the temporary folder and all in it are removed:
+    ``destination`` is as it was (and is not created).
+
+    Raises:
+        OutputError: ``destination`` is a file, its parent folder cannot be created or
+            written, or a file cannot be moved into place.
+    """
+    target = Path(destination)
+    if target.exists() and not target.is_dir():
+        raise OutputError(f"{target} exists and is not a folder")
+    parent = target.parent
+    try:
+        parent.mkdir(parents=True, exist_ok=True)
+        staging = Path(tempfile.mkdtemp(prefix=f".{target.name or 'folder'}.part.", dir=parent))
+    except OSError as error:
+        raise OutputError(f"cannot write the folder {target}: {error}") from error
+    try:
+        yield staging
+        try:
+            os.chmod(staging, 0o777 & ~_umask())  # mkdtemp's folder is the owner's only
+            if not target.exists():
+                os.replace(staging, target)
+                return
+            for item in sorted(staging.rglob("*")):
+                if not item.is_dir():
+                    place = target / item.relative_to(staging)
+                    place.parent.mkdir(parents=True, exist_ok=True)
+                    os.replace(item, place)
+        except OSError as error:
+            raise OutputError(f"cannot write the folder {target}: {error}") from error
+    finally:
+        shutil.rmtree(staging, ignore_errors=True)
 
 
 @overload

@@ -103,3 +103,46 @@ def test_check_output_refuses_a_file_system_that_refuses_every_write(tmp_path: P
 def test_check_output_accepts_new_file_in_new_folder(tmp_path: Path) -> None:
     assert check_output(tmp_path / "a" / "b.csv", [tmp_path / "in.csv"]) == tmp_path / "a" / "b.csv"
     assert not (tmp_path / "a").exists()
+
+
+def test_atomic_folder_appears_whole_or_not_at_all(tmp_path: Path) -> None:
+    from facekit.atomic import atomic_folder
+
+    target = tmp_path / "new" / "report"
+    with pytest.raises(RuntimeError, match="midway"), atomic_folder(target) as staging:
+        (staging / "a.txt").write_text("a")
+        raise RuntimeError("midway")
+    assert not target.exists() and list((tmp_path / "new").iterdir()) == []
+    with atomic_folder(target) as staging:
+        assert staging.parent == target.parent and staging.name.startswith(".report.part.")
+        (staging / "sub").mkdir()
+        (staging / "sub" / "b.txt").write_text("b")
+    assert (target / "sub" / "b.txt").read_text() == "b"
+    assert stat.S_IMODE(target.stat().st_mode) == 0o777 & ~_umask()
+    # into an existing folder: its files are replaced, the others kept, nothing on failure
+    (target / "mine.txt").write_text("mine")
+    with pytest.raises(KeyboardInterrupt), atomic_folder(target) as staging:
+        (staging / "mine.txt").write_text("half")
+        raise KeyboardInterrupt
+    assert (target / "mine.txt").read_text() == "mine"
+    with atomic_folder(target) as staging:
+        (staging / "sub").mkdir()
+        (staging / "sub" / "b.txt").write_text("b2")
+        (staging / "c.txt").write_text("c")
+    assert sorted(p.relative_to(target).as_posix() for p in target.rglob("*") if p.is_file()) == [
+        "c.txt", "mine.txt", "sub/b.txt"
+    ]  # fmt: skip
+    assert (target / "sub" / "b.txt").read_text() == "b2"
+    assert sorted(p.name for p in target.parent.iterdir()) == ["report"]
+    (tmp_path / "file").write_text("x")
+    with (
+        pytest.raises(OutputError, match="exists and is not a folder"),
+        atomic_folder(tmp_path / "file"),
+    ):
+        pass
+
+
+def _umask() -> int:
+    mask = os.umask(0)
+    os.umask(mask)
+    return mask
