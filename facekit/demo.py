@@ -88,24 +88,49 @@ class _Steps:
 def run_demo(options: DemoOptions, say: Callable[[str], None] = print) -> DemoReport:
     """Run every step of the demo.
 
+    The audio (header and samples) and the report folder are checked before any work; the
+    report is written into a temporary folder beside ``options.out`` and moved into it at
+    the end (:func:`facekit.atomic.atomic_folder`), so a failure midway leaves no
+    half-written report.
+
     Args:
         options: what to do.
         say: where progress lines go.
 
     Raises:
         OutputError: the report folder is a file, an input, or cannot be created.
-        SpeechError: the audio cannot be read.
+        SpeechError: the audio cannot be read or has NaN or infinite samples.
     """
-    from .atomic import atomic_write, check_output
+    from .atomic import atomic_folder, check_output
+    from .errors import OutputError
+    from .speech.audio import check_audio_file
+
+    out = Path(options.out)
+    # the header and every sample (NaN/inf), before the design starts
+    audio = check_audio_file(options.audio or EXAMPLE_AUDIO).path
+    if out.exists() and not out.is_dir():
+        raise OutputError(f"--out {out} exists and is not a folder")
+    check_output(out / "speech.csv", [audio], what="report")  # before the design starts
+    # the report is written into a temporary folder beside --out and moved there at the end:
+    # a failure midway leaves --out as it was
+    with atomic_folder(out) as staging:
+        files = _write_report(options, audio, staging, say)
+    return DemoReport(out, files)
+
+
+def _write_report(
+    options: DemoOptions, audio: Path, out: Path, say: Callable[[str], None]
+) -> tuple[str, ...]:
+    """Every step of the demo, written into ``out``; returns the files written, relative."""
+    from .atomic import atomic_write
     from .behaviour.sequence import behave_sequence
     from .coefficients import write_coefficients
     from .design.optimise import DesignOptions, design_robot
-    from .errors import OutputError
     from .rig import load_default_face
     from .runtime.pipeline import PipelineOptions, simulate_sequence
     from .runtime.tracking import tracking_from_results
     from .spec import save_spec
-    from .speech.audio import audio_info, load_audio
+    from .speech.audio import load_audio
     from .speech.inference import animate_file
     from .viz.design_report import design_files
     from .viz.playback import playback_from_result
@@ -117,15 +142,6 @@ def run_demo(options: DemoOptions, say: Callable[[str], None] = print) -> DemoRe
     from .viz.render import render_video
     from .viz.viewer import FaceViewer
 
-    out = Path(options.out)
-    audio = audio_info(options.audio or EXAMPLE_AUDIO).path
-    if out.exists() and not out.is_dir():
-        raise OutputError(f"--out {out} exists and is not a folder")
-    check_output(out / "speech.csv", [audio], what="report")  # before the design starts
-    try:
-        out.mkdir(parents=True, exist_ok=True)
-    except OSError as error:
-        raise OutputError(f"--out {out}: cannot create the folder ({error.strerror})") from None
     steps = _Steps(say)
 
     rig = load_default_face()
@@ -216,5 +232,4 @@ def run_demo(options: DemoOptions, say: Callable[[str], None] = print) -> DemoRe
     viewer.save_html(out / "viewer.html")
     steps.done("wrote the static viewer pages")
 
-    files = tuple(sorted(p.relative_to(out).as_posix() for p in out.rglob("*") if p.is_file()))
-    return DemoReport(out, files)
+    return tuple(sorted(p.relative_to(out).as_posix() for p in out.rglob("*") if p.is_file()))
