@@ -177,8 +177,9 @@ def test_bad_output_folder_size_or_fps_is_refused_before_work(tmp_path, tiny_spe
     for size in (70, 32, 100000):
         with pytest.raises(RuntimeLayerError, match=r"multiple of 16 px in \[64, 2160\]"):
             render_video(tiny_spec, _jaw_sequence(), tmp_path / "x.mp4", size=size, progress=False)
-    with pytest.raises(RuntimeLayerError, match=r"fps must be a number in \(0, 240\]"):
-        render_video(tiny_spec, _jaw_sequence(), tmp_path / "x.mp4", fps=1e9, progress=False)
+    for fps in (1e9, 1e-9, 0.5, 0.0, float("nan")):  # 1e-9 gave ffmpeg '-r 0'
+        with pytest.raises(RuntimeLayerError, match=r"fps must be a number in \[1, 240\] frames/s"):
+            render_video(tiny_spec, _jaw_sequence(), tmp_path / "x.mp4", fps=fps, progress=False)
     assert sorted(p.name for p in tmp_path.iterdir()) == ["taken"]
 
 
@@ -350,3 +351,17 @@ def test_a_failed_audio_mux_is_an_error_not_a_success(tmp_path, tiny_spec, monke
                      progress=False)  # fmt: skip
     assert (tmp_path / "out.mp4").read_bytes() == b"previous video"
     assert sorted(p.name for p in tmp_path.iterdir()) == ["out.mp4", "wnan.wav"]
+
+
+def test_cli_render_refuses_an_fps_ffmpeg_cannot_take(tmp_path, tiny_spec, capsys):
+    """``--fps 1e-9`` passed the (0, 240] check and ffmpeg got '-r 0' (its multi-line dump)."""
+    from facekit.cli import main
+    from facekit.spec import save_spec
+
+    save_spec(tiny_spec, tmp_path / "robot")
+    write_coefficients(tmp_path / "two.csv", _jaw_sequence())
+    code = main(["render", str(tmp_path / "robot"), str(tmp_path / "two.csv"), "-o",
+                 str(tmp_path / "r.mp4"), "--size", "64", "--fps", "1e-9", "--quiet"])  # fmt: skip
+    err = capsys.readouterr().err
+    assert code == 1 and "fps must be a number in [1, 240] frames/s, got 1e-09" in err
+    assert "ffmpeg" not in err.lower() and not (tmp_path / "r.mp4").exists()

@@ -27,7 +27,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
         help="image height in px, a multiple of 16 in [64, 2160] (default 512)",
     )  # fmt: skip
     parser.add_argument(
-        "--fps", type=float, default=25.0, help="video frame rate, in (0, 240] (default 25)"
+        "--fps", type=float, default=25.0, help="video frame rate, in [1, 240] (default 25)"
     )
     parser.add_argument(
         "--side-by-side", action="store_true", help="the rig's target face beside the robot's"

@@ -44,6 +44,10 @@ VIDEO_FPS = 25.0
 #: Default image size [px] of one face; even, and a multiple of 16 for H.264 macro blocks.
 DEFAULT_SIZE = 512
 
+#: Lowest video frame rate a render accepts [Hz]: ffmpeg takes the rate with two decimals
+#: (``-r 0.00`` for 1e-9 fps), and below one frame a second no player shows motion.
+MIN_FPS = 1.0
+
 #: Image sizes [px] a render accepts (the largest, 4K video's height: a frame's z-buffer and
 #: RGBA image stay below ~100 MB).
 SIZE_RANGE_PX = (64, 2160)
@@ -354,8 +358,10 @@ def encode_mp4(
                 writer.close()
             except (OSError, RuntimeError) as error:
                 writer.close()
+                # imageio-ffmpeg appends its command line and an empty stderr section
+                reason = (str(error).strip().splitlines() or [type(error).__name__])[0]
                 raise OutputError(
-                    f"{destination}: ffmpeg could not write the video ({error})"
+                    f"{destination}: ffmpeg could not write the video ({reason})"
                 ) from None
             except BaseException:
                 writer.close()
@@ -435,15 +441,17 @@ def check_video_format(size: int, fps: float) -> None:
 
     Raises:
         RuntimeLayerError: ``size`` is not a multiple of 16 in :data:`SIZE_RANGE_PX`, or
-            ``fps`` is not in (0, :data:`facekit.viz.playback.MAX_FPS`].
+            ``fps`` is not in [:data:`MIN_FPS`, :data:`facekit.viz.playback.MAX_FPS`].
     """
     low, high = SIZE_RANGE_PX
     if not (isinstance(size, int) and size % 16 == 0 and low <= size <= high):
         raise RuntimeLayerError(
             f"size must be a multiple of 16 px in [{low}, {high}] (the image height), got {size!r}"
         )
-    if not (isinstance(fps, (int, float)) and math.isfinite(fps) and 0 < fps <= MAX_FPS):
-        raise RuntimeLayerError(f"fps must be a number in (0, {MAX_FPS:g}] frames/s, got {fps!r}")
+    if not (isinstance(fps, (int, float)) and math.isfinite(fps) and MIN_FPS <= fps <= MAX_FPS):
+        raise RuntimeLayerError(
+            f"fps must be a number in [{MIN_FPS:g}, {MAX_FPS:g}] frames/s, got {fps!r}"
+        )
 
 
 def render_video(
@@ -470,7 +478,7 @@ def render_video(
             the spec's control rate.
         path: destination MP4 (written atomically).
         audio: optional speech file muxed in.
-        fps: video frame rate [Hz], in (0, :data:`facekit.viz.playback.MAX_FPS`].
+        fps: video frame rate [Hz], in [:data:`MIN_FPS`, :data:`facekit.viz.playback.MAX_FPS`].
         size: image height (and width per face) [px], a multiple of 16 in
             :data:`SIZE_RANGE_PX`.
         side_by_side: also draw the rig's target face (left).
