@@ -120,11 +120,26 @@ def test_audio_without_sound_library(
         pass
     else:
         pytest.skip("sounddevice works here; the missing-library path cannot be shown")
+    import soundfile
+
     clip = str(clip_file(tmp_path))
-    assert main(["play", clip, "--robot", str(robot), "--audio", "speech.wav"]) == 1
+    speech = str(tmp_path / "speech.wav")
+    soundfile.write(speech, np.zeros(1600, np.float32), 16000)
+    assert main(["play", clip, "--robot", str(robot), "--audio", speech]) == 1
     assert "--no-audio" in capsys.readouterr().err
-    args = ["play", clip, "--robot", str(robot), "--audio", "speech.wav", "--no-audio", "--quiet"]
+    args = ["play", clip, "--robot", str(robot), "--audio", speech, "--no-audio", "--quiet"]
     assert main(args) == 0
+
+
+def test_a_missing_audio_file_is_named_before_the_sound_library(
+    robot: Path, tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    """``--audio nonexist.wav`` complained about sounddevice/PortAudio, not the file."""
+    clip = str(clip_file(tmp_path))
+    missing = str(tmp_path / "nonexist.wav")
+    assert main(["play", clip, "--robot", str(robot), "--audio", missing]) == 1
+    err = capsys.readouterr().err
+    assert f"audio file {missing} does not exist" in err and "sounddevice" not in err
 
 
 @pytest.fixture()

@@ -158,3 +158,20 @@ def test_any_bytes_as_audio_are_audio_or_a_speech_error(data: bytes) -> None:
             load_audio(path)
         except FacekitError as error:
             assert isinstance(error, SpeechError), error
+
+
+def test_check_audio_file_reads_every_sample_before_any_work(tmp_path: Path) -> None:
+    """The header check passed a float WAV with NaN samples (render, demo, play used it)."""
+    from facekit.speech.audio import check_audio_file
+
+    rate = 22050
+    samples = (0.3 * np.sin(np.arange(3 * rate) / 10.0)).astype(np.float32)
+    soundfile.write(tmp_path / "good.wav", samples, rate, subtype="FLOAT")
+    info = check_audio_file(tmp_path / "good.wav")
+    assert (info.rate_hz, info.frames) == (rate, 3 * rate)
+    samples[-50:] = np.inf  # in the last block only
+    soundfile.write(tmp_path / "inf.wav", samples, rate, subtype="FLOAT")
+    with pytest.raises(SpeechError, match=r"inf\.wav has NaN or infinite samples"):
+        check_audio_file(tmp_path / "inf.wav")
+    with pytest.raises(SpeechError, match=r"audio file .*nonexist\.wav does not exist"):
+        check_audio_file(tmp_path / "nonexist.wav")

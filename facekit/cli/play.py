@@ -98,6 +98,10 @@ def run(args: argparse.Namespace) -> int:
         if not args.quiet:
             print(message, file=sys.stderr)
 
+    if args.audio and not args.no_audio:
+        from ..speech.audio import check_audio_file
+
+        check_audio_file(args.audio)  # a missing or broken file is named before the sound library
     if (args.coefficients is None) == (args.input is None):
         raise StreamError(
             "give a coefficient file or --input livelink-udp:PORT (one of them, not both)"
