@@ -362,3 +362,25 @@ def test_stream_without_pacing_measures_no_latency(
     printed = capsys.readouterr().out
     assert "streamed 50 frames; latency not measured without pacing (look-ahead 148 ms)" in printed
     assert "median" not in printed
+
+
+def test_animate_phonemes_with_audio_uses_it_for_the_prosody(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    """``animate AUDIO --phonemes P`` ignored AUDIO silently: the file is now the behaviour's
+    prosody (as with --text), checked first, and refused where nothing would use it."""
+    timings = tmp_path / "t.json"
+    timings.write_text(json.dumps([{"phoneme": "AA", "start": 0.1, "end": 0.5}]))
+    wav = _wav(tmp_path / "s.wav", rate=16000)
+    out = tmp_path / "t.csv"
+    assert main(["animate", str(wav), "--phonemes", str(timings), "-o", str(out)]) == 0
+    assert f"the behaviour's prosody follows {wav}" in capsys.readouterr().out
+    assert read_coefficients(out).head_pose is not None
+    out.unlink()
+    command = ["animate", str(wav), "--phonemes", str(timings), "-o", str(out)]
+    assert main([*command, "--behaviour", "none"]) == 1
+    err = capsys.readouterr().err
+    assert f"with --behaviour none nothing uses the speech file {wav}; drop it" in err
+    assert main(["animate", str(tmp_path / "gone.wav"), "--phonemes", str(timings), "-o",
+                 str(out)]) == 1  # fmt: skip
+    assert "gone.wav does not exist" in capsys.readouterr().err and not out.exists()

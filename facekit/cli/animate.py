@@ -48,7 +48,9 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     )
     parser.add_argument("--format", default="csv", choices=FORMATS, help="output format")
     parser.add_argument(
-        "--phonemes", help="JSON phoneme timings [{phoneme, start, end}] instead of audio"
+        "--phonemes",
+        help="JSON phoneme timings [{phoneme, start, end}] instead of audio analysis (with a "
+        "speech file too, e.g. the TTS audio, the behaviour's prosody follows that file)",
     )
     parser.add_argument(
         "--text",
@@ -217,8 +219,21 @@ def run(args: argparse.Namespace) -> int:
         if args.latency is not None:
             raise SpeechError("--latency chooses the default model's network for audio; "
                               "--phonemes drives the articulator from timed phones")  # fmt: skip
-        raw = timings_coefficients(load_timings(args.phonemes))
-        _write_timed_phones(args, finished_values(raw))
+        timings = load_timings(args.phonemes)
+        if args.audio:  # the TTS audio of the timings: the behaviour's prosody, as with --text
+            from ..speech.audio import check_audio_file
+
+            check_audio_file(args.audio)
+            if _behaviour(args) is None:
+                raise SpeechError(
+                    f"--phonemes: the mouth follows the timings, and with --behaviour none "
+                    f"nothing uses the speech file {args.audio}; drop it, or keep the "
+                    "behaviour layer (its head motion and brows follow the speech's loudness)"
+                )
+            print(
+                f"the mouth follows {args.phonemes}; the behaviour's prosody follows {args.audio}"
+            )
+        _write_timed_phones(args, finished_values(timings_coefficients(timings)), args.audio)
         return 0
     if not args.audio:
         raise SpeechError("give a speech file (or --phonemes timings.json, or --stream)")
