@@ -334,6 +334,43 @@ def test_extra_rounds_run_only_while_a_goal_is_missed(face) -> None:  # type: ig
         ), missed.history
 
 
+def test_a_later_round_that_misses_a_goal_an_earlier_one_met_is_not_kept(  # type: ignore[no-untyped-def]
+    face, monkeypatch
+) -> None:
+    import facekit.design.optimise as optimise
+
+    draft = {"pose_rounds": 1, "gauss_newton_steps": 2, "overall_goal": None}
+    # Rounds 2 and 3 decide: round 2 misses, round 3 meets every goal but not the aim, so a
+    # fourth runs; the fourth misses a goal again: the design is round 3's.
+    script = iter([["overall"], ["overall"], [], ["aim"], ["brow 0.210 > 0.2"]])
+    asked: list[float] = []
+
+    def scripted(report, options, margin=1.0):  # type: ignore[no-untyped-def]
+        asked.append(margin)
+        return next(script)
+
+    monkeypatch.setattr(optimise, "missed_goals", scripted)
+    going_on = design_robot(face, DesignOptions(**draft, command_rounds=2, extra_command_rounds=2))
+    monkeypatch.undo()
+    third = design_robot(face, DesignOptions(**draft, command_rounds=3, extra_command_rounds=0))
+    np.testing.assert_array_equal(going_on.spec.blendshape_commands, third.spec.blendshape_commands)
+    lowered = not any("did not lower the loss" in line for line in going_on.history)
+    if lowered:  # the fourth round lowered the loss, and was refused for its missed goal
+        assert any(
+            "misses brow 0.210 > 0.2; keeping round 3, which met every goal" in line
+            for line in going_on.history
+        ), going_on.history
+        assert asked == [1.0, 1.0, 1.0, REGION_GOAL_MARGIN, 1.0]
+
+
+def test_the_overall_goal_steers_without_a_region_goal(face) -> None:  # type: ignore[no-untyped-def]
+    draft = {"pose_rounds": 1, "command_rounds": 2, "gauss_newton_steps": 2}
+    result = design_robot(
+        face, DesignOptions(**draft, extra_command_rounds=1, region_goal=None, overall_goal=1e-3)
+    )
+    assert any(line.startswith("emphasis: overall x") for line in result.history), result.history
+
+
 def test_regions_behind_the_goal_weigh_more_in_later_rounds(face) -> None:  # type: ignore[no-untyped-def]
     options = DesignOptions.draft(command_rounds=3, region_goal=1e-3)
     result = design_robot(face, options)
@@ -439,6 +476,11 @@ def test_a_missed_overall_goal_adds_the_overall_error_to_the_weights() -> None:
     assert far.overall == pytest.approx(1.44 * REGION_EMPHASIS_STEP), "one step a round"
     met = raise_emphasis(steered, names, reached, targets, 0.9, overall_goal=1.0)
     assert met.overall == steered.overall, "a met goal keeps it"
+    # however many rounds miss it, the overall emphasis stops at the regions' cap
+    capped = steered
+    for _ in range(20):
+        capped = raise_emphasis(capped, names, reached, targets, 0.9, overall_goal=goal / 10)
+    assert capped.overall == REGION_EMPHASIS_MAX
     # The weights: w_b^2 + (e - 1) mean(w^2); at e = 1 exactly the region-weighted ones.
     weights = np.array([2.0, 1.0])
     emphasis = Emphasis({"jaw": 1.5}, {})

@@ -80,9 +80,9 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     )  # fmt: skip
     parser.add_argument(
         "--overall-goal", type=float, default=defaults.overall_goal,
-        help="overall relative error the design aims under: while it or a region goal is "
-        f"missed, up to {defaults.extra_command_rounds} more command rounds run (standard "
-        "quality); 0: none (default %(default)s)",
+        help="overall relative error the design aims under: if it or a region goal is missed "
+        f"after the command rounds, up to {defaults.extra_command_rounds} more run (standard "
+        "quality), on toward 0.9 x the goals; 0: none (default %(default)s)",
     )  # fmt: skip
     parser.add_argument(
         "--units", choices=("m", "cm", "mm"), help="the rig's length unit (default: detect)"

@@ -41,8 +41,10 @@ SHAPE_FLOOR_FRACTION = 0.0329
 #: The far-skin ramp, as fractions of the face's scale (:func:`derived_far_skin`): 15-30 mm
 #: on FLAME and on the default face, whose moving skin spans 243 mm [-].
 FAR_SKIN_FRACTIONS = (0.0617, 0.1234)
-#: Most a region's emphasis may be in all: what the rig's lift (:func:`derived_region_emphasis`)
-#: and the command rounds' raises (:func:`raise_region_emphasis`) together give it [-].
+#: Most the command rounds may raise a region's emphasis (:func:`raise_region_emphasis`), in
+#: units of the least-emphasised region's whole emphasis (:func:`emphasis_ceiling`); the rig's
+#: lift (:func:`derived_region_emphasis`) comes on top, so a lifted region's whole emphasis may
+#: reach lift x 4 x the least (the eyeless FLAME faces' eye: x11.3) [-].
 REGION_EMPHASIS_MAX = 4.0
 
 

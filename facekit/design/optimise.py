@@ -52,6 +52,7 @@ from .influences import Influences
 from .layout import Layout
 from .loss_weights import (
     REGION_EMPHASIS,
+    REGION_EMPHASIS_MAX,
     REGION_EMPHASIS_STEP,
     REGION_GOAL_MARGIN,
     blendshape_loss_weights,
@@ -302,10 +303,12 @@ class Emphasis(NamedTuple):
         :func:`~facekit.design.loss_weights.least_emphasis`) of the regions of ``names`` (or
         its region's raise alone, where that is already more; the cap of
         :func:`~facekit.design.loss_weights.emphasis_ceiling`): a blink whose eye region is
-        already raised to the cap weighs no more than the region's other shapes (x16 would
-        let a blink that no servo can reach take over the weights and the directions). The
-        rig's lift of a region comes on top, as for the region
-        (:func:`~facekit.design.loss_weights.raise_region_emphasis`).
+        already raised to the cap weighs no more than the region's other shapes (its own raise
+        on top of the region's, x16, would let a blink that no servo can reach take over the
+        weights and the directions). The rig's lift of a region comes on top, as for the
+        region (:func:`~facekit.design.loss_weights.raise_region_emphasis`): a blink of a
+        lifted eye may weigh lift x 4 the least (x11.3 on the eyeless FLAME faces), as much as
+        the region's other shapes.
 
         Args:
             names: (B,) blendshape names.
@@ -374,11 +377,11 @@ def missed_goals(
     missed = []
     overall = None if options.overall_goal is None else options.overall_goal * margin
     if overall is not None and report.relative_error > overall:
-        missed.append(f"overall {report.relative_error:.3f} > {overall:.3g}")
+        missed.append(f"overall {report.relative_error:.3f} > {overall:g}")
     if options.region_goal is not None:
         region = options.region_goal * margin
         missed += [
-            f"{name} {row['median_relative']:.3f} > {region:.3g}"
+            f"{name} {row['median_relative']:.3f} > {region:g}"
             for name, row in report.regions.items()
             if row["median_relative"] > region
         ]
@@ -408,7 +411,7 @@ def raise_emphasis(
             it (None: computed here).
         overall_goal: the overall relative error to steer under (None: the overall
             emphasis stays as it is; the command rounds pass it in the rounds that decide
-            whether more run) [-].
+            whether more run; :func:`raise_overall`) [-].
     """
     if report is None:
         report = motion_space_report(names, reached, targets, 0, 0, 0.0)
@@ -424,15 +427,32 @@ def raise_emphasis(
         # the cap, as :meth:`Emphasis.factors` holds it.
         raised = emphasis.regions.get(region_of(name), 1.0)
         shapes.update(raise_region_emphasis({name: relative}, shapes, goal, least=least / raised))
-    overall = emphasis.overall
-    if overall_goal is not None and report.relative_error > overall_goal:
-        overall *= min(REGION_EMPHASIS_STEP, (report.relative_error / overall_goal) ** 2)
     return Emphasis(
         raise_region_emphasis(medians, emphasis.regions, goal, emphasis.lowest, least),
         shapes,
         MappingProxyType(lowest),
-        overall,
+        raise_overall(emphasis.overall, report, overall_goal),
     )
+
+
+def raise_overall(overall: float, report: MotionSpaceReport, overall_goal: float | None) -> float:
+    """The overall goal's next emphasis: raised while ``report`` misses ``overall_goal``.
+
+    By the region goal's rule on the goal itself, ``(overall error / overall_goal)^2``, at
+    most :data:`~facekit.design.loss_weights.REGION_EMPHASIS_STEP` a round and
+    :data:`~facekit.design.loss_weights.REGION_EMPHASIS_MAX` in all (as a region's raise:
+    past it the added term would flatten every shape's weight to the mean and erase the
+    regions' balance and the shapes' floors).
+
+    Args:
+        overall: the overall emphasis so far (1: none) [-].
+        report: the round's motion-space report.
+        overall_goal: the overall relative error to steer under (None: unchanged) [-].
+    """
+    if overall_goal is None or report.relative_error <= overall_goal:
+        return overall
+    growth = min(REGION_EMPHASIS_STEP, (report.relative_error / overall_goal) ** 2)
+    return max(overall, min(REGION_EMPHASIS_MAX, overall * growth))
 
 
 class CommandRound(NamedTuple):
@@ -626,6 +646,9 @@ def _solve_commands(stages: _Stages, free_poses: FreePoses) -> tuple[CommandRoun
     # round gains: the alternation stops at the first round that does not lower the loss (both
     # measured under the latest region emphasis), and keeps the one before.
     best: CommandRound | None = None
+    # The last round that met every goal, while extra rounds go on toward the aim: a later
+    # round that lowers the loss (a weighted sum, its weights changing) may miss a goal again.
+    met: tuple[int, CommandRound] | None = None
     rounds = options.command_rounds + options.extra_command_rounds
     for round_index in range(rounds):
         # One fitter per skinning: the fits, the linearisation and the refinement share it,
@@ -648,12 +671,15 @@ def _solve_commands(stages: _Stages, free_poses: FreePoses) -> tuple[CommandRoun
             break
         goals_due = round_index >= options.command_rounds - 1
         emphasis_due = options.region_goal is not None and round_index >= 1
+        # the overall goal steers its rounds whether or not a region goal is set
+        overall_due = goals_due and options.overall_goal is not None
         # One report of this round's fits serves the goals and the emphasis.
         report = (
             motion_space_report(rig.blendshape_names, reached, rig.displacements, 0, 0, 0.0)
             if goals_due or emphasis_due
             else None
         )
+        before = emphasis
         if goals_due:
             assert report is not None
             # A design that met its goals after ``command_rounds`` stops there; one that
@@ -661,6 +687,8 @@ def _solve_commands(stages: _Stages, free_poses: FreePoses) -> tuple[CommandRoun
             # emphasis steers to (the goals times REGION_GOAL_MARGIN), or they run out: a
             # design that stops the moment it meets a goal meets it by a hair.
             extra_now = round_index >= options.command_rounds
+            if not missed_goals(report, options):
+                met = (round_index, best)
             missed = missed_goals(report, options, REGION_GOAL_MARGIN if extra_now else 1.0)
             if not missed:
                 break
@@ -668,6 +696,11 @@ def _solve_commands(stages: _Stages, free_poses: FreePoses) -> tuple[CommandRoun
             stages.tell(
                 f"commands: after {round_index + 1} rounds the design misses {aim}"
                 f"{', '.join(missed)}: one more round ({rounds - round_index - 1} left)"
+            )
+        if overall_due and not emphasis_due:
+            assert report is not None
+            emphasis = emphasis._replace(
+                overall=raise_overall(emphasis.overall, report, options.overall_goal)
             )
         if emphasis_due:
             assert options.region_goal is not None
@@ -686,18 +719,18 @@ def _solve_commands(stages: _Stages, free_poses: FreePoses) -> tuple[CommandRoun
                 report,
                 options.overall_goal if goals_due else None,
             )
-            changed = (raised.regions, raised.shapes, raised.overall) != (
-                emphasis.regions, emphasis.shapes, emphasis.overall
-            )  # fmt: skip
             emphasis = raised  # the lowest medians, whether or not a weight changed
-            if changed:
-                shape_weights = emphasis.weights(
-                    problem.shape_weights, rig.blendshape_names, options.region_emphasis
-                )
-                raised_now = {**emphasis.regions, **emphasis.shapes, "overall": emphasis.overall}
-                listed = [f"{r} x{e:.2f}" for r, e in sorted(raised_now.items()) if e > 1]
-                if listed:
-                    stages.tell("emphasis: " + ", ".join(listed))
+        changed = (emphasis.regions, emphasis.shapes, emphasis.overall) != (
+            before.regions, before.shapes, before.overall
+        )  # fmt: skip
+        if changed:
+            shape_weights = emphasis.weights(
+                problem.shape_weights, rig.blendshape_names, options.region_emphasis
+            )
+            raised_now = {**emphasis.regions, **emphasis.shapes, "overall": emphasis.overall}
+            listed = [f"{r} x{e:.2f}" for r, e in sorted(raised_now.items()) if e > 1]
+            if listed:
+                stages.tell("emphasis: " + ", ".join(listed))
         linearised = direction_problem(
             linearise_shapes(
                 LinearisationJob.from_fits(fitter, rig.displacements, directions.mapping, fits),
@@ -730,6 +763,17 @@ def _solve_commands(stages: _Stages, free_poses: FreePoses) -> tuple[CommandRoun
             shape_weights,
         )
     assert best is not None  # command_rounds >= 1
+    if met is not None and met[1] is not best:
+        report = motion_space_report(
+            rig.blendshape_names, best.reached, rig.displacements, 0, 0, 0.0
+        )
+        missed = missed_goals(report, options)
+        if missed:
+            stages.tell(
+                f"commands: the last round kept misses {', '.join(missed)}; keeping round "
+                f"{met[0] + 1}, which met every goal"
+            )
+            best = met[1]
     return best, emphasis
 
 

@@ -51,18 +51,18 @@ class DesignOptions:
             :func:`facekit.design.loss_weights.raise_region_emphasis`); None keeps the weights fixed [-].
         overall_goal: the overall relative error the design aims under; with the region goal,
             what decides whether the command rounds go on past ``command_rounds`` (see
-            ``extra_command_rounds``), and while it is missed from then on, what the overall
-            error's own loss is raised by in the weights
-            (:func:`facekit.design.optimise.raise_emphasis`); None: no overall goal [-].
+            ``extra_command_rounds``), and while it is missed from then on (with or without a
+            region goal), what the overall error's own loss is raised by in the weights, at
+            most x4 (:func:`facekit.design.optimise.raise_overall`); None: no overall goal [-].
         pose_rounds: alternations of pose fit and weights before actuation.
         command_rounds: alternations of command fit and weights after actuation.
         extra_command_rounds: further command rounds for a design that misses a goal after
             ``command_rounds`` (the overall relative error above ``overall_goal`` or a
-            region's median above ``region_goal``); they go on while it misses the aim its
-            emphasis steers to (each goal times
-            :data:`facekit.design.loss_weights.REGION_GOAL_MARGIN`) and the rounds still
-            lower the loss: a rig that meets its goals after ``command_rounds`` costs no
-            more time.
+            region's median above ``region_goal``); they go on while it misses the aim (each
+            goal times :data:`facekit.design.loss_weights.REGION_GOAL_MARGIN`) and the rounds
+            still lower the loss, and a last round that misses a goal an earlier extra round
+            met gives way to it: a rig that meets its goals after ``command_rounds`` runs no
+            extra round.
         gauss_newton_steps: Gauss-Newton steps per blendshape fit.
         weight_solver: QP solver for the weights, one of :data:`WEIGHT_SOLVERS`.
         seed: placement seed.
