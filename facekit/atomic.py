@@ -92,45 +92,146 @@ def atomic_path(destination: str | os.PathLike[str], suffix: str = "") -> Iterat
 
 @contextlib.contextmanager
 def atomic_folder(destination: str | os.PathLike[str]) -> Iterator[Path]:
-    """Yield an empty temporary folder beside ``destination``; on success its files go there.
+    """Yield an empty temporary folder; on success its files go to ``destination``.
 
     For outputs that are a folder of files (a report). The block writes everything into the
     temporary folder (with :func:`atomic_write` / :func:`atomic_path` as anywhere). When it
-    ends without an exception, a ``destination`` that did not exist is the temporary folder
-    renamed (it appears whole, in one step); into an existing one each file is renamed to its
-    place (sub-folders made as needed), replacing a file of its name and keeping the files the
-    block did not write. On an exception the temporary folder and all in it are removed:
-    ``destination`` is as it was (and is not created).
+    ends without an exception:
+
+    * a ``destination`` that did not exist: the temporary folder was made beside it and is
+      renamed to it, so it appears whole, in one step;
+    * an existing ``destination`` (a folder, a symbolic link to one or a mount point): the
+      temporary folder was made inside it (``.facekit.part.XXXX``: the same file system, and
+      writable where ``destination`` is) and each file is renamed to its place, sub-folders
+      made as needed, replacing a file of its name and keeping the files the block did not
+      write. That is one rename per file, not one for the whole: a reader may see some files
+      new and others old while the files move. Every move is checked before the first
+      (:class:`OutputError` where an existing file stands where a folder goes, a folder
+      where a file goes, or a sub-folder is on another file system or not writable), so a
+      clash leaves ``destination`` as it was.
+
+    On an exception (or a clash) the temporary folder and all in it are removed, and so are
+    the parent folders of a new ``destination`` that were made for it: ``destination`` is as
+    it was, and is not created.
 
     Raises:
-        OutputError: ``destination`` is a file, its parent folder cannot be created or
-            written, or a file cannot be moved into place.
+        OutputError: ``destination`` is a file or a broken symbolic link, its folder cannot be
+            created or written, a file's place holds a folder or a file holds a folder's
+            place, or a file cannot be moved into place.
     """
     target = Path(destination)
     if target.exists() and not target.is_dir():
         raise OutputError(f"{target} exists and is not a folder")
-    parent = target.parent
+    if target.is_symlink() and not target.exists():
+        raise OutputError(
+            f"{target} is a symbolic link to a missing folder ({os.readlink(target)})"
+        )
+    merge = target.exists()
+    made: list[Path] = []  # the parent folders made for a new destination, outermost first
     try:
-        parent.mkdir(parents=True, exist_ok=True)
-        staging = Path(tempfile.mkdtemp(prefix=f".{target.name or 'folder'}.part.", dir=parent))
+        if merge:
+            staging = Path(tempfile.mkdtemp(prefix=".facekit.part.", dir=target))
+        else:
+            made = [p for p in reversed(target.absolute().parents) if not p.exists()]
+            target.parent.mkdir(parents=True, exist_ok=True)
+            staging = Path(tempfile.mkdtemp(prefix=f".{target.name}.part.", dir=target.parent))
     except OSError as error:
-        raise OutputError(f"cannot write the folder {target}: {error}") from error
+        _remove_folders(made)
+        raise OutputError(f"cannot write the folder {target}: {error.strerror or error}") from None
     try:
         yield staging
+        moved = files = 0
         try:
-            os.chmod(staging, 0o777 & ~_umask())  # mkdtemp's folder is the owner's only
-            if not target.exists():
+            if not merge:
+                os.chmod(staging, 0o777 & ~_umask())  # mkdtemp's folder is the owner's only
                 os.replace(staging, target)
                 return
-            for item in sorted(staging.rglob("*")):
-                if not item.is_dir():
-                    place = target / item.relative_to(staging)
-                    place.parent.mkdir(parents=True, exist_ok=True)
-                    os.replace(item, place)
+            moves = _planned_moves(staging, target)
+            files = sum(1 for source, _ in moves if not _is_folder(source))
+            for source, place in moves:
+                if _is_folder(source):
+                    place.mkdir(exist_ok=True)
+                else:
+                    os.replace(source, place)
+                    moved += 1
         except OSError as error:
-            raise OutputError(f"cannot write the folder {target}: {error}") from error
+            where = f" ({error.filename})" if error.filename else ""
+            done = (
+                f"; {moved} of {files} files had been moved in, the others were not written"
+                if merge and moved
+                else ""
+            )
+            raise OutputError(
+                f"cannot write the folder {target}: {error.strerror or error}{where}{done}"
+            ) from None
+    except BaseException:
+        shutil.rmtree(staging, ignore_errors=True)
+        _remove_folders(made)  # emptied first: the staging folder is inside them
+        raise
     finally:
         shutil.rmtree(staging, ignore_errors=True)
+
+
+def _is_folder(path: Path) -> bool:
+    """A folder, not a symbolic link to one."""
+    return path.is_dir() and not path.is_symlink()
+
+
+def _remove_folders(made: list[Path]) -> None:
+    """Remove the folders ``made`` (outermost first) that are still empty, innermost first."""
+    for folder in reversed(made):
+        with contextlib.suppress(OSError):
+            folder.rmdir()
+
+
+def _planned_moves(staging: Path, target: Path) -> list[tuple[Path, Path]]:
+    """Every (staged entry, its place under ``target``), parents before children, checked.
+
+    Raises:
+        OutputError: a place's folder is an existing file, leads to another file system or
+            is not writable, or a file's place is an existing folder (or a folder's an
+            existing file).
+    """
+    device = os.stat(staging).st_dev
+    moves = []
+    for source in sorted(staging.rglob("*"), key=lambda p: p.relative_to(staging).parts):
+        relative = source.relative_to(staging)
+        place = target / relative
+        if place.parent.is_dir() and not os.access(place.parent, os.W_OK | os.X_OK):
+            raise OutputError(
+                f"cannot write the folder {target}: {place.parent} is not writable; "
+                "nothing was changed"
+            )
+        for depth in range(1, len(relative.parts)):
+            folder = target.joinpath(*relative.parts[:depth])
+            if os.path.lexists(folder):
+                if not folder.is_dir():
+                    raise OutputError(
+                        f"cannot write the folder {target}: {folder} is a file where the output "
+                        f"has a folder ({relative.parts[depth - 1]}/); move it away or write "
+                        "somewhere else; nothing was changed"
+                    )
+                if os.stat(folder).st_dev != device:
+                    raise OutputError(
+                        f"cannot write the folder {target}: {folder} is on another file system "
+                        "(a symbolic link or a mount point), where files cannot be moved in "
+                        "one step; nothing was changed"
+                    )
+        folder_here = _is_folder(source)
+        if folder_here and os.path.lexists(place) and not place.is_dir():
+            raise OutputError(
+                f"cannot write the folder {target}: {place} is a file where the output has a "
+                f"folder ({relative.as_posix()}/); move it away or write somewhere else; "
+                "nothing was changed"
+            )
+        if not folder_here and place.is_dir() and not place.is_symlink():
+            raise OutputError(
+                f"cannot write the folder {target}: {place} is a folder where the output has "
+                f"a file ({relative.as_posix()}); move it away or write somewhere else; "
+                "nothing was changed"
+            )
+        moves.append((source, place))
+    return moves
 
 
 @overload

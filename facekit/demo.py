@@ -89,9 +89,11 @@ def run_demo(options: DemoOptions, say: Callable[[str], None] = print) -> DemoRe
     """Run every step of the demo.
 
     The audio (header and samples) and the report folder are checked before any work; the
-    report is written into a temporary folder beside ``options.out`` and moved into it at
-    the end (:func:`facekit.atomic.atomic_folder`), so a failure midway leaves no
-    half-written report.
+    report is written into a temporary folder and moved into ``options.out`` at the end
+    (:func:`facekit.atomic.atomic_folder`: a new ``out`` appears whole; into an existing one,
+    which may be a link to or a mount of another file system, the files are moved one by
+    one from a temporary folder inside it, every move checked first), so a failure midway
+    leaves no half-written report.
 
     Args:
         options: what to do.
@@ -111,8 +113,8 @@ def run_demo(options: DemoOptions, say: Callable[[str], None] = print) -> DemoRe
     if out.exists() and not out.is_dir():
         raise OutputError(f"--out {out} exists and is not a folder")
     check_output(out / "speech.csv", [audio], what="report")  # before the design starts
-    # the report is written into a temporary folder beside --out and moved there at the end:
-    # a failure midway leaves --out as it was
+    # the report is written into a temporary folder and moved into --out at the end: a
+    # failure midway leaves --out as it was
     with atomic_folder(out) as staging:
         files = _write_report(options, audio, staging, say)
     return DemoReport(out, files)
