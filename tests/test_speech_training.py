@@ -115,6 +115,36 @@ def test_vocaset_layout_through_blendshape_decoder(tmp_path: Path) -> None:
         )
 
 
+def test_a_vocaset_mesh_with_a_nan_vertex_is_named(tmp_path: Path) -> None:
+    """One NaN vertex in one frame's mesh trained as 'training diverged; lower --lr'; the
+    meshes (and the template) are checked when read, naming the file and the vertex."""
+    import trimesh
+
+    root = tmp_path / "voca"
+    neutral = np.array([[0, 0, 0], [1, 0, 0], [0, 1, 0], [0, 0, 1.0]]) * 0.05
+    faces = np.array([[0, 1, 2], [0, 2, 3]])
+    audio, _ = _speechlike(1.0, 0)
+    (root / "audio" / "S1").mkdir(parents=True)
+    soundfile.write(root / "audio" / "S1" / "sentence01.wav", audio, 16000)
+    frames = root / "unposedcleaneddata" / "S1" / "sentence01"
+    frames.mkdir(parents=True)
+    for k in range(60):
+        vertices = neutral.copy()
+        if k == 7:
+            vertices[2, 1] = np.nan
+        trimesh.Trimesh(vertices, faces, process=False).export(frames / f"s.{k:06d}.ply")
+    frontend = build_frontend("mel", n_mels=8)
+    bad = r"mesh .*s\.000007\.ply: vertex 2 is \[0\.0, nan, 0\.0\] \(1 vertices with a NaN or "
+    with pytest.raises(SpeechError, match=bad + r"infinite coordinate\); every coordinate must"):
+        load_vocaset(root, frontend)
+    (root / "templates").mkdir()
+    template = neutral.copy()
+    template[0, 0] = np.inf
+    trimesh.Trimesh(template, faces, process=False).export(root / "templates" / "S1.ply")
+    with pytest.raises(SpeechError, match=r"mesh .*templates/S1\.ply: vertex 0 is \[inf, "):
+        load_vocaset(root, frontend)
+
+
 def test_resample_frames_and_split() -> None:
     frames = np.arange(7.0)[:, None]  # 60 fps, 0.1 s
     out = resample_frames(frames, 60, 25)
@@ -268,7 +298,10 @@ def test_a_diverged_run_writes_no_checkpoint(
     frontend = build_frontend("mel", n_mels=16)
     sequences = load_pairs(_pairs(tmp_path / "data", count=1), frontend, tmp_path / "cache")
     run = tmp_path / "run"
-    diverged = r"training diverged \((validation )?loss (nan|inf) at epoch 1\); lower --lr"
+    diverged = (
+        r"training diverged \((validation loss (nan|inf) at epoch 1|the weights \(.*\) are not "
+        r"finite after epoch 1)\); lower --lr"
+    )
     with pytest.raises(SpeechError, match=diverged + r" \(the learning rate, 1e\+30\); no chec"):
         train(sequences, frontend.config(), run, TrainConfig(epochs=2, lr=1e30), progress=False)
     assert not (run / "last.pt").exists() and not (run / "best.pt").exists()
@@ -281,3 +314,86 @@ def test_a_diverged_run_writes_no_checkpoint(
         assert main(command) == 1
         assert "must be a finite number" in capsys.readouterr().err
         assert not (tmp_path / "cli").exists()
+
+
+def _short(count: int = 1) -> list[Sequence]:
+    """Sequences too short to hold any validation out (20 frames each)."""
+    return [
+        Sequence(f"s{i}", np.random.default_rng(i).random((20, 8), np.float32),
+                 np.random.default_rng(9).random((20, 51)).astype(np.float32), "default", f"s{i}")
+        for i in range(count)
+    ]  # fmt: skip
+
+
+def test_without_validation_the_step_that_overflows_is_not_saved(tmp_path: Path) -> None:
+    """The loss is taken before each step, so with no validation the epoch's last step (lr
+    1e10: weights ~1e10, a NaN loss) was saved as last.pt/best.pt with exit 0."""
+    run = tmp_path / "run"
+    overflow = (
+        r"training diverged \(the weights after epoch 1 give a training loss of nan\); lower "
+        r"--lr \(the learning rate, 1e\+10\); no checkpoint was written"
+    )
+    with pytest.raises(SpeechError, match=overflow):
+        train(_short(), {"name": "mel"}, run, TrainConfig(epochs=1, lr=1e10), progress=False)
+    assert not (run / "last.pt").exists() and not (run / "best.pt").exists()
+
+
+def test_last_pt_holds_what_the_message_says(
+    tmp_path: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    """A step of epoch 2 overflows the weights (finite, 1e30: the network's output is not):
+    last.pt keeps epoch 1's weights, and the message says which epoch and that they were
+    checked (it said 'the last good epoch's weights' of the overflowed ones it had saved)."""
+    step, calls = torch.optim.Adam.step, []
+
+    def overflowing_step(self: torch.optim.Adam, *args: object, **kwargs: object) -> object:
+        result = step(self, *args, **kwargs)  # type: ignore[arg-type]
+        calls.append(1)
+        if len(calls) == 2:  # the one batch of epoch 2
+            with torch.no_grad():
+                for group in self.param_groups:
+                    for parameter in group["params"]:
+                        parameter.fill_(1e30)
+        return result
+
+    monkeypatch.setattr(torch.optim.Adam, "step", overflowing_step)
+    run = tmp_path / "run"
+    kept = (
+        r"training diverged \(the weights after epoch 2 give a training loss of (nan|inf)\); "
+        r"lower --lr \(the learning rate, 0\.001\); .*last\.pt holds the weights after epoch 1 "
+        r"\(checked finite, with a finite loss\)"
+    )
+    with pytest.raises(SpeechError, match=kept):
+        train(_short(), {"name": "mel"}, run, TrainConfig(epochs=3, lr=1e-3), progress=False)
+    for name in ("last.pt", "best.pt"):
+        saved = load_checkpoint(run / name)
+        assert saved.training["epoch"] == 1
+        assert all(bool(torch.isfinite(p).all()) for p in saved.network.parameters())
+    # a NaN weight itself is named, with the epoch it appeared in
+    calls.clear()
+    nan_run = tmp_path / "nan"
+
+    def nan_step(self: torch.optim.Adam, *args: object, **kwargs: object) -> object:
+        result = step(self, *args, **kwargs)  # type: ignore[arg-type]
+        with torch.no_grad():
+            self.param_groups[0]["params"][0].view(-1)[0] = float("nan")
+        return result
+
+    monkeypatch.setattr(torch.optim.Adam, "step", nan_step)
+    with pytest.raises(SpeechError, match=r"\(the weights \(.+\) are not finite after epoch 1\)"):
+        train(_short(), {"name": "mel"}, nan_run, TrainConfig(epochs=1), progress=False)
+
+
+def test_a_diverged_last_pt_is_not_resumed(tmp_path: Path) -> None:
+    from facekit.speech.checkpoint import save_checkpoint
+
+    run = tmp_path / "run"
+    train(_short(), {"name": "mel"}, run, TrainConfig(epochs=1), progress=False)
+    saved = load_checkpoint(run / "last.pt")
+    with torch.no_grad():
+        next(saved.network.parameters()).view(-1)[0] = float("inf")
+    save_checkpoint(run / "last.pt", saved)
+    with pytest.raises(
+        SpeechError, match=r"cannot resume: in .*last\.pt the weights \(.+\) are not"
+    ):
+        train(_short(), {"name": "mel"}, run, TrainConfig(epochs=2), resume=True, progress=False)

@@ -107,13 +107,26 @@ def load_pairs(
 
 
 def _read_mesh_vertices(path: Path) -> NDArray[np.float64]:
+    """(V, 3) vertices of a mesh file, every coordinate finite.
+
+    Raises:
+        SpeechError: the file cannot be read, or a vertex has a NaN or infinite coordinate
+            (it would train as "training diverged").
+    """
     import trimesh
 
     try:
         mesh = trimesh.load(path, process=False, force="mesh")
     except Exception as error:  # trimesh raises many types for bad files
         raise SpeechError(f"cannot read mesh {path} ({error})") from error
-    return np.asarray(getattr(mesh, "vertices"), np.float64)  # noqa: B009 (trimesh typing)
+    vertices = np.asarray(getattr(mesh, "vertices"), np.float64)  # noqa: B009 (trimesh typing)
+    bad = np.flatnonzero(~np.isfinite(vertices).all(axis=-1))
+    if len(bad):
+        raise SpeechError(
+            f"mesh {path}: vertex {bad[0]} is {vertices[bad[0]].tolist()} ({len(bad)} vertices "
+            "with a NaN or infinite coordinate); every coordinate must be a finite number"
+        )
+    return vertices
 
 
 def resample_frames(

@@ -413,6 +413,12 @@ def train(
             )
         network.load_state_dict(previous.network.state_dict())
         optimiser.load_state_dict(previous.training["optimiser"])
+        broken = _non_finite(network, optimiser)
+        if broken:
+            raise SpeechError(
+                f"cannot resume: in {last_path} {broken} not finite (a diverged run); train "
+                "again with a lower --lr"
+            )
         start_epoch = int(previous.training["epoch"])
         best_val = float(previous.training.get("best_val", math.inf))
         history = list(previous.training.get("history", []))
@@ -436,6 +442,14 @@ def train(
     val_loader = (
         None if val_frames is None else torch.utils.data.DataLoader(val_frames, batch_size=512)
     )
+    # without validation the weights an epoch ends with are checked on the (few) training
+    # frames, in order; its own generator, so torch's global one (dropout) is not drawn from
+    check_loader = (
+        torch.utils.data.DataLoader(frames, batch_size=512, generator=torch.Generator())
+        if val_loader is None
+        else None
+    )
+    saved_epoch = start_epoch if resume else None  # the epoch whose weights last.pt holds
     if rank == 0:
         with atomic_write(out_dir / "config.json") as stream:
             stream.write(json.dumps({
@@ -458,7 +472,8 @@ def train(
             loss = loss_fn(model(windows, style), target)
             value = float(loss.detach())
             if not math.isfinite(value):  # no checkpoint of a diverged network is written
-                raise SpeechError(_diverged(value, epoch + 1, cfg.lr, last_path))
+                raise SpeechError(_diverged(f"loss {value} at epoch {epoch + 1}", cfg.lr,
+                                            last_path, saved_epoch))  # fmt: skip
             optimiser.zero_grad(set_to_none=True)
             loss.backward()
             optimiser.step()
@@ -466,16 +481,31 @@ def train(
             count += len(target)
         train_loss = total / max(count, 1)
         entry = {"epoch": epoch + 1, "train": train_loss}
+        # the batch losses were taken before each step: the epoch's last step is checked
+        # here, on the weights the checkpoint would hold (a step can overflow them)
+        broken = _non_finite(network, optimiser)
+        if broken:
+            raise SpeechError(_diverged(f"{broken} not finite after epoch {epoch + 1}",
+                                        cfg.lr, last_path, saved_epoch))  # fmt: skip
         if val_loader is not None:
             val_loss = _evaluate(network, loss_fn, val_loader, dev)
             if not math.isfinite(val_loss):
-                raise SpeechError(_diverged(val_loss, epoch + 1, cfg.lr, last_path, "validation "))
+                raise SpeechError(_diverged(f"validation loss {val_loss} at epoch {epoch + 1}",
+                                            cfg.lr, last_path, saved_epoch))  # fmt: skip
             entry["val"] = val_loss
             bar.set_postfix(train=f"{train_loss:.3g}", val=f"{val_loss:.3g}")
         else:
+            assert check_loader is not None
+            end_loss = _evaluate(network, loss_fn, check_loader, dev)
+            if not math.isfinite(end_loss):
+                raise SpeechError(_diverged(
+                    f"the weights after epoch {epoch + 1} give a training loss of {end_loss}",
+                    cfg.lr, last_path, saved_epoch,
+                ))  # fmt: skip
             val_loss = math.inf  # no validation: best.pt is the last epoch's (below)
             bar.set_postfix(train=f"{train_loss:.3g}", val="none")
         history.append(entry)
+        saved_epoch = epoch + 1
         if rank == 0:
             checkpoint = SpeechCheckpoint(
                 network, frontend_config, styles, list(BLENDSHAPE_NAMES),
@@ -499,17 +529,38 @@ def train(
     return TrainResult(best_path, last_path, history, validation)
 
 
-def _diverged(loss: float, epoch: int, lr: float, last: Path, which: str = "") -> str:
-    """What to say when a loss went NaN or infinite (and what is left on disk)."""
-    kept = (
-        f"{last} holds the last good epoch's weights"
-        if last.exists()
-        else "no checkpoint was written"
-    )
-    return (
-        f"training diverged ({which}loss {loss} at epoch {epoch}); lower --lr (the learning "
-        f"rate, {lr:g}); {kept}"
-    )
+def _non_finite(network: nn.Module, optimiser: torch.optim.Optimizer) -> str:
+    """What is NaN or infinite among the weights and the optimiser's state ("" if nothing)."""
+    for name, parameter in network.named_parameters():
+        if not bool(torch.isfinite(parameter.detach()).all()):
+            return f"the weights ({name}) are"
+    for state in optimiser.state.values():
+        for key, value in state.items():
+            if isinstance(value, torch.Tensor) and not bool(torch.isfinite(value).all()):
+                return f"the optimiser's {key} is"
+    return ""
+
+
+def _diverged(what: str, lr: float, last: Path, saved_epoch: int | None) -> str:
+    """What to say when training diverged (and what is left on disk).
+
+    Args:
+        what: what went NaN or infinite, and when (e.g. "loss nan at epoch 2").
+        lr: the learning rate.
+        last: the run's ``last.pt``.
+        saved_epoch: the epoch whose weights ``last.pt`` holds (this run's or the resumed
+            one's), None when this run wrote none.
+    """
+    if saved_epoch is not None:
+        kept = (
+            f"{last} holds the weights after epoch {saved_epoch} (checked finite, with a "
+            "finite loss)"
+        )
+    elif last.exists():
+        kept = f"this run wrote no checkpoint ({last} is an earlier run's)"
+    else:
+        kept = "no checkpoint was written"
+    return f"training diverged ({what}); lower --lr (the learning rate, {lr:g}); {kept}"
 
 
 def _evaluate(
