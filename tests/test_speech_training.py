@@ -347,7 +347,7 @@ def test_last_pt_holds_what_the_message_says(
     step, calls = torch.optim.Adam.step, []
 
     def overflowing_step(self: torch.optim.Adam, *args: object, **kwargs: object) -> object:
-        result = step(self, *args, **kwargs)  # type: ignore[arg-type]
+        result = step(self, *args, **kwargs)
         calls.append(1)
         if len(calls) == 2:  # the one batch of epoch 2
             with torch.no_grad():
@@ -374,7 +374,7 @@ def test_last_pt_holds_what_the_message_says(
     nan_run = tmp_path / "nan"
 
     def nan_step(self: torch.optim.Adam, *args: object, **kwargs: object) -> object:
-        result = step(self, *args, **kwargs)  # type: ignore[arg-type]
+        result = step(self, *args, **kwargs)
         with torch.no_grad():
             self.param_groups[0]["params"][0].view(-1)[0] = float("nan")
         return result
