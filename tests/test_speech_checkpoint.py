@@ -213,3 +213,45 @@ def test_a_file_that_is_not_a_torch_file_says_what_it_is_and_what_is_expected(
     err = capsys.readouterr().err
     assert err.count("is a text file (its first line: 'time,jawOpen'), not a torch file") == 2
     assert "pop from empty list" not in err and "Traceback" not in err
+
+
+def test_an_unreadable_file_is_a_speech_error_naming_it(
+    tmp_path: Path, monkeypatch: pytest.MonkeyPatch, capsys: pytest.CaptureFixture[str]
+) -> None:
+    """An unreadable --model/--init file was a raw PermissionError traceback (the file was
+    opened outside any try). Simulated: tests may run as root, who reads anything."""
+    import builtins
+    import errno
+
+    import facekit.speech.checkpoint as checkpoint
+    from facekit.cli import main
+
+    locked = _save(tmp_path, "locked.pt")
+    real_open = builtins.open
+
+    def refusing_open(file: Any, *args: Any, **kwargs: Any) -> Any:
+        if Path(str(file)) == locked:
+            raise PermissionError(errno.EACCES, "Permission denied", str(file))
+        return real_open(file, *args, **kwargs)
+
+    monkeypatch.setattr(checkpoint, "open", refusing_open, raising=False)
+    denied = r"cannot read the facekit speech checkpoint .*locked\.pt: Permission denied$"
+    with pytest.raises(SpeechError, match=denied):
+        load_checkpoint(locked)
+    wav = tmp_path / "a.wav"
+    import numpy as np
+    import soundfile
+
+    soundfile.write(wav, np.zeros(1600, np.float32), 16000)
+    assert main(["animate", str(wav), "-o", str(tmp_path / "o.csv"), "--model", str(locked)]) == 1
+    err = capsys.readouterr().err
+    assert "locked.pt: Permission denied" in err and "Traceback" not in err
+    # a read that fails inside torch.load (after the first block) says the same
+    monkeypatch.setattr(checkpoint, "open", real_open, raising=False)
+
+    def failing_load(*args: Any, **kwargs: Any) -> Any:
+        raise OSError(errno.EIO, "Input/output error", str(locked))
+
+    monkeypatch.setattr(torch, "load", failing_load)
+    with pytest.raises(SpeechError, match=r"cannot read the .*locked\.pt: Input/output error$"):
+        load_checkpoint(locked)

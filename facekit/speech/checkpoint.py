@@ -173,14 +173,18 @@ def torch_load(path: str | Path, device: str | torch.device, what: str, expected
             file at all (e.g. :data:`MODEL_FORMS`).
 
     Raises:
-        SpeechError: the file is missing or not a torch file of plain data.
+        SpeechError: the file is missing, cannot be read (its reason, e.g. "Permission
+            denied"), or is not a torch file of plain data.
     """
     file = Path(path)
     if not file.is_file():
         raise SpeechError(
             f"{what} {file} does not exist" + (" (it is a folder)" if file.is_dir() else "")
         )
-    foreign = _not_torch(file)
+    try:
+        foreign = _not_torch(file)
+    except OSError as error:  # unreadable: permissions, an I/O error
+        raise SpeechError(f"cannot read the {what} {file}: {error.strerror or error}") from None
     if foreign is not None:
         give = f"; give {expected}" if expected else ""
         article = "an" if what[:1].lower() in "aeiou" else "a"
@@ -189,6 +193,8 @@ def torch_load(path: str | Path, device: str | torch.device, what: str, expected
         )
     try:
         return torch.load(file, map_location=device, weights_only=True)
+    except OSError as error:  # a read that failed after the first block
+        raise SpeechError(f"cannot read the {what} {file}: {error.strerror or error}") from None
     except Exception as error:  # torch raises many types for foreign/corrupt files
         raise SpeechError(f"{file} is not a loadable {what}: {_torch_reason(error)}") from error
 
