@@ -93,7 +93,7 @@ def test_frame_times_cover_the_duration():
     assert len(frame_times(0.99, 25.0)) == 25
     with pytest.raises(RuntimeLayerError, match="fps"):
         frame_times(1.0, 0.0)
-    with pytest.raises(RuntimeLayerError, match=r"\(0, 240\] frames/s, got 1000000000"):
+    with pytest.raises(RuntimeLayerError, match=r"\[1, 240\] frames/s, got 1000000000\.0"):
         frame_times(1.0, 1e9)
 
 
@@ -365,3 +365,35 @@ def test_cli_render_refuses_an_fps_ffmpeg_cannot_take(tmp_path, tiny_spec, capsy
     err = capsys.readouterr().err
     assert code == 1 and "fps must be a number in [1, 240] frames/s, got 1e-09" in err
     assert "ffmpeg" not in err.lower() and not (tmp_path / "r.mp4").exists()
+
+
+def test_frame_times_take_the_renders_one_fps_range():
+    """MIN_FPS lived in render.py and frame_times checked (0, MAX_FPS] itself: 0.5 fps passed
+    it. One home now (playback.check_fps), the same range and message everywhere."""
+    from facekit.viz.playback import MAX_FPS, MIN_FPS, check_fps
+
+    assert (MIN_FPS, MAX_FPS) == (1.0, 240.0)
+    for fps in (0.5, 1e-9, 240.5, float("inf"), True):
+        with pytest.raises(RuntimeLayerError, match=r"fps must be a number in \[1, 240\] frames/s"):
+            frame_times(1.0, fps)
+    assert check_fps(1) == 1.0 and len(frame_times(2.0, MIN_FPS)) == 3
+
+
+def test_a_failed_mux_names_ffmpegs_first_error_line(tmp_path, monkeypatch):
+    """The docstring said 'its last error line', the code took the first: the first is the
+    cause (the last is usually 'Conversion failed!'); both now say first."""
+    stderr = (
+        "[aac @ 0x5] Input contains (near) NaN/+-Inf\nError submitting frame\nConversion failed!\n"
+    )
+
+    def failed(command, **kwargs):
+        return subprocess.CompletedProcess(command, 1, "", stderr)
+
+    monkeypatch.setattr(subprocess, "run", failed)
+    audio = tmp_path / "a.wav"
+    with pytest.raises(
+        OutputError, match=r"\(\[aac @ 0x5\] Input contains \(near\) NaN/\+-Inf\)"
+    ) as info:
+        render_module._mux_audio(tmp_path / "v.mp4", audio, tmp_path / "o.mp4", tmp_path / "x.mp4")
+    assert "Conversion failed" not in str(info.value)
+    assert "first error line" in (render_module._mux_audio.__doc__ or "")

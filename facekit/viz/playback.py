@@ -221,16 +221,39 @@ def simulate_playback(
     return playback_from_result(spec, simulate_sequence(spec, coefficients, options, source=source))
 
 
-#: The most video frames per second the renderer and the viewer accept [Hz].
+#: The fewest video frames per second a render takes [Hz]: ffmpeg takes the rate with two
+#: decimals (``-r 0.00`` for 1e-9 fps), and below one frame a second no player shows motion.
+MIN_FPS = 1.0
+
+#: The most video frames per second a render takes [Hz].
 MAX_FPS = 240.0
+
+
+def check_fps(fps: object) -> float:
+    """Return ``fps`` if it is a video frame rate a render takes: a number in
+    [:data:`MIN_FPS`, :data:`MAX_FPS`] (the one home of that range).
+
+    Raises:
+        RuntimeLayerError: ``fps`` is not a finite number in that range.
+    """
+    if not (
+        isinstance(fps, (int, float))
+        and not isinstance(fps, bool)
+        and math.isfinite(fps)
+        and MIN_FPS <= fps <= MAX_FPS
+    ):
+        raise RuntimeLayerError(
+            f"fps must be a number in [{MIN_FPS:g}, {MAX_FPS:g}] frames/s, got {fps!r}"
+        )
+    return float(fps)
 
 
 def frame_times(duration_s: float, fps: float) -> FloatArray:
     """Times [s] of the video frames covering ``[0, duration_s]`` at ``fps``.
 
     Raises:
-        RuntimeLayerError: ``fps`` outside (0, :data:`MAX_FPS`].
+        RuntimeLayerError: ``fps`` is not in [:data:`MIN_FPS`, :data:`MAX_FPS`]
+            (:func:`check_fps`).
     """
-    if not (math.isfinite(fps) and 0 < fps <= MAX_FPS):
-        raise RuntimeLayerError(f"fps must be a number in (0, {MAX_FPS:g}] frames/s, got {fps}")
+    check_fps(fps)
     return np.arange(math.floor(duration_s * fps + WHOLE_NUMBER_SLACK) + 1) / fps

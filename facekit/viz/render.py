@@ -13,7 +13,6 @@ facekit's own frame (+Y up, +Z out of the face, +X the subject's left) no turn i
 
 from __future__ import annotations
 
-import math
 import os
 import time as clock
 from collections.abc import Callable, Iterator
@@ -29,8 +28,8 @@ from ..errors import OutputError, RuntimeLayerError
 from ..spec.model import RobotSpec
 from .framing import face_basis, to_view
 from .playback import (
-    MAX_FPS,
     SimulatedPlayback,
+    check_fps,
     frame_times,
     shown_extremes,
     simulate_playback,
@@ -43,10 +42,6 @@ VIDEO_FPS = 25.0
 
 #: Default image size [px] of one face; even, and a multiple of 16 for H.264 macro blocks.
 DEFAULT_SIZE = 512
-
-#: Lowest video frame rate a render accepts [Hz]: ffmpeg takes the rate with two decimals
-#: (``-r 0.00`` for 1e-9 fps), and below one frame a second no player shows motion.
-MIN_FPS = 1.0
 
 #: Image sizes [px] a render accepts (the largest, 4K video's height: a frame's z-buffer and
 #: RGBA image stay below ~100 MB).
@@ -292,7 +287,9 @@ def _mux_audio(video: Path, audio: Path, out: Path, destination: Path) -> None:
     success message).
 
     Raises:
-        OutputError: ffmpeg failed; the message has its last error line.
+        OutputError: ffmpeg failed; the message has its first error line (the cause, e.g.
+            "Input contains (near) NaN/+-Inf"; the lines after it are consequences such as
+            "Conversion failed!").
     """
     import subprocess
 
@@ -309,7 +306,7 @@ def _mux_audio(video: Path, audio: Path, out: Path, destination: Path) -> None:
         raise OutputError(f"{destination}: cannot run ffmpeg to add the audio ({error})") from None
     if done.returncode != 0:
         lines = [line.strip() for line in done.stderr.splitlines() if line.strip()]
-        reason = lines[0] if lines else f"exit status {done.returncode}"
+        reason = lines[0] if lines else f"exit status {done.returncode}"  # the cause
         raise OutputError(
             f"{destination}: ffmpeg could not add the audio {audio} to the video ({reason}); "
             "nothing was written"
@@ -441,17 +438,14 @@ def check_video_format(size: int, fps: float) -> None:
 
     Raises:
         RuntimeLayerError: ``size`` is not a multiple of 16 in :data:`SIZE_RANGE_PX`, or
-            ``fps`` is not in [:data:`MIN_FPS`, :data:`facekit.viz.playback.MAX_FPS`].
+            ``fps`` is not a render's frame rate (:func:`facekit.viz.playback.check_fps`).
     """
     low, high = SIZE_RANGE_PX
     if not (isinstance(size, int) and size % 16 == 0 and low <= size <= high):
         raise RuntimeLayerError(
             f"size must be a multiple of 16 px in [{low}, {high}] (the image height), got {size!r}"
         )
-    if not (isinstance(fps, (int, float)) and math.isfinite(fps) and MIN_FPS <= fps <= MAX_FPS):
-        raise RuntimeLayerError(
-            f"fps must be a number in [{MIN_FPS:g}, {MAX_FPS:g}] frames/s, got {fps!r}"
-        )
+    check_fps(fps)
 
 
 def render_video(
@@ -478,7 +472,7 @@ def render_video(
             the spec's control rate.
         path: destination MP4 (written atomically).
         audio: optional speech file muxed in.
-        fps: video frame rate [Hz], in [:data:`MIN_FPS`, :data:`facekit.viz.playback.MAX_FPS`].
+        fps: video frame rate [Hz], in [1, 240] (:func:`facekit.viz.playback.check_fps`).
         size: image height (and width per face) [px], a multiple of 16 in
             :data:`SIZE_RANGE_PX`.
         side_by_side: also draw the rig's target face (left).
