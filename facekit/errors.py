@@ -88,27 +88,42 @@ def require_choice(what: str, value: str, valid: Iterable[str]) -> str:
     return value
 
 
-#: The largest seed facekit takes: ``2**32 - 1``, the range every generator it seeds accepts
-#: (numpy's ``np.random.seed`` takes no more; python's and torch's take it too).
+#: The largest seed of python's, numpy's global and torch's generators together:
+#: ``2**32 - 1`` (``np.random.seed`` takes no more). Training seeds all three.
 MAX_SEED = 2**32 - 1
 
 
-def check_seed(seed: object, error: type[FacekitError], what: str = "seed") -> int:
-    """Return ``seed`` if it is an integer in ``[0, MAX_SEED]``, else raise ``error``.
+def check_seed(
+    seed: object, error: type[FacekitError], what: str = "seed", most: int | None = MAX_SEED
+) -> int:
+    """Return ``seed`` if it is an integer in ``[0, most]``, else raise ``error``.
 
-    The one seed rule of every command and configuration that takes a seed (the behaviour
-    layer, the demo, training).
+    The one seed rule of every command and configuration that takes a seed. Each says the
+    largest seed its generators take: training (python, numpy's global, torch) the default
+    :data:`MAX_SEED`; the behaviour layer (numpy ``SeedSequence``, any integer >= 0) none.
 
     Args:
         seed: the value given.
         error: the layer's error type to raise (e.g. :class:`SpeechError`).
         what: the option's name for the message (``"--seed"``, ``"seed"``).
+        most: the largest seed taken; None for no upper bound.
 
     Raises:
-        error: ``seed`` is not an integer (a bool is not one) or is outside ``[0, MAX_SEED]``.
+        error: ``seed`` is not an integer (a bool is not one), is negative or is above ``most``.
     """
-    if isinstance(seed, bool) or not isinstance(seed, int) or not 0 <= seed <= MAX_SEED:
-        raise error(f"{what} must be an integer >= 0 and <= 2**32 - 1 ({MAX_SEED}), got {seed!r}")
+    if (
+        isinstance(seed, bool)
+        or not isinstance(seed, int)
+        or seed < 0
+        or (most is not None and seed > most)
+    ):
+        if most is None:
+            rule = "an integer >= 0"
+        elif most == MAX_SEED:
+            rule = f"an integer >= 0 and <= 2**32 - 1 ({MAX_SEED})"
+        else:
+            rule = f"an integer >= 0 and <= {most}"
+        raise error(f"{what} must be {rule}, got {seed!r}")
     return seed
 
 

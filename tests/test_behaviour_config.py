@@ -52,3 +52,10 @@ def test_presets() -> None:
 def test_bad_settings_are_refused(build, message: str) -> None:  # type: ignore[no-untyped-def]
     with pytest.raises(BehaviourError, match=message):
         build()
+
+
+def test_a_seed_past_2_to_the_32_is_taken() -> None:
+    """The layer seeds numpy's SeedSequence (any integer >= 0): the training generators'
+    2**32 - 1 bound refused seeds that worked."""
+    assert BehaviourConfig(seed=2**32).seed == 2**32
+    assert behaviour_preset("default", seed=2**70).seed == 2**70

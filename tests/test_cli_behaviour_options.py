@@ -41,8 +41,10 @@ def test_bad_options(tmp_path) -> None:  # type: ignore[no-untyped-def]
         behaviour_from_args(_parse("--emotion", "glad=0.5"), None)
     with pytest.raises(BehaviourError, match=r"\[0, 1\]"):
         behaviour_from_args(_parse("--emotion", "happy=3"), None)
-    with pytest.raises(BehaviourError, match="seed"):
+    with pytest.raises(BehaviourError, match=r"--seed must be an integer >= 0, got -2"):
         behaviour_from_args(_parse("--seed", "-2"), None)
+    big = behaviour_from_args(_parse("--seed", str(2**32)), None)  # was refused: > 2**32 - 1
+    assert big is not None and big.config.seed == 2**32
     bad = tmp_path / "t.csv"
     bad.write_text("time,emotion,intensity\n2,happy,0.5\n1,sad,1\n")
     with pytest.raises(BehaviourError, match="not sorted"):

@@ -90,3 +90,16 @@ def test_check_seed_is_the_one_seed_rule() -> None:
     for bad in (-1, 2**32, 1.0, True, "3", None):
         with pytest.raises(errors.BehaviourError, match=r"--seed must be an integer >= 0 and "):
             errors.check_seed(bad, errors.BehaviourError, "--seed")
+
+
+def test_check_seed_takes_each_callers_bound() -> None:
+    """The behaviour layer (numpy SeedSequence) takes any integer >= 0: 2**32 worked there
+    before the one seed rule refused it for the training generators' reason."""
+    assert errors.check_seed(2**64, errors.BehaviourError, most=None) == 2**64
+    for bad in (-1, 1.5, True):
+        with pytest.raises(errors.BehaviourError, match=r"^--seed must be an integer >= 0, got "):
+            errors.check_seed(bad, errors.BehaviourError, "--seed", most=None)
+    with pytest.raises(
+        errors.SpeechError, match=r"^seed must be an integer >= 0 and <= 9, got 10$"
+    ):
+        errors.check_seed(10, errors.SpeechError, most=9)

@@ -304,8 +304,8 @@ class BehaviourConfig:
     """Everything the behaviour layer does, in one object.
 
     Attributes:
-        seed: seed of the layer's random generator; the same seed and input give the same
-            output, frame for frame.
+        seed: seed of the layer's random generator, any integer >= 0 (numpy's
+            ``SeedSequence``); the same seed and input give the same output, frame for frame.
         blinks, gaze, brows, head, idle, emotion: one section per gesture.
     """
 
@@ -318,7 +318,7 @@ class BehaviourConfig:
     emotion: EmotionConfig = field(default_factory=EmotionConfig)
 
     def __post_init__(self) -> None:
-        check_seed(self.seed, BehaviourError)
+        check_seed(self.seed, BehaviourError, most=None)  # SeedSequence: any integer >= 0
         for name, kind in (
             ("blinks", BlinkConfig), ("gaze", GazeConfig), ("brows", BrowConfig),
             ("head", HeadConfig), ("idle", IdleConfig), ("emotion", EmotionConfig),

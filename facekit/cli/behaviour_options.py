@@ -37,7 +37,10 @@ def add_behaviour_arguments(parser: argparse.ArgumentParser, default: str = "def
         "time,emotion,intensity[,ramp]",
     )  # fmt: skip
     group.add_argument(
-        "--seed", type=int, default=0, help="seed of the behaviour's randomness (default 0)"
+        "--seed",
+        type=int,
+        default=0,
+        help="seed of the behaviour's randomness, any integer >= 0 (default 0)",
     )
 
 
@@ -63,7 +66,9 @@ def behaviour_from_args(
     from ..behaviour import Behaviour, behaviour_preset, load_emotion_timeline, parse_emotion
     from ..errors import BehaviourError, check_seed
 
-    config = behaviour_preset(args.behaviour, seed=check_seed(args.seed, BehaviourError, "--seed"))
+    config = behaviour_preset(
+        args.behaviour, seed=check_seed(args.seed, BehaviourError, "--seed", most=None)
+    )
     emotion = parse_emotion(args.emotion) if args.emotion else None
     timeline = load_emotion_timeline(args.emotion_timeline) if args.emotion_timeline else None
     if emotion is None and timeline is None and config.active:

@@ -44,7 +44,9 @@ def run(args: argparse.Namespace) -> int:
     from ..demo import DemoOptions, run_demo
     from ..errors import BehaviourError, check_seed
 
-    config = behaviour_preset(args.behaviour, seed=check_seed(args.seed, BehaviourError, "--seed"))
+    config = behaviour_preset(
+        args.behaviour, seed=check_seed(args.seed, BehaviourError, "--seed", most=None)
+    )
     if not config.active and (args.emotion or args.emotion_timeline):  # the emotion alone
         config = replace(config, emotion=EmotionConfig())
     options = DemoOptions(
