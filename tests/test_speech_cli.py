@@ -384,3 +384,39 @@ def test_animate_phonemes_with_audio_uses_it_for_the_prosody(
     assert main(["animate", str(tmp_path / "gone.wav"), "--phonemes", str(timings), "-o",
                  str(out)]) == 1  # fmt: skip
     assert "gone.wav does not exist" in capsys.readouterr().err and not out.exists()
+
+
+def test_animate_phonemes_with_audio_builds_the_behaviour_once(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str], monkeypatch: pytest.MonkeyPatch
+) -> None:
+    """The behaviour layer (and with --robot its spec) was built twice, and --behaviour none
+    was refused only after the audio had been decoded and checked."""
+    import facekit.cli.animate as animate
+    import facekit.speech.audio as audio_module
+
+    timings = tmp_path / "t.json"
+    timings.write_text(json.dumps([{"phoneme": "AA", "start": 0.1, "end": 0.5}]))
+    wav = _wav(tmp_path / "s.wav", rate=16000)
+    built, checked = [], []
+    build, check = animate.behaviour_from_args, audio_module.check_audio_file
+
+    def counting_build(*args: object, **kwargs: object) -> object:
+        built.append(1)
+        return build(*args, **kwargs)  # type: ignore[arg-type]
+
+    def counting_check(*args: object, **kwargs: object) -> object:
+        checked.append(1)
+        return check(*args, **kwargs)  # type: ignore[arg-type]
+
+    monkeypatch.setattr(animate, "behaviour_from_args", counting_build)
+    monkeypatch.setattr(audio_module, "check_audio_file", counting_check)
+    out = tmp_path / "t.csv"
+    command = ["animate", str(wav), "--phonemes", str(timings), "-o", str(out)]
+    assert main(command) == 0 and len(built) == 1 and len(checked) == 1
+    assert read_coefficients(out).head_pose is not None
+    out.unlink()
+    built.clear()
+    checked.clear()
+    assert main([*command, "--behaviour", "none"]) == 1
+    assert "nothing uses the speech file" in capsys.readouterr().err
+    assert checked == [] and len(built) == 1 and not out.exists()

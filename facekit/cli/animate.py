@@ -103,14 +103,14 @@ def _behaviour(args: argparse.Namespace) -> object:
     return behaviour_from_args(args, load_spec(args.robot) if args.robot else None)
 
 
-def _write(args: argparse.Namespace, sequence: object, audio: object = None) -> None:
-    """Add the behaviour (prosody from ``audio``, a speech file, when there is one), write."""
+def _write(args: argparse.Namespace, sequence: object, layer: object, audio: object = None) -> None:
+    """Add the behaviour ``layer`` (:func:`_behaviour`'s; prosody from ``audio``, a speech
+    file, when there is one), write."""
     from ..behaviour import Behaviour
     from ..behaviour.sequence import behave_sequence
     from ..coefficients import CoefficientSequence, write_coefficients
 
     assert isinstance(sequence, CoefficientSequence)
-    layer = _behaviour(args)
     if isinstance(layer, Behaviour):
         from ..speech.audio import load_audio
 
@@ -138,7 +138,9 @@ def _robot_player(args: argparse.Namespace) -> object:
     return Player(spec, create_backend(args.backend, spec, **options))
 
 
-def _write_timed_phones(args: argparse.Namespace, values: object, audio: object = None) -> None:
+def _write_timed_phones(
+    args: argparse.Namespace, values: object, layer: object, audio: object = None
+) -> None:
     """Coefficients of timed phones -> the output file (the one path of ``--phonemes`` and
     ``--text``; both give final, filtered values)."""
     import numpy as np
@@ -146,7 +148,7 @@ def _write_timed_phones(args: argparse.Namespace, values: object, audio: object 
     from ..coefficients import CoefficientSequence
     from ..speech.frontends.base import FEATURE_RATE_HZ
 
-    _write(args, CoefficientSequence.from_rate(np.asarray(values), FEATURE_RATE_HZ), audio)
+    _write(args, CoefficientSequence.from_rate(np.asarray(values), FEATURE_RATE_HZ), layer, audio)
 
 
 def _run_aligned(args: argparse.Namespace) -> int:
@@ -176,7 +178,7 @@ def _run_aligned(args: argparse.Namespace) -> int:
     aligner = ForcedAligner(dict(parse_pronunciation(p) for p in args.pronounce))
     result = animate_transcript(load_audio(args.audio), text, aligner)
     print(result.message)
-    _write_timed_phones(args, result.values, args.audio)
+    _write_timed_phones(args, result.values, _behaviour(args), args.audio)
     return 0
 
 
@@ -220,20 +222,21 @@ def run(args: argparse.Namespace) -> int:
             raise SpeechError("--latency chooses the default model's network for audio; "
                               "--phonemes drives the articulator from timed phones")  # fmt: skip
         timings = load_timings(args.phonemes)
+        layer = _behaviour(args)  # built once (with --robot: the spec read once)
         if args.audio:  # the TTS audio of the timings: the behaviour's prosody, as with --text
             from ..speech.audio import check_audio_file
 
-            check_audio_file(args.audio)
-            if _behaviour(args) is None:
+            if layer is None:  # before the audio is decoded
                 raise SpeechError(
                     f"--phonemes: the mouth follows the timings, and with --behaviour none "
                     f"nothing uses the speech file {args.audio}; drop it, or keep the "
                     "behaviour layer (its head motion and brows follow the speech's loudness)"
                 )
+            check_audio_file(args.audio)
             print(
                 f"the mouth follows {args.phonemes}; the behaviour's prosody follows {args.audio}"
             )
-        _write_timed_phones(args, finished_values(timings_coefficients(timings)), args.audio)
+        _write_timed_phones(args, finished_values(timings_coefficients(timings)), layer, args.audio)
         return 0
     if not args.audio:
         raise SpeechError("give a speech file (or --phonemes timings.json, or --stream)")
@@ -247,7 +250,7 @@ def run(args: argparse.Namespace) -> int:
     smoothing = args.smoothing or getattr(animator, "smoothing", "zero-phase")
     sequence = animate_file(args.audio, animator=animator, smoothing=smoothing)
     print(f"smoothing: {SMOOTHING_TEXT[smoothing]}")
-    _write(args, sequence, args.audio)
+    _write(args, sequence, _behaviour(args), args.audio)
     return 0
 
 
