@@ -58,7 +58,23 @@ def test_a_phone_past_a_day_is_refused_when_loaded(tmp_path: Path) -> None:
     path.write_text(json.dumps([{"phoneme": "AA", "start": 0, "end": 100000}]))
     with pytest.raises(SpeechError, match="'start_ms'/'end_ms' for milliseconds"):
         load_timings(path)
-    # a phone ending at the limit is kept, and its rest is cut at the limit
+    # a phone ending at the limit is kept (its rest is cut there: the next test checks it)
     segments = parse_timings([{"phoneme": "AA", "start": MAX_DURATION_S - 0.1,
                                "end": MAX_DURATION_S}])  # fmt: skip
     assert segments[0].end == MAX_DURATION_S
+
+
+def test_the_rest_after_a_phone_ending_at_the_limit_is_cut_there(
+    monkeypatch: pytest.MonkeyPatch,
+) -> None:
+    """The day-limit test said the trailing rest is cut at MAX_DURATION_S but never checked
+    it. A day at 25 Hz is 2.16 M frames (0.9 GB of coefficients), so the cut is checked at a
+    smaller limit patched in: a phone ending there gets no rest past it."""
+    import facekit.speech.phoneme_timings as phoneme_timings
+
+    monkeypatch.setattr(phoneme_timings, "MAX_DURATION_S", 2.0)
+    segments = parse_timings([{"phoneme": "AA", "start": 1.5, "end": 2.0}])
+    raw = timings_coefficients(segments, tail_s=0.3)
+    assert (len(raw) - 1) / 25.0 <= 2.0 and len(raw) == 51, "the last frame is at the limit"
+    assert len(timings_coefficients(parse_timings([{"phoneme": "AA", "start": 1.0,
+                                                    "end": 1.5}]), tail_s=0.3)) == 46  # fmt: skip
