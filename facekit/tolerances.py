@@ -80,6 +80,9 @@ NEGLIGIBLE_ANGLE_RAD = 1e-9
 
 #: A reach-box extent below this is no reach at all (nothing to scale by) [rad or m].
 NEGLIGIBLE_REACH = 1e-15
+#: A reach that overshoots its bound by less than this fraction of the bound is inside it
+#: (:func:`facekit.design.reach.solve_within_reach`; the solver's own feasibility is 1e-8) [-].
+REACH_TOLERANCE = 1e-7
 
 #: Added to an RMS amplitude before taking decibels, so digital silence is finite [-].
 LOG_AMPLITUDE_FLOOR = 1e-12

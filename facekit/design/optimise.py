@@ -39,6 +39,7 @@ from ..spec.control_points import ControlPoint, stack_control_points
 from ..spec.model import RobotSpec
 from ..threads import one_blas_thread
 from .actuation import (
+    LIMIT_HEADROOM,
     NECK_AXES,
     ActuatorDirections,
     build_actuators,
@@ -72,7 +73,13 @@ from .pose_fit import (
     direction_problem,
     refine_actuation,
 )
-from .reach import bounds_from_hull, fit_mapping_into_bounds, reach_hull, servo_bounds
+from .reach import (
+    ReachLimits,
+    bounds_from_hull,
+    fit_mapping_into_bounds,
+    reach_hull,
+    servo_bounds,
+)
 from .shape_fits import LinearisationJob, ShapeFitJob, ShapeFits, fit_shapes, linearise_shapes
 from .skinning import build_influences, solve_weights
 from .validation import MotionSpaceReport, motion_space_report, shape_errors
@@ -748,7 +755,7 @@ def _solve_commands(stages: _Stages, free_poses: FreePoses) -> tuple[CommandRoun
             stages.say(f"couplings: {int(coupled.sum())} further control points moved by servos")
         refined = refine_actuation(
             fitter, rig.displacements, shape_weights, linearised, directions.mapping,
-            commands, lower, upper, free,
+            commands, lower, upper, free, reach=ReachLimits(limits, LIMIT_HEADROOM),
         )  # fmt: skip
         directions, lower, upper = normalise_directions(
             ActuatorDirections(directions.point_index, refined.mapping, refined.commands)

@@ -43,6 +43,7 @@ from ..kinematics import (
 )
 from ..tolerances import GAIN_RIDGE, NONZERO_FLOOR
 from .influences import Influences
+from .reach import ReachLimits, entry_reach, solve_within_reach
 
 FloatArray = NDArray[np.float64]
 
@@ -618,6 +619,7 @@ def refine_actuation(
     upper: FloatArray,
     free: NDArray[np.bool_],
     alternations: int = MODEL_ALTERNATIONS,
+    reach: ReachLimits | None = None,
 ) -> RefinedActuation:
     """Refine the actuator mapping and every blendshape's commands together.
 
@@ -629,6 +631,12 @@ def refine_actuation(
     alternation is cheap on the model, where one exact refit per alternation would not be.
     The result is then checked on the exact FK and pulled back toward the start (halving the
     step) until it lowers the cost.
+
+    With ``reach``, each mapping solve keeps the box every control point's servos reach
+    (paired with the commands just fitted) inside its bounds (:func:`solve_within_reach`), so
+    the shrink into the bounds that follows the refinement takes back nothing the
+    exact-FK check counted (without it the refinement may grow a mouth handle's reach to
+    twice what a control point may have, and the shrink undoes more than it gained).
 
     Args:
         fitter: for the current skinning.
@@ -642,6 +650,8 @@ def refine_actuation(
         free: (6J, A) the mapping entries that may change (an actuator's own point and
             couplings, where the bounds leave room).
         alternations: command / mapping alternations on the model (>= 1).
+        reach: the bounds the reach is held inside, and the limits' headroom; None leaves
+            the reach free.
 
     Returns:
         The refined mapping and commands and their exact cost; the inputs where no step
@@ -678,7 +688,14 @@ def refine_actuation(
         hessian[np.diag_indices_from(hessian)] += damping
         previous = new_mapping[rows, columns]
         new_mapping = np.zeros_like(mapping)
-        new_mapping[rows, columns] = np.linalg.solve(hessian, damping * previous - gradient)
+        if reach is None:
+            new_mapping[rows, columns] = np.linalg.solve(hessian, damping * previous - gradient)
+        else:
+            rise, fall = entry_reach(columns, new_commands, reach.headroom)
+            new_mapping[rows, columns] = solve_within_reach(
+                hessian, gradient - damping * previous, rows, rise, fall,
+                reach.bounds.reshape(-1, 2),
+            )  # fmt: skip
         peak = np.max(np.abs(new_commands), axis=0)
         scale = np.where(peak > 0, peak / reference, 1.0)
         new_mapping *= scale[None, :]

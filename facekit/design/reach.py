@@ -3,17 +3,21 @@
 from __future__ import annotations
 
 from dataclasses import replace
+from typing import NamedTuple
 
 import numpy as np
+import scipy.linalg
+import scipy.sparse as sp
 from numpy.typing import NDArray
 
+from ..errors import DesignError
 from ..spec.control_points import (
     MAX_ROTATION_DEG,
     MAX_TRANSLATION_MM,
     ControlPoint,
     stack_control_points,
 )
-from ..tolerances import NEGLIGIBLE_REACH
+from ..tolerances import NEGLIGIBLE_REACH, REACH_TOLERANCE
 
 FloatArray = NDArray[np.float64]
 
@@ -89,3 +93,164 @@ def bounds_from_hull(
         )
         for j, point in enumerate(points)
     )  # fmt: skip
+
+
+class ReachLimits(NamedTuple):
+    """What a mapping's reach must stay inside while it is refined.
+
+    The command limits are set later at ``headroom`` times the extent of the commands
+    (:func:`facekit.design.actuation.normalise_directions`), so the box a control point's
+    servos reach is ``headroom * sum_a M_ra [min(0, min_b s_ba), max(0, max_b s_ba)]`` whatever
+    the scale of each actuator's column: that is the reach held inside ``bounds``.
+    """
+
+    bounds: FloatArray  # (J, 6, 2) B6DOF bounds [rad, m], as :func:`servo_bounds`
+    headroom: float  # command limits per unit extent of the commands [-]
+
+
+def entry_reach(
+    columns: NDArray[np.int64], commands: FloatArray, headroom: float
+) -> tuple[FloatArray, FloatArray]:
+    """Per unit of each mapping entry, how far it pushes its row's reach up and down.
+
+    Args:
+        columns: (n,) the actuator of each entry.
+        commands: (B, A) the commands the mapping is paired with.
+        headroom: the command limits per unit extent of the commands.
+
+    Returns:
+        ``rise`` and ``fall`` (n,) >= 0: an entry of value ``x`` adds ``max(rise x, -fall x)``
+        to the top of its row's reach and ``max(fall x, -rise x)`` below its bottom.
+    """
+    rise = headroom * np.maximum(0.0, commands.max(axis=0, initial=0.0))[columns]
+    fall = headroom * np.maximum(0.0, -commands.min(axis=0, initial=0.0))[columns]
+    return rise, fall
+
+
+def row_reach(
+    x: FloatArray, rows: NDArray[np.int64], rise: FloatArray, fall: FloatArray, num_rows: int
+) -> FloatArray:
+    """(num_rows, 2) the [low, high] reach of each pose component from the entries ``x`` (n,)."""
+    top = np.bincount(rows, np.maximum(rise * x, -fall * x), minlength=num_rows)
+    bottom = np.bincount(rows, np.maximum(fall * x, -rise * x), minlength=num_rows)
+    return np.column_stack([-bottom, top])
+
+
+def _overshoot(reach: FloatArray, bounds: FloatArray) -> NDArray[np.bool_]:
+    """(R,) rows whose reach leaves their bounds by more than the solver's tolerance."""
+    slack = REACH_TOLERANCE * np.maximum(np.abs(bounds).max(axis=1), NEGLIGIBLE_REACH)
+    return (reach[:, 1] > bounds[:, 1] + slack) | (reach[:, 0] < bounds[:, 0] - slack)
+
+
+def solve_within_reach(
+    hessian: FloatArray,
+    linear: FloatArray,
+    rows: NDArray[np.int64],
+    rise: FloatArray,
+    fall: FloatArray,
+    bounds: FloatArray,
+) -> FloatArray:
+    """Minimise ``x^T H x / 2 + linear^T x`` with every row's reach inside its bounds.
+
+    The reach of a row (:func:`row_reach`) is convex and piecewise linear in the entries, so
+    this is a convex QP. The unconstrained minimiser is returned where it already fits;
+    otherwise the rows that overshoot are constrained (more are added while the answer makes
+    others overshoot), the entries of the other rows are eliminated exactly (their Schur
+    complement), and the rest is solved by Clarabel, each entry scaled to the size at which
+    it alone would fill its row's bounds.
+
+    Args:
+        hessian: (n, n) symmetric positive definite.
+        linear: (n,).
+        rows: (n,) the pose component (row of the mapping) of each entry.
+        rise, fall: (n,) from :func:`entry_reach`.
+        bounds: (R, 2) [low, high] of each row, low <= 0 <= high [rad, m].
+
+    Returns:
+        (n,) the minimiser.
+
+    Raises:
+        DesignError: a row's bounds exclude 0, or the QP does not solve.
+    """
+    if np.any(bounds[:, 0] > 0) or np.any(bounds[:, 1] < 0):
+        raise DesignError("a control point's bounds must contain its neutral pose (0)")
+    x = np.linalg.solve(hessian, -linear)
+    num_rows = len(bounds)
+    constrained = np.zeros(num_rows, dtype=bool)
+    while True:
+        over = _overshoot(row_reach(x, rows, rise, fall, num_rows), bounds) & ~constrained
+        if not over.any():
+            return x
+        constrained |= over
+        x = _solve_constrained(hessian, linear, rows, rise, fall, bounds, constrained)
+
+
+def _solve_constrained(
+    hessian: FloatArray,
+    linear: FloatArray,
+    rows: NDArray[np.int64],
+    rise: FloatArray,
+    fall: FloatArray,
+    bounds: FloatArray,
+    constrained: NDArray[np.bool_],
+) -> FloatArray:
+    """:func:`solve_within_reach` with the rows ``constrained`` (R,) held inside their bounds."""
+    import clarabel
+
+    held = constrained[rows]  # (n,) entries in constrained rows
+    c, f = np.nonzero(held)[0], np.nonzero(~held)[0]
+    # The free entries' minimiser given the held ones: x_f = -H_ff^-1 (l_f + H_fc x_c).
+    if len(f):
+        factor = scipy.linalg.cho_factor(hessian[np.ix_(f, f)])
+        through = scipy.linalg.cho_solve(factor, hessian[np.ix_(f, c)])  # (f, c)
+        offset = scipy.linalg.cho_solve(factor, linear[f])
+        reduced = hessian[np.ix_(c, c)] - hessian[np.ix_(c, f)] @ through
+        reduced_linear = linear[c] - hessian[np.ix_(c, f)] @ offset
+    else:
+        reduced, reduced_linear = hessian[np.ix_(c, c)], linear[c]
+    # Scale each held entry to the size that alone fills its row's wider bound.
+    size = np.maximum(np.abs(bounds[rows[c]]).max(axis=1), NEGLIGIBLE_REACH)
+    rate = np.maximum(np.maximum(rise[c], fall[c]), NEGLIGIBLE_REACH)
+    scale = size / rate
+    quadratic = scale[:, None] * reduced * scale[None, :]
+    quadratic = 0.5 * (quadratic + quadratic.T)
+    norm = max(float(np.max(np.abs(np.diag(quadratic)))), NEGLIGIBLE_REACH)
+    quadratic /= norm
+    q = scale * reduced_linear / norm
+    m = len(c)
+    # Variables [y (m), top (m), bottom (m)], x_c = scale y; an entry's push on its row's
+    # top and bottom in units of the row's size.
+    up, down = rise[c] * scale / size, fall[c] * scale / size  # <= 1
+    eye = sp.eye(m, format="csr")
+    zero = sp.csr_matrix((m, m))
+    row_ids = np.unique(rows[c])
+    member = sp.csr_matrix(
+        (np.ones(m), (np.searchsorted(row_ids, rows[c]), np.arange(m))), shape=(len(row_ids), m)
+    )
+    nothing = sp.csr_matrix((len(row_ids), m))
+    constraints = sp.vstack([
+        sp.hstack([sp.diags(up), -eye, zero]),
+        sp.hstack([sp.diags(-down), -eye, zero]),
+        sp.hstack([sp.diags(down), zero, -eye]),
+        sp.hstack([sp.diags(-up), zero, -eye]),
+        sp.hstack([nothing, member, nothing]),
+        sp.hstack([nothing, nothing, member]),
+    ]).tocsc()  # fmt: skip
+    row_size = np.maximum(np.abs(bounds[row_ids]).max(axis=1), NEGLIGIBLE_REACH)
+    limits = np.concatenate(
+        [np.zeros(4 * m), bounds[row_ids, 1] / row_size, -bounds[row_ids, 0] / row_size]
+    )
+    p = sp.block_diag([sp.csr_matrix(quadratic), sp.csr_matrix((2 * m, 2 * m))])
+    settings = clarabel.DefaultSettings()
+    settings.verbose = False
+    solution = clarabel.DefaultSolver(
+        sp.triu(p).tocsc(), np.concatenate([q, np.zeros(2 * m)]), constraints, limits,
+        [clarabel.NonnegativeConeT(len(limits))], settings,
+    ).solve()  # fmt: skip
+    if "Solved" not in str(solution.status):
+        raise DesignError(f"the reach-bounded mapping step ended {solution.status!s} in clarabel")
+    x = np.empty(len(linear))
+    x[c] = scale * np.asarray(solution.x)[:m]
+    if len(f):
+        x[f] = -offset - through @ x[c]
+    return x
