@@ -201,9 +201,11 @@ def _solve_constrained(
     c, f = np.nonzero(held)[0], np.nonzero(~held)[0]
     # The free entries' minimiser given the held ones: x_f = -H_ff^-1 (l_f + H_fc x_c).
     if len(f):
-        factor = scipy.linalg.cho_factor(hessian[np.ix_(f, f)])
-        through = scipy.linalg.cho_solve(factor, hessian[np.ix_(f, c)])  # (f, c)
-        offset = scipy.linalg.cho_solve(factor, linear[f])
+        factor = scipy.linalg.cho_factor(
+            hessian[np.ix_(f, f)], overwrite_a=True, check_finite=False
+        )
+        through = scipy.linalg.cho_solve(factor, hessian[np.ix_(f, c)], check_finite=False)
+        offset = scipy.linalg.cho_solve(factor, linear[f], check_finite=False)
         reduced = hessian[np.ix_(c, c)] - hessian[np.ix_(c, f)] @ through
         reduced_linear = linear[c] - hessian[np.ix_(c, f)] @ offset
     else:
@@ -221,30 +223,31 @@ def _solve_constrained(
     # Variables [y (m), top (m), bottom (m)], x_c = scale y; an entry's push on its row's
     # top and bottom in units of the row's size.
     up, down = rise[c] * scale / size, fall[c] * scale / size  # <= 1
-    eye = sp.eye(m, format="csr")
-    zero = sp.csr_matrix((m, m))
-    row_ids = np.unique(rows[c])
-    member = sp.csr_matrix(
-        (np.ones(m), (np.searchsorted(row_ids, rows[c]), np.arange(m))), shape=(len(row_ids), m)
+    row_ids, row_of = np.unique(rows[c], return_inverse=True)
+    k, i = len(row_ids), np.arange(m)
+    y, top, bottom = i, m + i, 2 * m + i
+    # top_i >= up y_i, top_i >= -down y_i; bottom_i >= down y_i, bottom_i >= -up y_i; and the
+    # sums of each row's tops and bottoms within its bounds.
+    constraint_rows = np.concatenate(
+        [np.tile(i, 2), np.tile(m + i, 2), np.tile(2 * m + i, 2), np.tile(3 * m + i, 2),
+         4 * m + row_of, 4 * m + k + row_of]
+    )  # fmt: skip
+    constraint_columns = np.concatenate([y, top, y, top, y, bottom, y, bottom, top, bottom])
+    values = np.concatenate([up, -np.ones(m), -down, -np.ones(m), down, -np.ones(m), -up,
+                             -np.ones(m), np.ones(m), np.ones(m)])  # fmt: skip
+    constraints = sp.csc_matrix(
+        (values, (constraint_rows, constraint_columns)), shape=(4 * m + 2 * k, 3 * m)
     )
-    nothing = sp.csr_matrix((len(row_ids), m))
-    constraints = sp.vstack([
-        sp.hstack([sp.diags(up), -eye, zero]),
-        sp.hstack([sp.diags(-down), -eye, zero]),
-        sp.hstack([sp.diags(down), zero, -eye]),
-        sp.hstack([sp.diags(-up), zero, -eye]),
-        sp.hstack([nothing, member, nothing]),
-        sp.hstack([nothing, nothing, member]),
-    ]).tocsc()  # fmt: skip
     row_size = np.maximum(np.abs(bounds[row_ids]).max(axis=1), NEGLIGIBLE_REACH)
     limits = np.concatenate(
         [np.zeros(4 * m), bounds[row_ids, 1] / row_size, -bounds[row_ids, 0] / row_size]
     )
-    p = sp.block_diag([sp.csr_matrix(quadratic), sp.csr_matrix((2 * m, 2 * m))])
+    upper = np.triu_indices(m)
+    p = sp.csc_matrix((quadratic[upper], upper), shape=(3 * m, 3 * m))
     settings = clarabel.DefaultSettings()
     settings.verbose = False
     solution = clarabel.DefaultSolver(
-        sp.triu(p).tocsc(), np.concatenate([q, np.zeros(2 * m)]), constraints, limits,
+        p, np.concatenate([q, np.zeros(2 * m)]), constraints, limits,
         [clarabel.NonnegativeConeT(len(limits))], settings,
     ).solve()  # fmt: skip
     if "Solved" not in str(solution.status):
