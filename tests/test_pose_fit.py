@@ -7,6 +7,7 @@ from typing import NamedTuple
 import numpy as np
 import pytest
 
+from facekit.design.actuation import LIMIT_HEADROOM, ActuatorDirections, normalise_directions
 from facekit.design.influences import Influences
 from facekit.design.pose_fit import (
     ShapeFit,
@@ -16,6 +17,7 @@ from facekit.design.pose_fit import (
     coupling_gains,
     refine_actuation,
 )
+from facekit.design.reach import ReachLimits, fit_mapping_into_bounds, reach_hull
 from facekit.errors import DesignError
 from facekit.kinematics import exp_so3, skin_displacements
 
@@ -368,3 +370,40 @@ def test_the_row_form_has_no_moments() -> None:
         DesignError, match="moments were given to a fitter built with moments=False"
     ):
         rows.linearise(0, target, TRUE_POSES, moments)
+
+
+def test_a_reach_held_refinement_fits_the_bounds_and_beats_shrinking_afterwards() -> None:
+    # Servo 0 should turn point 1 by 0.08 rad a unit command, but point 1 may turn only 0.04:
+    # refined without the bounds, the mapping overshoots them and the shrink into them (as the
+    # design does after each refinement) takes back more than a step inside them would cost.
+    rig, true_mapping, commands, targets = _coupled_problem()
+    fitter = fitter_for(rig, shapes=6)
+    bounds = np.zeros((3, 6, 2))
+    bounds[:, :3], bounds[:, 3:] = [-0.2, 0.2], [-0.01, 0.01]
+    bounds[1, 1] = [-0.04, 0.04]
+    start = true_mapping.copy()
+    start[7, 0] = -0.02
+    lower, upper = -np.ones(2), np.ones(2)
+    problem = build_direction_problem(fitter, targets, np.ones(6), start, commands)
+    free = true_mapping != 0
+
+    def refined_and_fitted(reach: ReachLimits | None) -> tuple[float, float, np.ndarray]:
+        result = refine_actuation(
+            fitter, targets, np.ones(6), problem, start, commands, lower, upper, free,
+            reach=reach,
+        )  # fmt: skip
+        directions, low, high = normalise_directions(
+            ActuatorDirections(np.array([0, 2]), result.mapping, result.commands)
+        )
+        fitted = fit_mapping_into_bounds(bounds, directions.mapping, low, high)
+        poses = directions.commands @ fitted.T
+        cost = sum(fitter.cost(b, targets[b], poses[b].reshape(3, 6)) for b in range(6))
+        return result.cost, cost, reach_hull(directions.mapping, low, high)
+
+    free_cost, free_shrunk, free_hull = refined_and_fitted(None)
+    held_cost, held_shrunk, held_hull = refined_and_fitted(ReachLimits(bounds, LIMIT_HEADROOM))
+    assert free_hull[1, 1, 0] < -0.06, "without the bounds the refinement overshoots them"
+    assert np.all(held_hull[..., 0] >= bounds[..., 0] - 1e-8)
+    assert np.all(held_hull[..., 1] <= bounds[..., 1] + 1e-8)
+    assert held_cost < problem.cost and held_shrunk == pytest.approx(held_cost, rel=1e-6)
+    assert free_cost < held_cost < free_shrunk, "the shrink costs more than holding the reach"

@@ -1,0 +1,101 @@
+"""The reach box of a control point's servos, and mapping steps that keep it inside its bounds."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from facekit.design.actuation import LIMIT_HEADROOM, ActuatorDirections, normalise_directions
+from facekit.design.reach import entry_reach, reach_hull, row_reach, solve_within_reach
+from facekit.errors import DesignError
+
+
+def test_row_reach_is_the_reach_hull_of_the_normalised_mapping() -> None:
+    # The reach the refinement holds is the one the shrink into the bounds will check, after
+    # each actuator's column is rescaled and its limits are set from its commands.
+    rng = np.random.default_rng(70)
+    mapping = rng.normal(scale=0.05, size=(12, 3)) * (rng.uniform(size=(12, 3)) < 0.6)
+    commands = rng.uniform(-1.0, 1.0, (5, 3)) * np.array([0.3, 1.7, 1.0])
+    commands[:, 1] = np.abs(commands[:, 1])  # a one-sided actuator
+    rows, columns = np.nonzero(mapping)
+    rise, fall = entry_reach(columns, commands, LIMIT_HEADROOM)
+    directions, lower, upper = normalise_directions(
+        ActuatorDirections(np.array([0, 1, 0]), mapping, commands)
+    )
+    np.testing.assert_allclose(
+        row_reach(mapping[rows, columns], rows, rise, fall, 12),
+        reach_hull(directions.mapping, lower, upper).reshape(12, 2),
+        rtol=1e-12, atol=1e-15,
+    )  # fmt: skip
+    assert np.all(fall[columns == 1] == 0), "a one-sided actuator reaches one way only"
+
+
+def test_a_step_that_fits_is_the_unconstrained_one() -> None:
+    rng = np.random.default_rng(71)
+    a = rng.normal(size=(6, 6))
+    hessian, linear = a @ a.T + np.eye(6), rng.normal(size=6)
+    bounds = np.tile([-100.0, 100.0], (2, 1))
+    x = solve_within_reach(
+        hessian, linear, np.array([0, 0, 0, 1, 1, 1]), np.ones(6), np.ones(6), bounds
+    )
+    assert np.array_equal(x, np.linalg.solve(hessian, -linear))
+
+
+def test_the_step_is_the_nearest_point_whose_reach_fits() -> None:
+    # H = I: the step is the projection of (2, 1.5) onto |x0| + |x1| <= 1, (0.75, 0.25); the
+    # second row, reached one way (rise 1, fall 0), keeps its entry in [-0.5 / 2, 0.5] ...
+    hessian = np.eye(3)
+    linear = -np.array([2.0, 1.5, -3.0])
+    rows = np.array([0, 0, 1])
+    rise, fall = np.array([1.0, 1.0, 1.0]), np.array([1.0, 1.0, 0.0])
+    bounds = np.array([[-1.0, 1.0], [-0.5, 2.0]])
+    x = solve_within_reach(hessian, linear, rows, rise, fall, bounds)
+    # ... where an entry x < 0 pushes the bottom by rise * |x|: x2 = -0.5.
+    np.testing.assert_allclose(x, [0.75, 0.25, -0.5], atol=1e-6)
+    reach = row_reach(x, rows, rise, fall, 2)
+    assert np.all(reach[:, 0] >= bounds[:, 0] - 1e-7) and np.all(reach[:, 1] <= bounds[:, 1] + 1e-7)
+
+
+def test_the_held_step_is_the_convex_optimum() -> None:
+    cp = pytest.importorskip("cvxpy")
+    rng = np.random.default_rng(72)
+    n, num_rows = 30, 6
+    a = rng.normal(size=(n, n))
+    hessian, linear = a @ a.T + 0.1 * np.eye(n), 5.0 * rng.normal(size=n)
+    rows = rng.integers(0, num_rows, n)
+    rise, fall = rng.uniform(0.0, 1.1, n), rng.uniform(0.0, 1.1, n)
+    fall[:4] = 0.0
+    bounds = np.column_stack([-rng.uniform(0.2, 1.0, num_rows), rng.uniform(0.2, 1.0, num_rows)])
+    x = solve_within_reach(hessian, linear, rows, rise, fall, bounds)
+    reach = row_reach(x, rows, rise, fall, num_rows)
+    assert np.all(reach[:, 1] <= bounds[:, 1] + 1e-6) and np.all(reach[:, 0] >= bounds[:, 0] - 1e-6)
+    assert np.any(np.isclose(reach, bounds, atol=1e-6)), "some row is held at its bound"
+    v = cp.Variable(n)
+    held = []
+    for r in range(num_rows):
+        i = rows == r
+        held.append(
+            cp.sum(cp.maximum(cp.multiply(rise[i], v[i]), cp.multiply(-fall[i], v[i])))
+            <= bounds[r, 1]
+        )
+        held.append(
+            cp.sum(cp.maximum(cp.multiply(fall[i], v[i]), cp.multiply(-rise[i], v[i])))
+            <= -bounds[r, 0]
+        )
+    reference = cp.Problem(cp.Minimize(0.5 * cp.quad_form(v, hessian) + linear @ v), held)
+    reference.solve()
+
+    def objective(y: np.ndarray) -> float:
+        return float(0.5 * y @ hessian @ y + linear @ y)
+
+    # Both are interior-point answers to ~1e-8 of the objective's scale.
+    assert objective(x) <= reference.value + 1e-4 * abs(reference.value)
+    np.testing.assert_allclose(x, v.value, atol=1e-3)
+
+
+def test_bounds_without_the_neutral_pose_are_refused() -> None:
+    with pytest.raises(DesignError, match="must contain its neutral pose"):
+        solve_within_reach(
+            np.eye(1), np.ones(1), np.zeros(1, np.int64), np.ones(1), np.ones(1),
+            np.array([[0.1, 0.2]]),
+        )  # fmt: skip
