@@ -174,7 +174,7 @@ def solve_within_reach(
     """
     if np.any(bounds[:, 0] > 0) or np.any(bounds[:, 1] < 0):
         raise DesignError("a control point's bounds must contain its neutral pose (0)")
-    x = np.linalg.solve(hessian, -linear)
+    x = np.asarray(np.linalg.solve(hessian, -linear), dtype=np.float64)
     num_rows = len(bounds)
     constrained = np.zeros(num_rows, dtype=bool)
     while True:
