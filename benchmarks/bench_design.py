@@ -109,7 +109,8 @@ def run_zoo(args: argparse.Namespace) -> int:
             seconds, report = run_design(rig, out, args.extra)
             load = (load_before + os.getloadavg()[0]) / 2
             vertices = len(np.load(out / "robot.npz")["neutral"])
-            limit = 60.0 if name == "flame" else 120.0 if vertices <= 10_000 else None
+            targets = zoo.TARGETS
+            limit = targets.time_limit(name, vertices)
             regions = report["regions"]
             blinks = {
                 n: row["relative"]
@@ -118,10 +119,11 @@ def run_zoo(args: argparse.Namespace) -> int:
             }
             checks = [
                 all(
-                    r["median_mm"] <= 1.0 and r["median_relative"] <= 0.2 for r in regions.values()
+                    targets.region_met(r["median_mm"], r["median_relative"])
+                    for r in regions.values()
                 ),
-                report["relative_error"] <= 0.15,
-                all(v <= 0.2 for v in blinks.values()),
+                report["relative_error"] <= targets.overall,
+                all(v <= targets.blink for v in blinks.values()),
                 limit is None or seconds <= limit,
             ]
             failures += checks.count(False)
@@ -185,6 +187,10 @@ def main() -> int:
     args = parser.parse_args()
     if args.zoo is not None:
         return run_zoo(args)
+    import zoo
+
+    targets = zoo.TARGETS
+
     rigs = args.rig or ([FLAME] if (FLAME / "ABase.obj").exists() else []) + [DEFAULT_FACE]
     if not (FLAME / "ABase.obj").exists() and not args.rig:
         print(f"note: {FLAME} not found; FLAME figures skipped")
@@ -199,23 +205,24 @@ def main() -> int:
                 f"== {rig.name}: {report['control_points']} control points, {report['actuators']} actuators"
             )
             print(
-                f"{'region':<8}{'median mm':>10}{'rel':>7}{'still mm':>10}  target <= 1.0 mm and <= 0.2"
+                f"{'region':<8}{'median mm':>10}{'rel':>7}{'still mm':>10}  target <= {targets.region_mm:g} mm and <= {targets.region_relative:g}"
             )
             for region, row in report["regions"].items():
-                ok = row["median_mm"] <= 1.0 and row["median_relative"] <= 0.2
+                ok = targets.region_met(row["median_mm"], row["median_relative"])
                 failures += not ok
                 print(
                     f"{region:<8}{row['median_mm']:>10.3f}{row['median_relative']:>7.3f}{still[region]:>10.3f}  {'PASS' if ok else 'FAIL'}"
                 )
-            ok = report["relative_error"] <= 0.15
+            ok = report["relative_error"] <= targets.overall
             failures += not ok
             print(
-                f"overall relative error {report['relative_error']:.3f} (target <= 0.15): {'PASS' if ok else 'FAIL'}"
+                f"overall relative error {report['relative_error']:.3f} (target <= {targets.overall:g}): {'PASS' if ok else 'FAIL'}"
             )
-            ok = seconds <= 60.0
+            limit = targets.flame_s
+            ok = seconds <= limit
             failures += not ok
             print(
-                f"end to end {seconds:.1f} s incl. start-up (optimiser {report['seconds']:.1f} s; target <= 60 s): {'PASS' if ok else 'FAIL'}"
+                f"end to end {seconds:.1f} s incl. start-up (optimiser {report['seconds']:.1f} s; target <= {limit:g} s): {'PASS' if ok else 'FAIL'}"
             )
             print(
                 f"load average now: {os.getloadavg()[0]:.2f} on {os.cpu_count()} cores (timings inflate under load)"

@@ -29,7 +29,6 @@ from facekit.rig.loading import load_rig
 
 #: The members whose margins were thinnest on ded9259 (the eyeless FLAME faces).
 DEFAULT_MEMBERS: tuple[str, ...] = ("flame_face_no_eyes_cm", "flame_static_eyes")
-REGION_GOAL, OVERALL_GOAL, BLINK_GOAL, MM_GOAL = 0.2, 0.15, 0.2, 1.0
 
 
 def design_row(rig_path: Path, seed: int) -> dict:
@@ -53,10 +52,11 @@ def design_row(rig_path: Path, seed: int) -> dict:
 
 def missed(row: dict) -> list[str]:
     """The targets a design misses, described."""
-    out = [f"overall {row['overall']:.4f}"] if row["overall"] > OVERALL_GOAL else []
-    out += [f"{r} {v:.3f}" for r, v in row["regions"].items() if v > REGION_GOAL]
-    out += [f"{r} {v:.2f} mm" for r, v in row["mm"].items() if v > MM_GOAL]
-    if row["blink"] > BLINK_GOAL:
+    targets = zoo.TARGETS
+    out = [f"overall {row['overall']:.4f}"] if row["overall"] > targets.overall else []
+    out += [f"{r} {v:.3f}" for r, v in row["regions"].items() if v > targets.region_relative]
+    out += [f"{r} {v:.2f} mm" for r, v in row["mm"].items() if v > targets.region_mm]
+    if row["blink"] > targets.blink:
         out.append(f"blink {row['blink']:.3f}")
     return out
 
@@ -101,7 +101,8 @@ def main() -> int:
     worst_overall = max(row["overall"] for row in rows)
     print(
         f"{passed} of {len(rows)} designs meet every target; worst overall {worst_overall:.4f} "
-        f"(goal {OVERALL_GOAL}), worst region median {worst_region:.3f} (goal {REGION_GOAL})"
+        f"(goal {zoo.TARGETS.overall:g}), worst region median {worst_region:.3f} "
+        f"(goal {zoo.TARGETS.region_relative:g})"
     )
     return 0
 

@@ -35,6 +35,7 @@ from __future__ import annotations
 import argparse
 import os
 from pathlib import Path
+from typing import NamedTuple
 
 import numpy as np
 from reference import SHARED_DATA, add_data_argument
@@ -101,6 +102,41 @@ def build_member(name: str, flame: FaceRig | None, default: FaceRig, out: Path) 
     save_rig_obj_folder(rig, out, decimals=7)
     return out
 
+
+class DesignTargets(NamedTuple):
+    """Issue 11's design targets, the one home the design benchmarks check against.
+
+    Attributes:
+        region_mm: each region's median error at most this [mm].
+        region_relative: each region's median relative error at most this [-].
+        overall: the overall relative error at most this [-].
+        blink: every blink's relative error at most this [-].
+        flame_s: FLAME end to end at most this [s].
+        seconds: any rig up to :attr:`seconds_vertices` vertices end to end at most this [s].
+        seconds_vertices: the largest rig :attr:`seconds` holds for.
+    """
+
+    region_mm: float = 1.0
+    region_relative: float = 0.2
+    overall: float = 0.15
+    blink: float = 0.2
+    flame_s: float = 60.0
+    seconds: float = 120.0
+    seconds_vertices: int = 10_000
+
+    def region_met(self, median_mm: float, median_relative: float) -> bool:
+        """Whether a region's medians meet their targets."""
+        return median_mm <= self.region_mm and median_relative <= self.region_relative
+
+    def time_limit(self, name: str, vertices: int) -> float | None:
+        """The end-to-end limit of a member [s]; None above :attr:`seconds_vertices`."""
+        if name == "flame":
+            return self.flame_s
+        return self.seconds if vertices <= self.seconds_vertices else None
+
+
+#: The targets every member is held to (issue 11).
+TARGETS = DesignTargets()
 
 MEMBERS: tuple[str, ...] = (
     "flame",
