@@ -5,6 +5,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
+from facekit.design import reach
 from facekit.design.actuation import LIMIT_HEADROOM, ActuatorDirections, normalise_directions
 from facekit.design.reach import entry_reach, reach_hull, row_reach, solve_within_reach
 from facekit.errors import DesignError
@@ -94,8 +95,24 @@ def test_the_held_step_is_the_convex_optimum() -> None:
 
 
 def test_bounds_without_the_neutral_pose_are_refused() -> None:
-    with pytest.raises(DesignError, match="must contain its neutral pose"):
+    bounds = np.tile([-0.1, 0.1], (8, 1))
+    bounds[7] = [0.1, 0.2]
+    with pytest.raises(
+        DesignError, match=r"neutral pose \(0\): control point 1, axis 1 \(ry\) has \[0.1, 0.2\]"
+    ):
         solve_within_reach(
-            np.eye(1), np.ones(1), np.zeros(1, np.int64), np.ones(1), np.ones(1),
-            np.array([[0.1, 0.2]]),
-        )  # fmt: skip
+            np.eye(1), np.ones(1), np.zeros(1, np.int64), np.ones(1), np.ones(1), bounds
+        )
+
+
+def test_a_held_row_the_solver_leaves_outside_is_refused(monkeypatch: pytest.MonkeyPatch) -> None:
+    # Rows once held are checked again after the last solve: a solver answer that leaves one
+    # outside (here the unconstrained step, returned as if it were held) is an error.
+    hessian, linear = np.eye(2), -np.array([3.0, 0.0])
+    bounds = np.tile([-1.0, 1.0], (9, 1))
+    monkeypatch.setattr(reach, "_solve_constrained", lambda *args: -linear)
+    with pytest.raises(
+        DesignError,
+        match=r"leaves control point 1, axis 2 \(rz\) at \[-3, 3\], outside its bounds \[-1, 1\]",
+    ):
+        solve_within_reach(hessian, linear, np.array([8, 0]), np.ones(2), np.ones(2), bounds)

@@ -633,10 +633,13 @@ def refine_actuation(
     step) until it lowers the cost.
 
     With ``reach``, each mapping solve keeps the box every control point's servos reach
-    (paired with the commands just fitted) inside its bounds (:func:`solve_within_reach`), so
-    the shrink into the bounds that follows the refinement takes back nothing the
-    exact-FK check counted (without it the refinement may grow a mouth handle's reach to
-    twice what a control point may have, and the shrink undoes more than it gained).
+    (paired with the commands just fitted) inside its bounds (:func:`solve_within_reach`),
+    so the full step fits them and the shrink into the bounds that follows the refinement
+    takes back nothing of it (without it the refinement may grow a mouth handle's reach to
+    twice what a control point may have, and the shrink undoes more than it gained). The
+    halved steps of the line search need not fit: a blend ``mapping + t d`` with
+    ``commands + t e`` is bilinear in ``t``, and its reach may leave the bounds though both
+    ends fit; the shrink then takes back part of what the exact-FK check counted.
 
     Args:
         fitter: for the current skinning.

@@ -170,19 +170,45 @@ def solve_within_reach(
         (n,) the minimiser.
 
     Raises:
-        DesignError: a row's bounds exclude 0, or the QP does not solve.
+        DesignError: a row's bounds exclude 0 (naming the first such row), the QP does not
+            solve, or its answer (Clarabel's Solved or AlmostSolved) leaves a row, held or
+            not, outside its bounds by more than :data:`REACH_TOLERANCE` of them.
     """
-    if np.any(bounds[:, 0] > 0) or np.any(bounds[:, 1] < 0):
-        raise DesignError("a control point's bounds must contain its neutral pose (0)")
+    excluded = np.nonzero((bounds[:, 0] > 0) | (bounds[:, 1] < 0))[0]
+    if len(excluded):
+        raise DesignError(
+            f"a control point's bounds must contain its neutral pose (0): {_row_name(excluded[0])}"
+            f" has [{bounds[excluded[0], 0]:.6g}, {bounds[excluded[0], 1]:.6g}]"
+            f" ({len(excluded)} such row(s))"
+        )
     x = np.asarray(np.linalg.solve(hessian, -linear), dtype=np.float64)
     num_rows = len(bounds)
     constrained = np.zeros(num_rows, dtype=bool)
     while True:
         over = _overshoot(row_reach(x, rows, rise, fall, num_rows), bounds) & ~constrained
         if not over.any():
-            return x
+            break
         constrained |= over
         x = _solve_constrained(hessian, linear, rows, rise, fall, bounds, constrained)
+    # The held rows too: the solver's answer must keep them inside, or the step is refused.
+    reach = row_reach(x, rows, rise, fall, num_rows)
+    out = np.nonzero(_overshoot(reach, bounds))[0]
+    if len(out):
+        raise DesignError(
+            f"the reach-bounded mapping step leaves {_row_name(out[0])} at"
+            f" [{reach[out[0], 0]:.6g}, {reach[out[0], 1]:.6g}], outside its bounds"
+            f" [{bounds[out[0], 0]:.6g}, {bounds[out[0], 1]:.6g}] ({len(out)} such row(s))"
+        )
+    return x
+
+
+def _row_name(row: int) -> str:
+    """A reach row (mapping row) as its control point and pose axis."""
+    return f"control point {row // 6}, axis {row % 6} ({_AXES[row % 6]})"
+
+
+#: The pose axes of a mapping row, in the order of a B6DOF pose.
+_AXES = ("rx", "ry", "rz", "tx", "ty", "tz")
 
 
 def _solve_constrained(
@@ -250,6 +276,7 @@ def _solve_constrained(
         p, np.concatenate([q, np.zeros(2 * m)]), constraints, limits,
         [clarabel.NonnegativeConeT(len(limits))], settings,
     ).solve()  # fmt: skip
+    # AlmostSolved passes here: solve_within_reach checks every row of its answer after.
     if "Solved" not in str(solution.status):
         raise DesignError(f"the reach-bounded mapping step ended {solution.status!s} in clarabel")
     x = np.empty(len(linear))
