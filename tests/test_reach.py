@@ -15,13 +15,14 @@ def test_row_reach_is_the_reach_hull_of_the_normalised_mapping() -> None:
     # The reach the refinement holds is the one the shrink into the bounds will check, after
     # each actuator's column is rescaled and its limits are set from its commands.
     rng = np.random.default_rng(70)
-    mapping = rng.normal(scale=0.05, size=(12, 3)) * (rng.uniform(size=(12, 3)) < 0.6)
-    commands = rng.uniform(-1.0, 1.0, (5, 3)) * np.array([0.3, 1.7, 1.0])
-    commands[:, 1] = np.abs(commands[:, 1])  # a one-sided actuator
+    mapping = rng.normal(scale=0.05, size=(12, 4)) * (rng.uniform(size=(12, 4)) < 0.6)
+    mapping[:2, 3] = [0.02, -0.03]
+    commands = rng.uniform(-1.0, 1.0, (5, 4)) * np.array([0.3, 1.7, 1.0, 0.0])
+    commands[:, 1] = np.abs(commands[:, 1])  # a one-sided actuator; the last is idle
     rows, columns = np.nonzero(mapping)
     rise, fall = entry_reach(columns, commands, LIMIT_HEADROOM)
     directions, lower, upper = normalise_directions(
-        ActuatorDirections(np.array([0, 1, 0]), mapping, commands)
+        ActuatorDirections(np.array([0, 1, 0, 1]), mapping, commands)
     )
     np.testing.assert_allclose(
         row_reach(mapping[rows, columns], rows, rise, fall, 12),
@@ -29,6 +30,7 @@ def test_row_reach_is_the_reach_hull_of_the_normalised_mapping() -> None:
         rtol=1e-12, atol=1e-15,
     )  # fmt: skip
     assert np.all(fall[columns == 1] == 0), "a one-sided actuator reaches one way only"
+    assert np.all(rise[columns == 3] == 1) and np.all(fall[columns == 3] == 1), "idle: [-1, 1]"
 
 
 def test_a_step_that_fits_is_the_unconstrained_one() -> None:
@@ -57,7 +59,15 @@ def test_the_step_is_the_nearest_point_whose_reach_fits() -> None:
     assert np.all(reach[:, 0] >= bounds[:, 0] - 1e-7) and np.all(reach[:, 1] <= bounds[:, 1] + 1e-7)
 
 
-def test_the_held_step_is_the_convex_optimum() -> None:
+@pytest.mark.parametrize(
+    ("still", "units"),
+    [(None, 1.0), (0.0, 1.0), (0.0, 1e-3), (1e-8, 1e-3), (1e-13, 1e-3)],
+    ids=["moving", "still", "still-mm", "barely-moving-mm", "all-but-still-mm"],
+)
+def test_the_held_step_is_the_convex_optimum(still: float | None, units: float) -> None:
+    # ``still``: three entries that move their rows' reach by that rate (0: not at all, an
+    # idle actuator's); each entry's own size / rate used to scale them ~1e12 above the
+    # rest, and the answer ended worse than x = 0. ``units``: bounds of millimetres in metres.
     cp = pytest.importorskip("cvxpy")
     rng = np.random.default_rng(72)
     n, num_rows = 30, 6
@@ -66,11 +76,18 @@ def test_the_held_step_is_the_convex_optimum() -> None:
     rows = rng.integers(0, num_rows, n)
     rise, fall = rng.uniform(0.0, 1.1, n), rng.uniform(0.0, 1.1, n)
     fall[:4] = 0.0
-    bounds = np.column_stack([-rng.uniform(0.2, 1.0, num_rows), rng.uniform(0.2, 1.0, num_rows)])
+    bounds = units * np.column_stack(
+        [-rng.uniform(0.2, 1.0, num_rows), rng.uniform(0.2, 1.0, num_rows)]
+    )
+    if still is not None:
+        rise[4:7], fall[4:7] = still, still
     x = solve_within_reach(hessian, linear, rows, rise, fall, bounds)
     reach = row_reach(x, rows, rise, fall, num_rows)
-    assert np.all(reach[:, 1] <= bounds[:, 1] + 1e-6) and np.all(reach[:, 0] >= bounds[:, 0] - 1e-6)
-    assert np.any(np.isclose(reach, bounds, atol=1e-6)), "some row is held at its bound"
+    slack = 1e-6 * units
+    assert np.all(reach[:, 1] <= bounds[:, 1] + slack) and np.all(
+        reach[:, 0] >= bounds[:, 0] - slack
+    )
+    assert np.any(np.isclose(reach, bounds, atol=slack, rtol=0)), "some row is held at its bound"
     v = cp.Variable(n)
     held = []
     for r in range(num_rows):
@@ -91,7 +108,7 @@ def test_the_held_step_is_the_convex_optimum() -> None:
 
     # Both are interior-point answers to ~1e-8 of the objective's scale.
     assert objective(x) <= reference.value + 1e-4 * abs(reference.value)
-    np.testing.assert_allclose(x, v.value, atol=1e-3)
+    np.testing.assert_allclose(x, v.value, atol=1e-3 * units)
 
 
 def test_bounds_without_the_neutral_pose_are_refused() -> None:

@@ -27,6 +27,7 @@ from ..spec.control_points import ControlPoint
 from ..spec.servo import ServoCalibration, ServoChannel
 from ..tolerances import BASIS_RIDGE, METRIC_RIDGE, RANGE_CROSSING_TIME_S, SERVO_SECONDS_PER_60_DEG
 from .influences import Influences
+from .reach import command_limits
 
 FloatArray = NDArray[np.float64]
 
@@ -151,10 +152,7 @@ def normalise_directions(
     scale = peak * LIMIT_HEADROOM
     commands = directions.commands / scale
     mapping = directions.mapping * scale[None, :]
-    lower = np.minimum(0.0, commands.min(axis=0) * LIMIT_HEADROOM)
-    upper = np.maximum(0.0, commands.max(axis=0) * LIMIT_HEADROOM)
-    idle = upper - lower < 1e-6
-    lower[idle], upper[idle] = -1.0, 1.0
+    lower, upper = command_limits(commands, LIMIT_HEADROOM)
     return ActuatorDirections(directions.point_index, mapping, commands), lower, upper
 
 

@@ -75,6 +75,24 @@ def fit_mapping_into_bounds(
     return mapping * factor[:, None]
 
 
+def command_limits(commands: FloatArray, headroom: float) -> tuple[FloatArray, FloatArray]:
+    """The command limits (A,) lower and (A,) upper that span each actuator's commands.
+
+    ``headroom`` times the commands' extent, one-sided where every command has the same sign;
+    an actuator with no non-zero command (idle) gets [-1, 1], which its mapping column (at
+    scale 1, :func:`facekit.design.actuation.normalise_directions`) reaches both ways.
+
+    Args:
+        commands: (B, A) the commands of each blendshape.
+        headroom: limits per unit extent of the commands [-].
+    """
+    lower = np.minimum(0.0, commands.min(axis=0, initial=0.0) * headroom)
+    upper = np.maximum(0.0, commands.max(axis=0, initial=0.0) * headroom)
+    idle = ~np.any(commands != 0, axis=0)
+    lower[idle], upper[idle] = -1.0, 1.0
+    return lower, upper
+
+
 def rounded_outward(values: FloatArray) -> FloatArray:
     """(N, 2) [low, high] rows rounded outward to two decimals (low down, high up)."""
     return np.column_stack([np.floor(values[:, 0] * 100) / 100, np.ceil(values[:, 1] * 100) / 100])
@@ -113,6 +131,9 @@ def entry_reach(
 ) -> tuple[FloatArray, FloatArray]:
     """Per unit of each mapping entry, how far it pushes its row's reach up and down.
 
+    The command limits the commands will get (:func:`command_limits`), so an idle actuator's
+    entries reach their full size both ways, as :func:`reach_hull` counts them.
+
     Args:
         columns: (n,) the actuator of each entry.
         commands: (B, A) the commands the mapping is paired with.
@@ -122,9 +143,8 @@ def entry_reach(
         ``rise`` and ``fall`` (n,) >= 0: an entry of value ``x`` adds ``max(rise x, -fall x)``
         to the top of its row's reach and ``max(fall x, -rise x)`` below its bottom.
     """
-    rise = headroom * np.maximum(0.0, commands.max(axis=0, initial=0.0))[columns]
-    fall = headroom * np.maximum(0.0, -commands.min(axis=0, initial=0.0))[columns]
-    return rise, fall
+    lower, upper = command_limits(commands, headroom)
+    return upper[columns], -lower[columns]
 
 
 def row_reach(
@@ -156,8 +176,8 @@ def solve_within_reach(
     this is a convex QP. The unconstrained minimiser is returned where it already fits;
     otherwise the rows that overshoot are constrained (more are added while the answer makes
     others overshoot), the entries of the other rows are eliminated exactly (their Schur
-    complement), and the rest is solved by Clarabel, each entry scaled to the size at which
-    it alone would fill its row's bounds.
+    complement), and the rest is solved by Clarabel, each entry scaled by its curvature. An
+    entry that moves its row's reach neither way (``rise = fall = 0``) is never held.
 
     Args:
         hessian: (n, n) symmetric positive definite.
@@ -223,8 +243,12 @@ def _solve_constrained(
     """:func:`solve_within_reach` with the rows ``constrained`` (R,) held inside their bounds."""
     import clarabel
 
-    held = constrained[rows]  # (n,) entries in constrained rows
+    # Entries in constrained rows that move their reach; one that moves neither side (its
+    # actuator's limits reach nothing) is free wherever it lies.
+    held = constrained[rows] & (np.maximum(rise, fall) > 0)  # (n,)
     c, f = np.nonzero(held)[0], np.nonzero(~held)[0]
+    if not len(c):
+        return np.asarray(np.linalg.solve(hessian, -linear), dtype=np.float64)
     # The free entries' minimiser given the held ones: x_f = -H_ff^-1 (l_f + H_fc x_c).
     if len(f):
         factor = scipy.linalg.cho_factor(
@@ -236,19 +260,22 @@ def _solve_constrained(
         reduced_linear = linear[c] - hessian[np.ix_(c, f)] @ offset
     else:
         reduced, reduced_linear = hessian[np.ix_(c, c)], linear[c]
-    # Scale each held entry to the size that alone fills its row's wider bound.
+    # Scale the held entries by their curvature (Jacobi: the scaled quadratic has a unit
+    # diagonal), all by one common factor that makes the median entry's unit the size at
+    # which it alone fills its row's wider bound. (Scaling each entry to its own such size
+    # lets an entry that barely moves its row, size / rate huge, swamp every other's terms.)
     size = np.maximum(np.abs(bounds[rows[c]]).max(axis=1), NEGLIGIBLE_REACH)
-    rate = np.maximum(np.maximum(rise[c], fall[c]), NEGLIGIBLE_REACH)
-    scale = size / rate
-    quadratic = scale[:, None] * reduced * scale[None, :]
+    rate = np.maximum(rise[c], fall[c])  # > 0
+    curvature = np.sqrt(np.maximum(np.diag(reduced), NEGLIGIBLE_REACH * np.max(np.diag(reduced))))
+    common = float(np.median(curvature * size / rate))
+    scale = common / curvature
+    quadratic = scale[:, None] * reduced * scale[None, :] / common**2
     quadratic = 0.5 * (quadratic + quadratic.T)
-    norm = max(float(np.max(np.abs(np.diag(quadratic)))), NEGLIGIBLE_REACH)
-    quadratic /= norm
-    q = scale * reduced_linear / norm
+    q = scale * reduced_linear / common**2
     m = len(c)
     # Variables [y (m), top (m), bottom (m)], x_c = scale y; an entry's push on its row's
     # top and bottom in units of the row's size.
-    up, down = rise[c] * scale / size, fall[c] * scale / size  # <= 1
+    up, down = rise[c] * scale / size, fall[c] * scale / size
     row_ids, row_of = np.unique(rows[c], return_inverse=True)
     k, i = len(row_ids), np.arange(m)
     y, top, bottom = i, m + i, 2 * m + i
