@@ -43,7 +43,13 @@ from ..kinematics import (
 )
 from ..tolerances import GAIN_RIDGE, NONZERO_FLOOR
 from .influences import Influences
-from .reach import ReachLimits, entry_reach, solve_within_reach
+from .reach import (
+    ReachLimits,
+    command_limits,
+    entry_reach,
+    fit_mapping_into_bounds,
+    solve_within_reach,
+)
 
 FloatArray = NDArray[np.float64]
 
@@ -637,9 +643,10 @@ def refine_actuation(
     so the full step fits them and the shrink into the bounds that follows the refinement
     takes back nothing of it (without it the refinement may grow a mouth handle's reach to
     twice what a control point may have, and the shrink undoes more than it gained). The
-    halved steps of the line search need not fit: a blend ``mapping + t d`` with
+    halved steps of the line search need not fit (a blend ``mapping + t d`` with
     ``commands + t e`` is bilinear in ``t``, and its reach may leave the bounds though both
-    ends fit; the shrink then takes back part of what the exact-FK check counted.
+    ends fit), so each is shrunk into the bounds (:func:`fit_mapping_into_bounds`) before
+    the exact-FK check costs it.
 
     Args:
         fitter: for the current skinning.
@@ -715,6 +722,14 @@ def refine_actuation(
     for fraction in (1.0, 0.5, 0.25, 0.125):
         candidate_mapping = mapping + fraction * (new_mapping - mapping)
         candidate_commands = commands + fraction * (new_commands - commands)
+        if reach is not None and fraction < 1.0:
+            # A blend's reach is bilinear in the fraction and may leave the bounds though both
+            # ends fit: its rows are shrunk now, as the shrink after the refinement would, so
+            # the exact cost counts only what is kept.
+            candidate_mapping = fit_mapping_into_bounds(
+                reach.bounds, candidate_mapping,
+                *command_limits(candidate_commands, reach.headroom),
+            )  # fmt: skip
         cost = exact_cost(candidate_mapping, candidate_commands)
         if cost < problem.cost:
             return RefinedActuation(candidate_mapping, candidate_commands, cost)
