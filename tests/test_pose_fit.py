@@ -17,7 +17,7 @@ from facekit.design.pose_fit import (
     coupling_gains,
     refine_actuation,
 )
-from facekit.design.reach import ReachLimits, fit_mapping_into_bounds, reach_hull
+from facekit.design.reach import ReachLimits, command_limits, fit_mapping_into_bounds, reach_hull
 from facekit.errors import DesignError
 from facekit.kinematics import exp_so3, skin_displacements
 
@@ -407,3 +407,38 @@ def test_a_reach_held_refinement_fits_the_bounds_and_beats_shrinking_afterwards(
     assert np.all(held_hull[..., 1] <= bounds[..., 1] + 1e-8)
     assert held_cost < problem.cost and held_shrunk == pytest.approx(held_cost, rel=1e-6)
     assert free_cost < held_cost < free_shrunk, "the shrink costs more than holding the reach"
+
+
+def test_a_halved_step_the_line_search_takes_fits_the_bounds() -> None:
+    # From a mapping 10x the true one with commands at a tenth (inside the bounds), the step
+    # ends inside them too, but the blend of the two ends is bilinear in the fraction: the
+    # half step's reach would be 1.66x point 1's bound. Here the exact check refuses the full
+    # step (and takes any other), and the half step returned must be shrunk into the bounds.
+    rig, true_mapping, commands, targets = _coupled_problem()
+    fitter = fitter_for(rig, shapes=6)
+    bounds = np.zeros((3, 6, 2))
+    bounds[:, :3], bounds[:, 3:] = [-0.2, 0.2], [-0.01, 0.01]
+    bounds[1, 1] = [-0.04, 0.04]
+    start = true_mapping.copy()
+    start[7, 0] = -0.02
+    start, commands = 10.0 * start, commands / 10.0
+    problem = build_direction_problem(fitter, targets, np.ones(6), start, commands)
+
+    class FullStepRefused:
+        def __init__(self) -> None:
+            self.pivots, self.calls = fitter.pivots, 0
+
+        def cost(self, *args: object) -> float:
+            self.calls += 1
+            return np.inf if self.calls <= len(targets) else 0.0
+
+    limits = ReachLimits(bounds, LIMIT_HEADROOM)
+    result = refine_actuation(
+        FullStepRefused(), targets, np.ones(6), problem, start, commands,  # type: ignore[arg-type]
+        -np.ones(2), np.ones(2), true_mapping != 0, reach=limits,
+    )  # fmt: skip
+    assert result.cost == 0.0, "the half step was taken"
+    hull = reach_hull(result.mapping, *command_limits(result.commands, LIMIT_HEADROOM))
+    assert hull[1, 1, 0] == pytest.approx(-0.04, rel=1e-9), "shrunk onto the bound, not past it"
+    assert np.all(hull[..., 0] >= bounds[..., 0] - 1e-12)
+    assert np.all(hull[..., 1] <= bounds[..., 1] + 1e-12)
