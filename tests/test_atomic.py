@@ -153,6 +153,13 @@ def _tree(folder: Path) -> dict[str, str | None]:
     }
 
 
+#: What :func:`_report` leaves in a folder that held only ``mine.txt``.
+MERGED = {
+    "a.txt": "new a", "mine.txt": "mine", "robot": None,
+    "robot/robot.yaml": "new spec", "speech.csv": "new csv",
+}  # fmt: skip
+
+
 def _report(staging: Path) -> None:
     (staging / "a.txt").write_text("new a")
     (staging / "robot").mkdir()
@@ -174,10 +181,7 @@ def test_atomic_folder_merges_into_a_folder_on_another_file_system(tmp_path: Pat
         out.symlink_to(elsewhere, target_is_directory=True)
         with atomic_folder(out) as staging:
             _report(staging)
-        assert _tree(elsewhere) == {
-            "a.txt": "new a", "mine.txt": "mine", "robot": None,
-            "robot/robot.yaml": "new spec", "speech.csv": "new csv",
-        }  # fmt: skip
+        assert _tree(elsewhere) == MERGED
         assert sorted(p.name for p in tmp_path.iterdir()) == ["out"]
     finally:
         shutil.rmtree(elsewhere)
@@ -208,10 +212,7 @@ def test_atomic_folder_never_renames_across_file_systems(
     monkeypatch.setattr(tempfile, "mkdtemp", parent_refuses)
     with atomic_folder(out) as staging:
         _report(staging)
-    assert _tree(out) == {
-        "a.txt": "new a", "mine.txt": "mine", "robot": None,
-        "robot/robot.yaml": "new spec", "speech.csv": "new csv",
-    }  # fmt: skip
+    assert _tree(out) == MERGED
 
 
 @pytest.mark.parametrize(

@@ -372,10 +372,9 @@ def test_the_row_form_has_no_moments() -> None:
         rows.linearise(0, target, TRUE_POSES, moments)
 
 
-def test_a_reach_held_refinement_fits_the_bounds_and_beats_shrinking_afterwards() -> None:
-    # Servo 0 should turn point 1 by 0.08 rad a unit command, but point 1 may turn only 0.04:
-    # refined without the bounds, the mapping overshoots them and the shrink into them (as the
-    # design does after each refinement) takes back more than a step inside them would cost.
+def _bounded_problem():  # type: ignore[no-untyped-def]
+    """:func:`_coupled_problem` with its fitter, bounds where servo 0 (0.08 rad a unit command
+    on point 1's ry) may turn point 1 only 0.04 rad, and a start mapping off the true one."""
     rig, true_mapping, commands, targets = _coupled_problem()
     fitter = fitter_for(rig, shapes=6)
     bounds = np.zeros((3, 6, 2))
@@ -383,6 +382,14 @@ def test_a_reach_held_refinement_fits_the_bounds_and_beats_shrinking_afterwards(
     bounds[1, 1] = [-0.04, 0.04]
     start = true_mapping.copy()
     start[7, 0] = -0.02
+    return true_mapping, commands, targets, fitter, bounds, start
+
+
+def test_a_reach_held_refinement_fits_the_bounds_and_beats_shrinking_afterwards() -> None:
+    # Servo 0 should turn point 1 by 0.08 rad a unit command, but point 1 may turn only 0.04:
+    # refined without the bounds, the mapping overshoots them and the shrink into them (as the
+    # design does after each refinement) takes back more than a step inside them would cost.
+    true_mapping, commands, targets, fitter, bounds, start = _bounded_problem()
     lower, upper = -np.ones(2), np.ones(2)
     problem = build_direction_problem(fitter, targets, np.ones(6), start, commands)
     free = true_mapping != 0
@@ -414,13 +421,7 @@ def test_a_halved_step_the_line_search_takes_fits_the_bounds() -> None:
     # ends inside them too, but the blend of the two ends is bilinear in the fraction: the
     # half step's reach would be 1.66x point 1's bound. Here the exact check refuses the full
     # step (and takes any other), and the half step returned must be shrunk into the bounds.
-    rig, true_mapping, commands, targets = _coupled_problem()
-    fitter = fitter_for(rig, shapes=6)
-    bounds = np.zeros((3, 6, 2))
-    bounds[:, :3], bounds[:, 3:] = [-0.2, 0.2], [-0.01, 0.01]
-    bounds[1, 1] = [-0.04, 0.04]
-    start = true_mapping.copy()
-    start[7, 0] = -0.02
+    true_mapping, commands, targets, fitter, bounds, start = _bounded_problem()
     start, commands = 10.0 * start, commands / 10.0
     problem = build_direction_problem(fitter, targets, np.ones(6), start, commands)
 
