@@ -97,6 +97,7 @@ def run_zoo(args: argparse.Namespace) -> int:
     import numpy as np
     import zoo
 
+    targets = zoo.TARGETS
     names = tuple(args.zoo) or zoo.MEMBERS
     members = zoo.build_zoo(args.cache or zoo.default_cache(), names)
     summary = []
@@ -109,7 +110,6 @@ def run_zoo(args: argparse.Namespace) -> int:
             seconds, report = run_design(rig, out, args.extra)
             load = (load_before + os.getloadavg()[0]) / 2
             vertices = len(np.load(out / "robot.npz")["neutral"])
-            targets = zoo.TARGETS
             limit = targets.time_limit(name, vertices)
             regions = report["regions"]
             blinks = {

@@ -342,7 +342,7 @@ def test_a_later_round_that_misses_a_goal_an_earlier_one_met_is_not_kept(  # typ
     draft = {"pose_rounds": 1, "gauss_newton_steps": 2, "overall_goal": None}
     # Rounds 2 and 3 decide: round 2 misses, round 3 meets every goal but not the aim, so a
     # fourth runs; the fourth misses a goal again: the design is round 3's.
-    script = iter([["overall"], ["overall"], [], ["aim"], ["brow 0.210 > 0.2"]])
+    script = iter([["overall"], [], ["aim"], ["brow 0.210 > 0.2"]])
     asked: list[float] = []
 
     def scripted(report, options, margin=1.0):  # type: ignore[no-untyped-def]
@@ -354,13 +354,13 @@ def test_a_later_round_that_misses_a_goal_an_earlier_one_met_is_not_kept(  # typ
     monkeypatch.undo()
     third = design_robot(face, DesignOptions(**draft, command_rounds=3, extra_command_rounds=0))
     np.testing.assert_array_equal(going_on.spec.blendshape_commands, third.spec.blendshape_commands)
-    lowered = not any("did not lower the loss" in line for line in going_on.history)
-    if lowered:  # the fourth round lowered the loss, and was refused for its missed goal
-        assert any(
-            "misses brow 0.210 > 0.2; keeping round 3, which met every goal" in line
-            for line in going_on.history
-        ), going_on.history
-        assert asked == [1.0, 1.0, 1.0, REGION_GOAL_MARGIN, 1.0]
+    # the fourth round lowered the loss, and was refused for its missed goal
+    assert not any("did not lower the loss" in line for line in going_on.history)
+    assert any(
+        "misses brow 0.210 > 0.2; keeping round 3, which met every goal" in line
+        for line in going_on.history
+    ), going_on.history
+    assert asked == [1.0, 1.0, REGION_GOAL_MARGIN, 1.0]
 
 
 def test_the_overall_goal_steers_without_a_region_goal(face) -> None:  # type: ignore[no-untyped-def]

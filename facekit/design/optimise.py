@@ -656,6 +656,7 @@ def _solve_commands(stages: _Stages, free_poses: FreePoses) -> tuple[CommandRoun
     # The last round that met every goal, while extra rounds go on toward the aim: a later
     # round that lowers the loss (a weighted sum, its weights changing) may miss a goal again.
     met: tuple[int, CommandRound] | None = None
+    best_missed: list[str] | None = None  # the goals best's round missed, where measured
     rounds = options.command_rounds + options.extra_command_rounds
     for round_index in range(rounds):
         # One fitter per skinning: the fits, the linearisation and the refinement share it,
@@ -674,6 +675,7 @@ def _solve_commands(stages: _Stages, free_poses: FreePoses) -> tuple[CommandRoun
         best = CommandRound(
             reached, directions._replace(commands=commands), lower, upper, influences
         )
+        best_missed = None
         if round_index == rounds - 1:
             break
         goals_due = round_index >= options.command_rounds - 1
@@ -694,9 +696,10 @@ def _solve_commands(stages: _Stages, free_poses: FreePoses) -> tuple[CommandRoun
             # emphasis steers to (the goals times REGION_GOAL_MARGIN), or they run out: a
             # design that stops the moment it meets a goal meets it by a hair.
             extra_now = round_index >= options.command_rounds
-            if not missed_goals(report, options):
+            best_missed = missed_goals(report, options)
+            if not best_missed:
                 met = (round_index, best)
-            missed = missed_goals(report, options, REGION_GOAL_MARGIN if extra_now else 1.0)
+            missed = missed_goals(report, options, REGION_GOAL_MARGIN) if extra_now else best_missed
             if not missed:
                 break
             aim = "its aim " if extra_now else ""
@@ -771,13 +774,14 @@ def _solve_commands(stages: _Stages, free_poses: FreePoses) -> tuple[CommandRoun
         )
     assert best is not None  # command_rounds >= 1
     if met is not None and met[1] is not best:
-        report = motion_space_report(
-            rig.blendshape_names, best.reached, rig.displacements, 0, 0, 0.0
-        )
-        missed = missed_goals(report, options)
-        if missed:
+        if best_missed is None:  # the last round: its goals were not measured in the loop
+            report = motion_space_report(
+                rig.blendshape_names, best.reached, rig.displacements, 0, 0, 0.0
+            )
+            best_missed = missed_goals(report, options)
+        if best_missed:
             stages.tell(
-                f"commands: the last round kept misses {', '.join(missed)}; keeping round "
+                f"commands: the last round kept misses {', '.join(best_missed)}; keeping round "
                 f"{met[0] + 1}, which met every goal"
             )
             best = met[1]

@@ -187,7 +187,7 @@ class DesignOptions:
             "extra_command_rounds": (count(self.extra_command_rounds, 0), whole.format(0)),
             "gauss_newton_steps": (count(self.gauss_newton_steps, 1), whole.format(1)),
             "workers": (
-                self.workers is None or number(self.workers, 1),
+                self.workers is None or count(self.workers, 1),
                 f"{whole.format(1)}, or None",
             ),
         }

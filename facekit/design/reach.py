@@ -205,14 +205,15 @@ def solve_within_reach(
     num_rows = len(bounds)
     constrained = np.zeros(num_rows, dtype=bool)
     while True:
-        over = _overshoot(row_reach(x, rows, rise, fall, num_rows), bounds) & ~constrained
+        reach = row_reach(x, rows, rise, fall, num_rows)
+        outside = _overshoot(reach, bounds)
+        over = outside & ~constrained
         if not over.any():
             break
         constrained |= over
         x = _solve_constrained(hessian, linear, rows, rise, fall, bounds, constrained)
     # The held rows too: the solver's answer must keep them inside, or the step is refused.
-    reach = row_reach(x, rows, rise, fall, num_rows)
-    out = np.nonzero(_overshoot(reach, bounds))[0]
+    out = np.nonzero(outside)[0]
     if len(out):
         raise DesignError(
             f"the reach-bounded mapping step leaves {_row_name(out[0])} at"
