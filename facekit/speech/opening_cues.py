@@ -39,6 +39,7 @@ never on the reference clips.
 
 from __future__ import annotations
 
+import functools
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -133,11 +134,14 @@ def _band_mask(band: tuple[float, float]) -> NDArray[np.bool_]:
     return (centres >= band[0]) & (centres <= band[1])
 
 
+@functools.cache
 def opening_direction() -> NDArray[np.float64]:
-    """(51,) the articulator's opening direction (:data:`.visemes.OPENING`)."""
+    """(51,) the articulator's opening direction (:data:`.visemes.OPENING`), read-only (built
+    once: the stream's pre-onset opening reads it every chunk)."""
     direction = np.zeros(NUM_BLENDSHAPES)
     for name, gain in OPENING.items():
         direction[BLENDSHAPE_NAMES.index(name)] = gain
+    direction.setflags(write=False)
     return direction
 
 

@@ -335,10 +335,20 @@ def encode_mp4(
             adding the audio); nothing is left under ``path``.
         SpeechError: the audio file is missing, unreadable or has NaN or infinite samples.
     """
+    return _encode_mp4(frames, path, size, fps, _check_audio(audio))
+
+
+def _encode_mp4(
+    frames: Iterator[NDArray[np.uint8]],
+    path: str | os.PathLike[str],
+    size: tuple[int, int],
+    fps: float,
+    audio_path: Path | None,
+) -> Path:
+    """:func:`encode_mp4` with its audio already checked (:func:`_check_audio`)."""
     import imageio_ffmpeg
 
     destination = Path(path)
-    audio_path = _check_audio(audio)
     output = ["-f", "mp4", "-movflags", "+faststart", "-preset", "veryfast"]
     with atomic_path(destination, suffix=".mp4") as temporary:
         # with audio, the frames go to a second temporary file and the audio is added after
@@ -493,7 +503,7 @@ def render_video(
     from tqdm import tqdm
 
     check_video_format(size, fps)
-    _check_audio(audio)
+    audio_path = _check_audio(audio)  # decoded once, before any work
     started = clock.perf_counter()
     if playback is None:
         playback = simulate_playback(
@@ -507,7 +517,7 @@ def render_video(
             spec, playback, fps=fps, size=size, side_by_side=side_by_side, progress=bar.update
         )
         bar.total = count
-        written = encode_mp4(frames, path, dimensions, fps=fps, audio=audio)
+        written = _encode_mp4(frames, path, dimensions, fps, audio_path)
     finished = clock.perf_counter()
     return RenderReport(
         written, count, float(fps), dimensions[0], dimensions[1],
